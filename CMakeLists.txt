@@ -13,6 +13,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# GCC 12 at -O2 vectorises only loops it can prove cheap, which leaves the simulator's and the
+# segmentation's pixel loops scalar; they are what a simulated session spends its time on.
+# (-O3 would do it too, but brings GCC 12's false -Wrestrict warnings on std::string.)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  string(APPEND CMAKE_CXX_FLAGS_RELWITHDEBINFO " -fvect-cost-model=dynamic")
+endif()
 
 option(HX_BUILD_GUI "Build the Qt/SoQt application haptic-explorer" ON)
 option(HX_BUILD_TESTS "Build the GoogleTest suite" ON)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "core/units.h"
@@ -20,6 +21,8 @@ const cv::Scalar kGreen(60, 170, 30);
 const cv::Scalar kSkin(120, 150, 205);
 
 constexpr int kSegments = 48;  // around the band
+// How far the band's polygons (the forearm and the hand included) reach from its origin.
+constexpr double kBandReach_m = 0.35;
 
 // A strip of a cylinder about x: from angle a0 to a1, from x0 to x1, radius r.
 std::vector<Vector3> cylinderQuad(double x0, double x1, double a0, double a1, double r) {
@@ -118,6 +121,27 @@ StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::Stere
       addPatch(cx, cy + 0.02, z - 0.01, 0.006, 0.006, kGreen);
     }
   }
+
+  std::vector<const Polygon*> background;
+  for (const Polygon& polygon : background_polygons_) background.push_back(&polygon);
+  for (int image = 0; image < 2; ++image) {
+    const vision::Camera& camera = image == 0 ? rig_.left : rig_.right;
+    background_[image] = cv::Mat(camera.height, camera.width, CV_8UC3, cv::Scalar(0, 0, 0));
+    drawPolygons(background_[image], background, image == 1, std::nullopt);
+    const Transform3 T_camera_left = image == 0 ? Transform3::Identity() : rig_.T_right_left;
+    for (const Polygon& polygon : background_polygons_) {
+      Vector3 centre = Vector3::Zero();
+      for (const Vector3& p : polygon.points) centre += T_camera_left * p;
+      background_depth_m_[image].push_back(centre.z() / static_cast<double>(polygon.points.size()));
+    }
+  }
+  if (options_.noise_sd > 0.0) {
+    const int rows = 2 * std::max(rig_.left.height, rig_.right.height);
+    const int cols = 2 * std::max(rig_.left.width, rig_.right.width);
+    cv::Mat noise(rows, cols, CV_32FC3);
+    cv::RNG(options.seed * 104729 + 3).fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(options_.noise_sd));
+    noise.convertTo(noise_bank_, CV_8SC3);  // saturates at +-127, far beyond any noise we use
+  }
 }
 
 Transform3 platePose(const vision::BandSpec& spec) {
@@ -166,8 +190,9 @@ bool StereoRenderer::bandVisible(const Transform3& T_left_band) const {
   for (int image = 0; image < 2; ++image) {
     const vision::Camera& camera = image == 0 ? rig_.left : rig_.right;
     const Transform3 T_camera_band = image == 0 ? T_left_band : rig_.T_right_left * T_left_band;
-    cv::Mat ids(camera.height, camera.width, CV_8U, cv::Scalar(0));
-    drawPolygons(ids, band, image == 1, T_left_band, true);
+    const cv::Rect region = bandRegion(image == 1, {T_left_band});
+    cv::Mat ids(region.size(), CV_8U, cv::Scalar(0));
+    if (!region.empty()) drawPolygons(ids, band, image == 1, T_left_band, true, region.tl());
     std::vector<int> pixels(markers.size() + 1, 0);
     for (int y = 0; y < ids.rows; ++y) {
       const std::uint8_t* row = ids.ptr<std::uint8_t>(y);
@@ -182,8 +207,33 @@ bool StereoRenderer::bandVisible(const Transform3& T_left_band) const {
   return std::count(seen_in.begin(), seen_in.end(), 2) >= 5;
 }
 
+cv::Rect StereoRenderer::bandRegion(bool right, const std::vector<Transform3>& T_left_band) const {
+  const vision::Camera& camera = right ? rig_.right : rig_.left;
+  const cv::Rect whole(0, 0, camera.width, camera.height);
+  const Transform3 T_camera_left = right ? rig_.T_right_left : Transform3::Identity();
+  double u_min = 1e9, v_min = 1e9, u_max = -1e9, v_max = -1e9;
+  for (const Transform3& T : T_left_band) {
+    const Transform3 T_camera_band = T_camera_left * T;
+    for (const Polygon& polygon : band_polygons_) {
+      for (const Vector3& p : polygon.points) {
+        const auto uv = camera.project(T_camera_band * p);
+        if (!uv || std::abs(uv->x()) > 1e5 || std::abs(uv->y()) > 1e5) return whole;
+        u_min = std::min(u_min, uv->x());
+        u_max = std::max(u_max, uv->x());
+        v_min = std::min(v_min, uv->y());
+        v_max = std::max(v_max, uv->y());
+      }
+    }
+  }
+  if (u_min > u_max) return {};
+  constexpr int kMargin = 3;  // anti-aliased edges reach a pixel beyond the polygon
+  const cv::Point top_left(static_cast<int>(std::floor(u_min)) - kMargin, static_cast<int>(std::floor(v_min)) - kMargin);
+  const cv::Point bottom_right(static_cast<int>(std::ceil(u_max)) + kMargin, static_cast<int>(std::ceil(v_max)) + kMargin);
+  return cv::Rect(top_left, bottom_right) & whole;
+}
+
 void StereoRenderer::drawPolygons(cv::Mat& image, const std::vector<const Polygon*>& polygons, bool right,
-                                  const std::optional<Transform3>& T_left_band, bool ids) const {
+                                  const std::optional<Transform3>& T_left_band, bool ids, cv::Point origin) const {
   const vision::Camera& camera = right ? rig_.right : rig_.left;
   const Transform3 T_camera_left = right ? rig_.T_right_left : Transform3::Identity();
   const Vector3 light = (T_camera_left.linear() * options_.light_left).normalized();
@@ -211,8 +261,8 @@ void StereoRenderer::drawPolygons(cv::Mat& image, const std::vector<const Polygo
         ok = false;
         break;
       }
-      out.points.emplace_back(static_cast<int>(std::lround(uv->x() * (1 << kShift))),
-                              static_cast<int>(std::lround(uv->y() * (1 << kShift))));
+      out.points.emplace_back(static_cast<int>(std::lround((uv->x() - origin.x) * (1 << kShift))),
+                              static_cast<int>(std::lround((uv->y() - origin.y) * (1 << kShift))));
     }
     if (!ok) continue;
     const double shade = options_.ambient + (1.0 - options_.ambient) * std::max(0.0, -n.normalized().dot(light));
@@ -223,6 +273,37 @@ void StereoRenderer::drawPolygons(cv::Mat& image, const std::vector<const Polygo
   for (const Projected& p : projected) cv::fillConvexPoly(image, p.points, p.colour, ids ? cv::LINE_8 : cv::LINE_AA, kShift);
 }
 
+double StereoRenderer::blurLength(const Transform3& T_left_band_start, const Transform3& T_left_band_end) const {
+  double longest = 0.0;
+  for (int image = 0; image < 2; ++image) {
+    const vision::Camera& camera = image == 0 ? rig_.left : rig_.right;
+    const Transform3 T_camera_left = image == 0 ? Transform3::Identity() : rig_.T_right_left;
+    const Transform3 T_camera_start = T_camera_left * T_left_band_start, T_camera_end = T_camera_left * T_left_band_end;
+    for (const Polygon& polygon : band_polygons_) {
+      for (const Vector3& p : polygon.points) {
+        const auto start = camera.project(T_camera_start * p), end = camera.project(T_camera_end * p);
+        if (!start || !end) return std::numeric_limits<double>::infinity();
+        longest = std::max(longest, (*end - *start).norm());
+      }
+    }
+  }
+  return longest;
+}
+
+void StereoRenderer::addNoise(const cv::Mat& from, cv::Mat& to, cv::Point noise_origin) const {
+  if (noise_bank_.empty()) {
+    from.copyTo(to);
+    return;
+  }
+  const int values = 3 * from.cols;
+  for (int y = 0; y < from.rows; ++y) {
+    const std::uint8_t* __restrict in = from.ptr<std::uint8_t>(y);
+    const std::int8_t* __restrict add = noise_bank_.ptr<std::int8_t>(noise_origin.y + y) + 3 * noise_origin.x;
+    std::uint8_t* __restrict pixel = to.ptr<std::uint8_t>(y);
+    for (int x = 0; x < values; ++x) pixel[x] = static_cast<std::uint8_t>(std::clamp(in[x] + add[x], 0, 255));
+  }
+}
+
 vision::StereoFrame StereoRenderer::render(Timestamp time, long long index, const std::optional<Transform3>& T_left_band,
                                            const std::optional<Transform3>& T_left_band_previous) {
   vision::StereoFrame frame;
@@ -230,37 +311,65 @@ vision::StereoFrame StereoRenderer::render(Timestamp time, long long index, cons
   frame.index = index;
   frame.T_left_band_true = T_left_band;
   frame.band_visible_true = T_left_band && bandVisible(*T_left_band);
-  std::vector<const Polygon*> background;
-  for (const Polygon& polygon : background_polygons_) background.push_back(&polygon);
-  std::vector<const Polygon*> everything = background;
-  for (const Polygon& polygon : band_polygons_) everything.push_back(&polygon);
+  // The band's poses over the exposure: sub-frames centred on this frame's pose, so that the
+  // frame's time and its true pose are those of mid-exposure, as a tracker sees the blurred band.
+  std::vector<Transform3> poses;
+  if (T_left_band) {
+    const int samples = T_left_band_previous ? std::max(1, options_.motion_blur_samples) : 1;
+    for (int s = 0; s < samples; ++s) {
+      const double u = samples == 1 ? 1.0 : 1.0 + options_.exposure_fraction * (static_cast<double>(s) / (samples - 1) - 0.5);
+      poses.push_back(samples == 1 ? *T_left_band : interpolate(*T_left_band_previous, *T_left_band, u));
+    }
+    // A band that moves less than half a pixel during the exposure is drawn once: sub-frames
+    // would not change it by more than the anti-aliasing does, and they cost a full draw each.
+    if (poses.size() > 1 && blurLength(poses.front(), poses.back()) < 0.5) poses = {*T_left_band};
+  }
 
   cv::RNG noise(static_cast<std::uint64_t>(options_.seed * 1000003 + static_cast<std::uint64_t>(index)));
   for (int image = 0; image < 2; ++image) {
-    const vision::Camera& camera = image == 0 ? rig_.left : rig_.right;
-    cv::Mat accumulated = cv::Mat::zeros(camera.height, camera.width, CV_32FC3);
-    const int samples = T_left_band && T_left_band_previous ? std::max(1, options_.motion_blur_samples) : 1;
-    for (int s = 0; s < samples; ++s) {
-      cv::Mat canvas(camera.height, camera.width, CV_8UC3, cv::Scalar(0, 0, 0));
-      std::optional<Transform3> pose = T_left_band;
-      if (T_left_band && T_left_band_previous && samples > 1) {
-        // Sub-frames over the exposure, centred on this frame's pose: the frame's time and its
-        // true pose are those of mid-exposure, as a tracker sees the blurred band.
-        const double u = 1.0 + options_.exposure_fraction * (static_cast<double>(s) / (samples - 1) - 0.5);
-        pose = interpolate(*T_left_band_previous, *T_left_band, u);
-      }
-      drawPolygons(canvas, pose ? everything : background, image == 1, pose);
-      if (pose && !options_.plate_image.empty()) drawPlate(canvas, image == 1, *pose);
-      cv::Mat as_float;
-      canvas.convertTo(as_float, CV_32FC3);
-      accumulated += as_float;
+    const bool right = image == 1;
+    const cv::Mat& background = background_[image];
+    cv::Mat& out = right ? frame.right : frame.left;
+    const cv::Point noise_origin = noise_bank_.empty() ? cv::Point()
+                                                       : cv::Point(noise.uniform(0, noise_bank_.cols - background.cols + 1),
+                                                                   noise.uniform(0, noise_bank_.rows - background.rows + 1));
+    out.create(background.size(), CV_8UC3);
+    addNoise(background, out, noise_origin);
+    if (poses.empty()) continue;
+
+    // Outside the band's region every sub-frame is the background. Inside it, each sub-frame
+    // starts from the background and draws, back to front, the band and every background
+    // polygon that could be in front of any of it; that is the painter's algorithm over the
+    // whole scene, as the background was drawn in the same order.
+    const cv::Rect region = options_.plate_image.empty() ? bandRegion(right, poses) : cv::Rect(0, 0, out.cols, out.rows);
+    if (region.empty()) continue;
+    const Transform3 T_camera_left = right ? rig_.T_right_left : Transform3::Identity();
+    double farthest_band_m = 0.0;
+    for (const Transform3& pose : poses) {
+      farthest_band_m = std::max(farthest_band_m, (T_camera_left * pose).translation().z() + kBandReach_m);
     }
-    accumulated /= samples;
-    cv::Mat noise_image(accumulated.size(), CV_32FC3);
-    noise.fill(noise_image, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(options_.noise_sd));
-    accumulated += noise_image;
-    cv::Mat& out = image == 0 ? frame.left : frame.right;
-    accumulated.convertTo(out, CV_8UC3);
+    std::vector<const Polygon*> polygons;
+    for (std::size_t i = 0; i < background_polygons_.size(); ++i) {
+      if (background_depth_m_[image][i] < farthest_band_m) polygons.push_back(&background_polygons_[i]);
+    }
+    for (const Polygon& polygon : band_polygons_) polygons.push_back(&polygon);
+
+    cv::Mat accumulated(region.size(), CV_16UC3, cv::Scalar::all(0));
+    cv::Mat canvas;
+    for (const Transform3& pose : poses) {
+      background(region).copyTo(canvas);
+      drawPolygons(canvas, polygons, right, pose, false, region.tl());
+      if (!options_.plate_image.empty()) drawPlate(canvas, right, pose);
+      const int values = 3 * canvas.cols;
+      for (int y = 0; y < canvas.rows; ++y) {
+        const std::uint8_t* __restrict from = canvas.ptr<std::uint8_t>(y);
+        std::uint16_t* __restrict sum = accumulated.ptr<std::uint16_t>(y);
+        for (int x = 0; x < values; ++x) sum[x] = static_cast<std::uint16_t>(sum[x] + from[x]);
+      }
+    }
+    accumulated.convertTo(canvas, CV_8U, 1.0 / static_cast<double>(poses.size()));
+    cv::Mat out_region = out(region);
+    addNoise(canvas, out_region, noise_origin + region.tl());
   }
   return frame;
 }

@@ -64,8 +64,16 @@ class StereoRenderer {
     int marker = -1;            // index into spec.markers() for marker polygons
   };
   /// Draws back to front; with `ids`, into a 1-channel image of marker index + 1 (0 elsewhere).
+  /// `image` is the part of the camera image whose top-left pixel is `origin`.
   void drawPolygons(cv::Mat& image, const std::vector<const Polygon*>& polygons, bool right,
-                    const std::optional<Transform3>& T_left_band, bool ids = false) const;
+                    const std::optional<Transform3>& T_left_band, bool ids = false, cv::Point origin = {}) const;
+  /// The pixels the band, the hand and the arm can cover at these poses, a little enlarged;
+  /// the whole image when any of it is behind the camera.
+  cv::Rect bandRegion(bool right, const std::vector<Transform3>& T_left_band) const;
+  /// How far, in pixels, any point of the band moves in either image between the two poses.
+  double blurLength(const Transform3& T_left_band_start, const Transform3& T_left_band_end) const;
+  /// to = from + sensor noise, the noise taken from the bank at `noise_origin`.
+  void addNoise(const cv::Mat& from, cv::Mat& to, cv::Point noise_origin) const;
   void drawPlate(cv::Mat& image, bool right, const Transform3& T_left_band) const;
 
   vision::BandSpec spec_;
@@ -73,6 +81,12 @@ class StereoRenderer {
   SceneOptions options_;
   std::vector<Polygon> band_polygons_;        // band, markers, hand and arm, in the band frame
   std::vector<Polygon> background_polygons_;  // static clutter, in the left camera frame
+  // The static background is drawn once per camera; a frame redraws only the band's region.
+  cv::Mat background_[2];
+  std::vector<double> background_depth_m_[2];  // of each background polygon's centre, per camera
+  // Sensor noise, drawn once and taken at a random offset for every image: Gaussian noise
+  // costs more to draw than everything else in a frame.
+  cv::Mat noise_bank_;
 };
 
 /// A seeded trajectory of the band like a hand exploring an object 0.5 to 1.0 m from the
