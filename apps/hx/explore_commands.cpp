@@ -24,6 +24,7 @@ struct ExploreOptions {
   double seconds = 0.0;
   bool json = false;
   std::optional<long long> seed;
+  int seeds = 1;  // hx paper: average over this many seeds from --seed on
 };
 
 void printReport(const nlohmann::ordered_json& report) {
@@ -81,6 +82,7 @@ nlohmann::ordered_json exploreOnce(sim::Scenario scenario, const std::string& me
     for (const char* name : {"cloud.ply", "cloud.pcd", "cloud.xyz", "cloud.csv"}) io::writePointCloud(cloud, folder / name);
     explore::writeCloudPlot(cloud.positions, exploration.truthGeometry(), folder / "plot.png");
     writeFileAtomically(folder / "report.json", report.dump(2) + "\n");
+    writeFileAtomically(folder / "tracking.csv", exploration.trackingCsv());
   }
   return report;
 }
@@ -93,7 +95,7 @@ int runExplore(const ExploreOptions& options) {
   } else {
     printReport(report);
     if (!options.out.empty()) {
-      std::cout << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png and report.json to " << options.out << "\n";
+      std::cout << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png, report.json and tracking.csv to " << options.out << "\n";
     }
   }
   return 0;
@@ -115,17 +117,32 @@ int runPaper(const ExploreOptions& options) {
       "| shape | paper: points | paper: sigma mm | ours (paper method): points | sigma mm | truth RMS mm | ours (best): points | "
       "sigma mm | truth RMS mm |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& row : rows) {
+    const sim::Scenario scenario = sim::readScenario(sim::scenarioPath(row.scenario));
+    const long long first_seed = options.seed.value_or(static_cast<long long>(scenario.seed));
     std::string line = std::string("| ") + row.shape + " | " + row.paper_points + " | " + row.paper_sigma;
     for (const char* method : {"paper", "best"}) {
-      const std::string out = options.out.empty() ? std::string() : (std::filesystem::path(options.out) / (std::string(row.scenario) + "-" + method)).string();
-      const nlohmann::ordered_json report =
-          exploreOnce(sim::readScenario(sim::scenarioPath(row.scenario)), method, options.seed, out, options.seconds);
+      double points = 0.0, sigma_mm = 0.0, truth_rms_mm = 0.0;
+      for (long long seed = first_seed; seed < first_seed + options.seeds; ++seed) {
+        std::string out;
+        if (!options.out.empty()) {
+          std::string name = std::string(row.scenario) + "-" + method;
+          if (options.seeds > 1) name += "-seed" + std::to_string(seed);
+          out = (std::filesystem::path(options.out) / name).string();
+        }
+        const nlohmann::ordered_json report = exploreOnce(scenario, method, seed, out, options.seconds);
+        points += report["points"].get<double>() / options.seeds;
+        sigma_mm += report["plane"]["sigma_mm"].get<double>() / options.seeds;
+        truth_rms_mm += report["truth"]["rms_mm"].get<double>() / options.seeds;
+      }
       char cells[160];
-      std::snprintf(cells, sizeof cells, " | %d | %.2f | %.2f", report["points"].get<int>(), report["plane"]["sigma_mm"].get<double>(),
-                    report["truth"]["rms_mm"].get<double>());
+      std::snprintf(cells, sizeof cells, " | %.0f | %.2f | %.2f", points, sigma_mm, truth_rms_mm);
       line += cells;
     }
     table += line + " |\n";
+  }
+  if (options.seeds > 1) {
+    table += "\nOurs: the means over seeds " + std::to_string(options.seed.value_or(1)) + " to " +
+             std::to_string(options.seed.value_or(1) + options.seeds - 1) + ".\n";
   }
   std::cout << table;
   if (!options.out.empty()) writeFileAtomically(std::filesystem::path(options.out) / "paper-table.md", table);
@@ -185,6 +202,7 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
   paper->add_option("--out", options->out, "Folder for every run's outputs and paper-table.md");
   paper->add_option("--seconds", options->seconds, "Cut every scenario to this long (for a quick look)")->check(CLI::PositiveNumber);
   paper->add_option("--seed", options->seed, "Seed of the simulation (default: the scenarios')")->check(CLI::NonNegativeNumber);
+  paper->add_option("--seeds", options->seeds, "Average over this many seeds, from --seed on (default 1)")->check(CLI::Range(1, 100));
 
   auto cloud = std::make_shared<CloudOptions>();
   CLI::App* convert = app.add_subcommand("convert", "Convert a point cloud between PLY, PCD, XYZ and CSV (by extension)");

@@ -2,7 +2,7 @@
 format: haptic-explorer-scenario 1
 name: box
 description: "The edges of a 150 x 50 x 120 mm box standing on the table: the top rim and the four vertical edges (the paper: 1334 points)"
-duration_s: 90
+duration_s: 112
 seed: 1
 object:
   kind: box
@@ -21,4 +21,4 @@ operator:
   transition_s: 1.2           # lift, move to the next stroke, lower
   tremor_mm: 0.2
   calibration_hold_sd_deg: 4  # how closely the flat hand, fist ... match the model's
-noise: {image_sd: 2.5}
+noise: {profile: paper}      # the paper's system: 12.5 stereo frames a second, image noise sd 8 (docs/scenarios.md)

@@ -20,6 +20,7 @@ glove: {profile: paper-23, noise_raw: 0.5}
 operator:
   hover_mm: 15                # fingertip height between strokes
   transition_s: 1.2           # lift, move to the next stroke, lower
+  pace_mm_s: 25               # docs/scenarios.md: the paper's points say about 20 s of contact
   tremor_mm: 0.2
   calibration_hold_sd_deg: 4  # how closely the flat hand, fist ... match the model's
-noise: {image_sd: 2.5}
+noise: {profile: paper}      # the paper's system: 12.5 stereo frames a second, image noise sd 8 (docs/scenarios.md)

@@ -2,6 +2,7 @@
 #include "explore/simulated_exploration.h"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "core/data_paths.h"
@@ -12,7 +13,9 @@ namespace hx::explore {
 
 namespace {
 constexpr double kGloveRateHz = 100.0;
-constexpr double kCameraRateHz = 30.0;
+// The cameras' own frame interval, which sets the exposure (motion blur), whatever share of
+// the frames the tracker gets (Scenario::frame_rate_hz).
+constexpr double kCameraFrameInterval_s = 1.0 / 30.0;
 }  // namespace
 
 SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method, std::optional<std::uint64_t> seed)
@@ -60,13 +63,13 @@ SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method
 }
 
 double SimulatedExploration::progress() const {
-  return std::min(1.0, frame_index_ / kCameraRateHz / scenario_.duration_s);
+  return std::min(1.0, frame_index_ / scenario_.frame_rate_hz / scenario_.duration_s);
 }
 
-double SimulatedExploration::elapsed_s() const { return frame_index_ / kCameraRateHz; }
+double SimulatedExploration::elapsed_s() const { return frame_index_ / scenario_.frame_rate_hz; }
 
 bool SimulatedExploration::step() {
-  const double frame_time = frame_index_ / kCameraRateHz;
+  const double frame_time = frame_index_ / scenario_.frame_rate_hz;
   if (frame_time > scenario_.duration_s) return false;
   // The glove samples up to this frame, then the frame.
   while (glove_index_ / kGloveRateHz <= frame_time) {
@@ -78,14 +81,16 @@ bool SimulatedExploration::step() {
   const Timestamp t = Timestamp::fromSeconds(frame_time);
   const sim::OperatorState state = operator_->at(t);
   const Transform3 T_left_band = T_world_left_.inverse() * state.T_world_wrist * T_band_wrist_.inverse();
-  last_frame_ = renderer_->render(t, frame_index_, T_left_band, previous_T_left_band_);
-  previous_T_left_band_ = T_left_band;
+  const Timestamp exposure_start = Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
+  const Transform3 T_left_band_before = T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
+  last_frame_ = renderer_->render(t, frame_index_, T_left_band, T_left_band_before);
   last_track_ = tracker_->track(last_frame_);
+  TrackedFrame tracked{t.seconds(), last_track_.status, last_track_.quality, last_frame_.band_visible_true.value_or(false)};
   if (last_track_.T_left_band) {
-    track_error_sum_ += (last_track_.T_left_band->translation() - T_left_band.translation()).squaredNorm();
-    track_rotation_sum_ += std::pow(rotationDistance(*last_track_.T_left_band, T_left_band), 2);
-    ++track_error_count_;
+    tracked.position_error_mm = mToMm((last_track_.T_left_band->translation() - T_left_band.translation()).norm());
+    tracked.rotation_error_deg = radToDeg(rotationDistance(*last_track_.T_left_band, T_left_band));
   }
+  tracked_frames_.push_back(tracked);
   session_->addTrackResult(last_track_);
   // The glove's joint error at each new contact, over the joints the glove senses.
   const auto& contacts = session_->contacts();
@@ -100,6 +105,22 @@ bool SimulatedExploration::step() {
   }
   ++frame_index_;
   return true;
+}
+
+std::string SimulatedExploration::trackingCsv() const {
+  std::string csv = "time_s,status,quality,band_visible,position_error_mm,rotation_error_deg\n";
+  char line[160];
+  for (const TrackedFrame& frame : tracked_frames_) {
+    if (std::isfinite(frame.position_error_mm)) {
+      std::snprintf(line, sizeof line, "%.4f,%s,%.3f,%d,%.3f,%.3f\n", frame.time_s, vision::statusName(frame.status),
+                    frame.quality, frame.band_visible ? 1 : 0, frame.position_error_mm, frame.rotation_error_deg);
+    } else {
+      std::snprintf(line, sizeof line, "%.4f,%s,%.3f,%d,,\n", frame.time_s, vision::statusName(frame.status), frame.quality,
+                    frame.band_visible ? 1 : 0);
+    }
+    csv += line;
+  }
+  return csv;
 }
 
 std::vector<Segment> SimulatedExploration::truthGeometry() const {
@@ -135,13 +156,21 @@ nlohmann::ordered_json SimulatedExploration::report() const {
   const PlaneFit plane = fitPlane(points);
   const TruthError truth = truthError(points, truthGeometry());
   const SessionCounters& counters = session_->counters();
+  double position_sum = 0.0, rotation_sum = 0.0;
+  long long tracked = 0;
+  for (const TrackedFrame& frame : tracked_frames_) {
+    if (!std::isfinite(frame.position_error_mm)) continue;
+    position_sum += frame.position_error_mm * frame.position_error_mm;
+    rotation_sum += frame.rotation_error_deg * frame.rotation_error_deg;
+    ++tracked;
+  }
   // Divide by the inverse step: the result prints as the short decimal it is (9.216, not 9.216000000000001).
   const auto round = [](double value, double step) { return std::round(value * (1.0 / step)) / (1.0 / step); };
   nlohmann::ordered_json report;
   report["scenario"] = scenario_.name;
   report["method"] = methodName(method_);
   report["seed"] = scenario_.seed;
-  report["duration_s"] = round(frame_index_ / kCameraRateHz, 0.01);
+  report["duration_s"] = round(frame_index_ / scenario_.frame_rate_hz, 0.01);
   report["points"] = points.size();
   report["plane"] = {{"valid", plane.valid},
                      {"sigma_mm", round(mToMm(plane.sigma_m), 0.001)},
@@ -155,8 +184,8 @@ nlohmann::ordered_json SimulatedExploration::report() const {
       {"method", vision::trackerMethodName(tracker_->options().method)},
       {"frames", counters.frames},
       {"lost_frames", counters.frames_lost},
-      {"position_rms_mm", track_error_count_ > 0 ? round(mToMm(std::sqrt(track_error_sum_ / track_error_count_)), 0.001) : -1.0},
-      {"rotation_rms_deg", track_error_count_ > 0 ? round(radToDeg(std::sqrt(track_rotation_sum_ / track_error_count_)), 0.001) : -1.0}};
+      {"position_rms_mm", tracked > 0 ? round(std::sqrt(position_sum / tracked), 0.001) : -1.0},
+      {"rotation_rms_deg", tracked > 0 ? round(std::sqrt(rotation_sum / tracked), 0.001) : -1.0}};
   report["glove"] = {{"profile", profile_->name()},
                      {"calibration", glove::methodName(calibration_->method())},
                      {"samples", counters.glove_samples},

@@ -6,9 +6,12 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "core/point_cloud.h"
 #include "explore/analysis.h"
@@ -22,6 +25,16 @@
 #include "vision/band_tracker.h"
 
 namespace hx::explore {
+
+/// One camera frame of a simulated session: what the tracker said and how far it was off.
+struct TrackedFrame {
+  double time_s = 0.0;
+  vision::TrackingStatus status = vision::TrackingStatus::kLost;
+  double quality = 0.0;
+  bool band_visible = false;  ///< the truth: visible enough to track
+  double position_error_mm = std::numeric_limits<double>::quiet_NaN();  ///< NaN when lost
+  double rotation_error_deg = std::numeric_limits<double>::quiet_NaN();
+};
 
 class SimulatedExploration {
  public:
@@ -50,6 +63,10 @@ class SimulatedExploration {
   nlohmann::ordered_json report() const;
   /// The contact points with their attributes, for export.
   PointCloud cloud() const;
+  /// Every frame so far, in order.
+  const std::vector<TrackedFrame>& trackedFrames() const { return tracked_frames_; }
+  /// trackedFrames() as CSV: time_s,status,quality,band_visible,position_error_mm,rotation_error_deg.
+  std::string trackingCsv() const;
 
  private:
   sim::Scenario scenario_;
@@ -66,11 +83,9 @@ class SimulatedExploration {
   std::unique_ptr<ExplorationSession> session_;
   Transform3 T_world_left_, T_band_wrist_;
   long long frame_index_ = 0, glove_index_ = 0;
-  std::optional<Transform3> previous_T_left_band_;
   vision::StereoFrame last_frame_;
   vision::TrackResult last_track_;
-  double track_error_sum_ = 0.0, track_rotation_sum_ = 0.0;
-  long long track_error_count_ = 0;
+  std::vector<TrackedFrame> tracked_frames_;
   // Glove joint error over the sensed joints at every fused update, against the truth.
   double joint_error_sum_ = 0.0;
   long long joint_error_count_ = 0;

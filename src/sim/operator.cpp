@@ -40,7 +40,9 @@ double smoothstep(double u) {
 SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandModel& model)
     : scenario_(scenario), model_(model) {
   const double transitions = scenario.transition_s * static_cast<double>(scenario.strokes.size() - 1);
-  speed_m_s_ = scenario.pathLength() / (scenario.duration_s - transitions);
+  const double fill_speed_m_s = scenario.pathLength() / (scenario.duration_s - transitions);
+  // At a faster pace the operator is done early and holds the hand above the end.
+  speed_m_s_ = scenario.pace_m_s > 0.0 ? std::max(scenario.pace_m_s, fill_speed_m_s) : fill_speed_m_s;
   double t = 0.0;
   for (const Stroke& stroke : scenario.strokes) {
     stroke_start_s_.push_back(t);
@@ -75,9 +77,12 @@ Vector3 SimulatedOperator::target(double t_s, bool& contact) const {
   const Stroke& stroke = scenario_.strokes[i];
   const double tracing_s = strokeLength(stroke) / speed_m_s_;
   const double within = std::max(0.0, t_s - stroke_start_s_[i]);
+  const double half_transition_s = 0.5 * scenario_.transition_s;
   if (within <= tracing_s || i + 1 == n) {
     contact = within <= tracing_s;
-    return contact ? alongStroke(stroke, within * speed_m_s_) : stroke.back() + scenario_.hover_m * Vector3::UnitZ();
+    if (contact) return alongStroke(stroke, within * speed_m_s_);
+    // After the last stroke: lifting, then hovering.
+    return stroke.back() + scenario_.hover_m * smoothstep((within - tracing_s) / half_transition_s) * Vector3::UnitZ();
   }
   // Between strokes: lift, move over, lower.
   contact = false;
@@ -88,11 +93,7 @@ Vector3 SimulatedOperator::target(double t_s, bool& contact) const {
   return from + smoothstep((u - 0.25) / 0.5) * (to - from) + scenario_.hover_m * lift * Vector3::UnitZ();
 }
 
-OperatorState SimulatedOperator::at(Timestamp t) const {
-  OperatorState state;
-  bool contact = false;
-  state.target_world = target(t.seconds(), contact);
-  state.in_contact = contact;
+Transform3 SimulatedOperator::wristAt(Timestamp t) const {
   // The wrist follows where the fingertip was a moment ago, with physiological tremor.
   bool ignored = false;
   const Vector3 lagged = target(std::max(0.0, t.seconds() - 0.1), ignored);
@@ -100,7 +101,15 @@ OperatorState SimulatedOperator::at(Timestamp t) const {
   for (int axis = 0; axis < 3; ++axis) {
     tremor[axis] = scenario_.tremor_m * std::sin(2.0 * std::numbers::pi * (9.0 + axis) * t.seconds() + tremor_phase_[axis]);
   }
-  state.T_world_wrist = makeTransform(Quaternion(R_world_wrist_), lagged - R_world_wrist_ * p_wrist_tip_pointing_ + tremor);
+  return makeTransform(Quaternion(R_world_wrist_), lagged - R_world_wrist_ * p_wrist_tip_pointing_ + tremor);
+}
+
+OperatorState SimulatedOperator::at(Timestamp t) const {
+  OperatorState state;
+  bool contact = false;
+  state.target_world = target(t.seconds(), contact);
+  state.in_contact = contact;
+  state.T_world_wrist = wristAt(t);
 
   // Damped least squares on the wrist and index joints, pulled gently towards pointing.
   const Vector3 p_wrist_target = state.T_world_wrist.inverse() * state.target_world;

@@ -26,6 +26,8 @@ class SimulatedOperator {
   SimulatedOperator(const Scenario& scenario, const hand::HandModel& model);
   /// The operator at time t since the start of the exploration (after calibration).
   OperatorState at(Timestamp t) const;
+  /// The true pose of the hand model's root at time t: at(t).T_world_wrist without the finger IK.
+  Transform3 wristAt(Timestamp t) const;
   /// The fingertip target at time t and whether it touches the object then.
   Vector3 target(double t_s, bool& contact) const;
 

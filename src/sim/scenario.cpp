@@ -72,6 +72,12 @@ double Scenario::pathLength() const {
   return length;
 }
 
+NoiseProfile noiseProfile(const std::string& name) {
+  if (name == "paper") return {"paper", 12.5, 8.0};
+  if (name == "lab") return {"lab", 30.0, 2.5};
+  throwInvalidArgument("hx::sim::noiseProfile()", expectedGot("a noise profile 'paper' or 'lab'", "'" + name + "'"));
+}
+
 Scenario readScenario(const std::filesystem::path& file) {
   const io::YamlNode root = io::loadYamlFile(file);
   if (root["format"].asString() != kFormat) root["format"].fail(std::string("expected '") + kFormat + "'");
@@ -112,9 +118,26 @@ Scenario readScenario(const std::filesystem::path& file) {
   scenario.transition_s = op["transition_s"].asDouble(0.2, 20);
   scenario.tremor_m = mmToM(op["tremor_mm"].asDouble(0, 5));
   scenario.hold_sd_deg = op["calibration_hold_sd_deg"].asDouble(0, 30);
-  scenario.image_noise_sd = root["noise"]["image_sd"].asDouble(0, 50);
+  if (const auto pace = op.find("pace_mm_s")) scenario.pace_m_s = mmToM(pace->asDouble(1, 1000));
+  const io::YamlNode noise = root["noise"];
+  NoiseProfile profile = noiseProfile("paper");
+  if (const auto name = noise.find("profile")) {
+    try {
+      profile = noiseProfile(name->asString());
+    } catch (const std::invalid_argument& error) {
+      name->fail(error.what());
+    }
+  }
+  scenario.noise_profile = profile.name;
+  scenario.frame_rate_hz = noise.find("frame_rate_hz") ? noise["frame_rate_hz"].asDouble(1, 240) : profile.frame_rate_hz;
+  scenario.image_noise_sd = noise.find("image_sd") ? noise["image_sd"].asDouble(0, 50) : profile.image_noise_sd;
   const double tracing = scenario.duration_s - scenario.transition_s * static_cast<double>(scenario.strokes.size() - 1);
   if (tracing <= 1.0) root["duration_s"].fail("too short for the strokes and the transitions between them");
+  if (scenario.pace_m_s > 0.0 && scenario.pathLength() / scenario.pace_m_s > tracing) {
+    op["pace_mm_s"].fail("too slow to trace " + std::to_string(std::lround(mToMm(scenario.pathLength()))) + " mm in the " +
+                         std::to_string(std::lround(tracing)) + " s the strokes leave; expected at least " +
+                         std::to_string(std::lround(mToMm(scenario.pathLength()) / tracing)) + " mm/s");
+  }
   return scenario;
 }
 

@@ -37,7 +37,12 @@ struct Scenario {
   double hover_m = 0.015;     ///< fingertip height when lifted between strokes
   double transition_s = 1.2;  ///< lift, move to the next stroke, lower
   double tremor_m = 0.0002;   ///< wrist tremor amplitude (8-12 Hz)
-  // Noise.
+  /// Tracing speed; 0: whatever fills the duration. At a faster pace the operator is done
+  /// early and holds the hand above the end of the last stroke.
+  double pace_m_s = 0.0;
+  // Noise and rates: a named profile (noiseProfile()), then the file's own values.
+  std::string noise_profile = "paper";
+  double frame_rate_hz = 12.5;  ///< stereo frames the tracker gets per second
   double image_noise_sd = 2.5;
   double glove_noise_raw = 0.5;
   double hold_sd_deg = 4.0;   ///< how well the operator holds the calibration poses
@@ -45,6 +50,19 @@ struct Scenario {
   Transform3 worldFromLeftCamera() const;
   double pathLength() const;
 };
+
+/// The named noise profiles, what a scenario's `noise: {profile: NAME}` starts from.
+/// **paper**: the paper's system, chosen so that its method gives about the paper's figures
+/// (docs/scenarios.md): 12.5 stereo frames a second, as many as the paper's grid session
+/// registered points per second of contact, and camera noise of sd 8 (8-bit units).
+/// **lab**: a current setup, 30 Hz cameras with noise of sd 2.5.
+struct NoiseProfile {
+  std::string name;
+  double frame_rate_hz;
+  double image_noise_sd;
+};
+/// @throws std::invalid_argument for an unknown name, listing the known ones.
+NoiseProfile noiseProfile(const std::string& name);
 
 /// Reads a scenario. @throws hx::FileError naming file and line.
 Scenario readScenario(const std::filesystem::path& file);

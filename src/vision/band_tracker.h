@@ -14,8 +14,10 @@
 /// principal axis and the marker normal allows it) and is weighted `exp(lambda * m / f)`,
 /// where f counts the red pixels inside yellow and m those the projected markers cover; the
 /// estimate is the weighted mean with a quaternion average for the rotation. The paper gives
-/// the variance without units: here translation is in centimetres and rotation in units of
-/// 0.1 rad, so the spread is 6.7 mm and 3.8 degrees per axis (TrackerOptions).
+/// the variance without units: here translation is in millimetres and rotation in degrees, so
+/// the spread is 0.67 mm and 0.67 degrees per axis (TrackerOptions). The paper's own results
+/// decide that reading: read in centimetres and tenths of a radian, the filter scatters the
+/// fingertip by 22 mm about the plane where the paper reports 5.4 (docs/vision.md).
 ///
 /// **best** predicts the same way but then works only in a region around the prediction: it
 /// segments that region, associates every predicted marker (red and green) with the nearest
@@ -58,8 +60,8 @@ struct TrackerOptions {
   // The paper's particle filter.
   int particles = 100;
   double spread_variance = 0.45;
-  double translation_unit_m = 0.01;  ///< the unit of the paper's variance for translation
-  double rotation_unit_rad = 0.1;    ///< and for rotation
+  double translation_unit_m = 0.001;                  ///< the unit of the paper's variance for translation
+  double rotation_unit_rad = 0.017453292519943295;  ///< and for rotation (a degree)
   double lambda = 300.0;  /// the paper leaves it open; chosen by experiment (docs/vision.md)
   double max_visible_angle_deg = 75.0;  ///< between the principal axis and a marker's normal
   double min_coverage = 0.2;            ///< m / f of the estimate below this: lost
