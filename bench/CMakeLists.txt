@@ -9,3 +9,8 @@ find_package(apriltag REQUIRED)
 hx_program(hx-bench-tracker
   SOURCES tracker_bench.cpp
   LINKS hx::vision hx::sim apriltag::apriltag apriltag::apriltag-utils nlohmann_json::nlohmann_json)
+
+# A whole simulated session, both methods, against real time.
+hx_program(hx-bench-exploration
+  SOURCES exploration_bench.cpp
+  LINKS hx::explore nlohmann_json::nlohmann_json)
