@@ -46,6 +46,13 @@ void printReport(const nlohmann::ordered_json& report) {
             << report["glove"]["calibration"].get<std::string>() << " calibration), joint RMS " << report["glove"]["joint_rms_deg"]
             << " deg, " << report["glove"]["flagged_samples"] << " flagged, " << report["glove"]["bounces_filtered"]
             << " switch bounces filtered\n";
+  if (report.contains("sync")) {
+    const auto& sync = report["sync"];
+    std::cout << "  sync: frames arrive " << sync["frame_behind_glove"]["mean_ms"] << " ms behind the glove (max "
+              << sync["frame_behind_glove"]["max_ms"] << "); glove sample to band pose " << sync["pose_offset"]["mean_ms"]
+              << " ms (max " << sync["pose_offset"]["max_ms"] << "); samples wait " << sync["sample_wait"]["mean_ms"]
+              << " ms for their frame (max " << sync["sample_wait"]["max_ms"] << ")\n";
+  }
   if (report.contains("box")) {
     const auto& edges = report["box"]["edges_mm"];
     std::cout << "  fitted box: " << edges[0] << " x " << edges[1] << " x " << edges[2] << " mm\n";

@@ -28,16 +28,20 @@ bool ExplorationSession::fingerCounts(hand::Finger finger) const {
 
 void ExplorationSession::addGloveSample(const glove::GloveSample& sample) {
   ++counters_.glove_samples;
+  if (!newest_glove_time_ || sample.time > *newest_glove_time_) newest_glove_time_ = sample.time;
   waiting_.push_back(sample);
 }
 
 void ExplorationSession::addTrackResult(const vision::TrackResult& result) {
   ++counters_.frames;
   if (!result.T_left_band) ++counters_.frames_lost;
+  if (newest_glove_time_) sync_.frame_behind_glove.add(1000.0 * toSeconds(*newest_glove_time_ - result.time));
   const Frame frame{result.time, result.T_left_band, result.quality};
-  // Samples up to this frame's time can be placed now; later ones wait for the next frame.
+  // Ours: samples up to this frame's time can be placed now; later ones wait for the next
+  // frame. The paper's mode takes every sample there is and fuses the latest with this frame,
+  // however much newer it is: the camera stream's lag goes into its points.
   std::vector<glove::GloveSample> ready;
-  while (!waiting_.empty() && waiting_.front().time <= frame.time) {
+  while (!waiting_.empty() && (options_.method == Method::kPaper || waiting_.front().time <= frame.time)) {
     ready.push_back(waiting_.front());
     waiting_.pop_front();
   }
@@ -75,9 +79,11 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
   std::optional<Transform3> T_left_band;
   double quality = 0.0;
   bool stale = false;
+  const double sample_to_frame_ms = 1000.0 * toSeconds(after->time - sample.time);
   if (options_.method == Method::kPaper) {
     T_left_band = after->T_left_band;
     quality = after->quality;
+    sync_.pose_offset.add(std::abs(sample_to_frame_ms));
   } else if (before == nullptr || toSeconds(after->time - before->time) > options_.max_frame_gap_s) {
     stale = true;
   } else if (before->T_left_band && after->T_left_band) {
@@ -85,6 +91,8 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
     const double s = span > 0 ? toSeconds(sample.time - before->time) / span : 1.0;
     T_left_band = interpolate(*before->T_left_band, *after->T_left_band, s);
     quality = std::min(before->quality, after->quality);
+    sync_.pose_offset.add(0.0);
+    sync_.sample_wait.add(sample_to_frame_ms);
   }
   bool any_contact = false;
   for (hand::Finger finger : hand::kAllFingers) any_contact = any_contact || (closed[static_cast<int>(finger)] && fingerCounts(finger));

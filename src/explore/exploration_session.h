@@ -14,6 +14,7 @@
 /// GloveSample and TrackResult values.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <deque>
 #include <optional>
@@ -61,6 +62,31 @@ struct SessionCounters {
   long long bounces_filtered = 0;    ///< raw switch flips that did not hold
 };
 
+/// A running mean and maximum of a time difference, in milliseconds.
+struct LagStatistic {
+  long long count = 0;
+  double sum_ms = 0.0, max_ms = 0.0;
+  void add(double ms) {
+    ++count;
+    sum_ms += ms;
+    max_ms = std::max(max_ms, ms);
+  }
+  double mean_ms() const { return count > 0 ? sum_ms / static_cast<double>(count) : 0.0; }
+};
+
+/// How far the sources lag each other, measured as their data arrive.
+struct SyncStatistics {
+  /// At each frame's arrival: the newest glove sample's time minus the frame's time; how far
+  /// the camera stream (capture and tracking) runs behind the glove.
+  LagStatistic frame_behind_glove;
+  /// At each fused update: how far apart the glove sample and the band pose it used are in
+  /// time. The paper's mode pairs a frame with the latest sample; ours interpolates (0).
+  LagStatistic pose_offset;
+  /// Ours: how long a glove sample waited for the frame after it, the latency the
+  /// interpolation costs.
+  LagStatistic sample_wait;
+};
+
 class ExplorationSession {
  public:
   ExplorationSession(const hand::HandModel& model, const glove::GloveCalibration& calibration, SessionOptions options);
@@ -71,6 +97,7 @@ class ExplorationSession {
 
   const std::vector<ContactPoint>& contacts() const { return contacts_; }
   const SessionCounters& counters() const { return counters_; }
+  const SyncStatistics& sync() const { return sync_; }
   const glove::FaultCounts& gloveFaults() const { return validator_.counts(); }
   /// The latest fused state, for display: the wrist pose and the joint angles.
   const std::optional<Transform3>& lastWristPose() const { return last_T_world_wrist_; }
@@ -96,6 +123,8 @@ class ExplorationSession {
   std::optional<Frame> previous_frame_;
   std::vector<ContactPoint> contacts_;
   SessionCounters counters_;
+  SyncStatistics sync_;
+  std::optional<Timestamp> newest_glove_time_;
   // Debouncing, per finger: the accepted state, and a candidate state since when.
   std::array<bool, hand::kFingerCount> switch_state_{};
   std::array<std::optional<bool>, hand::kFingerCount> candidate_{};

@@ -53,6 +53,9 @@ SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method
   tracker_ = std::make_unique<vision::BandTracker>(band_, rig_, tracker_options);
   operator_ = std::make_unique<sim::SimulatedOperator>(scenario_, hand_.model);
 
+  // The cameras and the glove run on their own clocks: the first frame falls anywhere within
+  // a glove sample period.
+  camera_phase_s_ = std::uniform_real_distribution<double>(0.0, 1.0 / kGloveRateHz)(rng);
   T_world_left_ = scenario_.worldFromLeftCamera();
   T_band_wrist_ = hand::defaultBandToWrist();
   SessionOptions options;
@@ -63,16 +66,16 @@ SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method
 }
 
 double SimulatedExploration::progress() const {
-  return std::min(1.0, frame_index_ / scenario_.frame_rate_hz / scenario_.duration_s);
+  return std::min(1.0, elapsed_s() / scenario_.duration_s);
 }
 
-double SimulatedExploration::elapsed_s() const { return frame_index_ / scenario_.frame_rate_hz; }
+double SimulatedExploration::elapsed_s() const { return camera_phase_s_ + frame_index_ / scenario_.frame_rate_hz; }
 
 bool SimulatedExploration::step() {
-  const double frame_time = frame_index_ / scenario_.frame_rate_hz;
+  const double frame_time = elapsed_s();
   if (frame_time > scenario_.duration_s) return false;
-  // The glove samples up to this frame, then the frame.
-  while (glove_index_ / kGloveRateHz <= frame_time) {
+  // The glove samples until this frame's pose arrives, then the frame.
+  while (glove_index_ / kGloveRateHz <= frame_time + scenario_.frame_latency_s) {
     const Timestamp t = Timestamp::fromSeconds(glove_index_ / kGloveRateHz);
     const sim::OperatorState state = operator_->at(t);
     session_->addGloveSample(glove_->sample(t, state.theta, state.force_N));
@@ -170,7 +173,7 @@ nlohmann::ordered_json SimulatedExploration::report() const {
   report["scenario"] = scenario_.name;
   report["method"] = methodName(method_);
   report["seed"] = scenario_.seed;
-  report["duration_s"] = round(frame_index_ / scenario_.frame_rate_hz, 0.01);
+  report["duration_s"] = round(elapsed_s(), 0.01);
   report["points"] = points.size();
   report["plane"] = {{"valid", plane.valid},
                      {"sigma_mm", round(mToMm(plane.sigma_m), 0.001)},
@@ -204,6 +207,13 @@ nlohmann::ordered_json SimulatedExploration::report() const {
                      {"yaw_deg", round(radToDeg(box.yaw_rad), 0.01)}};
   }
   report["fused_updates"] = counters.fused_updates;
+  const SyncStatistics& sync = session_->sync();
+  const auto lag = [&](const LagStatistic& statistic) {
+    return nlohmann::ordered_json{{"mean_ms", round(statistic.mean_ms(), 0.01)}, {"max_ms", round(statistic.max_ms, 0.01)}};
+  };
+  report["sync"] = {{"frame_behind_glove", lag(sync.frame_behind_glove)},
+                    {"pose_offset", lag(sync.pose_offset)},
+                    {"sample_wait", lag(sync.sample_wait)}};
   return report;
 }
 

@@ -83,6 +83,7 @@ class SimulatedExploration {
   std::unique_ptr<ExplorationSession> session_;
   Transform3 T_world_left_, T_band_wrist_;
   long long frame_index_ = 0, glove_index_ = 0;
+  double camera_phase_s_ = 0.0;
   vision::StereoFrame last_frame_;
   vision::TrackResult last_track_;
   std::vector<TrackedFrame> tracked_frames_;

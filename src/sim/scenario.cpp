@@ -73,8 +73,8 @@ double Scenario::pathLength() const {
 }
 
 NoiseProfile noiseProfile(const std::string& name) {
-  if (name == "paper") return {"paper", 12.5, 8.0};
-  if (name == "lab") return {"lab", 30.0, 2.5};
+  if (name == "paper") return {"paper", 12.5, 0.080, 10.0};
+  if (name == "lab") return {"lab", 30.0, 0.035, 2.5};
   throwInvalidArgument("hx::sim::noiseProfile()", expectedGot("a noise profile 'paper' or 'lab'", "'" + name + "'"));
 }
 
@@ -130,6 +130,8 @@ Scenario readScenario(const std::filesystem::path& file) {
   }
   scenario.noise_profile = profile.name;
   scenario.frame_rate_hz = noise.find("frame_rate_hz") ? noise["frame_rate_hz"].asDouble(1, 240) : profile.frame_rate_hz;
+  scenario.frame_latency_s =
+      noise.find("frame_latency_ms") ? noise["frame_latency_ms"].asDouble(0, 1000) / 1000.0 : profile.frame_latency_s;
   scenario.image_noise_sd = noise.find("image_sd") ? noise["image_sd"].asDouble(0, 50) : profile.image_noise_sd;
   const double tracing = scenario.duration_s - scenario.transition_s * static_cast<double>(scenario.strokes.size() - 1);
   if (tracing <= 1.0) root["duration_s"].fail("too short for the strokes and the transitions between them");

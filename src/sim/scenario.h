@@ -43,6 +43,9 @@ struct Scenario {
   // Noise and rates: a named profile (noiseProfile()), then the file's own values.
   std::string noise_profile = "paper";
   double frame_rate_hz = 12.5;  ///< stereo frames the tracker gets per second
+  /// From a frame's capture to its tracked pose reaching the session: the camera stream runs
+  /// this far behind the glove.
+  double frame_latency_s = 0.08;
   double image_noise_sd = 2.5;
   double glove_noise_raw = 0.5;
   double hold_sd_deg = 4.0;   ///< how well the operator holds the calibration poses
@@ -54,11 +57,13 @@ struct Scenario {
 /// The named noise profiles, what a scenario's `noise: {profile: NAME}` starts from.
 /// **paper**: the paper's system, chosen so that its method gives about the paper's figures
 /// (docs/scenarios.md): 12.5 stereo frames a second, as many as the paper's grid session
-/// registered points per second of contact, and camera noise of sd 8 (8-bit units).
-/// **lab**: a current setup, 30 Hz cameras with noise of sd 2.5.
+/// registered points per second of contact, a tracked frame arriving one frame period
+/// (80 ms) after its capture, and camera noise of sd 10 (8-bit units).
+/// **lab**: a current setup, 30 Hz cameras, 35 ms from capture to pose, noise of sd 2.5.
 struct NoiseProfile {
   std::string name;
   double frame_rate_hz;
+  double frame_latency_s;
   double image_noise_sd;
 };
 /// @throws std::invalid_argument for an unknown name, listing the known ones.

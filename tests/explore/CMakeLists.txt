@@ -7,7 +7,7 @@ hx_test(explore_targets_test
   SOURCES scenario_targets_test.cpp
   LINKS hx::explore
   LABELS explore)
-# Full sessions over four seeds; scripts/test leaves them out of the sanitizer build.
+# Full sessions over several seeds; scripts/test leaves them out of the sanitizer build.
 hx_test(paper_figures_test
   SOURCES paper_figures_test.cpp
   LINKS hx::explore
