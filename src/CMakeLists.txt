@@ -7,6 +7,7 @@
 #   vision    wristband, stereo rig, segmentation, initialization, tracking
 #   sim       the simulator: operator, glove poses (later scenarios and stereo frames)
 #   explore   exploration sessions: glove + tracker -> contact points; analysis
+#   record    session files: crash-safe recording (SQLite) and playback
 #   inventor  Coin3D: Inventor files in and out, scene graphs, offscreen rendering
 add_subdirectory(core)
 add_subdirectory(io)
@@ -15,4 +16,5 @@ add_subdirectory(glove)
 add_subdirectory(vision)
 add_subdirectory(sim)
 add_subdirectory(explore)
+add_subdirectory(record)
 add_subdirectory(inventor)

@@ -8,10 +8,13 @@
 
 #include "commands.h"
 #include "core/atomic_file.h"
+#include "core/version.h"
 #include "explore/analysis.h"
 #include "explore/cloud_plot.h"
 #include "explore/simulated_exploration.h"
 #include "io/point_cloud_io.h"
+#include "record/session_file.h"
+#include "sim/scenario.h"
 
 namespace hx::cli {
 
@@ -25,6 +28,7 @@ struct ExploreOptions {
   bool json = false;
   std::optional<long long> seed;
   int seeds = 1;  // hx paper: average over this many seeds from --seed on
+  std::string session;  // hx explore: record into this session file
 };
 
 void printReport(const nlohmann::ordered_json& report) {
@@ -61,12 +65,17 @@ void printReport(const nlohmann::ordered_json& report) {
 
 // One simulated exploration: progress on stderr, outputs in `out` when given.
 // `stop_after_s` cuts the session short; the operator keeps the scenario's pace.
+// With a recorder, everything is recorded as it happens; with a playback, the input comes
+// from a recorded session instead of the simulator.
 nlohmann::ordered_json exploreOnce(sim::Scenario scenario, const std::string& method, std::optional<long long> seed,
-                                   const std::string& out, double stop_after_s) {
+                                   const std::string& out, double stop_after_s,
+                                   explore::ExplorationRecorder* recorder = nullptr,
+                                   explore::ExplorationPlayback* playback = nullptr) {
   const auto start = std::chrono::steady_clock::now();
-  std::cerr << "calibrating the glove (the simulated operator holds the poses) ...\n";
+  std::cerr << (playback ? "calibrating the glove from the recorded poses ...\n"
+                         : "calibrating the glove (the simulated operator holds the poses) ...\n");
   explore::SimulatedExploration exploration(std::move(scenario), explore::methodFromName(method),
-                                            seed ? std::optional<std::uint64_t>(*seed) : std::nullopt);
+                                            seed ? std::optional<std::uint64_t>(*seed) : std::nullopt, recorder, playback);
   int last_percent = -1;
   const double duration_s = stop_after_s > 0.0 ? std::min(stop_after_s, exploration.scenario().duration_s)
                                                : exploration.scenario().duration_s;
@@ -95,8 +104,25 @@ nlohmann::ordered_json exploreOnce(sim::Scenario scenario, const std::string& me
 }
 
 int runExplore(const ExploreOptions& options) {
+  const std::filesystem::path scenario_file = sim::scenarioPath(options.scenario);
+  const sim::Scenario scenario = sim::readScenario(scenario_file);
+  std::unique_ptr<record::SessionWriter> writer;
+  if (!options.session.empty()) {
+    record::SessionConfig config;
+    config.scenario_name = scenario.name;
+    config.scenario_yaml = readFile(scenario_file);
+    config.method = options.method;
+    config.seed = options.seed ? static_cast<std::uint64_t>(*options.seed) : scenario.seed;
+    config.duration_s = options.seconds > 0.0 ? std::min(options.seconds, scenario.duration_s) : scenario.duration_s;
+    config.tool_version = kVersion;
+    // One line per contact, once it is on disk: scripts may rely on every number printed.
+    writer = std::make_unique<record::SessionWriter>(options.session, config, [](long long number, const explore::ContactPoint&) {
+      std::cout << "contact " << number << "\n" << std::flush;
+    });
+  }
   const nlohmann::ordered_json report =
-      exploreOnce(sim::readScenario(sim::scenarioPath(options.scenario)), options.method, options.seed, options.out, options.seconds);
+      exploreOnce(scenario, options.method, options.seed, options.out, options.seconds, writer.get());
+  if (writer) writer->finish();
   if (options.json) {
     std::cout << report.dump(2) << "\n";
   } else {
@@ -109,6 +135,55 @@ int runExplore(const ExploreOptions& options) {
 }
 
 // The paper's table beside ours, as markdown.
+struct SessionOptions {
+  std::string file, out, method;
+  bool json = false;
+};
+
+int runSessionInfo(const SessionOptions& options) {
+  const record::SessionInfo info = record::readSessionInfo(options.file);
+  nlohmann::ordered_json json;
+  json["file"] = options.file;
+  json["contacts"] = info.contacts;
+  json["complete"] = info.complete;
+  json["duration_s"] = std::round(info.duration_s * 1000.0) / 1000.0;
+  json["frames"] = info.frames;
+  json["glove_samples"] = info.glove_samples;
+  json["deleted_contacts"] = info.deleted;
+  json["scenario"] = info.config.scenario_name;
+  json["method"] = info.config.method;
+  json["seed"] = info.config.seed;
+  json["tool_version"] = info.config.tool_version;
+  json["file_bytes"] = info.file_bytes;
+  if (options.json) {
+    std::cout << json.dump(2) << "\n";
+  } else {
+    std::cout << options.file << ": " << (info.complete ? "complete" : "incomplete (the recording did not end normally; what it holds is intact)")
+              << "\n  " << info.config.scenario_name << ", " << info.config.method << " method, seed " << info.config.seed << ", recorded by "
+              << kProjectName << " " << info.config.tool_version << "\n  " << info.contacts << " contacts (" << info.deleted << " deleted), "
+              << info.frames << " frames, " << info.glove_samples << " glove samples, " << json["duration_s"] << " s, "
+              << info.file_bytes / 1000000.0 << " MB\n";
+  }
+  return 0;
+}
+
+int runReplay(const SessionOptions& options) {
+  record::SessionPlayback playback(options.file);
+  const record::SessionInfo& info = playback.info();
+  const std::string method = options.method.empty() ? info.config.method : options.method;
+  const sim::Scenario scenario = sim::parseScenario(info.config.scenario_yaml, options.file + " (its scenario)");
+  if (!info.complete) std::cerr << "note: " << options.file << " is incomplete (a crash?); replaying what it holds\n";
+  const nlohmann::ordered_json report = exploreOnce(scenario, method, static_cast<long long>(info.config.seed), options.out,
+                                                    0.0, nullptr, &playback);
+  if (options.json) {
+    std::cout << report.dump(2) << "\n";
+  } else {
+    printReport(report);
+    if (!options.out.empty()) std::cout << "  wrote the same outputs as hx explore to " << options.out << "\n";
+  }
+  return 0;
+}
+
 int runPaper(const ExploreOptions& options) {
   struct Row {
     const char* scenario;
@@ -205,6 +280,7 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   explore->add_flag("--json", options->json, "Print the report as JSON");
   explore->add_option("--seed", options->seed, "Seed of the simulation (default: the scenario's)")->check(CLI::NonNegativeNumber);
+  explore->add_option("--session", options->session, "Record into this new session file (SQLite); prints 'contact N' once each is on disk");
   CLI::App* paper = app.add_subcommand("paper", "Run the paper's four scenarios with both methods; print its table beside ours");
   paper->add_option("--out", options->out, "Folder for every run's outputs and paper-table.md");
   paper->add_option("--seconds", options->seconds, "Cut every scenario to this long (for a quick look)")->check(CLI::PositiveNumber);
@@ -219,7 +295,20 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
   CLI::App* analyze = app.add_subcommand("analyze", "The plane fit and sigma of any PLY, PCD, XYZ or CSV cloud");
   analyze->add_option("CLOUD", cloud->in, "Cloud file (millimetres)")->required()->check(CLI::ExistingFile);
   analyze->add_flag("--json", cloud->json, "Print JSON (points, plane.sigma_mm, ...)");
+  auto session = std::make_shared<SessionOptions>();
+  CLI::App* session_command = app.add_subcommand("session", "Inspect recorded session files");
+  session_command->require_subcommand(1);
+  CLI::App* info = session_command->add_subcommand("info", "What a session file holds: contacts, frames, whether it is complete");
+  info->add_option("FILE", session->file, "Session file")->required();
+  info->add_flag("--json", session->json, "Print JSON (contacts, complete, duration_s, frames, ...)");
+  CLI::App* replay = app.add_subcommand("replay", "Run a recorded session through the pipeline again; same outputs as hx explore");
+  replay->add_option("FILE", session->file, "Session file")->required();
+  replay->add_option("--out", session->out, "Folder for the point cloud, plot and report");
+  replay->add_option("--method", session->method, "paper or best (default: the method recorded)")->check(CLI::IsMember({"paper", "best"}));
+  replay->add_flag("--json", session->json, "Print the report as JSON");
   return {{explore, [options] { return runExplore(*options); }},
+          {info, [session] { return runSessionInfo(*session); }},
+          {replay, [session] { return runReplay(*session); }},
           {paper, [options] { return runPaper(*options); }},
           {convert, [cloud] { return runConvert(*cloud); }},
           {analyze, [cloud] { return runAnalyze(*cloud); }}};

@@ -18,8 +18,13 @@ constexpr double kGloveRateHz = 100.0;
 constexpr double kCameraFrameInterval_s = 1.0 / 30.0;
 }  // namespace
 
-SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method, std::optional<std::uint64_t> seed)
-    : scenario_(std::move(scenario)), method_(method), hand_(hand::makeHumanHand(scenario_.hand)) {
+SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method, std::optional<std::uint64_t> seed,
+                                           ExplorationRecorder* recorder, ExplorationPlayback* playback)
+    : scenario_(std::move(scenario)),
+      method_(method),
+      hand_(hand::makeHumanHand(scenario_.hand)),
+      recorder_(recorder),
+      playback_(playback) {
   if (seed) scenario_.seed = *seed;
   profile_ = std::make_unique<glove::GloveProfile>(
       glove::readGloveProfile(glove::gloveProfilePath(scenario_.glove_profile), hand_.model));
@@ -34,8 +39,11 @@ SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method
   hold.hold_sd_deg = scenario_.hold_sd_deg;
   std::vector<glove::PoseRecording> recordings;
   for (const auto& [pose, theta] : hand_.model.configurations()) {
+    // Simulated either way, so that the random sequence after it is the same in a replay.
     recordings.push_back(sim::simulatePoseHold(*glove_, hand_.model, pose, hold, rng));
   }
+  if (playback_) recordings = playback_->calibrationPoses();
+  if (recorder_) recorder_->calibrationPoses(recordings);
   glove::CalibrationOptions calibration_options;
   calibration_options.method = method == Method::kPaper ? glove::CalibrationMethod::kPaper : glove::CalibrationMethod::kBest;
   calibration_ = std::make_unique<glove::GloveCalibration>(
@@ -69,32 +77,53 @@ double SimulatedExploration::progress() const {
   return std::min(1.0, elapsed_s() / scenario_.duration_s);
 }
 
-double SimulatedExploration::elapsed_s() const { return camera_phase_s_ + frame_index_ / scenario_.frame_rate_hz; }
+double SimulatedExploration::elapsed_s() const { return frame_index_ > 0 ? last_frame_.time.seconds() : 0.0; }
 
 bool SimulatedExploration::step() {
-  const double frame_time = elapsed_s();
-  if (frame_time > scenario_.duration_s) return false;
-  // The glove samples until this frame's pose arrives, then the frame.
-  while (glove_index_ / kGloveRateHz <= frame_time + scenario_.frame_latency_s) {
-    const Timestamp t = Timestamp::fromSeconds(glove_index_ / kGloveRateHz);
-    const sim::OperatorState state = operator_->at(t);
-    session_->addGloveSample(glove_->sample(t, state.theta, state.force_N));
-    ++glove_index_;
+  const std::size_t contacts_before = session_->contacts().size();
+  if (playback_) {
+    // The recorded glove samples up to the next frame, then the frame.
+    for (;;) {
+      std::optional<ExplorationPlayback::Event> event = playback_->next();
+      if (!event) return false;
+      if (auto* sample = std::get_if<glove::GloveSample>(&*event)) {
+        if (recorder_) recorder_->gloveSample(*sample);
+        session_->addGloveSample(*sample);
+        continue;
+      }
+      last_frame_ = std::move(std::get<vision::StereoFrame>(*event));
+      break;
+    }
+  } else {
+    const double frame_time = camera_phase_s_ + frame_index_ / scenario_.frame_rate_hz;
+    if (frame_time > scenario_.duration_s) return false;
+    // The glove samples until this frame's pose arrives, then the frame.
+    while (glove_index_ / kGloveRateHz <= frame_time + scenario_.frame_latency_s) {
+      const Timestamp t = Timestamp::fromSeconds(glove_index_ / kGloveRateHz);
+      const sim::OperatorState state = operator_->at(t);
+      const glove::GloveSample sample = glove_->sample(t, state.theta, state.force_N);
+      if (recorder_) recorder_->gloveSample(sample);
+      session_->addGloveSample(sample);
+      ++glove_index_;
+    }
+    const Timestamp t = Timestamp::fromSeconds(frame_time);
+    const Transform3 T_left_band = T_world_left_.inverse() * operator_->wristAt(t) * T_band_wrist_.inverse();
+    const Timestamp exposure_start = Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
+    const Transform3 T_left_band_before = T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
+    last_frame_ = renderer_->render(t, frame_index_, T_left_band, T_left_band_before);
   }
-  const Timestamp t = Timestamp::fromSeconds(frame_time);
-  const sim::OperatorState state = operator_->at(t);
-  const Transform3 T_left_band = T_world_left_.inverse() * state.T_world_wrist * T_band_wrist_.inverse();
-  const Timestamp exposure_start = Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
-  const Transform3 T_left_band_before = T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
-  last_frame_ = renderer_->render(t, frame_index_, T_left_band, T_left_band_before);
+  if (recorder_) recorder_->frame(last_frame_);
   last_track_ = tracker_->track(last_frame_);
-  TrackedFrame tracked{t.seconds(), last_track_.status, last_track_.quality, last_frame_.band_visible_true.value_or(false)};
-  if (last_track_.T_left_band) {
+  TrackedFrame tracked{last_frame_.time.seconds(), last_track_.status, last_track_.quality,
+                       last_frame_.band_visible_true.value_or(false)};
+  if (last_track_.T_left_band && last_frame_.T_left_band_true) {
+    const Transform3& T_left_band = *last_frame_.T_left_band_true;
     tracked.position_error_mm = mToMm((last_track_.T_left_band->translation() - T_left_band.translation()).norm());
     tracked.rotation_error_deg = radToDeg(rotationDistance(*last_track_.T_left_band, T_left_band));
   }
   tracked_frames_.push_back(tracked);
   session_->addTrackResult(last_track_);
+  if (recorder_) recorder_->contactsAdded(session_->contacts(), contacts_before);
   // The glove's joint error at each new contact, over the joints the glove senses.
   const auto& contacts = session_->contacts();
   for (; contacts_checked_ < contacts.size(); ++contacts_checked_) {

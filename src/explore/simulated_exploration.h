@@ -15,6 +15,7 @@
 
 #include "core/point_cloud.h"
 #include "explore/analysis.h"
+#include "explore/exploration_events.h"
 #include "explore/exploration_session.h"
 #include "glove/calibration.h"
 #include "glove/simulated_glove.h"
@@ -38,15 +39,18 @@ struct TrackedFrame {
 
 class SimulatedExploration {
  public:
-  /// `seed` replaces the scenario's seed when given.
-  SimulatedExploration(sim::Scenario scenario, Method method, std::optional<std::uint64_t> seed = std::nullopt);
+  /// `seed` replaces the scenario's seed when given. A `recorder` sees everything as it
+  /// happens. With a `playback`, the glove samples, the frames and the calibration poses come
+  /// from a recording instead of the simulator; they go through the same pipeline.
+  SimulatedExploration(sim::Scenario scenario, Method method, std::optional<std::uint64_t> seed = std::nullopt,
+                       ExplorationRecorder* recorder = nullptr, ExplorationPlayback* playback = nullptr);
 
   /// Advances by one camera frame and the glove samples before it. False once the scenario's
-  /// time is up.
+  /// time is up, or the playback is over.
   bool step();
   /// 0..1 of the scenario's duration.
   double progress() const;
-  /// Simulated time so far.
+  /// Session time so far: that of the last frame.
   double elapsed_s() const;
   const ExplorationSession& session() const { return *session_; }
   const sim::Scenario& scenario() const { return scenario_; }
@@ -82,6 +86,8 @@ class SimulatedExploration {
   std::unique_ptr<sim::SimulatedOperator> operator_;
   std::unique_ptr<ExplorationSession> session_;
   Transform3 T_world_left_, T_band_wrist_;
+  ExplorationRecorder* recorder_ = nullptr;
+  ExplorationPlayback* playback_ = nullptr;
   long long frame_index_ = 0, glove_index_ = 0;
   double camera_phase_s_ = 0.0;
   vision::StereoFrame last_frame_;

@@ -37,7 +37,29 @@ std::vector<Stroke> contourStrokes(const std::string& shape, double size, const 
     for (int i = 0; i < 4; ++i) strokes.push_back({place(-h, -h + i * size / 3.0), place(h, -h + i * size / 3.0)});
     for (int i = 0; i < 4; ++i) strokes.push_back({place(-h + i * size / 3.0, -h), place(-h + i * size / 3.0, h)});
   } else {
-    node.fail("expected circle, triangle or grid");
+    node.fail("expected circle, triangle, grid or strokes");
+  }
+  return strokes;
+}
+
+// Strokes given point by point: a list of strokes, each a list of [x, y] in mm, about the
+// object's pose on the table.
+std::vector<Stroke> givenStrokes(const io::YamlNode& node, const Vector3& centre, double yaw) {
+  if (!node.isSequence() || node.size() == 0) node.fail("expected a list of strokes, each a list of [x_mm, y_mm] points");
+  const Matrix3 R = Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
+  std::vector<Stroke> strokes;
+  for (const io::YamlNode& stroke_node : node.elements()) {
+    if (!stroke_node.isSequence() || stroke_node.size() < 2) stroke_node.fail("expected a stroke of at least two [x_mm, y_mm] points");
+    Stroke stroke;
+    for (const io::YamlNode& point : stroke_node.elements()) {
+      const std::vector<double> xy = point.asDoubles(2);
+      if (std::abs(xy[0]) > 1000.0 || std::abs(xy[1]) > 1000.0) point.fail("expected a point within 1000 mm of the object's pose");
+      stroke.push_back(centre + R * Vector3(mmToM(xy[0]), mmToM(xy[1]), 0.0));
+    }
+    double length = 0.0;
+    for (std::size_t i = 1; i < stroke.size(); ++i) length += (stroke[i] - stroke[i - 1]).norm();
+    if (length < 0.005) stroke_node.fail("expected a stroke at least 5 mm long");
+    strokes.push_back(stroke);
   }
   return strokes;
 }
@@ -78,8 +100,18 @@ NoiseProfile noiseProfile(const std::string& name) {
   throwInvalidArgument("hx::sim::noiseProfile()", expectedGot("a noise profile 'paper' or 'lab'", "'" + name + "'"));
 }
 
-Scenario readScenario(const std::filesystem::path& file) {
-  const io::YamlNode root = io::loadYamlFile(file);
+namespace {
+Scenario scenarioFrom(const io::YamlNode& root);
+}  // namespace
+
+Scenario readScenario(const std::filesystem::path& file) { return scenarioFrom(io::loadYamlFile(file)); }
+
+Scenario parseScenario(const std::string& text, const std::filesystem::path& name) {
+  return scenarioFrom(io::parseYaml(text, name));
+}
+
+namespace {
+Scenario scenarioFrom(const io::YamlNode& root) {
   if (root["format"].asString() != kFormat) root["format"].fail(std::string("expected '") + kFormat + "'");
   Scenario scenario;
   scenario.name = root["name"].asString();
@@ -92,7 +124,10 @@ Scenario readScenario(const std::filesystem::path& file) {
   const io::YamlNode pose = object["pose"];
   const Vector3 centre(mmToM(pose["x_mm"].asDouble()), mmToM(pose["y_mm"].asDouble()), 0.0);
   const double yaw = degToRad(pose["yaw_deg"].asDouble(-360, 360));
-  if (kind == "contour") {
+  if (kind == "contour" && object["shape"].asString() == "strokes") {
+    scenario.strokes = givenStrokes(object["strokes_mm"], centre, yaw);
+    scenario.planar = true;
+  } else if (kind == "contour") {
     scenario.strokes = contourStrokes(object["shape"].asString(), mmToM(object["bounding_box_mm"].asDouble(20, 1000)), centre,
                                       yaw, object["shape"]);
     scenario.planar = true;
@@ -142,6 +177,7 @@ Scenario readScenario(const std::filesystem::path& file) {
   }
   return scenario;
 }
+}  // namespace
 
 std::filesystem::path scenarioPath(const std::string& name_or_file) {
   if (name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".yaml")) return name_or_file;

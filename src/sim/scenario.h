@@ -72,6 +72,8 @@ NoiseProfile noiseProfile(const std::string& name);
 /// Reads a scenario. @throws hx::FileError naming file and line.
 Scenario readScenario(const std::filesystem::path& file);
 
+/// Reads a scenario from its text; errors name `name` as the file.
+Scenario parseScenario(const std::string& text, const std::filesystem::path& name);
 /// A shipped scenario by name (circle, triangle, grid, box) or a path to a file.
 std::filesystem::path scenarioPath(const std::string& name_or_file);
 

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+/// @file What passes through a session, in the order it happens: for recording it as it
+/// happens and for playing a recording back through the same pipeline.
+#pragma once
+
+#include <optional>
+#include <variant>
+#include <vector>
+
+#include "explore/exploration_session.h"
+#include "glove/calibration.h"
+#include "glove/glove_sample.h"
+#include "vision/stereo_frame.h"
+
+namespace hx::explore {
+
+/// Sees a session's raw input and its contacts as they happen.
+class ExplorationRecorder {
+ public:
+  virtual ~ExplorationRecorder() = default;
+  /// The raw glove data of the calibration poses, before the exploration.
+  virtual void calibrationPoses(const std::vector<glove::PoseRecording>& poses) = 0;
+  virtual void gloveSample(const glove::GloveSample& sample) = 0;
+  virtual void frame(const vision::StereoFrame& frame) = 0;
+  /// After each frame has been fused: `contacts[first_new..]` are the contacts it added,
+  /// possibly none. A contact counts as acquired once this returns.
+  virtual void contactsAdded(const std::vector<ContactPoint>& contacts, std::size_t first_new) = 0;
+};
+
+/// A recorded session's input, played back in the recorded order.
+class ExplorationPlayback {
+ public:
+  using Event = std::variant<glove::GloveSample, vision::StereoFrame>;
+  virtual ~ExplorationPlayback() = default;
+  virtual std::vector<glove::PoseRecording> calibrationPoses() = 0;
+  /// The next glove sample or frame; nothing at the end.
+  virtual std::optional<Event> next() = 0;
+};
+
+}  // namespace hx::explore

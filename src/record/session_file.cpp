@@ -1,0 +1,485 @@
+// SPDX-License-Identifier: MIT
+#include "record/session_file.h"
+
+#include <sqlite3.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <chrono>
+#include <cstring>
+#include <ctime>
+
+#include "core/error.h"
+
+namespace hx::record {
+
+namespace {
+
+constexpr const char* kFormat = "haptic-explorer-session 1";
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE calibration_sample(pose TEXT NOT NULL, n INTEGER NOT NULL, raw BLOB NOT NULL);
+-- Glove samples (kind 0) and stereo frames (kind 1) in the order the session saw them.
+CREATE TABLE event(seq INTEGER PRIMARY KEY, kind INTEGER NOT NULL, t_ns INTEGER NOT NULL,
+                   glove_raw BLOB, glove_contact BLOB,
+                   frame_index INTEGER, left_png BLOB, right_png BLOB, truth BLOB, visible INTEGER);
+CREATE TABLE contact(n INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL, finger INTEGER NOT NULL,
+                     x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL, quality REAL NOT NULL,
+                     wrist BLOB NOT NULL, theta BLOB NOT NULL);
+-- Edits never rewrite a contact: a deletion is a row naming it.
+CREATE TABLE edit(id INTEGER PRIMARY KEY, kind TEXT NOT NULL, contact INTEGER NOT NULL, made_utc TEXT NOT NULL);
+)sql";
+
+[[noreturn]] void throwFor(const std::filesystem::path& file, sqlite3* db, const std::string& doing) {
+  std::string message = doing;
+  if (db != nullptr) message += ": " + std::string(sqlite3_errmsg(db));
+  const int code = db != nullptr ? sqlite3_extended_errcode(db) : SQLITE_ERROR;
+  if ((code & 0xff) == SQLITE_FULL) message += " (the disk is full; free space and record a new session)";
+  if ((code & 0xff) == SQLITE_NOTADB || (code & 0xff) == SQLITE_CORRUPT) message += " (expected a Haptic Explorer session file)";
+  throw FileError({file, std::nullopt, std::nullopt}, message);
+}
+
+// One prepared statement, finalized on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::filesystem::path& file, const char* sql) : db_(db), file_(file) {
+    if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK) throwFor(file, db, "reading the session");
+  }
+  ~Statement() { sqlite3_finalize(statement_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& bind(int index, std::int64_t value) {
+    check(sqlite3_bind_int64(statement_, index, value));
+    return *this;
+  }
+  Statement& bind(int index, double value) {
+    check(sqlite3_bind_double(statement_, index, value));
+    return *this;
+  }
+  Statement& bind(int index, const std::string& text) {
+    check(sqlite3_bind_text(statement_, index, text.data(), static_cast<int>(text.size()), SQLITE_TRANSIENT));
+    return *this;
+  }
+  Statement& bindBlob(int index, const void* data, std::size_t bytes) {
+    check(sqlite3_bind_blob64(statement_, index, data, bytes, SQLITE_TRANSIENT));
+    return *this;
+  }
+  Statement& bindNull(int index) {
+    check(sqlite3_bind_null(statement_, index));
+    return *this;
+  }
+  /// True while there is a row.
+  bool step() {
+    const int rc = sqlite3_step(statement_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    throwFor(file_, db_, "reading the session");
+  }
+  void run() {
+    while (step()) {
+    }
+    sqlite3_reset(statement_);
+    sqlite3_clear_bindings(statement_);
+  }
+  std::int64_t integer(int column) const { return sqlite3_column_int64(statement_, column); }
+  double real(int column) const { return sqlite3_column_double(statement_, column); }
+  bool isNull(int column) const { return sqlite3_column_type(statement_, column) == SQLITE_NULL; }
+  std::string text(int column) const {
+    const unsigned char* value = sqlite3_column_text(statement_, column);
+    return value ? std::string(reinterpret_cast<const char*>(value), static_cast<std::size_t>(sqlite3_column_bytes(statement_, column)))
+                 : std::string();
+  }
+  std::vector<unsigned char> blob(int column) const {
+    const auto* data = static_cast<const unsigned char*>(sqlite3_column_blob(statement_, column));
+    return data ? std::vector<unsigned char>(data, data + sqlite3_column_bytes(statement_, column)) : std::vector<unsigned char>();
+  }
+
+ private:
+  void check(int rc) {
+    if (rc != SQLITE_OK) throwFor(file_, db_, "writing the session");
+  }
+  sqlite3* db_;
+  const std::filesystem::path& file_;
+  sqlite3_stmt* statement_ = nullptr;
+};
+
+void execute(sqlite3* db, const std::filesystem::path& file, const char* sql, const char* doing) {
+  char* error = nullptr;
+  if (sqlite3_exec(db, sql, nullptr, nullptr, &error) != SQLITE_OK) {
+    sqlite3_free(error);
+    throwFor(file, db, doing);
+  }
+}
+
+template <typename Vector>
+std::vector<unsigned char> bytesOf(const Vector& values) {
+  std::vector<unsigned char> bytes(sizeof(double) * static_cast<std::size_t>(values.size()));
+  if (!bytes.empty()) std::memcpy(bytes.data(), values.data(), bytes.size());
+  return bytes;
+}
+
+Eigen::VectorXd doublesOf(const std::vector<unsigned char>& bytes, const std::filesystem::path& file, const std::string& what) {
+  if (bytes.size() % sizeof(double) != 0) {
+    throw FileError({file, std::nullopt, std::nullopt},
+                    what + ": expected a whole number of 8-byte values, got " + std::to_string(bytes.size()) + " bytes");
+  }
+  Eigen::VectorXd values(static_cast<Eigen::Index>(bytes.size() / sizeof(double)));
+  if (!bytes.empty()) std::memcpy(values.data(), bytes.data(), bytes.size());
+  return values;
+}
+
+std::string utcNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+sqlite3* openExisting(const std::filesystem::path& file) {
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(file, error)) {
+    throw FileError({file, std::nullopt, std::nullopt}, "no such session file");
+  }
+  sqlite3* db = nullptr;
+  // Read-write: opening is what recovers a file a crash left behind.
+  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
+    sqlite3_close(db);
+    throw FileError({file, std::nullopt, std::nullopt}, "cannot open the session: " + message);
+  }
+  sqlite3_busy_timeout(db, 2000);
+  const std::string expected = std::string("expected a session file of format '") + kFormat + "'";
+  std::string got;
+  try {
+    Statement format(db, file, "SELECT value FROM meta WHERE key = 'format'");
+    if (!format.step()) got = "it has no format";
+    else if (format.text(0) != kFormat) got = "got '" + format.text(0) + "'";
+  } catch (const FileError& failure) {
+    got = failure.reason();
+  }
+  if (!got.empty()) {
+    sqlite3_close(db);
+    throw FileError({file, std::nullopt, std::nullopt}, expected + "; " + got);
+  }
+  return db;
+}
+
+std::string metaValue(sqlite3* db, const std::filesystem::path& file, const char* key) {
+  Statement statement(db, file, "SELECT value FROM meta WHERE key = ?1");
+  statement.bind(1, std::string(key));
+  if (!statement.step()) throw FileError({file, std::nullopt, std::nullopt}, std::string("the session has no '") + key + "'");
+  return statement.text(0);
+}
+
+SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
+  SessionInfo info;
+  info.config.scenario_name = metaValue(db, file, "scenario_name");
+  info.config.scenario_yaml = metaValue(db, file, "scenario_yaml");
+  info.config.method = metaValue(db, file, "method");
+  info.config.tool_version = metaValue(db, file, "tool_version");
+  try {
+    info.config.seed = std::stoull(metaValue(db, file, "seed"));
+    info.config.duration_s = std::stod(metaValue(db, file, "duration_s"));
+  } catch (const std::logic_error&) {
+    throw FileError({file, std::nullopt, std::nullopt}, "the session's seed or duration is not a number");
+  }
+  info.complete = metaValue(db, file, "complete") == "1";
+  Statement counts(db, file,
+                   "SELECT (SELECT count(*) FROM contact), (SELECT count(DISTINCT contact) FROM edit WHERE kind = 'delete'),"
+                   " (SELECT count(*) FROM event WHERE kind = 1), (SELECT count(*) FROM event WHERE kind = 0),"
+                   " (SELECT max(t_ns) FROM event WHERE kind = 1)");
+  counts.step();
+  info.deleted = counts.integer(1);
+  info.contacts = counts.integer(0) - info.deleted;
+  info.frames = counts.integer(2);
+  info.glove_samples = counts.integer(3);
+  info.duration_s = counts.isNull(4) ? 0.0 : static_cast<double>(counts.integer(4)) * 1e-9;
+  std::error_code error;
+  for (const char* suffix : {"", "-wal"}) {
+    const auto bytes = std::filesystem::file_size(file.string() + suffix, error);
+    if (!error) info.file_bytes += static_cast<std::int64_t>(bytes);
+  }
+  return info;
+}
+
+}  // namespace
+
+SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionConfig& config, ContactCallback on_durable)
+    : file_(file), on_durable_(std::move(on_durable)) {
+  if (std::filesystem::exists(file)) {
+    throw FileError({file, std::nullopt, std::nullopt}, "exists already; a session is never overwritten: choose a new name");
+  }
+  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw FileError({file, std::nullopt, std::nullopt}, "cannot create the session: " + message);
+  }
+  try {
+    // WAL with full syncs: a commit is on disk when it returns, and a crash cannot tear it.
+    execute(db_, file_, "PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;", "setting up the session");
+    execute(db_, file_, kSchema, "creating the session");
+    execute(db_, file_, "BEGIN", "writing the session");
+    Statement meta(db_, file_, "INSERT INTO meta(key, value) VALUES (?1, ?2)");
+    const std::pair<const char*, std::string> values[] = {{"format", kFormat},
+                                                          {"tool_version", config.tool_version},
+                                                          {"scenario_name", config.scenario_name},
+                                                          {"scenario_yaml", config.scenario_yaml},
+                                                          {"method", config.method},
+                                                          {"seed", std::to_string(config.seed)},
+                                                          {"duration_s", std::to_string(config.duration_s)},
+                                                          {"created_utc", utcNow()},
+                                                          {"complete", "0"}};
+    for (const auto& [key, value] : values) meta.bind(1, std::string(key)).bind(2, value).run();
+    execute(db_, file_, "COMMIT; BEGIN", "writing the session");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+SessionWriter::~SessionWriter() {
+  if (db_ == nullptr) return;
+  // What is pending is committed (still incomplete unless finish() ran); errors are moot now.
+  if (!failed_) sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr);
+  sqlite3_close(db_);
+}
+
+void SessionWriter::fail(const std::string& what) {
+  failed_ = true;
+  std::string message = std::string(sqlite3_errmsg(db_));
+  sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  throwFor(file_, db_, what + "; acquisition stopped, the " + std::to_string(contacts_) + " contacts acknowledged are intact");
+}
+
+void SessionWriter::calibrationPoses(const std::vector<glove::PoseRecording>& poses) {
+  try {
+    Statement insert(db_, file_, "INSERT INTO calibration_sample(pose, n, raw) VALUES (?1, ?2, ?3)");
+    for (const glove::PoseRecording& pose : poses) {
+      for (std::size_t n = 0; n < pose.raw.size(); ++n) {
+        const auto bytes = bytesOf(pose.raw[n]);
+        insert.bind(1, pose.pose).bind(2, static_cast<std::int64_t>(n)).bindBlob(3, bytes.data(), bytes.size()).run();
+      }
+    }
+  } catch (const FileError&) {
+    fail("recording the calibration poses");
+  }
+}
+
+void SessionWriter::gloveSample(const glove::GloveSample& sample) {
+  if (failed_) return;
+  try {
+    Statement insert(db_, file_, "INSERT INTO event(seq, kind, t_ns, glove_raw, glove_contact) VALUES (?1, 0, ?2, ?3, ?4)");
+    const auto raw = bytesOf(sample.raw);
+    unsigned char contact[hand::kFingerCount];
+    for (int f = 0; f < hand::kFingerCount; ++f) contact[f] = sample.contact[f] ? (*sample.contact[f] ? 1 : 0) : 2;
+    insert.bind(1, static_cast<std::int64_t>(sequence_++)).bind(2, sample.time.nanoseconds()).bindBlob(3, raw.data(), raw.size());
+    insert.bindBlob(4, contact, sizeof contact).run();
+  } catch (const FileError&) {
+    fail("recording a glove sample");
+  }
+}
+
+void SessionWriter::frame(const vision::StereoFrame& frame) {
+  if (failed_) return;
+  try {
+    std::vector<unsigned char> left, right;
+    // Lossless, and quick to write: the lowest compression level.
+    const std::vector<int> png{cv::IMWRITE_PNG_COMPRESSION, 1};
+    if (!cv::imencode(".png", frame.left, left, png) || !cv::imencode(".png", frame.right, right, png)) {
+      throw FileError({file_, std::nullopt, std::nullopt}, "cannot encode frame " + std::to_string(frame.index) + " as PNG");
+    }
+    Statement insert(db_, file_,
+                     "INSERT INTO event(seq, kind, t_ns, frame_index, left_png, right_png, truth, visible)"
+                     " VALUES (?1, 1, ?2, ?3, ?4, ?5, ?6, ?7)");
+    insert.bind(1, static_cast<std::int64_t>(sequence_++)).bind(2, frame.time.nanoseconds()).bind(3, static_cast<std::int64_t>(frame.index));
+    insert.bindBlob(4, left.data(), left.size()).bindBlob(5, right.data(), right.size());
+    if (frame.T_left_band_true) {
+      const Eigen::Matrix4d matrix = frame.T_left_band_true->matrix();
+      insert.bindBlob(6, matrix.data(), sizeof(double) * 16);
+    } else {
+      insert.bindNull(6);
+    }
+    if (frame.band_visible_true) {
+      insert.bind(7, static_cast<std::int64_t>(*frame.band_visible_true));
+    } else {
+      insert.bindNull(7);
+    }
+    insert.run();
+  } catch (const FileError&) {
+    fail("recording a frame");
+  }
+}
+
+void SessionWriter::contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) {
+  if (failed_) {
+    throw FileError({file_, std::nullopt, std::nullopt}, "the recording stopped after an error: no contact is acquired any more");
+  }
+  try {
+    Statement insert(db_, file_,
+                     "INSERT INTO contact(n, t_ns, finger, x, y, z, quality, wrist, theta) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+    for (std::size_t i = first_new; i < contacts.size(); ++i) {
+      const explore::ContactPoint& contact = contacts[i];
+      const Eigen::Matrix4d wrist = contact.T_world_wrist.matrix();
+      const auto theta = bytesOf(contact.theta);
+      insert.bind(1, static_cast<std::int64_t>(contacts_ + 1 + static_cast<long long>(i - first_new)))
+          .bind(2, contact.time.nanoseconds())
+          .bind(3, static_cast<std::int64_t>(contact.finger))
+          .bind(4, contact.p_world.x())
+          .bind(5, contact.p_world.y())
+          .bind(6, contact.p_world.z())
+          .bind(7, contact.quality)
+          .bindBlob(8, wrist.data(), sizeof(double) * 16)
+          .bindBlob(9, theta.data(), theta.size())
+          .run();
+    }
+    // The commit is the acquisition: only after it do the contacts count.
+    execute(db_, file_, "COMMIT", "committing the contacts");
+    execute(db_, file_, "BEGIN", "writing the session");
+  } catch (const FileError&) {
+    fail("committing contacts");
+  }
+  for (std::size_t i = first_new; i < contacts.size(); ++i) {
+    ++contacts_;
+    if (on_durable_) on_durable_(contacts_, contacts[i]);
+  }
+}
+
+void SessionWriter::finish() {
+  if (failed_) return;
+  try {
+    execute(db_, file_, "UPDATE meta SET value = '1' WHERE key = 'complete'; COMMIT", "finishing the session");
+    // Fold the journal into the file, so that a finished session is one file.
+    execute(db_, file_, "PRAGMA wal_checkpoint(TRUNCATE); BEGIN", "finishing the session");
+  } catch (const FileError&) {
+    fail("finishing the session");
+  }
+}
+
+SessionInfo readSessionInfo(const std::filesystem::path& file) {
+  sqlite3* db = openExisting(file);
+  try {
+    SessionInfo info = infoOf(db, file);
+    sqlite3_close(db);
+    return info;
+  } catch (...) {
+    sqlite3_close(db);
+    throw;
+  }
+}
+
+std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& file) {
+  sqlite3* db = openExisting(file);
+  std::vector<explore::ContactPoint> contacts;
+  try {
+    Statement select(db, file,
+                     "SELECT t_ns, finger, x, y, z, quality, wrist, theta FROM contact"
+                     " WHERE n NOT IN (SELECT contact FROM edit WHERE kind = 'delete') ORDER BY n");
+    while (select.step()) {
+      explore::ContactPoint contact;
+      contact.time = Timestamp(std::chrono::nanoseconds(select.integer(0)));
+      const std::int64_t finger = select.integer(1);
+      if (finger < 0 || finger >= hand::kFingerCount) throw FileError({file, std::nullopt, std::nullopt}, "a contact names no finger");
+      contact.finger = static_cast<hand::Finger>(finger);
+      contact.p_world = Vector3(select.real(2), select.real(3), select.real(4));
+      contact.quality = select.real(5);
+      const Eigen::VectorXd wrist = doublesOf(select.blob(6), file, "a contact's wrist pose");
+      if (wrist.size() != 16) throw FileError({file, std::nullopt, std::nullopt}, "a contact's wrist pose: expected 16 values");
+      contact.T_world_wrist.matrix() = Eigen::Map<const Eigen::Matrix4d>(wrist.data());
+      contact.theta = doublesOf(select.blob(7), file, "a contact's joint angles");
+      contacts.push_back(contact);
+    }
+  } catch (...) {
+    sqlite3_close(db);
+    throw;
+  }
+  sqlite3_close(db);
+  return contacts;
+}
+
+void deleteContact(const std::filesystem::path& file, long long number) {
+  sqlite3* db = openExisting(file);
+  try {
+    Statement exists(db, file, "SELECT count(*) FROM contact WHERE n = ?1");
+    exists.bind(1, static_cast<std::int64_t>(number));
+    exists.step();
+    if (exists.integer(0) == 0) throwInvalidArgument("hx::record::deleteContact()", "the session has no contact " + std::to_string(number));
+    Statement insert(db, file, "INSERT INTO edit(kind, contact, made_utc) VALUES ('delete', ?1, ?2)");
+    insert.bind(1, static_cast<std::int64_t>(number)).bind(2, utcNow()).run();
+  } catch (...) {
+    sqlite3_close(db);
+    throw;
+  }
+  sqlite3_close(db);
+}
+
+SessionPlayback::SessionPlayback(const std::filesystem::path& file) : file_(file), db_(openExisting(file)) {
+  try {
+    info_ = infoOf(db_, file_);
+  } catch (...) {
+    sqlite3_close(db_);
+    throw;
+  }
+}
+
+SessionPlayback::~SessionPlayback() { sqlite3_close(db_); }
+
+std::vector<glove::PoseRecording> SessionPlayback::calibrationPoses() {
+  std::vector<glove::PoseRecording> poses;
+  Statement select(db_, file_, "SELECT pose, raw FROM calibration_sample ORDER BY rowid");
+  while (select.step()) {
+    const std::string pose = select.text(0);
+    if (poses.empty() || poses.back().pose != pose) poses.push_back({pose, {}});
+    poses.back().raw.push_back(doublesOf(select.blob(1), file_, "calibration pose '" + pose + "'"));
+  }
+  return poses;
+}
+
+std::optional<explore::ExplorationPlayback::Event> SessionPlayback::next() {
+  Statement select(db_, file_,
+                   "SELECT seq, kind, t_ns, glove_raw, glove_contact, frame_index, left_png, right_png, truth, visible"
+                   " FROM event WHERE seq >= ?1 ORDER BY seq LIMIT 1");
+  select.bind(1, static_cast<std::int64_t>(next_sequence_));
+  if (!select.step()) return std::nullopt;
+  next_sequence_ = select.integer(0) + 1;
+  const Timestamp time(std::chrono::nanoseconds(select.integer(2)));
+  const std::string where = "event " + std::to_string(select.integer(0));
+  if (select.integer(1) == 0) {
+    glove::GloveSample sample;
+    sample.time = time;
+    sample.raw = doublesOf(select.blob(3), file_, where + " (a glove sample)");
+    const std::vector<unsigned char> contact = select.blob(4);
+    if (contact.size() != hand::kFingerCount) {
+      throw FileError({file_, std::nullopt, std::nullopt}, where + ": expected " + std::to_string(hand::kFingerCount) + " switch states");
+    }
+    for (int f = 0; f < hand::kFingerCount; ++f) {
+      if (contact[f] <= 1) sample.contact[f] = contact[f] == 1;
+    }
+    return sample;
+  }
+  vision::StereoFrame frame;
+  frame.time = time;
+  frame.index = select.integer(5);
+  for (int image = 0; image < 2; ++image) {
+    const std::vector<unsigned char> png = select.blob(6 + image);
+    cv::Mat& out = image == 0 ? frame.left : frame.right;
+    if (!png.empty()) out = cv::imdecode(png, cv::IMREAD_COLOR);
+    if (out.empty()) throw FileError({file_, std::nullopt, std::nullopt}, where + ": expected a PNG image for the " + (image == 0 ? "left" : "right") + " camera");
+  }
+  if (!select.isNull(8)) {
+    const Eigen::VectorXd truth = doublesOf(select.blob(8), file_, where + " (the true band pose)");
+    if (truth.size() != 16) throw FileError({file_, std::nullopt, std::nullopt}, where + ": expected 16 values for the true band pose");
+    Transform3 T;
+    T.matrix() = Eigen::Map<const Eigen::Matrix4d>(truth.data());
+    frame.T_left_band_true = T;
+  }
+  if (!select.isNull(9)) frame.band_visible_true = select.integer(9) != 0;
+  return frame;
+}
+
+}  // namespace hx::record

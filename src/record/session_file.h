@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+/// @file Session files: everything needed to replay an exploration, written as it happens and
+/// safe against a crash at any moment.
+///
+/// A session file is an SQLite database in WAL mode. The configuration (scenario text,
+/// method, seed, tool version), the raw glove data of the calibration poses, every glove
+/// sample and every stereo frame (PNG, lossless) go in as they arrive; at every frame the
+/// transaction commits with a full sync, and only then do the frame's contacts count as
+/// acquired (the recorder's callback runs after the commit). A crash loses at most the frame
+/// in flight. Edits are new rows (a deletion names the contact it deletes), never rewrites.
+/// Opening a file a crash left behind lets SQLite roll its journal back or forward: what was
+/// committed is there, nothing else.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "explore/exploration_events.h"
+
+struct sqlite3;
+
+namespace hx::record {
+
+/// What a session was recorded with, enough to rebuild its pipeline.
+struct SessionConfig {
+  std::string scenario_name;
+  std::string scenario_yaml;  ///< the scenario file's text, as read
+  std::string method;         ///< paper or best
+  std::uint64_t seed = 0;
+  double duration_s = 0.0;    ///< the scenario's duration as run (cut by --seconds)
+  std::string tool_version;
+};
+
+struct SessionInfo {
+  SessionConfig config;
+  bool complete = false;  ///< false when the recording did not end normally (a crash)
+  long long contacts = 0;  ///< acquired, minus deleted
+  long long deleted = 0;
+  long long frames = 0, glove_samples = 0;
+  double duration_s = 0.0;  ///< of what was recorded: the last frame's time
+  std::int64_t file_bytes = 0;  ///< the database and its journal
+};
+
+/// Records a session into a new file. Errors (a full disk, an I/O error) throw FileError
+/// naming the file; after one, nothing more is written and the contacts acknowledged so far
+/// stay intact.
+class SessionWriter : public explore::ExplorationRecorder {
+ public:
+  /// Called with each contact's number (1, 2, ...) once it is durable.
+  using ContactCallback = std::function<void(long long number, const explore::ContactPoint& contact)>;
+  /// @throws FileError when `file` exists or cannot be created.
+  SessionWriter(const std::filesystem::path& file, const SessionConfig& config, ContactCallback on_durable = {});
+  ~SessionWriter() override;
+  SessionWriter(const SessionWriter&) = delete;
+  SessionWriter& operator=(const SessionWriter&) = delete;
+
+  void calibrationPoses(const std::vector<glove::PoseRecording>& poses) override;
+  void gloveSample(const glove::GloveSample& sample) override;
+  void frame(const vision::StereoFrame& frame) override;
+  void contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) override;
+  /// Marks the session complete. Without it (a crash) the file opens as incomplete.
+  void finish();
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  void fail(const std::string& what);
+  std::filesystem::path file_;
+  sqlite3* db_ = nullptr;
+  ContactCallback on_durable_;
+  long long sequence_ = 0, contacts_ = 0;
+  bool failed_ = false;
+};
+
+/// @throws FileError naming the file for anything that is not a readable session.
+SessionInfo readSessionInfo(const std::filesystem::path& file);
+/// The acquired contacts, in order, without the deleted ones.
+std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& file);
+/// Deletes contact `number` (1-based) by adding an edit row; the contact row stays.
+void deleteContact(const std::filesystem::path& file, long long number);
+
+/// Plays a session file back: its calibration poses, then glove samples and frames in the
+/// recorded order.
+class SessionPlayback : public explore::ExplorationPlayback {
+ public:
+  /// @throws FileError naming the file.
+  explicit SessionPlayback(const std::filesystem::path& file);
+  ~SessionPlayback() override;
+  SessionPlayback(const SessionPlayback&) = delete;
+  SessionPlayback& operator=(const SessionPlayback&) = delete;
+  const SessionInfo& info() const { return info_; }
+  std::vector<glove::PoseRecording> calibrationPoses() override;
+  std::optional<Event> next() override;
+
+ private:
+  std::filesystem::path file_;
+  sqlite3* db_ = nullptr;
+  SessionInfo info_;
+  long long next_sequence_ = 0;
+};
+
+}  // namespace hx::record

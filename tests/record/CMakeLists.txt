@@ -1,0 +1,5 @@
+# SPDX-License-Identifier: MIT
+hx_test(record_test
+  SOURCES session_file_test.cpp
+  LINKS hx::record
+  LABELS record)

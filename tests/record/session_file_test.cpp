@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: MIT
+// Session files: a recorded session replays to the identical cloud, a journal torn anywhere
+// recovers a prefix of what was acknowledged, and what is not a session is named as such.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/atomic_file.h"
+#include "core/data_paths.h"
+#include "core/error.h"
+#include "explore/simulated_exploration.h"
+#include "record/session_file.h"
+#include "support/temporary_directory.h"
+
+namespace hx::record {
+namespace {
+
+// The grid scenario, to be explored for `seconds` (its pace stays that of its whole duration).
+sim::Scenario shortGrid(SessionConfig& config, double seconds) {
+  const std::filesystem::path file = modelFile("scenarios/grid.yaml");
+  sim::Scenario scenario = sim::readScenario(file);
+  config.scenario_name = scenario.name;
+  config.scenario_yaml = readFile(file);
+  config.method = "best";
+  config.seed = scenario.seed;
+  config.duration_s = seconds;
+  config.tool_version = "test";
+  return scenario;
+}
+
+bool samePoints(const explore::ContactPoint& a, const explore::ContactPoint& b) {
+  return a.p_world == b.p_world && a.time == b.time && a.finger == b.finger && a.quality == b.quality;
+}
+
+TEST(SessionFile, ARecordedSessionReplaysToTheIdenticalCloud) {
+  const testing::TemporaryDirectory folder;
+  SessionConfig config;
+  const sim::Scenario scenario = shortGrid(config, 2.0);
+  std::vector<long long> acknowledged;
+  PointCloud recorded;
+  {
+    SessionWriter writer(folder / "s.hxs", config, [&](long long n, const explore::ContactPoint&) { acknowledged.push_back(n); });
+    explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+    while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
+    }
+    writer.finish();
+    recorded = exploration.cloud();
+  }
+  ASSERT_GT(recorded.size(), 50u);
+  ASSERT_EQ(acknowledged.size(), recorded.size());
+  EXPECT_EQ(acknowledged.back(), static_cast<long long>(recorded.size()));
+
+  const SessionInfo info = readSessionInfo(folder / "s.hxs");
+  EXPECT_TRUE(info.complete);
+  EXPECT_EQ(info.contacts, static_cast<long long>(recorded.size()));
+  EXPECT_GT(info.frames, 20);
+
+  SessionPlayback playback(folder / "s.hxs");
+  const sim::Scenario replayed_scenario = sim::parseScenario(info.config.scenario_yaml, "replay");
+  explore::SimulatedExploration replay(replayed_scenario, explore::Method::kBest, info.config.seed, nullptr, &playback);
+  while (replay.step()) {
+  }
+  const PointCloud replayed = replay.cloud();
+  ASSERT_EQ(replayed.size(), recorded.size());
+  for (std::size_t i = 0; i < recorded.size(); ++i) ASSERT_EQ(replayed.positions[i], recorded.positions[i]) << i;  // bit for bit
+  EXPECT_EQ(replayed.scalars, recorded.scalars);
+
+  // Another method on the same recording gives its own result, from the same data.
+  SessionPlayback again(folder / "s.hxs");
+  explore::SimulatedExploration paper(replayed_scenario, explore::Method::kPaper, info.config.seed, nullptr, &again);
+  while (paper.step()) {
+  }
+  EXPECT_GT(paper.cloud().size(), 5u);
+  EXPECT_LT(paper.cloud().size(), recorded.size());
+}
+
+TEST(SessionFile, AJournalTornAnywhereRecoversAPrefixOfTheContacts) {
+  const testing::TemporaryDirectory folder;
+  SessionConfig config;
+  const sim::Scenario scenario = shortGrid(config, 1.5);
+  SessionWriter writer(folder / "s.hxs", config);
+  explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+  while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
+  }
+  // The writer is still open, as at a crash: the recent commits are in the journal.
+  const std::vector<explore::ContactPoint> all = exploration.session().contacts();
+  const auto wal_bytes = std::filesystem::file_size(folder / "s.hxs-wal");
+  ASSERT_GT(wal_bytes, 100000u);
+  int recovered_partially = 0;
+  for (int cut = 0; cut <= 40; ++cut) {
+    const std::filesystem::path torn = folder / ("torn" + std::to_string(cut) + ".hxs");
+    std::filesystem::copy_file(folder / "s.hxs", torn);
+    std::filesystem::copy_file(folder / "s.hxs-wal", torn.string() + "-wal");
+    std::filesystem::resize_file(torn.string() + "-wal", wal_bytes * cut / 40);
+    const SessionInfo info = readSessionInfo(torn);
+    EXPECT_FALSE(info.complete);
+    const std::vector<explore::ContactPoint> contacts = readContacts(torn);
+    ASSERT_LE(contacts.size(), all.size());
+    for (std::size_t i = 0; i < contacts.size(); ++i) ASSERT_TRUE(samePoints(contacts[i], all[i])) << "cut " << cut << ", contact " << i;
+    if (!contacts.empty() && contacts.size() < all.size()) ++recovered_partially;
+    if (cut == 40) {
+      EXPECT_EQ(contacts.size(), all.size());
+    }
+  }
+  EXPECT_GT(recovered_partially, 10) << "the cuts should fall between commits";
+}
+
+TEST(SessionFile, WhatIsNotASessionIsNamedAsSuch) {
+  const testing::TemporaryDirectory folder;
+  const auto errorOf = [](const std::filesystem::path& file) -> std::string {
+    try {
+      readSessionInfo(file);
+    } catch (const FileError& error) {
+      return error.what();
+    }
+    return "no error";
+  };
+  EXPECT_NE(errorOf(folder / "missing.hxs").find("no such session file"), std::string::npos);
+  writeFileAtomically(folder / "empty.hxs", "");
+  EXPECT_NE(errorOf(folder / "empty.hxs").find("expected a session file"), std::string::npos) << errorOf(folder / "empty.hxs");
+  writeFileAtomically(folder / "text.hxs", std::string(5000, 'x'));
+  EXPECT_NE(errorOf(folder / "text.hxs").find("text.hxs"), std::string::npos);
+  EXPECT_NE(errorOf(folder / "text.hxs").find("expected"), std::string::npos) << errorOf(folder / "text.hxs");
+  // A session is never overwritten.
+  SessionConfig config;
+  shortGrid(config, 1.0);
+  EXPECT_THROW(SessionWriter(folder / "text.hxs", config), FileError);
+}
+
+TEST(SessionFile, ADeletionIsANewRecordAndTheContactStaysInTheFile) {
+  const testing::TemporaryDirectory folder;
+  SessionConfig config;
+  const sim::Scenario scenario = shortGrid(config, 1.0);
+  {
+    SessionWriter writer(folder / "s.hxs", config);
+    explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+    while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
+    }
+    writer.finish();
+  }
+  const std::vector<explore::ContactPoint> before = readContacts(folder / "s.hxs");
+  ASSERT_GT(before.size(), 3u);
+  deleteContact(folder / "s.hxs", 2);
+  const std::vector<explore::ContactPoint> after = readContacts(folder / "s.hxs");
+  ASSERT_EQ(after.size(), before.size() - 1);
+  EXPECT_TRUE(samePoints(after[1], before[2]));
+  EXPECT_EQ(readSessionInfo(folder / "s.hxs").deleted, 1);
+  EXPECT_THROW(deleteContact(folder / "s.hxs", 100000), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hx::record
