@@ -6,3 +6,11 @@ hx_test(cli_test
   LABELS cli)
 target_compile_definitions(cli_test PRIVATE HX_CLI_BINARY="$<TARGET_FILE:hx>")
 add_dependencies(cli_test hx)
+
+# Recorded sessions through the binary: kill -9, a full disk, info and replay.
+hx_test(session_cli_test
+  SOURCES session_cli_test.cpp
+  LINKS hx::record nlohmann_json::nlohmann_json
+  LABELS cli record)
+target_compile_definitions(session_cli_test PRIVATE HX_CLI_BINARY="$<TARGET_FILE:hx>")
+add_dependencies(session_cli_test hx)

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: MIT
+// Recorded sessions through the real hx binary: killed at random moments, every contact it
+// acknowledged is in the recovered file; with the file size limited (a full disk), it stops
+// acquiring, says so and keeps what it acknowledged; session info and replay keep their
+// contracts.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "record/session_file.h"
+#include "support/temporary_directory.h"
+
+namespace hx {
+namespace {
+
+struct Child {
+  pid_t pid = -1;
+  int stdout_fd = -1;
+};
+
+// hx with these arguments, its stdout on a pipe, stderr discarded; `file_limit_bytes` limits
+// the size of any file it writes, as a full disk would.
+Child startHx(const std::vector<std::string>& arguments, long file_limit_bytes = 0) {
+  int out[2];
+  if (::pipe(out) != 0) return {};
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::dup2(out[1], STDOUT_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY);
+    ::dup2(null, STDERR_FILENO);
+    ::close(out[0]);
+    if (file_limit_bytes > 0) {
+      ::signal(SIGXFSZ, SIG_IGN);  // a write past the limit then fails with EFBIG, as on a full disk
+      const rlimit limit{static_cast<rlim_t>(file_limit_bytes), static_cast<rlim_t>(file_limit_bytes)};
+      ::setrlimit(RLIMIT_FSIZE, &limit);
+    }
+    std::vector<char*> argv{const_cast<char*>(HX_CLI_BINARY)};
+    for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
+    argv.push_back(nullptr);
+    ::execv(HX_CLI_BINARY, argv.data());
+    ::_exit(127);
+  }
+  ::close(out[1]);
+  return {pid, out[0]};
+}
+
+// Reads the child's "contact N" lines until it ends, `deadline` passes or contact `until`
+// is read; returns the largest N.
+long long readAcknowledged(const Child& child, std::chrono::steady_clock::time_point deadline, std::string& pending,
+                           long long until = -1) {
+  long long acknowledged = 0;
+  char buffer[4096];
+  for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+    if (left <= 0) break;
+    pollfd fd{child.stdout_fd, POLLIN, 0};
+    if (::poll(&fd, 1, static_cast<int>(left)) <= 0) break;
+    const ssize_t n = ::read(child.stdout_fd, buffer, sizeof buffer);
+    if (n <= 0) break;
+    pending.append(buffer, static_cast<std::size_t>(n));
+    for (std::size_t end; (end = pending.find('\n')) != std::string::npos; pending.erase(0, end + 1)) {
+      const std::string line = pending.substr(0, end);
+      if (line.rfind("contact ", 0) == 0) acknowledged = std::max(acknowledged, std::stoll(line.substr(8)));
+    }
+    if (until > 0 && acknowledged >= until) break;
+  }
+  return acknowledged;
+}
+
+TEST(SessionCli, KilledAtRandomMomentsEveryAcknowledgedContactIsInTheRecoveredSession) {
+  const testing::TemporaryDirectory folder;
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<int> delay_ms(0, 1500);
+  constexpr int kKills = 12;
+  long long acknowledged_total = 0, lost = 0;
+  for (int kill = 0; kill < kKills; ++kill) {
+    const std::string file = (folder / ("killed" + std::to_string(kill) + ".hxs")).string();
+    const Child child = startHx({"explore", "--scenario", "grid", "--seconds", "30", "--session", file});
+    ASSERT_GT(child.pid, 0);
+    std::string pending;
+    // Kill at a random moment after the first contact (however long the calibration takes on
+    // this build), or, every third time, before it.
+    long long acknowledged = 0;
+    if (kill % 3 != 0) acknowledged = readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::seconds(60), pending, 1);
+    acknowledged = std::max(acknowledged, readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::milliseconds(delay_ms(rng)), pending));
+    ::kill(child.pid, SIGKILL);
+    int status = 0;
+    ::waitpid(child.pid, &status, 0);
+    ::close(child.stdout_fd);
+    // A line written just before the kill may still be in the pipe: it was acknowledged too,
+    // but we cannot read it any more, so the check is for what we read.
+    const record::SessionInfo info = record::readSessionInfo(file);
+    EXPECT_FALSE(info.complete);
+    const long long recovered = static_cast<long long>(record::readContacts(file).size());
+    EXPECT_GE(recovered, acknowledged) << "kill " << kill;
+    EXPECT_EQ(info.contacts, recovered);
+    lost += std::max(0LL, acknowledged - recovered);
+    acknowledged_total += acknowledged;
+  }
+  EXPECT_EQ(lost, 0);
+  EXPECT_GT(acknowledged_total, 8) << "the kills should come after the first contacts";
+  std::cout << kKills << " kills, " << acknowledged_total << " contacts acknowledged, " << lost << " lost\n";
+}
+
+TEST(SessionCli, ADiskThatFillsStopsTheAcquisitionSaysSoAndKeepsWhatWasAcknowledged) {
+  const testing::TemporaryDirectory folder;
+  const std::string file = (folder / "full.hxs").string();
+  const Child child = startHx({"explore", "--scenario", "grid", "--seconds", "20", "--session", file}, 12'000'000);
+  std::string pending;
+  const long long acknowledged = readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::seconds(120), pending);
+  int status = 0;
+  ::waitpid(child.pid, &status, 0);
+  ::close(child.stdout_fd);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << "hx should fail with a message, not crash";
+  ASSERT_GT(acknowledged, 0);
+  EXPECT_GE(static_cast<long long>(record::readContacts(file).size()), acknowledged);
+  EXPECT_FALSE(record::readSessionInfo(file).complete);
+}
+
+TEST(SessionCli, SessionInfoAndReplayKeepTheirContracts) {
+  const testing::TemporaryDirectory folder;
+  const std::string file = (folder / "s.hxs").string();
+  const std::string hx = HX_CLI_BINARY;
+  const std::string out = (folder / "recorded").string(), replayed = (folder / "replayed").string();
+  ASSERT_EQ(std::system((hx + " explore --scenario circle --seconds 2 --session " + file + " --out " + out + " > " +
+                         (folder / "stdout.txt").string() + " 2>/dev/null")
+                            .c_str()),
+            0);
+  const std::string printed = readFile(folder / "stdout.txt");
+  EXPECT_EQ(printed.rfind("contact 1\ncontact 2\n", 0), 0u) << printed.substr(0, 200);
+
+  ASSERT_EQ(std::system((hx + " session info " + file + " --json > " + (folder / "info.json").string()).c_str()), 0);
+  const nlohmann::json info = nlohmann::json::parse(readFile(folder / "info.json"));
+  for (const char* key : {"contacts", "complete", "duration_s", "frames"}) EXPECT_TRUE(info.contains(key)) << key;
+  EXPECT_TRUE(info["complete"].get<bool>());
+  EXPECT_GT(info["contacts"].get<int>(), 10);
+
+  ASSERT_EQ(std::system((hx + " replay " + file + " --out " + replayed + " > /dev/null 2>&1").c_str()), 0);
+  for (const char* name : {"cloud.ply", "report.json", "plot.png"}) EXPECT_TRUE(std::filesystem::exists(folder / "replayed" / name)) << name;
+  EXPECT_EQ(readFile(folder / "recorded" / "cloud.ply"), readFile(folder / "replayed" / "cloud.ply")) << "replay is not bit-identical";
+  const nlohmann::json report = nlohmann::json::parse(readFile(folder / "replayed" / "report.json"));
+  EXPECT_EQ(report["points"].get<int>(), info["contacts"].get<int>());
+
+  EXPECT_NE(std::system((hx + " session info " + (folder / "stdout.txt").string() + " > /dev/null 2>&1").c_str()), 0);
+}
+
+}  // namespace
+}  // namespace hx
