@@ -29,6 +29,7 @@ struct ExploreOptions {
   std::optional<long long> seed;
   int seeds = 1;  // hx paper: average over this many seeds from --seed on
   std::string session;  // hx explore: record into this session file
+  std::string session_frames = "png";
 };
 
 void printReport(const nlohmann::ordered_json& report) {
@@ -115,6 +116,7 @@ int runExplore(const ExploreOptions& options) {
     config.seed = options.seed ? static_cast<std::uint64_t>(*options.seed) : scenario.seed;
     config.duration_s = options.seconds > 0.0 ? std::min(options.seconds, scenario.duration_s) : scenario.duration_s;
     config.tool_version = kVersion;
+    config.frames = options.session_frames;
     // One line per contact, once it is on disk: scripts may rely on every number printed.
     writer = std::make_unique<record::SessionWriter>(options.session, config, [](long long number, const explore::ContactPoint&) {
       std::cout << "contact " << number << "\n" << std::flush;
@@ -154,6 +156,7 @@ int runSessionInfo(const SessionOptions& options) {
   json["method"] = info.config.method;
   json["seed"] = info.config.seed;
   json["tool_version"] = info.config.tool_version;
+  json["frames_stored_as"] = info.config.frames;
   json["file_bytes"] = info.file_bytes;
   if (options.json) {
     std::cout << json.dump(2) << "\n";
@@ -281,6 +284,10 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
   explore->add_flag("--json", options->json, "Print the report as JSON");
   explore->add_option("--seed", options->seed, "Seed of the simulation (default: the scenario's)")->check(CLI::NonNegativeNumber);
   explore->add_option("--session", options->session, "Record into this new session file (SQLite); prints 'contact N' once each is on disk");
+  explore->add_option("--session-frames", options->session_frames,
+                      "png: keep the frames' pixels (lossless); rendered: keep a hash, a replay renders them again")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"png", "rendered"}));
   CLI::App* paper = app.add_subcommand("paper", "Run the paper's four scenarios with both methods; print its table beside ours");
   paper->add_option("--out", options->out, "Folder for every run's outputs and paper-table.md");
   paper->add_option("--seconds", options->seconds, "Cut every scenario to this long (for a quick look)")->check(CLI::PositiveNumber);

@@ -33,8 +33,11 @@ class ExplorationPlayback {
   using Event = std::variant<glove::GloveSample, vision::StereoFrame>;
   virtual ~ExplorationPlayback() = default;
   virtual std::vector<glove::PoseRecording> calibrationPoses() = 0;
-  /// The next glove sample or frame; nothing at the end.
+  /// The next glove sample or frame; nothing at the end. A frame without images was
+  /// recorded as rendered: the simulator renders it again and hands it to checkRendered().
   virtual std::optional<Event> next() = 0;
+  /// @throws when `frame` is not the frame recorded under its index.
+  virtual void checkRendered(const vision::StereoFrame& frame) = 0;
 };
 
 }  // namespace hx::explore

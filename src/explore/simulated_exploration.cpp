@@ -92,6 +92,16 @@ bool SimulatedExploration::step() {
         continue;
       }
       last_frame_ = std::move(std::get<vision::StereoFrame>(*event));
+      if (last_frame_.left.empty()) {
+        // Recorded as rendered: the same scene at the same time renders the same pixels.
+        const double frame_time = last_frame_.time.seconds();
+        const Timestamp exposure_start = Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
+        const Transform3 T_left_band_before = T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
+        const vision::StereoFrame recorded = last_frame_;
+        last_frame_ = renderer_->render(recorded.time, recorded.index, recorded.T_left_band_true,
+                                        recorded.T_left_band_true ? std::optional<Transform3>(T_left_band_before) : std::nullopt);
+        playback_->checkRendered(last_frame_);
+      }
       break;
     }
   } else {

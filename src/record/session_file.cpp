@@ -23,7 +23,8 @@ CREATE TABLE calibration_sample(pose TEXT NOT NULL, n INTEGER NOT NULL, raw BLOB
 -- Glove samples (kind 0) and stereo frames (kind 1) in the order the session saw them.
 CREATE TABLE event(seq INTEGER PRIMARY KEY, kind INTEGER NOT NULL, t_ns INTEGER NOT NULL,
                    glove_raw BLOB, glove_contact BLOB,
-                   frame_index INTEGER, left_png BLOB, right_png BLOB, truth BLOB, visible INTEGER);
+                   frame_index INTEGER, left_png BLOB, right_png BLOB, truth BLOB, visible INTEGER,
+                   pixels_hash INTEGER);
 CREATE TABLE contact(n INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL, finger INTEGER NOT NULL,
                      x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL, quality REAL NOT NULL,
                      wrist BLOB NOT NULL, theta BLOB NOT NULL);
@@ -181,6 +182,7 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   info.config.scenario_yaml = metaValue(db, file, "scenario_yaml");
   info.config.method = metaValue(db, file, "method");
   info.config.tool_version = metaValue(db, file, "tool_version");
+  info.config.frames = metaValue(db, file, "frames");
   try {
     info.config.seed = std::stoull(metaValue(db, file, "seed"));
     info.config.duration_s = std::stod(metaValue(db, file, "duration_s"));
@@ -208,8 +210,22 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
 
 }  // namespace
 
+std::uint64_t pixelsHash(const vision::StereoFrame& frame) {
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (const cv::Mat* image : {&frame.left, &frame.right}) {
+    for (int y = 0; y < image->rows; ++y) {
+      const unsigned char* row = image->ptr<unsigned char>(y);
+      for (std::size_t x = 0; x < image->cols * image->elemSize(); ++x) hash = (hash ^ row[x]) * 1099511628211ULL;
+    }
+  }
+  return hash;
+}
+
 SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionConfig& config, ContactCallback on_durable)
-    : file_(file), on_durable_(std::move(on_durable)) {
+    : file_(file), on_durable_(std::move(on_durable)), rendered_frames_(config.frames == "rendered") {
+  if (config.frames != "png" && config.frames != "rendered") {
+    throwInvalidArgument("hx::record::SessionWriter", expectedGot("frames 'png' or 'rendered'", "'" + config.frames + "'"));
+  }
   if (std::filesystem::exists(file)) {
     throw FileError({file, std::nullopt, std::nullopt}, "exists already; a session is never overwritten: choose a new name");
   }
@@ -233,6 +249,7 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
                                                           {"seed", std::to_string(config.seed)},
                                                           {"duration_s", std::to_string(config.duration_s)},
                                                           {"created_utc", utcNow()},
+                                                          {"frames", config.frames},
                                                           {"complete", "0"}};
     for (const auto& [key, value] : values) meta.bind(1, std::string(key)).bind(2, value).run();
     execute(db_, file_, "COMMIT; BEGIN", "writing the session");
@@ -291,14 +308,18 @@ void SessionWriter::frame(const vision::StereoFrame& frame) {
     std::vector<unsigned char> left, right;
     // Lossless, and quick to write: the lowest compression level.
     const std::vector<int> png{cv::IMWRITE_PNG_COMPRESSION, 1};
-    if (!cv::imencode(".png", frame.left, left, png) || !cv::imencode(".png", frame.right, right, png)) {
+    if (!rendered_frames_ && (!cv::imencode(".png", frame.left, left, png) || !cv::imencode(".png", frame.right, right, png))) {
       throw FileError({file_, std::nullopt, std::nullopt}, "cannot encode frame " + std::to_string(frame.index) + " as PNG");
     }
     Statement insert(db_, file_,
-                     "INSERT INTO event(seq, kind, t_ns, frame_index, left_png, right_png, truth, visible)"
-                     " VALUES (?1, 1, ?2, ?3, ?4, ?5, ?6, ?7)");
+                     "INSERT INTO event(seq, kind, t_ns, frame_index, left_png, right_png, truth, visible, pixels_hash)"
+                     " VALUES (?1, 1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
     insert.bind(1, static_cast<std::int64_t>(sequence_++)).bind(2, frame.time.nanoseconds()).bind(3, static_cast<std::int64_t>(frame.index));
-    insert.bindBlob(4, left.data(), left.size()).bindBlob(5, right.data(), right.size());
+    if (rendered_frames_) {
+      insert.bindNull(4).bindNull(5).bind(8, static_cast<std::int64_t>(pixelsHash(frame)));
+    } else {
+      insert.bindBlob(4, left.data(), left.size()).bindBlob(5, right.data(), right.size()).bindNull(8);
+    }
     if (frame.T_left_band_true) {
       const Eigen::Matrix4d matrix = frame.T_left_band_true->matrix();
       insert.bindBlob(6, matrix.data(), sizeof(double) * 16);
@@ -429,6 +450,15 @@ SessionPlayback::SessionPlayback(const std::filesystem::path& file) : file_(file
 
 SessionPlayback::~SessionPlayback() { sqlite3_close(db_); }
 
+void SessionPlayback::checkRendered(const vision::StereoFrame& frame) {
+  if (!expected_hash_ || static_cast<std::int64_t>(pixelsHash(frame)) != *expected_hash_) {
+    throw FileError({file_, std::nullopt, std::nullopt},
+                    "frame " + std::to_string(frame.index) +
+                        " does not render as it was recorded (the simulator has changed since); replay this session with "
+                        "the version that recorded it, " + info_.config.tool_version);
+  }
+}
+
 std::vector<glove::PoseRecording> SessionPlayback::calibrationPoses() {
   std::vector<glove::PoseRecording> poses;
   Statement select(db_, file_, "SELECT pose, raw FROM calibration_sample ORDER BY rowid");
@@ -442,7 +472,7 @@ std::vector<glove::PoseRecording> SessionPlayback::calibrationPoses() {
 
 std::optional<explore::ExplorationPlayback::Event> SessionPlayback::next() {
   Statement select(db_, file_,
-                   "SELECT seq, kind, t_ns, glove_raw, glove_contact, frame_index, left_png, right_png, truth, visible"
+                   "SELECT seq, kind, t_ns, glove_raw, glove_contact, frame_index, left_png, right_png, truth, visible, pixels_hash"
                    " FROM event WHERE seq >= ?1 ORDER BY seq LIMIT 1");
   select.bind(1, static_cast<std::int64_t>(next_sequence_));
   if (!select.step()) return std::nullopt;
@@ -465,11 +495,19 @@ std::optional<explore::ExplorationPlayback::Event> SessionPlayback::next() {
   vision::StereoFrame frame;
   frame.time = time;
   frame.index = select.integer(5);
-  for (int image = 0; image < 2; ++image) {
-    const std::vector<unsigned char> png = select.blob(6 + image);
-    cv::Mat& out = image == 0 ? frame.left : frame.right;
-    if (!png.empty()) out = cv::imdecode(png, cv::IMREAD_COLOR);
-    if (out.empty()) throw FileError({file_, std::nullopt, std::nullopt}, where + ": expected a PNG image for the " + (image == 0 ? "left" : "right") + " camera");
+  expected_hash_.reset();
+  if (!select.isNull(10)) {
+    expected_hash_ = select.integer(10);  // recorded as rendered: no pixels
+  } else {
+    for (int image = 0; image < 2; ++image) {
+      const std::vector<unsigned char> png = select.blob(6 + image);
+      cv::Mat& out = image == 0 ? frame.left : frame.right;
+      if (!png.empty()) out = cv::imdecode(png, cv::IMREAD_COLOR);
+      if (out.empty()) {
+        throw FileError({file_, std::nullopt, std::nullopt},
+                        where + ": expected a PNG image for the " + (image == 0 ? "left" : "right") + " camera");
+      }
+    }
   }
   if (!select.isNull(8)) {
     const Eigen::VectorXd truth = doublesOf(select.blob(8), file_, where + " (the true band pose)");

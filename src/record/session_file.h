@@ -34,6 +34,10 @@ struct SessionConfig {
   std::uint64_t seed = 0;
   double duration_s = 0.0;    ///< the scenario's duration as run (cut by --seconds)
   std::string tool_version;
+  /// How frames are kept: "png", their pixels, lossless; or "rendered", for simulated
+  /// sessions, a hash of their pixels only: a replay renders them again from the scenario and
+  /// checks every frame against its hash (a minute then takes kilobytes, not a gigabyte).
+  std::string frames = "png";
 };
 
 struct SessionInfo {
@@ -45,6 +49,9 @@ struct SessionInfo {
   double duration_s = 0.0;  ///< of what was recorded: the last frame's time
   std::int64_t file_bytes = 0;  ///< the database and its journal
 };
+
+/// FNV-1a 64-bit hash of both images' pixels.
+std::uint64_t pixelsHash(const vision::StereoFrame& frame);
 
 /// Records a session into a new file. Errors (a full disk, an I/O error) throw FileError
 /// naming the file; after one, nothing more is written and the contacts acknowledged so far
@@ -73,6 +80,7 @@ class SessionWriter : public explore::ExplorationRecorder {
   sqlite3* db_ = nullptr;
   ContactCallback on_durable_;
   long long sequence_ = 0, contacts_ = 0;
+  bool rendered_frames_ = false;
   bool failed_ = false;
 };
 
@@ -95,12 +103,14 @@ class SessionPlayback : public explore::ExplorationPlayback {
   const SessionInfo& info() const { return info_; }
   std::vector<glove::PoseRecording> calibrationPoses() override;
   std::optional<Event> next() override;
+  void checkRendered(const vision::StereoFrame& frame) override;
 
  private:
   std::filesystem::path file_;
   sqlite3* db_ = nullptr;
   SessionInfo info_;
   long long next_sequence_ = 0;
+  std::optional<std::int64_t> expected_hash_;  // of the last frame recorded as rendered
 };
 
 }  // namespace hx::record

@@ -75,6 +75,46 @@ TEST(SessionFile, ARecordedSessionReplaysToTheIdenticalCloud) {
   EXPECT_LT(paper.cloud().size(), recorded.size());
 }
 
+TEST(SessionFile, FramesKeptAsRenderedReplayIdenticallyFromAFractionOfTheSpace) {
+  const testing::TemporaryDirectory folder;
+  SessionConfig config;
+  const sim::Scenario scenario = shortGrid(config, 2.0);
+  PointCloud recorded;
+  for (const char* frames : {"png", "rendered"}) {
+    config.frames = frames;
+    SessionWriter writer(folder / (std::string(frames) + ".hxs"), config);
+    explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+    while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
+    }
+    writer.finish();
+    recorded = exploration.cloud();
+  }
+  const SessionInfo png = readSessionInfo(folder / "png.hxs"), rendered = readSessionInfo(folder / "rendered.hxs");
+  EXPECT_EQ(rendered.frames, png.frames);
+  EXPECT_LT(rendered.file_bytes * 20, png.file_bytes);
+
+  SessionPlayback playback(folder / "rendered.hxs");
+  explore::SimulatedExploration replay(sim::parseScenario(rendered.config.scenario_yaml, "replay"), explore::Method::kBest,
+                                       rendered.config.seed, nullptr, &playback);
+  while (replay.step()) {
+  }
+  const PointCloud replayed = replay.cloud();
+  ASSERT_EQ(replayed.size(), recorded.size());
+  for (std::size_t i = 0; i < recorded.size(); ++i) ASSERT_EQ(replayed.positions[i], recorded.positions[i]) << i;
+
+  // Rendered with other settings, the frames no longer match what was recorded: a clear error.
+  sim::Scenario changed = sim::parseScenario(rendered.config.scenario_yaml, "replay");
+  changed.image_noise_sd += 1.0;
+  SessionPlayback again(folder / "rendered.hxs");
+  explore::SimulatedExploration mismatched(changed, explore::Method::kBest, rendered.config.seed, nullptr, &again);
+  EXPECT_THROW(
+      {
+        while (mismatched.step()) {
+        }
+      },
+      FileError);
+}
+
 TEST(SessionFile, AJournalTornAnywhereRecoversAPrefixOfTheContacts) {
   const testing::TemporaryDirectory folder;
   SessionConfig config;
