@@ -11,10 +11,12 @@ function(hx_apply_common_options target)
   endif()
   if(HX_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=${HX_SANITIZE} -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=all
-                                             # GCC 12 reports false maybe-uninitialized warnings
-                                             # in libstdc++ (std::regex, std::function) under ASan.
-                                             -Wno-maybe-uninitialized)
+                                             -fno-sanitize-recover=all)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      # GCC 12 reports false maybe-uninitialized warnings in libstdc++ (std::regex,
+      # std::function) under ASan.
+      target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+    endif()
     target_link_options(${target} PRIVATE -fsanitize=${HX_SANITIZE})
   endif()
 endfunction()

@@ -314,8 +314,9 @@ PointCloud readPcd(Reader& reader) {
     else if (w[0] == "DATA" && w.size() == 2) data = w[1];
     else reader.failLine("unexpected header line '" + text + "'");
   }
-  if (fields.empty() || sizes.size() != fields.size() || types.size() != fields.size()) {
-    reader.failLine("expected FIELDS, SIZE and TYPE lines of the same length before DATA");
+  if (fields.empty() || sizes.size() != fields.size() || types.size() != fields.size() ||
+      (!counts.empty() && counts.size() != fields.size())) {
+    reader.failLine("expected FIELDS, SIZE, TYPE (and COUNT) lines of the same length before DATA");
   }
   if (points < 0) reader.failLine("expected a POINTS line before DATA");
   if (data != "ascii" && data != "binary") reader.failLine("expected DATA ascii or binary (binary_compressed is not supported), got '" + data + "'");

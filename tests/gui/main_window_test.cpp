@@ -94,6 +94,14 @@ TEST_F(MainWindowTest, TheViewportRendersTheSceneAtTheWidgetsFullSize) {
   ASSERT_NE(gl, nullptr);
   EXPECT_GT(gl->width(), 500) << "the GL widget did not grow with the window";
   EXPECT_GT(gl->height(), 300);
+  // The docks may still settle the layout by a pixel or two (the camera views get their first
+  // images); the viewport must follow the widget, whatever its last size.
+  QElapsedTimer settling;
+  settling.start();
+  while (settling.elapsed() < 3000 && (window.viewer()->getViewportRegion().getWindowSize()[0] != gl->width() ||
+                                       window.viewer()->getViewportRegion().getWindowSize()[1] != gl->height())) {
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+  }
   const SbVec2s viewport = window.viewer()->getViewportRegion().getWindowSize();
   EXPECT_EQ(viewport[0], gl->width()) << "the GL viewport is stuck at its initial size";
   EXPECT_EQ(viewport[1], gl->height()) << "the GL viewport is stuck at its initial size";

@@ -125,6 +125,13 @@ TEST(PointCloudFiles, MalformedFilesNameTheLineOrByteAndWhatWasExpected) {
   writeFileAtomically(folder / "compressed.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\n"
                                                  "HEIGHT 1\nPOINTS 1\nDATA binary_compressed\n");
   EXPECT_NE(messageOf(folder / "compressed.pcd").find("binary_compressed is not supported"), std::string::npos);
+
+  // Found by fuzz-pcd: a COUNT line shorter than FIELDS was read past its end.
+  writeFileAtomically(folder / "short-count.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 2 1\nWIDTH 1\n"
+                                                  "HEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_NE(messageOf(folder / "short-count.pcd").find("expected FIELDS, SIZE, TYPE (and COUNT) lines of the same length"),
+            std::string::npos)
+      << messageOf(folder / "short-count.pcd");
 }
 
 TEST(PointCloudFiles, PclToolsConvertOurFiles) {
