@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -102,6 +103,11 @@ TEST(SessionCli, KilledAtRandomMomentsEveryAcknowledgedContactIsInTheRecoveredSe
     ::close(child.stdout_fd);
     // A line written just before the kill may still be in the pipe: it was acknowledged too,
     // but we cannot read it any more, so the check is for what we read.
+    if (!std::filesystem::exists(file)) {
+      // Killed before the session file was created (a slow start, as under the sanitizers).
+      EXPECT_EQ(acknowledged, 0) << "kill " << kill;
+      continue;
+    }
     const record::SessionInfo info = record::readSessionInfo(file);
     EXPECT_FALSE(info.complete);
     const long long recovered = static_cast<long long>(record::readContacts(file).size());
