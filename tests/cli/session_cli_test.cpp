@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "record/session_file.h"
 #include "support/temporary_directory.h"
 
@@ -103,9 +104,17 @@ TEST(SessionCli, KilledAtRandomMomentsEveryAcknowledgedContactIsInTheRecoveredSe
     ::close(child.stdout_fd);
     // A line written just before the kill may still be in the pipe: it was acknowledged too,
     // but we cannot read it any more, so the check is for what we read.
-    if (!std::filesystem::exists(file)) {
-      // Killed before the session file was created (a slow start, as under the sanitizers).
-      EXPECT_EQ(acknowledged, 0) << "kill " << kill;
+    if (acknowledged == 0) {
+      // Killed before the first contact, perhaps before or while the file was being set up
+      // (a slow start, as under the sanitizers): nothing was acknowledged, so nothing can be
+      // lost; a file, if there is one, either opens or is refused with a clear error.
+      if (std::filesystem::exists(file)) {
+        try {
+          EXPECT_EQ(record::readSessionInfo(file).contacts, static_cast<long long>(record::readContacts(file).size()));
+        } catch (const FileError& error) {
+          EXPECT_NE(std::string(error.what()).find(file), std::string::npos);
+        }
+      }
       continue;
     }
     const record::SessionInfo info = record::readSessionInfo(file);
