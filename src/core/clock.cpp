@@ -2,6 +2,7 @@
 #include "core/clock.h"
 
 #include <cmath>
+#include <ctime>
 
 namespace hx {
 
@@ -20,5 +21,14 @@ Timestamp SessionClock::now() const {
 }
 
 void SessionClock::restart() { start_ = std::chrono::steady_clock::now(); }
+
+std::string utcNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
 
 }  // namespace hx

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <string>
 #include <compare>
 #include <cstdint>
 
@@ -46,5 +47,9 @@ class SessionClock {
  private:
   std::chrono::steady_clock::time_point start_;
 };
+
+/// The wall-clock time now, UTC, as ISO 8601 to the second ("2026-12-13T10:40:29Z"): for
+/// stamping files, never for measuring.
+std::string utcNow();
 
 }  // namespace hx

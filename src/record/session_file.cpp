@@ -9,6 +9,7 @@
 #include <cstring>
 #include <ctime>
 
+#include "core/clock.h"
 #include "core/error.h"
 
 namespace hx::record {
@@ -129,15 +130,6 @@ Eigen::VectorXd doublesOf(const std::vector<unsigned char>& bytes, const std::fi
   Eigen::VectorXd values(static_cast<Eigen::Index>(bytes.size() / sizeof(double)));
   if (!bytes.empty()) std::memcpy(values.data(), bytes.data(), bytes.size());
   return values;
-}
-
-std::string utcNow() {
-  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
 }
 
 sqlite3* openExisting(const std::filesystem::path& file) {
