@@ -7,6 +7,7 @@
 
 #include "core/data_paths.h"
 #include "core/units.h"
+#include "explore/contact_cloud.h"
 #include "sim/pose_hold.h"
 
 namespace hx::explore {
@@ -174,22 +175,9 @@ std::vector<Segment> SimulatedExploration::truthGeometry() const {
 }
 
 PointCloud SimulatedExploration::cloud() const {
-  PointCloud cloud;
-  std::vector<Vector3> points;
-  for (const ContactPoint& contact : session_->contacts()) {
-    cloud.positions.push_back(contact.p_world);
-    cloud.scalars["finger"].push_back(static_cast<int>(contact.finger));
-    cloud.scalars["time_s"].push_back(contact.time.seconds());
-    cloud.scalars["quality"].push_back(contact.quality);
-    points.push_back(contact.p_world);
-  }
-  const PlaneFit plane = fitPlane(points);
-  if (plane.valid) {
-    for (double d : plane.signed_distances_m) cloud.scalars["signed_distance_mm"].push_back(mToMm(d));
-  }
-  const TruthError truth = truthError(points, truthGeometry());
-  for (double d : truth.distances_m) cloud.scalars["truth_error_mm"].push_back(mToMm(d));
-  return cloud;
+  ContactCloud contacts;
+  contacts.appendContacts(session_->contacts());
+  return contacts.exportCloud(truthGeometry());
 }
 
 nlohmann::ordered_json SimulatedExploration::report() const {

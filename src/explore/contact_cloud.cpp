@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: MIT
+#include "explore/contact_cloud.h"
+
+#include <cmath>
+
+#include "core/units.h"
+
+namespace hx::explore {
+
+ContactCloud ContactCloud::fromPointCloud(const PointCloud& cloud) {
+  const auto scalar = [&cloud](const char* name) -> const std::vector<double>* {
+    const auto found = cloud.scalars.find(name);
+    return found != cloud.scalars.end() && found->second.size() == cloud.size() ? &found->second : nullptr;
+  };
+  const std::vector<double>* finger = scalar("finger");
+  const std::vector<double>* time_s = scalar("time_s");
+  const std::vector<double>* quality = scalar("quality");
+  ContactCloud result;
+  for (std::size_t i = 0; i < cloud.size(); ++i) {
+    CloudPoint point;
+    point.p_world = cloud.positions[i];
+    if (finger != nullptr && std::isfinite((*finger)[i]) && (*finger)[i] >= 0 && (*finger)[i] < hand::kFingerCount) {
+      point.finger = static_cast<int>((*finger)[i]);
+    }
+    if (time_s != nullptr) point.time_s = (*time_s)[i];
+    if (quality != nullptr) point.quality = (*quality)[i];
+    result.append(point);
+  }
+  return result;
+}
+
+void ContactCloud::append(const CloudPoint& point) {
+  points_.push_back(point);
+  deleted_.push_back(false);
+  ++kept_count_;
+}
+
+void ContactCloud::appendContacts(const std::vector<ContactPoint>& contacts, std::size_t first) {
+  for (std::size_t i = first; i < contacts.size(); ++i) {
+    append({contacts[i].p_world, static_cast<int>(contacts[i].finger), contacts[i].time.seconds(), contacts[i].quality});
+  }
+}
+
+void ContactCloud::clear() {
+  points_.clear();
+  deleted_.clear();
+  kept_count_ = 0;
+}
+
+std::vector<std::size_t> ContactCloud::remove(const std::vector<std::size_t>& indices) {
+  std::vector<std::size_t> removed;
+  for (std::size_t index : indices) {
+    if (index < points_.size() && !deleted_[index]) {
+      deleted_[index] = true;
+      removed.push_back(index);
+    }
+  }
+  kept_count_ -= removed.size();
+  return removed;
+}
+
+void ContactCloud::restore(const std::vector<std::size_t>& indices) {
+  for (std::size_t index : indices) {
+    if (index < points_.size() && deleted_[index]) {
+      deleted_[index] = false;
+      ++kept_count_;
+    }
+  }
+}
+
+std::vector<std::size_t> ContactCloud::keptIndices() const {
+  std::vector<std::size_t> kept;
+  kept.reserve(kept_count_);
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    if (!deleted_[i]) kept.push_back(i);
+  }
+  return kept;
+}
+
+std::vector<Vector3> ContactCloud::keptPositions() const {
+  std::vector<Vector3> kept;
+  kept.reserve(kept_count_);
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    if (!deleted_[i]) kept.push_back(points_[i].p_world);
+  }
+  return kept;
+}
+
+PointCloud ContactCloud::exportCloud(const std::vector<Segment>& truth) const {
+  PointCloud cloud;
+  bool any_finger = false, any_time = false, any_quality = false;
+  for (std::size_t i : keptIndices()) {
+    const CloudPoint& point = points_[i];
+    any_finger |= point.finger >= 0;
+    any_time |= std::isfinite(point.time_s);
+    any_quality |= std::isfinite(point.quality);
+  }
+  for (std::size_t i : keptIndices()) {
+    const CloudPoint& point = points_[i];
+    cloud.positions.push_back(point.p_world);
+    if (any_finger) cloud.scalars["finger"].push_back(point.finger);
+    if (any_time) cloud.scalars["time_s"].push_back(point.time_s);
+    if (any_quality) cloud.scalars["quality"].push_back(point.quality);
+  }
+  const PlaneFit plane = fitPlane(cloud.positions);
+  if (plane.valid) {
+    for (double d : plane.signed_distances_m) cloud.scalars["signed_distance_mm"].push_back(mToMm(d));
+  }
+  if (!truth.empty()) {
+    for (double d : truthError(cloud.positions, truth).distances_m) cloud.scalars["truth_error_mm"].push_back(mToMm(d));
+  }
+  return cloud;
+}
+
+}  // namespace hx::explore
