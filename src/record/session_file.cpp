@@ -5,6 +5,10 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <ctime>
@@ -15,6 +19,9 @@
 namespace hx::record {
 
 namespace {
+
+constexpr const char* kDeletedContacts =
+    "SELECT contact FROM edit AS e WHERE kind = 'delete' AND id = (SELECT max(id) FROM edit WHERE contact = e.contact)";
 
 constexpr const char* kFormat = "haptic-explorer-session 1";
 
@@ -29,7 +36,8 @@ CREATE TABLE event(seq INTEGER PRIMARY KEY, kind INTEGER NOT NULL, t_ns INTEGER 
 CREATE TABLE contact(n INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL, finger INTEGER NOT NULL,
                      x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL, quality REAL NOT NULL,
                      wrist BLOB NOT NULL, theta BLOB NOT NULL);
--- Edits never rewrite a contact: a deletion is a row naming it.
+-- Edits never rewrite a contact: a deletion is a row naming it, and undoing it another
+-- ('restore'); a contact's latest edit says whether it is deleted.
 CREATE TABLE edit(id INTEGER PRIMARY KEY, kind TEXT NOT NULL, contact INTEGER NOT NULL, made_utc TEXT NOT NULL);
 )sql";
 
@@ -82,6 +90,10 @@ class Statement {
   void run() {
     while (step()) {
     }
+    reset();
+  }
+  /// Ready to run again with new bindings.
+  void reset() {
     sqlite3_reset(statement_);
     sqlite3_clear_bindings(statement_);
   }
@@ -183,9 +195,9 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   }
   info.complete = metaValue(db, file, "complete") == "1";
   Statement counts(db, file,
-                   "SELECT (SELECT count(*) FROM contact), (SELECT count(DISTINCT contact) FROM edit WHERE kind = 'delete'),"
+                   (std::string("SELECT (SELECT count(*) FROM contact), (SELECT count(*) FROM (") + kDeletedContacts + ")),"
                    " (SELECT count(*) FROM event WHERE kind = 1), (SELECT count(*) FROM event WHERE kind = 0),"
-                   " (SELECT max(t_ns) FROM event WHERE kind = 1)");
+                   " (SELECT max(t_ns) FROM event WHERE kind = 1)").c_str());
   counts.step();
   info.deleted = counts.integer(1);
   info.contacts = counts.integer(0) - info.deleted;
@@ -198,6 +210,43 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
     if (!error) info.file_bytes += static_cast<std::int64_t>(bytes);
   }
   return info;
+}
+
+sqlite3* openForWriting(const std::filesystem::path& file) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
+    sqlite3_close(db);
+    throw FileError({file, std::nullopt, std::nullopt}, "cannot create the session: " + message);
+  }
+  return db;
+}
+
+// A new name is durable only once its directory is synced.
+void syncDirectoryOf(const std::filesystem::path& file) {
+  const std::filesystem::path directory = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+// One edit row per contact, in the caller's transaction.
+void insertEdits(sqlite3* db, const std::filesystem::path& file, const std::vector<long long>& numbers, ContactEdit edit) {
+  Statement exists(db, file, "SELECT count(*) FROM contact WHERE n = ?1");
+  Statement insert(db, file, "INSERT INTO edit(kind, contact, made_utc) VALUES (?1, ?2, ?3)");
+  const std::string made_utc = utcNow();
+  for (long long number : numbers) {
+    exists.bind(1, static_cast<std::int64_t>(number));
+    exists.step();
+    const bool known = exists.integer(0) > 0;
+    exists.reset();
+    if (!known) throwInvalidArgument("hx::record::editContacts()", "the session has no contact " + std::to_string(number));
+    insert.bind(1, std::string(edit == ContactEdit::kDelete ? "delete" : "restore"))
+        .bind(2, static_cast<std::int64_t>(number))
+        .bind(3, made_utc)
+        .run();
+  }
 }
 
 }  // namespace
@@ -221,18 +270,17 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
   if (std::filesystem::exists(file)) {
     throw FileError({file, std::nullopt, std::nullopt}, "exists already; a session is never overwritten: choose a new name");
   }
-  if (sqlite3_open_v2(file.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
-    const std::string message = db_ ? sqlite3_errmsg(db_) : "out of memory";
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw FileError({file, std::nullopt, std::nullopt}, "cannot create the session: " + message);
-  }
+  // The file is set up under a temporary name and appears under its own only when its
+  // configuration is in: a crash during set-up never leaves a file of that name without a whole configuration.
+  const std::filesystem::path part = file.string() + ".part";
+  std::error_code ignored;
+  for (const char* suffix : {"", "-journal"}) std::filesystem::remove(part.string() + suffix, ignored);
+  db_ = openForWriting(part);
   try {
-    // WAL with full syncs: a commit is on disk when it returns, and a crash cannot tear it.
-    execute(db_, file_, "PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;", "setting up the session");
-    execute(db_, file_, kSchema, "creating the session");
-    execute(db_, file_, "BEGIN", "writing the session");
-    Statement meta(db_, file_, "INSERT INTO meta(key, value) VALUES (?1, ?2)");
+    execute(db_, part, "PRAGMA synchronous = FULL;", "setting up the session");
+    execute(db_, part, "BEGIN", "creating the session");
+    execute(db_, part, kSchema, "creating the session");
+    Statement meta(db_, part, "INSERT INTO meta(key, value) VALUES (?1, ?2)");
     const std::pair<const char*, std::string> values[] = {{"format", kFormat},
                                                           {"tool_version", config.tool_version},
                                                           {"scenario_name", config.scenario_name},
@@ -244,11 +292,44 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
                                                           {"frames", config.frames},
                                                           {"complete", "0"}};
     for (const auto& [key, value] : values) meta.bind(1, std::string(key)).bind(2, value).run();
-    execute(db_, file_, "COMMIT; BEGIN", "writing the session");
+    execute(db_, part, "COMMIT", "creating the session");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    std::filesystem::remove(part, ignored);
+    throw;
+  }
+  sqlite3_close(db_);
+  db_ = nullptr;
+  // link() and unlink() rather than rename(): a file that appeared meanwhile is never replaced.
+  if (::link(part.c_str(), file.c_str()) != 0) {
+    const int error = errno;
+    std::filesystem::remove(part, ignored);
+    throw FileError({file, std::nullopt, std::nullopt},
+                    error == EEXIST ? "exists already; a session is never overwritten: choose a new name"
+                                    : "cannot create the session: " + std::string(std::strerror(error)));
+  }
+  std::filesystem::remove(part, ignored);
+  syncDirectoryOf(file);
+  db_ = openForWriting(file);
+  try {
+    // WAL with full syncs: a commit is on disk when it returns, and a crash cannot tear it.
+    execute(db_, file_, "PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;", "setting up the session");
+    execute(db_, file_, "BEGIN", "writing the session");
   } catch (...) {
     sqlite3_close(db_);
     db_ = nullptr;
     throw;
+  }
+}
+
+void SessionWriter::editContacts(const std::vector<long long>& numbers, ContactEdit edit) {
+  if (failed_) throw FileError({file_, std::nullopt, std::nullopt}, "the recording stopped after an error: it takes no edits");
+  try {
+    insertEdits(db_, file_, numbers, edit);
+    execute(db_, file_, "COMMIT; BEGIN", "committing the edit");
+  } catch (const FileError&) {
+    fail("committing an edit");
   }
 }
 
@@ -391,8 +472,8 @@ std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& fil
   std::vector<explore::ContactPoint> contacts;
   try {
     Statement select(db, file,
-                     "SELECT t_ns, finger, x, y, z, quality, wrist, theta FROM contact"
-                     " WHERE n NOT IN (SELECT contact FROM edit WHERE kind = 'delete') ORDER BY n");
+                     (std::string("SELECT t_ns, finger, x, y, z, quality, wrist, theta FROM contact WHERE n NOT IN (") +
+                      kDeletedContacts + ") ORDER BY n").c_str());
     while (select.step()) {
       explore::ContactPoint contact;
       contact.time = Timestamp(std::chrono::nanoseconds(select.integer(0)));
@@ -415,21 +496,20 @@ std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& fil
   return contacts;
 }
 
-void deleteContact(const std::filesystem::path& file, long long number) {
+void editContacts(const std::filesystem::path& file, const std::vector<long long>& numbers, ContactEdit edit) {
   sqlite3* db = openExisting(file);
   try {
-    Statement exists(db, file, "SELECT count(*) FROM contact WHERE n = ?1");
-    exists.bind(1, static_cast<std::int64_t>(number));
-    exists.step();
-    if (exists.integer(0) == 0) throwInvalidArgument("hx::record::deleteContact()", "the session has no contact " + std::to_string(number));
-    Statement insert(db, file, "INSERT INTO edit(kind, contact, made_utc) VALUES ('delete', ?1, ?2)");
-    insert.bind(1, static_cast<std::int64_t>(number)).bind(2, utcNow()).run();
+    execute(db, file, "BEGIN", "editing the session");
+    insertEdits(db, file, numbers, edit);
+    execute(db, file, "COMMIT", "editing the session");
   } catch (...) {
     sqlite3_close(db);
     throw;
   }
   sqlite3_close(db);
 }
+
+void deleteContact(const std::filesystem::path& file, long long number) { editContacts(file, {number}, ContactEdit::kDelete); }
 
 SessionPlayback::SessionPlayback(const std::filesystem::path& file) : file_(file), db_(openExisting(file)) {
   try {

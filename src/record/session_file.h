@@ -50,6 +50,9 @@ struct SessionInfo {
   std::int64_t file_bytes = 0;  ///< the database and its journal
 };
 
+/// An edit of the contacts: a deletion, or undoing one. Each is a new row.
+enum class ContactEdit { kDelete, kRestore };
+
 /// FNV-1a 64-bit hash of both images' pixels.
 std::uint64_t pixelsHash(const vision::StereoFrame& frame);
 
@@ -70,6 +73,9 @@ class SessionWriter : public explore::ExplorationRecorder {
   void gloveSample(const glove::GloveSample& sample) override;
   void frame(const vision::StereoFrame& frame) override;
   void contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) override;
+  /// Deletes contacts (1-based numbers) or undoes their deletion, durably at once.
+  /// @throws std::invalid_argument for a number not acquired; FileError as above.
+  void editContacts(const std::vector<long long>& numbers, ContactEdit edit);
   /// Marks the session complete. Without it (a crash) the file opens as incomplete.
   void finish();
   const std::filesystem::path& file() const { return file_; }
@@ -88,7 +94,9 @@ class SessionWriter : public explore::ExplorationRecorder {
 SessionInfo readSessionInfo(const std::filesystem::path& file);
 /// The acquired contacts, in order, without the deleted ones.
 std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& file);
-/// Deletes contact `number` (1-based) by adding an edit row; the contact row stays.
+/// Deletes contacts (1-based numbers) or undoes their deletion by adding edit rows; the
+/// contact rows stay. @throws std::invalid_argument for a number the session has not.
+void editContacts(const std::filesystem::path& file, const std::vector<long long>& numbers, ContactEdit edit);
 void deleteContact(const std::filesystem::path& file, long long number);
 
 /// Plays a session file back: its calibration poses, then glove samples and frames in the

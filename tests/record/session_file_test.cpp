@@ -187,6 +187,32 @@ TEST(SessionFile, ADeletionIsANewRecordAndTheContactStaysInTheFile) {
   EXPECT_TRUE(samePoints(after[1], before[2]));
   EXPECT_EQ(readSessionInfo(folder / "s.hxs").deleted, 1);
   EXPECT_THROW(deleteContact(folder / "s.hxs", 100000), std::invalid_argument);
+  // Undo is one more record: the contact is back, in its place.
+  editContacts(folder / "s.hxs", {2}, ContactEdit::kRestore);
+  const std::vector<explore::ContactPoint> restored = readContacts(folder / "s.hxs");
+  ASSERT_EQ(restored.size(), before.size());
+  EXPECT_TRUE(samePoints(restored[1], before[1]));
+  EXPECT_EQ(readSessionInfo(folder / "s.hxs").deleted, 0);
+}
+
+TEST(SessionFile, EditsWhileRecordingAreDurableAtOnce) {
+  const testing::TemporaryDirectory folder;
+  SessionConfig config;
+  const sim::Scenario scenario = shortGrid(config, 1.0);
+  SessionWriter writer(folder / "s.hxs", config);
+  EXPECT_FALSE(std::filesystem::exists(folder / "s.hxs.part")) << "the set-up name is gone once the session exists";
+  explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+  while (exploration.session().contacts().size() < 5 && exploration.step()) {
+  }
+  ASSERT_GE(exploration.session().contacts().size(), 5u);
+  writer.editContacts({1, 3}, ContactEdit::kDelete);
+  writer.editContacts({3}, ContactEdit::kRestore);
+  EXPECT_THROW(writer.editContacts({100000}, ContactEdit::kDelete), std::invalid_argument);
+  // Another reader sees the edits while the writer still records (the file is not finished).
+  const SessionInfo info = readSessionInfo(folder / "s.hxs");
+  EXPECT_FALSE(info.complete);
+  EXPECT_EQ(info.deleted, 1);
+  EXPECT_EQ(readContacts(folder / "s.hxs").size(), exploration.session().contacts().size() - 1);
 }
 
 }  // namespace
