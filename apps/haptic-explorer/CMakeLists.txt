@@ -3,12 +3,12 @@
 # window the user sees.
 
 hx_module(gui
-  SOURCES main_window.cpp window_capture.cpp soqt_setup.cpp camera_view.cpp
+  SOURCES main_window.cpp exploration_runner.cpp camera_view.cpp status_panel.cpp analysis_panel.cpp
+          histogram_widget.cpp cloud_colours.cpp window_capture.cpp soqt_setup.cpp
           "${PROJECT_SOURCE_DIR}/resources/haptic-explorer.qrc"
-  PUBLIC_LINKS hx::core hx::inventor hx::explore Qt5::Widgets Qt5::OpenGL SoQt::SoQt)
+  PUBLIC_LINKS hx::core hx::inventor hx::explore hx::record Qt5::Widgets Qt5::OpenGL SoQt::SoQt)
 target_include_directories(hx_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-set_target_properties(hx_gui PROPERTIES AUTOMOC ON AUTOUIC ON AUTORCC ON
-                                        AUTOUIC_SEARCH_PATHS "${PROJECT_SOURCE_DIR}/ui")
+set_target_properties(hx_gui PROPERTIES AUTOMOC ON AUTORCC ON)
 
 hx_program(haptic-explorer
   SOURCES main.cpp

@@ -3,6 +3,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "vision/markers.h"
+
 #include <QHBoxLayout>
 #include <QSettings>
 #include <QVBoxLayout>
@@ -22,16 +24,22 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
   }
   auto* toggles = new QHBoxLayout;
   masks_ = new QCheckBox(tr("Masks"));
+  detected_ = new QCheckBox(tr("Detected markers"));
   markers_ = new QCheckBox(tr("Model markers"));
   QSettings settings;
   masks_->setChecked(settings.value("cameras/masks", true).toBool());
+  detected_->setChecked(settings.value("cameras/detected", true).toBool());
   markers_->setChecked(settings.value("cameras/markers", true).toBool());
   connect(masks_, &QCheckBox::toggled, this, [](bool on) { QSettings().setValue("cameras/masks", on); });
+  connect(detected_, &QCheckBox::toggled, this, [](bool on) { QSettings().setValue("cameras/detected", on); });
   connect(markers_, &QCheckBox::toggled, this, [](bool on) { QSettings().setValue("cameras/markers", on); });
   toggles->addWidget(masks_);
+  toggles->addWidget(detected_);
   toggles->addWidget(markers_);
   layout->addLayout(toggles);
-  state_ = new QLabel;
+  state_ = new QLabel(tr("tracker: no frame yet"));
+  state_->setObjectName("tracker_state");
+  state_->setTextFormat(Qt::RichText);
   layout->addWidget(state_);
   layout->addStretch();
 }
@@ -39,14 +47,21 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
 QImage CameraView::picture(const cv::Mat& bgr, const vision::BandSpec& band, const vision::Camera& camera,
                            const std::optional<Transform3>& T_camera_band) const {
   cv::Mat shown = bgr.clone();
-  if (masks_->isChecked() && segmenter_) {
-    cv::Mat labels;
-    segmenter_->segment(bgr, labels);
+  cv::Mat labels;
+  if ((masks_->isChecked() || detected_->isChecked()) && segmenter_) segmenter_->segment(bgr, labels);
+  if (masks_->isChecked() && !labels.empty()) {
     // Paint each class in a pure colour over a dimmed image, as a person reads masks.
     shown *= 0.5;
     shown.setTo(cv::Scalar(0, 230, 255), labels == vision::kYellowBit);
     shown.setTo(cv::Scalar(0, 0, 255), labels == vision::kRedBit);
     shown.setTo(cv::Scalar(0, 255, 0), labels == vision::kGreenBit);
+  }
+  if (detected_->isChecked() && !labels.empty()) {
+    // The blobs the tracker's detector finds in this image: boxes, in the marker's colour.
+    for (const vision::MarkerBlob& blob : vision::findMarkerBlobs(labels)) {
+      cv::rectangle(shown, blob.box + cv::Size(2, 2) - cv::Point(1, 1),
+                    blob.colour == vision::MarkerColour::kGreen ? cv::Scalar(0, 200, 0) : cv::Scalar(0, 0, 230), 1);
+    }
   }
   if (markers_->isChecked() && T_camera_band) {
     for (const vision::BandMarker& marker : band.markers()) {
@@ -65,7 +80,8 @@ QImage CameraView::picture(const cv::Mat& bgr, const vision::BandSpec& band, con
 }
 
 void CameraView::show(const vision::StereoFrame& frame, const vision::BandSpec& band, const vision::StereoRig& rig,
-                      const std::optional<Transform3>& T_left_band, const QString& state) {
+                      const vision::TrackResult& track) {
+  const std::optional<Transform3>& T_left_band = track.T_left_band;
   if (!segmenter_) segmenter_.emplace(band.colours);
   if (frame.left.empty()) return;
   const std::optional<Transform3> T_right_band =
@@ -75,7 +91,16 @@ void CameraView::show(const vision::StereoFrame& frame, const vision::BandSpec& 
                                           .scaled(size, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
   right_->setPixmap(QPixmap::fromImage(picture(frame.right, band, rig.right, T_right_band)
                                            .scaled(size, Qt::KeepAspectRatio, Qt::SmoothTransformation)));
-  state_->setText(state);
+  // Initialized and tracking read green, lost red, as a person scans a status light.
+  const char* colour = track.status == vision::TrackingStatus::kLost ? "#d03020" : "#20a040";
+  QString text = tr("tracker: <b style='color:%1'>%2</b>, quality %3, %4 markers")
+                     .arg(colour, vision::statusName(track.status))
+                     .arg(track.quality, 0, 'f', 2)
+                     .arg(track.markers_used);
+  if (track.status == vision::TrackingStatus::kLost && !track.why_lost.empty()) {
+    text += " (" + QString::fromStdString(track.why_lost).toHtmlEscaped() + ")";
+  }
+  state_->setText(text);
 }
 
 }  // namespace hx::gui

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// @file The camera views beside the 3D view: the left and the right image, with the
-/// segmentation masks (yellow, red, green) and the tracker's projected markers overlaid.
+/// segmentation masks (yellow, red, green), the detected marker blobs and the markers
+/// projected from the tracker's pose overlaid, and the tracker's state.
 #pragma once
 
 #include <QCheckBox>
@@ -10,6 +11,7 @@
 
 #include "core/transform.h"
 #include "vision/band_spec.h"
+#include "vision/band_tracker.h"
 #include "vision/segmentation.h"
 #include "vision/stereo_frame.h"
 #include "vision/stereo_rig.h"
@@ -21,9 +23,10 @@ class CameraView : public QWidget {
 
  public:
   explicit CameraView(QWidget* parent = nullptr);
-  /// Shows one stereo pair; with a pose, the band's markers projected from it.
+  /// Shows one stereo pair and the tracker's result for it: its state, and with a pose the
+  /// band's markers projected from it.
   void show(const vision::StereoFrame& frame, const vision::BandSpec& band, const vision::StereoRig& rig,
-            const std::optional<Transform3>& T_left_band, const QString& state);
+            const vision::TrackResult& track);
 
  private:
   QImage picture(const cv::Mat& bgr, const vision::BandSpec& band, const vision::Camera& camera,
@@ -33,6 +36,7 @@ class CameraView : public QWidget {
   QLabel* right_ = nullptr;
   QLabel* state_ = nullptr;
   QCheckBox* masks_ = nullptr;
+  QCheckBox* detected_ = nullptr;
   QCheckBox* markers_ = nullptr;
   std::optional<vision::Segmenter> segmenter_;
 };

@@ -51,7 +51,9 @@ int main(int argc, char** argv) {
   window.show();
   const QString scenario = parser.isSet(scenario_option) ? parser.value(scenario_option)
                                                          : QSettings().value("session/scenario", "circle").toString();
-  window.startSimulation(scenario);
+  // A session a crash left behind comes first; a screenshot run asks no questions.
+  const bool recovered = screenshot.isEmpty() && !parser.isSet(scenario_option) && window.offerRecovery();
+  if (!recovered) window.startSimulation(scenario);
 
   int exit_code = 0;
   if (quit_after_s >= 0.0) {

@@ -2,199 +2,804 @@
 #include "main_window.h"
 
 #include <Inventor/Qt/viewers/SoQtExaminerViewer.h>
-#include <Inventor/nodes/SoCamera.h>
-#include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoBaseColor.h>
+#include <Inventor/nodes/SoCamera.h>
 #include <Inventor/nodes/SoCoordinate3.h>
 #include <Inventor/nodes/SoDrawStyle.h>
-#include <Inventor/nodes/SoLineSet.h>
 #include <Inventor/nodes/SoLightModel.h>
-#include <Inventor/nodes/SoPointSet.h>
+#include <Inventor/nodes/SoLineSet.h>
+#include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoTransform.h>
 
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
 #include <QMessageBox>
+#include <QMouseEvent>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRubberBand>
 #include <QSettings>
-#include <QApplication>
+#include <QStandardPaths>
+#include <QStatusBar>
 #include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QVBoxLayout>
 
+#include "analysis_panel.h"
+#include "camera_view.h"
 #include "core/data_paths.h"
-#include "explore/simulated_exploration.h"
-#include "sim/scenario.h"
 #include "core/units.h"
 #include "core/version.h"
+#include "exploration_runner.h"
+#include "explore/simulated_exploration.h"
 #include "inventor/band_graph.h"
 #include "inventor/hand_graph.h"
 #include "inventor/world_scene.h"
+#include "io/point_cloud_io.h"
+#include "record/session_file.h"
 #include "soqt_setup.h"
-#include "camera_view.h"
-#include "ui_main_window.h"
+#include "status_panel.h"
 #include "window_capture.h"
 
 namespace hx::gui {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_unique<Ui::MainWindow>()) {
+namespace {
+
+constexpr int kMaxRecentFiles = 8;
+constexpr qint64 kAnalysisInterval_ms = 250;  // a plane refit over 100k points takes a few ms
+
+SbVec3f toSb(const Vector3& p) { return SbVec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())); }
+
+}  // namespace
+
+/// Deleting points, or clearing the cloud, as one undoable step.
+class EditCloudCommand : public QUndoCommand {
+ public:
+  EditCloudCommand(MainWindow* window, std::vector<std::size_t> indices, const QString& text)
+      : QUndoCommand(text), window_(window), indices_(std::move(indices)) {}
+  void redo() override { window_->applyEdit(indices_, false); }
+  void undo() override { window_->applyEdit(indices_, true); }
+
+ private:
+  MainWindow* window_;
+  std::vector<std::size_t> indices_;
+};
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   ensureSoQtInitialized();
-  ui_->setupUi(this);
   setWindowIcon(QIcon(":/icons/haptic-explorer.png"));
   setWindowTitle(QString("%1 %2").arg(kProjectName, kVersion));
+  resize(1400, 860);
 
   scene_root_ = inventor::makeNode<SoSeparator>();
   scene_root_->setName("scene_root");
   scene_root_->addChild(inventor::makeWorldScene().get());
   addHand();
+  scene_root_->addChild(cloud_graph_.root());
 
-  viewer_ = new SoQtExaminerViewer(ui_->viewerHost);
+  auto* host = new QWidget(this);
+  host->setObjectName("viewerHost");
+  setCentralWidget(host);
+  viewer_ = new SoQtExaminerViewer(host);
   viewer_->setSceneGraph(scene_root_.get());
   viewer_->setBackgroundColor(SbColor(0.16f, 0.19f, 0.23f));
   viewer_->setHeadlight(TRUE);
-  ui_->viewerLayout->addWidget(viewer_->getWidget());
   viewer_->setCameraType(SoPerspectiveCamera::getClassTypeId());
+  auto* layout = new QVBoxLayout(host);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(viewer_->getWidget());
   lookAtTheTable();
+  viewer_->getGLWidget()->installEventFilter(this);
+  rubber_band_ = new QRubberBand(QRubberBand::Rectangle, viewer_->getGLWidget());
 
-  connect(ui_->actionQuit, &QAction::triggered, this, &QWidget::close);
-  connect(ui_->actionAbout, &QAction::triggered, this, &MainWindow::showAbout);
-  connect(ui_->actionSaveScreenshot, &QAction::triggered, this, &MainWindow::saveScreenshot);
-  connect(ui_->actionViewAll, &QAction::triggered, this, [this] { viewer_->viewAll(); });
-  connect(ui_->actionViewTable, &QAction::triggered, this, &MainWindow::lookAtTheTable);
+  runner_ = new ExplorationRunner(this);
+  connect(runner_, &ExplorationRunner::advanced, this, &MainWindow::onAdvanced);
+  connect(runner_, &ExplorationRunner::finished, this, &MainWindow::onFinished);
+  connect(runner_, &ExplorationRunner::failed, this, [this](const QString& message) {
+    updateControls();
+    QMessageBox::critical(this, tr("Recording stopped"),
+                          tr("%1\n\nNo more contacts are acquired. Every contact acquired so far is safe in the "
+                             "session file; free disk space, then start a new session.").arg(message));
+  });
+  undo_stack_ = new QUndoStack(this);
 
-  auto* cameras = new QDockWidget(tr("Cameras"), this);
-  cameras->setObjectName("cameras");  // for saveState()
-  camera_view_ = new CameraView(cameras);
-  cameras->setWidget(camera_view_);
-  addDockWidget(Qt::RightDockWidgetArea, cameras);
-  ui_->menuView->addAction(cameras->toggleViewAction());
-
+  buildDocks();
+  buildActions();
+  progress_ = new QProgressBar;
+  progress_->setObjectName("session_progress");
+  progress_->setMaximumWidth(220);
+  progress_->setRange(0, 1000);
+  progress_->setFormat("%p %");
+  statusBar()->addPermanentWidget(progress_);
   statusBar()->showMessage(tr("Ready"));
   restoreSettings();
-}
-
-void MainWindow::startSimulation(const QString& scenario_name) {
-  try {
-    sim::Scenario scenario = sim::readScenario(sim::scenarioPath(scenario_name.toStdString()));
-    statusBar()->showMessage(tr("Calibrating the glove: the simulated operator holds the poses ..."));
-    QApplication::processEvents();
-    exploration_ = std::make_unique<explore::SimulatedExploration>(std::move(scenario), explore::Method::kBest);
-  } catch (const std::exception& e) {
-    QMessageBox::warning(this, tr("Scenario not started"),
-                         tr("%1\n\nChoose one of circle, triangle, grid, box, or a scenario file.")
-                             .arg(QString::fromStdString(e.what())));
-    return;
-  }
-  if (hand_model_) session_poser_ = std::make_unique<inventor::HandPoser>(hand_graph_.get(), *hand_model_);
-  showScenario();
-  QSettings().setValue("session/scenario", scenario_name);
-  if (simulation_timer_ == nullptr) {
-    simulation_timer_ = new QTimer(this);
-    connect(simulation_timer_, &QTimer::timeout, this, &MainWindow::stepSimulation);
-  }
-  simulation_timer_->start(33);  // the cameras' 30 Hz: the session runs in real time
-}
-
-void MainWindow::showScenario() {
-  if (scenario_node_ != nullptr) scene_root_->removeChild(scenario_node_);
-  scenario_node_ = new SoSeparator;
-  scenario_node_->setName("scenario");
-  // The object's contour or edges, as printed or built.
-  auto* object = new SoSeparator;
-  auto* unlit = new SoLightModel;
-  unlit->model = SoLightModel::BASE_COLOR;
-  object->addChild(unlit);
-  auto* ink = new SoBaseColor;
-  ink->rgb.setValue(0.1f, 0.1f, 0.12f);
-  object->addChild(ink);
-  auto* style = new SoDrawStyle;
-  style->lineWidth = 2.0f;
-  style->pointSize = 4.0f;
-  object->addChild(style);
-  auto* coordinates = new SoCoordinate3;
-  auto* lines = new SoLineSet;
-  int n = 0, stroke_index = 0;
-  for (const sim::Stroke& stroke : exploration_->scenario().strokes) {
-    for (const Vector3& p : stroke) {
-      coordinates->point.set1Value(n++, static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z() + 0.0005));
-    }
-    lines->numVertices.set1Value(stroke_index++, static_cast<int>(stroke.size()));
-  }
-  object->addChild(coordinates);
-  object->addChild(lines);
-  scenario_node_->addChild(object);
-  // The growing point set: points are appended, never rebuilt.
-  auto* cloud = new SoSeparator;
-  cloud->setName("contact_points");
-  cloud->addChild(unlit);
-  auto* colour = new SoBaseColor;
-  colour->rgb.setValue(0.9f, 0.15f, 0.1f);
-  cloud->addChild(colour);
-  cloud->addChild(style);
-  point_coordinates_ = new SoCoordinate3;
-  point_coordinates_->point.setNum(0);
-  points_ = new SoPointSet;
-  cloud->addChild(point_coordinates_);
-  cloud->addChild(points_);
-  scenario_node_->addChild(cloud);
-  points_shown_ = 0;
-  scene_root_->addChild(scenario_node_);
-}
-
-void MainWindow::stepSimulation() {
-  if (!exploration_) return;
-  if (!exploration_->step()) {
-    simulation_timer_->stop();
-    const auto report = exploration_->report();
-    statusBar()->showMessage(tr("%1 done: %2 points, sigma to the plane %3 mm, error against the truth %4 mm RMS")
-                                 .arg(QString::fromStdString(exploration_->scenario().name))
-                                 .arg(report["points"].get<int>())
-                                 .arg(report.contains("plane") ? report["plane"]["sigma_mm"].get<double>() : 0.0, 0, 'f', 2)
-                                 .arg(report["truth_error_mm"]["rms"].get<double>(), 0, 'f', 2));
-    return;
-  }
-  const explore::ExplorationSession& session = exploration_->session();
-  if (session.lastWristPose() && hand_pose_ != nullptr) {
-    const Transform3& T = *session.lastWristPose();
-    const Quaternion q(T.linear());
-    hand_pose_->translation.setValue(static_cast<float>(T.translation().x()), static_cast<float>(T.translation().y()),
-                                     static_cast<float>(T.translation().z()));
-    hand_pose_->rotation.setValue(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
-                                  static_cast<float>(q.w()));
-    if (session_poser_ && session.lastJointAngles().size() == hand_model_->dof()) {
-      session_poser_->setJointAngles(session.lastJointAngles());
-    }
-  }
-  // The camera images every few frames: enough to watch, cheap for the session.
-  if (camera_view_ != nullptr && camera_view_->isVisible() && exploration_->lastFrame().index % 3 == 0) {
-    const vision::TrackResult& track = exploration_->lastTrack();
-    camera_view_->show(exploration_->lastFrame(), exploration_->band(), exploration_->rig(), track.T_left_band,
-                       tr("band %1, quality %2").arg(vision::statusName(track.status)).arg(track.quality, 0, 'f', 2));
-  }
-  const auto& contacts = session.contacts();
-  if (contacts.size() > points_shown_) {
-    point_coordinates_->point.setNum(static_cast<int>(contacts.size()));
-    SbVec3f* values = point_coordinates_->point.startEditing();
-    for (std::size_t i = points_shown_; i < contacts.size(); ++i) {
-      const Vector3& p = contacts[i].p_world;
-      values[i].setValue(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-    }
-    point_coordinates_->point.finishEditing();
-    points_shown_ = contacts.size();
-  }
-  const auto& counters = session.counters();
-  statusBar()->showMessage(tr("%1: %2 s, %3 points, band %4 (quality %5), rejected: %6 lost band, %7 stale, %8 invalid joint")
-                               .arg(QString::fromStdString(exploration_->scenario().name))
-                               .arg(exploration_->progress() * exploration_->scenario().duration_s, 0, 'f', 1)
-                               .arg(contacts.size())
-                               .arg(vision::statusName(exploration_->lastTrack().status))
-                               .arg(exploration_->lastTrack().quality, 0, 'f', 2)
-                               .arg(counters.rejected_lost_band)
-                               .arg(counters.rejected_stale_pose)
-                               .arg(counters.rejected_invalid_joint));
+  since_analysis_.start();
+  updateControls();
 }
 
 MainWindow::~MainWindow() {
-  // The viewer holds a reference to the scene; delete it before scene_root_ lets go.
+  // The runner finishes its recording; the viewer holds a reference to the scene: delete
+  // both before scene_root_ lets go.
+  delete runner_;
+  runner_ = nullptr;
   delete viewer_;
+}
+
+std::filesystem::path MainWindow::sessionsFolder() {
+  return std::filesystem::path(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation).toStdString()) / "sessions";
+}
+
+const explore::SimulatedExploration* MainWindow::exploration() const { return runner_->exploration(); }
+
+void MainWindow::buildDocks() {
+  const auto dock = [this](const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area) {
+    auto* dock_widget = new QDockWidget(title, this);
+    dock_widget->setObjectName(name);  // for saveState()
+    dock_widget->setWidget(widget);
+    addDockWidget(area, dock_widget);
+    return dock_widget;
+  };
+  camera_view_ = new CameraView;
+  auto* cameras = dock(tr("Cameras"), "cameras", camera_view_, Qt::RightDockWidgetArea);
+  status_panel_ = new StatusPanel;
+  auto* status = dock(tr("Session"), "status", status_panel_, Qt::LeftDockWidgetArea);
+  analysis_panel_ = new AnalysisPanel;
+  auto* analysis = dock(tr("Analysis"), "analysis", analysis_panel_, Qt::LeftDockWidgetArea);
+  tabifyDockWidget(status, analysis);
+  status->raise();
+  docks_ = {cameras, status, analysis};
+}
+
+void MainWindow::buildActions() {
+  const auto action = [this](const QString& text, const QKeySequence& shortcut, auto slot) {
+    auto* result = new QAction(text, this);
+    if (!shortcut.isEmpty()) result->setShortcut(shortcut);
+    connect(result, &QAction::triggered, this, slot);
+    return result;
+  };
+
+  // File
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(action(tr("&Open Cloud..."), QKeySequence::Open, &MainWindow::chooseCloudFile));
+  file->addAction(action(tr("Open &Session..."), QKeySequence("Ctrl+Shift+O"), &MainWindow::chooseSessionFile));
+  recent_menu_ = file->addMenu(tr("Open &Recent"));
+  rebuildRecentMenu();
+  file->addSeparator();
+  auto* export_action = action(tr("&Export Cloud..."), QKeySequence("Ctrl+E"), &MainWindow::chooseExportFile);
+  export_action->setObjectName("export_cloud");
+  file->addAction(export_action);
+  file->addAction(action(tr("Save 3D &View Image..."), QKeySequence("Ctrl+Shift+E"), &MainWindow::saveViewImage));
+  file->addAction(action(tr("Save Window &Screenshot..."), QKeySequence("Ctrl+Shift+S"), &MainWindow::saveScreenshot));
+  file->addSeparator();
+  file->addAction(action(tr("&Quit"), QKeySequence::Quit, &QWidget::close));
+
+  // Edit
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = undo_stack_->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = undo_stack_->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  inspect_action_ = new QAction(tr("&Inspect (pick, select)"), this);
+  inspect_action_->setCheckable(true);
+  inspect_action_->setShortcut(QKeySequence("I"));
+  inspect_action_->setToolTip(tr("Click a point to see its finger, time and quality; drag a rectangle to select "
+                                 "(Shift adds). The view turns with the mouse again when this is off."));
+  edit->addAction(inspect_action_);
+  edit->addAction(action(tr("&Delete Selected Points"), QKeySequence::Delete, &MainWindow::deleteSelection));
+  edit->addAction(action(tr("Select &None"), QKeySequence("Esc"), [this] {
+    selection_.clear();
+    refreshCloud(false);
+  }));
+  edit->addAction(action(tr("&Clear the Cloud"), QKeySequence("Ctrl+Shift+Del"), &MainWindow::clearCloud));
+
+  // Session
+  QMenu* session = menuBar()->addMenu(tr("&Session"));
+  QMenu* scenarios = session->addMenu(tr("Simulated &Scenario"));
+  for (const char* name : {"circle", "triangle", "grid", "box"}) {
+    scenarios->addAction(QString(name), this, [this, name] { startSimulation(name); });
+  }
+  scenarios->addSeparator();
+  scenarios->addAction(tr("Scenario &File..."), this, &MainWindow::chooseScenarioFile);
+  start_action_ = action(tr("&Start"), QKeySequence("F5"), [this] {
+    if (runner_->state() == ExplorationRunner::State::kPaused) {
+      runner_->resume();
+    } else {
+      startSimulation(last_scenario_);
+    }
+    updateControls();
+  });
+  pause_action_ = action(tr("&Pause"), QKeySequence("F6"), [this] {
+    runner_->pause();
+    updateControls();
+  });
+  stop_action_ = action(tr("S&top"), QKeySequence("Shift+F5"), [this] {
+    runner_->stop();
+    updateControls();
+  });
+  session->addAction(start_action_);
+  session->addAction(pause_action_);
+  session->addAction(stop_action_);
+  session->addSeparator();
+  record_action_ = new QAction(tr("&Record Sessions"), this);
+  record_action_->setCheckable(true);
+  record_action_->setChecked(QSettings().value("session/record", true).toBool());
+  record_action_->setToolTip(tr("Record every simulated session crash-safely into %1")
+                                 .arg(QString::fromStdString(sessionsFolder().string())));
+  connect(record_action_, &QAction::toggled, this, [](bool on) { QSettings().setValue("session/record", on); });
+  session->addAction(record_action_);
+  session->addAction(tr("Show the Sessions &Folder"), this, [this] {
+    QMessageBox::information(this, tr("Sessions"), tr("Recorded sessions are in\n%1\n\nOpen one with File > Open Session.")
+                                                       .arg(QString::fromStdString(sessionsFolder().string())));
+  });
+
+  // View
+  view_menu_ = menuBar()->addMenu(tr("&View"));
+  view_menu_->addAction(action(tr("View the &Table"), QKeySequence("Ctrl+T"), &MainWindow::lookAtTheTable));
+  view_menu_->addAction(action(tr("View &All"), QKeySequence("Home"), [this] { viewer_->viewAll(); }));
+  view_menu_->addSeparator();
+  for (QDockWidget* dock : docks_) view_menu_->addAction(dock->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(action(tr("&About Haptic Explorer"), QKeySequence("F1"), &MainWindow::showAbout));
+
+  // The tool bar: the session controls a person reaches for during a session.
+  QToolBar* tools = addToolBar(tr("Session"));
+  tools->setObjectName("session_tools");
+  tools->addAction(start_action_);
+  tools->addAction(pause_action_);
+  tools->addAction(stop_action_);
+  tools->addSeparator();
+  tools->addWidget(new QLabel(tr(" Method ")));
+  method_box_ = new QComboBox;
+  method_box_->setObjectName("method");
+  method_box_->addItem(tr("best"), "best");
+  method_box_->addItem(tr("paper"), "paper");
+  method_box_->setToolTip(tr("paper: the paper's tracker and fusion; best: ours. Switching restarts the scenario, "
+                             "or replays the session with the other method."));
+  method_box_->setCurrentIndex(method_box_->findData(QSettings().value("session/method", "best")));
+  connect(method_box_, qOverload<int>(&QComboBox::activated), this, [this] {
+    QSettings().setValue("session/method", method_box_->currentData());
+    restartWithMethod(chosenMethod());
+  });
+  tools->addWidget(method_box_);
+  tools->addWidget(new QLabel(tr(" Speed ")));
+  speed_box_ = new QComboBox;
+  speed_box_->setObjectName("speed");
+  speed_box_->addItem(tr("1x"), 1.0);
+  speed_box_->addItem(tr("4x"), 4.0);
+  speed_box_->addItem(tr("as fast as possible"), 0.0);
+  connect(speed_box_, qOverload<int>(&QComboBox::activated), this,
+          [this] { runner_->setSpeed(speed_box_->currentData().toDouble()); });
+  tools->addWidget(speed_box_);
+  tools->addSeparator();
+  tools->addAction(inspect_action_);
+  tools->addWidget(new QLabel(tr(" Colour ")));
+  colouring_box_ = new QComboBox;
+  colouring_box_->setObjectName("colouring");
+  colouring_box_->addItem(tr("by distance to the plane"), static_cast<int>(Colouring::kBySignedDistance));
+  colouring_box_->addItem(tr("by finger"), static_cast<int>(Colouring::kByFinger));
+  connect(colouring_box_, qOverload<int>(&QComboBox::activated), this,
+          [this] { setColouring(static_cast<Colouring>(colouring_box_->currentData().toInt())); });
+  tools->addWidget(colouring_box_);
+}
+
+void MainWindow::updateControls() {
+  const ExplorationRunner::State state = runner_->state();
+  const bool active = state == ExplorationRunner::State::kRunning || state == ExplorationRunner::State::kPaused;
+  start_action_->setEnabled(state != ExplorationRunner::State::kRunning);
+  start_action_->setText(state == ExplorationRunner::State::kPaused ? tr("&Resume") : tr("&Start"));
+  pause_action_->setEnabled(state == ExplorationRunner::State::kRunning);
+  stop_action_->setEnabled(active);
+}
+
+explore::Method MainWindow::chosenMethod() const {
+  return explore::methodFromName(method_box_->currentData().toString().toStdString());
+}
+
+void MainWindow::startSimulation(const QString& scenario_name) {
+  std::filesystem::path session_file;
+  if (record_action_->isChecked()) {
+    const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss-zzz");
+    session_file = sessionsFolder() / (QFileInfo(scenario_name).baseName() + "-" + stamp + ".hxsession").toStdString();
+  }
+  statusBar()->showMessage(tr("Calibrating the glove: the simulated operator holds the poses ..."));
+  QApplication::processEvents();
+  try {
+    runner_->startScenario(scenario_name.toStdString(), chosenMethod(), session_file);
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Scenario not started"), 5000);
+    QMessageBox::warning(this, tr("Scenario not started"),
+                         tr("%1\n\nChoose one of circle, triangle, grid, box, or a scenario file (docs/scenarios.md).")
+                             .arg(QString::fromStdString(e.what())));
+    updateControls();
+    return;
+  }
+  last_scenario_ = scenario_name;
+  QSettings().setValue("session/scenario", scenario_name);
+  runner_->setSpeed(speed_box_->currentData().toDouble());
+  cloud_.clear();
+  cloud_origin_ = CloudOrigin::kSession;
+  cloud_name_ = tr("%1 (simulated, %2 method)").arg(QString::fromStdString(runner_->exploration()->scenario().name),
+                                                    explore::methodName(chosenMethod()));
+  truth_ = runner_->exploration()->truthGeometry();
+  selection_.clear();
+  undo_stack_->clear();
+  showObject(runner_->exploration());
+  if (hand_model_) hand_poser_ = std::make_unique<inventor::HandPoser>(hand_graph_.get(), *hand_model_);
+  refreshCloud(true);
+  statusBar()->showMessage(tr("Exploring %1").arg(cloud_name_));
+  updateControls();
+}
+
+void MainWindow::openSession(const QString& file, std::optional<explore::Method> method) {
+  try {
+    runner_->startReplay(file.toStdString(), method);
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Session not opened"),
+                         tr("%1\n\nThe session shown is unchanged. Open a .hxsession file recorded by Haptic Explorer "
+                            "(hx explore --session, or this window).").arg(QString::fromStdString(e.what())));
+    return;
+  }
+  addRecentFile(file);
+  runner_->setSpeed(speed_box_->currentData().toDouble());
+  // The method box shows what the replay runs: the recorded method unless one was chosen.
+  const QString method_name = method ? explore::methodName(*method) : QString::fromStdString(runner_->playbackConfig().method);
+  method_box_->setCurrentIndex(std::max(0, method_box_->findData(method_name)));
+  cloud_.clear();
+  cloud_origin_ = CloudOrigin::kSession;
+  cloud_name_ = tr("replay of %1").arg(QFileInfo(file).fileName());
+  truth_ = runner_->exploration()->truthGeometry();
+  selection_.clear();
+  undo_stack_->clear();
+  showObject(runner_->exploration());
+  if (hand_model_) hand_poser_ = std::make_unique<inventor::HandPoser>(hand_graph_.get(), *hand_model_);
+  refreshCloud(true);
+  statusBar()->showMessage(tr("Replaying %1").arg(file));
+  updateControls();
+}
+
+void MainWindow::openCloud(const QString& file) {
+  explore::ContactCloud opened;
+  try {
+    opened = explore::ContactCloud::fromPointCloud(io::readPointCloud(file.toStdString()));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Cloud not opened"),
+                         tr("%1\n\nThe cloud shown is unchanged. Haptic Explorer opens PLY, PCD, XYZ and CSV point "
+                            "clouds in millimetres.").arg(QString::fromStdString(e.what())));
+    return;
+  }
+  runner_->stop();
+  addRecentFile(file);
+  cloud_ = std::move(opened);
+  cloud_origin_ = CloudOrigin::kFile;
+  cloud_name_ = QFileInfo(file).fileName();
+  truth_.clear();
+  selection_.clear();
+  undo_stack_->clear();
+  showObject(nullptr);
+  refreshCloud(true);
+  viewer_->viewAll();
+  statusBar()->showMessage(tr("Opened %1: %2 points").arg(file).arg(cloud_.size()), 5000);
+  updateControls();
+}
+
+bool MainWindow::exportCloud(const QString& file) {
+  try {
+    const PointCloud cloud = cloud_.exportCloud(truth_);
+    io::writePointCloud(cloud, file.toStdString());
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Cloud not exported"),
+                         tr("%1\n\nAny file that was there is unchanged. Choose a .ply, .pcd, .xyz or .csv name in a "
+                            "writable folder.").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported %1 points to %2").arg(cloud_.keptCount()).arg(file), 5000);
+  return true;
+}
+
+void MainWindow::restartWithMethod(explore::Method method) {
+  if (cloud_origin_ != CloudOrigin::kSession || runner_->exploration() == nullptr) return;
+  if (runner_->replaying()) {
+    openSession(QString::fromStdString(runner_->sessionFile().string()), method);
+  } else {
+    startSimulation(last_scenario_);
+  }
+}
+
+void MainWindow::showObject(const explore::SimulatedExploration* exploration) {
+  if (object_node_ != nullptr) scene_root_->removeChild(object_node_);
+  object_node_ = nullptr;
+  if (exploration == nullptr) return;
+  // The object's contour or edges, as printed or built.
+  object_node_ = new SoSeparator;
+  object_node_->setName("scenario_object");
+  auto* unlit = new SoLightModel;
+  unlit->model = SoLightModel::BASE_COLOR;
+  object_node_->addChild(unlit);
+  auto* ink = new SoBaseColor;
+  ink->rgb.setValue(0.1f, 0.1f, 0.12f);
+  object_node_->addChild(ink);
+  auto* style = new SoDrawStyle;
+  style->lineWidth = 2.0f;
+  object_node_->addChild(style);
+  auto* coordinates = new SoCoordinate3;
+  auto* lines = new SoLineSet;
+  int n = 0, stroke_index = 0;
+  for (const sim::Stroke& stroke : exploration->scenario().strokes) {
+    for (const Vector3& p : stroke) coordinates->point.set1Value(n++, toSb(p + Vector3(0, 0, 0.0005)));
+    lines->numVertices.set1Value(stroke_index++, static_cast<int>(stroke.size()));
+  }
+  object_node_->addChild(coordinates);
+  object_node_->addChild(lines);
+  scene_root_->addChild(object_node_);
+}
+
+void MainWindow::onAdvanced() {
+  const explore::SimulatedExploration* exploration = runner_->exploration();
+  if (exploration == nullptr) return;
+  const explore::ExplorationSession& session = exploration->session();
+  if (session.lastWristPose() && hand_pose_ != nullptr) {
+    const Transform3& T_world_wrist = *session.lastWristPose();
+    const Quaternion q(T_world_wrist.linear());
+    hand_pose_->translation.setValue(toSb(T_world_wrist.translation()));
+    hand_pose_->rotation.setValue(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
+                                  static_cast<float>(q.w()));
+    if (hand_poser_ && session.lastJointAngles().size() == hand_model_->dof()) {
+      hand_poser_->setJointAngles(session.lastJointAngles());
+    }
+  }
+  if (camera_view_->isVisible() && !exploration->lastFrame().left.empty()) {
+    camera_view_->show(exploration->lastFrame(), exploration->band(), exploration->rig(), exploration->lastTrack());
+  }
+  if (cloud_origin_ == CloudOrigin::kSession && session.contacts().size() > cloud_.size()) {
+    cloud_.appendContacts(session.contacts(), cloud_.size());
+  }
+  refreshCloud(false);
+  const double duration_s = runner_->duration_s();
+  progress_->setValue(duration_s > 0.0 ? static_cast<int>(std::min(1.0, exploration->elapsed_s() / duration_s) * 1000) : 0);
+  status_panel_->show(*runner_, cloud_, cloud_name_);
+}
+
+void MainWindow::onFinished() {
+  updateControls();
+  refreshCloud(false);
+  refreshAnalysis();
+  if (runner_->exploration() == nullptr) return;
+  status_panel_->show(*runner_, cloud_, cloud_name_);
+  QString message = tr("%1: %2 points").arg(cloud_name_).arg(cloud_.keptCount());
+  if (plane_.valid) message += tr(", sigma to the plane %1 mm").arg(mToMm(plane_.sigma_m), 0, 'f', 2);
+  if (!truth_.empty() && cloud_.keptCount() > 0) {
+    message += tr(", error against the truth %1 mm RMS")
+                   .arg(mToMm(explore::truthError(cloud_.keptPositions(), truth_).rms_m), 0, 'f', 2);
+  }
+  statusBar()->showMessage(message);
+}
+
+std::vector<inventor::Rgb> MainWindow::coloursOf(const std::vector<std::size_t>& indices) const {
+  // The plane's signed distances are per kept point, in kept order: map cloud index -> rank.
+  std::vector<inventor::Rgb> colours;
+  colours.reserve(indices.size());
+  std::vector<std::size_t> selected = selection_;
+  std::sort(selected.begin(), selected.end());
+  std::size_t rank = 0;
+  const bool by_distance = colouring_ == Colouring::kBySignedDistance && plane_.valid;
+  std::vector<std::size_t> kept_rank;
+  if (by_distance) {
+    kept_rank.assign(cloud_.size(), 0);
+    for (std::size_t i = 0; i < cloud_.size(); ++i) {
+      if (!cloud_.isDeleted(i)) kept_rank[i] = rank++;
+    }
+  }
+  for (std::size_t index : indices) {
+    if (std::binary_search(selected.begin(), selected.end(), index)) {
+      colours.push_back(kSelectedColour);
+    } else if (by_distance && kept_rank[index] < plane_.signed_distances_m.size()) {
+      colours.push_back(signedDistanceColour(plane_.signed_distances_m[kept_rank[index]], plane_.sigma_m));
+    } else if (colouring_ == Colouring::kBySignedDistance) {
+      colours.push_back(signedDistanceColour(0.0, 0.0));  // no plane yet
+    } else {
+      colours.push_back(fingerColour(cloud_.point(index).finger));
+    }
+  }
+  return colours;
+}
+
+void MainWindow::refreshCloud(bool rebuild) {
+  const bool analyse = rebuild || since_analysis_.elapsed() >= kAnalysisInterval_ms ||
+                       runner_->state() != ExplorationRunner::State::kRunning;
+  if (analyse) refreshAnalysis();
+  // Only new points are written while a session grows; edits rebuild.
+  const bool prefix = shown_.size() <= cloud_.keptCount();
+  if (rebuild || !prefix) {
+    shown_ = cloud_.keptIndices();
+    std::vector<Vector3> positions;
+    positions.reserve(shown_.size());
+    for (std::size_t i : shown_) positions.push_back(cloud_.point(i).p_world);
+    cloud_graph_.reset(positions, coloursOf(shown_));
+  } else {
+    const std::size_t next = shown_.empty() ? 0 : shown_.back() + 1;
+    std::vector<std::size_t> added;
+    for (std::size_t i = next; i < cloud_.size(); ++i) {
+      if (!cloud_.isDeleted(i)) added.push_back(i);
+    }
+    if (analyse) cloud_graph_.recolour(coloursOf(shown_));
+    std::vector<Vector3> positions;
+    for (std::size_t i : added) positions.push_back(cloud_.point(i).p_world);
+    cloud_graph_.append(positions, coloursOf(added));
+    shown_.insert(shown_.end(), added.begin(), added.end());
+  }
+}
+
+void MainWindow::refreshAnalysis() {
+  since_analysis_.restart();
+  const std::vector<Vector3> kept = cloud_.keptPositions();
+  plane_ = explore::fitPlane(kept);
+  if (plane_.valid) {
+    cloud_graph_.showPlane(inventor::planeOver(kept, plane_.centroid, plane_.normal, 0.01,
+                                               tr("sigma %1 mm").arg(mToMm(plane_.sigma_m), 0, 'f', 2).toStdString()));
+  } else {
+    cloud_graph_.showPlane(std::nullopt);
+  }
+  std::optional<explore::TruthError> truth;
+  if (!truth_.empty() && !kept.empty()) truth = explore::truthError(kept, truth_);
+  analysis_panel_->show(plane_, kept.size(), truth);
+}
+
+void MainWindow::setColouring(Colouring colouring) {
+  colouring_ = colouring;
+  colouring_box_->setCurrentIndex(colouring_box_->findData(static_cast<int>(colouring)));
+  QSettings().setValue("view/colouring", static_cast<int>(colouring));
+  refreshCloud(true);
+}
+
+SbViewVolume MainWindow::viewVolume() const {
+  const SbVec2s size = viewer_->getViewportRegion().getWindowSize();
+  const float aspect = size[1] > 0 ? static_cast<float>(size[0]) / static_cast<float>(size[1]) : 1.0f;
+  return viewer_->getCamera()->getViewVolume(aspect);
+}
+
+void MainWindow::selectRegion(const SbBox2f& region, bool add) {
+  std::vector<Vector3> positions;
+  positions.reserve(shown_.size());
+  for (std::size_t i : shown_) positions.push_back(cloud_.point(i).p_world);
+  if (!add) selection_.clear();
+  for (std::size_t rank : inventor::pointsInRegion(viewVolume(), positions, region)) selection_.push_back(shown_[rank]);
+  std::sort(selection_.begin(), selection_.end());
+  selection_.erase(std::unique(selection_.begin(), selection_.end()), selection_.end());
+  refreshCloud(true);
+  statusBar()->showMessage(tr("%1 points selected: Delete removes them, Ctrl+Z brings them back").arg(selection_.size()), 5000);
+}
+
+void MainWindow::selectNear(const SbVec2f& position) {
+  std::vector<Vector3> positions;
+  positions.reserve(shown_.size());
+  for (std::size_t i : shown_) positions.push_back(cloud_.point(i).p_world);
+  const SbVec2s size = viewer_->getViewportRegion().getWindowSize();
+  const float aspect = size[1] > 0 ? static_cast<float>(size[0]) / static_cast<float>(size[1]) : 1.0f;
+  const std::optional<std::size_t> rank =
+      inventor::pointNear(viewVolume(), positions, position, 8.0f / std::max<short>(size[1], 1), aspect);
+  selection_.clear();
+  if (rank) selection_.push_back(shown_[*rank]);
+  showPicked(rank ? std::optional<std::size_t>(shown_[*rank]) : std::nullopt);
+  refreshCloud(true);
+}
+
+void MainWindow::showPicked(std::optional<std::size_t> index) {
+  analysis_panel_->showPicked(index ? std::optional<explore::CloudPoint>(cloud_.point(*index)) : std::nullopt,
+                              index.value_or(0));
+}
+
+void MainWindow::deleteSelection() {
+  if (selection_.empty()) {
+    statusBar()->showMessage(tr("Nothing selected: turn on Inspect (I), then drag a rectangle over points"), 5000);
+    return;
+  }
+  undo_stack_->push(new EditCloudCommand(this, selection_, tr("Delete %1 points").arg(selection_.size())));
+  selection_.clear();
+}
+
+void MainWindow::clearCloud() {
+  const std::vector<std::size_t> kept = cloud_.keptIndices();
+  if (kept.empty()) return;
+  undo_stack_->push(new EditCloudCommand(this, kept, tr("Clear %1 points").arg(kept.size())));
+}
+
+void MainWindow::applyEdit(const std::vector<std::size_t>& indices, bool restore) {
+  if (restore) {
+    cloud_.restore(indices);
+  } else {
+    cloud_.remove(indices);
+  }
+  // The recording keeps every edit: contact n is cloud index n - 1.
+  record::SessionWriter* writer = runner_->writer();
+  if (cloud_origin_ == CloudOrigin::kSession && writer != nullptr && !runner_->replaying() &&
+      runner_->state() != ExplorationRunner::State::kFailed) {
+    std::vector<long long> numbers;
+    numbers.reserve(indices.size());
+    for (std::size_t index : indices) numbers.push_back(static_cast<long long>(index) + 1);
+    try {
+      writer->editContacts(numbers, restore ? record::ContactEdit::kRestore : record::ContactEdit::kDelete);
+    } catch (const std::exception& e) {
+      statusBar()->showMessage(tr("The edit is shown but not recorded: %1").arg(QString::fromStdString(e.what())));
+    }
+  }
+  refreshCloud(true);
+  if (runner_->exploration() != nullptr) status_panel_->show(*runner_, cloud_, cloud_name_);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (inspect_action_ == nullptr || watched != viewer_->getGLWidget() || !inspect_action_->isChecked()) {
+    return QMainWindow::eventFilter(watched, event);
+  }
+  // In inspect mode the mouse picks and selects instead of turning the view.
+  auto* widget = viewer_->getGLWidget();
+  const auto normalised = [widget](const QPoint& p) {
+    return SbVec2f(static_cast<float>(p.x()) / static_cast<float>(std::max(widget->width(), 1)),
+                   1.0f - static_cast<float>(p.y()) / static_cast<float>(std::max(widget->height(), 1)));
+  };
+  switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (mouse->button() != Qt::LeftButton) return true;
+      press_position_ = mouse->pos();
+      pressing_ = true;
+      rubber_band_->setGeometry(QRect(press_position_, QSize()));
+      rubber_band_->show();
+      return true;
+    }
+    case QEvent::MouseMove:
+      if (pressing_) rubber_band_->setGeometry(QRect(press_position_, static_cast<QMouseEvent*>(event)->pos()).normalized());
+      return true;
+    case QEvent::MouseButtonRelease: {
+      if (!pressing_) return true;
+      pressing_ = false;
+      rubber_band_->hide();
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      const QRect dragged = QRect(press_position_, mouse->pos()).normalized();
+      if (dragged.width() < 4 && dragged.height() < 4) {
+        selectNear(normalised(mouse->pos()));
+      } else {
+        const SbVec2f a = normalised(dragged.bottomLeft()), b = normalised(dragged.topRight());
+        selectRegion(SbBox2f(a[0], a[1], b[0], b[1]), mouse->modifiers() & Qt::ShiftModifier);
+      }
+      return true;
+    }
+    case QEvent::MouseButtonDblClick:
+      return true;
+    default:
+      return QMainWindow::eventFilter(watched, event);
+  }
+}
+
+bool MainWindow::offerRecovery() {
+  const std::filesystem::path folder = sessionsFolder();
+  std::error_code error;
+  if (!std::filesystem::is_directory(folder, error)) return false;
+  QSettings settings;
+  QStringList dismissed = settings.value("recovery/dismissed").toStringList();
+  std::vector<std::pair<QString, record::SessionInfo>> incomplete;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    if (entry.path().extension() != ".hxsession") continue;
+    const QString file = QString::fromStdString(entry.path().string());
+    if (dismissed.contains(file)) continue;
+    try {
+      const record::SessionInfo info = record::readSessionInfo(entry.path());
+      if (!info.complete) incomplete.emplace_back(file, info);
+    } catch (const std::exception&) {
+      // Not a session (or not readable): nothing to recover from it; hx session info says why.
+    }
+  }
+  for (const auto& [file, info] : incomplete) {
+    QMessageBox box(QMessageBox::Question, tr("Recover a session?"),
+                    tr("The session %1 (%2, %3 contacts, %4 s) did not end normally: the window or the machine "
+                       "stopped while it was recording.\n\nEvery contact it acknowledged is in the file. Replay it now?")
+                        .arg(QFileInfo(file).fileName(), QString::fromStdString(info.config.scenario_name))
+                        .arg(info.contacts)
+                        .arg(info.duration_s, 0, 'f', 1),
+                    QMessageBox::NoButton, this);
+    QPushButton* recover = box.addButton(tr("Replay"), QMessageBox::AcceptRole);
+    box.addButton(tr("Not now"), QMessageBox::RejectRole);
+    QPushButton* never = box.addButton(tr("Do not ask again"), QMessageBox::DestructiveRole);
+    box.setObjectName("recovery_prompt");
+    box.exec();
+    if (box.clickedButton() == recover) {
+      dismissed.append(file);
+      settings.setValue("recovery/dismissed", dismissed);
+      openSession(file);
+      return true;
+    }
+    if (box.clickedButton() == never) {
+      dismissed.append(file);
+      settings.setValue("recovery/dismissed", dismissed);
+    }
+  }
+  return false;
+}
+
+void MainWindow::chooseScenarioFile() {
+  QSettings settings;
+  const QString file = QFileDialog::getOpenFileName(this, tr("Open a scenario"), settings.value("paths/scenarios").toString(),
+                                                    tr("Scenarios (*.yaml *.yml)"));
+  if (file.isEmpty()) return;
+  settings.setValue("paths/scenarios", QFileInfo(file).absolutePath());
+  startSimulation(file);
+}
+
+void MainWindow::chooseSessionFile() {
+  QSettings settings;
+  const QString folder = settings.value("paths/sessions", QString::fromStdString(sessionsFolder().string())).toString();
+  const QString file = QFileDialog::getOpenFileName(this, tr("Open a recorded session"), folder,
+                                                    tr("Sessions (*.hxsession *.hxs);;All files (*)"));
+  if (file.isEmpty()) return;
+  settings.setValue("paths/sessions", QFileInfo(file).absolutePath());
+  openSession(file);
+}
+
+void MainWindow::chooseCloudFile() {
+  QSettings settings;
+  const QString file = QFileDialog::getOpenFileName(this, tr("Open a point cloud"), settings.value("paths/clouds").toString(),
+                                                    tr("Point clouds (*.ply *.pcd *.xyz *.csv);;All files (*)"));
+  if (file.isEmpty()) return;
+  settings.setValue("paths/clouds", QFileInfo(file).absolutePath());
+  openCloud(file);
+}
+
+void MainWindow::chooseExportFile() {
+  if (cloud_.keptCount() == 0) {
+    QMessageBox::information(this, tr("Nothing to export"), tr("The cloud has no points yet."));
+    return;
+  }
+  QSettings settings;
+  QString filter = settings.value("paths/export_filter", "PLY (*.ply)").toString();
+  const QString file =
+      QFileDialog::getSaveFileName(this, tr("Export the cloud"), settings.value("paths/exports").toString(),
+                                   "PLY (*.ply);;PCD (*.pcd);;XYZ (*.xyz);;CSV (*.csv)", &filter);
+  if (file.isEmpty()) return;
+  settings.setValue("paths/exports", QFileInfo(file).absolutePath());
+  settings.setValue("paths/export_filter", filter);
+  QString named = file;
+  if (QFileInfo(file).suffix().isEmpty()) named += "." + filter.section('.', 1).section(')', 0, 0);
+  exportCloud(named);
+}
+
+void MainWindow::addRecentFile(const QString& file) {
+  QSettings settings;
+  QStringList recent = settings.value("recent/files").toStringList();
+  const QString absolute = QFileInfo(file).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > kMaxRecentFiles) recent.removeLast();
+  settings.setValue("recent/files", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_menu_->clear();
+  const QStringList recent = QSettings().value("recent/files").toStringList();
+  for (const QString& file : recent) {
+    recent_menu_->addAction(QFileInfo(file).fileName(), this, [this, file] {
+      if (file.endsWith(".hxsession") || file.endsWith(".hxs")) {
+        openSession(file);
+      } else {
+        openCloud(file);
+      }
+    })->setToolTip(file);
+  }
+  recent_menu_->setEnabled(!recent.isEmpty());
 }
 
 void MainWindow::addHand() {
@@ -227,9 +832,7 @@ void MainWindow::addHand() {
     band_pose->setName("T_wrist_band");
     const Transform3 T_wrist_band = hand::defaultBandToWrist().inverse();
     const Quaternion q(T_wrist_band.linear());
-    band_pose->translation.setValue(static_cast<float>(T_wrist_band.translation().x()),
-                                    static_cast<float>(T_wrist_band.translation().y()),
-                                    static_cast<float>(T_wrist_band.translation().z()));
+    band_pose->translation.setValue(toSb(T_wrist_band.translation()));
     band_pose->rotation.setValue(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
                                  static_cast<float>(q.w()));
     auto* band = new SoSeparator;
@@ -277,12 +880,25 @@ QImage MainWindow::capture() { return captureWindow(this, {viewer_}); }
 
 void MainWindow::saveScreenshot() {
   QSettings settings;
-  const QString last_directory = settings.value("paths/screenshots").toString();
-  const QString file = QFileDialog::getSaveFileName(this, tr("Save screenshot"), last_directory,
-                                                    tr("PNG images (*.png)"));
+  const QString file = QFileDialog::getSaveFileName(this, tr("Save a screenshot of the window"),
+                                                    settings.value("paths/screenshots").toString(), tr("PNG images (*.png)"));
   if (file.isEmpty()) return;
   if (!capture().save(file, "PNG")) {
     QMessageBox::warning(this, tr("Screenshot not saved"),
+                         tr("Could not write %1. Check that the folder exists and is writable.").arg(file));
+    return;
+  }
+  settings.setValue("paths/screenshots", QFileInfo(file).absolutePath());
+  statusBar()->showMessage(tr("Saved %1").arg(file), 5000);
+}
+
+void MainWindow::saveViewImage() {
+  QSettings settings;
+  const QString file = QFileDialog::getSaveFileName(this, tr("Save the 3D view as an image"),
+                                                    settings.value("paths/screenshots").toString(), tr("PNG images (*.png)"));
+  if (file.isEmpty()) return;
+  if (!captureViewer(viewer_).save(file, "PNG")) {
+    QMessageBox::warning(this, tr("Image not saved"),
                          tr("Could not write %1. Check that the folder exists and is writable.").arg(file));
     return;
   }
@@ -297,14 +913,22 @@ void MainWindow::showAbout() {
                         "fingertip contact becomes a point of the touched object's point cloud.</p>"
                         "<p>After Bierbaum, Welke, Burger, Asfour and Dillmann, <i>A Framework for "
                         "Visually guided Haptic Exploration with Five Finger Hands</i>.</p>"
-                        "<p>Built with Qt %3, Coin3D and SoQt.</p>")
-                         .arg(kProjectName, kVersion, qVersion()));
+                        "<p>Sessions are recorded in %3.</p>"
+                        "<p>Built with Qt %4, Coin3D and SoQt.</p>")
+                         .arg(kProjectName, kVersion, QString::fromStdString(sessionsFolder().string()).toHtmlEscaped(),
+                              qVersion()));
 }
 
 void MainWindow::restoreSettings() {
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
+  colouring_ = static_cast<Colouring>(settings.value("view/colouring", static_cast<int>(Colouring::kBySignedDistance)).toInt());
+  colouring_box_->setCurrentIndex(std::max(0, colouring_box_->findData(static_cast<int>(colouring_))));
+  speed_box_->setCurrentIndex(std::max(0, speed_box_->findData(settings.value("session/speed", 1.0).toDouble())));
+  connect(speed_box_, qOverload<int>(&QComboBox::activated), this,
+          [this] { QSettings().setValue("session/speed", speed_box_->currentData()); });
+  last_scenario_ = settings.value("session/scenario", "circle").toString();
 }
 
 void MainWindow::saveSettings() const {

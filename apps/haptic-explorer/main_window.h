@@ -1,19 +1,34 @@
 // SPDX-License-Identifier: MIT
-/// @file The operator's main window: the 3D view of the exploration, with menus and status.
+/// @file The operator's main window: the 3D view of the exploration (hand, band, object,
+/// contact points and their fitted plane), the camera views, the session's status and the
+/// analysis, with the session controls, inspection, editing, export and open.
 #pragma once
 
 #include <Inventor/nodes/SoSeparator.h>
 
+#include <QElapsedTimer>
 #include <QMainWindow>
+#include <QPoint>
+#include <filesystem>
 #include <memory>
+#include <optional>
 
+#include "cloud_colours.h"
+#include "explore/analysis.h"
+#include "explore/contact_cloud.h"
+#include "inventor/cloud_graph.h"
 #include "inventor/node_ref.h"
 
 class SoQtExaminerViewer;
 class SoTransform;
-class SoCoordinate3;
-class SoPointSet;
-class QTimer;
+class QAction;
+class QActionGroup;
+class QComboBox;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QRubberBand;
+class QUndoStack;
 
 namespace hx::hand {
 class HandModel;
@@ -25,11 +40,12 @@ namespace hx::explore {
 class SimulatedExploration;
 }
 
-namespace Ui {
-class MainWindow;
-}
-
 namespace hx::gui {
+
+class AnalysisPanel;
+class CameraView;
+class ExplorationRunner;
+class StatusPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -42,41 +58,117 @@ class MainWindow : public QMainWindow {
   SoQtExaminerViewer* viewer() const { return viewer_; }
   /// The whole window with its GL content.
   QImage capture();
-  /// Runs a simulated exploration of the scenario (name or file) live in the 3D view.
-  /// Shows a message and keeps the window usable when the scenario cannot be loaded.
+  /// Runs a simulated exploration of the scenario (name or file) live in the 3D view,
+  /// recorded into a new session file when recording is on. Shows a message and keeps the
+  /// window and its cloud as they were when it cannot start.
   void startSimulation(const QString& scenario);
-  /// The running exploration, if any (for tests).
-  const explore::SimulatedExploration* exploration() const { return exploration_.get(); }
+  /// Plays a recorded session back through the pipeline (the recorded method unless given).
+  void openSession(const QString& file, std::optional<explore::Method> method = std::nullopt);
+  /// Shows a PLY, PCD, XYZ or CSV cloud made elsewhere, for analysis and export.
+  void openCloud(const QString& file);
+  /// Writes the kept points with the CLI's writers (the format of the extension).
+  bool exportCloud(const QString& file);
+  /// Offers to replay the sessions a crash left incomplete in the sessions folder; true
+  /// when one was opened.
+  bool offerRecovery();
+
+  /// The running or last exploration, if any (for tests).
+  const explore::SimulatedExploration* exploration() const;
+  const ExplorationRunner& runner() const { return *runner_; }
+  /// The cloud shown, with its deletions.
+  const explore::ContactCloud& cloud() const { return cloud_; }
+  /// Selection and editing, as the inspect tool and the Edit menu do them.
+  void selectRegion(const SbBox2f& normalised_region, bool add);
+  void selectNear(const SbVec2f& normalised_position);
+  void deleteSelection();
+  QUndoStack* undoStack() const { return undo_stack_; }
+  const std::vector<std::size_t>& selection() const { return selection_; }
+  /// The plane fitted to the kept points (refreshed a few times a second while running).
+  const explore::PlaneFit& plane() const { return plane_; }
+  void setColouring(Colouring colouring);
+  /// Where this window records its sessions.
+  static std::filesystem::path sessionsFolder();
 
  protected:
   void showEvent(QShowEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
+  friend class EditCloudCommand;
+
+  void buildActions();
+  void buildDocks();
   void addHand();
-  void stepSimulation();
-  void showScenario();
-  void lookAtTheTable();
+  void showObject(const explore::SimulatedExploration* exploration);
+  void onAdvanced();
+  void onFinished();
+  void refreshCloud(bool rebuild);
+  void refreshAnalysis();
+  std::vector<inventor::Rgb> coloursOf(const std::vector<std::size_t>& indices) const;
+  void showPicked(std::optional<std::size_t> index);
+  /// Deletes (or with `restore`, brings back) points; recorded as edits in the session file
+  /// when the cloud is the one being recorded.
+  void applyEdit(const std::vector<std::size_t>& indices, bool restore);
+  void clearCloud();
+  void updateControls();
+  void restartWithMethod(explore::Method method);
+  void chooseScenarioFile();
+  void chooseSessionFile();
+  void chooseCloudFile();
+  void chooseExportFile();
   void saveScreenshot();
+  void saveViewImage();
   void showAbout();
+  void addRecentFile(const QString& file);
+  void rebuildRecentMenu();
+  void lookAtTheTable();
   void restoreSettings();
   void saveSettings() const;
+  SbViewVolume viewVolume() const;
+  explore::Method chosenMethod() const;
 
-  std::unique_ptr<Ui::MainWindow> ui_;
   SoQtExaminerViewer* viewer_ = nullptr;
   inventor::NodeRef<SoSeparator> scene_root_;
   inventor::NodeRef<SoSeparator> hand_graph_;
   std::unique_ptr<hand::HandModel> hand_model_;
   std::unique_ptr<inventor::HandPoser> hand_poser_;
-  SoTransform* hand_pose_ = nullptr;  // owned by the scene graph
-  std::unique_ptr<explore::SimulatedExploration> exploration_;
-  std::unique_ptr<inventor::HandPoser> session_poser_;
-  SoSeparator* scenario_node_ = nullptr;  // the object and the points, owned by the scene graph
-  SoCoordinate3* point_coordinates_ = nullptr;
-  SoPointSet* points_ = nullptr;
-  std::size_t points_shown_ = 0;
-  QTimer* simulation_timer_ = nullptr;
-  class CameraView* camera_view_ = nullptr;  // in its dock, owned by Qt
+  SoTransform* hand_pose_ = nullptr;      // owned by the scene graph
+  SoSeparator* object_node_ = nullptr;    // the scenario's object, owned by the scene graph
+  inventor::CloudGraph cloud_graph_;
+  ExplorationRunner* runner_ = nullptr;   // owned by Qt
+
+  // The cloud: the session's contacts, or a file's points, with deletions.
+  explore::ContactCloud cloud_;
+  enum class CloudOrigin { kNone, kSession, kFile } cloud_origin_ = CloudOrigin::kNone;
+  QString cloud_name_;
+  std::vector<std::size_t> shown_;       // cloud indices in the order the graph holds them
+  std::vector<std::size_t> selection_;
+  std::vector<explore::Segment> truth_;  // the true geometry, in simulation
+  explore::PlaneFit plane_;
+  Colouring colouring_ = Colouring::kBySignedDistance;
+  QElapsedTimer since_analysis_;
+  QUndoStack* undo_stack_ = nullptr;
+
+  CameraView* camera_view_ = nullptr;
+  StatusPanel* status_panel_ = nullptr;
+  AnalysisPanel* analysis_panel_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QComboBox* method_box_ = nullptr;
+  QComboBox* speed_box_ = nullptr;
+  QComboBox* colouring_box_ = nullptr;
+  QAction* start_action_ = nullptr;
+  QAction* pause_action_ = nullptr;
+  QAction* stop_action_ = nullptr;
+  QAction* inspect_action_ = nullptr;
+  QAction* record_action_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QMenu* view_menu_ = nullptr;
+  std::vector<class QDockWidget*> docks_;
+  QRubberBand* rubber_band_ = nullptr;
+  QPoint press_position_;
+  bool pressing_ = false;
+  QString last_scenario_ = "circle";
   bool first_show_ = true;
 };
 

@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: MIT
+#include "exploration_runner.h"
+
+#include <QTimer>
+
+#include "core/atomic_file.h"
+#include "core/version.h"
+#include "sim/scenario.h"
+
+namespace hx::gui {
+
+namespace {
+// A tick draws once; within it the session steps for at most this long, so the window
+// stays responsive even when running as fast as it can.
+constexpr int kTickInterval_ms = 15;
+constexpr qint64 kStepBudget_ms = 30;
+}  // namespace
+
+ExplorationRunner::ExplorationRunner(QObject* parent) : QObject(parent), timer_(new QTimer(this)) {
+  connect(timer_, &QTimer::timeout, this, &ExplorationRunner::tick);
+}
+
+ExplorationRunner::~ExplorationRunner() {
+  // A window closed mid-session leaves a complete recording of what it acquired.
+  if (writer_ && state_ != State::kFailed) {
+    try {
+      writer_->finish();
+    } catch (const std::exception&) {
+      // Nothing more can be done while closing; the file opens as incomplete, contacts intact.
+    }
+  }
+}
+
+void ExplorationRunner::startScenario(const std::string& scenario_name, explore::Method method,
+                                      const std::filesystem::path& session_file) {
+  const std::filesystem::path scenario_file = sim::scenarioPath(scenario_name);
+  sim::Scenario scenario = sim::readScenario(scenario_file);
+  std::unique_ptr<record::SessionWriter> writer;
+  if (!session_file.empty()) {
+    record::SessionConfig config;
+    config.scenario_name = scenario.name;
+    config.scenario_yaml = readFile(scenario_file);
+    config.method = explore::methodName(method);
+    config.seed = scenario.seed;
+    config.duration_s = scenario.duration_s;
+    config.tool_version = kVersion;
+    config.frames = "rendered";  // simulated: a replay renders them again and checks every one
+    std::filesystem::create_directories(session_file.parent_path());
+    writer = std::make_unique<record::SessionWriter>(session_file, config);
+  }
+  stop();
+  auto exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), method, std::nullopt, writer.get());
+  playback_.reset();
+  writer_ = std::move(writer);
+  exploration_ = std::move(exploration);
+  session_file_ = session_file;
+  session_at_resume_s_ = 0.0;
+  wall_.start();
+  state_ = State::kRunning;
+  timer_->start(kTickInterval_ms);
+}
+
+void ExplorationRunner::startReplay(const std::filesystem::path& session_file, std::optional<explore::Method> method) {
+  auto playback = std::make_unique<record::SessionPlayback>(session_file);
+  const record::SessionConfig& config = playback->info().config;
+  sim::Scenario scenario = sim::parseScenario(config.scenario_yaml, session_file.string() + " (its scenario)");
+  const explore::Method chosen = method.value_or(explore::methodFromName(config.method));
+  stop();
+  auto exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), chosen, config.seed, nullptr,
+                                                                     playback.get());
+  writer_.reset();
+  playback_ = std::move(playback);
+  exploration_ = std::move(exploration);
+  session_file_ = session_file;
+  session_at_resume_s_ = 0.0;
+  wall_.start();
+  state_ = State::kRunning;
+  timer_->start(kTickInterval_ms);
+}
+
+double ExplorationRunner::duration_s() const {
+  if (playback_) return playback_->info().duration_s;
+  return exploration_ ? exploration_->scenario().duration_s : 0.0;
+}
+
+void ExplorationRunner::pause() {
+  if (state_ != State::kRunning) return;
+  timer_->stop();
+  state_ = State::kPaused;
+}
+
+void ExplorationRunner::resume() {
+  if (state_ != State::kPaused) return;
+  session_at_resume_s_ = exploration_->elapsed_s();
+  wall_.restart();
+  state_ = State::kRunning;
+  timer_->start(kTickInterval_ms);
+}
+
+void ExplorationRunner::stop() {
+  if (state_ == State::kRunning || state_ == State::kPaused) finish(State::kFinished);
+}
+
+void ExplorationRunner::setSpeed(double factor) {
+  if (exploration_) session_at_resume_s_ = exploration_->elapsed_s();
+  wall_.restart();
+  speed_ = factor;
+}
+
+void ExplorationRunner::tick() {
+  if (!exploration_ || state_ != State::kRunning) return;
+  QElapsedTimer budget;
+  budget.start();
+  const double target_s = session_at_resume_s_ + speed_ * static_cast<double>(wall_.elapsed()) * 1e-3;
+  try {
+    while ((speed_ <= 0.0 || exploration_->elapsed_s() < target_s) && budget.elapsed() < kStepBudget_ms) {
+      if (!exploration_->step()) {
+        emit advanced();
+        finish(State::kFinished);
+        return;
+      }
+    }
+  } catch (const std::exception& e) {
+    // The recorder stopped acquisition (a full disk, an I/O error); what it acknowledged stays.
+    finish(State::kFailed);
+    emit advanced();
+    emit failed(QString::fromStdString(e.what()));
+    return;
+  }
+  emit advanced();
+}
+
+void ExplorationRunner::finish(State state) {
+  timer_->stop();
+  state_ = state;
+  if (writer_ && state == State::kFinished) {
+    try {
+      writer_->finish();
+    } catch (const std::exception& e) {
+      state_ = State::kFailed;
+      emit failed(QString::fromStdString(e.what()));
+      return;
+    }
+  }
+  emit finished();
+}
+
+}  // namespace hx::gui

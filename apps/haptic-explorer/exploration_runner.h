@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+/// @file Runs an exploration in the window: a simulated scenario (recorded as it runs) or a
+/// recorded session played back, paced against the wall clock, with pause, stop and speed.
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "explore/simulated_exploration.h"
+#include "record/session_file.h"
+
+class QTimer;
+
+namespace hx::gui {
+
+class ExplorationRunner : public QObject {
+  Q_OBJECT
+
+ public:
+  enum class State { kIdle, kRunning, kPaused, kFinished, kFailed };
+
+  explicit ExplorationRunner(QObject* parent = nullptr);
+  ~ExplorationRunner() override;
+
+  /// A simulated exploration of a scenario (a name or a file), recorded into
+  /// `session_file` unless it is empty. @throws what the scenario reader and the session
+  /// writer throw (naming the file), before anything starts.
+  void startScenario(const std::string& scenario, explore::Method method, const std::filesystem::path& session_file);
+  /// A recorded session through the same pipeline, with the recorded method unless one is
+  /// given. @throws FileError naming the file when it is not a readable session.
+  void startReplay(const std::filesystem::path& session_file, std::optional<explore::Method> method);
+  void pause();
+  void resume();
+  /// Ends the session here: what was acquired stays, a recording is marked complete.
+  void stop();
+
+  /// Session seconds per wall-clock second; 0 runs as fast as the machine can.
+  void setSpeed(double factor);
+  double speed() const { return speed_; }
+
+  State state() const { return state_; }
+  bool replaying() const { return playback_ != nullptr; }
+  const explore::SimulatedExploration* exploration() const { return exploration_.get(); }
+  /// The session file being written, or played back; empty for neither.
+  const std::filesystem::path& sessionFile() const { return session_file_; }
+  record::SessionWriter* writer() const { return writer_.get(); }
+  /// What the session played back was recorded with. Only while replaying.
+  const record::SessionConfig& playbackConfig() const { return playback_->info().config; }
+  /// The session's length when known (the scenario's duration, or the recording's).
+  double duration_s() const;
+
+ signals:
+  /// After each batch of frames.
+  void advanced();
+  void finished();
+  /// Recording failed (a full disk ...): acquisition stopped, acknowledged contacts intact.
+  void failed(const QString& message);
+
+ private:
+  void tick();
+  void finish(State state);
+
+  std::unique_ptr<record::SessionWriter> writer_;
+  std::unique_ptr<record::SessionPlayback> playback_;
+  std::unique_ptr<explore::SimulatedExploration> exploration_;
+  std::filesystem::path session_file_;
+  QTimer* timer_ = nullptr;
+  QElapsedTimer wall_;
+  double session_at_resume_s_ = 0.0;
+  double speed_ = 1.0;
+  State state_ = State::kIdle;
+};
+
+}  // namespace hx::gui
