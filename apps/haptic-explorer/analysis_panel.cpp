@@ -3,6 +3,7 @@
 
 #include <QFormLayout>
 #include <QVBoxLayout>
+
 #include <cmath>
 
 #include "core/units.h"
@@ -33,7 +34,8 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(histogram_, 1);
 }
 
-void AnalysisPanel::show(const explore::PlaneFit& plane, std::size_t points, const std::optional<explore::TruthError>& truth) {
+void AnalysisPanel::show(const explore::PlaneFit& plane, std::size_t points,
+                         const std::optional<explore::TruthError>& truth) {
   points_->setText(QString::number(points));
   if (plane.valid) {
     plane_->setText(tr("normal (%1, %2, %3), through (%4, %5, %6) mm")
@@ -70,11 +72,14 @@ void AnalysisPanel::showPicked(const std::optional<explore::CloudPoint>& point, 
     picked_->setText(tr("- (Inspect, then click a point)"));
     return;
   }
-  QString text = tr("#%1 at (%2, %3, %4) mm").arg(index + 1)
+  QString text = tr("#%1 at (%2, %3, %4) mm")
+                     .arg(index + 1)
                      .arg(mToMm(point->p_world.x()), 0, 'f', 1)
                      .arg(mToMm(point->p_world.y()), 0, 'f', 1)
                      .arg(mToMm(point->p_world.z()), 0, 'f', 1);
-  text += tr(", finger %1").arg(point->finger >= 0 ? hand::fingerName(static_cast<hand::Finger>(point->finger)) : "unknown");
+  text +=
+      tr(", finger %1")
+          .arg(point->finger >= 0 ? hand::fingerName(static_cast<hand::Finger>(point->finger)) : "unknown");
   if (std::isfinite(point->time_s)) text += tr(", t = %1 s").arg(point->time_s, 0, 'f', 3);
   if (std::isfinite(point->quality)) text += tr(", quality %1").arg(point->quality, 0, 'f', 2);
   picked_->setText(text);

@@ -5,6 +5,7 @@
 
 #include <QLabel>
 #include <QWidget>
+
 #include <optional>
 
 #include "explore/analysis.h"
@@ -20,7 +21,8 @@ class AnalysisPanel : public QWidget {
  public:
   explicit AnalysisPanel(QWidget* parent = nullptr);
   /// `truth` is empty outside simulation.
-  void show(const explore::PlaneFit& plane, std::size_t points, const std::optional<explore::TruthError>& truth);
+  void show(const explore::PlaneFit& plane, std::size_t points,
+            const std::optional<explore::TruthError>& truth);
   /// One point's attributes, or none.
   void showPicked(const std::optional<explore::CloudPoint>& point, std::size_t index);
   HistogramWidget* histogram() const { return histogram_; }

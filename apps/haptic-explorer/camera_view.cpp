@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "camera_view.h"
 
-#include <opencv2/imgproc.hpp>
-
-#include "vision/markers.h"
-
 #include <QHBoxLayout>
 #include <QSettings>
 #include <QVBoxLayout>
+#include <opencv2/imgproc.hpp>
+
+#include "vision/markers.h"
 
 namespace hx::gui {
 
@@ -31,7 +30,8 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
   detected_->setChecked(settings.value("cameras/detected", true).toBool());
   markers_->setChecked(settings.value("cameras/markers", true).toBool());
   connect(masks_, &QCheckBox::toggled, this, [](bool on) { QSettings().setValue("cameras/masks", on); });
-  connect(detected_, &QCheckBox::toggled, this, [](bool on) { QSettings().setValue("cameras/detected", on); });
+  connect(detected_, &QCheckBox::toggled, this,
+          [](bool on) { QSettings().setValue("cameras/detected", on); });
   connect(markers_, &QCheckBox::toggled, this, [](bool on) { QSettings().setValue("cameras/markers", on); });
   toggles->addWidget(masks_);
   toggles->addWidget(detected_);
@@ -59,8 +59,9 @@ QImage CameraView::picture(const cv::Mat& bgr, const vision::BandSpec& band, con
   if (detected_->isChecked() && !labels.empty()) {
     // The blobs the tracker's detector finds in this image: boxes, in the marker's colour.
     for (const vision::MarkerBlob& blob : vision::findMarkerBlobs(labels)) {
-      cv::rectangle(shown, blob.box + cv::Size(2, 2) - cv::Point(1, 1),
-                    blob.colour == vision::MarkerColour::kGreen ? cv::Scalar(0, 200, 0) : cv::Scalar(0, 0, 230), 1);
+      cv::rectangle(
+          shown, blob.box + cv::Size(2, 2) - cv::Point(1, 1),
+          blob.colour == vision::MarkerColour::kGreen ? cv::Scalar(0, 200, 0) : cv::Scalar(0, 0, 230), 1);
     }
   }
   if (markers_->isChecked() && T_camera_band) {
@@ -68,9 +69,10 @@ QImage CameraView::picture(const cv::Mat& bgr, const vision::BandSpec& band, con
       const Vector3 p = *T_camera_band * marker.p_band;
       if ((T_camera_band->linear() * marker.n_band).dot(-p.normalized()) <= 0.0) continue;  // facing away
       if (const auto uv = camera.project(p)) {
-        cv::circle(shown, cv::Point(static_cast<int>(uv->x()), static_cast<int>(uv->y())), 6,
-                   marker.colour == vision::MarkerColour::kGreen ? cv::Scalar(0, 255, 0) : cv::Scalar(255, 255, 255), 1,
-                   cv::LINE_AA);
+        cv::circle(
+            shown, cv::Point(static_cast<int>(uv->x()), static_cast<int>(uv->y())), 6,
+            marker.colour == vision::MarkerColour::kGreen ? cv::Scalar(0, 255, 0) : cv::Scalar(255, 255, 255),
+            1, cv::LINE_AA);
       }
     }
   }
@@ -79,8 +81,8 @@ QImage CameraView::picture(const cv::Mat& bgr, const vision::BandSpec& band, con
   return QImage(rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step), QImage::Format_RGB888).copy();
 }
 
-void CameraView::show(const vision::StereoFrame& frame, const vision::BandSpec& band, const vision::StereoRig& rig,
-                      const vision::TrackResult& track) {
+void CameraView::show(const vision::StereoFrame& frame, const vision::BandSpec& band,
+                      const vision::StereoRig& rig, const vision::TrackResult& track) {
   const std::optional<Transform3>& T_left_band = track.T_left_band;
   if (!segmenter_) segmenter_.emplace(band.colours);
   if (frame.left.empty()) return;

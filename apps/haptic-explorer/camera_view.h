@@ -7,6 +7,7 @@
 #include <QCheckBox>
 #include <QLabel>
 #include <QWidget>
+
 #include <optional>
 
 #include "core/transform.h"

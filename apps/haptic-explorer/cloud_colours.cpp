@@ -8,9 +8,9 @@
 namespace hx::gui {
 
 inventor::Rgb fingerColour(int finger) {
-  static const std::array<inventor::Rgb, 5> kColours{inventor::Rgb(1.0f, 0.55f, 0.1f), inventor::Rgb(0.95f, 0.15f, 0.1f),
-                                                     inventor::Rgb(0.2f, 0.45f, 1.0f), inventor::Rgb(0.15f, 0.8f, 0.3f),
-                                                     inventor::Rgb(0.75f, 0.35f, 0.95f)};
+  static const std::array<inventor::Rgb, 5> kColours{
+      inventor::Rgb(1.0f, 0.55f, 0.1f), inventor::Rgb(0.95f, 0.15f, 0.1f), inventor::Rgb(0.2f, 0.45f, 1.0f),
+      inventor::Rgb(0.15f, 0.8f, 0.3f), inventor::Rgb(0.75f, 0.35f, 0.95f)};
   if (finger < 0 || finger >= static_cast<int>(kColours.size())) return {0.95f, 0.95f, 0.95f};
   return kColours[static_cast<std::size_t>(finger)];
 }
@@ -20,7 +20,8 @@ inventor::Rgb signedDistanceColour(double distance_m, double sigma_m) {
   if (!std::isfinite(distance_m)) return on_plane;
   const double scale = sigma_m > 0.0 ? 2.0 * sigma_m : 1e-3;
   const float strength = static_cast<float>(std::clamp(std::abs(distance_m) / scale, 0.0, 1.0));
-  const inventor::Rgb side = distance_m < 0.0 ? inventor::Rgb(0.95f, 0.1f, 0.08f) : inventor::Rgb(0.1f, 0.85f, 0.2f);
+  const inventor::Rgb side =
+      distance_m < 0.0 ? inventor::Rgb(0.95f, 0.1f, 0.08f) : inventor::Rgb(0.1f, 0.85f, 0.2f);
   return on_plane + strength * (side - on_plane);
 }
 

@@ -49,7 +49,8 @@ void ExplorationRunner::startScenario(const std::string& scenario_name, explore:
     writer = std::make_unique<record::SessionWriter>(session_file, config);
   }
   stop();
-  auto exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), method, std::nullopt, writer.get());
+  auto exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), method,
+                                                                     std::nullopt, writer.get());
   playback_.reset();
   writer_ = std::move(writer);
   exploration_ = std::move(exploration);
@@ -60,14 +61,16 @@ void ExplorationRunner::startScenario(const std::string& scenario_name, explore:
   timer_->start(kTickInterval_ms);
 }
 
-void ExplorationRunner::startReplay(const std::filesystem::path& session_file, std::optional<explore::Method> method) {
+void ExplorationRunner::startReplay(const std::filesystem::path& session_file,
+                                    std::optional<explore::Method> method) {
   auto playback = std::make_unique<record::SessionPlayback>(session_file);
   const record::SessionConfig& config = playback->info().config;
-  sim::Scenario scenario = sim::parseScenario(config.scenario_yaml, session_file.string() + " (its scenario)");
+  sim::Scenario scenario =
+      sim::parseScenario(config.scenario_yaml, session_file.string() + " (its scenario)");
   const explore::Method chosen = method.value_or(explore::methodFromName(config.method));
   stop();
-  auto exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), chosen, config.seed, nullptr,
-                                                                     playback.get());
+  auto exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), chosen, config.seed,
+                                                                     nullptr, playback.get());
   writer_.reset();
   playback_ = std::move(playback);
   exploration_ = std::move(exploration);
@@ -87,6 +90,7 @@ void ExplorationRunner::pause() {
   if (state_ != State::kRunning) return;
   timer_->stop();
   state_ = State::kPaused;
+  emit stateChanged();
 }
 
 void ExplorationRunner::resume() {
@@ -95,6 +99,7 @@ void ExplorationRunner::resume() {
   wall_.restart();
   state_ = State::kRunning;
   timer_->start(kTickInterval_ms);
+  emit stateChanged();
 }
 
 void ExplorationRunner::stop() {

@@ -6,6 +6,7 @@
 #include <QElapsedTimer>
 #include <QObject>
 #include <QString>
+
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -29,7 +30,8 @@ class ExplorationRunner : public QObject {
   /// A simulated exploration of a scenario (a name or a file), recorded into
   /// `session_file` unless it is empty. @throws what the scenario reader and the session
   /// writer throw (naming the file), before anything starts.
-  void startScenario(const std::string& scenario, explore::Method method, const std::filesystem::path& session_file);
+  void startScenario(const std::string& scenario, explore::Method method,
+                     const std::filesystem::path& session_file);
   /// A recorded session through the same pipeline, with the recorded method unless one is
   /// given. @throws FileError naming the file when it is not a readable session.
   void startReplay(const std::filesystem::path& session_file, std::optional<explore::Method> method);
@@ -57,6 +59,8 @@ class ExplorationRunner : public QObject {
   /// After each batch of frames.
   void advanced();
   void finished();
+  /// Paused or resumed.
+  void stateChanged();
   /// Recording failed (a full disk ...): acquisition stopped, acknowledged contacts intact.
   void failed(const QString& message);
 

@@ -2,6 +2,7 @@
 #include "histogram_widget.h"
 
 #include <QPainter>
+
 #include <algorithm>
 #include <cmath>
 
@@ -50,11 +51,13 @@ void HistogramWidget::paintEvent(QPaintEvent*) {
   const double bar_width = static_cast<double>(plot.width()) / static_cast<double>(counts_.size());
   const int middle = static_cast<int>(counts_.size()) / 2;
   for (std::size_t i = 0; i < counts_.size(); ++i) {
-    const int height = static_cast<int>(std::round(static_cast<double>(plot.height()) * counts_[i] / highest));
-    const QColor colour = static_cast<int>(i) < middle ? QColor(220, 40, 30)
+    const int height =
+        static_cast<int>(std::round(static_cast<double>(plot.height()) * counts_[i] / highest));
+    const QColor colour = static_cast<int>(i) < middle   ? QColor(220, 40, 30)
                           : static_cast<int>(i) > middle ? QColor(40, 180, 60)
                                                          : QColor(150, 150, 150);
-    painter.fillRect(QRectF(plot.left() + bar_width * static_cast<double>(i), plot.bottom() - height, bar_width - 1.0, height),
+    painter.fillRect(QRectF(plot.left() + bar_width * static_cast<double>(i), plot.bottom() - height,
+                            bar_width - 1.0, height),
                      colour);
   }
   painter.setPen(palette().text().color());

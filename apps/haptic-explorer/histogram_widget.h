@@ -4,6 +4,7 @@
 #pragma once
 
 #include <QWidget>
+
 #include <vector>
 
 namespace hx::gui {

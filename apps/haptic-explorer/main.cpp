@@ -4,6 +4,7 @@
 #include <QCommandLineParser>
 #include <QSettings>
 #include <QTimer>
+
 #include <cstdio>
 
 #include "core/version.h"
@@ -24,8 +25,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption quit_after_option(
       "quit-after", "Run for SECONDS, then (with --screenshot) capture the window and exit.", "SECONDS");
   const QCommandLineOption scenario_option(
-      "scenario", "Run a simulated exploration: circle, triangle, grid, box or a scenario file (default: the last one, "
-      "circle at first start).", "NAME|FILE");
+      "scenario",
+      "Run a simulated exploration: circle, triangle, grid, box or a scenario file (default: the last one, "
+      "circle at first start).",
+      "NAME|FILE");
   parser.addOption(scenario_option);
   parser.addOption(screenshot_option);
   parser.addOption(quit_after_option);
@@ -49,8 +52,9 @@ int main(int argc, char** argv) {
 
   hx::gui::MainWindow window;
   window.show();
-  const QString scenario = parser.isSet(scenario_option) ? parser.value(scenario_option)
-                                                         : QSettings().value("session/scenario", "circle").toString();
+  const QString scenario = parser.isSet(scenario_option)
+                               ? parser.value(scenario_option)
+                               : QSettings().value("session/scenario", "circle").toString();
   // A session a crash left behind comes first; a screenshot run asks no questions.
   const bool recovered = screenshot.isEmpty() && !parser.isSet(scenario_option) && window.offerRecovery();
   if (!recovered) window.startSimulation(scenario);

@@ -9,8 +9,8 @@
 #include <Inventor/nodes/SoLightModel.h>
 #include <Inventor/nodes/SoLineSet.h>
 #include <Inventor/nodes/SoPerspectiveCamera.h>
+#include <Inventor/nodes/SoSwitch.h>
 #include <Inventor/nodes/SoTransform.h>
-
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -59,7 +59,9 @@ namespace {
 constexpr int kMaxRecentFiles = 8;
 constexpr qint64 kAnalysisInterval_ms = 250;  // a plane refit over 100k points takes a few ms
 
-SbVec3f toSb(const Vector3& p) { return SbVec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())); }
+SbVec3f toSb(const Vector3& p) {
+  return SbVec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+}
 
 }  // namespace
 
@@ -106,11 +108,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   runner_ = new ExplorationRunner(this);
   connect(runner_, &ExplorationRunner::advanced, this, &MainWindow::onAdvanced);
   connect(runner_, &ExplorationRunner::finished, this, &MainWindow::onFinished);
+  connect(runner_, &ExplorationRunner::stateChanged, this, [this] {
+    updateControls();
+    refreshCloud(false);  // not running: the analysis catches up at once
+  });
   connect(runner_, &ExplorationRunner::failed, this, [this](const QString& message) {
     updateControls();
-    QMessageBox::critical(this, tr("Recording stopped"),
-                          tr("%1\n\nNo more contacts are acquired. Every contact acquired so far is safe in the "
-                             "session file; free disk space, then start a new session.").arg(message));
+    QMessageBox::critical(
+        this, tr("Recording stopped"),
+        tr("%1\n\nNo more contacts are acquired. Every contact acquired so far is safe in the "
+           "session file; free disk space, then start a new session.")
+            .arg(message));
   });
   undo_stack_ = new QUndoStack(this);
 
@@ -137,7 +145,9 @@ MainWindow::~MainWindow() {
 }
 
 std::filesystem::path MainWindow::sessionsFolder() {
-  return std::filesystem::path(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation).toStdString()) / "sessions";
+  return std::filesystem::path(
+             QStandardPaths::writableLocation(QStandardPaths::AppDataLocation).toStdString()) /
+         "sessions";
 }
 
 const explore::SimulatedExploration* MainWindow::exploration() const { return runner_->exploration(); }
@@ -172,15 +182,18 @@ void MainWindow::buildActions() {
   // File
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(action(tr("&Open Cloud..."), QKeySequence::Open, &MainWindow::chooseCloudFile));
-  file->addAction(action(tr("Open &Session..."), QKeySequence("Ctrl+Shift+O"), &MainWindow::chooseSessionFile));
+  file->addAction(
+      action(tr("Open &Session..."), QKeySequence("Ctrl+Shift+O"), &MainWindow::chooseSessionFile));
   recent_menu_ = file->addMenu(tr("Open &Recent"));
   rebuildRecentMenu();
   file->addSeparator();
   auto* export_action = action(tr("&Export Cloud..."), QKeySequence("Ctrl+E"), &MainWindow::chooseExportFile);
   export_action->setObjectName("export_cloud");
   file->addAction(export_action);
-  file->addAction(action(tr("Save 3D &View Image..."), QKeySequence("Ctrl+Shift+E"), &MainWindow::saveViewImage));
-  file->addAction(action(tr("Save Window &Screenshot..."), QKeySequence("Ctrl+Shift+S"), &MainWindow::saveScreenshot));
+  file->addAction(
+      action(tr("Save 3D &View Image..."), QKeySequence("Ctrl+Shift+E"), &MainWindow::saveViewImage));
+  file->addAction(
+      action(tr("Save Window &Screenshot..."), QKeySequence("Ctrl+Shift+S"), &MainWindow::saveScreenshot));
   file->addSeparator();
   file->addAction(action(tr("&Quit"), QKeySequence::Quit, &QWidget::close));
 
@@ -196,8 +209,9 @@ void MainWindow::buildActions() {
   inspect_action_ = new QAction(tr("&Inspect (pick, select)"), this);
   inspect_action_->setCheckable(true);
   inspect_action_->setShortcut(QKeySequence("I"));
-  inspect_action_->setToolTip(tr("Click a point to see its finger, time and quality; drag a rectangle to select "
-                                 "(Shift adds). The view turns with the mouse again when this is off."));
+  inspect_action_->setToolTip(
+      tr("Click a point to see its finger, time and quality; drag a rectangle to select "
+         "(Shift adds). The view turns with the mouse again when this is off."));
   edit->addAction(inspect_action_);
   edit->addAction(action(tr("&Delete Selected Points"), QKeySequence::Delete, &MainWindow::deleteSelection));
   edit->addAction(action(tr("Select &None"), QKeySequence("Esc"), [this] {
@@ -239,17 +253,35 @@ void MainWindow::buildActions() {
   record_action_->setChecked(QSettings().value("session/record", true).toBool());
   record_action_->setToolTip(tr("Record every simulated session crash-safely into %1")
                                  .arg(QString::fromStdString(sessionsFolder().string())));
-  connect(record_action_, &QAction::toggled, this, [](bool on) { QSettings().setValue("session/record", on); });
+  connect(record_action_, &QAction::toggled, this,
+          [](bool on) { QSettings().setValue("session/record", on); });
   session->addAction(record_action_);
   session->addAction(tr("Show the Sessions &Folder"), this, [this] {
-    QMessageBox::information(this, tr("Sessions"), tr("Recorded sessions are in\n%1\n\nOpen one with File > Open Session.")
-                                                       .arg(QString::fromStdString(sessionsFolder().string())));
+    QMessageBox::information(this, tr("Sessions"),
+                             tr("Recorded sessions are in\n%1\n\nOpen one with File > Open Session.")
+                                 .arg(QString::fromStdString(sessionsFolder().string())));
   });
 
   // View
   view_menu_ = menuBar()->addMenu(tr("&View"));
   view_menu_->addAction(action(tr("View the &Table"), QKeySequence("Ctrl+T"), &MainWindow::lookAtTheTable));
   view_menu_->addAction(action(tr("View &All"), QKeySequence("Home"), [this] { viewer_->viewAll(); }));
+  view_menu_->addSeparator();
+  const std::pair<Layer, QString> layers[] = {{Layer::kHand, tr("Show the &Hand")},
+                                              {Layer::kPoints, tr("Show the &Points")},
+                                              {Layer::kPlane, tr("Show the Fitted P&lane")}};
+  for (const auto& [layer, text] : layers) {
+    auto* toggle = new QAction(text, this);
+    toggle->setCheckable(true);
+    const QString key = QString("view/layer%1").arg(static_cast<int>(layer));
+    toggle->setChecked(QSettings().value(key, true).toBool());
+    connect(toggle, &QAction::toggled, this, [this, layer = layer, key](bool on) {
+      QSettings().setValue(key, on);
+      setLayerVisible(layer, on);
+    });
+    setLayerVisible(layer, toggle->isChecked());
+    view_menu_->addAction(toggle);
+  }
   view_menu_->addSeparator();
   for (QDockWidget* dock : docks_) view_menu_->addAction(dock->toggleViewAction());
 
@@ -268,8 +300,9 @@ void MainWindow::buildActions() {
   method_box_->setObjectName("method");
   method_box_->addItem(tr("best"), "best");
   method_box_->addItem(tr("paper"), "paper");
-  method_box_->setToolTip(tr("paper: the paper's tracker and fusion; best: ours. Switching restarts the scenario, "
-                             "or replays the session with the other method."));
+  method_box_->setToolTip(
+      tr("paper: the paper's tracker and fusion; best: ours. Switching restarts the scenario, "
+         "or replays the session with the other method."));
   method_box_->setCurrentIndex(method_box_->findData(QSettings().value("session/method", "best")));
   connect(method_box_, qOverload<int>(&QComboBox::activated), this, [this] {
     QSettings().setValue("session/method", method_box_->currentData());
@@ -299,7 +332,8 @@ void MainWindow::buildActions() {
 
 void MainWindow::updateControls() {
   const ExplorationRunner::State state = runner_->state();
-  const bool active = state == ExplorationRunner::State::kRunning || state == ExplorationRunner::State::kPaused;
+  const bool active =
+      state == ExplorationRunner::State::kRunning || state == ExplorationRunner::State::kPaused;
   start_action_->setEnabled(state != ExplorationRunner::State::kRunning);
   start_action_->setText(state == ExplorationRunner::State::kPaused ? tr("&Resume") : tr("&Start"));
   pause_action_->setEnabled(state == ExplorationRunner::State::kRunning);
@@ -314,7 +348,8 @@ void MainWindow::startSimulation(const QString& scenario_name) {
   std::filesystem::path session_file;
   if (record_action_->isChecked()) {
     const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss-zzz");
-    session_file = sessionsFolder() / (QFileInfo(scenario_name).baseName() + "-" + stamp + ".hxsession").toStdString();
+    session_file =
+        sessionsFolder() / (QFileInfo(scenario_name).baseName() + "-" + stamp + ".hxsession").toStdString();
   }
   statusBar()->showMessage(tr("Calibrating the glove: the simulated operator holds the poses ..."));
   QApplication::processEvents();
@@ -322,9 +357,10 @@ void MainWindow::startSimulation(const QString& scenario_name) {
     runner_->startScenario(scenario_name.toStdString(), chosenMethod(), session_file);
   } catch (const std::exception& e) {
     statusBar()->showMessage(tr("Scenario not started"), 5000);
-    QMessageBox::warning(this, tr("Scenario not started"),
-                         tr("%1\n\nChoose one of circle, triangle, grid, box, or a scenario file (docs/scenarios.md).")
-                             .arg(QString::fromStdString(e.what())));
+    QMessageBox::warning(
+        this, tr("Scenario not started"),
+        tr("%1\n\nChoose one of circle, triangle, grid, box, or a scenario file (docs/scenarios.md).")
+            .arg(QString::fromStdString(e.what())));
     updateControls();
     return;
   }
@@ -333,8 +369,9 @@ void MainWindow::startSimulation(const QString& scenario_name) {
   runner_->setSpeed(speed_box_->currentData().toDouble());
   cloud_.clear();
   cloud_origin_ = CloudOrigin::kSession;
-  cloud_name_ = tr("%1 (simulated, %2 method)").arg(QString::fromStdString(runner_->exploration()->scenario().name),
-                                                    explore::methodName(chosenMethod()));
+  cloud_name_ = tr("%1 (simulated, %2 method)")
+                    .arg(QString::fromStdString(runner_->exploration()->scenario().name),
+                         explore::methodName(chosenMethod()));
   truth_ = runner_->exploration()->truthGeometry();
   selection_.clear();
   undo_stack_->clear();
@@ -349,15 +386,18 @@ void MainWindow::openSession(const QString& file, std::optional<explore::Method>
   try {
     runner_->startReplay(file.toStdString(), method);
   } catch (const std::exception& e) {
-    QMessageBox::warning(this, tr("Session not opened"),
-                         tr("%1\n\nThe session shown is unchanged. Open a .hxsession file recorded by Haptic Explorer "
-                            "(hx explore --session, or this window).").arg(QString::fromStdString(e.what())));
+    QMessageBox::warning(
+        this, tr("Session not opened"),
+        tr("%1\n\nThe session shown is unchanged. Open a .hxsession file recorded by Haptic Explorer "
+           "(hx explore --session, or this window).")
+            .arg(QString::fromStdString(e.what())));
     return;
   }
   addRecentFile(file);
   runner_->setSpeed(speed_box_->currentData().toDouble());
   // The method box shows what the replay runs: the recorded method unless one was chosen.
-  const QString method_name = method ? explore::methodName(*method) : QString::fromStdString(runner_->playbackConfig().method);
+  const QString method_name =
+      method ? explore::methodName(*method) : QString::fromStdString(runner_->playbackConfig().method);
   method_box_->setCurrentIndex(std::max(0, method_box_->findData(method_name)));
   cloud_.clear();
   cloud_origin_ = CloudOrigin::kSession;
@@ -377,9 +417,11 @@ void MainWindow::openCloud(const QString& file) {
   try {
     opened = explore::ContactCloud::fromPointCloud(io::readPointCloud(file.toStdString()));
   } catch (const std::exception& e) {
-    QMessageBox::warning(this, tr("Cloud not opened"),
-                         tr("%1\n\nThe cloud shown is unchanged. Haptic Explorer opens PLY, PCD, XYZ and CSV point "
-                            "clouds in millimetres.").arg(QString::fromStdString(e.what())));
+    QMessageBox::warning(
+        this, tr("Cloud not opened"),
+        tr("%1\n\nThe cloud shown is unchanged. Haptic Explorer opens PLY, PCD, XYZ and CSV point "
+           "clouds in millimetres.")
+            .arg(QString::fromStdString(e.what())));
     return;
   }
   runner_->stop();
@@ -402,9 +444,11 @@ bool MainWindow::exportCloud(const QString& file) {
     const PointCloud cloud = cloud_.exportCloud(truth_);
     io::writePointCloud(cloud, file.toStdString());
   } catch (const std::exception& e) {
-    QMessageBox::warning(this, tr("Cloud not exported"),
-                         tr("%1\n\nAny file that was there is unchanged. Choose a .ply, .pcd, .xyz or .csv name in a "
-                            "writable folder.").arg(QString::fromStdString(e.what())));
+    QMessageBox::warning(
+        this, tr("Cloud not exported"),
+        tr("%1\n\nAny file that was there is unchanged. Choose a .ply, .pcd, .xyz or .csv name in a "
+           "writable folder.")
+            .arg(QString::fromStdString(e.what())));
     return false;
   }
   statusBar()->showMessage(tr("Exported %1 points to %2").arg(cloud_.keptCount()).arg(file), 5000);
@@ -456,21 +500,23 @@ void MainWindow::onAdvanced() {
     const Transform3& T_world_wrist = *session.lastWristPose();
     const Quaternion q(T_world_wrist.linear());
     hand_pose_->translation.setValue(toSb(T_world_wrist.translation()));
-    hand_pose_->rotation.setValue(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
-                                  static_cast<float>(q.w()));
+    hand_pose_->rotation.setValue(static_cast<float>(q.x()), static_cast<float>(q.y()),
+                                  static_cast<float>(q.z()), static_cast<float>(q.w()));
     if (hand_poser_ && session.lastJointAngles().size() == hand_model_->dof()) {
       hand_poser_->setJointAngles(session.lastJointAngles());
     }
   }
   if (camera_view_->isVisible() && !exploration->lastFrame().left.empty()) {
-    camera_view_->show(exploration->lastFrame(), exploration->band(), exploration->rig(), exploration->lastTrack());
+    camera_view_->show(exploration->lastFrame(), exploration->band(), exploration->rig(),
+                       exploration->lastTrack());
   }
   if (cloud_origin_ == CloudOrigin::kSession && session.contacts().size() > cloud_.size()) {
     cloud_.appendContacts(session.contacts(), cloud_.size());
   }
   refreshCloud(false);
   const double duration_s = runner_->duration_s();
-  progress_->setValue(duration_s > 0.0 ? static_cast<int>(std::min(1.0, exploration->elapsed_s() / duration_s) * 1000) : 0);
+  progress_->setValue(
+      duration_s > 0.0 ? static_cast<int>(std::min(1.0, exploration->elapsed_s() / duration_s) * 1000) : 0);
   status_panel_->show(*runner_, cloud_, cloud_name_);
 }
 
@@ -549,8 +595,9 @@ void MainWindow::refreshAnalysis() {
   const std::vector<Vector3> kept = cloud_.keptPositions();
   plane_ = explore::fitPlane(kept);
   if (plane_.valid) {
-    cloud_graph_.showPlane(inventor::planeOver(kept, plane_.centroid, plane_.normal, 0.01,
-                                               tr("sigma %1 mm").arg(mToMm(plane_.sigma_m), 0, 'f', 2).toStdString()));
+    cloud_graph_.showPlane(
+        inventor::planeOver(kept, plane_.centroid, plane_.normal, 0.01,
+                            tr("sigma %1 mm").arg(mToMm(plane_.sigma_m), 0, 'f', 2).toStdString()));
   } else {
     cloud_graph_.showPlane(std::nullopt);
   }
@@ -566,6 +613,20 @@ void MainWindow::setColouring(Colouring colouring) {
   refreshCloud(true);
 }
 
+void MainWindow::setLayerVisible(Layer layer, bool visible) {
+  switch (layer) {
+    case Layer::kHand:
+      if (hand_switch_ != nullptr) hand_switch_->whichChild = visible ? 0 : SO_SWITCH_NONE;
+      break;
+    case Layer::kPoints:
+      cloud_graph_.setPointsVisible(visible);
+      break;
+    case Layer::kPlane:
+      cloud_graph_.setPlaneVisible(visible);
+      break;
+  }
+}
+
 SbViewVolume MainWindow::viewVolume() const {
   const SbVec2s size = viewer_->getViewportRegion().getWindowSize();
   const float aspect = size[1] > 0 ? static_cast<float>(size[0]) / static_cast<float>(size[1]) : 1.0f;
@@ -577,11 +638,13 @@ void MainWindow::selectRegion(const SbBox2f& region, bool add) {
   positions.reserve(shown_.size());
   for (std::size_t i : shown_) positions.push_back(cloud_.point(i).p_world);
   if (!add) selection_.clear();
-  for (std::size_t rank : inventor::pointsInRegion(viewVolume(), positions, region)) selection_.push_back(shown_[rank]);
+  for (std::size_t rank : inventor::pointsInRegion(viewVolume(), positions, region))
+    selection_.push_back(shown_[rank]);
   std::sort(selection_.begin(), selection_.end());
   selection_.erase(std::unique(selection_.begin(), selection_.end()), selection_.end());
   refreshCloud(true);
-  statusBar()->showMessage(tr("%1 points selected: Delete removes them, Ctrl+Z brings them back").arg(selection_.size()), 5000);
+  statusBar()->showMessage(
+      tr("%1 points selected: Delete removes them, Ctrl+Z brings them back").arg(selection_.size()), 5000);
 }
 
 void MainWindow::selectNear(const SbVec2f& position) {
@@ -605,7 +668,8 @@ void MainWindow::showPicked(std::optional<std::size_t> index) {
 
 void MainWindow::deleteSelection() {
   if (selection_.empty()) {
-    statusBar()->showMessage(tr("Nothing selected: turn on Inspect (I), then drag a rectangle over points"), 5000);
+    statusBar()->showMessage(tr("Nothing selected: turn on Inspect (I), then drag a rectangle over points"),
+                             5000);
     return;
   }
   undo_stack_->push(new EditCloudCommand(this, selection_, tr("Delete %1 points").arg(selection_.size())));
@@ -634,7 +698,8 @@ void MainWindow::applyEdit(const std::vector<std::size_t>& indices, bool restore
     try {
       writer->editContacts(numbers, restore ? record::ContactEdit::kRestore : record::ContactEdit::kDelete);
     } catch (const std::exception& e) {
-      statusBar()->showMessage(tr("The edit is shown but not recorded: %1").arg(QString::fromStdString(e.what())));
+      statusBar()->showMessage(
+          tr("The edit is shown but not recorded: %1").arg(QString::fromStdString(e.what())));
     }
   }
   refreshCloud(true);
@@ -662,7 +727,9 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
       return true;
     }
     case QEvent::MouseMove:
-      if (pressing_) rubber_band_->setGeometry(QRect(press_position_, static_cast<QMouseEvent*>(event)->pos()).normalized());
+      if (pressing_)
+        rubber_band_->setGeometry(
+            QRect(press_position_, static_cast<QMouseEvent*>(event)->pos()).normalized());
       return true;
     case QEvent::MouseButtonRelease: {
       if (!pressing_) return true;
@@ -704,13 +771,14 @@ bool MainWindow::offerRecovery() {
     }
   }
   for (const auto& [file, info] : incomplete) {
-    QMessageBox box(QMessageBox::Question, tr("Recover a session?"),
-                    tr("The session %1 (%2, %3 contacts, %4 s) did not end normally: the window or the machine "
-                       "stopped while it was recording.\n\nEvery contact it acknowledged is in the file. Replay it now?")
-                        .arg(QFileInfo(file).fileName(), QString::fromStdString(info.config.scenario_name))
-                        .arg(info.contacts)
-                        .arg(info.duration_s, 0, 'f', 1),
-                    QMessageBox::NoButton, this);
+    QMessageBox box(
+        QMessageBox::Question, tr("Recover a session?"),
+        tr("The session %1 (%2, %3 contacts, %4 s) did not end normally: the window or the machine "
+           "stopped while it was recording.\n\nEvery contact it acknowledged is in the file. Replay it now?")
+            .arg(QFileInfo(file).fileName(), QString::fromStdString(info.config.scenario_name))
+            .arg(info.contacts)
+            .arg(info.duration_s, 0, 'f', 1),
+        QMessageBox::NoButton, this);
     QPushButton* recover = box.addButton(tr("Replay"), QMessageBox::AcceptRole);
     box.addButton(tr("Not now"), QMessageBox::RejectRole);
     QPushButton* never = box.addButton(tr("Do not ask again"), QMessageBox::DestructiveRole);
@@ -732,8 +800,9 @@ bool MainWindow::offerRecovery() {
 
 void MainWindow::chooseScenarioFile() {
   QSettings settings;
-  const QString file = QFileDialog::getOpenFileName(this, tr("Open a scenario"), settings.value("paths/scenarios").toString(),
-                                                    tr("Scenarios (*.yaml *.yml)"));
+  const QString file =
+      QFileDialog::getOpenFileName(this, tr("Open a scenario"), settings.value("paths/scenarios").toString(),
+                                   tr("Scenarios (*.yaml *.yml)"));
   if (file.isEmpty()) return;
   settings.setValue("paths/scenarios", QFileInfo(file).absolutePath());
   startSimulation(file);
@@ -741,7 +810,8 @@ void MainWindow::chooseScenarioFile() {
 
 void MainWindow::chooseSessionFile() {
   QSettings settings;
-  const QString folder = settings.value("paths/sessions", QString::fromStdString(sessionsFolder().string())).toString();
+  const QString folder =
+      settings.value("paths/sessions", QString::fromStdString(sessionsFolder().string())).toString();
   const QString file = QFileDialog::getOpenFileName(this, tr("Open a recorded session"), folder,
                                                     tr("Sessions (*.hxsession *.hxs);;All files (*)"));
   if (file.isEmpty()) return;
@@ -751,8 +821,9 @@ void MainWindow::chooseSessionFile() {
 
 void MainWindow::chooseCloudFile() {
   QSettings settings;
-  const QString file = QFileDialog::getOpenFileName(this, tr("Open a point cloud"), settings.value("paths/clouds").toString(),
-                                                    tr("Point clouds (*.ply *.pcd *.xyz *.csv);;All files (*)"));
+  const QString file =
+      QFileDialog::getOpenFileName(this, tr("Open a point cloud"), settings.value("paths/clouds").toString(),
+                                   tr("Point clouds (*.ply *.pcd *.xyz *.csv);;All files (*)"));
   if (file.isEmpty()) return;
   settings.setValue("paths/clouds", QFileInfo(file).absolutePath());
   openCloud(file);
@@ -791,13 +862,16 @@ void MainWindow::rebuildRecentMenu() {
   recent_menu_->clear();
   const QStringList recent = QSettings().value("recent/files").toStringList();
   for (const QString& file : recent) {
-    recent_menu_->addAction(QFileInfo(file).fileName(), this, [this, file] {
-      if (file.endsWith(".hxsession") || file.endsWith(".hxs")) {
-        openSession(file);
-      } else {
-        openCloud(file);
-      }
-    })->setToolTip(file);
+    recent_menu_
+        ->addAction(QFileInfo(file).fileName(), this,
+                    [this, file] {
+                      if (file.endsWith(".hxsession") || file.endsWith(".hxs")) {
+                        openSession(file);
+                      } else {
+                        openCloud(file);
+                      }
+                    })
+        ->setToolTip(file);
   }
   recent_menu_->setEnabled(!recent.isEmpty());
 }
@@ -833,18 +907,23 @@ void MainWindow::addHand() {
     const Transform3 T_wrist_band = hand::defaultBandToWrist().inverse();
     const Quaternion q(T_wrist_band.linear());
     band_pose->translation.setValue(toSb(T_wrist_band.translation()));
-    band_pose->rotation.setValue(static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
-                                 static_cast<float>(q.w()));
+    band_pose->rotation.setValue(static_cast<float>(q.x()), static_cast<float>(q.y()),
+                                 static_cast<float>(q.z()), static_cast<float>(q.w()));
     auto* band = new SoSeparator;
     band->addChild(band_pose);
     band->addChild(inventor::makeBandGraph(vision::readBandSpec(modelFile("wristband/band.yaml"))).get());
     placed->addChild(band);
-    scene_root_->addChild(placed);
+    hand_switch_ = new SoSwitch;
+    hand_switch_->setName("hand_layer");
+    hand_switch_->whichChild = 0;
+    hand_switch_->addChild(placed);
+    scene_root_->addChild(hand_switch_);
     hand_model_ = std::make_unique<hand::HandModel>(std::move(loaded.model));
   } catch (const std::exception& e) {
     QMessageBox::warning(this, tr("Hand model not loaded"),
                          tr("%1\n\nThe 3D view shows the table only. Set HX_MODELS_DIR to the models/ folder "
-                            "of Haptic Explorer.").arg(QString::fromStdString(e.what())));
+                            "of Haptic Explorer.")
+                             .arg(QString::fromStdString(e.what())));
   }
 }
 
@@ -880,8 +959,9 @@ QImage MainWindow::capture() { return captureWindow(this, {viewer_}); }
 
 void MainWindow::saveScreenshot() {
   QSettings settings;
-  const QString file = QFileDialog::getSaveFileName(this, tr("Save a screenshot of the window"),
-                                                    settings.value("paths/screenshots").toString(), tr("PNG images (*.png)"));
+  const QString file =
+      QFileDialog::getSaveFileName(this, tr("Save a screenshot of the window"),
+                                   settings.value("paths/screenshots").toString(), tr("PNG images (*.png)"));
   if (file.isEmpty()) return;
   if (!capture().save(file, "PNG")) {
     QMessageBox::warning(this, tr("Screenshot not saved"),
@@ -894,8 +974,9 @@ void MainWindow::saveScreenshot() {
 
 void MainWindow::saveViewImage() {
   QSettings settings;
-  const QString file = QFileDialog::getSaveFileName(this, tr("Save the 3D view as an image"),
-                                                    settings.value("paths/screenshots").toString(), tr("PNG images (*.png)"));
+  const QString file =
+      QFileDialog::getSaveFileName(this, tr("Save the 3D view as an image"),
+                                   settings.value("paths/screenshots").toString(), tr("PNG images (*.png)"));
   if (file.isEmpty()) return;
   if (!captureViewer(viewer_).save(file, "PNG")) {
     QMessageBox::warning(this, tr("Image not saved"),
@@ -915,17 +996,22 @@ void MainWindow::showAbout() {
                         "Visually guided Haptic Exploration with Five Finger Hands</i>.</p>"
                         "<p>Sessions are recorded in %3.</p>"
                         "<p>Built with Qt %4, Coin3D and SoQt.</p>")
-                         .arg(kProjectName, kVersion, QString::fromStdString(sessionsFolder().string()).toHtmlEscaped(),
-                              qVersion()));
+                         .arg(kProjectName, kVersion,
+                              QString::fromStdString(sessionsFolder().string()).toHtmlEscaped(), qVersion()));
 }
 
 void MainWindow::restoreSettings() {
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
-  restoreState(settings.value("window/state").toByteArray());
-  colouring_ = static_cast<Colouring>(settings.value("view/colouring", static_cast<int>(Colouring::kBySignedDistance)).toInt());
+  if (!restoreState(settings.value("window/state").toByteArray())) {
+    // First start: the 3D view gets most of the width.
+    resizeDocks({docks_[0], docks_[1]}, {340, 290}, Qt::Horizontal);
+  }
+  colouring_ = static_cast<Colouring>(
+      settings.value("view/colouring", static_cast<int>(Colouring::kBySignedDistance)).toInt());
   colouring_box_->setCurrentIndex(std::max(0, colouring_box_->findData(static_cast<int>(colouring_))));
-  speed_box_->setCurrentIndex(std::max(0, speed_box_->findData(settings.value("session/speed", 1.0).toDouble())));
+  speed_box_->setCurrentIndex(
+      std::max(0, speed_box_->findData(settings.value("session/speed", 1.0).toDouble())));
   connect(speed_box_, qOverload<int>(&QComboBox::activated), this,
           [this] { QSettings().setValue("session/speed", speed_box_->currentData()); });
   last_scenario_ = settings.value("session/scenario", "circle").toString();

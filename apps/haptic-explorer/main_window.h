@@ -5,10 +5,10 @@
 #pragma once
 
 #include <Inventor/nodes/SoSeparator.h>
-
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QPoint>
+
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -86,6 +86,9 @@ class MainWindow : public QMainWindow {
   /// The plane fitted to the kept points (refreshed a few times a second while running).
   const explore::PlaneFit& plane() const { return plane_; }
   void setColouring(Colouring colouring);
+  /// What the 3D view shows; each can be hidden (View menu), and tests see what each adds.
+  enum class Layer { kHand, kPoints, kPlane };
+  void setLayerVisible(Layer layer, bool visible);
   /// Where this window records its sessions.
   static std::filesystem::path sessionsFolder();
 
@@ -133,16 +136,17 @@ class MainWindow : public QMainWindow {
   inventor::NodeRef<SoSeparator> hand_graph_;
   std::unique_ptr<hand::HandModel> hand_model_;
   std::unique_ptr<inventor::HandPoser> hand_poser_;
-  SoTransform* hand_pose_ = nullptr;      // owned by the scene graph
-  SoSeparator* object_node_ = nullptr;    // the scenario's object, owned by the scene graph
+  SoTransform* hand_pose_ = nullptr;       // owned by the scene graph
+  class SoSwitch* hand_switch_ = nullptr;  // owned by the scene graph
+  SoSeparator* object_node_ = nullptr;     // the scenario's object, owned by the scene graph
   inventor::CloudGraph cloud_graph_;
-  ExplorationRunner* runner_ = nullptr;   // owned by Qt
+  ExplorationRunner* runner_ = nullptr;  // owned by Qt
 
   // The cloud: the session's contacts, or a file's points, with deletions.
   explore::ContactCloud cloud_;
   enum class CloudOrigin { kNone, kSession, kFile } cloud_origin_ = CloudOrigin::kNone;
   QString cloud_name_;
-  std::vector<std::size_t> shown_;       // cloud indices in the order the graph holds them
+  std::vector<std::size_t> shown_;  // cloud indices in the order the graph holds them
   std::vector<std::size_t> selection_;
   std::vector<explore::Segment> truth_;  // the true geometry, in simulation
   explore::PlaneFit plane_;

@@ -2,7 +2,6 @@
 #include "soqt_setup.h"
 
 #include <Inventor/Qt/SoQt.h>
-
 #include <QApplication>
 #include <QWidget>
 

@@ -10,18 +10,22 @@
 namespace hx::gui {
 
 namespace {
-const std::pair<const char*, const char*> kRows[] = {{"source", "Source"},   {"glove", "Glove"},
-                                                     {"cameras", "Cameras"}, {"tracker", "Tracker"},
-                                                     {"contacts", "Contacts"}, {"rejected", "Rejected"},
-                                                     {"time", "Session time"}, {"recording", "Recording"}};
+const std::pair<const char*, const char*> kRows[] = {
+    {"source", "Source"},     {"glove", "Glove"},       {"cameras", "Cameras"},   {"tracker", "Tracker"},
+    {"contacts", "Contacts"}, {"rejected", "Rejected"}, {"time", "Session time"}, {"recording", "Recording"}};
 
 QString stateName(ExplorationRunner::State state) {
   switch (state) {
-    case ExplorationRunner::State::kIdle: return QObject::tr("idle");
-    case ExplorationRunner::State::kRunning: return QObject::tr("running");
-    case ExplorationRunner::State::kPaused: return QObject::tr("paused");
-    case ExplorationRunner::State::kFinished: return QObject::tr("finished");
-    case ExplorationRunner::State::kFailed: return QObject::tr("stopped by an error");
+    case ExplorationRunner::State::kIdle:
+      return QObject::tr("idle");
+    case ExplorationRunner::State::kRunning:
+      return QObject::tr("running");
+    case ExplorationRunner::State::kPaused:
+      return QObject::tr("paused");
+    case ExplorationRunner::State::kFinished:
+      return QObject::tr("finished");
+    case ExplorationRunner::State::kFailed:
+      return QObject::tr("stopped by an error");
   }
   return {};
 }
@@ -44,7 +48,8 @@ void StatusPanel::set(const QString& key, const QString& text) { rows_.at(key)->
 
 QString StatusPanel::row(const QString& key) const { return rows_.at(key)->text(); }
 
-void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCloud& cloud, const QString& source) {
+void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCloud& cloud,
+                       const QString& source) {
   set("source", source);
   set("contacts", tr("%1 shown, %2 deleted").arg(cloud.keptCount()).arg(cloud.size() - cloud.keptCount()));
   const explore::SimulatedExploration* exploration = runner.exploration();
@@ -55,7 +60,9 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
   const explore::ExplorationSession& session = exploration->session();
   const explore::SessionCounters& counters = session.counters();
   const double elapsed_s = exploration->elapsed_s();
-  const auto rate = [elapsed_s](long long count) { return elapsed_s > 0.0 ? static_cast<double>(count) / elapsed_s : 0.0; };
+  const auto rate = [elapsed_s](long long count) {
+    return elapsed_s > 0.0 ? static_cast<double>(count) / elapsed_s : 0.0;
+  };
   set("glove", tr("%1 samples, %2 Hz, %3 flagged")
                    .arg(counters.glove_samples)
                    .arg(rate(counters.glove_samples), 0, 'f', 1)
@@ -66,19 +73,27 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
                      .arg(counters.frames_lost));
   const vision::TrackResult& track = exploration->lastTrack();
   set("tracker", tr("%1, quality %2").arg(vision::statusName(track.status)).arg(track.quality, 0, 'f', 2));
-  set("rejected", tr("%1: %2 lost band, %3 stale pose, %4 invalid joint")
-                      .arg(counters.rejected_lost_band + counters.rejected_stale_pose + counters.rejected_invalid_joint)
-                      .arg(counters.rejected_lost_band)
-                      .arg(counters.rejected_stale_pose)
-                      .arg(counters.rejected_invalid_joint));
-  set("time", tr("%1 of %2 s, %3").arg(elapsed_s, 0, 'f', 1).arg(runner.duration_s(), 0, 'f', 0).arg(stateName(runner.state())));
+  set("rejected",
+      tr("%1: %2 lost band, %3 stale pose, %4 invalid joint")
+          .arg(counters.rejected_lost_band + counters.rejected_stale_pose + counters.rejected_invalid_joint)
+          .arg(counters.rejected_lost_band)
+          .arg(counters.rejected_stale_pose)
+          .arg(counters.rejected_invalid_joint));
+  set("time", tr("%1 of %2 s, %3")
+                  .arg(elapsed_s, 0, 'f', 1)
+                  .arg(runner.duration_s(), 0, 'f', 0)
+                  .arg(stateName(runner.state())));
   if (runner.sessionFile().empty()) {
     set("recording", tr("not recorded"));
   } else {
     const QString file = QString::fromStdString(runner.sessionFile().string());
-    set("recording", runner.replaying() ? tr("replaying %1").arg(QFileInfo(file).fileName())
-                                        : tr("%1, %2 MB").arg(file).arg(QFileInfo(file + "-wal").size() / 1e6 +
-                                                                        QFileInfo(file).size() / 1e6, 0, 'f', 1));
+    rows_.at("recording")->setToolTip(file);
+    set("recording",
+        runner.replaying()
+            ? tr("replaying %1").arg(QFileInfo(file).fileName())
+            : tr("%1, %2 MB")
+                  .arg(QFileInfo(file).fileName())
+                  .arg(QFileInfo(file + "-wal").size() / 1e6 + QFileInfo(file).size() / 1e6, 0, 'f', 1));
   }
 }
 

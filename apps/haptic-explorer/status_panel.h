@@ -5,6 +5,7 @@
 
 #include <QLabel>
 #include <QWidget>
+
 #include <map>
 
 namespace hx::explore {

@@ -2,7 +2,6 @@
 #include "window_capture.h"
 
 #include <Inventor/Qt/viewers/SoQtViewer.h>
-
 #include <QGLWidget>
 #include <QPainter>
 #include <QWidget>

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <QImage>
+
 #include <vector>
 
 class QWidget;

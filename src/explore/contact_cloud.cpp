@@ -19,7 +19,8 @@ ContactCloud ContactCloud::fromPointCloud(const PointCloud& cloud) {
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     CloudPoint point;
     point.p_world = cloud.positions[i];
-    if (finger != nullptr && std::isfinite((*finger)[i]) && (*finger)[i] >= 0 && (*finger)[i] < hand::kFingerCount) {
+    if (finger != nullptr && std::isfinite((*finger)[i]) && (*finger)[i] >= 0 &&
+        (*finger)[i] < hand::kFingerCount) {
       point.finger = static_cast<int>((*finger)[i]);
     }
     if (time_s != nullptr) point.time_s = (*time_s)[i];
@@ -37,7 +38,8 @@ void ContactCloud::append(const CloudPoint& point) {
 
 void ContactCloud::appendContacts(const std::vector<ContactPoint>& contacts, std::size_t first) {
   for (std::size_t i = first; i < contacts.size(); ++i) {
-    append({contacts[i].p_world, static_cast<int>(contacts[i].finger), contacts[i].time.seconds(), contacts[i].quality});
+    append({contacts[i].p_world, static_cast<int>(contacts[i].finger), contacts[i].time.seconds(),
+            contacts[i].quality});
   }
 }
 
@@ -107,7 +109,8 @@ PointCloud ContactCloud::exportCloud(const std::vector<Segment>& truth) const {
     for (double d : plane.signed_distances_m) cloud.scalars["signed_distance_mm"].push_back(mToMm(d));
   }
   if (!truth.empty()) {
-    for (double d : truthError(cloud.positions, truth).distances_m) cloud.scalars["truth_error_mm"].push_back(mToMm(d));
+    for (double d : truthError(cloud.positions, truth).distances_m)
+      cloud.scalars["truth_error_mm"].push_back(mToMm(d));
   }
   return cloud;
 }

@@ -24,7 +24,9 @@ namespace hx::inventor {
 
 namespace {
 
-SbVec3f toSb(const Vector3& p) { return SbVec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())); }
+SbVec3f toSb(const Vector3& p) {
+  return SbVec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+}
 
 }  // namespace
 
@@ -75,7 +77,10 @@ CloudGraph::CloudGraph() : root_(makeNode<SoSeparator>()) {
   points_ = new SoPointSet;
   points_->numPoints = 0;
   points->addChild(points_);
-  root_->addChild(points);
+  points_switch_ = new SoSwitch;
+  points_switch_->whichChild = 0;
+  points_switch_->addChild(points);
+  root_->addChild(points_switch_);
 
   plane_switch_ = new SoSwitch;
   plane_switch_->setName("fitted_plane");
@@ -133,16 +138,18 @@ void CloudGraph::reset(const std::vector<Vector3>& p_world, const std::vector<Rg
 
 void CloudGraph::recolour(const std::vector<Rgb>& colours) {
   if (colours.size() != size_) {
-    throwInvalidArgument("hx::inventor::CloudGraph::recolour()", expectedGot(std::to_string(size_) + " colours",
-                                                                             std::to_string(colours.size())));
+    throwInvalidArgument("hx::inventor::CloudGraph::recolour()",
+                         expectedGot(std::to_string(size_) + " colours", std::to_string(colours.size())));
   }
   if (colours.empty()) return;
   SbColor* rgb = colours_->diffuseColor.startEditing();
-  for (std::size_t i = 0; i < colours.size(); ++i) rgb[i].setValue(colours[i].x(), colours[i].y(), colours[i].z());
+  for (std::size_t i = 0; i < colours.size(); ++i)
+    rgb[i].setValue(colours[i].x(), colours[i].y(), colours[i].z());
   colours_->diffuseColor.finishEditing();
 }
 
 void CloudGraph::showPlane(const std::optional<PlaneShape>& plane) {
+  plane_set_ = plane.has_value();
   if (!plane) {
     plane_switch_->whichChild = SO_SWITCH_NONE;
     return;
@@ -154,14 +161,22 @@ void CloudGraph::showPlane(const std::optional<PlaneShape>& plane) {
   for (int i = 0; i < 4; ++i) plane_corners_->point.set1Value(i, toSb(corners[i]));
   label_position_->translation = toSb(corners[2]);
   label_->string = plane->label.c_str();
-  plane_switch_->whichChild = 0;
+  plane_switch_->whichChild = plane_visible_ ? 0 : SO_SWITCH_NONE;
 }
 
 bool CloudGraph::planeShown() const { return plane_switch_->whichChild.getValue() == 0; }
 
+void CloudGraph::setPointsVisible(bool visible) { points_switch_->whichChild = visible ? 0 : SO_SWITCH_NONE; }
+
+void CloudGraph::setPlaneVisible(bool visible) {
+  plane_visible_ = visible;
+  plane_switch_->whichChild = plane_visible_ && plane_set_ ? 0 : SO_SWITCH_NONE;
+}
+
 void CloudGraph::setPointSize(float pixels) { style_->pointSize = pixels; }
 
-std::vector<std::size_t> pointsInRegion(const SbViewVolume& view, const std::vector<Vector3>& p_world, const SbBox2f& region) {
+std::vector<std::size_t> pointsInRegion(const SbViewVolume& view, const std::vector<Vector3>& p_world,
+                                        const SbBox2f& region) {
   std::vector<std::size_t> inside;
   const SbVec3f eye = view.getProjectionPoint();
   const SbVec3f forward = view.getProjectionDirection();
@@ -175,8 +190,8 @@ std::vector<std::size_t> pointsInRegion(const SbViewVolume& view, const std::vec
   return inside;
 }
 
-std::optional<std::size_t> pointNear(const SbViewVolume& view, const std::vector<Vector3>& p_world, const SbVec2f& at,
-                                     float radius, float aspect) {
+std::optional<std::size_t> pointNear(const SbViewVolume& view, const std::vector<Vector3>& p_world,
+                                     const SbVec2f& at, float radius, float aspect) {
   std::optional<std::size_t> nearest;
   float best = radius * radius;
   float best_depth = std::numeric_limits<float>::infinity();
@@ -191,7 +206,8 @@ std::optional<std::size_t> pointNear(const SbViewVolume& view, const std::vector
     const float dx = (screen[0] - at[0]) * aspect, dy = screen[1] - at[1];
     const float distance2 = dx * dx + dy * dy;
     // Among points under the cursor, the one in front.
-    if (distance2 < best || (distance2 <= radius * radius && std::abs(distance2 - best) < 1e-8f && depth < best_depth)) {
+    if (distance2 < best ||
+        (distance2 <= radius * radius && std::abs(distance2 - best) < 1e-8f && depth < best_depth)) {
       best = distance2;
       best_depth = depth;
       nearest = i;

@@ -10,6 +10,7 @@
 #include <Inventor/SbBox2f.h>
 #include <Inventor/SbViewVolume.h>
 #include <Inventor/nodes/SoSeparator.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,9 @@ class CloudGraph {
   void showPlane(const std::optional<PlaneShape>& plane);
   bool planeShown() const;
   void setPointSize(float pixels);
+  /// The points and the plane can be hidden each, without losing them.
+  void setPointsVisible(bool visible);
+  void setPlaneVisible(bool visible);
 
  private:
   NodeRef<SoSeparator> root_;
@@ -66,7 +70,9 @@ class CloudGraph {
   SoMaterial* colours_ = nullptr;
   SoPointSet* points_ = nullptr;
   SoDrawStyle* style_ = nullptr;
+  SoSwitch* points_switch_ = nullptr;
   SoSwitch* plane_switch_ = nullptr;
+  bool plane_visible_ = true, plane_set_ = false;
   SoCoordinate3* plane_corners_ = nullptr;
   SoTranslation* label_position_ = nullptr;
   SoText2* label_ = nullptr;
@@ -75,11 +81,12 @@ class CloudGraph {
 
 /// The indices of the points whose projection lies in `region` (normalised viewport
 /// coordinates, 0..1, y up), in front of the camera.
-std::vector<std::size_t> pointsInRegion(const SbViewVolume& view, const std::vector<Vector3>& p_world, const SbBox2f& region);
+std::vector<std::size_t> pointsInRegion(const SbViewVolume& view, const std::vector<Vector3>& p_world,
+                                        const SbBox2f& region);
 
 /// The point nearest to `at` on screen (normalised, y up) within `radius` (normalised by the
 /// viewport's height), or nothing. `aspect` is the viewport's width over its height.
-std::optional<std::size_t> pointNear(const SbViewVolume& view, const std::vector<Vector3>& p_world, const SbVec2f& at,
-                                     float radius, float aspect);
+std::optional<std::size_t> pointNear(const SbViewVolume& view, const std::vector<Vector3>& p_world,
+                                     const SbVec2f& at, float radius, float aspect);
 
 }  // namespace hx::inventor

@@ -25,7 +25,8 @@ TEST(ContactCloud, DeletionsAreUndoneExactly) {
   ContactCloud cloud = planarCloud(100, 0.002);
   const PointCloud before = cloud.exportCloud();
   const std::vector<std::size_t> removed = cloud.remove({3, 5, 5, 99, 1000});
-  EXPECT_EQ(removed, (std::vector<std::size_t>{3, 5, 99})) << "a repeated or unknown index is not deleted twice";
+  EXPECT_EQ(removed, (std::vector<std::size_t>{3, 5, 99}))
+      << "a repeated or unknown index is not deleted twice";
   EXPECT_EQ(cloud.keptCount(), 97u);
   EXPECT_EQ(cloud.size(), 100u) << "indices stay valid";
   EXPECT_TRUE(cloud.isDeleted(5));
@@ -54,7 +55,8 @@ TEST(ContactCloud, TheExportCarriesTheAttributesAndTheFitOfTheKeptPoints) {
   for (double d : exported.scalars.at("signed_distance_mm")) sum_squares += d * d;
   EXPECT_NEAR(std::sqrt(sum_squares / 400.0), 2.0, 0.25) << "sigma of the kept points, in mm";
   double max_with_outlier = 0.0;
-  for (double d : with_outlier.scalars.at("signed_distance_mm")) max_with_outlier = std::max(max_with_outlier, d);
+  for (double d : with_outlier.scalars.at("signed_distance_mm"))
+    max_with_outlier = std::max(max_with_outlier, d);
   EXPECT_GT(max_with_outlier, 150.0);
   EXPECT_EQ(exported.scalars.at("finger")[0], 0.0);
   EXPECT_EQ(exported.scalars.at("finger")[1], 1.0);

@@ -6,5 +6,5 @@ hx_test(gui_test
   LINKS hx::gui
   LABELS gui
   SERIAL)
-target_compile_definitions(gui_test PRIVATE HX_GUI_BINARY="$<TARGET_FILE:haptic-explorer>")
-add_dependencies(gui_test haptic-explorer)
+target_compile_definitions(gui_test PRIVATE HX_GUI_BINARY="$<TARGET_FILE:haptic-explorer>" HX_CLI_BINARY="$<TARGET_FILE:hx>")
+add_dependencies(gui_test haptic-explorer hx)

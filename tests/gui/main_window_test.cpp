@@ -4,24 +4,38 @@
 #include "main_window.h"
 
 #include <Inventor/Qt/viewers/SoQtExaminerViewer.h>
+#include <Inventor/SoPath.h>
+#include <Inventor/actions/SoSearchAction.h>
+#include <Inventor/nodes/SoCamera.h>
 #include <Inventor/nodes/SoCoordinate3.h>
 #include <Inventor/nodes/SoGroup.h>
-#include <gtest/gtest.h>
-
+#include <QAbstractButton>
 #include <QApplication>
+#include <QComboBox>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QImage>
-#include <QProcess>
-#include <QTemporaryDir>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMessageBox>
+#include <QProcess>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTimer>
+#include <QUndoStack>
 #include <QWidget>
+#include <gtest/gtest.h>
+
 #include <cstdlib>
 #include <set>
 
+#include "core/atomic_file.h"
+#include "exploration_runner.h"
 #include "explore/simulated_exploration.h"
+#include "io/point_cloud_io.h"
+#include "record/session_file.h"
+#include "sim/scenario.h"
 #include "window_capture.h"
 
 namespace hx::gui {
@@ -74,19 +88,90 @@ ImageStats statsOf(const QImage& image, QRgb background) {
   return {colours.size(), black / total, same_as_background / total};
 }
 
+template <typename Node>
+Node* findNode(SoNode* root) {
+  SoSearchAction search;
+  search.setType(Node::getClassTypeId());
+  search.setInterest(SoSearchAction::FIRST);
+  search.apply(root);
+  return search.getPath() != nullptr ? static_cast<Node*>(search.getPath()->getTail()) : nullptr;
+}
+
+// Each test has its own settings and sessions folder, as a first start would.
 class MainWindowTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    ASSERT_TRUE(home_.isValid());
+    qputenv("XDG_CONFIG_HOME", home_.filePath("config").toUtf8());
+    qputenv("XDG_DATA_HOME", home_.filePath("data").toUtf8());
     QApplication::setOrganizationName("HapticExplorerTests");
     QApplication::setApplicationName("gui_test");
   }
+  QTemporaryDir home_;
 };
+
+// Accepts (or clicks the button of that text in) every message box that opens, as a person would.
+void answerMessageBoxes(const QString& button_text = QString()) {
+  QTimer::singleShot(300, [button_text] {
+    for (QWidget* widget : QApplication::topLevelWidgets()) {
+      auto* box = qobject_cast<QMessageBox*>(widget);
+      if (box == nullptr || !box->isVisible()) continue;
+      for (QAbstractButton* button : box->buttons()) {
+        if (!button_text.isEmpty() && button->text() == button_text) {
+          button->click();
+          return;
+        }
+      }
+      box->accept();
+    }
+  });
+}
+
+// Runs the window's exploration as fast as it goes until it has `contacts`, then pauses it.
+void exploreUntil(MainWindow& window, std::size_t contacts) {
+  auto* speed = window.findChild<QComboBox*>("speed");
+  speed->setCurrentIndex(speed->findData(0.0));
+  emit speed->activated(speed->currentIndex());
+  QElapsedTimer waited;
+  waited.start();
+  while (window.cloud().keptCount() < contacts && waited.elapsed() < 120000 &&
+         window.runner().state() == ExplorationRunner::State::kRunning) {
+    processEventsFor(100);
+  }
+  const_cast<ExplorationRunner&>(window.runner()).pause();
+  processEventsFor(600);  // the analysis and the views catch up
+}
+
+// Pixels that differ between two images of the same size.
+long long differingPixels(const QImage& a, const QImage& b) {
+  long long count = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x)
+      count += (a.pixel(x, y) & 0xffffff) != (b.pixel(x, y) & 0xffffff) ? 1 : 0;
+  }
+  return count;
+}
+
+long long pixelsNear(const QImage& image, QRgb colour, int tolerance) {
+  long long count = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      const QRgb p = image.pixel(x, y);
+      count += std::abs(qRed(p) - qRed(colour)) <= tolerance &&
+                       std::abs(qGreen(p) - qGreen(colour)) <= tolerance &&
+                       std::abs(qBlue(p) - qBlue(colour)) <= tolerance
+                   ? 1
+                   : 0;
+    }
+  }
+  return count;
+}
 
 TEST_F(MainWindowTest, TheViewportRendersTheSceneAtTheWidgetsFullSize) {
   REQUIRE_DISPLAY();
   application();
   MainWindow window;
-  window.resize(1000, 700);
+  window.resize(1400, 860);
   window.show();
   processEventsFor(1500);
 
@@ -98,8 +183,9 @@ TEST_F(MainWindowTest, TheViewportRendersTheSceneAtTheWidgetsFullSize) {
   // images); the viewport must follow the widget, whatever its last size.
   QElapsedTimer settling;
   settling.start();
-  while (settling.elapsed() < 3000 && (window.viewer()->getViewportRegion().getWindowSize()[0] != gl->width() ||
-                                       window.viewer()->getViewportRegion().getWindowSize()[1] != gl->height())) {
+  while (settling.elapsed() < 3000 &&
+         (window.viewer()->getViewportRegion().getWindowSize()[0] != gl->width() ||
+          window.viewer()->getViewportRegion().getWindowSize()[1] != gl->height())) {
     QApplication::processEvents(QEventLoop::AllEvents, 20);
   }
   const SbVec2s viewport = window.viewer()->getViewportRegion().getWindowSize();
@@ -110,8 +196,9 @@ TEST_F(MainWindowTest, TheViewportRendersTheSceneAtTheWidgetsFullSize) {
   ASSERT_FALSE(frame.isNull());
   EXPECT_EQ(frame.size(), gl->size());
   const SbColor background = window.viewer()->getBackgroundColor();
-  const QRgb background_rgb = qRgb(static_cast<int>(background[0] * 255 + 0.5), static_cast<int>(background[1] * 255 + 0.5),
-                                   static_cast<int>(background[2] * 255 + 0.5));
+  const QRgb background_rgb =
+      qRgb(static_cast<int>(background[0] * 255 + 0.5), static_cast<int>(background[1] * 255 + 0.5),
+           static_cast<int>(background[2] * 255 + 0.5));
   const ImageStats stats = statsOf(frame, background_rgb);
   EXPECT_LT(stats.black_fraction, 0.5) << "the viewport is mostly black";
   EXPECT_GT(stats.distinct_colours, 20u) << "the viewport is blank: the scene was not shaded";
@@ -130,16 +217,18 @@ TEST_F(MainWindowTest, ASimulatedExplorationGrowsThePointSetInTheView) {
   // The session runs at the cameras' pace; wait for it (a sanitizer build is slow) but not forever.
   QElapsedTimer waited;
   waited.start();
-  while (window.exploration()->session().contacts().size() <= 50 && waited.elapsed() < 60000) processEventsFor(200);
+  while (window.exploration()->session().contacts().size() <= 50 && waited.elapsed() < 60000)
+    processEventsFor(200);
   processEventsFor(200);
   const std::size_t contacts = window.exploration()->session().contacts().size();
   EXPECT_GT(contacts, 50u) << "the index fingertip touched the circle for a while";
-  auto* points = dynamic_cast<SoCoordinate3*>(SoNode::getByName("contact_points") == nullptr
-                                                   ? nullptr
-                                                   : static_cast<SoGroup*>(SoNode::getByName("contact_points"))->getChild(3));
+  SoNode* cloud = SoNode::getByName("contact_points");
+  ASSERT_NE(cloud, nullptr);
+  auto* points = findNode<SoCoordinate3>(cloud);
   ASSERT_NE(points, nullptr);
-  EXPECT_EQ(static_cast<std::size_t>(points->point.getNum()), contacts) << "every contact is shown";
-  EXPECT_NE(window.statusBar()->currentMessage().indexOf("points"), -1) << window.statusBar()->currentMessage().toStdString();
+  EXPECT_EQ(static_cast<std::size_t>(points->point.getNum()), window.cloud().keptCount())
+      << "every contact is shown";
+  EXPECT_EQ(window.cloud().size(), window.exploration()->session().contacts().size());
   // The camera views show the images the tracker sees.
   for (const char* name : {"left_camera", "right_camera"}) {
     auto* label = window.findChild<QLabel*>(name);
@@ -154,12 +243,7 @@ TEST_F(MainWindowTest, AnUnknownScenarioLeavesTheWindowUsable) {
   application();
   MainWindow window;
   window.show();
-  // The warning is a modal box: close it as a person would.
-  QTimer::singleShot(500, [] {
-    for (QWidget* widget : QApplication::topLevelWidgets()) {
-      if (auto* box = qobject_cast<QMessageBox*>(widget)) box->accept();
-    }
-  });
+  answerMessageBoxes();
   window.startSimulation("no-such-scenario");
   EXPECT_EQ(window.exploration(), nullptr);
 }
@@ -183,7 +267,8 @@ TEST_F(MainWindowTest, TheScreenshotOptionWritesTheWholeWindowWithItsGlContent) 
   EXPECT_GE(image.width(), 800);
   EXPECT_GE(image.height(), 500);
   // The middle of the window is the 3D view; it must show the shaded scene, not black.
-  const QImage centre = image.copy(image.width() / 4, image.height() / 4, image.width() / 2, image.height() / 2);
+  const QImage centre =
+      image.copy(image.width() / 4, image.height() / 4, image.width() / 2, image.height() / 2);
   const ImageStats stats = statsOf(centre, qRgb(0, 0, 0));
   EXPECT_LT(stats.black_fraction, 0.5);
   EXPECT_GT(stats.distinct_colours, 20u);
@@ -222,13 +307,232 @@ TEST_F(MainWindowTest, WhatIsOnTheXScreenMatchesTheCapture) {
     for (int x = 0; x < captured.width(); ++x) {
       const QRgb a = on_screen.pixel(x, y);
       const QRgb b = captured.pixel(x, y);
-      if (std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) > 24) {
+      if (std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) + std::abs(qBlue(a) - qBlue(b)) >
+          24) {
         ++differing;
       }
     }
   }
   EXPECT_LT(static_cast<double>(differing) / (captured.width() * captured.height()), 0.05)
       << "the read-back GL frame differs from the screen";
+}
+
+TEST_F(MainWindowTest, TheCircleShowsTheHandThePointsThePlaneAndBothCameraViewsWithMasks) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.resize(1400, 860);
+  window.show();
+  window.startSimulation("circle");
+  ASSERT_NE(window.exploration(), nullptr);
+  exploreUntil(window, 300);
+  ASSERT_GE(window.cloud().keptCount(), 300u);
+  ASSERT_TRUE(window.plane().valid);
+
+  // Each layer of the 3D view is there: hiding it changes the pixels it covers.
+  const QImage all = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+  const std::pair<MainWindow::Layer, long long> layers[] = {
+      {MainWindow::Layer::kHand, 2000}, {MainWindow::Layer::kPoints, 300}, {MainWindow::Layer::kPlane, 600}};
+  for (const auto& [layer, least] : layers) {
+    window.setLayerVisible(layer, false);
+    const QImage without = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+    window.setLayerVisible(layer, true);
+    EXPECT_GT(differingPixels(all, without), least)
+        << "layer " << static_cast<int>(layer) << " shows too little";
+  }
+  // The points are coloured by their side of the plane: both red and green are on screen.
+  EXPECT_GT(pixelsNear(all, qRgb(242, 26, 20), 60) + pixelsNear(all, qRgb(26, 217, 51), 60), 100);
+
+  // Both camera views show the images with the three masks painted in.
+  const QImage shot = window.capture();
+  for (const char* name : {"left_camera", "right_camera"}) {
+    auto* label = window.findChild<QLabel*>(name);
+    ASSERT_NE(label, nullptr);
+    const QImage view = shot.copy(QRect(label->mapTo(&window, QPoint(0, 0)), label->size()));
+    EXPECT_GT(pixelsNear(view, qRgb(255, 230, 0), 12), 200) << name << ": no yellow band mask";
+    EXPECT_GT(pixelsNear(view, qRgb(255, 0, 0), 12), 20) << name << ": no red marker mask";
+    EXPECT_GT(pixelsNear(view, qRgb(0, 255, 0), 12), 5) << name << ": no green marker mask";
+  }
+  auto* state = window.findChild<QLabel*>("tracker_state");
+  ASSERT_NE(state, nullptr);
+  EXPECT_TRUE(state->text().contains("tracking") || state->text().contains("initialized"))
+      << state->text().toStdString();
+  EXPECT_TRUE(window.findChild<QLabel*>("status_contacts")
+                  ->text()
+                  .startsWith(QString::number(window.cloud().keptCount())));
+}
+
+TEST_F(MainWindowTest, ExportFromTheWindowIsReadByTheCommandLine) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.show();
+  window.startSimulation("circle");
+  exploreUntil(window, 150);
+  QTemporaryDir directory;
+  for (const char* name : {"cloud.ply", "cloud.pcd", "cloud.xyz", "cloud.csv"}) {
+    const QString file = directory.filePath(name);
+    ASSERT_TRUE(window.exportCloud(file)) << name;
+    QProcess hx;
+    hx.start(HX_CLI_BINARY, {"analyze", file, "--json"});
+    ASSERT_TRUE(hx.waitForFinished(60000));
+    ASSERT_EQ(hx.exitCode(), 0) << hx.readAllStandardError().toStdString();
+    const QJsonObject report = QJsonDocument::fromJson(hx.readAllStandardOutput()).object();
+    EXPECT_EQ(report["points"].toInt(), static_cast<int>(window.cloud().keptCount())) << name;
+    EXPECT_NEAR(report["plane"].toObject()["sigma_mm"].toDouble(), window.plane().sigma_m * 1e3, 2e-3)
+        << name;
+  }
+  // A failed export leaves what was there untouched.
+  const QString existing = directory.filePath("cloud.ply");
+  const QByteArray before = [&] {
+    QFile f(existing);
+    f.open(QIODevice::ReadOnly);
+    return f.readAll();
+  }();
+  answerMessageBoxes();
+  EXPECT_FALSE(window.exportCloud(directory.filePath("no-such-folder/cloud.ply")));
+  QFile after(existing);
+  ASSERT_TRUE(after.open(QIODevice::ReadOnly));
+  EXPECT_EQ(after.readAll(), before);
+}
+
+TEST_F(MainWindowTest, PickSelectDeleteAndUndoAreRecordedInTheSession) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.resize(1200, 800);
+  window.show();
+  window.startSimulation("circle");
+  exploreUntil(window, 200);
+  const std::filesystem::path session = window.runner().sessionFile();
+  ASSERT_FALSE(session.empty()) << "the window records its sessions";
+  const std::size_t total = window.cloud().size();
+
+  // Picking at a point's projection picks that point.
+  const SbVec2s size = window.viewer()->getViewportRegion().getWindowSize();
+  const SbViewVolume view =
+      window.viewer()->getCamera()->getViewVolume(static_cast<float>(size[0]) / size[1]);
+  const Vector3 target = window.cloud().point(total / 2).p_world;
+  SbVec3f screen;
+  view.projectToScreen(
+      SbVec3f(static_cast<float>(target.x()), static_cast<float>(target.y()), static_cast<float>(target.z())),
+      screen);
+  window.selectNear(SbVec2f(screen[0], screen[1]));
+  ASSERT_EQ(window.selection().size(), 1u);
+  EXPECT_LT((window.cloud().point(window.selection()[0]).p_world - target).norm(), 0.002)
+      << "the picked point lies under the cursor";
+  EXPECT_NE(window.findChild<QLabel*>("analysis_picked")->text().indexOf("finger index"), -1)
+      << window.findChild<QLabel*>("analysis_picked")->text().toStdString();
+
+  // The left half of the screen: some points, not all.
+  window.selectRegion(SbBox2f(0.0f, 0.0f, screen[0], 1.0f), false);
+  const std::size_t selected = window.selection().size();
+  ASSERT_GT(selected, 0u);
+  ASSERT_LT(selected, total);
+  const double sigma_before = window.plane().sigma_m;
+  window.deleteSelection();
+  EXPECT_EQ(window.cloud().keptCount(), total - selected);
+  EXPECT_EQ(record::readSessionInfo(session).deleted, static_cast<long long>(selected))
+      << "the deletion is recorded";
+  EXPECT_EQ(window.plane().signed_distances_m.size(), total - selected)
+      << "the plane is fitted to the kept points";
+  window.undoStack()->undo();
+  EXPECT_EQ(window.cloud().keptCount(), total);
+  EXPECT_EQ(record::readSessionInfo(session).deleted, 0) << "the undo is recorded";
+  EXPECT_NEAR(window.plane().sigma_m, sigma_before, 1e-12);
+  window.undoStack()->redo();
+  EXPECT_EQ(window.cloud().keptCount(), total - selected);
+  window.undoStack()->undo();
+}
+
+TEST_F(MainWindowTest, OpeningABadFileShowsAMessageAndKeepsTheCloud) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.show();
+  QTemporaryDir directory;
+  PointCloud cloud;
+  for (int i = 0; i < 50; ++i) cloud.positions.emplace_back(0.002 * i, 0.001 * (i % 7), 0.0005 * (i % 3));
+  io::writePointCloud(cloud, directory.filePath("good.pcd").toStdString());
+  window.openCloud(directory.filePath("good.pcd"));
+  ASSERT_EQ(window.cloud().size(), 50u);
+  EXPECT_TRUE(window.plane().valid);
+
+  QFile bad(directory.filePath("bad.ply"));
+  ASSERT_TRUE(bad.open(QIODevice::WriteOnly));
+  bad.write("ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\nend_header\n1 2 3\n");
+  bad.close();
+  for (const QString& name : {QString("bad.ply"), QString("missing.pcd")}) {
+    answerMessageBoxes();
+    window.openCloud(directory.filePath(name));
+    EXPECT_EQ(window.cloud().size(), 50u) << name.toStdString() << " replaced the cloud";
+  }
+  answerMessageBoxes();
+  window.openSession(directory.filePath("bad.ply"));
+  EXPECT_EQ(window.cloud().size(), 50u) << "a file that is no session leaves the cloud as it was";
+}
+
+TEST_F(MainWindowTest, ASessionACrashLeftBehindIsOfferedAndReplaysToItsContacts) {
+  REQUIRE_DISPLAY();
+  application();
+  const std::filesystem::path folder = MainWindow::sessionsFolder();
+  std::filesystem::create_directories(folder);
+  const std::filesystem::path file = folder / "crashed.hxsession";
+  {
+    // A recording that never finished: what a kill leaves.
+    const std::filesystem::path scenario_file = sim::scenarioPath("circle");
+    record::SessionConfig config;
+    config.scenario_name = "circle";
+    config.scenario_yaml = readFile(scenario_file);
+    config.method = "best";
+    config.seed = 1;
+    config.duration_s = 40.0;
+    config.frames = "rendered";
+    record::SessionWriter writer(file, config);
+    explore::SimulatedExploration exploration(sim::readScenario(scenario_file), explore::Method::kBest, 1,
+                                              &writer);
+    while (exploration.elapsed_s() < 12.0 && exploration.step()) {
+    }
+  }
+  const std::vector<explore::ContactPoint> recorded = record::readContacts(file);
+  ASSERT_GT(recorded.size(), 50u);
+  ASSERT_FALSE(record::readSessionInfo(file).complete);
+
+  MainWindow window;
+  window.show();
+  answerMessageBoxes("Replay");
+  ASSERT_TRUE(window.offerRecovery());
+  ASSERT_TRUE(window.runner().replaying());
+  auto* speed = window.findChild<QComboBox*>("speed");
+  speed->setCurrentIndex(speed->findData(0.0));
+  emit speed->activated(speed->currentIndex());
+  QElapsedTimer waited;
+  waited.start();
+  while (window.runner().state() == ExplorationRunner::State::kRunning && waited.elapsed() < 120000)
+    processEventsFor(100);
+  ASSERT_EQ(window.cloud().size(), recorded.size()) << "the replay gives the recorded contacts";
+  for (std::size_t i = 0; i < recorded.size(); ++i) {
+    ASSERT_EQ(window.cloud().point(i).p_world, recorded[i].p_world) << "contact " << i + 1;
+  }
+  // Asked once: the next start does not offer it again.
+  MainWindow again;
+  EXPECT_FALSE(again.offerRecovery());
+}
+
+TEST_F(MainWindowTest, SwitchingTheMethodRunsTheSessionWithIt) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.show();
+  window.startSimulation("circle");
+  auto* method = window.findChild<QComboBox*>("method");
+  ASSERT_NE(method, nullptr);
+  method->setCurrentIndex(method->findData("paper"));
+  emit method->activated(method->currentIndex());
+  ASSERT_NE(window.exploration(), nullptr);
+  EXPECT_EQ(window.exploration()->report()["method"], "paper");
+  exploreUntil(window, 20);
+  EXPECT_GE(window.cloud().keptCount(), 20u);
 }
 
 }  // namespace

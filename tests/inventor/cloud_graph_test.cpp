@@ -62,15 +62,22 @@ TEST(CloudGraph, ThePlaneCoversThePointsAndCanBeHidden) {
   CloudGraph graph;
   EXPECT_FALSE(graph.planeShown());
   const std::vector<Vector3> points{{0.0, 0.0, 0.0}, {0.2, 0.0, 0.0}, {0.2, 0.1, 0.0}, {0.05, 0.1, 0.0}};
-  const PlaneShape plane = planeOver(points, Vector3(0.1125, 0.05, 0.0), Vector3::UnitZ(), 0.01, "sigma 1.0 mm");
+  const PlaneShape plane =
+      planeOver(points, Vector3(0.1125, 0.05, 0.0), Vector3::UnitZ(), 0.01, "sigma 1.0 mm");
   EXPECT_NEAR(plane.half_u, 0.11, 1e-9);
   EXPECT_NEAR(plane.half_v, 0.06, 1e-9);
   EXPECT_NEAR(plane.centroid.x(), 0.1, 1e-9) << "centred on the extent";
   EXPECT_NEAR(plane.u.dot(Vector3::UnitZ()), 0.0, 1e-12);
   graph.showPlane(plane);
   EXPECT_TRUE(graph.planeShown());
+  graph.setPlaneVisible(false);
+  EXPECT_FALSE(graph.planeShown());
+  graph.setPlaneVisible(true);
+  EXPECT_TRUE(graph.planeShown()) << "hiding keeps the plane";
   graph.showPlane(std::nullopt);
   EXPECT_FALSE(graph.planeShown());
+  graph.setPlaneVisible(true);
+  EXPECT_FALSE(graph.planeShown()) << "no plane to show";
 }
 
 // The selection's projection against a pinhole model written out by hand.
@@ -116,7 +123,8 @@ TEST(ScreenSelection, AgreesWithAPinholeProjection) {
     if (off < best) best = off, best_index = i;
   }
   EXPECT_EQ(*nearest, best_index);
-  EXPECT_FALSE(pointNear(view, {Vector3(0.0, 0.0, 2.0)}, SbVec2f(0.5f, 0.5f), 0.05f, aspect)) << "behind the camera";
+  EXPECT_FALSE(pointNear(view, {Vector3(0.0, 0.0, 2.0)}, SbVec2f(0.5f, 0.5f), 0.05f, aspect))
+      << "behind the camera";
 }
 
 }  // namespace
