@@ -435,4 +435,32 @@ GloveCalibration readCalibration(const std::filesystem::path& file, const GloveP
   return calibration;
 }
 
+HoldCheck checkHold(const PoseRecording& recording, const GloveProfile& profile, double max_sd_fraction) {
+  HoldCheck check;
+  double worst_ratio = 0.0;
+  for (int sensor = 0; sensor < profile.sensorCount(); ++sensor) {
+    double sum = 0.0, sum_squares = 0.0;
+    long long count = 0;
+    for (const Eigen::VectorXd& raw : recording.raw) {
+      if (sensor >= raw.size() || !std::isfinite(raw[sensor])) continue;
+      sum += raw[sensor];
+      sum_squares += raw[sensor] * raw[sensor];
+      ++count;
+    }
+    if (count < 2) continue;
+    const double mean = sum / static_cast<double>(count);
+    const double sd = std::sqrt(std::max(0.0, sum_squares / static_cast<double>(count) - mean * mean));
+    const SensorSpec& spec = profile.sensors()[static_cast<std::size_t>(sensor)];
+    const double limit = max_sd_fraction * (spec.raw_max - spec.raw_min);
+    if (limit > 0.0 && sd / limit > worst_ratio) {
+      worst_ratio = sd / limit;
+      check.sensor = spec.name;
+      check.sd_raw = sd;
+      check.limit_raw = limit;
+    }
+  }
+  check.still = worst_ratio <= 1.0;
+  return check;
+}
+
 }  // namespace hx::glove

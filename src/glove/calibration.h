@@ -100,6 +100,18 @@ void writeCalibration(const GloveCalibration& calibration, const std::filesystem
 /// profile, an unknown joint or sensor, a non-finite gain.
 GloveCalibration readCalibration(const std::filesystem::path& file, const GloveProfile& profile);
 
+/// Whether the operator held a pose still while it was recorded.
+struct HoldCheck {
+  bool still = true;
+  std::string sensor;     ///< the sensor that varied most
+  double sd_raw = 0.0;    ///< its standard deviation over the recording
+  double limit_raw = 0.0; ///< the most it may vary
+};
+/// A pose was held still when no sensor's readings vary (sd) by more than `max_sd_fraction`
+/// of its raw range; tremor stays well below, a hand that moves or drifts does not. NaN
+/// readings are left out.
+HoldCheck checkHold(const PoseRecording& recording, const GloveProfile& profile, double max_sd_fraction = 0.015);
+
 /// FNV-1a 64-bit hash of the samples, as hex: identifies the raw data a calibration came from.
 std::string hashRecordings(const std::vector<PoseRecording>& recordings);
 

@@ -228,5 +228,26 @@ TEST(Calibration, NanReadingsGiveNanJointsNeverNumbers) {
   EXPECT_TRUE(std::isfinite(theta[*defaultHand().model.findJoint("middle_pip")]));
 }
 
+TEST(HoldCheck, TremorIsStillAndAMovingHandIsNot) {
+  const hand::HandModel& model = defaultHand().model;
+  const GloveProfile& profile = testing::profile("cyberglove-22");
+  SimulatedGloveOptions options;
+  SimulatedGlove glove(profile, model, options);
+  std::mt19937_64 rng(5);
+  for (const char* pose : {"flat", "fist"}) {
+    const PoseRecording held = sim::simulatePoseHold(glove, model, pose, {}, rng);
+    const HoldCheck check = checkHold(held, profile);
+    EXPECT_TRUE(check.still) << pose << ": " << check.sensor << " sd " << check.sd_raw << " > " << check.limit_raw;
+  }
+  // The same hold with the hand closing during it: the sensor that moved is named.
+  PoseRecording moving = sim::simulatePoseHold(glove, model, "flat", {}, rng);
+  const int sensor = 2;
+  for (std::size_t i = 0; i < moving.raw.size(); ++i) moving.raw[i][sensor] += 60.0 * static_cast<double>(i) / moving.raw.size();
+  const HoldCheck check = checkHold(moving, profile);
+  EXPECT_FALSE(check.still);
+  EXPECT_EQ(check.sensor, profile.sensors()[2].name);
+  EXPECT_GT(check.sd_raw, check.limit_raw);
+}
+
 }  // namespace
 }  // namespace hx::glove
