@@ -46,7 +46,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 if(HX_BUILD_GUI)
-  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
   find_package(SoQt REQUIRED)
 endif()
 

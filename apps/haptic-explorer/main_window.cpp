@@ -36,7 +36,10 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <random>
+
 #include "analysis_panel.h"
+#include "calibration_wizard.h"
 #include "camera_view.h"
 #include "core/data_paths.h"
 #include "core/units.h"
@@ -48,6 +51,7 @@
 #include "inventor/world_scene.h"
 #include "io/point_cloud_io.h"
 #include "record/session_file.h"
+#include "sim/pose_hold.h"
 #include "soqt_setup.h"
 #include "status_panel.h"
 #include "window_capture.h"
@@ -247,6 +251,9 @@ void MainWindow::buildActions() {
   session->addAction(start_action_);
   session->addAction(pause_action_);
   session->addAction(stop_action_);
+  session->addSeparator();
+  session->addAction(
+      action(tr("&Calibrate the Glove..."), QKeySequence("Ctrl+K"), &MainWindow::openCalibrationWizard));
   session->addSeparator();
   record_action_ = new QAction(tr("&Record Sessions"), this);
   record_action_->setCheckable(true);
@@ -796,6 +803,37 @@ bool MainWindow::offerRecovery() {
     }
   }
   return false;
+}
+
+void MainWindow::openCalibrationWizard() {
+  if (!hand_model_) {
+    QMessageBox::warning(this, tr("Calibration"),
+                         tr("The hand model is not loaded; set HX_MODELS_DIR to the models/ folder."));
+    return;
+  }
+  const std::string profile_name = runner_->exploration() != nullptr
+                                       ? runner_->exploration()->scenario().glove_profile
+                                       : std::string("paper-23");
+  std::unique_ptr<glove::GloveProfile> profile;
+  try {
+    profile = std::make_unique<glove::GloveProfile>(
+        glove::readGloveProfile(glove::gloveProfilePath(profile_name), *hand_model_));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Calibration"), QString::fromStdString(e.what()));
+    return;
+  }
+  // In simulation the simulated operator takes each pose when asked, as `hx glove calibrate --simulate`.
+  glove::SimulatedGloveOptions options;
+  auto glove = std::make_shared<glove::SimulatedGlove>(*profile, *hand_model_, options);
+  auto rng = std::make_shared<std::mt19937_64>(options.seed + 1);
+  const hand::HandModel& model = *hand_model_;
+  CalibrationWizard wizard(
+      *profile, model,
+      [glove, rng, &model](const std::string& pose) {
+        return sim::simulatePoseHold(*glove, model, pose, {}, *rng);
+      },
+      this);
+  wizard.exec();
 }
 
 void MainWindow::chooseScenarioFile() {

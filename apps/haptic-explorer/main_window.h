@@ -116,6 +116,7 @@ class MainWindow : public QMainWindow {
   void clearCloud();
   void updateControls();
   void restartWithMethod(explore::Method method);
+  void openCalibrationWizard();
   void chooseScenarioFile();
   void chooseSessionFile();
   void chooseCloudFile();

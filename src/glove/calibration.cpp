@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "glove/calibration.h"
 
+#include <Eigen/Cholesky>
 #include <yaml-cpp/yaml.h>
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -46,11 +46,15 @@ std::vector<PoseData> collectPoses(const GloveProfile& profile, const hand::Hand
     if (!model.configurations().count(recording.pose)) {
       std::string known;
       for (const auto& [name, theta] : model.configurations()) known += (known.empty() ? "" : ", ") + name;
-      throwInvalidArgument(kWhere, "the hand model has no pose '" + recording.pose + "' (it has " + known + ")");
+      throwInvalidArgument(kWhere,
+                           "the hand model has no pose '" + recording.pose + "' (it has " + known + ")");
     }
-    if (recording.raw.empty()) throwInvalidArgument(kWhere, "the recording of '" + recording.pose + "' has no samples");
-    PoseData pose{recording.pose, model.configuration(recording.pose),
-                  Eigen::MatrixXd(static_cast<Eigen::Index>(recording.raw.size()), profile.sensorCount()), {}};
+    if (recording.raw.empty())
+      throwInvalidArgument(kWhere, "the recording of '" + recording.pose + "' has no samples");
+    PoseData pose{recording.pose,
+                  model.configuration(recording.pose),
+                  Eigen::MatrixXd(static_cast<Eigen::Index>(recording.raw.size()), profile.sensorCount()),
+                  {}};
     for (std::size_t i = 0; i < recording.raw.size(); ++i) {
       if (recording.raw[i].size() != profile.sensorCount()) {
         throwInvalidArgument(kWhere, "pose '" + recording.pose + "', sample " + std::to_string(i) + ": " +
@@ -58,8 +62,9 @@ std::vector<PoseData> collectPoses(const GloveProfile& profile, const hand::Hand
                                                      std::to_string(recording.raw[i].size())));
       }
       if (!recording.raw[i].allFinite()) {
-        throwInvalidArgument(kWhere, "pose '" + recording.pose + "', sample " + std::to_string(i) +
-                                         ": expected finite sensor values; drop flagged samples before calibrating");
+        throwInvalidArgument(kWhere,
+                             "pose '" + recording.pose + "', sample " + std::to_string(i) +
+                                 ": expected finite sensor values; drop flagged samples before calibrating");
       }
       pose.raw.row(static_cast<Eigen::Index>(i)) = recording.raw[i].transpose();
     }
@@ -82,13 +87,15 @@ struct TwoPointFit {
 };
 
 // The paper's rule: two poses with known angles give a gain and an offset.
-TwoPointFit fitTwoPoint(const GloveProfile& profile, const hand::HandModel& model, const std::vector<PoseData>& poses,
-                        int joint, int sensor, const CalibrationOptions& options) {
+TwoPointFit fitTwoPoint(const GloveProfile& profile, const hand::HandModel& model,
+                        const std::vector<PoseData>& poses, int joint, int sensor,
+                        const CalibrationOptions& options) {
   const double min_difference = degToRad(options.min_pose_difference_deg);
   const int flat = findPose(poses, "flat");
   const int fist = findPose(poses, "fist");
   TwoPointFit fit;
-  if (flat >= 0 && fist >= 0 && std::abs(poses[fist].theta[joint] - poses[flat].theta[joint]) >= min_difference) {
+  if (flat >= 0 && fist >= 0 &&
+      std::abs(poses[fist].theta[joint] - poses[flat].theta[joint]) >= min_difference) {
     fit.pose_a = flat;
     fit.pose_b = fist;
   } else {
@@ -116,18 +123,21 @@ TwoPointFit fitTwoPoint(const GloveProfile& profile, const hand::HandModel& mode
           suggestion = name;
         }
       }
-      throwInvalidArgument(kWhere, "the joint '" + model.joints()[joint].name + "' cannot be calibrated: no two recorded poses differ in it by " +
-                                       formatNumber(options.min_pose_difference_deg) + " deg" +
-                                       (suggestion.empty() ? std::string() : "; record the pose '" + suggestion + "' too"));
+      throwInvalidArgument(
+          kWhere, "the joint '" + model.joints()[joint].name +
+                      "' cannot be calibrated: no two recorded poses differ in it by " +
+                      formatNumber(options.min_pose_difference_deg) + " deg" +
+                      (suggestion.empty() ? std::string() : "; record the pose '" + suggestion + "' too"));
     }
   }
   const double x_a = poses[fit.pose_a].mean[sensor];
   const double x_b = poses[fit.pose_b].mean[sensor];
   if (std::abs(x_b - x_a) < options.min_sensor_span_raw) {
     throwInvalidArgument(kWhere, "the sensor '" + profile.sensors()[sensor].name + "' reads the same in '" +
-                                     poses[fit.pose_a].name + "' and '" + poses[fit.pose_b].name + "' (mean " +
-                                     formatNumber(x_a) + " and " + formatNumber(x_b) + " raw), so it cannot calibrate '" +
-                                     model.joints()[joint].name + "'; check that the sensor is connected and the poses were held");
+                                     poses[fit.pose_a].name + "' and '" + poses[fit.pose_b].name +
+                                     "' (mean " + formatNumber(x_a) + " and " + formatNumber(x_b) +
+                                     " raw), so it cannot calibrate '" + model.joints()[joint].name +
+                                     "'; check that the sensor is connected and the poses were held");
   }
   fit.gain = (poses[fit.pose_b].theta[joint] - poses[fit.pose_a].theta[joint]) / (x_b - x_a);
   fit.offset = poses[fit.pose_a].theta[joint] - fit.gain * x_a;
@@ -147,21 +157,22 @@ std::vector<int> couplingSensors(const GloveProfile& profile, const hand::HandMo
 }
 
 struct RidgeProblem {
-  std::vector<int> sensors;    // own sensor first
-  Eigen::VectorXd scale;       // raw -> conditioned feature
-  Eigen::VectorXd w_paper;     // in conditioned features, offset last
+  std::vector<int> sensors;  // own sensor first
+  Eigen::VectorXd scale;     // raw -> conditioned feature
+  Eigen::VectorXd w_paper;   // in conditioned features, offset last
 };
 
 Eigen::VectorXd features(const RidgeProblem& problem, const Eigen::VectorXd& raw) {
   Eigen::VectorXd phi(problem.sensors.size() + 1);
-  for (std::size_t k = 0; k < problem.sensors.size(); ++k) phi[k] = raw[problem.sensors[k]] * problem.scale[k];
+  for (std::size_t k = 0; k < problem.sensors.size(); ++k)
+    phi[k] = raw[problem.sensors[k]] * problem.scale[k];
   phi[problem.sensors.size()] = 1.0;
   return phi;
 }
 
 // Solves the regularised least squares on every pose except `left_out` (-1: all poses).
-Eigen::VectorXd solveRidge(const RidgeProblem& problem, const std::vector<PoseData>& poses, int joint, double weight,
-                           int left_out) {
+Eigen::VectorXd solveRidge(const RidgeProblem& problem, const std::vector<PoseData>& poses, int joint,
+                           double weight, int left_out) {
   const Eigen::Index n = static_cast<Eigen::Index>(problem.sensors.size()) + 1;
   Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
@@ -182,7 +193,8 @@ Eigen::VectorXd solveRidge(const RidgeProblem& problem, const std::vector<PoseDa
   return normal.ldlt().solve(rhs);
 }
 
-double poseError(const RidgeProblem& problem, const PoseData& pose, int joint, const Eigen::VectorXd& w, int& samples) {
+double poseError(const RidgeProblem& problem, const PoseData& pose, int joint, const Eigen::VectorXd& w,
+                 int& samples) {
   double sum = 0.0;
   for (Eigen::Index i = 0; i < pose.raw.rows(); ++i) {
     const double error = features(problem, pose.raw.row(i).transpose()).dot(w) - pose.theta[joint];
@@ -194,7 +206,9 @@ double poseError(const RidgeProblem& problem, const PoseData& pose, int joint, c
 
 }  // namespace
 
-const char* methodName(CalibrationMethod method) { return method == CalibrationMethod::kPaper ? "paper" : "best"; }
+const char* methodName(CalibrationMethod method) {
+  return method == CalibrationMethod::kPaper ? "paper" : "best";
+}
 
 CalibrationMethod methodFromName(const std::string& name) {
   if (name == "paper") return CalibrationMethod::kPaper;
@@ -202,21 +216,26 @@ CalibrationMethod methodFromName(const std::string& name) {
   throwInvalidArgument("hx::glove::methodFromName()", expectedGot("'paper' or 'best'", "'" + name + "'"));
 }
 
-GloveCalibration::GloveCalibration(const GloveProfile& profile, CalibrationMethod method, Eigen::MatrixXd gain_rad_per_raw,
-                                   Eigen::VectorXd offset_rad)
-    : profile_(&profile), method_(method), gain_(std::move(gain_rad_per_raw)), offset_(std::move(offset_rad)) {
+GloveCalibration::GloveCalibration(const GloveProfile& profile, CalibrationMethod method,
+                                   Eigen::MatrixXd gain_rad_per_raw, Eigen::VectorXd offset_rad)
+    : profile_(&profile),
+      method_(method),
+      gain_(std::move(gain_rad_per_raw)),
+      offset_(std::move(offset_rad)) {
   const auto dof = static_cast<Eigen::Index>(profile.jointSources().size());
   if (gain_.rows() != dof || gain_.cols() != profile.sensorCount() || offset_.size() != dof) {
-    throwInvalidArgument("hx::glove::GloveCalibration()",
-                         expectedGot(std::to_string(dof) + " x " + std::to_string(profile.sensorCount()) + " gains",
-                                     std::to_string(gain_.rows()) + " x " + std::to_string(gain_.cols())));
+    throwInvalidArgument(
+        "hx::glove::GloveCalibration()",
+        expectedGot(std::to_string(dof) + " x " + std::to_string(profile.sensorCount()) + " gains",
+                    std::to_string(gain_.rows()) + " x " + std::to_string(gain_.cols())));
   }
 }
 
 hand::JointVector GloveCalibration::jointAngles(const Eigen::VectorXd& raw) const {
   if (raw.size() != profile_->sensorCount()) {
-    throwInvalidArgument("hx::glove::GloveCalibration::jointAngles()",
-                         expectedGot(std::to_string(profile_->sensorCount()) + " sensor values", std::to_string(raw.size())));
+    throwInvalidArgument(
+        "hx::glove::GloveCalibration::jointAngles()",
+        expectedGot(std::to_string(profile_->sensorCount()) + " sensor values", std::to_string(raw.size())));
   }
   const std::vector<JointSource>& sources = profile_->jointSources();
   const auto dof = static_cast<Eigen::Index>(sources.size());
@@ -251,7 +270,8 @@ hand::JointVector GloveCalibration::jointAngles(const Eigen::VectorXd& raw) cons
 }
 
 GloveCalibration calibrateGlove(const GloveProfile& profile, const hand::HandModel& model,
-                                const std::vector<PoseRecording>& recordings, const CalibrationOptions& options) {
+                                const std::vector<PoseRecording>& recordings,
+                                const CalibrationOptions& options) {
   if (static_cast<int>(profile.jointSources().size()) != model.dof()) {
     throwInvalidArgument(kWhere, "the profile '" + profile.name() + "' does not belong to this hand model");
   }
@@ -307,7 +327,8 @@ GloveCalibration calibrateGlove(const GloveProfile& profile, const hand::HandMod
       double sum = 0.0;
       int samples = 0;
       for (std::size_t p = 0; p < poses.size(); ++p) {
-        const Eigen::VectorXd w = weight < 0 ? problem.w_paper : solveRidge(problem, poses, j, weight, static_cast<int>(p));
+        const Eigen::VectorXd w =
+            weight < 0 ? problem.w_paper : solveRidge(problem, poses, j, weight, static_cast<int>(p));
         sum += poseError(problem, poses[p], j, w, samples);
       }
       if (std::isfinite(sum) && sum <= best_error) {
@@ -316,9 +337,11 @@ GloveCalibration calibrateGlove(const GloveProfile& profile, const hand::HandMod
         best_samples = samples;
       }
     }
-    const Eigen::VectorXd w = best_weight < 0 ? problem.w_paper : solveRidge(problem, poses, j, best_weight, -1);
+    const Eigen::VectorXd w =
+        best_weight < 0 ? problem.w_paper : solveRidge(problem, poses, j, best_weight, -1);
     for (std::size_t k = 0; k < problem.sensors.size(); ++k) {
-      gain(j, problem.sensors[k]) = w[static_cast<Eigen::Index>(k)] * problem.scale[static_cast<Eigen::Index>(k)];
+      gain(j, problem.sensors[k]) =
+          w[static_cast<Eigen::Index>(k)] * problem.scale[static_cast<Eigen::Index>(k)];
     }
     offset[j] = w[w.size() - 1];
     residual.heldout_poses = static_cast<int>(poses.size());
@@ -355,7 +378,8 @@ std::string hashRecordings(const std::vector<PoseRecording>& recordings) {
 void writeCalibration(const GloveCalibration& calibration, const std::filesystem::path& file) {
   const GloveProfile& profile = calibration.profile();
   YAML::Emitter out;
-  out << YAML::Comment("Glove calibration: theta_deg = offset_deg + sum(gain_deg_per_raw * raw) per sensed joint");
+  out << YAML::Comment(
+      "Glove calibration: theta_deg = offset_deg + sum(gain_deg_per_raw * raw) per sensed joint");
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << kFormat;
   out << YAML::Key << "profile" << YAML::Value << profile.name();
@@ -378,7 +402,8 @@ void writeCalibration(const GloveCalibration& calibration, const std::filesystem
     out << YAML::EndMap;
     for (const JointResidual& residual : calibration.residuals) {
       if (residual.joint == profile.jointNames()[j] && std::isfinite(residual.heldout_rms_deg)) {
-        out << YAML::Key << "heldout_rms_deg" << YAML::Value << std::round(residual.heldout_rms_deg * 1000) / 1000;
+        out << YAML::Key << "heldout_rms_deg" << YAML::Value
+            << std::round(residual.heldout_rms_deg * 1000) / 1000;
       }
     }
     out << YAML::EndMap;
@@ -391,8 +416,8 @@ GloveCalibration readCalibration(const std::filesystem::path& file, const GloveP
   const io::YamlNode root = io::loadYamlFile(file);
   if (root["format"].asString() != kFormat) root["format"].fail(std::string("expected '") + kFormat + "'");
   if (root["profile"].asString() != profile.name()) {
-    root["profile"].fail("this calibration is for the glove profile '" + root["profile"].asString() + "', not '" +
-                         profile.name() + "'");
+    root["profile"].fail("this calibration is for the glove profile '" + root["profile"].asString() +
+                         "', not '" + profile.name() + "'");
   }
   CalibrationMethod method{};
   try {
