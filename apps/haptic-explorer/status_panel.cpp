@@ -67,10 +67,23 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
                    .arg(counters.glove_samples)
                    .arg(rate(counters.glove_samples), 0, 'f', 1)
                    .arg(session.gloveFaults().samples_with_faults));
-  set("cameras", tr("%1 frames, %2 Hz, %3 lost the band")
-                     .arg(counters.frames)
-                     .arg(rate(counters.frames), 0, 'f', 1)
-                     .arg(counters.frames_lost));
+  const vision::FrameCounters& frames = exploration->frameCounters();
+  QString cameras = tr("%1 frames, %2 Hz, %3 lost the band")
+                        .arg(counters.frames)
+                        .arg(rate(counters.frames), 0, 'f', 1)
+                        .arg(counters.frames_lost);
+  if (frames.rejected() > 0 || frames.dropped > 0) {
+    cameras +=
+        tr("; rejected %1 (black %2, saturated %3, wrong size %4, missing %5, out of order %6), dropped %7")
+            .arg(frames.rejected())
+            .arg(frames.black)
+            .arg(frames.saturated)
+            .arg(frames.wrong_size)
+            .arg(frames.missing_image)
+            .arg(frames.out_of_order)
+            .arg(frames.dropped);
+  }
+  set("cameras", cameras);
   const vision::TrackResult& track = exploration->lastTrack();
   set("tracker", tr("%1, quality %2").arg(vision::statusName(track.status)).arg(track.quality, 0, 'f', 2));
   set("rejected",

@@ -47,6 +47,8 @@ void printReport(const nlohmann::ordered_json& report) {
             << "  tracking: " << report["tracking"]["frames"] << " frames, " << report["tracking"]["lost_frames"]
             << " lost, position RMS " << report["tracking"]["position_rms_mm"] << " mm, rotation RMS "
             << report["tracking"]["rotation_rms_deg"] << " deg\n"
+            << "  camera frames: " << report["camera_frames"]["accepted"] << " accepted, "
+            << report["camera_frames"]["dropped"] << " dropped, rejected: " << report["camera_frames"]["rejected"].dump() << "\n"
             << "  glove: " << report["glove"]["samples"] << " samples (" << report["glove"]["profile"].get<std::string>() << ", "
             << report["glove"]["calibration"].get<std::string>() << " calibration), joint RMS " << report["glove"]["joint_rms_deg"]
             << " deg, " << report["glove"]["flagged_samples"] << " flagged, " << report["glove"]["bounces_filtered"]

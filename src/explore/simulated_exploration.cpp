@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "explore/simulated_exploration.h"
 
+#include <opencv2/imgproc.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -14,13 +16,30 @@ namespace hx::explore {
 
 namespace {
 constexpr double kGloveRateHz = 100.0;
+
+// What a failing camera delivers instead of frame `frame.index` (Scenario::camera_faults).
+void applyCameraFaults(const sim::Scenario::CameraFaults& faults, vision::StereoFrame& frame) {
+  const long long n = frame.index + 1;
+  const auto every = [n](int period) { return period > 0 && n % period == 0; };
+  if (every(faults.black_every)) {
+    frame.left.setTo(cv::Scalar::all(0));
+    frame.right.setTo(cv::Scalar::all(0));
+  } else if (every(faults.saturated_every)) {
+    frame.left.setTo(cv::Scalar::all(255));
+  } else if (every(faults.wrong_size_every)) {
+    cv::Mat small;
+    cv::resize(frame.right, small, cv::Size(frame.right.cols / 2, frame.right.rows / 2));
+    frame.right = small;
+  }
+}
 // The cameras' own frame interval, which sets the exposure (motion blur), whatever share of
 // the frames the tracker gets (Scenario::frame_rate_hz).
 constexpr double kCameraFrameInterval_s = 1.0 / 30.0;
 }  // namespace
 
-SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method, std::optional<std::uint64_t> seed,
-                                           ExplorationRecorder* recorder, ExplorationPlayback* playback)
+SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method,
+                                           std::optional<std::uint64_t> seed, ExplorationRecorder* recorder,
+                                           ExplorationPlayback* playback)
     : scenario_(std::move(scenario)),
       method_(method),
       hand_(hand::makeHumanHand(scenario_.hand)),
@@ -46,20 +65,24 @@ SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method
   if (playback_) recordings = playback_->calibrationPoses();
   if (recorder_) recorder_->calibrationPoses(recordings);
   glove::CalibrationOptions calibration_options;
-  calibration_options.method = method == Method::kPaper ? glove::CalibrationMethod::kPaper : glove::CalibrationMethod::kBest;
+  calibration_options.method =
+      method == Method::kPaper ? glove::CalibrationMethod::kPaper : glove::CalibrationMethod::kBest;
   calibration_ = std::make_unique<glove::GloveCalibration>(
       glove::calibrateGlove(*profile_, hand_.model, recordings, calibration_options));
 
-  band_ = vision::readBandSpec(scenario_.band_file.is_absolute() ? scenario_.band_file : modelFile(scenario_.band_file.string()));
+  band_ = vision::readBandSpec(scenario_.band_file.is_absolute() ? scenario_.band_file
+                                                                 : modelFile(scenario_.band_file.string()));
   rig_ = vision::makeParallelRig(scenario_.baseline_m, scenario_.focal_px);
   sim::SceneOptions scene;
   scene.seed = scenario_.seed;
   scene.noise_sd = scenario_.image_noise_sd;
   renderer_ = std::make_unique<sim::StereoRenderer>(band_, rig_, scene);
   vision::TrackerOptions tracker_options;
-  tracker_options.method = method == Method::kPaper ? vision::TrackerMethod::kPaper : vision::TrackerMethod::kBest;
+  tracker_options.method =
+      method == Method::kPaper ? vision::TrackerMethod::kPaper : vision::TrackerMethod::kBest;
   tracker_options.seed = scenario_.seed;
   tracker_ = std::make_unique<vision::BandTracker>(band_, rig_, tracker_options);
+  frame_validator_ = std::make_unique<vision::FrameValidator>(cv::Size(rig_.left.width, rig_.left.height));
   operator_ = std::make_unique<sim::SimulatedOperator>(scenario_, hand_.model);
 
   // The cameras and the glove run on their own clocks: the first frame falls anywhere within
@@ -74,9 +97,7 @@ SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method
   session_ = std::make_unique<ExplorationSession>(hand_.model, *calibration_, options);
 }
 
-double SimulatedExploration::progress() const {
-  return std::min(1.0, elapsed_s() / scenario_.duration_s);
-}
+double SimulatedExploration::progress() const { return std::min(1.0, elapsed_s() / scenario_.duration_s); }
 
 double SimulatedExploration::elapsed_s() const { return frame_index_ > 0 ? last_frame_.time.seconds() : 0.0; }
 
@@ -96,11 +117,15 @@ bool SimulatedExploration::step() {
       if (last_frame_.left.empty()) {
         // Recorded as rendered: the same scene at the same time renders the same pixels.
         const double frame_time = last_frame_.time.seconds();
-        const Timestamp exposure_start = Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
-        const Transform3 T_left_band_before = T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
+        const Timestamp exposure_start =
+            Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
+        const Transform3 T_left_band_before =
+            T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
         const vision::StereoFrame recorded = last_frame_;
-        last_frame_ = renderer_->render(recorded.time, recorded.index, recorded.T_left_band_true,
-                                        recorded.T_left_band_true ? std::optional<Transform3>(T_left_band_before) : std::nullopt);
+        last_frame_ = renderer_->render(
+            recorded.time, recorded.index, recorded.T_left_band_true,
+            recorded.T_left_band_true ? std::optional<Transform3>(T_left_band_before) : std::nullopt);
+        applyCameraFaults(scenario_.camera_faults, last_frame_);
         playback_->checkRendered(last_frame_);
       }
       break;
@@ -119,17 +144,34 @@ bool SimulatedExploration::step() {
     }
     const Timestamp t = Timestamp::fromSeconds(frame_time);
     const Transform3 T_left_band = T_world_left_.inverse() * operator_->wristAt(t) * T_band_wrist_.inverse();
-    const Timestamp exposure_start = Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
-    const Transform3 T_left_band_before = T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
+    const Timestamp exposure_start =
+        Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
+    const Transform3 T_left_band_before =
+        T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
+    const sim::Scenario::CameraFaults& faults = scenario_.camera_faults;
+    if (faults.drop_every > 0 && (frame_index_ + 1) % faults.drop_every == 0) {
+      ++frame_index_;  // this frame never arrives
+      return true;
+    }
     last_frame_ = renderer_->render(t, frame_index_, T_left_band, T_left_band_before);
+    applyCameraFaults(faults, last_frame_);
   }
   if (recorder_) recorder_->frame(last_frame_);
-  last_track_ = tracker_->track(last_frame_);
+  // A bad frame never reaches the tracker: it gives no pose, so no contact uses it.
+  const vision::FrameFault fault = frame_validator_->validate(last_frame_);
+  if (fault == vision::FrameFault::kNone) {
+    last_track_ = tracker_->track(last_frame_);
+  } else {
+    last_track_ = vision::TrackResult{};
+    last_track_.time = last_frame_.time;
+    last_track_.why_lost = std::string("frame rejected: ") + vision::frameFaultName(fault);
+  }
   TrackedFrame tracked{last_frame_.time.seconds(), last_track_.status, last_track_.quality,
                        last_frame_.band_visible_true.value_or(false)};
   if (last_track_.T_left_band && last_frame_.T_left_band_true) {
     const Transform3& T_left_band = *last_frame_.T_left_band_true;
-    tracked.position_error_mm = mToMm((last_track_.T_left_band->translation() - T_left_band.translation()).norm());
+    tracked.position_error_mm =
+        mToMm((last_track_.T_left_band->translation() - T_left_band.translation()).norm());
     tracked.rotation_error_deg = radToDeg(rotationDistance(*last_track_.T_left_band, T_left_band));
   }
   tracked_frames_.push_back(tracked);
@@ -141,7 +183,9 @@ bool SimulatedExploration::step() {
     const ContactPoint& contact = contacts[contacts_checked_];
     const hand::JointVector truth = operator_->at(contact.time).theta;
     for (int j = 0; j < truth.size(); ++j) {
-      if (profile_->jointSources()[j].kind != glove::JointSource::Kind::kSensor || !std::isfinite(contact.theta[j])) continue;
+      if (profile_->jointSources()[j].kind != glove::JointSource::Kind::kSensor ||
+          !std::isfinite(contact.theta[j]))
+        continue;
       joint_error_sum_ += std::pow(contact.theta[j] - truth[j], 2);
       ++joint_error_count_;
     }
@@ -155,11 +199,12 @@ std::string SimulatedExploration::trackingCsv() const {
   char line[160];
   for (const TrackedFrame& frame : tracked_frames_) {
     if (std::isfinite(frame.position_error_mm)) {
-      std::snprintf(line, sizeof line, "%.4f,%s,%.3f,%d,%.3f,%.3f\n", frame.time_s, vision::statusName(frame.status),
-                    frame.quality, frame.band_visible ? 1 : 0, frame.position_error_mm, frame.rotation_error_deg);
+      std::snprintf(line, sizeof line, "%.4f,%s,%.3f,%d,%.3f,%.3f\n", frame.time_s,
+                    vision::statusName(frame.status), frame.quality, frame.band_visible ? 1 : 0,
+                    frame.position_error_mm, frame.rotation_error_deg);
     } else {
-      std::snprintf(line, sizeof line, "%.4f,%s,%.3f,%d,,\n", frame.time_s, vision::statusName(frame.status), frame.quality,
-                    frame.band_visible ? 1 : 0);
+      std::snprintf(line, sizeof line, "%.4f,%s,%.3f,%d,,\n", frame.time_s, vision::statusName(frame.status),
+                    frame.quality, frame.band_visible ? 1 : 0);
     }
     csv += line;
   }
@@ -195,18 +240,22 @@ nlohmann::ordered_json SimulatedExploration::report() const {
     ++tracked;
   }
   // Divide by the inverse step: the result prints as the short decimal it is (9.216, not 9.216000000000001).
-  const auto round = [](double value, double step) { return std::round(value * (1.0 / step)) / (1.0 / step); };
+  const auto round = [](double value, double step) {
+    return std::round(value * (1.0 / step)) / (1.0 / step);
+  };
   nlohmann::ordered_json report;
   report["scenario"] = scenario_.name;
   report["method"] = methodName(method_);
   report["seed"] = scenario_.seed;
   report["duration_s"] = round(elapsed_s(), 0.01);
   report["points"] = points.size();
-  report["plane"] = {{"valid", plane.valid},
-                     {"sigma_mm", round(mToMm(plane.sigma_m), 0.001)},
-                     {"normal", {round(plane.normal.x(), 1e-4), round(plane.normal.y(), 1e-4), round(plane.normal.z(), 1e-4)}},
-                     {"points_below", std::count_if(plane.signed_distances_m.begin(), plane.signed_distances_m.end(),
-                                                    [](double d) { return d < 0; })}};
+  report["plane"] = {
+      {"valid", plane.valid},
+      {"sigma_mm", round(mToMm(plane.sigma_m), 0.001)},
+      {"normal",
+       {round(plane.normal.x(), 1e-4), round(plane.normal.y(), 1e-4), round(plane.normal.z(), 1e-4)}},
+      {"points_below", std::count_if(plane.signed_distances_m.begin(), plane.signed_distances_m.end(),
+                                     [](double d) { return d < 0; })}};
   report["truth"] = {{"rms_mm", round(mToMm(truth.rms_m), 0.001)},
                      {"median_mm", round(mToMm(truth.median_m), 0.001)},
                      {"max_mm", round(mToMm(truth.max_m), 0.001)}};
@@ -216,27 +265,43 @@ nlohmann::ordered_json SimulatedExploration::report() const {
       {"lost_frames", counters.frames_lost},
       {"position_rms_mm", tracked > 0 ? round(std::sqrt(position_sum / tracked), 0.001) : -1.0},
       {"rotation_rms_deg", tracked > 0 ? round(std::sqrt(rotation_sum / tracked), 0.001) : -1.0}};
-  report["glove"] = {{"profile", profile_->name()},
-                     {"calibration", glove::methodName(calibration_->method())},
-                     {"samples", counters.glove_samples},
-                     {"joint_rms_deg", joint_error_count_ > 0 ? round(radToDeg(std::sqrt(joint_error_sum_ / joint_error_count_)), 0.001) : -1.0},
-                     {"flagged_samples", session_->gloveFaults().samples_with_faults},
-                     {"switch_transitions", counters.switch_transitions},
-                     {"bounces_filtered", counters.bounces_filtered}};
-  report["rejected_contacts"] = counters.rejected_lost_band + counters.rejected_stale_pose + counters.rejected_invalid_joint;
+  const vision::FrameCounters& frames = frame_validator_->counters();
+  report["camera_frames"] = {{"accepted", frames.accepted},
+                             {"dropped", frames.dropped},
+                             {"rejected",
+                              {{"missing_image", frames.missing_image},
+                               {"wrong_size", frames.wrong_size},
+                               {"black", frames.black},
+                               {"saturated", frames.saturated},
+                               {"out_of_order", frames.out_of_order}}}};
+  report["glove"] = {
+      {"profile", profile_->name()},
+      {"calibration", glove::methodName(calibration_->method())},
+      {"samples", counters.glove_samples},
+      {"joint_rms_deg", joint_error_count_ > 0
+                            ? round(radToDeg(std::sqrt(joint_error_sum_ / joint_error_count_)), 0.001)
+                            : -1.0},
+      {"flagged_samples", session_->gloveFaults().samples_with_faults},
+      {"switch_transitions", counters.switch_transitions},
+      {"bounces_filtered", counters.bounces_filtered}};
+  report["rejected_contacts"] =
+      counters.rejected_lost_band + counters.rejected_stale_pose + counters.rejected_invalid_joint;
   report["rejected"] = {{"lost_band", counters.rejected_lost_band},
                         {"stale_pose", counters.rejected_stale_pose},
                         {"invalid_joint", counters.rejected_invalid_joint}};
   if (!scenario_.planar) {
     const BoxFit box = fitUprightBox(points);
     report["box"] = {{"valid", box.valid},
-                     {"edges_mm", {round(mToMm(box.edges_m.x()), 0.01), round(mToMm(box.edges_m.y()), 0.01), round(mToMm(box.edges_m.z()), 0.01)}},
+                     {"edges_mm",
+                      {round(mToMm(box.edges_m.x()), 0.01), round(mToMm(box.edges_m.y()), 0.01),
+                       round(mToMm(box.edges_m.z()), 0.01)}},
                      {"yaw_deg", round(radToDeg(box.yaw_rad), 0.01)}};
   }
   report["fused_updates"] = counters.fused_updates;
   const SyncStatistics& sync = session_->sync();
   const auto lag = [&](const LagStatistic& statistic) {
-    return nlohmann::ordered_json{{"mean_ms", round(statistic.mean_ms(), 0.01)}, {"max_ms", round(statistic.max_ms, 0.01)}};
+    return nlohmann::ordered_json{{"mean_ms", round(statistic.mean_ms(), 0.01)},
+                                  {"max_ms", round(statistic.max_ms, 0.01)}};
   };
   report["sync"] = {{"frame_behind_glove", lag(sync.frame_behind_glove)},
                     {"pose_offset", lag(sync.pose_offset)},

@@ -24,6 +24,7 @@
 #include "sim/scenario.h"
 #include "sim/stereo_renderer.h"
 #include "vision/band_tracker.h"
+#include "vision/frame_validator.h"
 
 namespace hx::explore {
 
@@ -61,6 +62,8 @@ class SimulatedExploration {
   const vision::TrackResult& lastTrack() const { return last_track_; }
   const vision::BandSpec& band() const { return band_; }
   const vision::StereoRig& rig() const { return rig_; }
+  /// What the frame check rejected and how many frames never came.
+  const vision::FrameCounters& frameCounters() const { return frame_validator_->counters(); }
   /// The true touched geometry.
   std::vector<Segment> truthGeometry() const;
   /// The session report: points, plane fit, ground-truth error, rejections, tracking error.
@@ -83,6 +86,7 @@ class SimulatedExploration {
   vision::StereoRig rig_;
   std::unique_ptr<sim::StereoRenderer> renderer_;
   std::unique_ptr<vision::BandTracker> tracker_;
+  std::unique_ptr<vision::FrameValidator> frame_validator_;
   std::unique_ptr<sim::SimulatedOperator> operator_;
   std::unique_ptr<ExplorationSession> session_;
   Transform3 T_world_left_, T_band_wrist_;

@@ -34,8 +34,10 @@ std::vector<Stroke> contourStrokes(const std::string& shape, double size, const 
     strokes.push_back({place(-h, -h), place(h, -h), place(0.0, h), place(-h, -h)});
   } else if (shape == "grid") {
     // 3 x 3 cells: four lines each way.
-    for (int i = 0; i < 4; ++i) strokes.push_back({place(-h, -h + i * size / 3.0), place(h, -h + i * size / 3.0)});
-    for (int i = 0; i < 4; ++i) strokes.push_back({place(-h + i * size / 3.0, -h), place(-h + i * size / 3.0, h)});
+    for (int i = 0; i < 4; ++i)
+      strokes.push_back({place(-h, -h + i * size / 3.0), place(h, -h + i * size / 3.0)});
+    for (int i = 0; i < 4; ++i)
+      strokes.push_back({place(-h + i * size / 3.0, -h), place(-h + i * size / 3.0, h)});
   } else {
     node.fail("expected circle, triangle, grid or strokes");
   }
@@ -45,15 +47,18 @@ std::vector<Stroke> contourStrokes(const std::string& shape, double size, const 
 // Strokes given point by point: a list of strokes, each a list of [x, y] in mm, about the
 // object's pose on the table.
 std::vector<Stroke> givenStrokes(const io::YamlNode& node, const Vector3& centre, double yaw) {
-  if (!node.isSequence() || node.size() == 0) node.fail("expected a list of strokes, each a list of [x_mm, y_mm] points");
+  if (!node.isSequence() || node.size() == 0)
+    node.fail("expected a list of strokes, each a list of [x_mm, y_mm] points");
   const Matrix3 R = Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
   std::vector<Stroke> strokes;
   for (const io::YamlNode& stroke_node : node.elements()) {
-    if (!stroke_node.isSequence() || stroke_node.size() < 2) stroke_node.fail("expected a stroke of at least two [x_mm, y_mm] points");
+    if (!stroke_node.isSequence() || stroke_node.size() < 2)
+      stroke_node.fail("expected a stroke of at least two [x_mm, y_mm] points");
     Stroke stroke;
     for (const io::YamlNode& point : stroke_node.elements()) {
       const std::vector<double> xy = point.asDoubles(2);
-      if (std::abs(xy[0]) > 1000.0 || std::abs(xy[1]) > 1000.0) point.fail("expected a point within 1000 mm of the object's pose");
+      if (std::abs(xy[0]) > 1000.0 || std::abs(xy[1]) > 1000.0)
+        point.fail("expected a point within 1000 mm of the object's pose");
       stroke.push_back(centre + R * Vector3(mmToM(xy[0]), mmToM(xy[1]), 0.0));
     }
     double length = 0.0;
@@ -70,7 +75,8 @@ std::vector<Stroke> boxStrokes(const Vector3& size, const Vector3& centre, doubl
   const auto at = [&](double px, double py, double pz) { return Vector3(centre + R * Vector3(px, py, pz)); };
   // The top rim, then the four vertical edges top down, as a person would trace them.
   std::vector<Stroke> strokes{{at(-x, -y, z), at(x, -y, z), at(x, y, z), at(-x, y, z), at(-x, -y, z)}};
-  for (const auto& [px, py] : {std::pair{-x, -y}, {x, -y}, {x, y}, {-x, y}}) strokes.push_back({at(px, py, z), at(px, py, 0.005)});
+  for (const auto& [px, py] : {std::pair{-x, -y}, {x, -y}, {x, y}, {-x, y}})
+    strokes.push_back({at(px, py, z), at(px, py, 0.005)});
   return strokes;
 }
 
@@ -97,7 +103,8 @@ double Scenario::pathLength() const {
 NoiseProfile noiseProfile(const std::string& name) {
   if (name == "paper") return {"paper", 12.5, 0.080, 10.0};
   if (name == "lab") return {"lab", 30.0, 0.035, 2.5};
-  throwInvalidArgument("hx::sim::noiseProfile()", expectedGot("a noise profile 'paper' or 'lab'", "'" + name + "'"));
+  throwInvalidArgument("hx::sim::noiseProfile()",
+                       expectedGot("a noise profile 'paper' or 'lab'", "'" + name + "'"));
 }
 
 namespace {
@@ -128,8 +135,9 @@ Scenario scenarioFrom(const io::YamlNode& root) {
     scenario.strokes = givenStrokes(object["strokes_mm"], centre, yaw);
     scenario.planar = true;
   } else if (kind == "contour") {
-    scenario.strokes = contourStrokes(object["shape"].asString(), mmToM(object["bounding_box_mm"].asDouble(20, 1000)), centre,
-                                      yaw, object["shape"]);
+    scenario.strokes =
+        contourStrokes(object["shape"].asString(), mmToM(object["bounding_box_mm"].asDouble(20, 1000)),
+                       centre, yaw, object["shape"]);
     scenario.planar = true;
   } else if (kind == "box") {
     scenario.strokes = boxStrokes(object["size_mm"].asVector3() * kMetresPerMillimetre, centre, yaw);
@@ -141,11 +149,13 @@ Scenario scenarioFrom(const io::YamlNode& root) {
   const io::YamlNode rig = root["rig"];
   scenario.camera_position_m = rig["position_mm"].asVector3() * kMetresPerMillimetre;
   scenario.camera_target_m = rig["look_at_mm"].asVector3() * kMetresPerMillimetre;
-  if ((scenario.camera_target_m - scenario.camera_position_m).norm() < 0.1) rig["look_at_mm"].fail("expected a point at least 100 mm from the camera");
+  if ((scenario.camera_target_m - scenario.camera_position_m).norm() < 0.1)
+    rig["look_at_mm"].fail("expected a point at least 100 mm from the camera");
   scenario.baseline_m = mmToM(rig["baseline_mm"].asDouble(20, 1000));
   scenario.focal_px = rig["focal_px"].asDouble(100, 5000);
   scenario.band_file = root["band"].asString();
-  scenario.hand = {mmToM(root["hand"]["length_mm"].asDouble(100, 300)), mmToM(root["hand"]["breadth_mm"].asDouble(30, 195))};
+  scenario.hand = {mmToM(root["hand"]["length_mm"].asDouble(100, 300)),
+                   mmToM(root["hand"]["breadth_mm"].asDouble(30, 195))};
   scenario.glove_profile = root["glove"]["profile"].asString();
   scenario.glove_noise_raw = root["glove"]["noise_raw"].asDouble(0, 50);
   const io::YamlNode op = root["operator"];
@@ -164,15 +174,28 @@ Scenario scenarioFrom(const io::YamlNode& root) {
     }
   }
   scenario.noise_profile = profile.name;
-  scenario.frame_rate_hz = noise.find("frame_rate_hz") ? noise["frame_rate_hz"].asDouble(1, 240) : profile.frame_rate_hz;
-  scenario.frame_latency_s =
-      noise.find("frame_latency_ms") ? noise["frame_latency_ms"].asDouble(0, 1000) / 1000.0 : profile.frame_latency_s;
-  scenario.image_noise_sd = noise.find("image_sd") ? noise["image_sd"].asDouble(0, 50) : profile.image_noise_sd;
-  const double tracing = scenario.duration_s - scenario.transition_s * static_cast<double>(scenario.strokes.size() - 1);
+  scenario.frame_rate_hz =
+      noise.find("frame_rate_hz") ? noise["frame_rate_hz"].asDouble(1, 240) : profile.frame_rate_hz;
+  scenario.frame_latency_s = noise.find("frame_latency_ms")
+                                 ? noise["frame_latency_ms"].asDouble(0, 1000) / 1000.0
+                                 : profile.frame_latency_s;
+  scenario.image_noise_sd =
+      noise.find("image_sd") ? noise["image_sd"].asDouble(0, 50) : profile.image_noise_sd;
+  if (const auto faults = root.find("camera_faults")) {
+    for (auto [key, value] : {std::pair{"black_every", &scenario.camera_faults.black_every},
+                              std::pair{"saturated_every", &scenario.camera_faults.saturated_every},
+                              std::pair{"wrong_size_every", &scenario.camera_faults.wrong_size_every},
+                              std::pair{"drop_every", &scenario.camera_faults.drop_every}}) {
+      if (const auto every = faults->find(key)) *value = static_cast<int>(every->asInteger(0, 100000));
+    }
+  }
+  const double tracing =
+      scenario.duration_s - scenario.transition_s * static_cast<double>(scenario.strokes.size() - 1);
   if (tracing <= 1.0) root["duration_s"].fail("too short for the strokes and the transitions between them");
   if (scenario.pace_m_s > 0.0 && scenario.pathLength() / scenario.pace_m_s > tracing) {
-    op["pace_mm_s"].fail("too slow to trace " + std::to_string(std::lround(mToMm(scenario.pathLength()))) + " mm in the " +
-                         std::to_string(std::lround(tracing)) + " s the strokes leave; expected at least " +
+    op["pace_mm_s"].fail("too slow to trace " + std::to_string(std::lround(mToMm(scenario.pathLength()))) +
+                         " mm in the " + std::to_string(std::lround(tracing)) +
+                         " s the strokes leave; expected at least " +
                          std::to_string(std::lround(mToMm(scenario.pathLength()) / tracing)) + " mm/s");
   }
   return scenario;
@@ -185,10 +208,11 @@ std::filesystem::path scenarioPath(const std::string& name_or_file) {
   if (!std::filesystem::exists(file)) {
     std::string known;
     for (const auto& entry : std::filesystem::directory_iterator(file.parent_path())) {
-      if (entry.path().extension() == ".yaml") known += (known.empty() ? "" : ", ") + entry.path().stem().string();
+      if (entry.path().extension() == ".yaml")
+        known += (known.empty() ? "" : ", ") + entry.path().stem().string();
     }
-    throwInvalidArgument("--scenario", "there is no scenario '" + name_or_file + "'; the shipped ones are " + known +
-                                           ", or give a scenario file (docs/scenarios.md)");
+    throwInvalidArgument("--scenario", "there is no scenario '" + name_or_file + "'; the shipped ones are " +
+                                           known + ", or give a scenario file (docs/scenarios.md)");
   }
   return file;
 }

@@ -49,6 +49,11 @@ struct Scenario {
   double image_noise_sd = 2.5;
   double glove_noise_raw = 0.5;
   double hold_sd_deg = 4.0;   ///< how well the operator holds the calibration poses
+  /// A failing camera, for testing what the session does with bad frames: every Nth frame
+  /// (0: never) comes black, saturated, at the wrong size, or not at all (dropped).
+  struct CameraFaults {
+    int black_every = 0, saturated_every = 0, wrong_size_every = 0, drop_every = 0;
+  } camera_faults;
   /// The rig's placement: T_world_left.
   Transform3 worldFromLeftCamera() const;
   double pathLength() const;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Session files: a recorded session replays to the identical cloud, a journal torn anywhere
 // recovers a prefix of what was acknowledged, and what is not a session is named as such.
+#include "record/session_file.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,7 +12,6 @@
 #include "core/data_paths.h"
 #include "core/error.h"
 #include "explore/simulated_exploration.h"
-#include "record/session_file.h"
 #include "support/temporary_directory.h"
 
 namespace hx::record {
@@ -40,7 +41,8 @@ TEST(SessionFile, ARecordedSessionReplaysToTheIdenticalCloud) {
   std::vector<long long> acknowledged;
   PointCloud recorded;
   {
-    SessionWriter writer(folder / "s.hxs", config, [&](long long n, const explore::ContactPoint&) { acknowledged.push_back(n); });
+    SessionWriter writer(folder / "s.hxs", config,
+                         [&](long long n, const explore::ContactPoint&) { acknowledged.push_back(n); });
     explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
     while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
     }
@@ -58,17 +60,20 @@ TEST(SessionFile, ARecordedSessionReplaysToTheIdenticalCloud) {
 
   SessionPlayback playback(folder / "s.hxs");
   const sim::Scenario replayed_scenario = sim::parseScenario(info.config.scenario_yaml, "replay");
-  explore::SimulatedExploration replay(replayed_scenario, explore::Method::kBest, info.config.seed, nullptr, &playback);
+  explore::SimulatedExploration replay(replayed_scenario, explore::Method::kBest, info.config.seed, nullptr,
+                                       &playback);
   while (replay.step()) {
   }
   const PointCloud replayed = replay.cloud();
   ASSERT_EQ(replayed.size(), recorded.size());
-  for (std::size_t i = 0; i < recorded.size(); ++i) ASSERT_EQ(replayed.positions[i], recorded.positions[i]) << i;  // bit for bit
+  for (std::size_t i = 0; i < recorded.size(); ++i)
+    ASSERT_EQ(replayed.positions[i], recorded.positions[i]) << i;  // bit for bit
   EXPECT_EQ(replayed.scalars, recorded.scalars);
 
   // Another method on the same recording gives its own result, from the same data.
   SessionPlayback again(folder / "s.hxs");
-  explore::SimulatedExploration paper(replayed_scenario, explore::Method::kPaper, info.config.seed, nullptr, &again);
+  explore::SimulatedExploration paper(replayed_scenario, explore::Method::kPaper, info.config.seed, nullptr,
+                                      &again);
   while (paper.step()) {
   }
   EXPECT_GT(paper.cloud().size(), 5u);
@@ -89,24 +94,27 @@ TEST(SessionFile, FramesKeptAsRenderedReplayIdenticallyFromAFractionOfTheSpace) 
     writer.finish();
     recorded = exploration.cloud();
   }
-  const SessionInfo png = readSessionInfo(folder / "png.hxs"), rendered = readSessionInfo(folder / "rendered.hxs");
+  const SessionInfo png = readSessionInfo(folder / "png.hxs"),
+                    rendered = readSessionInfo(folder / "rendered.hxs");
   EXPECT_EQ(rendered.frames, png.frames);
   EXPECT_LT(rendered.file_bytes * 20, png.file_bytes);
 
   SessionPlayback playback(folder / "rendered.hxs");
-  explore::SimulatedExploration replay(sim::parseScenario(rendered.config.scenario_yaml, "replay"), explore::Method::kBest,
-                                       rendered.config.seed, nullptr, &playback);
+  explore::SimulatedExploration replay(sim::parseScenario(rendered.config.scenario_yaml, "replay"),
+                                       explore::Method::kBest, rendered.config.seed, nullptr, &playback);
   while (replay.step()) {
   }
   const PointCloud replayed = replay.cloud();
   ASSERT_EQ(replayed.size(), recorded.size());
-  for (std::size_t i = 0; i < recorded.size(); ++i) ASSERT_EQ(replayed.positions[i], recorded.positions[i]) << i;
+  for (std::size_t i = 0; i < recorded.size(); ++i)
+    ASSERT_EQ(replayed.positions[i], recorded.positions[i]) << i;
 
   // Rendered with other settings, the frames no longer match what was recorded: a clear error.
   sim::Scenario changed = sim::parseScenario(rendered.config.scenario_yaml, "replay");
   changed.image_noise_sd += 1.0;
   SessionPlayback again(folder / "rendered.hxs");
-  explore::SimulatedExploration mismatched(changed, explore::Method::kBest, rendered.config.seed, nullptr, &again);
+  explore::SimulatedExploration mismatched(changed, explore::Method::kBest, rendered.config.seed, nullptr,
+                                           &again);
   EXPECT_THROW(
       {
         while (mismatched.step()) {
@@ -137,7 +145,8 @@ TEST(SessionFile, AJournalTornAnywhereRecoversAPrefixOfTheContacts) {
     EXPECT_FALSE(info.complete);
     const std::vector<explore::ContactPoint> contacts = readContacts(torn);
     ASSERT_LE(contacts.size(), all.size());
-    for (std::size_t i = 0; i < contacts.size(); ++i) ASSERT_TRUE(samePoints(contacts[i], all[i])) << "cut " << cut << ", contact " << i;
+    for (std::size_t i = 0; i < contacts.size(); ++i)
+      ASSERT_TRUE(samePoints(contacts[i], all[i])) << "cut " << cut << ", contact " << i;
     if (!contacts.empty() && contacts.size() < all.size()) ++recovered_partially;
     if (cut == 40) {
       EXPECT_EQ(contacts.size(), all.size());
@@ -158,7 +167,8 @@ TEST(SessionFile, WhatIsNotASessionIsNamedAsSuch) {
   };
   EXPECT_NE(errorOf(folder / "missing.hxs").find("no such session file"), std::string::npos);
   writeFileAtomically(folder / "empty.hxs", "");
-  EXPECT_NE(errorOf(folder / "empty.hxs").find("expected a session file"), std::string::npos) << errorOf(folder / "empty.hxs");
+  EXPECT_NE(errorOf(folder / "empty.hxs").find("expected a session file"), std::string::npos)
+      << errorOf(folder / "empty.hxs");
   writeFileAtomically(folder / "text.hxs", std::string(5000, 'x'));
   EXPECT_NE(errorOf(folder / "text.hxs").find("text.hxs"), std::string::npos);
   EXPECT_NE(errorOf(folder / "text.hxs").find("expected"), std::string::npos) << errorOf(folder / "text.hxs");
@@ -200,7 +210,8 @@ TEST(SessionFile, EditsWhileRecordingAreDurableAtOnce) {
   SessionConfig config;
   const sim::Scenario scenario = shortGrid(config, 1.0);
   SessionWriter writer(folder / "s.hxs", config);
-  EXPECT_FALSE(std::filesystem::exists(folder / "s.hxs.part")) << "the set-up name is gone once the session exists";
+  EXPECT_FALSE(std::filesystem::exists(folder / "s.hxs.part"))
+      << "the set-up name is gone once the session exists";
   explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
   while (exploration.session().contacts().size() < 5 && exploration.step()) {
   }
@@ -213,6 +224,62 @@ TEST(SessionFile, EditsWhileRecordingAreDurableAtOnce) {
   EXPECT_FALSE(info.complete);
   EXPECT_EQ(info.deleted, 1);
   EXPECT_EQ(readContacts(folder / "s.hxs").size(), exploration.session().contacts().size() - 1);
+}
+
+// A failing camera: black, saturated, wrong-size and dropped frames. Each is rejected with
+// its counter, no contact uses one, and the recording (rendered frames) replays identically.
+TEST(SessionFile, BadCameraFramesAreRejectedCountedAndReplayedAlike) {
+  const testing::TemporaryDirectory folder;
+  SessionConfig config;
+  shortGrid(config, 6.0);
+  config.frames = "rendered";
+  config.scenario_yaml +=
+      "\ncamera_faults: {black_every: 7, saturated_every: 11, wrong_size_every: 13, drop_every: 17}\n";
+  const sim::Scenario scenario = sim::parseScenario(config.scenario_yaml, "faulty grid");
+  ASSERT_EQ(scenario.camera_faults.black_every, 7);
+  nlohmann::ordered_json report;
+  std::vector<explore::ContactPoint> recorded;
+  {
+    SessionWriter writer(folder / "s.hxs", config);
+    explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+    while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
+    }
+    writer.finish();
+    report = exploration.report();
+    recorded = exploration.session().contacts();
+    // The frames the camera spoiled, counted independently of the validator.
+    const vision::FrameCounters& counters = exploration.frameCounters();
+    const long long last = exploration.lastFrame().index + 1;
+    long long black = 0, saturated = 0, wrong_size = 0, dropped = 0;
+    for (long long n = 1; n <= last; ++n) {
+      if (n % 17 == 0)
+        ++dropped;
+      else if (n % 7 == 0)
+        ++black;
+      else if (n % 11 == 0)
+        ++saturated;
+      else if (n % 13 == 0)
+        ++wrong_size;
+    }
+    EXPECT_EQ(counters.black, black);
+    EXPECT_EQ(counters.saturated, saturated);
+    EXPECT_EQ(counters.wrong_size, wrong_size);
+    EXPECT_EQ(counters.dropped, dropped);
+    EXPECT_EQ(counters.accepted + counters.rejected() + counters.dropped, last);
+    EXPECT_GE(exploration.session().counters().frames_lost, counters.rejected())
+        << "a rejected frame gives no pose";
+  }
+  ASSERT_GT(recorded.size(), 30u) << "the session goes on between bad frames";
+  EXPECT_GT(report["camera_frames"]["rejected"]["black"].get<long long>(), 0);
+  EXPECT_LT(report["truth"]["rms_mm"].get<double>(), 30.0) << "no contact took a pose from a spoiled frame";
+
+  SessionPlayback playback(folder / "s.hxs");
+  explore::SimulatedExploration replay(scenario, explore::Method::kBest, config.seed, nullptr, &playback);
+  while (replay.step()) {
+  }
+  const std::vector<explore::ContactPoint>& replayed = replay.session().contacts();
+  ASSERT_EQ(replayed.size(), recorded.size());
+  for (std::size_t i = 0; i < recorded.size(); ++i) EXPECT_TRUE(samePoints(replayed[i], recorded[i])) << i;
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+#include "vision/frame_validator.h"
+
+#include <opencv2/core.hpp>
+
+namespace hx::vision {
+
+const char* frameFaultName(FrameFault fault) {
+  switch (fault) {
+    case FrameFault::kNone:
+      return "none";
+    case FrameFault::kMissingImage:
+      return "missing image";
+    case FrameFault::kWrongSize:
+      return "wrong size";
+    case FrameFault::kBlack:
+      return "black";
+    case FrameFault::kSaturated:
+      return "saturated";
+    case FrameFault::kOutOfOrder:
+      return "out of order";
+  }
+  return "unknown";
+}
+
+FrameValidator::FrameValidator(cv::Size image_size, FrameValidatorOptions options)
+    : image_size_(image_size), options_(options) {}
+
+FrameFault FrameValidator::imageFault(const cv::Mat& image) const {
+  if (image.empty()) return FrameFault::kMissingImage;
+  if (image.size() != image_size_ || image.type() != CV_8UC3) return FrameFault::kWrongSize;
+  const cv::Scalar mean = cv::mean(image);
+  if ((mean[0] + mean[1] + mean[2]) / 3.0 < options_.black_mean) return FrameFault::kBlack;
+  cv::Mat bright;
+  cv::inRange(image, cv::Scalar(250, 250, 250), cv::Scalar(255, 255, 255), bright);
+  if (cv::countNonZero(bright) > options_.saturated_fraction * static_cast<double>(image.total()))
+    return FrameFault::kSaturated;
+  return FrameFault::kNone;
+}
+
+FrameFault FrameValidator::validate(const StereoFrame& frame) {
+  ++counters_.frames;
+  FrameFault fault = FrameFault::kNone;
+  if (last_time_ && frame.time <= *last_time_) {
+    fault = FrameFault::kOutOfOrder;
+  } else {
+    if (last_index_ && frame.index > *last_index_ + 1) counters_.dropped += frame.index - *last_index_ - 1;
+    fault = imageFault(frame.left);
+    if (fault == FrameFault::kNone) fault = imageFault(frame.right);
+  }
+  switch (fault) {
+    case FrameFault::kNone:
+      ++counters_.accepted;
+      break;
+    case FrameFault::kMissingImage:
+      ++counters_.missing_image;
+      break;
+    case FrameFault::kWrongSize:
+      ++counters_.wrong_size;
+      break;
+    case FrameFault::kBlack:
+      ++counters_.black;
+      break;
+    case FrameFault::kSaturated:
+      ++counters_.saturated;
+      break;
+    case FrameFault::kOutOfOrder:
+      ++counters_.out_of_order;
+      break;
+  }
+  if (fault != FrameFault::kOutOfOrder) {
+    last_time_ = frame.time;
+    last_index_ = frame.index;
+  }
+  return fault;
+}
+
+}  // namespace hx::vision

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+/// @file Flags bad camera frames before the tracker sees them: a missing image, a wrong
+/// resolution, a black or saturated image, a frame out of order; and counts dropped frames
+/// (gaps in the frame numbers). A rejected frame gives no pose, so no contact uses it.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+
+#include "vision/stereo_frame.h"
+
+namespace hx::vision {
+
+enum class FrameFault { kNone = 0, kMissingImage, kWrongSize, kBlack, kSaturated, kOutOfOrder };
+/// "none", "missing image", "wrong size", "black", "saturated", "out of order".
+const char* frameFaultName(FrameFault fault);
+
+struct FrameValidatorOptions {
+  /// An image whose mean brightness (0..255) is below this is black (a covered lens, a dead camera).
+  double black_mean = 8.0;
+  /// An image with more than this fraction of pixels at 250 or above in every channel is
+  /// saturated (a lamp in view, an exposure gone wrong).
+  double saturated_fraction = 0.6;
+};
+
+/// Counters for the status line and the session report.
+struct FrameCounters {
+  long long frames = 0, accepted = 0;
+  long long missing_image = 0, wrong_size = 0, black = 0, saturated = 0, out_of_order = 0;
+  long long dropped = 0;  ///< frames that never came: gaps in the frame numbers
+  long long rejected() const { return missing_image + wrong_size + black + saturated + out_of_order; }
+};
+
+class FrameValidator {
+ public:
+  /// `image_size` is the calibration's: every image must have it.
+  explicit FrameValidator(cv::Size image_size, FrameValidatorOptions options = {});
+  /// The first fault of the pair (left image first), or kNone.
+  FrameFault validate(const StereoFrame& frame);
+  const FrameCounters& counters() const { return counters_; }
+
+ private:
+  FrameFault imageFault(const cv::Mat& image) const;
+
+  cv::Size image_size_;
+  FrameValidatorOptions options_;
+  FrameCounters counters_;
+  std::optional<long long> last_index_;
+  std::optional<Timestamp> last_time_;
+};
+
+}  // namespace hx::vision
