@@ -8,6 +8,8 @@
 #include "glove/glove_profile.h"
 #include "hand/hand_sidecar.h"
 #include "hand/human_hand.h"
+#include "inventor/coin.h"
+#include "inventor/hand_graph.h"
 #include "io/point_cloud_io.h"
 #include "record/session_file.h"
 #include "sim/scenario.h"
@@ -45,6 +47,12 @@ void read(const std::uint8_t* data, std::size_t size) {
     hx::glove::readCalibration(inputFile(data, size, ".yaml"), profile());
   } else if (reader == "hand-sidecar") {
     hx::hand::readHandSidecar(inputFile(data, size, ".joints.yaml"));
+  } else if (reader == "inventor") {
+    // Coin's own parser (a system library, not instrumented: a crash inside it still stops
+    // the run), then ours, which reads the hand model out of the graph.
+    const auto root = hx::inventor::readInventorText(std::string(reinterpret_cast<const char*>(data), size), "fuzz.iv");
+    static const hx::hand::HandSidecar sidecar = hx::hand::readHandSidecar(hx::modelFile("hand/hand.joints.yaml"));
+    hx::inventor::handModelFromGraph(root.get(), sidecar, "fuzz.iv");
   } else if (reader == "session") {
     const std::filesystem::path file = inputFile(data, size, ".hxs");
     for (const char* journal : {"-wal", "-shm", "-journal"}) std::filesystem::remove(file.string() + journal);
