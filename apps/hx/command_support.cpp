@@ -45,12 +45,6 @@ glove::MotionScript poseScript(const hand::HandModel& model, const std::string& 
   };
 }
 
-std::pair<std::string, int> deviceAndBaud(const std::string& text) {
-  const auto at = text.rfind('@');
-  if (at == std::string::npos) return {text, 115200};
-  return {text.substr(0, at), std::stoi(text.substr(at + 1))};
-}
-
 }  // namespace
 
 std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec, const glove::GloveProfile& profile,
@@ -66,20 +60,7 @@ std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec, con
     return std::make_unique<glove::SimulatedGloveSource>(profile, model, options, poseScript(model, rest, seed + 1), 100.0,
                                                          duration);
   }
-  if (kind == "csv") return std::make_unique<glove::CsvGloveSource>(rest, profile);
-  if (kind == "cyberglove" || kind == "cyberglove-poll" || kind == "ascii") {
-    const auto [device, baud] = deviceAndBaud(rest);
-    const glove::LiveProtocol protocol = kind == "ascii"       ? glove::LiveProtocol::kAscii
-                                         : kind == "cyberglove" ? glove::LiveProtocol::kCyberGloveStream
-                                                                : glove::LiveProtocol::kCyberGlovePoll;
-    return std::make_unique<glove::LiveGloveSource>(profile, glove::openSerialPort(device, baud), protocol, clock);
-  }
-  if (kind == "udp") {
-    return std::make_unique<glove::LiveGloveSource>(profile, glove::openUdpPort(std::stoi(rest)), glove::LiveProtocol::kAscii,
-                                                    clock);
-  }
-  throwInvalidArgument("--source", "expected sim, sim:POSE, csv:FILE, cyberglove:DEVICE, cyberglove-poll:DEVICE, "
-                                   "ascii:DEVICE or udp:PORT, got '" + spec + "'");
+  return glove::openGloveDevice(spec, profile, clock);  // names the other specs when it is none
 }
 
 }  // namespace hx::cli

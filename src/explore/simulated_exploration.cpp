@@ -16,6 +16,9 @@ namespace hx::explore {
 
 namespace {
 constexpr double kGloveRateHz = 100.0;
+// The cameras' own frame interval, which sets the exposure (motion blur), whatever share of
+// the frames the tracker gets (Scenario::frame_rate_hz).
+constexpr double kCameraFrameInterval_s = 1.0 / 30.0;
 
 // What a failing camera delivers instead of frame `frame.index` (Scenario::camera_faults).
 void applyCameraFaults(const sim::Scenario::CameraFaults& faults, vision::StereoFrame& frame) {
@@ -32,9 +35,7 @@ void applyCameraFaults(const sim::Scenario::CameraFaults& faults, vision::Stereo
     frame.right = small;
   }
 }
-// The cameras' own frame interval, which sets the exposure (motion blur), whatever share of
-// the frames the tracker gets (Scenario::frame_rate_hz).
-constexpr double kCameraFrameInterval_s = 1.0 / 30.0;
+
 }  // namespace
 
 SimulatedExploration::SimulatedExploration(sim::Scenario scenario, Method method,

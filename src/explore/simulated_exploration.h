@@ -5,16 +5,18 @@
 /// same ExplorationSession a live session uses.
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <functional>
 #include <limits>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/point_cloud.h"
 #include "explore/analysis.h"
+#include "explore/exploration.h"
 #include "explore/exploration_events.h"
 #include "explore/exploration_session.h"
 #include "glove/calibration.h"
@@ -38,34 +40,36 @@ struct TrackedFrame {
   double rotation_error_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
-class SimulatedExploration {
+class SimulatedExploration final : public Exploration {
  public:
   /// `seed` replaces the scenario's seed when given. A `recorder` sees everything as it
   /// happens. With a `playback`, the glove samples, the frames and the calibration poses come
   /// from a recording instead of the simulator; they go through the same pipeline.
-  SimulatedExploration(sim::Scenario scenario, Method method, std::optional<std::uint64_t> seed = std::nullopt,
+  SimulatedExploration(sim::Scenario scenario, Method method,
+                       std::optional<std::uint64_t> seed = std::nullopt,
                        ExplorationRecorder* recorder = nullptr, ExplorationPlayback* playback = nullptr);
 
   /// Advances by one camera frame and the glove samples before it. False once the scenario's
   /// time is up, or the playback is over.
-  bool step();
+  bool step() override;
   /// 0..1 of the scenario's duration.
   double progress() const;
-  /// Session time so far: that of the last frame.
-  double elapsed_s() const;
-  const ExplorationSession& session() const { return *session_; }
+  double elapsed_s() const override;
+  double duration_s() const override { return scenario_.duration_s; }
+  std::string name() const override { return scenario_.name; }
+  Method method() const override { return method_; }
+  const ExplorationSession& session() const override { return *session_; }
   const sim::Scenario& scenario() const { return scenario_; }
   const hand::HandModel& model() const { return hand_.model; }
   const glove::GloveCalibration& calibration() const { return *calibration_; }
   /// The last frame rendered and its tracking result, for display.
-  const vision::StereoFrame& lastFrame() const { return last_frame_; }
-  const vision::TrackResult& lastTrack() const { return last_track_; }
-  const vision::BandSpec& band() const { return band_; }
-  const vision::StereoRig& rig() const { return rig_; }
-  /// What the frame check rejected and how many frames never came.
-  const vision::FrameCounters& frameCounters() const { return frame_validator_->counters(); }
+  const vision::StereoFrame& lastFrame() const override { return last_frame_; }
+  const vision::TrackResult& lastTrack() const override { return last_track_; }
+  const vision::BandSpec& band() const override { return band_; }
+  const vision::StereoRig& rig() const override { return rig_; }
+  const vision::FrameCounters& frameCounters() const override { return frame_validator_->counters(); }
   /// The true touched geometry.
-  std::vector<Segment> truthGeometry() const;
+  std::vector<Segment> truthGeometry() const override;
   /// The session report: points, plane fit, ground-truth error, rejections, tracking error.
   nlohmann::ordered_json report() const;
   /// The contact points with their attributes, for export.

@@ -4,6 +4,9 @@
 #include <charconv>
 #include <cmath>
 
+#include "core/error.h"
+#include "glove/csv_glove.h"
+
 namespace hx::glove {
 
 namespace {
@@ -11,7 +14,8 @@ namespace {
 class CyberGloveParser final : public RecordParser {
  public:
   CyberGloveParser(int sensor_count, bool status_byte)
-      : sensor_count_(sensor_count), status_byte_(status_byte),
+      : sensor_count_(sensor_count),
+        status_byte_(status_byte),
         record_size_(1 + static_cast<std::size_t>(sensor_count) + (status_byte ? 1 : 0) + 1) {}
 
   void feed(const std::vector<std::uint8_t>& bytes, std::vector<GloveRecord>& records) override {
@@ -130,7 +134,9 @@ std::unique_ptr<RecordParser> makeCyberGloveParser(int sensor_count, bool status
   return std::make_unique<CyberGloveParser>(sensor_count, status_byte);
 }
 
-std::unique_ptr<RecordParser> makeAsciiLineParser(int sensor_count) { return std::make_unique<AsciiLineParser>(sensor_count); }
+std::unique_ptr<RecordParser> makeAsciiLineParser(int sensor_count) {
+  return std::make_unique<AsciiLineParser>(sensor_count);
+}
 
 std::string encodeCyberGloveRecord(char command, const std::vector<std::uint8_t>& values,
                                    std::optional<std::uint8_t> switch_bits) {
@@ -141,8 +147,8 @@ std::string encodeCyberGloveRecord(char command, const std::vector<std::uint8_t>
   return bytes;
 }
 
-LiveGloveSource::LiveGloveSource(const GloveProfile& profile, std::unique_ptr<ByteStream> stream, LiveProtocol protocol,
-                                 const SessionClock& clock)
+LiveGloveSource::LiveGloveSource(const GloveProfile& profile, std::unique_ptr<ByteStream> stream,
+                                 LiveProtocol protocol, const SessionClock& clock)
     : profile_(profile), stream_(std::move(stream)), protocol_(protocol), clock_(clock) {
   bool has_switches = false;
   for (const auto& channel : profile.switchChannels()) has_switches = has_switches || channel.has_value();
@@ -173,7 +179,8 @@ std::optional<GloveSample> LiveGloveSource::next(Duration timeout) {
 GloveSample LiveGloveSource::toSample(const GloveRecord& record) const {
   GloveSample sample{clock_.now(), record.raw, {}};
   for (int f = 0; f < hand::kFingerCount; ++f) {
-    if (profile_.switchChannels()[f] && record.switch_bits) sample.contact[f] = ((*record.switch_bits >> f) & 1) != 0;
+    if (profile_.switchChannels()[f] && record.switch_bits)
+      sample.contact[f] = ((*record.switch_bits >> f) & 1) != 0;
   }
   return sample;
 }
@@ -188,6 +195,41 @@ const SourceCounters& LiveGloveSource::counters() const {
   counters_.resyncs = parser_->resyncs();
   counters_.disconnects = stream_->disconnects();
   return counters_;
+}
+
+std::unique_ptr<GloveSource> openGloveDevice(const std::string& spec, const GloveProfile& profile,
+                                             const SessionClock& clock) {
+  const auto colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon);
+  const std::string rest = colon == std::string::npos ? std::string() : spec.substr(colon + 1);
+  const auto number = [&spec](const std::string& text, const char* what) {
+    try {
+      std::size_t used = 0;
+      const int value = std::stoi(text, &used);
+      if (used == text.size() && value > 0) return value;
+    } catch (const std::logic_error&) {
+    }
+    throwInvalidArgument("hx::glove::openGloveDevice()",
+                         expectedGot(std::string("a ") + what + " in '" + spec + "'", "'" + text + "'"));
+  };
+  if (kind == "csv" && !rest.empty()) return std::make_unique<CsvGloveSource>(rest, profile);
+  if ((kind == "cyberglove" || kind == "cyberglove-poll" || kind == "ascii") && !rest.empty()) {
+    const auto at = rest.rfind('@');
+    const std::string device = rest.substr(0, at);
+    const int baud = at == std::string::npos ? 115200 : number(rest.substr(at + 1), "baud rate");
+    const LiveProtocol protocol = kind == "ascii"        ? LiveProtocol::kAscii
+                                  : kind == "cyberglove" ? LiveProtocol::kCyberGloveStream
+                                                         : LiveProtocol::kCyberGlovePoll;
+    return std::make_unique<LiveGloveSource>(profile, openSerialPort(device, baud), protocol, clock);
+  }
+  if (kind == "udp" && !rest.empty()) {
+    return std::make_unique<LiveGloveSource>(profile, openUdpPort(number(rest, "port number")),
+                                             LiveProtocol::kAscii, clock);
+  }
+  throwInvalidArgument(
+      "hx::glove::openGloveDevice()",
+      expectedGot("csv:FILE, cyberglove:DEVICE[@BAUD], cyberglove-poll:DEVICE, ascii:DEVICE or udp:PORT",
+                  "'" + spec + "'"));
 }
 
 }  // namespace hx::glove

@@ -79,6 +79,7 @@ class CapturePair final : public StereoSource {
       if (frames > 0) count_ = static_cast<long long>(frames);
     }
   }
+  void restartClock() override { clock_.restart(); }
   std::optional<StereoFrame> next() override {
     if (finished_) return std::nullopt;
     StereoFrame frame;

@@ -28,6 +28,9 @@ class StereoSource {
   virtual std::optional<long long> size() const { return std::nullopt; }
   virtual std::string description() const = 0;
   virtual const FrameSourceCounters& counters() const = 0;
+  /// Live sources stamp frames with the time since they opened; this restarts that clock,
+  /// so another stream (the glove) can share it.
+  virtual void restartClock() {}
 };
 
 /// Image pairs named by printf patterns (`L_%04d.png`), numbered from 0, at `rate_hz`.

@@ -1,0 +1,178 @@
+// SPDX-License-Identifier: MIT
+#include "explore/live_exploration.h"
+
+#include <atomic>
+#include <charconv>
+#include <unistd.h>
+
+#include "core/atomic_file.h"
+#include "core/data_paths.h"
+#include "core/error.h"
+#include "glove/glove_protocols.h"
+
+namespace hx::explore {
+
+namespace {
+
+// How long step() waits for the glove when nothing has arrived: not at all, the frames pace it.
+constexpr Duration kNoWait{0};
+
+std::optional<int> deviceNumber(const std::string& text) {
+  int value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || value < 0) return std::nullopt;
+  return value;
+}
+
+// A calibration recorded as text, back in a file for the readers, removed afterwards.
+class TextAsFile {
+ public:
+  TextAsFile(const std::string& text, const std::string& name) {
+    static std::atomic<int> counter{0};
+    file_ = std::filesystem::temp_directory_path() /
+            ("hx-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + name);
+    writeFileAtomically(file_, text);
+  }
+  ~TextAsFile() {
+    std::error_code ignored;
+    std::filesystem::remove(file_, ignored);
+  }
+  TextAsFile(const TextAsFile&) = delete;
+  TextAsFile& operator=(const TextAsFile&) = delete;
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+};
+
+}  // namespace
+
+std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, double frame_rate_hz) {
+  const auto comma = spec.find(',');
+  if (comma == std::string::npos || comma == 0 || comma + 1 == spec.size()) {
+    throwInvalidArgument(
+        "hx::explore::openCameras()",
+        expectedGot("LEFT,RIGHT: two device numbers (0,1), two video files or two image patterns "
+                    "(L_%04d.png,R_%04d.png)",
+                    "'" + spec + "'"));
+  }
+  const std::string left = spec.substr(0, comma), right = spec.substr(comma + 1);
+  const std::optional<int> left_device = deviceNumber(left), right_device = deviceNumber(right);
+  if (left_device && right_device) return vision::openCameraPair(*left_device, *right_device);
+  if (left.find('%') != std::string::npos) return vision::openImageSequence(left, right, frame_rate_hz);
+  return vision::openVideoPair(left, right);
+}
+
+LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* recorder,
+                                 ExplorationPlayback* playback)
+    : setup_(setup), hand_(hand::makeHumanHand(setup.hand)), recorder_(recorder), playback_(playback) {
+  profile_ = std::make_unique<glove::GloveProfile>(
+      glove::readGloveProfile(glove::gloveProfilePath(setup_.glove_profile), hand_.model));
+  band_ = vision::readBandSpec(setup_.band.is_absolute() ? setup_.band : modelFile(setup_.band.string()));
+}
+
+LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* recorder)
+    : LiveExploration(setup, recorder, nullptr) {
+  loadCalibrations(setup_.glove_calibration, setup_.stereo_calibration);
+  cameras_ = openCameras(setup_.cameras, setup_.frame_rate_hz);
+  glove_ = glove::openGloveDevice(setup_.glove, *profile_, clock_);
+  name_ = "live: glove " + setup_.glove + ", cameras " + setup_.cameras;
+  // Both streams on one clock from here on (live sources stamp their own arrivals).
+  clock_.restart();
+  cameras_->restartClock();
+  startSession();
+  if (recorder_) recorder_->calibrationPoses({});
+}
+
+LiveExploration::LiveExploration(const LiveSetup& setup, const std::string& glove_calibration_yaml,
+                                 const std::string& stereo_calibration_yaml, ExplorationPlayback& playback)
+    : LiveExploration(setup, nullptr, &playback) {
+  const TextAsFile glove_calibration(glove_calibration_yaml, "glove.yaml");
+  const TextAsFile stereo_calibration(stereo_calibration_yaml, "stereo.yaml");
+  loadCalibrations(glove_calibration.file(), stereo_calibration.file());
+  name_ = "replay of live: glove " + setup_.glove + ", cameras " + setup_.cameras;
+  playback_->calibrationPoses();
+  startSession();
+}
+
+LiveExploration::~LiveExploration() = default;
+
+void LiveExploration::loadCalibrations(const std::filesystem::path& glove_calibration,
+                                       const std::filesystem::path& stereo_calibration) {
+  calibration_ =
+      std::make_unique<glove::GloveCalibration>(glove::readCalibration(glove_calibration, *profile_));
+  rig_ = vision::readStereoCalibration(stereo_calibration);
+  frame_validator_ = vision::FrameValidator(cv::Size(rig_.left.width, rig_.left.height));
+}
+
+void LiveExploration::startSession() {
+  vision::TrackerOptions tracker_options;
+  tracker_options.method =
+      setup_.method == Method::kPaper ? vision::TrackerMethod::kPaper : vision::TrackerMethod::kBest;
+  tracker_ = std::make_unique<vision::BandTracker>(band_, rig_, tracker_options);
+  SessionOptions options;
+  options.method = setup_.method;
+  options.T_world_left = Transform3::Identity();
+  options.T_band_wrist = hand::defaultBandToWrist();
+  session_ = std::make_unique<ExplorationSession>(hand_.model, *calibration_, options);
+}
+
+bool LiveExploration::step() {
+  if (playback_) {
+    // The recorded order: glove samples, then the frame they came before.
+    while (const auto event = playback_->next()) {
+      if (const auto* sample = std::get_if<glove::GloveSample>(&*event)) {
+        session_->addGloveSample(*sample);
+        continue;
+      }
+      takeFrame(std::get<vision::StereoFrame>(*event));
+      return true;
+    }
+    return false;
+  }
+  std::optional<vision::StereoFrame> frame = cameras_->next();
+  if (!frame) {
+    if (!cameras_->finished()) return true;  // a live pair did not come: the session goes on
+    return false;
+  }
+  // The glove samples up to this frame: all that have arrived from a live glove; from a
+  // recording, those stamped before the frame (one read ahead and kept).
+  const auto take = [this](const glove::GloveSample& sample) {
+    if (recorder_) recorder_->gloveSample(sample);
+    session_->addGloveSample(sample);
+  };
+  if (pending_sample_ && pending_sample_->time <= frame->time) {
+    take(*pending_sample_);
+    pending_sample_.reset();
+  }
+  while (!pending_sample_) {
+    std::optional<glove::GloveSample> sample = glove_->next(kNoWait);
+    if (!sample) break;
+    if (sample->time > frame->time) {
+      pending_sample_ = std::move(sample);
+      break;
+    }
+    take(*sample);
+  }
+  takeFrame(std::move(*frame));
+  return true;
+}
+
+void LiveExploration::takeFrame(vision::StereoFrame frame) {
+  const std::size_t contacts_before = session_->contacts().size();
+  last_frame_ = std::move(frame);
+  if (recorder_) recorder_->frame(last_frame_);
+  // A bad frame never reaches the tracker: it gives no pose, so no contact uses it.
+  const vision::FrameFault fault = frame_validator_.validate(last_frame_);
+  if (fault == vision::FrameFault::kNone) {
+    last_track_ = tracker_->track(last_frame_);
+  } else {
+    last_track_ = vision::TrackResult{};
+    last_track_.time = last_frame_.time;
+    last_track_.why_lost = std::string("frame rejected: ") + vision::frameFaultName(fault);
+  }
+  session_->addTrackResult(last_track_);
+  if (recorder_) recorder_->contactsAdded(session_->contacts(), contacts_before);
+}
+
+}  // namespace hx::explore

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+/// @file An exploration from devices: a data glove (serial, UDP, or a CSV recording of one)
+/// and a stereo camera pair (live cameras, videos or image sequences), with a glove
+/// calibration file and a stereo calibration file. The same frame check, tracker and session
+/// as in simulation; recorded as it happens, and replayed from its recording.
+///
+/// The world frame of a live session is the left camera's (no table calibration): the plane
+/// fit and its sigma do not depend on it.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "explore/exploration.h"
+#include "explore/exploration_events.h"
+#include "glove/calibration.h"
+#include "glove/glove_source.h"
+#include "hand/human_hand.h"
+#include "vision/frame_source.h"
+
+namespace hx::explore {
+
+/// What to open, as the window's "Live devices" dialog and `hx explore --live` take it.
+struct LiveSetup {
+  /// glove::openGloveDevice(): csv:FILE, cyberglove:DEVICE[@BAUD], cyberglove-poll:DEVICE,
+  /// ascii:DEVICE or udp:PORT.
+  std::string glove;
+  std::string glove_profile = "paper-23";   ///< a shipped profile or a file
+  std::filesystem::path glove_calibration;  ///< from hx glove calibrate or the window's wizard
+  /// Cameras: "LEFT,RIGHT" as device numbers (0,1), video files, or image patterns
+  /// (L_%04d.png,R_%04d.png, numbered from 0, at `frame_rate_hz`).
+  std::string cameras;
+  double frame_rate_hz = 30.0;                         ///< image sequences only
+  std::filesystem::path stereo_calibration;            ///< OpenCV YAML, ROS camera_info pairs are not taken
+  std::filesystem::path band = "wristband/band.yaml";  ///< relative to models/ unless absolute
+  Method method = Method::kBest;
+  hand::HandDimensions hand;  ///< the operator's hand (hx hand scale); the model's default otherwise
+};
+
+/// The stereo source a camera spec names. @throws std::invalid_argument for a spec that is
+/// not two comma-separated parts; what the opener throws when a part cannot be opened.
+std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, double frame_rate_hz);
+
+class LiveExploration final : public Exploration {
+ public:
+  /// Opens the devices and reads the calibrations. @throws naming the file or device that
+  /// failed and what was expected; nothing is left open then.
+  LiveExploration(const LiveSetup& setup, ExplorationRecorder* recorder = nullptr);
+  /// Replays a recorded live session: `playback` gives the samples and frames in the
+  /// recorded order; the calibrations come as their files' text.
+  LiveExploration(const LiveSetup& setup, const std::string& glove_calibration_yaml,
+                  const std::string& stereo_calibration_yaml, ExplorationPlayback& playback);
+  ~LiveExploration() override;
+
+  bool step() override;
+  double elapsed_s() const override { return last_frame_.time.seconds(); }
+  double duration_s() const override { return 0.0; }
+  std::string name() const override { return name_; }
+  Method method() const override { return setup_.method; }
+  const ExplorationSession& session() const override { return *session_; }
+  const vision::StereoFrame& lastFrame() const override { return last_frame_; }
+  const vision::TrackResult& lastTrack() const override { return last_track_; }
+  const vision::BandSpec& band() const override { return band_; }
+  const vision::StereoRig& rig() const override { return rig_; }
+  const vision::FrameCounters& frameCounters() const override { return frame_validator_.counters(); }
+  /// The glove stream's own counters (malformed records, resyncs, disconnects); none in a replay.
+  const glove::SourceCounters* gloveCounters() const { return glove_ ? &glove_->counters() : nullptr; }
+  const glove::GloveCalibration& calibration() const { return *calibration_; }
+  const hand::HandModel& model() const { return hand_.model; }
+
+ private:
+  LiveExploration(const LiveSetup& setup, ExplorationRecorder* recorder, ExplorationPlayback* playback);
+  void loadCalibrations(const std::filesystem::path& glove_calibration,
+                        const std::filesystem::path& stereo_calibration);
+  void startSession();
+  void takeFrame(vision::StereoFrame frame);
+
+  LiveSetup setup_;
+  std::string name_;
+  hand::HumanHand hand_;
+  std::unique_ptr<glove::GloveProfile> profile_;
+  std::unique_ptr<glove::GloveCalibration> calibration_;
+  vision::BandSpec band_;
+  vision::StereoRig rig_;
+  vision::FrameValidator frame_validator_{cv::Size(640, 480)};
+  std::unique_ptr<vision::BandTracker> tracker_;
+  std::unique_ptr<ExplorationSession> session_;
+  SessionClock clock_;
+  std::unique_ptr<vision::StereoSource> cameras_;
+  std::unique_ptr<glove::GloveSource> glove_;
+  std::optional<glove::GloveSample> pending_sample_;  // read ahead of the frame it follows
+  ExplorationRecorder* recorder_ = nullptr;
+  ExplorationPlayback* playback_ = nullptr;
+  vision::StereoFrame last_frame_;
+  vision::TrackResult last_track_;
+};
+
+}  // namespace hx::explore
