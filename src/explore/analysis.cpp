@@ -2,6 +2,7 @@
 #include "explore/analysis.h"
 
 #include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -56,7 +57,8 @@ TruthError truthError(const std::vector<Vector3>& points, const std::vector<Segm
   }
   error.rms_m = std::sqrt(sum_squares / static_cast<double>(points.size()));
   std::vector<double> sorted = error.distances_m;
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
   error.median_m = sorted[sorted.size() / 2];
   return error;
 }

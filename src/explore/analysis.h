@@ -11,10 +11,10 @@
 namespace hx::explore {
 
 struct PlaneFit {
-  bool valid = false;       ///< false for fewer than three points or collinear ones
+  bool valid = false;  ///< false for fewer than three points or collinear ones
   Vector3 centroid = Vector3::Zero();
-  Vector3 normal = Vector3::UnitZ();  ///< unit, oriented towards world +z (up from the table)
-  double sigma_m = 0.0;     ///< standard deviation of the point-to-plane distances
+  Vector3 normal = Vector3::UnitZ();       ///< unit, oriented towards world +z (up from the table)
+  double sigma_m = 0.0;                    ///< standard deviation of the point-to-plane distances
   std::vector<double> signed_distances_m;  ///< per point, positive above the plane
 };
 
@@ -40,9 +40,9 @@ double distanceToSegment(const Vector3& p, const Segment& segment);
 /// its yaw from the principal axes of the points seen from above.
 struct BoxFit {
   bool valid = false;
-  Vector3 centre = Vector3::Zero();  ///< of the footprint, on the table
-  double yaw_rad = 0.0;              ///< of the longer side
-  Vector3 edges_m = Vector3::Zero(); ///< longer side, shorter side, height
+  Vector3 centre = Vector3::Zero();   ///< of the footprint, on the table
+  double yaw_rad = 0.0;               ///< of the longer side
+  Vector3 edges_m = Vector3::Zero();  ///< longer side, shorter side, height
 };
 BoxFit fitUprightBox(const std::vector<Vector3>& points_world);
 

@@ -3,8 +3,9 @@
 /// view, points coloured red below the fitted plane and green above, the true geometry in grey.
 #pragma once
 
-#include <filesystem>
 #include <opencv2/core.hpp>
+
+#include <filesystem>
 #include <vector>
 
 #include "explore/analysis.h"

@@ -4,11 +4,14 @@
 /// (live_exploration.h).
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
 
 #include "explore/analysis.h"
 #include "explore/exploration_session.h"
+#include "glove/calibration.h"
 #include "vision/band_spec.h"
 #include "vision/band_tracker.h"
 #include "vision/frame_validator.h"
@@ -38,8 +41,17 @@ class Exploration {
   virtual const vision::StereoRig& rig() const = 0;
   /// What the frame check rejected and how many frames never came.
   virtual const vision::FrameCounters& frameCounters() const = 0;
+  virtual const glove::GloveCalibration& calibration() const = 0;
   /// The true touched geometry, known in simulation only.
   virtual std::vector<Segment> truthGeometry() const { return {}; }
 };
+
+/// What every exploration reports (report.json): the points and their plane, the rejected
+/// contacts and why, tracking, camera frames, glove, fused updates and sync. A simulation
+/// adds its truth (SimulatedExploration::report()).
+nlohmann::ordered_json explorationReport(const Exploration& exploration);
+
+/// `value` to a multiple of `step`, printed as the short decimal it is (9.216, not 9.216000000000001).
+double roundTo(double value, double step);
 
 }  // namespace hx::explore

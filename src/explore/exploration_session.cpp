@@ -16,8 +16,8 @@ Method methodFromName(const std::string& name) {
   throwInvalidArgument("hx::explore::methodFromName()", expectedGot("'paper' or 'best'", "'" + name + "'"));
 }
 
-ExplorationSession::ExplorationSession(const hand::HandModel& model, const glove::GloveCalibration& calibration,
-                                       SessionOptions options)
+ExplorationSession::ExplorationSession(const hand::HandModel& model,
+                                       const glove::GloveCalibration& calibration, SessionOptions options)
     : model_(model), calibration_(calibration), options_(options), validator_(calibration.profile(), model) {}
 
 bool ExplorationSession::fingerCounts(hand::Finger finger) const {
@@ -53,7 +53,8 @@ void ExplorationSession::addTrackResult(const vision::TrackResult& result) {
   previous_frame_ = frame;
 }
 
-void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* before, const Frame* after, bool fuse_this) {
+void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* before, const Frame* after,
+                                 bool fuse_this) {
   const glove::ValidatedSample validated = validator_.validate(sample);
   // Debounce every sample, fused or not, so the switch has a steady time base.
   std::array<bool, hand::kFingerCount> closed{};
@@ -95,7 +96,8 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
     sync_.sample_wait.add(sample_to_frame_ms);
   }
   bool any_contact = false;
-  for (hand::Finger finger : hand::kAllFingers) any_contact = any_contact || (closed[static_cast<int>(finger)] && fingerCounts(finger));
+  for (hand::Finger finger : hand::kAllFingers)
+    any_contact = any_contact || (closed[static_cast<int>(finger)] && fingerCounts(finger));
   if (stale) {
     if (any_contact) ++counters_.rejected_stale_pose;
     return;
@@ -116,7 +118,8 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
   // Joints driven by flagged sensors are NaN; the kinematics refuses them, and so do we.
   hand::JointVector theta_for_display = theta;
   for (int j = 0; j < theta.size(); ++j) {
-    if (!std::isfinite(theta_for_display[j])) theta_for_display[j] = last_theta_.size() == theta.size() ? last_theta_[j] : 0.0;
+    if (!std::isfinite(theta_for_display[j]))
+      theta_for_display[j] = last_theta_.size() == theta.size() ? last_theta_[j] : 0.0;
   }
   last_theta_ = theta_for_display;
   last_T_world_wrist_ = T_world_wrist;
@@ -128,7 +131,8 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
       ++counters_.rejected_invalid_joint;
       continue;
     }
-    contacts_.push_back({T_world_wrist * T_wrist_tips[f].translation(), finger, sample.time, T_world_wrist, quality, theta});
+    contacts_.push_back(
+        {T_world_wrist * T_wrist_tips[f].translation(), finger, sample.time, T_world_wrist, quality, theta});
     ++counters_.contacts;
   }
 }

@@ -89,7 +89,8 @@ struct SyncStatistics {
 
 class ExplorationSession {
  public:
-  ExplorationSession(const hand::HandModel& model, const glove::GloveCalibration& calibration, SessionOptions options);
+  ExplorationSession(const hand::HandModel& model, const glove::GloveCalibration& calibration,
+                     SessionOptions options);
 
   /// Glove samples and track results in time order per source; they may interleave freely.
   void addGloveSample(const glove::GloveSample& sample);
@@ -112,7 +113,8 @@ class ExplorationSession {
   };
   void consume(const glove::GloveSample& sample, const Frame* before, const Frame* after, bool fuse);
   void fuse(const glove::GloveSample& sample, const glove::ValidatedSample& validated,
-            const std::optional<Transform3>& T_left_band, double quality, const std::array<bool, hand::kFingerCount>& closed);
+            const std::optional<Transform3>& T_left_band, double quality,
+            const std::array<bool, hand::kFingerCount>& closed);
   bool fingerCounts(hand::Finger finger) const;
 
   const hand::HandModel& model_;

@@ -158,6 +158,16 @@ bool LiveExploration::step() {
   return true;
 }
 
+nlohmann::ordered_json LiveExploration::report() const {
+  nlohmann::ordered_json report = explorationReport(*this);
+  if (const glove::SourceCounters* counters = gloveCounters()) {
+    report["glove"]["stream"] = {{"malformed", counters->malformed},
+                                 {"resyncs", counters->resyncs},
+                                 {"disconnects", counters->disconnects}};
+  }
+  return report;
+}
+
 void LiveExploration::takeFrame(vision::StereoFrame frame) {
   const std::size_t contacts_before = session_->contacts().size();
   last_frame_ = std::move(frame);

@@ -67,7 +67,9 @@ class LiveExploration final : public Exploration {
   const vision::FrameCounters& frameCounters() const override { return frame_validator_.counters(); }
   /// The glove stream's own counters (malformed records, resyncs, disconnects); none in a replay.
   const glove::SourceCounters* gloveCounters() const { return glove_ ? &glove_->counters() : nullptr; }
-  const glove::GloveCalibration& calibration() const { return *calibration_; }
+  const glove::GloveCalibration& calibration() const override { return *calibration_; }
+  /// The report (explorationReport()) with the glove stream's counters.
+  nlohmann::ordered_json report() const;
   const hand::HandModel& model() const { return hand_.model; }
 
  private:

@@ -227,11 +227,10 @@ PointCloud SimulatedExploration::cloud() const {
 }
 
 nlohmann::ordered_json SimulatedExploration::report() const {
+  nlohmann::ordered_json report = explorationReport(*this);
   std::vector<Vector3> points;
   for (const ContactPoint& contact : session_->contacts()) points.push_back(contact.p_world);
-  const PlaneFit plane = fitPlane(points);
   const TruthError truth = truthError(points, truthGeometry());
-  const SessionCounters& counters = session_->counters();
   double position_sum = 0.0, rotation_sum = 0.0;
   long long tracked = 0;
   for (const TrackedFrame& frame : tracked_frames_) {
@@ -240,73 +239,26 @@ nlohmann::ordered_json SimulatedExploration::report() const {
     rotation_sum += frame.rotation_error_deg * frame.rotation_error_deg;
     ++tracked;
   }
-  // Divide by the inverse step: the result prints as the short decimal it is (9.216, not 9.216000000000001).
-  const auto round = [](double value, double step) {
-    return std::round(value * (1.0 / step)) / (1.0 / step);
-  };
-  nlohmann::ordered_json report;
-  report["scenario"] = scenario_.name;
-  report["method"] = methodName(method_);
+  // What only a simulation knows: the truth.
   report["seed"] = scenario_.seed;
-  report["duration_s"] = round(elapsed_s(), 0.01);
-  report["points"] = points.size();
-  report["plane"] = {
-      {"valid", plane.valid},
-      {"sigma_mm", round(mToMm(plane.sigma_m), 0.001)},
-      {"normal",
-       {round(plane.normal.x(), 1e-4), round(plane.normal.y(), 1e-4), round(plane.normal.z(), 1e-4)}},
-      {"points_below", std::count_if(plane.signed_distances_m.begin(), plane.signed_distances_m.end(),
-                                     [](double d) { return d < 0; })}};
-  report["truth"] = {{"rms_mm", round(mToMm(truth.rms_m), 0.001)},
-                     {"median_mm", round(mToMm(truth.median_m), 0.001)},
-                     {"max_mm", round(mToMm(truth.max_m), 0.001)}};
-  report["tracking"] = {
-      {"method", vision::trackerMethodName(tracker_->options().method)},
-      {"frames", counters.frames},
-      {"lost_frames", counters.frames_lost},
-      {"position_rms_mm", tracked > 0 ? round(std::sqrt(position_sum / tracked), 0.001) : -1.0},
-      {"rotation_rms_deg", tracked > 0 ? round(std::sqrt(rotation_sum / tracked), 0.001) : -1.0}};
-  const vision::FrameCounters& frames = frame_validator_->counters();
-  report["camera_frames"] = {{"accepted", frames.accepted},
-                             {"dropped", frames.dropped},
-                             {"rejected",
-                              {{"missing_image", frames.missing_image},
-                               {"wrong_size", frames.wrong_size},
-                               {"black", frames.black},
-                               {"saturated", frames.saturated},
-                               {"out_of_order", frames.out_of_order}}}};
-  report["glove"] = {
-      {"profile", profile_->name()},
-      {"calibration", glove::methodName(calibration_->method())},
-      {"samples", counters.glove_samples},
-      {"joint_rms_deg", joint_error_count_ > 0
-                            ? round(radToDeg(std::sqrt(joint_error_sum_ / joint_error_count_)), 0.001)
-                            : -1.0},
-      {"flagged_samples", session_->gloveFaults().samples_with_faults},
-      {"switch_transitions", counters.switch_transitions},
-      {"bounces_filtered", counters.bounces_filtered}};
-  report["rejected_contacts"] =
-      counters.rejected_lost_band + counters.rejected_stale_pose + counters.rejected_invalid_joint;
-  report["rejected"] = {{"lost_band", counters.rejected_lost_band},
-                        {"stale_pose", counters.rejected_stale_pose},
-                        {"invalid_joint", counters.rejected_invalid_joint}};
+  report["truth"] = {{"rms_mm", roundTo(mToMm(truth.rms_m), 0.001)},
+                     {"median_mm", roundTo(mToMm(truth.median_m), 0.001)},
+                     {"max_mm", roundTo(mToMm(truth.max_m), 0.001)}};
+  report["tracking"]["position_rms_mm"] =
+      tracked > 0 ? roundTo(std::sqrt(position_sum / tracked), 0.001) : -1.0;
+  report["tracking"]["rotation_rms_deg"] =
+      tracked > 0 ? roundTo(std::sqrt(rotation_sum / tracked), 0.001) : -1.0;
+  report["glove"]["joint_rms_deg"] =
+      joint_error_count_ > 0 ? roundTo(radToDeg(std::sqrt(joint_error_sum_ / joint_error_count_)), 0.001)
+                             : -1.0;
   if (!scenario_.planar) {
     const BoxFit box = fitUprightBox(points);
     report["box"] = {{"valid", box.valid},
                      {"edges_mm",
-                      {round(mToMm(box.edges_m.x()), 0.01), round(mToMm(box.edges_m.y()), 0.01),
-                       round(mToMm(box.edges_m.z()), 0.01)}},
-                     {"yaw_deg", round(radToDeg(box.yaw_rad), 0.01)}};
+                      {roundTo(mToMm(box.edges_m.x()), 0.01), roundTo(mToMm(box.edges_m.y()), 0.01),
+                       roundTo(mToMm(box.edges_m.z()), 0.01)}},
+                     {"yaw_deg", roundTo(radToDeg(box.yaw_rad), 0.01)}};
   }
-  report["fused_updates"] = counters.fused_updates;
-  const SyncStatistics& sync = session_->sync();
-  const auto lag = [&](const LagStatistic& statistic) {
-    return nlohmann::ordered_json{{"mean_ms", round(statistic.mean_ms(), 0.01)},
-                                  {"max_ms", round(statistic.max_ms, 0.01)}};
-  };
-  report["sync"] = {{"frame_behind_glove", lag(sync.frame_behind_glove)},
-                    {"pose_offset", lag(sync.pose_offset)},
-                    {"sample_wait", lag(sync.sample_wait)}};
   return report;
 }
 

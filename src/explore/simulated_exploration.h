@@ -61,7 +61,7 @@ class SimulatedExploration final : public Exploration {
   const ExplorationSession& session() const override { return *session_; }
   const sim::Scenario& scenario() const { return scenario_; }
   const hand::HandModel& model() const { return hand_.model; }
-  const glove::GloveCalibration& calibration() const { return *calibration_; }
+  const glove::GloveCalibration& calibration() const override { return *calibration_; }
   /// The last frame rendered and its tracking result, for display.
   const vision::StereoFrame& lastFrame() const override { return last_frame_; }
   const vision::TrackResult& lastTrack() const override { return last_track_; }

@@ -1,17 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "record/session_file.h"
 
-#include <sqlite3.h>
-
 #include <opencv2/imgcodecs.hpp>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <fcntl.h>
+#include <sqlite3.h>
+#include <unistd.h>
 
 #include "core/clock.h"
 #include "core/error.h"
@@ -21,7 +20,8 @@ namespace hx::record {
 namespace {
 
 constexpr const char* kDeletedContacts =
-    "SELECT contact FROM edit AS e WHERE kind = 'delete' AND id = (SELECT max(id) FROM edit WHERE contact = e.contact)";
+    "SELECT contact FROM edit AS e WHERE kind = 'delete' AND id = (SELECT max(id) FROM edit WHERE contact = "
+    "e.contact)";
 
 constexpr const char* kFormat = "haptic-explorer-session 1";
 
@@ -46,7 +46,8 @@ CREATE TABLE edit(id INTEGER PRIMARY KEY, kind TEXT NOT NULL, contact INTEGER NO
   if (db != nullptr) message += ": " + std::string(sqlite3_errmsg(db));
   const int code = db != nullptr ? sqlite3_extended_errcode(db) : SQLITE_ERROR;
   if ((code & 0xff) == SQLITE_FULL) message += " (the disk is full; free space and record a new session)";
-  if ((code & 0xff) == SQLITE_NOTADB || (code & 0xff) == SQLITE_CORRUPT) message += " (expected a Haptic Explorer session file)";
+  if ((code & 0xff) == SQLITE_NOTADB || (code & 0xff) == SQLITE_CORRUPT)
+    message += " (expected a Haptic Explorer session file)";
   throw FileError({file, std::nullopt, std::nullopt}, message);
 }
 
@@ -54,7 +55,8 @@ CREATE TABLE edit(id INTEGER PRIMARY KEY, kind TEXT NOT NULL, contact INTEGER NO
 class Statement {
  public:
   Statement(sqlite3* db, const std::filesystem::path& file, const char* sql) : db_(db), file_(file) {
-    if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK) throwFor(file, db, "reading the session");
+    if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK)
+      throwFor(file, db, "reading the session");
   }
   ~Statement() { sqlite3_finalize(statement_); }
   Statement(const Statement&) = delete;
@@ -102,12 +104,14 @@ class Statement {
   bool isNull(int column) const { return sqlite3_column_type(statement_, column) == SQLITE_NULL; }
   std::string text(int column) const {
     const unsigned char* value = sqlite3_column_text(statement_, column);
-    return value ? std::string(reinterpret_cast<const char*>(value), static_cast<std::size_t>(sqlite3_column_bytes(statement_, column)))
+    return value ? std::string(reinterpret_cast<const char*>(value),
+                               static_cast<std::size_t>(sqlite3_column_bytes(statement_, column)))
                  : std::string();
   }
   std::vector<unsigned char> blob(int column) const {
     const auto* data = static_cast<const unsigned char*>(sqlite3_column_blob(statement_, column));
-    return data ? std::vector<unsigned char>(data, data + sqlite3_column_bytes(statement_, column)) : std::vector<unsigned char>();
+    return data ? std::vector<unsigned char>(data, data + sqlite3_column_bytes(statement_, column))
+                : std::vector<unsigned char>();
   }
 
  private:
@@ -134,10 +138,12 @@ std::vector<unsigned char> bytesOf(const Vector& values) {
   return bytes;
 }
 
-Eigen::VectorXd doublesOf(const std::vector<unsigned char>& bytes, const std::filesystem::path& file, const std::string& what) {
+Eigen::VectorXd doublesOf(const std::vector<unsigned char>& bytes, const std::filesystem::path& file,
+                          const std::string& what) {
   if (bytes.size() % sizeof(double) != 0) {
-    throw FileError({file, std::nullopt, std::nullopt},
-                    what + ": expected a whole number of 8-byte values, got " + std::to_string(bytes.size()) + " bytes");
+    throw FileError(
+        {file, std::nullopt, std::nullopt},
+        what + ": expected a whole number of 8-byte values, got " + std::to_string(bytes.size()) + " bytes");
   }
   Eigen::VectorXd values(static_cast<Eigen::Index>(bytes.size() / sizeof(double)));
   if (!bytes.empty()) std::memcpy(values.data(), bytes.data(), bytes.size());
@@ -161,8 +167,10 @@ sqlite3* openExisting(const std::filesystem::path& file) {
   std::string got;
   try {
     Statement format(db, file, "SELECT value FROM meta WHERE key = 'format'");
-    if (!format.step()) got = "it has no format";
-    else if (format.text(0) != kFormat) got = "got '" + format.text(0) + "'";
+    if (!format.step())
+      got = "it has no format";
+    else if (format.text(0) != kFormat)
+      got = "got '" + format.text(0) + "'";
   } catch (const FileError& failure) {
     got = failure.reason();
   }
@@ -176,7 +184,8 @@ sqlite3* openExisting(const std::filesystem::path& file) {
 std::string metaValue(sqlite3* db, const std::filesystem::path& file, const char* key) {
   Statement statement(db, file, "SELECT value FROM meta WHERE key = ?1");
   statement.bind(1, std::string(key));
-  if (!statement.step()) throw FileError({file, std::nullopt, std::nullopt}, std::string("the session has no '") + key + "'");
+  if (!statement.step())
+    throw FileError({file, std::nullopt, std::nullopt}, std::string("the session has no '") + key + "'");
   return statement.text(0);
 }
 
@@ -194,10 +203,36 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
     throw FileError({file, std::nullopt, std::nullopt}, "the session's seed or duration is not a number");
   }
   info.complete = metaValue(db, file, "complete") == "1";
-  Statement counts(db, file,
-                   (std::string("SELECT (SELECT count(*) FROM contact), (SELECT count(*) FROM (") + kDeletedContacts + ")),"
-                   " (SELECT count(*) FROM event WHERE kind = 1), (SELECT count(*) FROM event WHERE kind = 0),"
-                   " (SELECT max(t_ns) FROM event WHERE kind = 1)").c_str());
+  // Sessions before live recording have no source: simulated.
+  Statement source(db, file, "SELECT value FROM meta WHERE key = 'source'");
+  info.config.source = source.step() ? source.text(0) : "simulation";
+  if (info.config.source == "live") {
+    SessionConfig::Live& live = info.config.live;
+    live.glove = metaValue(db, file, "live.glove");
+    live.glove_profile = metaValue(db, file, "live.glove_profile");
+    live.cameras = metaValue(db, file, "live.cameras");
+    live.band = metaValue(db, file, "live.band");
+    live.glove_calibration_yaml = metaValue(db, file, "live.glove_calibration_yaml");
+    live.stereo_calibration_yaml = metaValue(db, file, "live.stereo_calibration_yaml");
+    try {
+      live.frame_rate_hz = std::stod(metaValue(db, file, "live.frame_rate_hz"));
+      live.hand_length_m = std::stod(metaValue(db, file, "live.hand_length_m"));
+      live.hand_breadth_m = std::stod(metaValue(db, file, "live.hand_breadth_m"));
+    } catch (const std::logic_error&) {
+      throw FileError({file, std::nullopt, std::nullopt},
+                      "the live session's frame rate or hand size is not a number");
+    }
+  } else if (info.config.source != "simulation") {
+    throw FileError({file, std::nullopt, std::nullopt},
+                    "the session's source is '" + info.config.source + "', expected 'simulation' or 'live'");
+  }
+  Statement counts(
+      db, file,
+      (std::string("SELECT (SELECT count(*) FROM contact), (SELECT count(*) FROM (") + kDeletedContacts +
+       ")),"
+       " (SELECT count(*) FROM event WHERE kind = 1), (SELECT count(*) FROM event WHERE kind = 0),"
+       " (SELECT max(t_ns) FROM event WHERE kind = 1)")
+          .c_str());
   counts.step();
   info.deleted = counts.integer(1);
   info.contacts = counts.integer(0) - info.deleted;
@@ -224,7 +259,8 @@ sqlite3* openForWriting(const std::filesystem::path& file) {
 
 // A new name is durable only once its directory is synced.
 void syncDirectoryOf(const std::filesystem::path& file) {
-  const std::filesystem::path directory = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+  const std::filesystem::path directory =
+      file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
   const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY);
   if (fd < 0) return;
   ::fsync(fd);
@@ -232,7 +268,8 @@ void syncDirectoryOf(const std::filesystem::path& file) {
 }
 
 // One edit row per contact, in the caller's transaction.
-void insertEdits(sqlite3* db, const std::filesystem::path& file, const std::vector<long long>& numbers, ContactEdit edit) {
+void insertEdits(sqlite3* db, const std::filesystem::path& file, const std::vector<long long>& numbers,
+                 ContactEdit edit) {
   Statement exists(db, file, "SELECT count(*) FROM contact WHERE n = ?1");
   Statement insert(db, file, "INSERT INTO edit(kind, contact, made_utc) VALUES (?1, ?2, ?3)");
   const std::string made_utc = utcNow();
@@ -241,7 +278,9 @@ void insertEdits(sqlite3* db, const std::filesystem::path& file, const std::vect
     exists.step();
     const bool known = exists.integer(0) > 0;
     exists.reset();
-    if (!known) throwInvalidArgument("hx::record::editContacts()", "the session has no contact " + std::to_string(number));
+    if (!known)
+      throwInvalidArgument("hx::record::editContacts()",
+                           "the session has no contact " + std::to_string(number));
     insert.bind(1, std::string(edit == ContactEdit::kDelete ? "delete" : "restore"))
         .bind(2, static_cast<std::int64_t>(number))
         .bind(3, made_utc)
@@ -256,22 +295,35 @@ std::uint64_t pixelsHash(const vision::StereoFrame& frame) {
   for (const cv::Mat* image : {&frame.left, &frame.right}) {
     for (int y = 0; y < image->rows; ++y) {
       const unsigned char* row = image->ptr<unsigned char>(y);
-      for (std::size_t x = 0; x < image->cols * image->elemSize(); ++x) hash = (hash ^ row[x]) * 1099511628211ULL;
+      for (std::size_t x = 0; x < image->cols * image->elemSize(); ++x)
+        hash = (hash ^ row[x]) * 1099511628211ULL;
     }
   }
   return hash;
 }
 
-SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionConfig& config, ContactCallback on_durable)
+SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionConfig& config,
+                             ContactCallback on_durable)
     : file_(file), on_durable_(std::move(on_durable)), rendered_frames_(config.frames == "rendered") {
+  if (config.source != "simulation" && config.source != "live") {
+    throwInvalidArgument("hx::record::SessionWriter",
+                         expectedGot("source 'simulation' or 'live'", "'" + config.source + "'"));
+  }
+  if (config.source == "live" && config.frames != "png") {
+    throwInvalidArgument("hx::record::SessionWriter",
+                         "a live session keeps its frames as png: nothing can render them again");
+  }
   if (config.frames != "png" && config.frames != "rendered") {
-    throwInvalidArgument("hx::record::SessionWriter", expectedGot("frames 'png' or 'rendered'", "'" + config.frames + "'"));
+    throwInvalidArgument("hx::record::SessionWriter",
+                         expectedGot("frames 'png' or 'rendered'", "'" + config.frames + "'"));
   }
   if (std::filesystem::exists(file)) {
-    throw FileError({file, std::nullopt, std::nullopt}, "exists already; a session is never overwritten: choose a new name");
+    throw FileError({file, std::nullopt, std::nullopt},
+                    "exists already; a session is never overwritten: choose a new name");
   }
   // The file is set up under a temporary name and appears under its own only when its
-  // configuration is in: a crash during set-up never leaves a file of that name without a whole configuration.
+  // configuration is in: a crash during set-up never leaves a file of that name without a whole
+  // configuration.
   const std::filesystem::path part = file.string() + ".part";
   std::error_code ignored;
   for (const char* suffix : {"", "-journal"}) std::filesystem::remove(part.string() + suffix, ignored);
@@ -292,6 +344,26 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
                                                           {"frames", config.frames},
                                                           {"complete", "0"}};
     for (const auto& [key, value] : values) meta.bind(1, std::string(key)).bind(2, value).run();
+    if (config.source == "live") {
+      const SessionConfig::Live& live = config.live;
+      const auto exact = [](double value) {  // every bit back on reading
+        char text[32];
+        std::snprintf(text, sizeof text, "%.17g", value);
+        return std::string(text);
+      };
+      const std::pair<const char*, std::string> live_values[] = {
+          {"source", "live"},
+          {"live.glove", live.glove},
+          {"live.glove_profile", live.glove_profile},
+          {"live.cameras", live.cameras},
+          {"live.band", live.band},
+          {"live.frame_rate_hz", exact(live.frame_rate_hz)},
+          {"live.hand_length_m", exact(live.hand_length_m)},
+          {"live.hand_breadth_m", exact(live.hand_breadth_m)},
+          {"live.glove_calibration_yaml", live.glove_calibration_yaml},
+          {"live.stereo_calibration_yaml", live.stereo_calibration_yaml}};
+      for (const auto& [key, value] : live_values) meta.bind(1, std::string(key)).bind(2, value).run();
+    }
     execute(db_, part, "COMMIT", "creating the session");
   } catch (...) {
     sqlite3_close(db_);
@@ -324,7 +396,9 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
 }
 
 void SessionWriter::editContacts(const std::vector<long long>& numbers, ContactEdit edit) {
-  if (failed_) throw FileError({file_, std::nullopt, std::nullopt}, "the recording stopped after an error: it takes no edits");
+  if (failed_)
+    throw FileError({file_, std::nullopt, std::nullopt},
+                    "the recording stopped after an error: it takes no edits");
   try {
     insertEdits(db_, file_, numbers, edit);
     execute(db_, file_, "COMMIT; BEGIN", "committing the edit");
@@ -344,7 +418,9 @@ void SessionWriter::fail(const std::string& what) {
   failed_ = true;
   std::string message = std::string(sqlite3_errmsg(db_));
   sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-  throwFor(file_, db_, what + "; acquisition stopped, the " + std::to_string(contacts_) + " contacts acknowledged are intact");
+  throwFor(
+      file_, db_,
+      what + "; acquisition stopped, the " + std::to_string(contacts_) + " contacts acknowledged are intact");
 }
 
 void SessionWriter::calibrationPoses(const std::vector<glove::PoseRecording>& poses) {
@@ -353,7 +429,10 @@ void SessionWriter::calibrationPoses(const std::vector<glove::PoseRecording>& po
     for (const glove::PoseRecording& pose : poses) {
       for (std::size_t n = 0; n < pose.raw.size(); ++n) {
         const auto bytes = bytesOf(pose.raw[n]);
-        insert.bind(1, pose.pose).bind(2, static_cast<std::int64_t>(n)).bindBlob(3, bytes.data(), bytes.size()).run();
+        insert.bind(1, pose.pose)
+            .bind(2, static_cast<std::int64_t>(n))
+            .bindBlob(3, bytes.data(), bytes.size())
+            .run();
       }
     }
   } catch (const FileError&) {
@@ -364,11 +443,16 @@ void SessionWriter::calibrationPoses(const std::vector<glove::PoseRecording>& po
 void SessionWriter::gloveSample(const glove::GloveSample& sample) {
   if (failed_) return;
   try {
-    Statement insert(db_, file_, "INSERT INTO event(seq, kind, t_ns, glove_raw, glove_contact) VALUES (?1, 0, ?2, ?3, ?4)");
+    Statement insert(
+        db_, file_,
+        "INSERT INTO event(seq, kind, t_ns, glove_raw, glove_contact) VALUES (?1, 0, ?2, ?3, ?4)");
     const auto raw = bytesOf(sample.raw);
     unsigned char contact[hand::kFingerCount];
-    for (int f = 0; f < hand::kFingerCount; ++f) contact[f] = sample.contact[f] ? (*sample.contact[f] ? 1 : 0) : 2;
-    insert.bind(1, static_cast<std::int64_t>(sequence_++)).bind(2, sample.time.nanoseconds()).bindBlob(3, raw.data(), raw.size());
+    for (int f = 0; f < hand::kFingerCount; ++f)
+      contact[f] = sample.contact[f] ? (*sample.contact[f] ? 1 : 0) : 2;
+    insert.bind(1, static_cast<std::int64_t>(sequence_++))
+        .bind(2, sample.time.nanoseconds())
+        .bindBlob(3, raw.data(), raw.size());
     insert.bindBlob(4, contact, sizeof contact).run();
   } catch (const FileError&) {
     fail("recording a glove sample");
@@ -381,13 +465,18 @@ void SessionWriter::frame(const vision::StereoFrame& frame) {
     std::vector<unsigned char> left, right;
     // Lossless, and quick to write: the lowest compression level.
     const std::vector<int> png{cv::IMWRITE_PNG_COMPRESSION, 1};
-    if (!rendered_frames_ && (!cv::imencode(".png", frame.left, left, png) || !cv::imencode(".png", frame.right, right, png))) {
-      throw FileError({file_, std::nullopt, std::nullopt}, "cannot encode frame " + std::to_string(frame.index) + " as PNG");
+    if (!rendered_frames_ &&
+        (!cv::imencode(".png", frame.left, left, png) || !cv::imencode(".png", frame.right, right, png))) {
+      throw FileError({file_, std::nullopt, std::nullopt},
+                      "cannot encode frame " + std::to_string(frame.index) + " as PNG");
     }
-    Statement insert(db_, file_,
-                     "INSERT INTO event(seq, kind, t_ns, frame_index, left_png, right_png, truth, visible, pixels_hash)"
-                     " VALUES (?1, 1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
-    insert.bind(1, static_cast<std::int64_t>(sequence_++)).bind(2, frame.time.nanoseconds()).bind(3, static_cast<std::int64_t>(frame.index));
+    Statement insert(
+        db_, file_,
+        "INSERT INTO event(seq, kind, t_ns, frame_index, left_png, right_png, truth, visible, pixels_hash)"
+        " VALUES (?1, 1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+    insert.bind(1, static_cast<std::int64_t>(sequence_++))
+        .bind(2, frame.time.nanoseconds())
+        .bind(3, static_cast<std::int64_t>(frame.index));
     if (rendered_frames_) {
       insert.bindNull(4).bindNull(5).bind(8, static_cast<std::int64_t>(pixelsHash(frame)));
     } else {
@@ -412,11 +501,13 @@ void SessionWriter::frame(const vision::StereoFrame& frame) {
 
 void SessionWriter::contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) {
   if (failed_) {
-    throw FileError({file_, std::nullopt, std::nullopt}, "the recording stopped after an error: no contact is acquired any more");
+    throw FileError({file_, std::nullopt, std::nullopt},
+                    "the recording stopped after an error: no contact is acquired any more");
   }
   try {
     Statement insert(db_, file_,
-                     "INSERT INTO contact(n, t_ns, finger, x, y, z, quality, wrist, theta) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
+                     "INSERT INTO contact(n, t_ns, finger, x, y, z, quality, wrist, theta) VALUES (?1, ?2, "
+                     "?3, ?4, ?5, ?6, ?7, ?8, ?9)");
     for (std::size_t i = first_new; i < contacts.size(); ++i) {
       const explore::ContactPoint& contact = contacts[i];
       const Eigen::Matrix4d wrist = contact.T_world_wrist.matrix();
@@ -447,7 +538,8 @@ void SessionWriter::contactsAdded(const std::vector<explore::ContactPoint>& cont
 void SessionWriter::finish() {
   if (failed_) return;
   try {
-    execute(db_, file_, "UPDATE meta SET value = '1' WHERE key = 'complete'; COMMIT", "finishing the session");
+    execute(db_, file_, "UPDATE meta SET value = '1' WHERE key = 'complete'; COMMIT",
+            "finishing the session");
     // Fold the journal into the file, so that a finished session is one file.
     execute(db_, file_, "PRAGMA wal_checkpoint(TRUNCATE); BEGIN", "finishing the session");
   } catch (const FileError&) {
@@ -471,19 +563,23 @@ std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& fil
   sqlite3* db = openExisting(file);
   std::vector<explore::ContactPoint> contacts;
   try {
-    Statement select(db, file,
-                     (std::string("SELECT t_ns, finger, x, y, z, quality, wrist, theta FROM contact WHERE n NOT IN (") +
-                      kDeletedContacts + ") ORDER BY n").c_str());
+    Statement select(
+        db, file,
+        (std::string("SELECT t_ns, finger, x, y, z, quality, wrist, theta FROM contact WHERE n NOT IN (") +
+         kDeletedContacts + ") ORDER BY n")
+            .c_str());
     while (select.step()) {
       explore::ContactPoint contact;
       contact.time = Timestamp(std::chrono::nanoseconds(select.integer(0)));
       const std::int64_t finger = select.integer(1);
-      if (finger < 0 || finger >= hand::kFingerCount) throw FileError({file, std::nullopt, std::nullopt}, "a contact names no finger");
+      if (finger < 0 || finger >= hand::kFingerCount)
+        throw FileError({file, std::nullopt, std::nullopt}, "a contact names no finger");
       contact.finger = static_cast<hand::Finger>(finger);
       contact.p_world = Vector3(select.real(2), select.real(3), select.real(4));
       contact.quality = select.real(5);
       const Eigen::VectorXd wrist = doublesOf(select.blob(6), file, "a contact's wrist pose");
-      if (wrist.size() != 16) throw FileError({file, std::nullopt, std::nullopt}, "a contact's wrist pose: expected 16 values");
+      if (wrist.size() != 16)
+        throw FileError({file, std::nullopt, std::nullopt}, "a contact's wrist pose: expected 16 values");
       contact.T_world_wrist.matrix() = Eigen::Map<const Eigen::Matrix4d>(wrist.data());
       contact.theta = doublesOf(select.blob(7), file, "a contact's joint angles");
       contacts.push_back(contact);
@@ -496,7 +592,8 @@ std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& fil
   return contacts;
 }
 
-void editContacts(const std::filesystem::path& file, const std::vector<long long>& numbers, ContactEdit edit) {
+void editContacts(const std::filesystem::path& file, const std::vector<long long>& numbers,
+                  ContactEdit edit) {
   sqlite3* db = openExisting(file);
   try {
     execute(db, file, "BEGIN", "editing the session");
@@ -509,7 +606,9 @@ void editContacts(const std::filesystem::path& file, const std::vector<long long
   sqlite3_close(db);
 }
 
-void deleteContact(const std::filesystem::path& file, long long number) { editContacts(file, {number}, ContactEdit::kDelete); }
+void deleteContact(const std::filesystem::path& file, long long number) {
+  editContacts(file, {number}, ContactEdit::kDelete);
+}
 
 SessionPlayback::SessionPlayback(const std::filesystem::path& file) : file_(file), db_(openExisting(file)) {
   try {
@@ -524,10 +623,12 @@ SessionPlayback::~SessionPlayback() { sqlite3_close(db_); }
 
 void SessionPlayback::checkRendered(const vision::StereoFrame& frame) {
   if (!expected_hash_ || static_cast<std::int64_t>(pixelsHash(frame)) != *expected_hash_) {
-    throw FileError({file_, std::nullopt, std::nullopt},
-                    "frame " + std::to_string(frame.index) +
-                        " does not render as it was recorded (the simulator has changed since); replay this session with "
-                        "the version that recorded it, " + info_.config.tool_version);
+    throw FileError(
+        {file_, std::nullopt, std::nullopt},
+        "frame " + std::to_string(frame.index) +
+            " does not render as it was recorded (the simulator has changed since); replay this session with "
+            "the version that recorded it, " +
+            info_.config.tool_version);
   }
 }
 
@@ -544,7 +645,8 @@ std::vector<glove::PoseRecording> SessionPlayback::calibrationPoses() {
 
 std::optional<explore::ExplorationPlayback::Event> SessionPlayback::next() {
   Statement select(db_, file_,
-                   "SELECT seq, kind, t_ns, glove_raw, glove_contact, frame_index, left_png, right_png, truth, visible, pixels_hash"
+                   "SELECT seq, kind, t_ns, glove_raw, glove_contact, frame_index, left_png, right_png, "
+                   "truth, visible, pixels_hash"
                    " FROM event WHERE seq >= ?1 ORDER BY seq LIMIT 1");
   select.bind(1, static_cast<std::int64_t>(next_sequence_));
   if (!select.step()) return std::nullopt;
@@ -557,7 +659,8 @@ std::optional<explore::ExplorationPlayback::Event> SessionPlayback::next() {
     sample.raw = doublesOf(select.blob(3), file_, where + " (a glove sample)");
     const std::vector<unsigned char> contact = select.blob(4);
     if (contact.size() != hand::kFingerCount) {
-      throw FileError({file_, std::nullopt, std::nullopt}, where + ": expected " + std::to_string(hand::kFingerCount) + " switch states");
+      throw FileError({file_, std::nullopt, std::nullopt},
+                      where + ": expected " + std::to_string(hand::kFingerCount) + " switch states");
     }
     for (int f = 0; f < hand::kFingerCount; ++f) {
       if (contact[f] <= 1) sample.contact[f] = contact[f] == 1;
@@ -576,14 +679,16 @@ std::optional<explore::ExplorationPlayback::Event> SessionPlayback::next() {
       cv::Mat& out = image == 0 ? frame.left : frame.right;
       if (!png.empty()) out = cv::imdecode(png, cv::IMREAD_COLOR);
       if (out.empty()) {
-        throw FileError({file_, std::nullopt, std::nullopt},
-                        where + ": expected a PNG image for the " + (image == 0 ? "left" : "right") + " camera");
+        throw FileError({file_, std::nullopt, std::nullopt}, where + ": expected a PNG image for the " +
+                                                                 (image == 0 ? "left" : "right") + " camera");
       }
     }
   }
   if (!select.isNull(8)) {
     const Eigen::VectorXd truth = doublesOf(select.blob(8), file_, where + " (the true band pose)");
-    if (truth.size() != 16) throw FileError({file_, std::nullopt, std::nullopt}, where + ": expected 16 values for the true band pose");
+    if (truth.size() != 16)
+      throw FileError({file_, std::nullopt, std::nullopt},
+                      where + ": expected 16 values for the true band pose");
     Transform3 T;
     T.matrix() = Eigen::Map<const Eigen::Matrix4d>(truth.data());
     frame.T_left_band_true = T;

@@ -38,6 +38,15 @@ struct SessionConfig {
   /// sessions, a hash of their pixels only: a replay renders them again from the scenario and
   /// checks every frame against its hash (a minute then takes kilobytes, not a gigabyte).
   std::string frames = "png";
+  /// "simulation": the scenario above; "live": devices, set up as below.
+  std::string source = "simulation";
+  /// A live session's setup (explore::LiveSetup), with its calibrations as their files' text.
+  struct Live {
+    std::string glove, glove_profile, cameras, band;
+    double frame_rate_hz = 30.0;
+    double hand_length_m = 0.0, hand_breadth_m = 0.0;
+    std::string glove_calibration_yaml, stereo_calibration_yaml;
+  } live;
 };
 
 struct SessionInfo {
