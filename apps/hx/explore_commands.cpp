@@ -2,15 +2,19 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <optional>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/units.h"
 #include "core/version.h"
 #include "explore/analysis.h"
 #include "explore/cloud_plot.h"
+#include "explore/contact_cloud.h"
+#include "explore/live_exploration.h"
 #include "explore/simulated_exploration.h"
 #include "io/point_cloud_io.h"
 #include "record/session_file.h"
@@ -27,37 +31,60 @@ struct ExploreOptions {
   double seconds = 0.0;
   bool json = false;
   std::optional<long long> seed;
-  int seeds = 1;  // hx paper: average over this many seeds from --seed on
+  int seeds = 1;        // hx paper: average over this many seeds from --seed on
   std::string session;  // hx explore: record into this session file
   std::string session_frames = "png";
+  // hx explore --live: devices instead of the simulator (explore::LiveSetup).
+  bool live = false;
+  std::string glove, glove_profile = "paper-23", glove_calibration, cameras, stereo;
+  double frame_rate_hz = 30.0;
+  double hand_length_mm = 0.0, hand_breadth_mm = 0.0;
 };
 
 void printReport(const nlohmann::ordered_json& report) {
-  std::cout << "exploration '" << report["scenario"].get<std::string>() << "' (" << report["method"].get<std::string>()
-            << " method, seed " << report["seed"] << "), " << report["duration_s"] << " s simulated in "
+  // What only a simulation knows (seed, truth, tracking and joint errors) is printed when there.
+  const bool simulated = report.contains("truth");
+  std::cout << "exploration '" << report["scenario"].get<std::string>() << "' ("
+            << report["method"].get<std::string>() << " method"
+            << (simulated ? ", seed " + report["seed"].dump() : std::string()) << "), "
+            << report["duration_s"] << (simulated ? " s simulated in " : " s in ")
             << report["timing"]["wall_s"] << " s\n"
             << "  points: " << report["points"] << "\n"
-            << "  plane fit: sigma " << report["plane"]["sigma_mm"] << " mm, " << report["plane"]["points_below"]
-            << " points below the plane\n"
-            << "  error against the true geometry: RMS " << report["truth"]["rms_mm"] << " mm, median "
-            << report["truth"]["median_mm"] << " mm, max " << report["truth"]["max_mm"] << " mm\n"
-            << "  rejected contacts: " << report["rejected_contacts"] << " (lost band " << report["rejected"]["lost_band"]
-            << ", stale pose " << report["rejected"]["stale_pose"] << ", invalid joint " << report["rejected"]["invalid_joint"]
-            << ")\n"
-            << "  tracking: " << report["tracking"]["frames"] << " frames, " << report["tracking"]["lost_frames"]
-            << " lost, position RMS " << report["tracking"]["position_rms_mm"] << " mm, rotation RMS "
-            << report["tracking"]["rotation_rms_deg"] << " deg\n"
-            << "  camera frames: " << report["camera_frames"]["accepted"] << " accepted, "
-            << report["camera_frames"]["dropped"] << " dropped, rejected: " << report["camera_frames"]["rejected"].dump() << "\n"
-            << "  glove: " << report["glove"]["samples"] << " samples (" << report["glove"]["profile"].get<std::string>() << ", "
-            << report["glove"]["calibration"].get<std::string>() << " calibration), joint RMS " << report["glove"]["joint_rms_deg"]
-            << " deg, " << report["glove"]["flagged_samples"] << " flagged, " << report["glove"]["bounces_filtered"]
+            << "  plane fit: sigma " << report["plane"]["sigma_mm"] << " mm, "
+            << report["plane"]["points_below"] << " points below the plane\n";
+  if (simulated) {
+    std::cout << "  error against the true geometry: RMS " << report["truth"]["rms_mm"] << " mm, median "
+              << report["truth"]["median_mm"] << " mm, max " << report["truth"]["max_mm"] << " mm\n";
+  }
+  std::cout << "  rejected contacts: " << report["rejected_contacts"] << " (lost band "
+            << report["rejected"]["lost_band"] << ", stale pose " << report["rejected"]["stale_pose"]
+            << ", invalid joint " << report["rejected"]["invalid_joint"] << ")\n"
+            << "  tracking: " << report["tracking"]["frames"] << " frames, "
+            << report["tracking"]["lost_frames"] << " lost";
+  if (simulated) {
+    std::cout << ", position RMS " << report["tracking"]["position_rms_mm"] << " mm, rotation RMS "
+              << report["tracking"]["rotation_rms_deg"] << " deg";
+  }
+  std::cout << "\n  camera frames: " << report["camera_frames"]["accepted"] << " accepted, "
+            << report["camera_frames"]["dropped"]
+            << " dropped, rejected: " << report["camera_frames"]["rejected"].dump() << "\n"
+            << "  glove: " << report["glove"]["samples"] << " samples ("
+            << report["glove"]["profile"].get<std::string>() << ", "
+            << report["glove"]["calibration"].get<std::string>() << " calibration), ";
+  if (simulated) std::cout << "joint RMS " << report["glove"]["joint_rms_deg"] << " deg, ";
+  std::cout << report["glove"]["flagged_samples"] << " flagged, " << report["glove"]["bounces_filtered"]
             << " switch bounces filtered\n";
+  if (report["glove"].contains("stream")) {
+    const auto& stream = report["glove"]["stream"];
+    std::cout << "  glove stream: " << stream["malformed"] << " malformed records, " << stream["resyncs"]
+              << " resyncs, " << stream["disconnects"] << " disconnects\n";
+  }
   if (report.contains("sync")) {
     const auto& sync = report["sync"];
-    std::cout << "  sync: frames arrive " << sync["frame_behind_glove"]["mean_ms"] << " ms behind the glove (max "
-              << sync["frame_behind_glove"]["max_ms"] << "); glove sample to band pose " << sync["pose_offset"]["mean_ms"]
-              << " ms (max " << sync["pose_offset"]["max_ms"] << "); samples wait " << sync["sample_wait"]["mean_ms"]
+    std::cout << "  sync: frames arrive " << sync["frame_behind_glove"]["mean_ms"]
+              << " ms behind the glove (max " << sync["frame_behind_glove"]["max_ms"]
+              << "); glove sample to band pose " << sync["pose_offset"]["mean_ms"] << " ms (max "
+              << sync["pose_offset"]["max_ms"] << "); samples wait " << sync["sample_wait"]["mean_ms"]
               << " ms for their frame (max " << sync["sample_wait"]["max_ms"] << ")\n";
   }
   if (report.contains("box")) {
@@ -66,47 +93,141 @@ void printReport(const nlohmann::ordered_json& report) {
   }
 }
 
+// Runs an exploration until its end or `stop_after_s` (0: none), with progress on stderr.
+void runToEnd(explore::Exploration& exploration, const std::string& method, double stop_after_s) {
+  double duration_s = exploration.duration_s();
+  if (stop_after_s > 0.0) duration_s = duration_s > 0.0 ? std::min(stop_after_s, duration_s) : stop_after_s;
+  int last_step = -1;
+  while ((duration_s <= 0.0 || exploration.elapsed_s() <= duration_s) && exploration.step()) {
+    // Percent of a known length, else every whole second.
+    const int step = duration_s > 0.0
+                         ? static_cast<int>(std::min(1.0, exploration.elapsed_s() / duration_s) * 100.0)
+                         : static_cast<int>(exploration.elapsed_s());
+    if (step != last_step && (duration_s <= 0.0 || step % 5 == 0)) {
+      std::cerr << "\rexploring " << exploration.name() << " (" << method
+                << "): " << (duration_s > 0.0 ? std::to_string(step) + " %" : std::to_string(step) + " s")
+                << ", " << exploration.session().contacts().size() << " points" << std::flush;
+      last_step = step;
+    }
+  }
+  std::cerr << "\n";
+}
+
+// cloud.ply, .pcd, .xyz, .csv, plot.png, report.json and (when given) tracking.csv in `out`.
+void writeOutputs(const std::filesystem::path& folder, const explore::Exploration& exploration,
+                  const nlohmann::ordered_json& report, const std::string& tracking_csv) {
+  std::filesystem::create_directories(folder);
+  explore::ContactCloud contacts;
+  contacts.appendContacts(exploration.session().contacts());
+  const PointCloud cloud = contacts.exportCloud(exploration.truthGeometry());
+  if (cloud.size() == 0)
+    throw std::runtime_error("the session registered no contact point: nothing to export");
+  for (const char* name : {"cloud.ply", "cloud.pcd", "cloud.xyz", "cloud.csv"})
+    io::writePointCloud(cloud, folder / name);
+  explore::writeCloudPlot(cloud.positions, exploration.truthGeometry(), folder / "plot.png");
+  writeFileAtomically(folder / "report.json", report.dump(2) + "\n");
+  if (!tracking_csv.empty()) writeFileAtomically(folder / "tracking.csv", tracking_csv);
+}
+
+nlohmann::ordered_json withTiming(nlohmann::ordered_json report,
+                                  std::chrono::steady_clock::time_point start) {
+  report["timing"] = {
+      {"wall_s",
+       std::round(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * 100) /
+           100}};
+  return report;
+}
+
 // One simulated exploration: progress on stderr, outputs in `out` when given.
 // `stop_after_s` cuts the session short; the operator keeps the scenario's pace.
 // With a recorder, everything is recorded as it happens; with a playback, the input comes
 // from a recorded session instead of the simulator.
-nlohmann::ordered_json exploreOnce(sim::Scenario scenario, const std::string& method, std::optional<long long> seed,
-                                   const std::string& out, double stop_after_s,
+nlohmann::ordered_json exploreOnce(sim::Scenario scenario, const std::string& method,
+                                   std::optional<long long> seed, const std::string& out, double stop_after_s,
                                    explore::ExplorationRecorder* recorder = nullptr,
                                    explore::ExplorationPlayback* playback = nullptr) {
   const auto start = std::chrono::steady_clock::now();
   std::cerr << (playback ? "calibrating the glove from the recorded poses ...\n"
                          : "calibrating the glove (the simulated operator holds the poses) ...\n");
   explore::SimulatedExploration exploration(std::move(scenario), explore::methodFromName(method),
-                                            seed ? std::optional<std::uint64_t>(*seed) : std::nullopt, recorder, playback);
-  int last_percent = -1;
-  const double duration_s = stop_after_s > 0.0 ? std::min(stop_after_s, exploration.scenario().duration_s)
-                                               : exploration.scenario().duration_s;
-  while (exploration.elapsed_s() <= duration_s && exploration.step()) {
-    const int percent = static_cast<int>(std::min(1.0, exploration.elapsed_s() / duration_s) * 100.0);
-    if (percent != last_percent && percent % 5 == 0) {
-      std::cerr << "\rexploring " << exploration.scenario().name << " (" << method << "): " << percent << " %, "
-                << exploration.session().contacts().size() << " points" << std::flush;
-      last_percent = percent;
-    }
-  }
-  std::cerr << "\n";
-  nlohmann::ordered_json report = exploration.report();
-  report["timing"] = {{"wall_s", std::round(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() * 100) / 100}};
-  if (!out.empty()) {
-    const std::filesystem::path folder = out;
-    std::filesystem::create_directories(folder);
-    const PointCloud cloud = exploration.cloud();
-    if (cloud.size() == 0) throw std::runtime_error("the session registered no contact point: nothing to export");
-    for (const char* name : {"cloud.ply", "cloud.pcd", "cloud.xyz", "cloud.csv"}) io::writePointCloud(cloud, folder / name);
-    explore::writeCloudPlot(cloud.positions, exploration.truthGeometry(), folder / "plot.png");
-    writeFileAtomically(folder / "report.json", report.dump(2) + "\n");
-    writeFileAtomically(folder / "tracking.csv", exploration.trackingCsv());
-  }
+                                            seed ? std::optional<std::uint64_t>(*seed) : std::nullopt,
+                                            recorder, playback);
+  runToEnd(exploration, method, stop_after_s);
+  const nlohmann::ordered_json report = withTiming(exploration.report(), start);
+  if (!out.empty()) writeOutputs(out, exploration, report, exploration.trackingCsv());
   return report;
 }
 
+explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
+  explore::LiveSetup setup;
+  setup.glove = options.glove;
+  setup.glove_profile = options.glove_profile;
+  setup.glove_calibration = options.glove_calibration;
+  setup.cameras = options.cameras;
+  setup.frame_rate_hz = options.frame_rate_hz;
+  setup.stereo_calibration = options.stereo;
+  setup.method = explore::methodFromName(options.method);
+  if (options.hand_length_mm > 0.0) setup.hand.length_m = mmToM(options.hand_length_mm);
+  if (options.hand_breadth_mm > 0.0) setup.hand.breadth_m = mmToM(options.hand_breadth_mm);
+  return setup;
+}
+
+// A live exploration from devices (or files of them), recorded when a writer is given.
+nlohmann::ordered_json exploreLive(explore::LiveExploration& exploration, const std::string& out,
+                                   double stop_after_s) {
+  const auto start = std::chrono::steady_clock::now();
+  runToEnd(exploration, explore::methodName(exploration.method()), stop_after_s);
+  const nlohmann::ordered_json report = withTiming(exploration.report(), start);
+  if (!out.empty()) writeOutputs(out, exploration, report, "");
+  return report;
+}
+
+int runExploreLive(const ExploreOptions& options) {
+  for (const auto& [value, flag] :
+       {std::pair{&options.glove, "--glove"}, std::pair{&options.glove_calibration, "--glove-calibration"},
+        std::pair{&options.cameras, "--cameras"}, std::pair{&options.stereo, "--stereo"}}) {
+    if (value->empty()) throwInvalidArgument("hx explore --live", std::string("expected ") + flag);
+  }
+  const explore::LiveSetup setup = liveSetupOf(options);
+  std::unique_ptr<record::SessionWriter> writer;
+  if (!options.session.empty()) {
+    record::SessionConfig config;
+    config.source = "live";
+    config.scenario_name = "live";
+    config.method = options.method;
+    config.tool_version = kVersion;
+    config.duration_s = options.seconds;
+    config.frames = "png";  // nothing can render a live frame again
+    config.live = {setup.glove,
+                   setup.glove_profile,
+                   setup.cameras,
+                   setup.band.string(),
+                   setup.frame_rate_hz,
+                   setup.hand.length_m,
+                   setup.hand.breadth_m,
+                   readFile(setup.glove_calibration),
+                   readFile(setup.stereo_calibration)};
+    writer = std::make_unique<record::SessionWriter>(
+        options.session, config, [](long long number, const explore::ContactPoint&) {
+          std::cout << "contact " << number << "\n" << std::flush;
+        });
+  }
+  explore::LiveExploration exploration(setup, writer.get());
+  const nlohmann::ordered_json report = exploreLive(exploration, options.out, options.seconds);
+  if (writer) writer->finish();
+  if (options.json) {
+    std::cout << report.dump(2) << "\n";
+  } else {
+    printReport(report);
+    if (!options.out.empty())
+      std::cout << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png and report.json to "
+                << options.out << "\n";
+  }
+  return 0;
+}
+
 int runExplore(const ExploreOptions& options) {
+  if (options.live) return runExploreLive(options);
   const std::filesystem::path scenario_file = sim::scenarioPath(options.scenario);
   const sim::Scenario scenario = sim::readScenario(scenario_file);
   std::unique_ptr<record::SessionWriter> writer;
@@ -116,13 +237,15 @@ int runExplore(const ExploreOptions& options) {
     config.scenario_yaml = readFile(scenario_file);
     config.method = options.method;
     config.seed = options.seed ? static_cast<std::uint64_t>(*options.seed) : scenario.seed;
-    config.duration_s = options.seconds > 0.0 ? std::min(options.seconds, scenario.duration_s) : scenario.duration_s;
+    config.duration_s =
+        options.seconds > 0.0 ? std::min(options.seconds, scenario.duration_s) : scenario.duration_s;
     config.tool_version = kVersion;
     config.frames = options.session_frames;
     // One line per contact, once it is on disk: scripts may rely on every number printed.
-    writer = std::make_unique<record::SessionWriter>(options.session, config, [](long long number, const explore::ContactPoint&) {
-      std::cout << "contact " << number << "\n" << std::flush;
-    });
+    writer = std::make_unique<record::SessionWriter>(
+        options.session, config, [](long long number, const explore::ContactPoint&) {
+          std::cout << "contact " << number << "\n" << std::flush;
+        });
   }
   const nlohmann::ordered_json report =
       exploreOnce(scenario, options.method, options.seed, options.out, options.seconds, writer.get());
@@ -132,7 +255,9 @@ int runExplore(const ExploreOptions& options) {
   } else {
     printReport(report);
     if (!options.out.empty()) {
-      std::cout << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png, report.json and tracking.csv to " << options.out << "\n";
+      std::cout
+          << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png, report.json and tracking.csv to "
+          << options.out << "\n";
     }
   }
   return 0;
@@ -160,31 +285,60 @@ int runSessionInfo(const SessionOptions& options) {
   json["tool_version"] = info.config.tool_version;
   json["frames_stored_as"] = info.config.frames;
   json["file_bytes"] = info.file_bytes;
+  json["source"] = info.config.source;
+  if (info.config.source == "live")
+    json["devices"] = {{"glove", info.config.live.glove}, {"cameras", info.config.live.cameras}};
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {
-    std::cout << options.file << ": " << (info.complete ? "complete" : "incomplete (the recording did not end normally; what it holds is intact)")
-              << "\n  " << info.config.scenario_name << ", " << info.config.method << " method, seed " << info.config.seed << ", recorded by "
-              << kProjectName << " " << info.config.tool_version << "\n  " << info.contacts << " contacts (" << info.deleted << " deleted), "
-              << info.frames << " frames, " << info.glove_samples << " glove samples, " << json["duration_s"] << " s, "
+    std::cout << options.file << ": "
+              << (info.complete ? "complete"
+                                : "incomplete (the recording did not end normally; what it holds is intact)")
+              << "\n  " << info.config.scenario_name << ", " << info.config.method << " method, seed "
+              << info.config.seed << ", recorded by " << kProjectName << " " << info.config.tool_version
+              << "\n  " << info.contacts << " contacts (" << info.deleted << " deleted), " << info.frames
+              << " frames, " << info.glove_samples << " glove samples, " << json["duration_s"] << " s, "
               << info.file_bytes / 1000000.0 << " MB\n";
   }
   return 0;
+}
+
+explore::LiveSetup liveSetupOf(const record::SessionConfig& config, const std::string& method) {
+  explore::LiveSetup setup;
+  setup.glove = config.live.glove;
+  setup.glove_profile = config.live.glove_profile;
+  setup.cameras = config.live.cameras;
+  setup.band = config.live.band;
+  setup.frame_rate_hz = config.live.frame_rate_hz;
+  setup.hand = {config.live.hand_length_m, config.live.hand_breadth_m};
+  setup.method = explore::methodFromName(method);
+  return setup;
 }
 
 int runReplay(const SessionOptions& options) {
   record::SessionPlayback playback(options.file);
   const record::SessionInfo& info = playback.info();
   const std::string method = options.method.empty() ? info.config.method : options.method;
-  const sim::Scenario scenario = sim::parseScenario(info.config.scenario_yaml, options.file + " (its scenario)");
-  if (!info.complete) std::cerr << "note: " << options.file << " is incomplete (a crash?); replaying what it holds\n";
-  const nlohmann::ordered_json report = exploreOnce(scenario, method, static_cast<long long>(info.config.seed), options.out,
-                                                    0.0, nullptr, &playback);
+  if (!info.complete)
+    std::cerr << "note: " << options.file << " is incomplete (a crash?); replaying what it holds\n";
+  nlohmann::ordered_json report;
+  if (info.config.source == "live") {
+    explore::LiveExploration exploration(liveSetupOf(info.config, method),
+                                         info.config.live.glove_calibration_yaml,
+                                         info.config.live.stereo_calibration_yaml, playback);
+    report = exploreLive(exploration, options.out, 0.0);
+  } else {
+    const sim::Scenario scenario =
+        sim::parseScenario(info.config.scenario_yaml, options.file + " (its scenario)");
+    report = exploreOnce(scenario, method, static_cast<long long>(info.config.seed), options.out, 0.0,
+                         nullptr, &playback);
+  }
   if (options.json) {
     std::cout << report.dump(2) << "\n";
   } else {
     printReport(report);
-    if (!options.out.empty()) std::cout << "  wrote the same outputs as hx explore to " << options.out << "\n";
+    if (!options.out.empty())
+      std::cout << "  wrote the same outputs as hx explore to " << options.out << "\n";
   }
   return 0;
 }
@@ -201,7 +355,8 @@ int runPaper(const ExploreOptions& options) {
                       {"grid", "3 x 3 grid", "1387", "5.86"},
                       {"box", "box edges", "1334", "-"}};
   std::string table =
-      "| shape | paper: points | paper: sigma mm | ours (paper method): points | sigma mm | truth RMS mm | ours (best): points | "
+      "| shape | paper: points | paper: sigma mm | ours (paper method): points | sigma mm | truth RMS mm | "
+      "ours (best): points | "
       "sigma mm | truth RMS mm |\n|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& row : rows) {
     const sim::Scenario scenario = sim::readScenario(sim::scenarioPath(row.scenario));
@@ -255,17 +410,19 @@ int runAnalyze(const CloudOptions& options) {
   nlohmann::ordered_json json;
   json["file"] = options.in;
   json["points"] = cloud.size();
-  json["plane"] = {{"valid", plane.valid},
-                   {"sigma_mm", std::round(plane.sigma_m * 1e6) / 1e3},
-                   {"normal", {plane.normal.x(), plane.normal.y(), plane.normal.z()}},
-                   {"centroid_mm", {plane.centroid.x() * 1e3, plane.centroid.y() * 1e3, plane.centroid.z() * 1e3}},
-                   {"points_below", std::count_if(plane.signed_distances_m.begin(), plane.signed_distances_m.end(),
-                                                  [](double d) { return d < 0; })}};
+  json["plane"] = {
+      {"valid", plane.valid},
+      {"sigma_mm", std::round(plane.sigma_m * 1e6) / 1e3},
+      {"normal", {plane.normal.x(), plane.normal.y(), plane.normal.z()}},
+      {"centroid_mm", {plane.centroid.x() * 1e3, plane.centroid.y() * 1e3, plane.centroid.z() * 1e3}},
+      {"points_below", std::count_if(plane.signed_distances_m.begin(), plane.signed_distances_m.end(),
+                                     [](double d) { return d < 0; })}};
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {
     std::cout << options.in << ": " << cloud.size() << " points; plane fit "
-              << (plane.valid ? "sigma " + std::to_string(plane.sigma_m * 1e3) + " mm" : std::string("not possible (too few points)"))
+              << (plane.valid ? "sigma " + std::to_string(plane.sigma_m * 1e3) + " mm"
+                              : std::string("not possible (too few points)"))
               << "\n";
   }
   return 0;
@@ -275,45 +432,89 @@ int runAnalyze(const CloudOptions& options) {
 
 std::vector<Command> addExploreCommands(CLI::App& app) {
   auto options = std::make_shared<ExploreOptions>();
-  CLI::App* explore = app.add_subcommand("explore", "Run an exploration session (simulated scenario) and print its report");
-  explore->add_option("--scenario", options->scenario, "circle, triangle, grid, box, or a scenario file")->capture_default_str();
+  CLI::App* explore =
+      app.add_subcommand("explore", "Run an exploration session (simulated scenario) and print its report");
+  explore->add_option("--scenario", options->scenario, "circle, triangle, grid, box, or a scenario file")
+      ->capture_default_str();
   explore->add_option("--method", options->method, "paper (as the paper) or best")
       ->capture_default_str()
       ->check(CLI::IsMember({"paper", "best"}));
-  explore->add_option("--out", options->out, "Folder for the point cloud (PLY, PCD, XYZ, CSV) and report.json");
-  explore->add_option("--seconds", options->seconds, "Stop after this long (default: the scenario's duration)")
+  explore->add_option("--out", options->out,
+                      "Folder for the point cloud (PLY, PCD, XYZ, CSV) and report.json");
+  explore
+      ->add_option("--seconds", options->seconds, "Stop after this long (default: the scenario's duration)")
       ->check(CLI::PositiveNumber);
   explore->add_flag("--json", options->json, "Print the report as JSON");
-  explore->add_option("--seed", options->seed, "Seed of the simulation (default: the scenario's)")->check(CLI::NonNegativeNumber);
-  explore->add_option("--session", options->session, "Record into this new session file (SQLite); prints 'contact N' once each is on disk");
-  explore->add_option("--session-frames", options->session_frames,
-                      "png: keep the frames' pixels (lossless); rendered: keep a hash, a replay renders them again")
+  explore->add_option("--seed", options->seed, "Seed of the simulation (default: the scenario's)")
+      ->check(CLI::NonNegativeNumber);
+  explore->add_option("--session", options->session,
+                      "Record into this new session file (SQLite); prints 'contact N' once each is on disk");
+  explore
+      ->add_option(
+          "--session-frames", options->session_frames,
+          "png: keep the frames' pixels (lossless); rendered: keep a hash, a replay renders them again")
       ->capture_default_str()
       ->check(CLI::IsMember({"png", "rendered"}));
-  CLI::App* paper = app.add_subcommand("paper", "Run the paper's four scenarios with both methods; print its table beside ours");
+  explore->add_flag("--live", options->live,
+                    "Explore from devices (or recordings of them) instead of the simulator");
+  explore->add_option(
+      "--glove", options->glove,
+      "--live: csv:FILE, cyberglove:DEVICE[@BAUD], cyberglove-poll:DEVICE, ascii:DEVICE or udp:PORT");
+  explore
+      ->add_option("--glove-profile", options->glove_profile,
+                   "--live: paper-23, cyberglove-22, cyberglove-18 or a file")
+      ->capture_default_str();
+  explore
+      ->add_option("--glove-calibration", options->glove_calibration,
+                   "--live: from hx glove calibrate (YAML)")
+      ->check(CLI::ExistingFile);
+  explore->add_option(
+      "--cameras", options->cameras,
+      "--live: LEFT,RIGHT as device numbers (0,1), videos, or image patterns (L_%04d.png,R_%04d.png)");
+  explore->add_option("--frame-rate", options->frame_rate_hz, "--live: frames per second of image patterns")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  explore->add_option("--stereo", options->stereo, "--live: stereo calibration (OpenCV YAML)")
+      ->check(CLI::ExistingFile);
+  explore
+      ->add_option("--hand-length-mm", options->hand_length_mm,
+                   "--live: the operator's hand length (default: the model's)")
+      ->check(CLI::PositiveNumber);
+  explore->add_option("--hand-breadth-mm", options->hand_breadth_mm, "--live: the operator's hand breadth")
+      ->check(CLI::PositiveNumber);
+  CLI::App* paper = app.add_subcommand(
+      "paper", "Run the paper's four scenarios with both methods; print its table beside ours");
   paper->add_option("--out", options->out, "Folder for every run's outputs and paper-table.md");
-  paper->add_option("--seconds", options->seconds, "Cut every scenario to this long (for a quick look)")->check(CLI::PositiveNumber);
-  paper->add_option("--seed", options->seed, "Seed of the simulation (default: the scenarios')")->check(CLI::NonNegativeNumber);
-  paper->add_option("--seeds", options->seeds, "Average over this many seeds, from --seed on (default 1)")->check(CLI::Range(1, 100));
+  paper->add_option("--seconds", options->seconds, "Cut every scenario to this long (for a quick look)")
+      ->check(CLI::PositiveNumber);
+  paper->add_option("--seed", options->seed, "Seed of the simulation (default: the scenarios')")
+      ->check(CLI::NonNegativeNumber);
+  paper->add_option("--seeds", options->seeds, "Average over this many seeds, from --seed on (default 1)")
+      ->check(CLI::Range(1, 100));
 
   auto cloud = std::make_shared<CloudOptions>();
-  CLI::App* convert = app.add_subcommand("convert", "Convert a point cloud between PLY, PCD, XYZ and CSV (by extension)");
+  CLI::App* convert =
+      app.add_subcommand("convert", "Convert a point cloud between PLY, PCD, XYZ and CSV (by extension)");
   convert->add_option("IN", cloud->in, "Input cloud")->required()->check(CLI::ExistingFile);
   convert->add_option("OUT", cloud->out, "Output cloud")->required();
   convert->add_flag("--ascii", cloud->ascii, "Write PLY or PCD as text instead of binary");
-  CLI::App* analyze = app.add_subcommand("analyze", "The plane fit and sigma of any PLY, PCD, XYZ or CSV cloud");
+  CLI::App* analyze =
+      app.add_subcommand("analyze", "The plane fit and sigma of any PLY, PCD, XYZ or CSV cloud");
   analyze->add_option("CLOUD", cloud->in, "Cloud file (millimetres)")->required()->check(CLI::ExistingFile);
   analyze->add_flag("--json", cloud->json, "Print JSON (points, plane.sigma_mm, ...)");
   auto session = std::make_shared<SessionOptions>();
   CLI::App* session_command = app.add_subcommand("session", "Inspect recorded session files");
   session_command->require_subcommand(1);
-  CLI::App* info = session_command->add_subcommand("info", "What a session file holds: contacts, frames, whether it is complete");
+  CLI::App* info = session_command->add_subcommand(
+      "info", "What a session file holds: contacts, frames, whether it is complete");
   info->add_option("FILE", session->file, "Session file")->required();
   info->add_flag("--json", session->json, "Print JSON (contacts, complete, duration_s, frames, ...)");
-  CLI::App* replay = app.add_subcommand("replay", "Run a recorded session through the pipeline again; same outputs as hx explore");
+  CLI::App* replay = app.add_subcommand(
+      "replay", "Run a recorded session through the pipeline again; same outputs as hx explore");
   replay->add_option("FILE", session->file, "Session file")->required();
   replay->add_option("--out", session->out, "Folder for the point cloud, plot and report");
-  replay->add_option("--method", session->method, "paper or best (default: the method recorded)")->check(CLI::IsMember({"paper", "best"}));
+  replay->add_option("--method", session->method, "paper or best (default: the method recorded)")
+      ->check(CLI::IsMember({"paper", "best"}));
   replay->add_flag("--json", session->json, "Print the report as JSON");
   return {{explore, [options] { return runExplore(*options); }},
           {info, [session] { return runSessionInfo(*session); }},

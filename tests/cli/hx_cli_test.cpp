@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
-#include <cstdio>
-#include <nlohmann/json.hpp>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <vector>
 
 #include "core/atomic_file.h"
-#include <filesystem>
 #include "support/temporary_directory.h"
 
 namespace hx {
@@ -38,7 +38,8 @@ CommandResult runHx(const std::string& arguments) {
 TEST(HxCli, HelpListsTheSubcommands) {
   const CommandResult run = runHx("--help");
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* subcommand : {"hand", "glove", "track", "stereo", "band", "explore", "convert", "analyze"}) EXPECT_NE(run.output.find(subcommand), std::string::npos) << subcommand;
+  for (const char* subcommand : {"hand", "glove", "track", "stereo", "band", "explore", "convert", "analyze"})
+    EXPECT_NE(run.output.find(subcommand), std::string::npos) << subcommand;
   EXPECT_EQ(runHx("--version").output.rfind("hx ", 0), 0u);
 }
 
@@ -74,9 +75,11 @@ TEST(HxCli, HandScaleWritesAModelThatHandReads) {
 TEST(HxCli, RecordAndCalibrateFromSimulatedPoses) {
   const testing::TemporaryDirectory folder;
   std::string poses;
-  for (const char* pose : {"flat", "fist", "spread", "fingers_radial", "thumb_in", "wrist_flexed", "wrist_ulnar"}) {
+  for (const char* pose :
+       {"flat", "fist", "spread", "fingers_radial", "thumb_in", "wrist_flexed", "wrist_ulnar"}) {
     const std::string file = (folder / (std::string(pose) + ".csv")).string();
-    const CommandResult record = runHx(std::string("glove record --source sim:") + pose + " --seconds 0.5 --out " + file);
+    const CommandResult record =
+        runHx(std::string("glove record --source sim:") + pose + " --seconds 0.5 --out " + file);
     ASSERT_EQ(record.exit_code, 0) << record.output;
     EXPECT_NE(record.output.find("wrote 51 samples"), std::string::npos) << record.output;
     poses += std::string(" --pose ") + pose + "=" + file;
@@ -110,8 +113,8 @@ TEST(HxCli, TrackFollowsARenderedSequenceAndWritesThePoseContract) {
   const testing::TemporaryDirectory folder;
   const std::string dir = folder.path().string();
   ASSERT_EQ(runHx("stereo render --frames 30 --seed 2 --out " + dir).exit_code, 0);
-  const CommandResult run = runHx("track --stereo " + dir + "/stereo.yaml --left " + dir + "/L_%04d.png --right " + dir +
-                                  "/R_%04d.png --out " + dir + "/poses.csv");
+  const CommandResult run = runHx("track --stereo " + dir + "/stereo.yaml --left " + dir +
+                                  "/L_%04d.png --right " + dir + "/R_%04d.png --out " + dir + "/poses.csv");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto poses = readRows(dir + "/poses.csv");
   const auto truth = readRows(dir + "/truth.csv");
@@ -164,18 +167,58 @@ TEST(HxCli, ExploreWritesTheCloudThePlotAndTheReportKeys) {
   EXPECT_EQ(analysis["points"], report["points"]);
   EXPECT_NEAR(analysis["plane"]["sigma_mm"].get<double>(), report["plane"]["sigma_mm"].get<double>(), 0.002);
   ASSERT_EQ(runHx("convert " + dir + "/cloud.ply " + dir + "/cloud.pcd").exit_code, 0);
-  EXPECT_EQ(nlohmann::json::parse(runHx("analyze --json " + dir + "/cloud.pcd").output)["points"], report["points"]);
+  EXPECT_EQ(nlohmann::json::parse(runHx("analyze --json " + dir + "/cloud.pcd").output)["points"],
+            report["points"]);
 }
 
 TEST(HxCli, BadInputSaysWhatIsWrong) {
   const testing::TemporaryDirectory folder;
   writeFileAtomically(folder / "bad.csv", "time_s,nonsense\n0,1\n");
   const CommandResult run = runHx("glove calibrate --pose flat=" + (folder / "bad.csv").string() + " --out " +
-                        (folder / "c.yaml").string());
+                                  (folder / "c.yaml").string());
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.output.find("hx: error: "), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("bad.csv:1: the column 'nonsense'"), std::string::npos) << run.output;
   EXPECT_NE(runHx("hand scale --length-mm 20 --breadth-mm 70 --out x.iv").exit_code, 0);
+}
+
+// Devices given as files: a rendered stereo sequence and a glove recording. Explored live,
+// recorded, and replayed from the session file alone.
+TEST(HxCli, ExploreLiveRecordsAndReplays) {
+  const testing::TemporaryDirectory folder;
+  const std::string dir = folder.path().string();
+  ASSERT_EQ(runHx("stereo render --frames 40 --seed 3 --out " + dir).exit_code, 0);
+  ASSERT_EQ(runHx("glove record --source sim:flat --seconds 1.5 --out " + dir + "/glove.csv").exit_code, 0);
+  ASSERT_EQ(runHx("glove calibrate --simulate --out " + dir + "/glove.yaml").exit_code, 0);
+  const std::string devices = "explore --live --glove csv:" + dir + "/glove.csv --glove-calibration " + dir +
+                              "/glove.yaml --cameras " + dir + "/L_%04d.png," + dir +
+                              "/R_%04d.png --stereo " + dir + "/stereo.yaml";
+  const CommandResult live = runHx(devices + " --session " + dir + "/live.hxs --json");
+  ASSERT_EQ(live.exit_code, 0) << live.output;
+  const nlohmann::json report = nlohmann::json::parse(live.output.substr(live.output.find('{')));
+  EXPECT_EQ(report["camera_frames"]["accepted"], 40);
+  EXPECT_GT(report["glove"]["samples"].get<int>(), 100);
+  EXPECT_EQ(report["glove"]["stream"]["malformed"], 0);
+  EXPECT_FALSE(report.contains("truth")) << "no truth outside simulation";
+
+  const nlohmann::json info = nlohmann::json::parse(runHx("session info --json " + dir + "/live.hxs").output);
+  EXPECT_EQ(info["complete"], true);
+  EXPECT_EQ(info["frames"], 40);
+  EXPECT_EQ(info["source"], "live");
+  std::filesystem::remove(folder / "glove.csv");  // the replay needs the session file only
+  const CommandResult replay = runHx("replay " + dir + "/live.hxs --json");
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  const nlohmann::json replayed = nlohmann::json::parse(replay.output.substr(replay.output.find('{')));
+  EXPECT_EQ(replayed["points"], report["points"]);
+  EXPECT_EQ(replayed["glove"]["samples"], report["glove"]["samples"]);
+
+  // A glove port that is not there: a clear error naming it, exit 1.
+  const CommandResult missing = runHx(
+      "explore --live --glove cyberglove:/dev/no-such-glove --glove-calibration " + dir +
+      "/glove.yaml --cameras " + dir + "/L_%04d.png," + dir + "/R_%04d.png --stereo " + dir + "/stereo.yaml");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("/dev/no-such-glove"), std::string::npos) << missing.output;
+  EXPECT_NE(runHx("explore --live --cameras 0,1").output.find("expected --glove"), std::string::npos);
 }
 
 }  // namespace

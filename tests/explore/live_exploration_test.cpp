@@ -5,64 +5,29 @@
 #include "explore/live_exploration.h"
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 
 #include "core/data_paths.h"
 #include "explore/simulated_exploration.h"
 #include "glove/csv_glove.h"
 #include "glove/glove_protocols.h"
+#include "support/device_tape.h"
 #include "support/temporary_directory.h"
 #include "vision/stereo_rig.h"
 
 namespace hx::explore {
 namespace {
 
-// Keeps what a simulated session's devices would have delivered.
-class DeviceTape final : public ExplorationRecorder {
- public:
-  void calibrationPoses(const std::vector<glove::PoseRecording>&) override {}
-  void gloveSample(const glove::GloveSample& sample) override { samples.push_back(sample); }
-  void frame(const vision::StereoFrame& frame) override { frames.push_back(frame); }
-  void contactsAdded(const std::vector<ContactPoint>&, std::size_t) override {}
-  std::vector<glove::GloveSample> samples;
-  std::vector<vision::StereoFrame> frames;
-};
-
 TEST(LiveExploration, DevicesGivingASimulatedSessionRegisterItsContacts) {
   const testing::TemporaryDirectory folder;
   const sim::Scenario scenario = sim::readScenario(sim::scenarioPath("grid"));
-  DeviceTape tape;
+  testing::DeviceTape tape;
   SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
   while (simulated.elapsed_s() < 8.0 && simulated.step()) {
   }
   ASSERT_GT(simulated.session().contacts().size(), 100u);
 
-  // An image sequence numbers its frames from time 0: the glove's clock is shifted to match.
+  const LiveSetup setup = writeDeviceFiles(simulated, scenario, tape, folder.path());
   const double phase_s = tape.frames.front().time.seconds();
-  glove::CsvGloveWriter csv(folder / "glove.csv", simulated.calibration().profile());
-  for (glove::GloveSample sample : tape.samples) {
-    sample.time = Timestamp::fromSeconds(sample.time.seconds() - phase_s);
-    csv.write(sample);
-  }
-  csv.close();
-  for (const vision::StereoFrame& frame : tape.frames) {
-    char name[32];
-    std::snprintf(name, sizeof name, "L_%04lld.png", frame.index);
-    ASSERT_TRUE(cv::imwrite((folder / name).string(), frame.left));
-    std::snprintf(name, sizeof name, "R_%04lld.png", frame.index);
-    ASSERT_TRUE(cv::imwrite((folder / name).string(), frame.right));
-  }
-  glove::writeCalibration(simulated.calibration(), folder / "glove.yaml");
-  vision::writeStereoCalibration(simulated.rig(), folder / "stereo.yaml");
-
-  LiveSetup setup;
-  setup.glove = "csv:" + (folder / "glove.csv").string();
-  setup.glove_profile = scenario.glove_profile;
-  setup.glove_calibration = folder / "glove.yaml";
-  setup.cameras = (folder / "L_%04d.png").string() + "," + (folder / "R_%04d.png").string();
-  setup.frame_rate_hz = scenario.frame_rate_hz;
-  setup.stereo_calibration = folder / "stereo.yaml";
-  setup.hand = scenario.hand;
   LiveExploration live(setup);
   while (live.step()) {
   }

@@ -12,6 +12,7 @@
 #include "core/data_paths.h"
 #include "core/error.h"
 #include "explore/simulated_exploration.h"
+#include "support/device_tape.h"
 #include "support/temporary_directory.h"
 
 namespace hx::record {
@@ -280,6 +281,68 @@ TEST(SessionFile, BadCameraFramesAreRejectedCountedAndReplayedAlike) {
   const std::vector<explore::ContactPoint>& replayed = replay.session().contacts();
   ASSERT_EQ(replayed.size(), recorded.size());
   for (std::size_t i = 0; i < recorded.size(); ++i) EXPECT_TRUE(samePoints(replayed[i], recorded[i])) << i;
+}
+
+// A live session (devices given as files here) is recorded with its setup and calibrations
+// and replays, from the file alone, to the identical contacts.
+TEST(SessionFile, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
+  const testing::TemporaryDirectory devices, folder;
+  const sim::Scenario scenario = sim::readScenario(modelFile("scenarios/grid.yaml"));
+  testing::DeviceTape tape;
+  explore::SimulatedExploration simulated(scenario, explore::Method::kBest, std::nullopt, &tape);
+  while (simulated.elapsed_s() < 4.0 && simulated.step()) {
+  }
+  const explore::LiveSetup setup = testing::writeDeviceFiles(simulated, scenario, tape, devices.path());
+
+  SessionConfig config;
+  config.source = "live";
+  config.scenario_name = "live";
+  config.method = "best";
+  config.tool_version = "test";
+  config.live = {setup.glove,
+                 setup.glove_profile,
+                 setup.cameras,
+                 setup.band.string(),
+                 setup.frame_rate_hz,
+                 setup.hand.length_m,
+                 setup.hand.breadth_m,
+                 readFile(setup.glove_calibration),
+                 readFile(setup.stereo_calibration)};
+  std::vector<explore::ContactPoint> recorded;
+  {
+    SessionWriter writer(folder / "live.hxs", config);
+    explore::LiveExploration live(setup, &writer);
+    while (live.step()) {
+    }
+    writer.finish();
+    recorded = live.session().contacts();
+  }
+  ASSERT_GT(recorded.size(), 50u);
+  std::filesystem::remove_all(devices.path());  // the devices are gone: the file must do
+
+  SessionPlayback playback(folder / "live.hxs");
+  const SessionInfo& info = playback.info();
+  EXPECT_EQ(info.config.source, "live");
+  EXPECT_EQ(info.config.live.hand_length_m, setup.hand.length_m) << "every bit back";
+  EXPECT_EQ(info.contacts, static_cast<long long>(recorded.size()));
+  explore::LiveSetup replay_setup;
+  replay_setup.glove = info.config.live.glove;
+  replay_setup.glove_profile = info.config.live.glove_profile;
+  replay_setup.cameras = info.config.live.cameras;
+  replay_setup.band = info.config.live.band;
+  replay_setup.frame_rate_hz = info.config.live.frame_rate_hz;
+  replay_setup.hand = {info.config.live.hand_length_m, info.config.live.hand_breadth_m};
+  explore::LiveExploration replay(replay_setup, info.config.live.glove_calibration_yaml,
+                                  info.config.live.stereo_calibration_yaml, playback);
+  while (replay.step()) {
+  }
+  const std::vector<explore::ContactPoint>& replayed = replay.session().contacts();
+  ASSERT_EQ(replayed.size(), recorded.size());
+  for (std::size_t i = 0; i < recorded.size(); ++i) ASSERT_TRUE(samePoints(replayed[i], recorded[i])) << i;
+  // A live session cannot keep its frames as a hash: nothing could render them again.
+  SessionConfig rendered = config;
+  rendered.frames = "rendered";
+  EXPECT_THROW(SessionWriter(folder / "other.hxs", rendered), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+// What a simulated session's devices would have delivered, written out as device files: a
+// glove CSV, an image sequence, the glove calibration and the stereo calibration. For tests
+// of the live pipeline against the simulated one.
+#pragma once
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "explore/live_exploration.h"
+#include "explore/simulated_exploration.h"
+#include "glove/csv_glove.h"
+#include "vision/stereo_rig.h"
+
+namespace hx::testing {
+
+class DeviceTape final : public explore::ExplorationRecorder {
+ public:
+  void calibrationPoses(const std::vector<glove::PoseRecording>&) override {}
+  void gloveSample(const glove::GloveSample& sample) override { samples.push_back(sample); }
+  void frame(const vision::StereoFrame& frame) override { frames.push_back(frame); }
+  void contactsAdded(const std::vector<explore::ContactPoint>&, std::size_t) override {}
+  std::vector<glove::GloveSample> samples;
+  std::vector<vision::StereoFrame> frames;
+};
+
+/// Writes the tape into `folder` and returns the live setup that reads it back.
+inline explore::LiveSetup writeDeviceFiles(const explore::SimulatedExploration& simulated,
+                                           const sim::Scenario& scenario, const DeviceTape& tape,
+                                           const std::filesystem::path& folder) {
+  // An image sequence numbers its frames from time 0: the glove's clock is shifted to match.
+  const double phase_s = tape.frames.front().time.seconds();
+  glove::CsvGloveWriter csv(folder / "glove.csv", simulated.calibration().profile());
+  for (glove::GloveSample sample : tape.samples) {
+    sample.time = Timestamp::fromSeconds(sample.time.seconds() - phase_s);
+    csv.write(sample);
+  }
+  csv.close();
+  for (const vision::StereoFrame& frame : tape.frames) {
+    char name[32];
+    std::snprintf(name, sizeof name, "L_%04lld.png", frame.index);
+    cv::imwrite((folder / name).string(), frame.left);
+    std::snprintf(name, sizeof name, "R_%04lld.png", frame.index);
+    cv::imwrite((folder / name).string(), frame.right);
+  }
+  glove::writeCalibration(simulated.calibration(), folder / "glove.yaml");
+  vision::writeStereoCalibration(simulated.rig(), folder / "stereo.yaml");
+  explore::LiveSetup setup;
+  setup.glove = "csv:" + (folder / "glove.csv").string();
+  setup.glove_profile = scenario.glove_profile;
+  setup.glove_calibration = folder / "glove.yaml";
+  setup.cameras = (folder / "L_%04d.png").string() + "," + (folder / "R_%04d.png").string();
+  setup.frame_rate_hz = scenario.frame_rate_hz;
+  setup.stereo_calibration = folder / "stereo.yaml";
+  setup.hand = scenario.hand;
+  return setup;
+}
+
+}  // namespace hx::testing
