@@ -48,32 +48,80 @@ void ExplorationRunner::startScenario(const std::string& scenario_name, explore:
     std::filesystem::create_directories(session_file.parent_path());
     writer = std::make_unique<record::SessionWriter>(session_file, config);
   }
-  stop();
   auto exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), method,
                                                                      std::nullopt, writer.get());
-  playback_.reset();
-  writer_ = std::move(writer);
-  exploration_ = std::move(exploration);
-  session_file_ = session_file;
-  session_at_resume_s_ = 0.0;
-  wall_.start();
-  state_ = State::kRunning;
-  timer_->start(kTickInterval_ms);
+  begin(std::move(exploration), std::move(writer), nullptr, session_file);
+}
+
+void ExplorationRunner::startLive(const explore::LiveSetup& setup,
+                                  const std::filesystem::path& session_file) {
+  std::unique_ptr<record::SessionWriter> writer;
+  if (!session_file.empty()) {
+    record::SessionConfig config;
+    config.source = "live";
+    config.scenario_name = "live";
+    config.method = explore::methodName(setup.method);
+    config.tool_version = kVersion;
+    config.frames = "png";  // nothing can render a live frame again
+    config.live = {setup.glove,
+                   setup.glove_profile,
+                   setup.cameras,
+                   setup.band.string(),
+                   setup.frame_rate_hz,
+                   setup.hand.length_m,
+                   setup.hand.breadth_m,
+                   readFile(setup.glove_calibration),
+                   readFile(setup.stereo_calibration)};
+    std::filesystem::create_directories(session_file.parent_path());
+    writer = std::make_unique<record::SessionWriter>(session_file, config);
+  }
+  std::unique_ptr<explore::Exploration> exploration;
+  try {
+    exploration = std::make_unique<explore::LiveExploration>(setup, writer.get());
+  } catch (...) {
+    // Nothing was recorded: the file of a session that never started is not kept.
+    writer.reset();
+    std::error_code ignored;
+    if (!session_file.empty()) std::filesystem::remove(session_file, ignored);
+    throw;
+  }
+  begin(std::move(exploration), std::move(writer), nullptr, session_file);
 }
 
 void ExplorationRunner::startReplay(const std::filesystem::path& session_file,
                                     std::optional<explore::Method> method) {
   auto playback = std::make_unique<record::SessionPlayback>(session_file);
   const record::SessionConfig& config = playback->info().config;
-  sim::Scenario scenario =
-      sim::parseScenario(config.scenario_yaml, session_file.string() + " (its scenario)");
   const explore::Method chosen = method.value_or(explore::methodFromName(config.method));
-  stop();
-  auto exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), chosen, config.seed,
-                                                                     nullptr, playback.get());
-  writer_.reset();
-  playback_ = std::move(playback);
+  std::unique_ptr<explore::Exploration> exploration;
+  if (config.source == "live") {
+    explore::LiveSetup setup;
+    setup.glove = config.live.glove;
+    setup.glove_profile = config.live.glove_profile;
+    setup.cameras = config.live.cameras;
+    setup.band = config.live.band;
+    setup.frame_rate_hz = config.live.frame_rate_hz;
+    setup.hand = {config.live.hand_length_m, config.live.hand_breadth_m};
+    setup.method = chosen;
+    exploration = std::make_unique<explore::LiveExploration>(setup, config.live.glove_calibration_yaml,
+                                                             config.live.stereo_calibration_yaml, *playback);
+  } else {
+    sim::Scenario scenario =
+        sim::parseScenario(config.scenario_yaml, session_file.string() + " (its scenario)");
+    exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), chosen, config.seed,
+                                                                  nullptr, playback.get());
+  }
+  begin(std::move(exploration), nullptr, std::move(playback), session_file);
+}
+
+void ExplorationRunner::begin(std::unique_ptr<explore::Exploration> exploration,
+                              std::unique_ptr<record::SessionWriter> writer,
+                              std::unique_ptr<record::SessionPlayback> playback,
+                              const std::filesystem::path& session_file) {
+  stop();  // finishes the previous recording
   exploration_ = std::move(exploration);
+  writer_ = std::move(writer);
+  playback_ = std::move(playback);
   session_file_ = session_file;
   session_at_resume_s_ = 0.0;
   wall_.start();
@@ -83,7 +131,7 @@ void ExplorationRunner::startReplay(const std::filesystem::path& session_file,
 
 double ExplorationRunner::duration_s() const {
   if (playback_) return playback_->info().duration_s;
-  return exploration_ ? exploration_->scenario().duration_s : 0.0;
+  return exploration_ ? exploration_->duration_s() : 0.0;
 }
 
 void ExplorationRunner::pause() {

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 
+#include "explore/live_exploration.h"
 #include "explore/simulated_exploration.h"
 #include "record/session_file.h"
 
@@ -32,8 +33,11 @@ class ExplorationRunner : public QObject {
   /// writer throw (naming the file), before anything starts.
   void startScenario(const std::string& scenario, explore::Method method,
                      const std::filesystem::path& session_file);
-  /// A recorded session through the same pipeline, with the recorded method unless one is
-  /// given. @throws FileError naming the file when it is not a readable session.
+  /// Live devices (explore::LiveSetup), recorded into `session_file` unless it is empty.
+  /// @throws naming the device or file that cannot be opened, before anything starts.
+  void startLive(const explore::LiveSetup& setup, const std::filesystem::path& session_file);
+  /// A recorded session (simulated or live) through the same pipeline, with the recorded
+  /// method unless one is given. @throws FileError naming the file when it is not a readable session.
   void startReplay(const std::filesystem::path& session_file, std::optional<explore::Method> method);
   void pause();
   void resume();
@@ -46,7 +50,11 @@ class ExplorationRunner : public QObject {
 
   State state() const { return state_; }
   bool replaying() const { return playback_ != nullptr; }
-  const explore::SimulatedExploration* exploration() const { return exploration_.get(); }
+  const explore::Exploration* exploration() const { return exploration_.get(); }
+  /// The simulation running, if it is one (its scenario and truth).
+  const explore::SimulatedExploration* simulation() const {
+    return dynamic_cast<const explore::SimulatedExploration*>(exploration_.get());
+  }
   /// The session file being written, or played back; empty for neither.
   const std::filesystem::path& sessionFile() const { return session_file_; }
   record::SessionWriter* writer() const { return writer_.get(); }
@@ -67,10 +75,12 @@ class ExplorationRunner : public QObject {
  private:
   void tick();
   void finish(State state);
+  void begin(std::unique_ptr<explore::Exploration> exploration, std::unique_ptr<record::SessionWriter> writer,
+             std::unique_ptr<record::SessionPlayback> playback, const std::filesystem::path& session_file);
 
   std::unique_ptr<record::SessionWriter> writer_;
   std::unique_ptr<record::SessionPlayback> playback_;
-  std::unique_ptr<explore::SimulatedExploration> exploration_;
+  std::unique_ptr<explore::Exploration> exploration_;
   std::filesystem::path session_file_;
   QTimer* timer_ = nullptr;
   QElapsedTimer wall_;

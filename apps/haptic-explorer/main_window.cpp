@@ -50,6 +50,7 @@
 #include "inventor/hand_graph.h"
 #include "inventor/world_scene.h"
 #include "io/point_cloud_io.h"
+#include "live_dialog.h"
 #include "record/session_file.h"
 #include "sim/pose_hold.h"
 #include "soqt_setup.h"
@@ -154,7 +155,7 @@ std::filesystem::path MainWindow::sessionsFolder() {
          "sessions";
 }
 
-const explore::SimulatedExploration* MainWindow::exploration() const { return runner_->exploration(); }
+const explore::Exploration* MainWindow::exploration() const { return runner_->exploration(); }
 
 void MainWindow::buildDocks() {
   const auto dock = [this](const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area) {
@@ -373,20 +374,48 @@ void MainWindow::startSimulation(const QString& scenario_name) {
   }
   last_scenario_ = scenario_name;
   QSettings().setValue("session/scenario", scenario_name);
+  showNewSession(
+      tr("%1 (simulated, %2 method)")
+          .arg(QString::fromStdString(runner_->exploration()->name()), explore::methodName(chosenMethod())));
+  statusBar()->showMessage(tr("Exploring %1").arg(cloud_name_));
+}
+
+void MainWindow::showNewSession(const QString& name) {
   runner_->setSpeed(speed_box_->currentData().toDouble());
   cloud_.clear();
   cloud_origin_ = CloudOrigin::kSession;
-  cloud_name_ = tr("%1 (simulated, %2 method)")
-                    .arg(QString::fromStdString(runner_->exploration()->scenario().name),
-                         explore::methodName(chosenMethod()));
+  cloud_name_ = name;
   truth_ = runner_->exploration()->truthGeometry();
   selection_.clear();
   undo_stack_->clear();
-  showObject(runner_->exploration());
+  showObject(runner_->simulation());
   if (hand_model_) hand_poser_ = std::make_unique<inventor::HandPoser>(hand_graph_.get(), *hand_model_);
   refreshCloud(true);
-  statusBar()->showMessage(tr("Exploring %1").arg(cloud_name_));
   updateControls();
+}
+
+bool MainWindow::startLive(const explore::LiveSetup& setup) {
+  std::filesystem::path session_file;
+  if (record_action_->isChecked()) {
+    const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss-zzz");
+    session_file = sessionsFolder() / ("live-" + stamp + ".hxsession").toStdString();
+  }
+  try {
+    runner_->startLive(setup, session_file);
+  } catch (const std::exception& e) {
+    QMessageBox::warning(
+        this, tr("Live devices not started"),
+        tr("%1\n\nThe session shown is unchanged. Check that the glove is connected and its port "
+           "is right (cyberglove:/dev/ttyUSB0, ascii:DEVICE@BAUD, udp:PORT), that the cameras are "
+           "plugged in, and that the calibration files exist.")
+            .arg(QString::fromStdString(e.what())));
+    updateControls();
+    return false;
+  }
+  showNewSession(tr("live devices (%1 method)").arg(explore::methodName(setup.method)));
+  statusBar()->showMessage(
+      tr("Exploring from %1").arg(QString::fromStdString(runner_->exploration()->name())));
+  return true;
 }
 
 void MainWindow::openSession(const QString& file, std::optional<explore::Method> method) {
@@ -401,22 +430,12 @@ void MainWindow::openSession(const QString& file, std::optional<explore::Method>
     return;
   }
   addRecentFile(file);
-  runner_->setSpeed(speed_box_->currentData().toDouble());
   // The method box shows what the replay runs: the recorded method unless one was chosen.
   const QString method_name =
       method ? explore::methodName(*method) : QString::fromStdString(runner_->playbackConfig().method);
   method_box_->setCurrentIndex(std::max(0, method_box_->findData(method_name)));
-  cloud_.clear();
-  cloud_origin_ = CloudOrigin::kSession;
-  cloud_name_ = tr("replay of %1").arg(QFileInfo(file).fileName());
-  truth_ = runner_->exploration()->truthGeometry();
-  selection_.clear();
-  undo_stack_->clear();
-  showObject(runner_->exploration());
-  if (hand_model_) hand_poser_ = std::make_unique<inventor::HandPoser>(hand_graph_.get(), *hand_model_);
-  refreshCloud(true);
+  showNewSession(tr("replay of %1").arg(QFileInfo(file).fileName()));
   statusBar()->showMessage(tr("Replaying %1").arg(file));
-  updateControls();
 }
 
 void MainWindow::openCloud(const QString& file) {
@@ -466,6 +485,9 @@ void MainWindow::restartWithMethod(explore::Method method) {
   if (cloud_origin_ != CloudOrigin::kSession || runner_->exploration() == nullptr) return;
   if (runner_->replaying()) {
     openSession(QString::fromStdString(runner_->sessionFile().string()), method);
+  } else if (runner_->simulation() == nullptr && last_live_) {
+    last_live_->method = method;
+    startLive(*last_live_);
   } else {
     startSimulation(last_scenario_);
   }
@@ -500,7 +522,7 @@ void MainWindow::showObject(const explore::SimulatedExploration* exploration) {
 }
 
 void MainWindow::onAdvanced() {
-  const explore::SimulatedExploration* exploration = runner_->exploration();
+  const explore::Exploration* exploration = runner_->exploration();
   if (exploration == nullptr) return;
   const explore::ExplorationSession& session = exploration->session();
   if (session.lastWristPose() && hand_pose_ != nullptr) {
@@ -812,7 +834,7 @@ void MainWindow::openCalibrationWizard() {
     return;
   }
   const std::string profile_name = runner_->exploration() != nullptr
-                                       ? runner_->exploration()->scenario().glove_profile
+                                       ? runner_->exploration()->calibration().profile().name()
                                        : std::string("paper-23");
   std::unique_ptr<glove::GloveProfile> profile;
   try {
@@ -834,6 +856,13 @@ void MainWindow::openCalibrationWizard() {
       },
       this);
   wizard.exec();
+}
+
+void MainWindow::chooseLiveDevices() {
+  LiveDialog dialog(this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const explore::LiveSetup setup = dialog.setup(chosenMethod());
+  if (startLive(setup)) last_live_ = std::make_unique<explore::LiveSetup>(setup);
 }
 
 void MainWindow::chooseScenarioFile() {

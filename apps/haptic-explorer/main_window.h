@@ -16,6 +16,7 @@
 #include "cloud_colours.h"
 #include "explore/analysis.h"
 #include "explore/contact_cloud.h"
+#include "explore/live_exploration.h"
 #include "inventor/cloud_graph.h"
 #include "inventor/node_ref.h"
 
@@ -37,8 +38,9 @@ namespace hx::inventor {
 class HandPoser;
 }
 namespace hx::explore {
+class Exploration;
 class SimulatedExploration;
-}
+}  // namespace hx::explore
 
 namespace hx::gui {
 
@@ -62,6 +64,10 @@ class MainWindow : public QMainWindow {
   /// recorded into a new session file when recording is on. Shows a message and keeps the
   /// window and its cloud as they were when it cannot start.
   void startSimulation(const QString& scenario);
+  /// Explores from live devices (or files of them), recorded into a new session file when
+  /// recording is on. A device or file that cannot be opened shows a message; the session
+  /// shown stays as it was. True when it started.
+  bool startLive(const explore::LiveSetup& setup);
   /// Plays a recorded session back through the pipeline (the recorded method unless given).
   void openSession(const QString& file, std::optional<explore::Method> method = std::nullopt);
   /// Shows a PLY, PCD, XYZ or CSV cloud made elsewhere, for analysis and export.
@@ -73,7 +79,7 @@ class MainWindow : public QMainWindow {
   bool offerRecovery();
 
   /// The running or last exploration, if any (for tests).
-  const explore::SimulatedExploration* exploration() const;
+  const explore::Exploration* exploration() const;
   const ExplorationRunner& runner() const { return *runner_; }
   /// The cloud shown, with its deletions.
   const explore::ContactCloud& cloud() const { return cloud_; }
@@ -117,6 +123,9 @@ class MainWindow : public QMainWindow {
   void updateControls();
   void restartWithMethod(explore::Method method);
   void openCalibrationWizard();
+  void chooseLiveDevices();
+  /// Shows the new session that the runner started: its object, an empty cloud, controls.
+  void showNewSession(const QString& name);
   void chooseScenarioFile();
   void chooseSessionFile();
   void chooseCloudFile();
@@ -174,6 +183,7 @@ class MainWindow : public QMainWindow {
   QPoint press_position_;
   bool pressing_ = false;
   QString last_scenario_ = "circle";
+  std::unique_ptr<explore::LiveSetup> last_live_;  // to restart it with the other method
   bool first_show_ = true;
 };
 

@@ -52,7 +52,7 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
                        const QString& source) {
   set("source", source);
   set("contacts", tr("%1 shown, %2 deleted").arg(cloud.keptCount()).arg(cloud.size() - cloud.keptCount()));
-  const explore::SimulatedExploration* exploration = runner.exploration();
+  const explore::Exploration* exploration = runner.exploration();
   if (exploration == nullptr) {
     for (const char* key : {"glove", "cameras", "tracker", "rejected", "time", "recording"}) set(key, "-");
     return;
@@ -63,10 +63,21 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
   const auto rate = [elapsed_s](long long count) {
     return elapsed_s > 0.0 ? static_cast<double>(count) / elapsed_s : 0.0;
   };
-  set("glove", tr("%1 samples, %2 Hz, %3 flagged")
-                   .arg(counters.glove_samples)
-                   .arg(rate(counters.glove_samples), 0, 'f', 1)
-                   .arg(session.gloveFaults().samples_with_faults));
+  set(
+      "glove", tr("%1 samples, %2 Hz, %3 flagged")
+                       .arg(counters.glove_samples)
+                       .arg(rate(counters.glove_samples), 0, 'f', 1)
+                       .arg(session.gloveFaults().samples_with_faults) +
+                   [&] {
+                     // A live glove's stream: records it could not read, resyncs, reconnections.
+                     const auto* live = dynamic_cast<const explore::LiveExploration*>(exploration);
+                     const glove::SourceCounters* stream = live != nullptr ? live->gloveCounters() : nullptr;
+                     return stream == nullptr ? QString()
+                                              : tr("; %1 malformed, %2 resyncs, %3 disconnects")
+                                                    .arg(stream->malformed)
+                                                    .arg(stream->resyncs)
+                                                    .arg(stream->disconnects);
+                   }());
   const vision::FrameCounters& frames = exploration->frameCounters();
   QString cameras = tr("%1 frames, %2 Hz, %3 lost the band")
                         .arg(counters.frames)

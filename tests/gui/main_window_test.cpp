@@ -33,9 +33,12 @@
 #include "core/atomic_file.h"
 #include "exploration_runner.h"
 #include "explore/simulated_exploration.h"
+#include "glove/calibration.h"
 #include "io/point_cloud_io.h"
 #include "record/session_file.h"
 #include "sim/scenario.h"
+#include "support/device_tape.h"
+#include "vision/stereo_rig.h"
 #include "window_capture.h"
 
 namespace hx::gui {
@@ -530,9 +533,77 @@ TEST_F(MainWindowTest, SwitchingTheMethodRunsTheSessionWithIt) {
   method->setCurrentIndex(method->findData("paper"));
   emit method->activated(method->currentIndex());
   ASSERT_NE(window.exploration(), nullptr);
-  EXPECT_EQ(window.exploration()->report()["method"], "paper");
+  EXPECT_EQ(window.exploration()->method(), explore::Method::kPaper);
   exploreUntil(window, 20);
   EXPECT_GE(window.cloud().keptCount(), 20u);
+}
+
+TEST_F(MainWindowTest, AGlovePortOrACameraThatIsNotThereShowsAMessageAndKeepsTheSession) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.show();
+  window.startSimulation("circle");
+  exploreUntil(window, 50);
+  const explore::Exploration* before = window.exploration();
+  const std::size_t points = window.cloud().size();
+  QTemporaryDir directory;
+  const std::filesystem::path folder = directory.path().toStdString();
+  glove::writeCalibration(before->calibration(), folder / "glove.yaml");
+  vision::writeStereoCalibration(before->rig(), folder / "stereo.yaml");
+  explore::LiveSetup setup;
+  setup.glove = "cyberglove:/dev/no-such-glove";
+  setup.glove_calibration = folder / "glove.yaml";
+  setup.cameras = (folder / "L_%04d.png").string() + "," + (folder / "R_%04d.png").string();
+  setup.stereo_calibration = folder / "stereo.yaml";
+  for (const std::string& cameras : {setup.cameras, std::string("97,98")}) {
+    setup.cameras = cameras;
+    answerMessageBoxes();
+    EXPECT_FALSE(window.startLive(setup)) << cameras;
+    EXPECT_EQ(window.exploration(), before) << "the session goes on";
+    EXPECT_EQ(window.cloud().size(), points);
+    setup.glove = "udp:5599";  // opens; the cameras are what fails next
+  }
+  std::error_code ignored;
+  for (const auto& entry : std::filesystem::directory_iterator(MainWindow::sessionsFolder(), ignored)) {
+    EXPECT_EQ(entry.path().filename().string().rfind("live-", 0), std::string::npos)
+        << "a live session that never started leaves no file: " << entry.path();
+  }
+}
+
+TEST_F(MainWindowTest, LiveDevicesRunInTheWindowAndAreRecorded) {
+  REQUIRE_DISPLAY();
+  application();
+  QTemporaryDir directory;
+  const std::filesystem::path folder = directory.path().toStdString();
+  const sim::Scenario scenario = sim::readScenario(sim::scenarioPath("circle"));
+  testing::DeviceTape tape;
+  explore::SimulatedExploration simulated(scenario, explore::Method::kBest, std::nullopt, &tape);
+  while (simulated.elapsed_s() < 8.0 && simulated.step()) {
+  }
+  ASSERT_GT(simulated.session().contacts().size(), 30u);
+  explore::LiveSetup setup = testing::writeDeviceFiles(simulated, scenario, tape, folder);
+
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.startLive(setup));
+  auto* speed = window.findChild<QComboBox*>("speed");
+  speed->setCurrentIndex(speed->findData(0.0));
+  emit speed->activated(speed->currentIndex());
+  QElapsedTimer waited;
+  waited.start();
+  while (window.runner().state() == ExplorationRunner::State::kRunning && waited.elapsed() < 120000)
+    processEventsFor(100);
+  EXPECT_EQ(window.cloud().size(), simulated.session().contacts().size())
+      << "the same contacts as the simulation";
+  const std::filesystem::path recorded = window.runner().sessionFile();
+  ASSERT_FALSE(recorded.empty());
+  const record::SessionInfo info = record::readSessionInfo(recorded);
+  EXPECT_EQ(info.config.source, "live");
+  EXPECT_TRUE(info.complete);
+  EXPECT_EQ(info.contacts, static_cast<long long>(window.cloud().size()));
+  EXPECT_TRUE(window.findChild<QLabel*>("status_glove")->text().contains("malformed"))
+      << "the glove stream's counters";
 }
 
 }  // namespace
