@@ -388,7 +388,7 @@ void MainWindow::showNewSession(const QString& name) {
   truth_ = runner_->exploration()->truthGeometry();
   selection_.clear();
   undo_stack_->clear();
-  showObject(runner_->simulation());
+  showObject(runner_->exploration());
   if (hand_model_) hand_poser_ = std::make_unique<inventor::HandPoser>(hand_graph_.get(), *hand_model_);
   refreshCloud(true);
   updateControls();
@@ -493,7 +493,7 @@ void MainWindow::restartWithMethod(explore::Method method) {
   }
 }
 
-void MainWindow::showObject(const explore::SimulatedExploration* exploration) {
+void MainWindow::showObject(const explore::Exploration* exploration) {
   if (object_node_ != nullptr) scene_root_->removeChild(object_node_);
   object_node_ = nullptr;
   if (exploration == nullptr) return;
@@ -512,12 +512,18 @@ void MainWindow::showObject(const explore::SimulatedExploration* exploration) {
   auto* coordinates = new SoCoordinate3;
   auto* lines = new SoLineSet;
   int n = 0, stroke_index = 0;
-  for (const sim::Stroke& stroke : exploration->scenario().strokes) {
-    for (const Vector3& p : stroke) coordinates->point.set1Value(n++, toSb(p + Vector3(0, 0, 0.0005)));
-    lines->numVertices.set1Value(stroke_index++, static_cast<int>(stroke.size()));
+  // The object is known in simulation only.
+  if (const auto* simulation = dynamic_cast<const explore::SimulatedExploration*>(exploration)) {
+    for (const sim::Stroke& stroke : simulation->scenario().strokes) {
+      for (const Vector3& p : stroke) coordinates->point.set1Value(n++, toSb(p + Vector3(0, 0, 0.0005)));
+      lines->numVertices.set1Value(stroke_index++, static_cast<int>(stroke.size()));
+    }
   }
   object_node_->addChild(coordinates);
   object_node_->addChild(lines);
+  // The cameras' viewing pyramids, out to the table.
+  object_node_->addChild(
+      inventor::makeCameraFrustums(exploration->rig(), exploration->T_world_left(), 0.35).get());
   scene_root_->addChild(object_node_);
 }
 
@@ -623,7 +629,15 @@ void MainWindow::refreshAnalysis() {
   since_analysis_.restart();
   const std::vector<Vector3> kept = cloud_.keptPositions();
   plane_ = explore::fitPlane(kept);
-  if (plane_.valid) {
+  // A 3D object (the box) gets its fitted box; a flat one its plane.
+  const explore::SimulatedExploration* simulation =
+      cloud_origin_ == CloudOrigin::kSession ? runner_->simulation() : nullptr;
+  const bool solid = simulation != nullptr && !simulation->scenario().planar;
+  const explore::BoxFit box = solid ? explore::fitUprightBox(kept) : explore::BoxFit{};
+  cloud_graph_.showBox(
+      box.valid ? std::optional<inventor::BoxShape>(inventor::BoxShape{box.centre, box.yaw_rad, box.edges_m})
+                : std::nullopt);
+  if (plane_.valid && !solid) {
     cloud_graph_.showPlane(
         inventor::planeOver(kept, plane_.centroid, plane_.normal, 0.01,
                             tr("sigma %1 mm").arg(mToMm(plane_.sigma_m), 0, 'f', 2).toStdString()));

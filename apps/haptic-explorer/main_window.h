@@ -109,7 +109,7 @@ class MainWindow : public QMainWindow {
   void buildActions();
   void buildDocks();
   void addHand();
-  void showObject(const explore::SimulatedExploration* exploration);
+  void showObject(const explore::Exploration* exploration);
   void onAdvanced();
   void onFinished();
   void refreshCloud(bool rebuild);

@@ -84,15 +84,16 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
                         .arg(rate(counters.frames), 0, 'f', 1)
                         .arg(counters.frames_lost);
   if (frames.rejected() > 0 || frames.dropped > 0) {
-    cameras +=
-        tr("; rejected %1 (black %2, saturated %3, wrong size %4, missing %5, out of order %6), dropped %7")
-            .arg(frames.rejected())
-            .arg(frames.black)
-            .arg(frames.saturated)
-            .arg(frames.wrong_size)
-            .arg(frames.missing_image)
-            .arg(frames.out_of_order)
-            .arg(frames.dropped);
+    cameras += tr("; rejected %1 (black %2, saturated %3, wrong size %4, missing %5, out of order %6, "
+                  "unsynchronised %7), dropped %8")
+                   .arg(frames.rejected())
+                   .arg(frames.black)
+                   .arg(frames.saturated)
+                   .arg(frames.wrong_size)
+                   .arg(frames.missing_image)
+                   .arg(frames.out_of_order)
+                   .arg(frames.unsynchronised)
+                   .arg(frames.dropped);
   }
   set("cameras", cameras);
   const vision::TrackResult& track = exploration->lastTrack();

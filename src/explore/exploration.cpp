@@ -44,7 +44,8 @@ nlohmann::ordered_json explorationReport(const Exploration& exploration) {
                                {"wrong_size", frames.wrong_size},
                                {"black", frames.black},
                                {"saturated", frames.saturated},
-                               {"out_of_order", frames.out_of_order}}}};
+                               {"out_of_order", frames.out_of_order},
+                               {"unsynchronised", frames.unsynchronised}}}};
   report["glove"] = {{"profile", exploration.calibration().profile().name()},
                      {"calibration", glove::methodName(exploration.calibration().method())},
                      {"samples", counters.glove_samples},

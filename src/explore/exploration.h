@@ -42,6 +42,9 @@ class Exploration {
   /// What the frame check rejected and how many frames never came.
   virtual const vision::FrameCounters& frameCounters() const = 0;
   virtual const glove::GloveCalibration& calibration() const = 0;
+  /// Where the rig stands in the world: the table's frame in simulation; the left camera's
+  /// own (identity) for live devices, which have no table calibration.
+  virtual Transform3 T_world_left() const { return Transform3::Identity(); }
   /// The true touched geometry, known in simulation only.
   virtual std::vector<Segment> truthGeometry() const { return {}; }
 };

@@ -70,6 +70,7 @@ class SimulatedExploration final : public Exploration {
   const vision::FrameCounters& frameCounters() const override { return frame_validator_->counters(); }
   /// The true touched geometry.
   std::vector<Segment> truthGeometry() const override;
+  Transform3 T_world_left() const override { return T_world_left_; }
   /// The session report: points, plane fit, ground-truth error, rejections, tracking error.
   nlohmann::ordered_json report() const;
   /// The contact points with their attributes, for export.

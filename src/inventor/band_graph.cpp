@@ -42,7 +42,8 @@ NodeRef<SoSeparator> makeBandGraph(const vision::BandSpec& spec) {
 
   for (const vision::BandMarker& marker : spec.markers()) {
     auto* square = new SoSeparator;
-    square->addChild(marker.colour == vision::MarkerColour::kGreen ? colour(0.1f, 0.7f, 0.15f) : colour(0.85f, 0.1f, 0.1f));
+    square->addChild(marker.colour == vision::MarkerColour::kGreen ? colour(0.1f, 0.7f, 0.15f)
+                                                                   : colour(0.85f, 0.1f, 0.1f));
     auto* place = new SoTransform;
     place->translation.setValue(static_cast<float>(marker.p_band.x()), static_cast<float>(marker.p_band.y()),
                                 static_cast<float>(marker.p_band.z()));

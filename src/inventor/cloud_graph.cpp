@@ -5,6 +5,7 @@
 #include <Inventor/nodes/SoCoordinate3.h>
 #include <Inventor/nodes/SoDrawStyle.h>
 #include <Inventor/nodes/SoFaceSet.h>
+#include <Inventor/nodes/SoIndexedLineSet.h>
 #include <Inventor/nodes/SoLightModel.h>
 #include <Inventor/nodes/SoMaterial.h>
 #include <Inventor/nodes/SoMaterialBinding.h>
@@ -107,7 +108,49 @@ CloudGraph::CloudGraph() : root_(makeNode<SoSeparator>()) {
   plane->addChild(label_);
   plane_switch_->addChild(plane);
   root_->addChild(plane_switch_);
+
+  box_switch_ = new SoSwitch;
+  box_switch_->setName("fitted_box");
+  box_switch_->whichChild = SO_SWITCH_NONE;
+  auto* box = new SoSeparator;
+  auto* box_unlit = new SoLightModel;
+  box_unlit->model = SoLightModel::BASE_COLOR;
+  box->addChild(box_unlit);
+  auto* box_colour = new SoBaseColor;
+  box_colour->rgb.setValue(0.35f, 0.7f, 1.0f);
+  box->addChild(box_colour);
+  auto* box_style = new SoDrawStyle;
+  box_style->lineWidth = 2.0f;
+  box->addChild(box_style);
+  box_corners_ = new SoCoordinate3;
+  box->addChild(box_corners_);
+  auto* edges = new SoIndexedLineSet;
+  // Corners 0-3 on the table, 4-7 above them; bottom, top, then the uprights.
+  const int32_t indices[] = {0, 1, 2, 3, 0, -1, 4, 5, 6, 7, 4, -1, 0, 4, -1, 1, 5, -1, 2, 6, -1, 3, 7, -1};
+  edges->coordIndex.setValues(0, static_cast<int>(std::size(indices)), indices);
+  box->addChild(edges);
+  box_switch_->addChild(box);
+  root_->addChild(box_switch_);
 }
+
+void CloudGraph::showBox(const std::optional<BoxShape>& box) {
+  if (!box) {
+    box_switch_->whichChild = SO_SWITCH_NONE;
+    return;
+  }
+  const Vector3 along(std::cos(box->yaw_rad), std::sin(box->yaw_rad), 0.0);
+  const Vector3 across(-along.y(), along.x(), 0.0);
+  const double a = 0.5 * box->edges_m.x(), b = 0.5 * box->edges_m.y();
+  const Vector3 footprint[] = {box->centre - a * along - b * across, box->centre + a * along - b * across,
+                               box->centre + a * along + b * across, box->centre - a * along + b * across};
+  for (int i = 0; i < 4; ++i) {
+    box_corners_->point.set1Value(i, toSb(footprint[i]));
+    box_corners_->point.set1Value(i + 4, toSb(footprint[i] + Vector3(0.0, 0.0, box->edges_m.z())));
+  }
+  box_switch_->whichChild = 0;
+}
+
+bool CloudGraph::boxShown() const { return box_switch_->whichChild.getValue() == 0; }
 
 void CloudGraph::append(const std::vector<Vector3>& p_world, const std::vector<Rgb>& colours) {
   HX_ASSERT(p_world.size() == colours.size(), "one colour per point");

@@ -39,6 +39,13 @@ struct PlaneShape {
   std::string label;  ///< shown at a corner, e.g. "sigma 4.7 mm"
 };
 
+/// An upright box to show: its footprint's centre on the table, yaw about world z, edges.
+struct BoxShape {
+  Vector3 centre = Vector3::Zero();
+  double yaw_rad = 0.0;
+  Vector3 edges_m = Vector3::Zero();  ///< along its yaw, across, up
+};
+
 /// The plane over the points' extent in the plane's own axes (`normal` unit), with a margin.
 PlaneShape planeOver(const std::vector<Vector3>& points_world, const Vector3& centroid, const Vector3& normal,
                      double margin_m, std::string label);
@@ -58,6 +65,9 @@ class CloudGraph {
   /// @throws std::invalid_argument for a count other than size().
   void recolour(const std::vector<Rgb>& colours);
   void showPlane(const std::optional<PlaneShape>& plane);
+  /// The fitted box's twelve edges, for objects that are not flat.
+  void showBox(const std::optional<BoxShape>& box);
+  bool boxShown() const;
   bool planeShown() const;
   void setPointSize(float pixels);
   /// The points and the plane can be hidden each, without losing them.
@@ -71,6 +81,8 @@ class CloudGraph {
   SoPointSet* points_ = nullptr;
   SoDrawStyle* style_ = nullptr;
   SoSwitch* points_switch_ = nullptr;
+  SoSwitch* box_switch_ = nullptr;
+  SoCoordinate3* box_corners_ = nullptr;
   SoSwitch* plane_switch_ = nullptr;
   bool plane_visible_ = true, plane_set_ = false;
   SoCoordinate3* plane_corners_ = nullptr;

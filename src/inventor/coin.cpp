@@ -75,7 +75,8 @@ std::string toInventorText(SoNode* root) {
   SoOutput output;
   // SoOutput grows the buffer with our realloc and leaves it to us to free.
   constexpr size_t kInitialSize = 4096;
-  output.setBuffer(std::malloc(kInitialSize), kInitialSize, [](void* p, size_t size) { return std::realloc(p, size); });
+  output.setBuffer(std::malloc(kInitialSize), kInitialSize,
+                   [](void* p, size_t size) { return std::realloc(p, size); });
   SoWriteAction writer(&output);
   writer.apply(root);
   void* buffer = nullptr;

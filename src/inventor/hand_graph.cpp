@@ -27,7 +27,8 @@ SbVec3f toSb(const Vector3& v) {
 }
 
 SbRotation toSb(const Quaternion& q) {
-  return {static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()), static_cast<float>(q.w())};
+  return {static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
+          static_cast<float>(q.w())};
 }
 
 SoMaterial* skin() {
@@ -148,8 +149,10 @@ struct GraphWalker {
     }
     const auto joint = joint_index.find(frame_name);
     const bool is_joint = joint != joint_index.end();
-    if (transform->center.getValue() != SbVec3f(0, 0, 0) || transform->scaleFactor.getValue() != SbVec3f(1, 1, 1)) {
-      fail("frame '" + frame_name + "' has a centre or a scale factor; expected translation and rotation only");
+    if (transform->center.getValue() != SbVec3f(0, 0, 0) ||
+        transform->scaleFactor.getValue() != SbVec3f(1, 1, 1)) {
+      fail("frame '" + frame_name +
+           "' has a centre or a scale factor; expected translation and rotation only");
     }
     if (!isRigid(matrix)) fail("frame '" + frame_name + "' is not a rigid transform");
     for (const hand::Frame& frame : frames) {
@@ -159,7 +162,8 @@ struct GraphWalker {
       fail("the first frame is '" + frame_name + "'; expected the root frame '" + sidecar.root_frame + "'");
     }
     if (!frames.empty() && state.parent < 0) fail("frame '" + frame_name + "' is not below the root frame");
-    frames.push_back({frame_name, state.parent, state.since_parent * toTransform(matrix), is_joint ? joint->second : -1});
+    frames.push_back(
+        {frame_name, state.parent, state.since_parent * toTransform(matrix), is_joint ? joint->second : -1});
     state.parent = static_cast<int>(frames.size()) - 1;
     state.since_parent = Transform3::Identity();
   }
@@ -195,9 +199,11 @@ NodeRef<SoSeparator> makeHandGraph(const hand::HumanHand& human) {
     transform->rotation = toSb(Quaternion(frame.offset.linear()));
     separator->addChild(transform);
     for (const hand::SegmentShape& segment : human.segments) {
-      if (segment.frame == static_cast<int>(i)) separator->addChild(makeCapsule(segment.length_m, segment.radius_m));
+      if (segment.frame == static_cast<int>(i))
+        separator->addChild(makeCapsule(segment.length_m, segment.radius_m));
     }
-    if (human.palm.frame == static_cast<int>(i)) separator->addChild(makeBox(human.palm.min_m, human.palm.max_m));
+    if (human.palm.frame == static_cast<int>(i))
+      separator->addChild(makeBox(human.palm.min_m, human.palm.max_m));
     for (hand::Finger finger : hand::kAllFingers) {
       if (model.fingertipFrame(finger) == static_cast<int>(i)) separator->addChild(makeSensorMark(0.002));
     }
@@ -215,18 +221,23 @@ void writeHandModel(const hand::HumanHand& human, const std::filesystem::path& i
                       hand::sidecarText(human.model, human.dimensions, inventor_file.filename().string()));
 }
 
-hand::HandModel handModelFromGraph(SoNode* root, const hand::HandSidecar& sidecar, const std::filesystem::path& name) {
+hand::HandModel handModelFromGraph(SoNode* root, const hand::HandSidecar& sidecar,
+                                   const std::filesystem::path& name) {
   GraphWalker walker{sidecar, name, {}, {}};
-  for (std::size_t j = 0; j < sidecar.joints.size(); ++j) walker.joint_index[sidecar.joints[j].name] = static_cast<int>(j);
+  for (std::size_t j = 0; j < sidecar.joints.size(); ++j)
+    walker.joint_index[sidecar.joints[j].name] = static_cast<int>(j);
   GraphWalker::State state;
   walker.walk(root, state);
-  if (walker.frames.empty()) walker.fail("no named Transform nodes; expected the root frame '" + sidecar.root_frame + "'");
+  if (walker.frames.empty())
+    walker.fail("no named Transform nodes; expected the root frame '" + sidecar.root_frame + "'");
   std::vector<bool> found(sidecar.joints.size(), false);
   for (const hand::Frame& frame : walker.frames) {
     if (frame.joint >= 0) found[frame.joint] = true;
   }
   for (std::size_t j = 0; j < found.size(); ++j) {
-    if (!found[j]) walker.fail("the sidecar names the joint '" + sidecar.joints[j].name + "', but no Transform has that name");
+    if (!found[j])
+      walker.fail("the sidecar names the joint '" + sidecar.joints[j].name +
+                  "', but no Transform has that name");
   }
   std::array<int, hand::kFingerCount> tips{};
   for (hand::Finger finger : hand::kAllFingers) {
@@ -235,11 +246,14 @@ hand::HandModel handModelFromGraph(SoNode* root, const hand::HandSidecar& sideca
     for (std::size_t i = 0; i < walker.frames.size(); ++i) {
       if (walker.frames[i].name == tip) index = static_cast<int>(i);
     }
-    if (index < 0) walker.fail(std::string("the ") + hand::fingerName(finger) + " fingertip frame '" + tip + "' is missing");
+    if (index < 0)
+      walker.fail(std::string("the ") + hand::fingerName(finger) + " fingertip frame '" + tip +
+                  "' is missing");
     tips[static_cast<int>(finger)] = index;
   }
   try {
-    return hand::HandModel(std::move(walker.frames), sidecar.joints, tips, hand::configurationVectors(sidecar));
+    return hand::HandModel(std::move(walker.frames), sidecar.joints, tips,
+                           hand::configurationVectors(sidecar));
   } catch (const std::invalid_argument& e) {
     walker.fail(e.what());
   }
@@ -259,7 +273,8 @@ HandPoser::HandPoser(SoNode* graph, const hand::HandModel& model) {
     search.setInterest(SoSearchAction::FIRST);
     search.apply(graph);
     if (search.getPath() == nullptr) {
-      throwInvalidArgument("hx::inventor::HandPoser()", "the graph has no Transform named '" + joint.name + "'");
+      throwInvalidArgument("hx::inventor::HandPoser()",
+                           "the graph has no Transform named '" + joint.name + "'");
     }
     auto* node = static_cast<SoTransform*>(search.getPath()->getTail());
     float x = 0, y = 0, z = 0, w = 1;
@@ -272,11 +287,13 @@ HandPoser::HandPoser(SoNode* graph, const hand::HandModel& model) {
 
 void HandPoser::setJointAngles(const hand::JointVector& theta) {
   if (theta.size() != static_cast<int>(joint_nodes_.size())) {
-    throwInvalidArgument("hx::inventor::HandPoser::setJointAngles()",
-                         expectedGot(std::to_string(joint_nodes_.size()) + " joint angles", std::to_string(theta.size())));
+    throwInvalidArgument(
+        "hx::inventor::HandPoser::setJointAngles()",
+        expectedGot(std::to_string(joint_nodes_.size()) + " joint angles", std::to_string(theta.size())));
   }
   for (std::size_t j = 0; j < joint_nodes_.size(); ++j) {
-    const Quaternion q = rest_rotations_[j] * Quaternion(Eigen::AngleAxisd(theta[static_cast<int>(j)], axes_[j]));
+    const Quaternion q =
+        rest_rotations_[j] * Quaternion(Eigen::AngleAxisd(theta[static_cast<int>(j)], axes_[j]));
     joint_nodes_[j]->rotation = toSb(q);
   }
 }

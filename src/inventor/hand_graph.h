@@ -32,7 +32,8 @@ void writeHandModel(const hand::HumanHand& hand, const std::filesystem::path& in
 /// The kinematic model of a hand graph and its sidecar. `name` names the graph's file in
 /// errors. @throws hx::FileError when the graph and the sidecar disagree, a joint frame has
 /// a scale or a centre, or a frame sits below a non-rigid transformation.
-hand::HandModel handModelFromGraph(SoNode* root, const hand::HandSidecar& sidecar, const std::filesystem::path& name);
+hand::HandModel handModelFromGraph(SoNode* root, const hand::HandSidecar& sidecar,
+                                   const std::filesystem::path& name);
 
 /// A hand model read from an Inventor file and its sidecar, with the graph for display.
 struct LoadedHand {

@@ -3,8 +3,11 @@
 
 #include <Inventor/nodes/SoBaseColor.h>
 #include <Inventor/nodes/SoCone.h>
+#include <Inventor/nodes/SoCoordinate3.h>
 #include <Inventor/nodes/SoCube.h>
 #include <Inventor/nodes/SoCylinder.h>
+#include <Inventor/nodes/SoLightModel.h>
+#include <Inventor/nodes/SoLineSet.h>
 #include <Inventor/nodes/SoMaterial.h>
 #include <Inventor/nodes/SoTransform.h>
 
@@ -90,6 +93,49 @@ NodeRef<SoSeparator> makeWorldScene(const WorldSceneOptions& options) {
 
   world->addChild(makeAxes(options.axis_length_m).get());
   return world;
+}
+
+NodeRef<SoSeparator> makeCameraFrustums(const vision::StereoRig& rig, const Transform3& T_world_left,
+                                        double depth_m) {
+  ensureCoinInitialized();
+  auto frustums = makeNode<SoSeparator>();
+  frustums->setName("camera_frustums");
+  auto* unlit = new SoLightModel;
+  unlit->model = SoLightModel::BASE_COLOR;
+  frustums->addChild(unlit);
+  auto* colour = new SoBaseColor;
+  colour->rgb.setValue(0.75f, 0.8f, 0.9f);
+  frustums->addChild(colour);
+  auto* coordinates = new SoCoordinate3;
+  auto* lines = new SoLineSet;
+  int point = 0, line = 0;
+  const auto add = [&](const Vector3& p_world) {
+    coordinates->point.set1Value(point++, static_cast<float>(p_world.x()), static_cast<float>(p_world.y()),
+                                 static_cast<float>(p_world.z()));
+  };
+  const Transform3 T_world_right = T_world_left * rig.T_right_left.inverse();
+  for (const auto& [camera, T_world_camera] :
+       {std::pair{rig.left, T_world_left}, std::pair{rig.right, T_world_right}}) {
+    // The image corners at the given depth, in the camera frame (x right, y down, z forward).
+    std::vector<Vector3> corners;
+    for (const auto& [u, v] :
+         {std::pair{0.0, 0.0}, std::pair{double(camera.width), 0.0},
+          std::pair{double(camera.width), double(camera.height)}, std::pair{0.0, double(camera.height)}}) {
+      corners.push_back(T_world_camera *
+                        (Vector3((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0) * depth_m));
+    }
+    const Vector3 apex = T_world_camera.translation();
+    for (const Vector3& corner : corners) {  // the four edges from the centre
+      add(apex);
+      add(corner);
+      lines->numVertices.set1Value(line++, 2);
+    }
+    for (int i = 0; i <= 4; ++i) add(corners[static_cast<std::size_t>(i % 4)]);  // the far rectangle
+    lines->numVertices.set1Value(line++, 5);
+  }
+  frustums->addChild(coordinates);
+  frustums->addChild(lines);
+  return frustums;
 }
 
 }  // namespace hx::inventor

@@ -4,19 +4,26 @@
 
 #include <Inventor/nodes/SoSeparator.h>
 
+#include "core/transform.h"
 #include "inventor/node_ref.h"
+#include "vision/stereo_rig.h"
 
 namespace hx::inventor {
 
 struct WorldSceneOptions {
-  double table_width_m = 0.8;   ///< along world x
-  double table_depth_m = 0.6;   ///< along world y
-  double axis_length_m = 0.1;   ///< length of the drawn world axes
+  double table_width_m = 0.8;  ///< along world x
+  double table_depth_m = 0.6;  ///< along world y
+  double axis_length_m = 0.1;  ///< length of the drawn world axes
 };
 
 /// A table top whose upper face is the world plane z = 0, and the world axes
 /// (x red, y green, z blue) at the origin. Units are metres.
 NodeRef<SoSeparator> makeWorldScene(const WorldSceneOptions& options = {});
+
+/// The stereo rig's two viewing pyramids, out to `depth_m`, placed at `T_world_left` (the
+/// right camera from the rig's T_right_left). Lines only, unlit.
+NodeRef<SoSeparator> makeCameraFrustums(const vision::StereoRig& rig, const Transform3& T_world_left,
+                                        double depth_m);
 
 /// Three coloured arrows of the given length (metres) along a frame's x, y and z axes.
 NodeRef<SoSeparator> makeAxes(double length_m);

@@ -25,8 +25,9 @@ std::string formatPattern(const std::string& pattern, long long index) {
 void checkPattern(const std::string& pattern) {
   static const std::regex kOneInteger(R"(^[^%]*(%%[^%]*)*%0?\d*d([^%]*(%%[^%]*)*)$)");
   if (!std::regex_match(pattern, kOneInteger)) {
-    throwInvalidArgument("hx::vision::openImageSequence()",
-                         "expected a printf pattern with one integer conversion such as L_%04d.png, got '" + pattern + "'");
+    throwInvalidArgument(
+        "hx::vision::openImageSequence()",
+        "expected a printf pattern with one integer conversion such as L_%04d.png, got '" + pattern + "'");
   }
 }
 
@@ -35,7 +36,8 @@ class ImageSequence final : public StereoSource {
   ImageSequence(std::string left, std::string right, double rate_hz)
       : left_(std::move(left)), right_(std::move(right)), period_s_(1.0 / rate_hz) {
     // Count the pairs ahead, so long sequences can show progress.
-    while (std::filesystem::exists(formatPattern(left_, count_)) || std::filesystem::exists(formatPattern(right_, count_))) {
+    while (std::filesystem::exists(formatPattern(left_, count_)) ||
+           std::filesystem::exists(formatPattern(right_, count_))) {
       ++count_;
     }
   }
@@ -83,8 +85,14 @@ class CapturePair final : public StereoSource {
   std::optional<StereoFrame> next() override {
     if (finished_) return std::nullopt;
     StereoFrame frame;
-    const bool got_left = left_.read(frame.left);
-    const bool got_right = right_.read(frame.right);
+    // Both grabs first, then decoding: the pair is as close in time as the cameras allow.
+    const Timestamp before_left = clock_.now();
+    bool got_left = left_.grab();
+    const Timestamp before_right = clock_.now();
+    bool got_right = right_.grab();
+    got_left = got_left && left_.retrieve(frame.left);
+    got_right = got_right && right_.retrieve(frame.right);
+    if (live_) frame.grab_skew_s = std::chrono::duration<double>(before_right - before_left).count();
     if (!got_left && !got_right && !live_) {
       finished_ = true;
       return std::nullopt;
@@ -138,8 +146,8 @@ class Generated final : public StereoSource {
 
 }  // namespace
 
-std::unique_ptr<StereoSource> openImageSequence(const std::string& left_pattern, const std::string& right_pattern,
-                                                double rate_hz) {
+std::unique_ptr<StereoSource> openImageSequence(const std::string& left_pattern,
+                                                const std::string& right_pattern, double rate_hz) {
   checkPattern(left_pattern);
   checkPattern(right_pattern);
   return std::make_unique<ImageSequence>(left_pattern, right_pattern, rate_hz);
@@ -149,7 +157,8 @@ std::unique_ptr<StereoSource> openVideoPair(const std::string& left_file, const 
   cv::VideoCapture left(left_file), right(right_file);
   if (!left.isOpened()) throw std::runtime_error("cannot open the video " + left_file);
   if (!right.isOpened()) throw std::runtime_error("cannot open the video " + right_file);
-  return std::make_unique<CapturePair>(std::move(left), std::move(right), "videos " + left_file + " and " + right_file, false);
+  return std::make_unique<CapturePair>(std::move(left), std::move(right),
+                                       "videos " + left_file + " and " + right_file, false);
 }
 
 std::unique_ptr<StereoSource> openCameraPair(int left_device, int right_device) {
@@ -160,12 +169,13 @@ std::unique_ptr<StereoSource> openCameraPair(int left_device, int right_device) 
     camera->set(cv::CAP_PROP_FRAME_WIDTH, 640);
     camera->set(cv::CAP_PROP_FRAME_HEIGHT, 480);
   }
-  return std::make_unique<CapturePair>(std::move(left), std::move(right),
-                                       "cameras " + std::to_string(left_device) + " and " + std::to_string(right_device), true);
+  return std::make_unique<CapturePair>(
+      std::move(left), std::move(right),
+      "cameras " + std::to_string(left_device) + " and " + std::to_string(right_device), true);
 }
 
-std::unique_ptr<StereoSource> makeGeneratedSource(std::function<StereoFrame(long long index)> generate, long long count,
-                                                  std::string description) {
+std::unique_ptr<StereoSource> makeGeneratedSource(std::function<StereoFrame(long long index)> generate,
+                                                  long long count, std::string description) {
   return std::make_unique<Generated>(std::move(generate), count, std::move(description));
 }
 

@@ -19,6 +19,8 @@ const char* frameFaultName(FrameFault fault) {
       return "saturated";
     case FrameFault::kOutOfOrder:
       return "out of order";
+    case FrameFault::kUnsynchronised:
+      return "unsynchronised";
   }
   return "unknown";
 }
@@ -47,6 +49,9 @@ FrameFault FrameValidator::validate(const StereoFrame& frame) {
     if (last_index_ && frame.index > *last_index_ + 1) counters_.dropped += frame.index - *last_index_ - 1;
     fault = imageFault(frame.left);
     if (fault == FrameFault::kNone) fault = imageFault(frame.right);
+    if (fault == FrameFault::kNone && frame.grab_skew_s && *frame.grab_skew_s > options_.max_grab_skew_s) {
+      fault = FrameFault::kUnsynchronised;
+    }
   }
   switch (fault) {
     case FrameFault::kNone:
@@ -66,6 +71,9 @@ FrameFault FrameValidator::validate(const StereoFrame& frame) {
       break;
     case FrameFault::kOutOfOrder:
       ++counters_.out_of_order;
+      break;
+    case FrameFault::kUnsynchronised:
+      ++counters_.unsynchronised;
       break;
   }
   if (fault != FrameFault::kOutOfOrder) {

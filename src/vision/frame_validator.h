@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// @file Flags bad camera frames before the tracker sees them: a missing image, a wrong
 /// resolution, a black or saturated image, a frame out of order; and counts dropped frames
-/// (gaps in the frame numbers). A rejected frame gives no pose, so no contact uses it.
+/// (gaps in the frame numbers) and rejects live pairs grabbed too far apart. A rejected frame gives no pose,
+/// so no contact uses it.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -12,8 +13,16 @@
 
 namespace hx::vision {
 
-enum class FrameFault { kNone = 0, kMissingImage, kWrongSize, kBlack, kSaturated, kOutOfOrder };
-/// "none", "missing image", "wrong size", "black", "saturated", "out of order".
+enum class FrameFault {
+  kNone = 0,
+  kMissingImage,
+  kWrongSize,
+  kBlack,
+  kSaturated,
+  kOutOfOrder,
+  kUnsynchronised
+};
+/// "none", "missing image", "wrong size", "black", "saturated", "out of order", "unsynchronised".
 const char* frameFaultName(FrameFault fault);
 
 struct FrameValidatorOptions {
@@ -22,14 +31,19 @@ struct FrameValidatorOptions {
   /// An image with more than this fraction of pixels at 250 or above in every channel is
   /// saturated (a lamp in view, an exposure gone wrong).
   double saturated_fraction = 0.6;
+  /// Live pairs whose images were grabbed further apart than this are no stereo pair: at
+  /// 0.5 m/s a band moves 5 mm in 10 ms.
+  double max_grab_skew_s = 0.010;
 };
 
 /// Counters for the status line and the session report.
 struct FrameCounters {
   long long frames = 0, accepted = 0;
-  long long missing_image = 0, wrong_size = 0, black = 0, saturated = 0, out_of_order = 0;
+  long long missing_image = 0, wrong_size = 0, black = 0, saturated = 0, out_of_order = 0, unsynchronised = 0;
   long long dropped = 0;  ///< frames that never came: gaps in the frame numbers
-  long long rejected() const { return missing_image + wrong_size + black + saturated + out_of_order; }
+  long long rejected() const {
+    return missing_image + wrong_size + black + saturated + out_of_order + unsynchronised;
+  }
 };
 
 class FrameValidator {

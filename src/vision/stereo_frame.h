@@ -14,6 +14,9 @@ struct StereoFrame {
   Timestamp time;
   long long index = 0;
   cv::Mat left, right;  ///< BGR, 8 bit
+  /// Live cameras: how far apart the two images were grabbed (seconds). A pair grabbed too
+  /// far apart shows the band at two different places: it is not a stereo pair.
+  std::optional<double> grab_skew_s;
   /// The band's true pose, when a simulator made the frame and the band is in it.
   std::optional<Transform3> T_left_band_true;
   /// Simulator truth: whether the band can be seen at all (false when it is out of view or

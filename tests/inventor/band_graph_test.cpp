@@ -14,7 +14,8 @@ namespace hx::inventor {
 namespace {
 
 TEST(BandGraph, SpansTheBandsWidthAndRadiusAndRoundTripsThroughAFile) {
-  const vision::BandSpec spec = vision::readBandSpec(std::filesystem::path(HX_SOURCE_DIR) / "models/wristband/band.yaml");
+  const vision::BandSpec spec =
+      vision::readBandSpec(std::filesystem::path(HX_SOURCE_DIR) / "models/wristband/band.yaml");
   const auto band = makeBandGraph(spec);
   SoGetBoundingBoxAction bounds(SbViewportRegion(640, 480));
   bounds.apply(band.get());
@@ -32,7 +33,8 @@ TEST(BandToWrist, PutsTheBandOnTheForearmWithGreenBetweenTheBackAndTheThumb) {
   const Vector3 green = T_wrist_band.linear() * Vector3::UnitY();
   EXPECT_GT(green.z(), 0.5) << "green marker towards the back of the wrist";
   EXPECT_GT(green.y(), 0.5) << "and towards the thumb";
-  EXPECT_TRUE((T_wrist_band.linear() * Vector3::UnitX()).isApprox(Vector3::UnitX())) << "axis towards the hand";
+  EXPECT_TRUE((T_wrist_band.linear() * Vector3::UnitX()).isApprox(Vector3::UnitX()))
+      << "axis towards the hand";
 }
 
 }  // namespace

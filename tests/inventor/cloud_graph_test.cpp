@@ -80,6 +80,28 @@ TEST(CloudGraph, ThePlaneCoversThePointsAndCanBeHidden) {
   EXPECT_FALSE(graph.planeShown()) << "no plane to show";
 }
 
+TEST(CloudGraph, TheFittedBoxHasItsEdgesWhereTheFitSays) {
+  CloudGraph graph;
+  EXPECT_FALSE(graph.boxShown());
+  graph.showBox(BoxShape{Vector3(0.1, 0.05, 0.0), M_PI / 2.0, Vector3(0.16, 0.07, 0.125)});
+  ASSERT_TRUE(graph.boxShown());
+  SoSearchAction search;
+  search.setName("fitted_box");
+  search.apply(graph.root());
+  ASSERT_NE(search.getPath(), nullptr);
+  auto* corners = findNode<SoCoordinate3>(search.getPath()->getTail());
+  ASSERT_NE(corners, nullptr);
+  ASSERT_EQ(corners->point.getNum(), 8);
+  // Yawed by 90 degrees: the long side runs along world y.
+  const SbVec3f a = corners->point[0], b = corners->point[1], top = corners->point[4];
+  EXPECT_NEAR(std::abs(b[1] - a[1]), 0.16, 1e-6);
+  EXPECT_NEAR(std::abs(b[0] - a[0]), 0.0, 1e-6);
+  EXPECT_NEAR(a[2], 0.0, 1e-7);
+  EXPECT_NEAR(top[2], 0.125, 1e-6);
+  graph.showBox(std::nullopt);
+  EXPECT_FALSE(graph.boxShown());
+}
+
 // The selection's projection against a pinhole model written out by hand.
 TEST(ScreenSelection, AgreesWithAPinholeProjection) {
   ensureCoinInitialized();

@@ -73,7 +73,8 @@ TEST(HandGraph, TheShippedModelIsWhatTheGeneratorWritesForTheDefaultHand) {
   // not drift from the code.
   const hand::HumanHand human = hand::makeHumanHand();
   EXPECT_EQ(readFile(kShippedHand), toInventorText(makeHandGraph(human).get()));
-  EXPECT_EQ(readFile(hand::sidecarPathFor(kShippedHand)), hand::sidecarText(human.model, human.dimensions, "hand.iv"));
+  EXPECT_EQ(readFile(hand::sidecarPathFor(kShippedHand)),
+            hand::sidecarText(human.model, human.dimensions, "hand.iv"));
 }
 
 TEST(HandGraph, LoadingTheShippedFileGivesTheGeneratedModel) {
@@ -85,7 +86,8 @@ TEST(HandGraph, LoadingTheShippedFileGivesTheGeneratedModel) {
     const auto expected = hand::fingertipPoses(human.model, human.model.configuration(configuration));
     const auto loaded_tips = hand::fingertipPoses(loaded.model, loaded.model.configuration(configuration));
     for (int f = 0; f < hand::kFingerCount; ++f) {
-      EXPECT_LT((expected[f].translation() - loaded_tips[f].translation()).norm(), 1e-6) << configuration << f;
+      EXPECT_LT((expected[f].translation() - loaded_tips[f].translation()).norm(), 1e-6)
+          << configuration << f;
     }
   }
 }
@@ -104,7 +106,8 @@ TEST_F(TemporaryFolder, AScaledHandRoundTripsThroughItsFiles) {
   const hand::JointVector theta = randomTheta(human.model, rng);
   const auto a = hand::fingertipPoses(human.model, theta);
   const auto b = hand::fingertipPoses(loaded.model, theta);
-  for (int f = 0; f < hand::kFingerCount; ++f) EXPECT_LT((a[f].translation() - b[f].translation()).norm(), 1e-6);
+  for (int f = 0; f < hand::kFingerCount; ++f)
+    EXPECT_LT((a[f].translation() - b[f].translation()).norm(), 1e-6);
 }
 
 TEST_F(TemporaryFolder, ASidecarThatNamesAMissingJointIsRejectedWithTheNodeName) {
@@ -120,7 +123,8 @@ TEST_F(TemporaryFolder, ASidecarThatNamesAMissingJointIsRejectedWithTheNodeName)
     loadHandModel(file);
     FAIL();
   } catch (const FileError& e) {
-    EXPECT_NE(std::string(e.what()).find("hand.iv: the sidecar names the joint 'index_pip', but no Transform has that name"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "hand.iv: the sidecar names the joint 'index_pip', but no Transform has that name"),
               std::string::npos)
         << e.what();
   }
@@ -157,7 +161,8 @@ TEST_F(TemporaryFolder, AScaledFrameIsRejected) {
     loadHandModel(file);
     FAIL();
   } catch (const FileError& e) {
-    EXPECT_NE(std::string(e.what()).find("'ring_dip' has a centre or a scale factor"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'ring_dip' has a centre or a scale factor"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -43,20 +43,28 @@ TEST(FrameValidator, RejectsEachBadFrameWithItsCounterAndCountsGaps) {
   missing.left.release();
   EXPECT_EQ(validator.validate(missing), FrameFault::kMissingImage);
 
-  // Frames 6 and 7 never came.
-  EXPECT_EQ(validator.validate(frameAt(8, 0.32)), FrameFault::kNone);
-  EXPECT_EQ(validator.validate(frameAt(9, 0.30)), FrameFault::kOutOfOrder) << "earlier than the last frame";
-  EXPECT_EQ(validator.validate(frameAt(9, 0.36)), FrameFault::kNone) << "the stream goes on";
+  StereoFrame apart = frameAt(6, 0.24);
+  apart.grab_skew_s = 0.02;  // the right image grabbed 20 ms after the left
+  EXPECT_EQ(validator.validate(apart), FrameFault::kUnsynchronised);
+  StereoFrame together = frameAt(7, 0.28);
+  together.grab_skew_s = 0.002;
+  EXPECT_EQ(validator.validate(together), FrameFault::kNone);
+
+  // Frames 8 and 9 never came.
+  EXPECT_EQ(validator.validate(frameAt(10, 0.40)), FrameFault::kNone);
+  EXPECT_EQ(validator.validate(frameAt(11, 0.38)), FrameFault::kOutOfOrder) << "earlier than the last frame";
+  EXPECT_EQ(validator.validate(frameAt(11, 0.44)), FrameFault::kNone) << "the stream goes on";
 
   const FrameCounters& counters = validator.counters();
-  EXPECT_EQ(counters.frames, 9);
-  EXPECT_EQ(counters.accepted, 3);
+  EXPECT_EQ(counters.frames, 11);
+  EXPECT_EQ(counters.accepted, 4);
+  EXPECT_EQ(counters.unsynchronised, 1);
   EXPECT_EQ(counters.black, 1);
   EXPECT_EQ(counters.saturated, 1);
   EXPECT_EQ(counters.wrong_size, 2);
   EXPECT_EQ(counters.missing_image, 1);
   EXPECT_EQ(counters.out_of_order, 1);
-  EXPECT_EQ(counters.rejected(), 6);
+  EXPECT_EQ(counters.rejected(), 7);
   EXPECT_EQ(counters.dropped, 2);
 }
 
