@@ -14,3 +14,8 @@ hx_program(hx-bench-tracker
 hx_program(hx-bench-exploration
   SOURCES exploration_bench.cpp
   LINKS hx::explore nlohmann_json::nlohmann_json)
+
+# The window's point set: appending a frame's points in place beside rebuilding it all.
+hx_program(hx-bench-cloud-graph
+  SOURCES cloud_graph_bench.cpp
+  LINKS hx::inventor benchmark::benchmark)

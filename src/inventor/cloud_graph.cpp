@@ -157,8 +157,13 @@ void CloudGraph::append(const std::vector<Vector3>& p_world, const std::vector<R
   if (p_world.empty()) return;
   const int first = static_cast<int>(size_);
   const int count = static_cast<int>(size_ + p_world.size());
-  coordinates_->point.setNum(count);
-  colours_->diffuseColor.setNum(count);
+  if (static_cast<std::size_t>(count) > capacity_) {
+    // Coin's fields copy every value when they grow: grow them by doubling, and draw only the
+    // points set (numPoints), so that a frame's few points cost what they are.
+    capacity_ = std::max<std::size_t>({static_cast<std::size_t>(count), 2 * capacity_, 1024});
+    coordinates_->point.setNum(static_cast<int>(capacity_));
+    colours_->diffuseColor.setNum(static_cast<int>(capacity_));
+  }
   SbVec3f* points = coordinates_->point.startEditing();
   SbColor* rgb = colours_->diffuseColor.startEditing();
   for (std::size_t i = 0; i < p_world.size(); ++i) {
@@ -172,9 +177,7 @@ void CloudGraph::append(const std::vector<Vector3>& p_world, const std::vector<R
 }
 
 void CloudGraph::reset(const std::vector<Vector3>& p_world, const std::vector<Rgb>& colours) {
-  size_ = 0;
-  coordinates_->point.setNum(0);
-  colours_->diffuseColor.setNum(0);
+  size_ = 0;  // the fields keep their capacity
   points_->numPoints = 0;
   append(p_world, colours);
 }

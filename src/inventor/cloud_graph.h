@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 /// @file The contact points and their fitted plane as an Inventor graph, for display.
 ///
-/// Points are appended in place (only the new ones are written), so the view stays smooth as
-/// a session grows to 100k points; a deletion rebuilds. Each point has its own colour, and the
-/// fitted plane is a semi-transparent rectangle over the points' extent with its sigma beside it.
+/// Points are appended in place (only the new ones are written, into fields that grow by
+/// doubling), so the view stays smooth as a session grows to 100k points; a deletion rebuilds. Each point has
+/// its own colour, and the fitted plane is a semi-transparent rectangle over the points' extent with its
+/// sigma beside it.
 #pragma once
 
 #include <Eigen/Core>
@@ -89,6 +90,7 @@ class CloudGraph {
   SoTranslation* label_position_ = nullptr;
   SoText2* label_ = nullptr;
   std::size_t size_ = 0;
+  std::size_t capacity_ = 0;  // values allocated in the fields, >= size_
 };
 
 /// The indices of the points whose projection lies in `region` (normalised viewport

@@ -9,6 +9,7 @@
 #include <Inventor/nodes/SoCamera.h>
 #include <Inventor/nodes/SoCoordinate3.h>
 #include <Inventor/nodes/SoGroup.h>
+#include <Inventor/nodes/SoPointSet.h>
 #include <QAbstractButton>
 #include <QApplication>
 #include <QComboBox>

@@ -6,6 +6,7 @@
 #include <Inventor/nodes/SoCoordinate3.h>
 #include <Inventor/nodes/SoMaterial.h>
 #include <Inventor/nodes/SoPerspectiveCamera.h>
+#include <Inventor/nodes/SoPointSet.h>
 #include <Inventor/nodes/SoSwitch.h>
 #include <gtest/gtest.h>
 
@@ -44,8 +45,10 @@ TEST(CloudGraph, AppendsInPlaceUpTo100kPointsWithTheirColours) {
   auto* coordinates = findNode<SoCoordinate3>(graph.root());
   auto* material = findNode<SoMaterial>(graph.root());
   ASSERT_NE(coordinates, nullptr);
-  ASSERT_EQ(coordinates->point.getNum(), 100000);
-  ASSERT_EQ(material->diffuseColor.getNum(), 100000);
+  auto* point_set = findNode<SoPointSet>(graph.root());
+  ASSERT_EQ(point_set->numPoints.getValue(), 100000) << "every point drawn, no more";
+  ASSERT_GE(coordinates->point.getNum(), 100000);
+  ASSERT_GE(material->diffuseColor.getNum(), 100000);
   for (std::size_t i : {std::size_t{0}, std::size_t{999}, std::size_t{54321}, std::size_t{99999}}) {
     const SbVec3f p = coordinates->point[static_cast<int>(i)];
     EXPECT_NEAR(p[0], all[i].x(), 1e-6);
@@ -54,7 +57,8 @@ TEST(CloudGraph, AppendsInPlaceUpTo100kPointsWithTheirColours) {
   }
   graph.reset({Vector3(1, 2, 3)}, {Rgb(1, 0, 0)});
   EXPECT_EQ(graph.size(), 1u);
-  EXPECT_EQ(coordinates->point.getNum(), 1);
+  EXPECT_EQ(point_set->numPoints.getValue(), 1);
+  EXPECT_NEAR(coordinates->point[0][1], 2.0f, 1e-6f);
   EXPECT_THROW(graph.recolour({}), std::invalid_argument);
 }
 
