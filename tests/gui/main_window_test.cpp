@@ -228,9 +228,9 @@ TEST_F(MainWindowTest, ASimulatedExplorationGrowsThePointSetInTheView) {
   EXPECT_GT(contacts, 50u) << "the index fingertip touched the circle for a while";
   SoNode* cloud = SoNode::getByName("contact_points");
   ASSERT_NE(cloud, nullptr);
-  auto* points = findNode<SoCoordinate3>(cloud);
+  auto* points = findNode<SoPointSet>(cloud);
   ASSERT_NE(points, nullptr);
-  EXPECT_EQ(static_cast<std::size_t>(points->point.getNum()), window.cloud().keptCount())
+  EXPECT_EQ(static_cast<std::size_t>(points->numPoints.getValue()), window.cloud().keptCount())
       << "every contact is shown";
   EXPECT_EQ(window.cloud().size(), window.exploration()->session().contacts().size());
   // The camera views show the images the tracker sees.
