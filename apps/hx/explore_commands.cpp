@@ -266,6 +266,7 @@ int runExplore(const ExploreOptions& options) {
 // The paper's table beside ours, as markdown.
 struct SessionOptions {
   std::string file, out, method;
+  std::string glove_calibration, stereo;  // hx replay of a live session: new calibrations
   bool json = false;
 };
 
@@ -323,11 +324,20 @@ int runReplay(const SessionOptions& options) {
     std::cerr << "note: " << options.file << " is incomplete (a crash?); replaying what it holds\n";
   nlohmann::ordered_json report;
   if (info.config.source == "live") {
-    explore::LiveExploration exploration(liveSetupOf(info.config, method),
-                                         info.config.live.glove_calibration_yaml,
-                                         info.config.live.stereo_calibration_yaml, playback);
+    // A new calibration replaces the recorded one; the recorded samples and frames stay.
+    explore::LiveExploration exploration(
+        liveSetupOf(info.config, method),
+        options.glove_calibration.empty() ? info.config.live.glove_calibration_yaml
+                                          : readFile(options.glove_calibration),
+        options.stereo.empty() ? info.config.live.stereo_calibration_yaml : readFile(options.stereo),
+        playback);
     report = exploreLive(exploration, options.out, 0.0);
   } else {
+    if (!options.glove_calibration.empty() || !options.stereo.empty()) {
+      throwInvalidArgument("hx replay",
+                           "--glove-calibration and --stereo are for live sessions; a simulated session "
+                           "calibrates from its recorded poses with the method given");
+    }
     const sim::Scenario scenario =
         sim::parseScenario(info.config.scenario_yaml, options.file + " (its scenario)");
     report = exploreOnce(scenario, method, static_cast<long long>(info.config.seed), options.out, 0.0,
@@ -516,6 +526,12 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
   replay->add_option("--method", session->method, "paper or best (default: the method recorded)")
       ->check(CLI::IsMember({"paper", "best"}));
   replay->add_flag("--json", session->json, "Print the report as JSON");
+  replay
+      ->add_option("--glove-calibration", session->glove_calibration,
+                   "A live session: replay with this glove calibration")
+      ->check(CLI::ExistingFile);
+  replay->add_option("--stereo", session->stereo, "A live session: replay with this stereo calibration")
+      ->check(CLI::ExistingFile);
   return {{explore, [options] { return runExplore(*options); }},
           {info, [session] { return runSessionInfo(*session); }},
           {replay, [session] { return runReplay(*session); }},

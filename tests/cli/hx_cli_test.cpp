@@ -211,6 +211,14 @@ TEST(HxCli, ExploreLiveRecordsAndReplays) {
   const nlohmann::json replayed = nlohmann::json::parse(replay.output.substr(replay.output.find('{')));
   EXPECT_EQ(replayed["points"], report["points"]);
   EXPECT_EQ(replayed["glove"]["samples"], report["glove"]["samples"]);
+  // With another glove calibration the same recorded data give that calibration's result.
+  ASSERT_EQ(runHx("glove calibrate --simulate --method paper --out " + dir + "/paper.yaml").exit_code, 0);
+  const CommandResult recalibrated =
+      runHx("replay " + dir + "/live.hxs --json --glove-calibration " + dir + "/paper.yaml");
+  ASSERT_EQ(recalibrated.exit_code, 0) << recalibrated.output;
+  EXPECT_EQ(nlohmann::json::parse(
+                recalibrated.output.substr(recalibrated.output.find('{')))["glove"]["calibration"],
+            "paper");
 
   // A glove port that is not there: a clear error naming it, exit 1.
   const CommandResult missing = runHx(
