@@ -6,6 +6,7 @@
 #include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -26,6 +27,7 @@
 #include "core/data_paths.h"
 #include "core/units.h"
 #include "glove/csv_glove.h"
+#include "glove/glove_protocols.h"
 #include "inventor/hand_graph.h"
 
 namespace hx::gui {
@@ -53,6 +55,28 @@ QString instructionFor(const std::string& pose) {
 bool required(const std::string& pose) { return pose == "flat" || pose == "fist"; }
 
 }  // namespace
+
+std::function<glove::PoseRecording(const std::string& pose)> takePosesFromDevice(
+    const std::string& spec, const glove::GloveProfile& profile, double seconds) {
+  struct Device {
+    SessionClock clock;
+    std::unique_ptr<glove::GloveSource> source;
+  };
+  auto device = std::make_shared<Device>();
+  return [device, spec, &profile, seconds](const std::string& pose) {
+    if (!device->source) device->source = glove::openGloveDevice(spec, profile, device->clock);
+    glove::PoseRecording recording{pose, {}};
+    const Timestamp until = device->clock.now() + Duration(static_cast<Duration::rep>(seconds * 1e9));
+    while (device->clock.now() < until && !device->source->finished()) {
+      const std::optional<glove::GloveSample> sample = device->source->next(std::chrono::milliseconds(50));
+      if (sample && sample->raw.allFinite()) recording.raw.push_back(sample->raw);
+      QCoreApplication::processEvents();  // the window stays alive while the operator holds
+    }
+    if (recording.raw.empty())
+      throw std::runtime_error("no samples from " + spec + " in " + std::to_string(seconds) + " s");
+    return recording;
+  };
+}
 
 CalibrationWizard::CalibrationWizard(const glove::GloveProfile& profile, const hand::HandModel& model,
                                      TakePose take_pose, QWidget* parent)

@@ -35,6 +35,12 @@ class HandPoser;
 
 namespace hx::gui {
 
+/// Takes poses from a glove device (glove::openGloveDevice() spec), opened at the first
+/// capture and kept open: each capture reads it for `seconds`, leaving out samples with a
+/// missing value. @throws (at capture) naming the device when it cannot be opened or sends nothing.
+std::function<glove::PoseRecording(const std::string& pose)> takePosesFromDevice(
+    const std::string& spec, const glove::GloveProfile& profile, double seconds = 1.0);
+
 class CalibrationWizard : public QDialog {
   Q_OBJECT
 

@@ -841,15 +841,17 @@ bool MainWindow::offerRecovery() {
   return false;
 }
 
-void MainWindow::openCalibrationWizard() {
+void MainWindow::openCalibrationWizard(bool live_glove) {
   if (!hand_model_) {
     QMessageBox::warning(this, tr("Calibration"),
                          tr("The hand model is not loaded; set HX_MODELS_DIR to the models/ folder."));
     return;
   }
-  const std::string profile_name = runner_->exploration() != nullptr
-                                       ? runner_->exploration()->calibration().profile().name()
-                                       : std::string("paper-23");
+  // The live glove's profile is the one set with it; otherwise the running session's.
+  const std::string profile_name =
+      live_glove ? QSettings().value("live/profile", "paper-23").toString().toStdString()
+      : runner_->exploration() != nullptr ? runner_->exploration()->calibration().profile().name()
+                                          : std::string("paper-23");
   std::unique_ptr<glove::GloveProfile> profile;
   try {
     profile = std::make_unique<glove::GloveProfile>(
@@ -858,17 +860,27 @@ void MainWindow::openCalibrationWizard() {
     QMessageBox::warning(this, tr("Calibration"), QString::fromStdString(e.what()));
     return;
   }
-  // In simulation the simulated operator takes each pose when asked, as `hx glove calibrate --simulate`.
-  glove::SimulatedGloveOptions options;
-  auto glove = std::make_shared<glove::SimulatedGlove>(*profile, *hand_model_, options);
-  auto rng = std::make_shared<std::mt19937_64>(options.seed + 1);
-  const hand::HandModel& model = *hand_model_;
-  CalibrationWizard wizard(
-      *profile, model,
-      [glove, rng, &model](const std::string& pose) {
-        return sim::simulatePoseHold(*glove, model, pose, {}, *rng);
-      },
-      this);
+  CalibrationWizard::TakePose take_pose;
+  if (live_glove) {
+    // The glove of Session > Live Devices, read for a second per pose.
+    const QString spec = QSettings().value("live/glove").toString();
+    if (spec.isEmpty()) {
+      QMessageBox::information(this, tr("Calibration"),
+                               tr("Set the glove's port in Session > Live Devices first."));
+      return;
+    }
+    take_pose = takePosesFromDevice(spec.toStdString(), *profile);
+  } else {
+    // The simulated operator takes each pose when asked, as `hx glove calibrate --simulate`.
+    glove::SimulatedGloveOptions options;
+    auto glove = std::make_shared<glove::SimulatedGlove>(*profile, *hand_model_, options);
+    auto rng = std::make_shared<std::mt19937_64>(options.seed + 1);
+    const hand::HandModel& model = *hand_model_;
+    take_pose = [glove, rng, &model](const std::string& pose) {
+      return sim::simulatePoseHold(*glove, model, pose, {}, *rng);
+    };
+  }
+  CalibrationWizard wizard(*profile, *hand_model_, take_pose, this);
   wizard.exec();
 }
 

@@ -122,7 +122,7 @@ class MainWindow : public QMainWindow {
   void clearCloud();
   void updateControls();
   void restartWithMethod(explore::Method method);
-  void openCalibrationWizard();
+  void openCalibrationWizard(bool live_glove);
   void chooseLiveDevices();
   /// Shows the new session that the runner started: its object, an empty cloud, controls.
   void showNewSession(const QString& name);

@@ -17,6 +17,7 @@
 #include <random>
 
 #include "core/data_paths.h"
+#include "glove/csv_glove.h"
 #include "glove/glove_profile.h"
 #include "glove/simulated_glove.h"
 #include "inventor/hand_graph.h"
@@ -142,6 +143,35 @@ TEST_F(CalibrationWizardTest, APoseNotHeldStillIsRejectedAndEachMissingPoseIsNam
   ASSERT_TRUE(steady.calibration().has_value()) << steady.message().toStdString();
   EXPECT_EQ(steady.calibration()->method(), glove::CalibrationMethod::kPaper);
   EXPECT_GT(steady.recordings().size(), 1u);
+}
+
+// A glove device (here its CSV recording): the wizard reads each pose from it; a port that is
+// not there is named in the wizard, which stays usable.
+TEST_F(CalibrationWizardTest, PosesFromAGloveDeviceAndAPortThatIsNotThere) {
+  QTemporaryDir directory;
+  const std::filesystem::path csv = std::filesystem::path(directory.path().toStdString()) / "flat.csv";
+  {
+    glove::CsvGloveWriter writer(csv, *profile_);
+    const glove::PoseRecording hold = sim::simulatePoseHold(*glove_, loaded_->model, "flat", {}, rng_);
+    for (std::size_t i = 0; i < hold.raw.size(); ++i) {
+      glove::GloveSample sample;
+      sample.time = Timestamp::fromSeconds(0.01 * static_cast<double>(i));
+      sample.raw = hold.raw[i];
+      writer.write(sample);
+    }
+    writer.close();
+  }
+  CalibrationWizard wizard(*profile_, loaded_->model,
+                           takePosesFromDevice("csv:" + csv.string(), *profile_, 2.0));
+  ASSERT_TRUE(wizard.capture("flat")) << wizard.message().toStdString();
+  ASSERT_EQ(wizard.recordings().size(), 1u);
+  EXPECT_EQ(wizard.recordings()[0].raw.size(), 100u) << "every sample of the hold";
+
+  CalibrationWizard missing(*profile_, loaded_->model,
+                            takePosesFromDevice("cyberglove:/dev/no-such-glove", *profile_));
+  EXPECT_FALSE(missing.capture("flat"));
+  EXPECT_NE(missing.message().indexOf("/dev/no-such-glove"), -1) << missing.message().toStdString();
+  EXPECT_TRUE(missing.recordings().empty());
 }
 
 }  // namespace
