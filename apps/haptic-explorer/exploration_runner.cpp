@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/version.h"
+#include "record/live_session.h"
 #include "sim/scenario.h"
 
 namespace hx::gui {
@@ -57,21 +58,7 @@ void ExplorationRunner::startLive(const explore::LiveSetup& setup,
                                   const std::filesystem::path& session_file) {
   std::unique_ptr<record::SessionWriter> writer;
   if (!session_file.empty()) {
-    record::SessionConfig config;
-    config.source = "live";
-    config.scenario_name = "live";
-    config.method = explore::methodName(setup.method);
-    config.tool_version = kVersion;
-    config.frames = "png";  // nothing can render a live frame again
-    config.live = {setup.glove,
-                   setup.glove_profile,
-                   setup.cameras,
-                   setup.band.string(),
-                   setup.frame_rate_hz,
-                   setup.hand.length_m,
-                   setup.hand.breadth_m,
-                   readFile(setup.glove_calibration),
-                   readFile(setup.stereo_calibration)};
+    const record::SessionConfig config = record::liveSessionConfig(setup, kVersion);
     std::filesystem::create_directories(session_file.parent_path());
     writer = std::make_unique<record::SessionWriter>(session_file, config);
   }
@@ -95,15 +82,8 @@ void ExplorationRunner::startReplay(const std::filesystem::path& session_file,
   const explore::Method chosen = method.value_or(explore::methodFromName(config.method));
   std::unique_ptr<explore::Exploration> exploration;
   if (config.source == "live") {
-    explore::LiveSetup setup;
-    setup.glove = config.live.glove;
-    setup.glove_profile = config.live.glove_profile;
-    setup.cameras = config.live.cameras;
-    setup.band = config.live.band;
-    setup.frame_rate_hz = config.live.frame_rate_hz;
-    setup.hand = {config.live.hand_length_m, config.live.hand_breadth_m};
-    setup.method = chosen;
-    exploration = std::make_unique<explore::LiveExploration>(setup, config.live.glove_calibration_yaml,
+    exploration = std::make_unique<explore::LiveExploration>(record::liveSetupOf(config, chosen),
+                                                             config.live.glove_calibration_yaml,
                                                              config.live.stereo_calibration_yaml, *playback);
   } else {
     sim::Scenario scenario =

@@ -17,6 +17,7 @@
 #include "explore/live_exploration.h"
 #include "explore/simulated_exploration.h"
 #include "io/point_cloud_io.h"
+#include "record/live_session.h"
 #include "record/session_file.h"
 #include "sim/scenario.h"
 
@@ -191,22 +192,8 @@ int runExploreLive(const ExploreOptions& options) {
   const explore::LiveSetup setup = liveSetupOf(options);
   std::unique_ptr<record::SessionWriter> writer;
   if (!options.session.empty()) {
-    record::SessionConfig config;
-    config.source = "live";
-    config.scenario_name = "live";
-    config.method = options.method;
-    config.tool_version = kVersion;
+    record::SessionConfig config = record::liveSessionConfig(setup, kVersion);
     config.duration_s = options.seconds;
-    config.frames = "png";  // nothing can render a live frame again
-    config.live = {setup.glove,
-                   setup.glove_profile,
-                   setup.cameras,
-                   setup.band.string(),
-                   setup.frame_rate_hz,
-                   setup.hand.length_m,
-                   setup.hand.breadth_m,
-                   readFile(setup.glove_calibration),
-                   readFile(setup.stereo_calibration)};
     writer = std::make_unique<record::SessionWriter>(
         options.session, config, [](long long number, const explore::ContactPoint&) {
           std::cout << "contact " << number << "\n" << std::flush;
@@ -304,18 +291,6 @@ int runSessionInfo(const SessionOptions& options) {
   return 0;
 }
 
-explore::LiveSetup liveSetupOf(const record::SessionConfig& config, const std::string& method) {
-  explore::LiveSetup setup;
-  setup.glove = config.live.glove;
-  setup.glove_profile = config.live.glove_profile;
-  setup.cameras = config.live.cameras;
-  setup.band = config.live.band;
-  setup.frame_rate_hz = config.live.frame_rate_hz;
-  setup.hand = {config.live.hand_length_m, config.live.hand_breadth_m};
-  setup.method = explore::methodFromName(method);
-  return setup;
-}
-
 int runReplay(const SessionOptions& options) {
   record::SessionPlayback playback(options.file);
   const record::SessionInfo& info = playback.info();
@@ -326,7 +301,7 @@ int runReplay(const SessionOptions& options) {
   if (info.config.source == "live") {
     // A new calibration replaces the recorded one; the recorded samples and frames stay.
     explore::LiveExploration exploration(
-        liveSetupOf(info.config, method),
+        record::liveSetupOf(info.config, explore::methodFromName(method)),
         options.glove_calibration.empty() ? info.config.live.glove_calibration_yaml
                                           : readFile(options.glove_calibration),
         options.stereo.empty() ? info.config.live.stereo_calibration_yaml : readFile(options.stereo),

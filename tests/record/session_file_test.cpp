@@ -12,6 +12,7 @@
 #include "core/data_paths.h"
 #include "core/error.h"
 #include "explore/simulated_exploration.h"
+#include "record/live_session.h"
 #include "support/device_tape.h"
 #include "support/temporary_directory.h"
 
@@ -294,20 +295,7 @@ TEST(SessionFile, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
   }
   const explore::LiveSetup setup = testing::writeDeviceFiles(simulated, scenario, tape, devices.path());
 
-  SessionConfig config;
-  config.source = "live";
-  config.scenario_name = "live";
-  config.method = "best";
-  config.tool_version = "test";
-  config.live = {setup.glove,
-                 setup.glove_profile,
-                 setup.cameras,
-                 setup.band.string(),
-                 setup.frame_rate_hz,
-                 setup.hand.length_m,
-                 setup.hand.breadth_m,
-                 readFile(setup.glove_calibration),
-                 readFile(setup.stereo_calibration)};
+  const SessionConfig config = liveSessionConfig(setup, "test");
   std::vector<explore::ContactPoint> recorded;
   {
     SessionWriter writer(folder / "live.hxs", config);
@@ -325,13 +313,7 @@ TEST(SessionFile, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
   EXPECT_EQ(info.config.source, "live");
   EXPECT_EQ(info.config.live.hand_length_m, setup.hand.length_m) << "every bit back";
   EXPECT_EQ(info.contacts, static_cast<long long>(recorded.size()));
-  explore::LiveSetup replay_setup;
-  replay_setup.glove = info.config.live.glove;
-  replay_setup.glove_profile = info.config.live.glove_profile;
-  replay_setup.cameras = info.config.live.cameras;
-  replay_setup.band = info.config.live.band;
-  replay_setup.frame_rate_hz = info.config.live.frame_rate_hz;
-  replay_setup.hand = {info.config.live.hand_length_m, info.config.live.hand_breadth_m};
+  const explore::LiveSetup replay_setup = liveSetupOf(info.config, explore::Method::kBest);
   explore::LiveExploration replay(replay_setup, info.config.live.glove_calibration_yaml,
                                   info.config.live.stereo_calibration_yaml, playback);
   while (replay.step()) {
