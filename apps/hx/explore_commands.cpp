@@ -418,7 +418,7 @@ int runAnalyze(const CloudOptions& options) {
 std::vector<Command> addExploreCommands(CLI::App& app) {
   auto options = std::make_shared<ExploreOptions>();
   CLI::App* explore =
-      app.add_subcommand("explore", "Run an exploration session (simulated scenario) and print its report");
+      app.add_subcommand("explore", "Run an exploration session (a simulated scenario, or --live devices) and print its report");
   explore->add_option("--scenario", options->scenario, "circle, triangle, grid, box, or a scenario file")
       ->capture_default_str();
   explore->add_option("--method", options->method, "paper (as the paper) or best")
