@@ -3,7 +3,6 @@ cmake_minimum_required(VERSION 3.25)
 project(HapticExplorer
   VERSION 0.1.0
   DESCRIPTION "Visually guided haptic exploration: a data glove and a stereo-tracked wristband as a 3D touch scanner"
-  HOMEPAGE_URL "https://github.com/haptic-explorer/haptic-explorer"
   LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)

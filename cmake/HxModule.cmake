@@ -58,5 +58,16 @@ function(hx_test name)
   if(ARG_SERIAL)
     set(serial ON)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL ${serial})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL ${serial})
+  # The labels are set after discovery, from the list of tests it leaves in ${name}_TESTS:
+  # gtest_discover_tests splits its PROPERTIES into words, so a list of labels given there
+  # sets only the first one (tests/check_labels.cmake checks that every label is on its tests).
+  if(ARG_LABELS)
+    set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+    file(WRITE "${labels_file}"
+         "if(DEFINED ${name}_TESTS)\n"
+         "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\n"
+         "endif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
+  endif()
 endfunction()

@@ -13,3 +13,8 @@ add_subdirectory(cli)
 if(HX_BUILD_GUI)
   add_subdirectory(gui)
 endif()
+
+# The labels that scripts/test selects by are on the tests they name.
+add_test(NAME TestLabels.EveryLabelNamedIsOnItsTests
+         COMMAND "${CMAKE_COMMAND}" -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DCTEST=${CMAKE_CTEST_COMMAND} -P "${CMAKE_CURRENT_SOURCE_DIR}/check_labels.cmake")
