@@ -13,7 +13,7 @@ hx_program(hx-bench-tracker
 # A whole simulated session, both methods, against real time.
 hx_program(hx-bench-exploration
   SOURCES exploration_bench.cpp
-  LINKS hx::explore nlohmann_json::nlohmann_json)
+  LINKS hx::sim nlohmann_json::nlohmann_json)
 
 # The window's point set: appending a frame's points in place beside rebuilding it all.
 hx_program(hx-bench-cloud-graph

@@ -12,7 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "explore/simulated_exploration.h"
+#include "sim/simulated_exploration.h"
 
 int main(int argc, char** argv) {
   std::string scenario_name = "grid";
@@ -28,16 +28,16 @@ int main(int argc, char** argv) {
   out["noise_profile"] = scenario.noise_profile;
   out["frame_rate_hz"] = scenario.frame_rate_hz;
   out["seed"] = seed;
-  for (const hx::explore::Method method : {hx::explore::Method::kPaper, hx::explore::Method::kBest}) {
+  for (const hx::Method method : {hx::Method::kPaper, hx::Method::kBest}) {
     const auto start = std::chrono::steady_clock::now();
-    hx::explore::SimulatedExploration exploration(scenario, method, seed);
+    hx::sim::SimulatedExploration exploration(scenario, method, seed);
     const auto explore_start = std::chrono::steady_clock::now();
     long long frames = 0;
     while (exploration.step()) ++frames;
     const auto end = std::chrono::steady_clock::now();
     const double setup_s = std::chrono::duration<double>(explore_start - start).count();
     const double wall_s = std::chrono::duration<double>(end - explore_start).count();
-    out[hx::explore::methodName(method)] = {{"simulated_s", exploration.elapsed_s()},
+    out[hx::methodName(method)] = {{"simulated_s", exploration.elapsed_s()},
                                             {"calibration_wall_s", setup_s},
                                             {"exploration_wall_s", wall_s},
                                             {"real_time_factor", exploration.elapsed_s() / wall_s},

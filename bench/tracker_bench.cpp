@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
   result["image_size"] = {rig.left.width, rig.left.height};
   result["seed"] = seed;
   result["distance_m"] = {0.5, 1.0};
-  for (const auto method : {hx::vision::TrackerMethod::kPaper, hx::vision::TrackerMethod::kBest}) {
+  for (const auto method : {hx::Method::kPaper, hx::Method::kBest}) {
     hx::vision::TrackerOptions options;
     options.method = method;
     hx::vision::BandTracker tracker(band, rig, options);
@@ -153,7 +153,7 @@ int main(int argc, char** argv) {
       score.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       score.add(tracked.T_left_band, frame, frame.index == 0);
     }
-    result[hx::vision::trackerMethodName(method)] = score.json(frames);
+    result[hx::methodName(method)] = score.json(frames);
   }
 
   apriltag_detector_t* detector = apriltag_detector_create();

@@ -20,6 +20,5 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 # Stripped programs, as Debian ships them; their debug information goes into a separate
 # haptic-explorer-dbgsym .ddeb beside the package.
-set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_DEBUGINFO_PACKAGE ON)
 include(CPack)

@@ -183,7 +183,7 @@ CalibrationWizard::CalibrationWizard(const glove::GloveProfile& profile, const h
       capture(poses_->currentItem()->data(Qt::UserRole).toString().toStdString());
   });
   connect(calibrate_button, &QPushButton::clicked, this,
-          [this] { calibrate(glove::methodFromName(method_->currentData().toString().toStdString())); });
+          [this] { calibrate(methodFromName(method_->currentData().toString().toStdString())); });
   const auto guarded = [this](auto&& what) {
     try {
       what();
@@ -315,7 +315,7 @@ bool CalibrationWizard::addRecording(glove::PoseRecording recording) {
   return true;
 }
 
-bool CalibrationWizard::calibrate(glove::CalibrationMethod method) {
+bool CalibrationWizard::calibrate(Method method) {
   glove::CalibrationOptions options;
   options.method = method;
   try {
@@ -326,7 +326,7 @@ bool CalibrationWizard::calibrate(glove::CalibrationMethod method) {
   }
   showResult();
   say(tr("Calibrated with the %1 method from %2 poses. Save it, or capture more poses and calibrate again.")
-          .arg(glove::methodName(method))
+          .arg(methodName(method))
           .arg(calibration_->poses.size()));
   return true;
 }
@@ -399,10 +399,10 @@ void CalibrationWizard::saveCalibration(const std::filesystem::path& file) const
 
 void CalibrationWizard::loadCalibration(const std::filesystem::path& file) {
   calibration_ = glove::readCalibration(file, profile_);
-  method_->setCurrentIndex(method_->findData(glove::methodName(calibration_->method())));
+  method_->setCurrentIndex(method_->findData(methodName(calibration_->method())));
   showResult();
   say(tr("Loaded %1 (%2 method, made %3).")
-          .arg(QString::fromStdString(file.string()), glove::methodName(calibration_->method()),
+          .arg(QString::fromStdString(file.string()), methodName(calibration_->method()),
                QString::fromStdString(calibration_->date_utc)));
 }
 

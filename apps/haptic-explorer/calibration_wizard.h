@@ -58,7 +58,7 @@ class CalibrationWizard : public QDialog {
   /// Accepts a recording of a pose unless it was not held still.
   bool addRecording(glove::PoseRecording recording);
   /// Fits with `method` from the accepted poses; false (and says what to record) when it cannot.
-  bool calibrate(glove::CalibrationMethod method);
+  bool calibrate(Method method);
   const std::optional<glove::GloveCalibration>& calibration() const { return calibration_; }
   /// The accepted recordings, by pose.
   std::vector<glove::PoseRecording> recordings() const;

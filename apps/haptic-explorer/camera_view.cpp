@@ -17,9 +17,12 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
   right_ = new QLabel(tr("right camera"));
   right_->setObjectName("right_camera");
   for (QLabel* label : {left_, right_}) {
-    label->setMinimumSize(320, 240);
+    // The images scale with the dock (show() fits them to the label): a laptop's screen holds
+    // both at a quarter of their size, a large one at full size.
+    label->setMinimumSize(160, 120);
+    label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Ignored);
     label->setAlignment(Qt::AlignCenter);
-    layout->addWidget(label);
+    layout->addWidget(label, 1);
   }
   auto* toggles = new QHBoxLayout;
   masks_ = new QCheckBox(tr("Masks"));
@@ -41,7 +44,6 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
   state_->setObjectName("tracker_state");
   state_->setTextFormat(Qt::RichText);
   layout->addWidget(state_);
-  layout->addStretch();
 }
 
 QImage CameraView::picture(const cv::Mat& bgr, const vision::BandSpec& band, const vision::Camera& camera,

@@ -5,7 +5,7 @@
 
 #include "core/atomic_file.h"
 #include "core/version.h"
-#include "record/live_session.h"
+#include "session/sessions.h"
 #include "sim/scenario.h"
 
 namespace hx::gui {
@@ -32,25 +32,19 @@ ExplorationRunner::~ExplorationRunner() {
   }
 }
 
-void ExplorationRunner::startScenario(const std::string& scenario_name, explore::Method method,
+void ExplorationRunner::startScenario(const std::string& scenario_name, Method method,
                                       const std::filesystem::path& session_file) {
   const std::filesystem::path scenario_file = sim::scenarioPath(scenario_name);
   sim::Scenario scenario = sim::readScenario(scenario_file);
   std::unique_ptr<record::SessionWriter> writer;
   if (!session_file.empty()) {
-    record::SessionConfig config;
-    config.scenario_name = scenario.name;
-    config.scenario_yaml = readFile(scenario_file);
-    config.method = explore::methodName(method);
-    config.seed = scenario.seed;
-    config.duration_s = scenario.duration_s;
-    config.tool_version = kVersion;
-    config.frames = "rendered";  // simulated: a replay renders them again and checks every one
+    const record::SessionConfig config =
+        session::scenarioSessionConfig(scenario_file, scenario, method, scenario.seed, scenario.duration_s);
     std::filesystem::create_directories(session_file.parent_path());
     writer = std::make_unique<record::SessionWriter>(session_file, config);
   }
-  auto exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), method,
-                                                                     std::nullopt, writer.get());
+  auto exploration =
+      std::make_unique<sim::SimulatedExploration>(std::move(scenario), method, std::nullopt, writer.get());
   begin(std::move(exploration), std::move(writer), nullptr, session_file);
 }
 
@@ -58,7 +52,7 @@ void ExplorationRunner::startLive(const explore::LiveSetup& setup,
                                   const std::filesystem::path& session_file) {
   std::unique_ptr<record::SessionWriter> writer;
   if (!session_file.empty()) {
-    const record::SessionConfig config = record::liveSessionConfig(setup, kVersion);
+    const record::SessionConfig config = session::liveSessionConfig(setup);
     std::filesystem::create_directories(session_file.parent_path());
     writer = std::make_unique<record::SessionWriter>(session_file, config);
   }
@@ -76,22 +70,11 @@ void ExplorationRunner::startLive(const explore::LiveSetup& setup,
 }
 
 void ExplorationRunner::startReplay(const std::filesystem::path& session_file,
-                                    std::optional<explore::Method> method) {
-  auto playback = std::make_unique<record::SessionPlayback>(session_file);
-  const record::SessionConfig& config = playback->info().config;
-  const explore::Method chosen = method.value_or(explore::methodFromName(config.method));
-  std::unique_ptr<explore::Exploration> exploration;
-  if (config.source == "live") {
-    exploration = std::make_unique<explore::LiveExploration>(record::liveSetupOf(config, chosen),
-                                                             config.live.glove_calibration_yaml,
-                                                             config.live.stereo_calibration_yaml, *playback);
-  } else {
-    sim::Scenario scenario =
-        sim::parseScenario(config.scenario_yaml, session_file.string() + " (its scenario)");
-    exploration = std::make_unique<explore::SimulatedExploration>(std::move(scenario), chosen, config.seed,
-                                                                  nullptr, playback.get());
-  }
-  begin(std::move(exploration), nullptr, std::move(playback), session_file);
+                                    std::optional<Method> method) {
+  session::ReplayOptions options;
+  options.method = method;
+  session::Replay replay = session::openReplay(session_file, options);
+  begin(std::move(replay.exploration), nullptr, std::move(replay.playback), session_file);
 }
 
 void ExplorationRunner::begin(std::unique_ptr<explore::Exploration> exploration,

@@ -12,7 +12,7 @@
 #include <optional>
 
 #include "explore/live_exploration.h"
-#include "explore/simulated_exploration.h"
+#include "sim/simulated_exploration.h"
 #include "record/session_file.h"
 
 class QTimer;
@@ -31,14 +31,14 @@ class ExplorationRunner : public QObject {
   /// A simulated exploration of a scenario (a name or a file), recorded into
   /// `session_file` unless it is empty. @throws what the scenario reader and the session
   /// writer throw (naming the file), before anything starts.
-  void startScenario(const std::string& scenario, explore::Method method,
+  void startScenario(const std::string& scenario, Method method,
                      const std::filesystem::path& session_file);
   /// Live devices (explore::LiveSetup), recorded into `session_file` unless it is empty.
   /// @throws naming the device or file that cannot be opened, before anything starts.
   void startLive(const explore::LiveSetup& setup, const std::filesystem::path& session_file);
   /// A recorded session (simulated or live) through the same pipeline, with the recorded
   /// method unless one is given. @throws FileError naming the file when it is not a readable session.
-  void startReplay(const std::filesystem::path& session_file, std::optional<explore::Method> method);
+  void startReplay(const std::filesystem::path& session_file, std::optional<Method> method);
   void pause();
   void resume();
   /// Ends the session here: what was acquired stays, a recording is marked complete.
@@ -51,10 +51,6 @@ class ExplorationRunner : public QObject {
   State state() const { return state_; }
   bool replaying() const { return playback_ != nullptr; }
   const explore::Exploration* exploration() const { return exploration_.get(); }
-  /// The simulation running, if it is one (its scenario and truth).
-  const explore::SimulatedExploration* simulation() const {
-    return dynamic_cast<const explore::SimulatedExploration*>(exploration_.get());
-  }
   /// The session file being written, or played back; empty for neither.
   const std::filesystem::path& sessionFile() const { return session_file_; }
   record::SessionWriter* writer() const { return writer_.get(); }

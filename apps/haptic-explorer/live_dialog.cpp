@@ -96,7 +96,7 @@ void LiveDialog::remember() const {
   settings.setValue("live/hand_breadth_mm", hand_breadth_->value());
 }
 
-explore::LiveSetup LiveDialog::setup(explore::Method method) const {
+explore::LiveSetup LiveDialog::setup(Method method) const {
   explore::LiveSetup setup;
   setup.glove = glove_->text().trimmed().toStdString();
   setup.glove_profile = profile_->currentText().trimmed().toStdString();

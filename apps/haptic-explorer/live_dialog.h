@@ -20,7 +20,7 @@ class LiveDialog : public QDialog {
  public:
   explicit LiveDialog(QWidget* parent = nullptr);
   /// What the fields say, with the method given.
-  explore::LiveSetup setup(explore::Method method) const;
+  explore::LiveSetup setup(Method method) const;
 
  private:
   QLineEdit* addFileRow(QFormLayout* form, const QString& title, const QString& key, const QString& filter);

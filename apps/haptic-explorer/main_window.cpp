@@ -21,6 +21,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -28,6 +29,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRubberBand>
+#include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -45,13 +47,14 @@
 #include "core/units.h"
 #include "core/version.h"
 #include "exploration_runner.h"
-#include "explore/simulated_exploration.h"
+#include "sim/simulated_exploration.h"
 #include "inventor/band_graph.h"
 #include "inventor/hand_graph.h"
 #include "inventor/world_scene.h"
 #include "io/point_cloud_io.h"
 #include "live_dialog.h"
 #include "record/session_file.h"
+#include "session/sessions.h"
 #include "sim/pose_hold.h"
 #include "soqt_setup.h"
 #include "status_panel.h"
@@ -87,7 +90,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   ensureSoQtInitialized();
   setWindowIcon(QIcon(":/icons/haptic-explorer.png"));
   setWindowTitle(QString("%1 %2").arg(kProjectName, kVersion));
-  resize(1400, 860);
+  // 1400 x 860 where the screen has room, and never more than it has (a 1366 x 768 laptop).
+  const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+  resize(std::min(1400, available.width()), std::min(860, available.height() - 40));
 
   scene_root_ = inventor::makeNode<SoSeparator>();
   scene_root_->setName("scene_root");
@@ -348,8 +353,8 @@ void MainWindow::updateControls() {
   stop_action_->setEnabled(active);
 }
 
-explore::Method MainWindow::chosenMethod() const {
-  return explore::methodFromName(method_box_->currentData().toString().toStdString());
+Method MainWindow::chosenMethod() const {
+  return methodFromName(method_box_->currentData().toString().toStdString());
 }
 
 void MainWindow::startSimulation(const QString& scenario_name) {
@@ -376,7 +381,7 @@ void MainWindow::startSimulation(const QString& scenario_name) {
   QSettings().setValue("session/scenario", scenario_name);
   showNewSession(
       tr("%1 (simulated, %2 method)")
-          .arg(QString::fromStdString(runner_->exploration()->name()), explore::methodName(chosenMethod())));
+          .arg(QString::fromStdString(runner_->exploration()->name()), methodName(chosenMethod())));
   statusBar()->showMessage(tr("Exploring %1").arg(cloud_name_));
 }
 
@@ -385,7 +390,8 @@ void MainWindow::showNewSession(const QString& name) {
   cloud_.clear();
   cloud_origin_ = CloudOrigin::kSession;
   cloud_name_ = name;
-  truth_ = runner_->exploration()->truthGeometry();
+  const explore::ExplorationTruth* truth = runner_->exploration()->truth();
+  truth_ = truth ? truth->geometry : std::vector<explore::Segment>{};
   selection_.clear();
   undo_stack_->clear();
   showObject(runner_->exploration());
@@ -412,13 +418,13 @@ bool MainWindow::startLive(const explore::LiveSetup& setup) {
     updateControls();
     return false;
   }
-  showNewSession(tr("live devices (%1 method)").arg(explore::methodName(setup.method)));
+  showNewSession(tr("live devices (%1 method)").arg(methodName(setup.method)));
   statusBar()->showMessage(
       tr("Exploring from %1").arg(QString::fromStdString(runner_->exploration()->name())));
   return true;
 }
 
-void MainWindow::openSession(const QString& file, std::optional<explore::Method> method) {
+void MainWindow::openSession(const QString& file, std::optional<Method> method) {
   try {
     runner_->startReplay(file.toStdString(), method);
   } catch (const std::exception& e) {
@@ -432,7 +438,7 @@ void MainWindow::openSession(const QString& file, std::optional<explore::Method>
   addRecentFile(file);
   // The method box shows what the replay runs: the recorded method unless one was chosen.
   const QString method_name =
-      method ? explore::methodName(*method) : QString::fromStdString(runner_->playbackConfig().method);
+      method ? methodName(*method) : QString(methodName(runner_->playbackConfig().method));
   method_box_->setCurrentIndex(std::max(0, method_box_->findData(method_name)));
   showNewSession(tr("replay of %1").arg(QFileInfo(file).fileName()));
   statusBar()->showMessage(tr("Replaying %1").arg(file));
@@ -481,11 +487,11 @@ bool MainWindow::exportCloud(const QString& file) {
   return true;
 }
 
-void MainWindow::restartWithMethod(explore::Method method) {
+void MainWindow::restartWithMethod(Method method) {
   if (cloud_origin_ != CloudOrigin::kSession || runner_->exploration() == nullptr) return;
   if (runner_->replaying()) {
     openSession(QString::fromStdString(runner_->sessionFile().string()), method);
-  } else if (runner_->simulation() == nullptr && last_live_) {
+  } else if (runner_->exploration()->truth() == nullptr && last_live_) {
     last_live_->method = method;
     startLive(*last_live_);
   } else {
@@ -513,10 +519,11 @@ void MainWindow::showObject(const explore::Exploration* exploration) {
   auto* lines = new SoLineSet;
   int n = 0, stroke_index = 0;
   // The object is known in simulation only.
-  if (const auto* simulation = dynamic_cast<const explore::SimulatedExploration*>(exploration)) {
-    for (const sim::Stroke& stroke : simulation->scenario().strokes) {
-      for (const Vector3& p : stroke) coordinates->point.set1Value(n++, toSb(p + Vector3(0, 0, 0.0005)));
-      lines->numVertices.set1Value(stroke_index++, static_cast<int>(stroke.size()));
+  if (const explore::ExplorationTruth* truth = exploration->truth()) {
+    for (const explore::Segment& segment : truth->geometry) {
+      coordinates->point.set1Value(n++, toSb(segment.a + Vector3(0, 0, 0.0005)));
+      coordinates->point.set1Value(n++, toSb(segment.b + Vector3(0, 0, 0.0005)));
+      lines->numVertices.set1Value(stroke_index++, 2);
     }
   }
   object_node_->addChild(coordinates);
@@ -630,9 +637,9 @@ void MainWindow::refreshAnalysis() {
   const std::vector<Vector3> kept = cloud_.keptPositions();
   plane_ = explore::fitPlane(kept);
   // A 3D object (the box) gets its fitted box; a flat one its plane.
-  const explore::SimulatedExploration* simulation =
-      cloud_origin_ == CloudOrigin::kSession ? runner_->simulation() : nullptr;
-  const bool solid = simulation != nullptr && !simulation->scenario().planar;
+  const explore::ExplorationTruth* truth_of_session =
+      cloud_origin_ == CloudOrigin::kSession && runner_->exploration() ? runner_->exploration()->truth() : nullptr;
+  const bool solid = truth_of_session != nullptr && truth_of_session->solid;
   const explore::BoxFit box = solid ? explore::fitUprightBox(kept) : explore::BoxFit{};
   cloud_graph_.showBox(
       box.valid ? std::optional<inventor::BoxShape>(inventor::BoxShape{box.centre, box.yaw_rad, box.edges_m})
@@ -796,24 +803,12 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
 }
 
 bool MainWindow::offerRecovery() {
-  const std::filesystem::path folder = sessionsFolder();
-  std::error_code error;
-  if (!std::filesystem::is_directory(folder, error)) return false;
   QSettings settings;
   QStringList dismissed = settings.value("recovery/dismissed").toStringList();
-  std::vector<std::pair<QString, record::SessionInfo>> incomplete;
-  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
-    if (entry.path().extension() != ".hxsession") continue;
-    const QString file = QString::fromStdString(entry.path().string());
+  for (const session::IncompleteSession& incomplete : session::incompleteSessions(sessionsFolder())) {
+    const QString file = QString::fromStdString(incomplete.file.string());
     if (dismissed.contains(file)) continue;
-    try {
-      const record::SessionInfo info = record::readSessionInfo(entry.path());
-      if (!info.complete) incomplete.emplace_back(file, info);
-    } catch (const std::exception&) {
-      // Not a session (or not readable): nothing to recover from it; hx session info says why.
-    }
-  }
-  for (const auto& [file, info] : incomplete) {
+    const record::SessionInfo& info = incomplete.info;
     QMessageBox box(
         QMessageBox::Question, tr("Recover a session?"),
         tr("The session %1 (%2, %3 contacts, %4 s) did not end normally: the window or the machine "
@@ -997,7 +992,7 @@ void MainWindow::addHand() {
     // The wristband where the setup puts it on the forearm.
     auto* band_pose = new SoTransform;
     band_pose->setName("T_wrist_band");
-    const Transform3 T_wrist_band = hand::defaultBandToWrist().inverse();
+    const Transform3 T_wrist_band = hand::defaultT_band_wrist().inverse();
     const Quaternion q(T_wrist_band.linear());
     band_pose->translation.setValue(toSb(T_wrist_band.translation()));
     band_pose->rotation.setValue(static_cast<float>(q.x()), static_cast<float>(q.y()),

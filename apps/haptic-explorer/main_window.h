@@ -69,7 +69,7 @@ class MainWindow : public QMainWindow {
   /// shown stays as it was. True when it started.
   bool startLive(const explore::LiveSetup& setup);
   /// Plays a recorded session back through the pipeline (the recorded method unless given).
-  void openSession(const QString& file, std::optional<explore::Method> method = std::nullopt);
+  void openSession(const QString& file, std::optional<Method> method = std::nullopt);
   /// Shows a PLY, PCD, XYZ or CSV cloud made elsewhere, for analysis and export.
   void openCloud(const QString& file);
   /// Writes the kept points with the CLI's writers (the format of the extension).
@@ -121,7 +121,7 @@ class MainWindow : public QMainWindow {
   void applyEdit(const std::vector<std::size_t>& indices, bool restore);
   void clearCloud();
   void updateControls();
-  void restartWithMethod(explore::Method method);
+  void restartWithMethod(Method method);
   void openCalibrationWizard(bool live_glove);
   void chooseLiveDevices();
   /// Shows the new session that the runner started: its object, an empty cloud, controls.
@@ -139,7 +139,7 @@ class MainWindow : public QMainWindow {
   void restoreSettings();
   void saveSettings() const;
   SbViewVolume viewVolume() const;
-  explore::Method chosenMethod() const;
+  Method chosenMethod() const;
 
   SoQtExaminerViewer* viewer_ = nullptr;
   inventor::NodeRef<SoSeparator> scene_root_;

@@ -70,8 +70,7 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
                        .arg(session.gloveFaults().samples_with_faults) +
                    [&] {
                      // A live glove's stream: records it could not read, resyncs, reconnections.
-                     const auto* live = dynamic_cast<const explore::LiveExploration*>(exploration);
-                     const glove::SourceCounters* stream = live != nullptr ? live->gloveCounters() : nullptr;
+                     const glove::SourceCounters* stream = exploration->gloveStreamCounters();
                      return stream == nullptr ? QString()
                                               : tr("; %1 malformed, %2 resyncs, %3 disconnects")
                                                     .arg(stream->malformed)

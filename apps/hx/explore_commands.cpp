@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "commands.h"
+#include "exploration_report.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/units.h"
@@ -15,10 +16,10 @@
 #include "explore/cloud_plot.h"
 #include "explore/contact_cloud.h"
 #include "explore/live_exploration.h"
-#include "explore/simulated_exploration.h"
+#include "sim/simulated_exploration.h"
 #include "io/point_cloud_io.h"
-#include "record/live_session.h"
 #include "record/session_file.h"
+#include "session/sessions.h"
 #include "sim/scenario.h"
 
 namespace hx::cli {
@@ -34,7 +35,7 @@ struct ExploreOptions {
   std::optional<long long> seed;
   int seeds = 1;        // hx paper: average over this many seeds from --seed on
   std::string session;  // hx explore: record into this session file
-  std::string session_frames = "png";
+  std::optional<std::string> session_frames;  // the session library's default when not given
   // hx explore --live: devices instead of the simulator (explore::LiveSetup).
   bool live = false;
   std::string glove, glove_profile = "paper-23", glove_calibration, cameras, stereo;
@@ -120,12 +121,14 @@ void writeOutputs(const std::filesystem::path& folder, const explore::Exploratio
   std::filesystem::create_directories(folder);
   explore::ContactCloud contacts;
   contacts.appendContacts(exploration.session().contacts());
-  const PointCloud cloud = contacts.exportCloud(exploration.truthGeometry());
+  const std::vector<explore::Segment> truth =
+      exploration.truth() ? exploration.truth()->geometry : std::vector<explore::Segment>{};
+  const PointCloud cloud = contacts.exportCloud(truth);
   if (cloud.size() == 0)
     throw std::runtime_error("the session registered no contact point: nothing to export");
   for (const char* name : {"cloud.ply", "cloud.pcd", "cloud.xyz", "cloud.csv"})
     io::writePointCloud(cloud, folder / name);
-  explore::writeCloudPlot(cloud.positions, exploration.truthGeometry(), folder / "plot.png");
+  explore::writeCloudPlot(cloud.positions, truth, folder / "plot.png");
   writeFileAtomically(folder / "report.json", report.dump(2) + "\n");
   if (!tracking_csv.empty()) writeFileAtomically(folder / "tracking.csv", tracking_csv);
 }
@@ -139,23 +142,15 @@ nlohmann::ordered_json withTiming(nlohmann::ordered_json report,
   return report;
 }
 
-// One simulated exploration: progress on stderr, outputs in `out` when given.
-// `stop_after_s` cuts the session short; the operator keeps the scenario's pace.
-// With a recorder, everything is recorded as it happens; with a playback, the input comes
-// from a recorded session instead of the simulator.
-nlohmann::ordered_json exploreOnce(sim::Scenario scenario, const std::string& method,
-                                   std::optional<long long> seed, const std::string& out, double stop_after_s,
-                                   explore::ExplorationRecorder* recorder = nullptr,
-                                   explore::ExplorationPlayback* playback = nullptr) {
+// Any exploration to its end (or `stop_after_s`), progress on stderr; its report, and its
+// outputs in `out` when given.
+nlohmann::ordered_json exploreToEnd(explore::Exploration& exploration, const std::string& out,
+                                    double stop_after_s) {
   const auto start = std::chrono::steady_clock::now();
-  std::cerr << (playback ? "calibrating the glove from the recorded poses ...\n"
-                         : "calibrating the glove (the simulated operator holds the poses) ...\n");
-  explore::SimulatedExploration exploration(std::move(scenario), explore::methodFromName(method),
-                                            seed ? std::optional<std::uint64_t>(*seed) : std::nullopt,
-                                            recorder, playback);
-  runToEnd(exploration, method, stop_after_s);
-  const nlohmann::ordered_json report = withTiming(exploration.report(), start);
-  if (!out.empty()) writeOutputs(out, exploration, report, exploration.trackingCsv());
+  runToEnd(exploration, methodName(exploration.method()), stop_after_s);
+  const nlohmann::ordered_json report = withTiming(reportJson(explore::summarize(exploration)), start);
+  const explore::ExplorationTruth* truth = exploration.truth();
+  if (!out.empty()) writeOutputs(out, exploration, report, truth ? explore::trackingCsv(*truth) : "");
   return report;
 }
 
@@ -167,20 +162,10 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
   setup.cameras = options.cameras;
   setup.frame_rate_hz = options.frame_rate_hz;
   setup.stereo_calibration = options.stereo;
-  setup.method = explore::methodFromName(options.method);
+  setup.method = methodFromName(options.method);
   if (options.hand_length_mm > 0.0) setup.hand.length_m = mmToM(options.hand_length_mm);
   if (options.hand_breadth_mm > 0.0) setup.hand.breadth_m = mmToM(options.hand_breadth_mm);
   return setup;
-}
-
-// A live exploration from devices (or files of them), recorded when a writer is given.
-nlohmann::ordered_json exploreLive(explore::LiveExploration& exploration, const std::string& out,
-                                   double stop_after_s) {
-  const auto start = std::chrono::steady_clock::now();
-  runToEnd(exploration, explore::methodName(exploration.method()), stop_after_s);
-  const nlohmann::ordered_json report = withTiming(exploration.report(), start);
-  if (!out.empty()) writeOutputs(out, exploration, report, "");
-  return report;
 }
 
 int runExploreLive(const ExploreOptions& options) {
@@ -192,7 +177,7 @@ int runExploreLive(const ExploreOptions& options) {
   const explore::LiveSetup setup = liveSetupOf(options);
   std::unique_ptr<record::SessionWriter> writer;
   if (!options.session.empty()) {
-    record::SessionConfig config = record::liveSessionConfig(setup, kVersion);
+    record::SessionConfig config = session::liveSessionConfig(setup);
     config.duration_s = options.seconds;
     writer = std::make_unique<record::SessionWriter>(
         options.session, config, [](long long number, const explore::ContactPoint&) {
@@ -200,7 +185,7 @@ int runExploreLive(const ExploreOptions& options) {
         });
   }
   explore::LiveExploration exploration(setup, writer.get());
-  const nlohmann::ordered_json report = exploreLive(exploration, options.out, options.seconds);
+  const nlohmann::ordered_json report = exploreToEnd(exploration, options.out, options.seconds);
   if (writer) writer->finish();
   if (options.json) {
     std::cout << report.dump(2) << "\n";
@@ -219,23 +204,26 @@ int runExplore(const ExploreOptions& options) {
   const sim::Scenario scenario = sim::readScenario(scenario_file);
   std::unique_ptr<record::SessionWriter> writer;
   if (!options.session.empty()) {
-    record::SessionConfig config;
-    config.scenario_name = scenario.name;
-    config.scenario_yaml = readFile(scenario_file);
-    config.method = options.method;
-    config.seed = options.seed ? static_cast<std::uint64_t>(*options.seed) : scenario.seed;
-    config.duration_s =
+    const std::uint64_t seed = options.seed ? static_cast<std::uint64_t>(*options.seed) : scenario.seed;
+    const double duration_s =
         options.seconds > 0.0 ? std::min(options.seconds, scenario.duration_s) : scenario.duration_s;
-    config.tool_version = kVersion;
-    config.frames = options.session_frames;
+    const record::SessionConfig config =
+        options.session_frames
+            ? session::scenarioSessionConfig(scenario_file, scenario, methodFromName(options.method), seed,
+                                             duration_s, record::frameStorageFromName(*options.session_frames))
+            : session::scenarioSessionConfig(scenario_file, scenario, methodFromName(options.method), seed,
+                                             duration_s);
     // One line per contact, once it is on disk: scripts may rely on every number printed.
     writer = std::make_unique<record::SessionWriter>(
         options.session, config, [](long long number, const explore::ContactPoint&) {
           std::cout << "contact " << number << "\n" << std::flush;
         });
   }
-  const nlohmann::ordered_json report =
-      exploreOnce(scenario, options.method, options.seed, options.out, options.seconds, writer.get());
+  std::cerr << "calibrating the glove (the simulated operator holds the poses) ...\n";
+  sim::SimulatedExploration exploration(
+      scenario, methodFromName(options.method),
+      options.seed ? std::optional<std::uint64_t>(*options.seed) : std::nullopt, writer.get());
+  const nlohmann::ordered_json report = exploreToEnd(exploration, options.out, options.seconds);
   if (writer) writer->finish();
   if (options.json) {
     std::cout << report.dump(2) << "\n";
@@ -268,13 +256,13 @@ int runSessionInfo(const SessionOptions& options) {
   json["glove_samples"] = info.glove_samples;
   json["deleted_contacts"] = info.deleted;
   json["scenario"] = info.config.scenario_name;
-  json["method"] = info.config.method;
+  json["method"] = methodName(info.config.method);
   json["seed"] = info.config.seed;
   json["tool_version"] = info.config.tool_version;
-  json["frames_stored_as"] = info.config.frames;
+  json["frames_stored_as"] = record::frameStorageName(info.config.frames);
   json["file_bytes"] = info.file_bytes;
-  json["source"] = info.config.source;
-  if (info.config.source == "live")
+  json["source"] = record::sessionSourceName(info.config.source);
+  if (info.config.source == record::SessionSource::kLive)
     json["devices"] = {{"glove", info.config.live.glove}, {"cameras", info.config.live.cameras}};
   if (options.json) {
     std::cout << json.dump(2) << "\n";
@@ -282,7 +270,7 @@ int runSessionInfo(const SessionOptions& options) {
     std::cout << options.file << ": "
               << (info.complete ? "complete"
                                 : "incomplete (the recording did not end normally; what it holds is intact)")
-              << "\n  " << info.config.scenario_name << ", " << info.config.method << " method, seed "
+              << "\n  " << info.config.scenario_name << ", " << methodName(info.config.method) << " method, seed "
               << info.config.seed << ", recorded by " << kProjectName << " " << info.config.tool_version
               << "\n  " << info.contacts << " contacts (" << info.deleted << " deleted), " << info.frames
               << " frames, " << info.glove_samples << " glove samples, " << json["duration_s"] << " s, "
@@ -292,32 +280,14 @@ int runSessionInfo(const SessionOptions& options) {
 }
 
 int runReplay(const SessionOptions& options) {
-  record::SessionPlayback playback(options.file);
-  const record::SessionInfo& info = playback.info();
-  const std::string method = options.method.empty() ? info.config.method : options.method;
-  if (!info.complete)
+  session::ReplayOptions replay_options;
+  if (!options.method.empty()) replay_options.method = methodFromName(options.method);
+  if (!options.glove_calibration.empty()) replay_options.glove_calibration_yaml = readFile(options.glove_calibration);
+  if (!options.stereo.empty()) replay_options.stereo_calibration_yaml = readFile(options.stereo);
+  const session::Replay replay = session::openReplay(options.file, replay_options);
+  if (!replay.playback->info().complete)
     std::cerr << "note: " << options.file << " is incomplete (a crash?); replaying what it holds\n";
-  nlohmann::ordered_json report;
-  if (info.config.source == "live") {
-    // A new calibration replaces the recorded one; the recorded samples and frames stay.
-    explore::LiveExploration exploration(
-        record::liveSetupOf(info.config, explore::methodFromName(method)),
-        options.glove_calibration.empty() ? info.config.live.glove_calibration_yaml
-                                          : readFile(options.glove_calibration),
-        options.stereo.empty() ? info.config.live.stereo_calibration_yaml : readFile(options.stereo),
-        playback);
-    report = exploreLive(exploration, options.out, 0.0);
-  } else {
-    if (!options.glove_calibration.empty() || !options.stereo.empty()) {
-      throwInvalidArgument("hx replay",
-                           "--glove-calibration and --stereo are for live sessions; a simulated session "
-                           "calibrates from its recorded poses with the method given");
-    }
-    const sim::Scenario scenario =
-        sim::parseScenario(info.config.scenario_yaml, options.file + " (its scenario)");
-    report = exploreOnce(scenario, method, static_cast<long long>(info.config.seed), options.out, 0.0,
-                         nullptr, &playback);
-  }
+  const nlohmann::ordered_json report = exploreToEnd(*replay.exploration, options.out, 0.0);
   if (options.json) {
     std::cout << report.dump(2) << "\n";
   } else {
@@ -356,7 +326,8 @@ int runPaper(const ExploreOptions& options) {
           if (options.seeds > 1) name += "-seed" + std::to_string(seed);
           out = (std::filesystem::path(options.out) / name).string();
         }
-        const nlohmann::ordered_json report = exploreOnce(scenario, method, seed, out, options.seconds);
+        sim::SimulatedExploration exploration(scenario, methodFromName(method), seed);
+        const nlohmann::ordered_json report = exploreToEnd(exploration, out, options.seconds);
         points += report["points"].get<double>() / options.seeds;
         sigma_mm += report["plane"]["sigma_mm"].get<double>() / options.seeds;
         truth_rms_mm += report["truth"]["rms_mm"].get<double>() / options.seeds;
@@ -437,8 +408,8 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
   explore
       ->add_option(
           "--session-frames", options->session_frames,
-          "png: keep the frames' pixels (lossless); rendered: keep a hash, a replay renders them again")
-      ->capture_default_str()
+          "png: keep the frames' pixels (lossless); rendered (the default): keep a hash, a replay "
+          "renders them again")
       ->check(CLI::IsMember({"png", "rendered"}));
   explore->add_flag("--live", options->live,
                     "Explore from devices (or recordings of them) instead of the simulator");

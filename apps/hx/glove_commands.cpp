@@ -82,9 +82,7 @@ int runCalibrate(const GloveOptions& options) {
     glove_options.seed = options.seed;
     glove::SimulatedGlove simulated(profile, hand.model, glove_options);
     std::mt19937_64 rng(options.seed + 1);
-    for (const auto& [pose, theta] : hand.model.configurations()) {
-      recordings.push_back(sim::simulatePoseHold(simulated, hand.model, pose, {}, rng));
-    }
+    recordings = sim::simulateHeldPoses(simulated, hand.model, {}, rng);
   }
   for (const std::string& entry : options.poses) {
     const auto equals = entry.find('=');
@@ -97,7 +95,7 @@ int runCalibrate(const GloveOptions& options) {
   }
   if (recordings.empty()) throwInvalidArgument("hx glove calibrate", "expected --pose NAME=FILE.csv (at least flat and fist) or --simulate");
   glove::CalibrationOptions calibration_options;
-  calibration_options.method = glove::methodFromName(options.method);
+  calibration_options.method = methodFromName(options.method);
   const glove::GloveCalibration calibration = glove::calibrateGlove(profile, hand.model, recordings, calibration_options);
   glove::writeCalibration(calibration, options.out);
 

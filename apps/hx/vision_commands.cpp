@@ -65,7 +65,7 @@ int runTrack(const VisionOptions& options) {
     throw std::runtime_error("no images match " + options.left + " and " + options.right + " (numbered from 0)");
   }
   vision::TrackerOptions tracker_options;
-  tracker_options.method = vision::trackerMethodFromName(options.method);
+  tracker_options.method = methodFromName(options.method);
   vision::BandTracker tracker(band, rig, tracker_options);
   std::ofstream out(options.out, std::ios::trunc);
   if (!out) throw FileError({options.out, {}, {}}, "cannot create the pose file");

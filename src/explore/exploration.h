@@ -4,13 +4,15 @@
 /// (live_exploration.h).
 #pragma once
 
-#include <nlohmann/json.hpp>
-
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "explore/analysis.h"
+#include "explore/exploration_pipeline.h"
 #include "explore/exploration_session.h"
+#include "glove/glove_source.h"
 #include "glove/calibration.h"
 #include "vision/band_spec.h"
 #include "vision/band_tracker.h"
@@ -20,41 +22,67 @@
 
 namespace hx::explore {
 
+/// One camera frame of a simulated session: what the tracker said and how far it was off.
+struct TrackedFrame {
+  double time_s = 0.0;
+  vision::TrackingStatus status = vision::TrackingStatus::kLost;
+  double quality = 0.0;
+  bool band_visible = false;  ///< the truth: visible enough to track
+  double position_error_mm = std::numeric_limits<double>::quiet_NaN();  ///< NaN when lost
+  double rotation_error_deg = std::numeric_limits<double>::quiet_NaN();
+};
+
+/// What only a simulation knows of an exploration, to measure it by: the object, and how far
+/// the tracker and the glove were off.
+struct ExplorationTruth {
+  std::uint64_t seed = 0;
+  std::vector<Segment> geometry;  ///< the true touched lines, world frame (m)
+  bool solid = false;             ///< a 3D object (fitted as a box), not a flat printout
+  std::vector<TrackedFrame> tracked_frames;  ///< every frame so far, in order
+  /// The glove's squared joint errors (rad^2) over the joints it senses, at every contact, and
+  /// their count.
+  double joint_error_sum_rad2 = 0.0;
+  long long joint_errors = 0;
+};
+
+/// `truth.tracked_frames` as CSV:
+/// time_s,status,quality,band_visible,position_error_mm,rotation_error_deg.
+std::string trackingCsv(const ExplorationTruth& truth);
+
+/// An exploration is a source of glove samples and stereo frames (the simulator, live
+/// devices, a recording) feeding the one ExplorationPipeline.
 class Exploration {
  public:
   virtual ~Exploration() = default;
   /// Takes the next camera frame and the glove samples before it. False at the end (a
   /// finished scenario, recording or file); a live source never ends by itself.
   virtual bool step() = 0;
-  /// Session time so far: that of the last frame.
-  virtual double elapsed_s() const = 0;
   /// The planned length; 0 when open-ended.
   virtual double duration_s() const = 0;
   /// What is explored, for titles: the scenario, or the devices.
   virtual std::string name() const = 0;
-  virtual Method method() const = 0;
-  virtual const ExplorationSession& session() const = 0;
+  virtual const ExplorationPipeline& pipeline() const = 0;
+  /// A live glove stream's own counters (malformed records, resyncs, disconnects); null for
+  /// other sources.
+  virtual const glove::SourceCounters* gloveStreamCounters() const { return nullptr; }
+  /// The truth, in simulation only; null otherwise.
+  virtual const ExplorationTruth* truth() const { return nullptr; }
+
+  /// Session time so far: that of the last frame.
+  double elapsed_s() const { return pipeline().lastFrame().time.seconds(); }
+  Method method() const { return pipeline().method(); }
+  const ExplorationSession& session() const { return pipeline().session(); }
   /// The last frame and its tracking result, for display.
-  virtual const vision::StereoFrame& lastFrame() const = 0;
-  virtual const vision::TrackResult& lastTrack() const = 0;
-  virtual const vision::BandSpec& band() const = 0;
-  virtual const vision::StereoRig& rig() const = 0;
+  const vision::StereoFrame& lastFrame() const { return pipeline().lastFrame(); }
+  const vision::TrackResult& lastTrack() const { return pipeline().lastTrack(); }
+  const vision::BandSpec& band() const { return pipeline().band(); }
+  const vision::StereoRig& rig() const { return pipeline().rig(); }
   /// What the frame check rejected and how many frames never came.
-  virtual const vision::FrameCounters& frameCounters() const = 0;
-  virtual const glove::GloveCalibration& calibration() const = 0;
+  const vision::FrameCounters& frameCounters() const { return pipeline().frameCounters(); }
+  const glove::GloveCalibration& calibration() const { return pipeline().calibration(); }
   /// Where the rig stands in the world: the table's frame in simulation; the left camera's
   /// own (identity) for live devices, which have no table calibration.
-  virtual Transform3 T_world_left() const { return Transform3::Identity(); }
-  /// The true touched geometry, known in simulation only.
-  virtual std::vector<Segment> truthGeometry() const { return {}; }
+  const Transform3& T_world_left() const { return pipeline().T_world_left(); }
 };
-
-/// What every exploration reports (report.json): the points and their plane, the rejected
-/// contacts and why, tracking, camera frames, glove, fused updates and sync. A simulation
-/// adds its truth (SimulatedExploration::report()).
-nlohmann::ordered_json explorationReport(const Exploration& exploration);
-
-/// `value` to a multiple of `step`, printed as the short decimal it is (9.216, not 9.216000000000001).
-double roundTo(double value, double step);
 
 }  // namespace hx::explore

@@ -8,13 +8,6 @@
 
 namespace hx::explore {
 
-const char* methodName(Method method) { return method == Method::kPaper ? "paper" : "best"; }
-
-Method methodFromName(const std::string& name) {
-  if (name == "paper") return Method::kPaper;
-  if (name == "best") return Method::kBest;
-  throwInvalidArgument("hx::explore::methodFromName()", expectedGot("'paper' or 'best'", "'" + name + "'"));
-}
 
 ExplorationSession::ExplorationSession(const hand::HandModel& model,
                                        const glove::GloveCalibration& calibration, SessionOptions options)

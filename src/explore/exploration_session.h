@@ -20,6 +20,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/method.h"
 #include "core/transform.h"
 #include "glove/calibration.h"
 #include "glove/glove_sample.h"
@@ -28,11 +29,6 @@
 #include "vision/band_tracker.h"
 
 namespace hx::explore {
-
-enum class Method { kPaper, kBest };
-const char* methodName(Method method);
-/// "paper" or "best". @throws std::invalid_argument otherwise.
-Method methodFromName(const std::string& name);
 
 /// One acquired point of the touched object.
 struct ContactPoint {

@@ -63,69 +63,61 @@ std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, doubl
   return vision::openVideoPair(left, right);
 }
 
-LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* recorder,
-                                 ExplorationPlayback* playback)
-    : setup_(setup), hand_(hand::makeHumanHand(setup.hand)), recorder_(recorder), playback_(playback) {
+LiveExploration::LiveExploration(const LiveSetup& setup, HandAndProfile)
+    : setup_(setup), hand_(hand::makeHumanHand(setup.hand)) {
   profile_ = std::make_unique<glove::GloveProfile>(
       glove::readGloveProfile(glove::gloveProfilePath(setup_.glove_profile), hand_.model));
-  band_ = vision::readBandSpec(setup_.band.is_absolute() ? setup_.band : modelFile(setup_.band.string()));
 }
 
 LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* recorder)
-    : LiveExploration(setup, recorder, nullptr) {
-  loadCalibrations(setup_.glove_calibration, setup_.stereo_calibration);
+    : LiveExploration(setup, HandAndProfile{}) {
+  startPipeline(setup_.glove_calibration, setup_.stereo_calibration, recorder);
   cameras_ = openCameras(setup_.cameras, setup_.frame_rate_hz);
   glove_ = glove::openGloveDevice(setup_.glove, *profile_, clock_);
   name_ = "live: glove " + setup_.glove + ", cameras " + setup_.cameras;
   // Both streams on one clock from here on (live sources stamp their own arrivals).
   clock_.restart();
   cameras_->restartClock();
-  startSession();
-  if (recorder_) recorder_->calibrationPoses({});
+  if (recorder) recorder->calibrationPoses({});
 }
 
 LiveExploration::LiveExploration(const LiveSetup& setup, const std::string& glove_calibration_yaml,
                                  const std::string& stereo_calibration_yaml, ExplorationPlayback& playback)
-    : LiveExploration(setup, nullptr, &playback) {
+    : LiveExploration(setup, HandAndProfile{}) {
+  playback_ = &playback;
   const TextAsFile glove_calibration(glove_calibration_yaml, "glove.yaml");
   const TextAsFile stereo_calibration(stereo_calibration_yaml, "stereo.yaml");
-  loadCalibrations(glove_calibration.file(), stereo_calibration.file());
+  startPipeline(glove_calibration.file(), stereo_calibration.file(), nullptr);
   name_ = "replay of live: glove " + setup_.glove + ", cameras " + setup_.cameras;
   playback_->calibrationPoses();
-  startSession();
 }
 
 LiveExploration::~LiveExploration() = default;
 
-void LiveExploration::loadCalibrations(const std::filesystem::path& glove_calibration,
-                                       const std::filesystem::path& stereo_calibration) {
+void LiveExploration::startPipeline(const std::filesystem::path& glove_calibration,
+                                    const std::filesystem::path& stereo_calibration,
+                                    ExplorationRecorder* recorder) {
+  vision::BandSpec band =
+      vision::readBandSpec(setup_.band.is_absolute() ? setup_.band : modelFile(setup_.band.string()));
   calibration_ =
       std::make_unique<glove::GloveCalibration>(glove::readCalibration(glove_calibration, *profile_));
-  rig_ = vision::readStereoCalibration(stereo_calibration);
-  frame_validator_ = vision::FrameValidator(cv::Size(rig_.left.width, rig_.left.height));
-}
-
-void LiveExploration::startSession() {
-  vision::TrackerOptions tracker_options;
-  tracker_options.method =
-      setup_.method == Method::kPaper ? vision::TrackerMethod::kPaper : vision::TrackerMethod::kBest;
-  tracker_ = std::make_unique<vision::BandTracker>(band_, rig_, tracker_options);
-  SessionOptions options;
+  vision::StereoRig rig = vision::readStereoCalibration(stereo_calibration);
+  PipelineOptions options;
   options.method = setup_.method;
-  options.T_world_left = Transform3::Identity();
-  options.T_band_wrist = hand::defaultBandToWrist();
-  session_ = std::make_unique<ExplorationSession>(hand_.model, *calibration_, options);
+  options.T_band_wrist = hand::defaultT_band_wrist();
+  pipeline_ = std::make_unique<ExplorationPipeline>(hand_.model, *calibration_, std::move(band), std::move(rig),
+                                                    options, recorder);
 }
 
 bool LiveExploration::step() {
   if (playback_) {
     // The recorded order: glove samples, then the frame they came before.
-    while (const auto event = playback_->next()) {
+    while (auto event = playback_->next()) {
       if (const auto* sample = std::get_if<glove::GloveSample>(&*event)) {
-        session_->addGloveSample(*sample);
+        pipeline_->addGloveSample(*sample);
         continue;
       }
-      takeFrame(std::get<vision::StereoFrame>(*event));
+      pipeline_->addFrame(std::move(std::get<vision::StereoFrame>(*event)));
       return true;
     }
     return false;
@@ -137,12 +129,8 @@ bool LiveExploration::step() {
   }
   // The glove samples up to this frame: all that have arrived from a live glove; from a
   // recording, those stamped before the frame (one read ahead and kept).
-  const auto take = [this](const glove::GloveSample& sample) {
-    if (recorder_) recorder_->gloveSample(sample);
-    session_->addGloveSample(sample);
-  };
   if (pending_sample_ && pending_sample_->time <= frame->time) {
-    take(*pending_sample_);
+    pipeline_->addGloveSample(*pending_sample_);
     pending_sample_.reset();
   }
   while (!pending_sample_) {
@@ -152,37 +140,10 @@ bool LiveExploration::step() {
       pending_sample_ = std::move(sample);
       break;
     }
-    take(*sample);
+    pipeline_->addGloveSample(*sample);
   }
-  takeFrame(std::move(*frame));
+  pipeline_->addFrame(std::move(*frame));
   return true;
-}
-
-nlohmann::ordered_json LiveExploration::report() const {
-  nlohmann::ordered_json report = explorationReport(*this);
-  if (const glove::SourceCounters* counters = gloveCounters()) {
-    report["glove"]["stream"] = {{"malformed", counters->malformed},
-                                 {"resyncs", counters->resyncs},
-                                 {"disconnects", counters->disconnects}};
-  }
-  return report;
-}
-
-void LiveExploration::takeFrame(vision::StereoFrame frame) {
-  const std::size_t contacts_before = session_->contacts().size();
-  last_frame_ = std::move(frame);
-  if (recorder_) recorder_->frame(last_frame_);
-  // A bad frame never reaches the tracker: it gives no pose, so no contact uses it.
-  const vision::FrameFault fault = frame_validator_.validate(last_frame_);
-  if (fault == vision::FrameFault::kNone) {
-    last_track_ = tracker_->track(last_frame_);
-  } else {
-    last_track_ = vision::TrackResult{};
-    last_track_.time = last_frame_.time;
-    last_track_.why_lost = std::string("frame rejected: ") + vision::frameFaultName(fault);
-  }
-  session_->addTrackResult(last_track_);
-  if (recorder_) recorder_->contactsAdded(session_->contacts(), contacts_before);
 }
 
 }  // namespace hx::explore

@@ -55,48 +55,33 @@ class LiveExploration final : public Exploration {
   ~LiveExploration() override;
 
   bool step() override;
-  double elapsed_s() const override { return last_frame_.time.seconds(); }
   double duration_s() const override { return 0.0; }
   std::string name() const override { return name_; }
-  Method method() const override { return setup_.method; }
-  const ExplorationSession& session() const override { return *session_; }
-  const vision::StereoFrame& lastFrame() const override { return last_frame_; }
-  const vision::TrackResult& lastTrack() const override { return last_track_; }
-  const vision::BandSpec& band() const override { return band_; }
-  const vision::StereoRig& rig() const override { return rig_; }
-  const vision::FrameCounters& frameCounters() const override { return frame_validator_.counters(); }
-  /// The glove stream's own counters (malformed records, resyncs, disconnects); none in a replay.
-  const glove::SourceCounters* gloveCounters() const { return glove_ ? &glove_->counters() : nullptr; }
-  const glove::GloveCalibration& calibration() const override { return *calibration_; }
-  /// The report (explorationReport()) with the glove stream's counters.
-  nlohmann::ordered_json report() const;
+  const ExplorationPipeline& pipeline() const override { return *pipeline_; }
+  /// None in a replay.
+  const glove::SourceCounters* gloveStreamCounters() const override {
+    return glove_ ? &glove_->counters() : nullptr;
+  }
   const hand::HandModel& model() const { return hand_.model; }
 
  private:
-  LiveExploration(const LiveSetup& setup, ExplorationRecorder* recorder, ExplorationPlayback* playback);
-  void loadCalibrations(const std::filesystem::path& glove_calibration,
-                        const std::filesystem::path& stereo_calibration);
-  void startSession();
-  void takeFrame(vision::StereoFrame frame);
+  // The hand and the glove profile of `setup`; the constructors above open the rest.
+  struct HandAndProfile {};
+  LiveExploration(const LiveSetup& setup, HandAndProfile);
+  void startPipeline(const std::filesystem::path& glove_calibration,
+                     const std::filesystem::path& stereo_calibration, ExplorationRecorder* recorder);
 
   LiveSetup setup_;
   std::string name_;
   hand::HumanHand hand_;
   std::unique_ptr<glove::GloveProfile> profile_;
   std::unique_ptr<glove::GloveCalibration> calibration_;
-  vision::BandSpec band_;
-  vision::StereoRig rig_;
-  vision::FrameValidator frame_validator_{cv::Size(640, 480)};
-  std::unique_ptr<vision::BandTracker> tracker_;
-  std::unique_ptr<ExplorationSession> session_;
+  std::unique_ptr<ExplorationPipeline> pipeline_;
   SessionClock clock_;
   std::unique_ptr<vision::StereoSource> cameras_;
   std::unique_ptr<glove::GloveSource> glove_;
   std::optional<glove::GloveSample> pending_sample_;  // read ahead of the frame it follows
-  ExplorationRecorder* recorder_ = nullptr;
   ExplorationPlayback* playback_ = nullptr;
-  vision::StereoFrame last_frame_;
-  vision::TrackResult last_track_;
 };
 
 }  // namespace hx::explore

@@ -206,17 +206,7 @@ double poseError(const RidgeProblem& problem, const PoseData& pose, int joint, c
 
 }  // namespace
 
-const char* methodName(CalibrationMethod method) {
-  return method == CalibrationMethod::kPaper ? "paper" : "best";
-}
-
-CalibrationMethod methodFromName(const std::string& name) {
-  if (name == "paper") return CalibrationMethod::kPaper;
-  if (name == "best") return CalibrationMethod::kBest;
-  throwInvalidArgument("hx::glove::methodFromName()", expectedGot("'paper' or 'best'", "'" + name + "'"));
-}
-
-GloveCalibration::GloveCalibration(const GloveProfile& profile, CalibrationMethod method,
+GloveCalibration::GloveCalibration(const GloveProfile& profile, Method method,
                                    Eigen::MatrixXd gain_rad_per_raw, Eigen::VectorXd offset_rad)
     : profile_(&profile),
       method_(method),
@@ -286,7 +276,7 @@ GloveCalibration calibrateGlove(const GloveProfile& profile, const hand::HandMod
     const TwoPointFit paper = fitTwoPoint(profile, model, poses, j, source.sensor, options);
     JointResidual residual{model.joints()[j].name, std::nan(""), 0};
 
-    if (options.method == CalibrationMethod::kPaper) {
+    if (options.method == Method::kPaper) {
       gain(j, source.sensor) = paper.gain;
       offset[j] = paper.offset;
       double sum = 0.0;
@@ -419,7 +409,7 @@ GloveCalibration readCalibration(const std::filesystem::path& file, const GloveP
     root["profile"].fail("this calibration is for the glove profile '" + root["profile"].asString() +
                          "', not '" + profile.name() + "'");
   }
-  CalibrationMethod method{};
+  Method method{};
   try {
     method = methodFromName(root["method"].asString());
   } catch (const std::invalid_argument&) {

@@ -24,15 +24,11 @@
 #include <string>
 #include <vector>
 
+#include "core/method.h"
 #include "glove/glove_profile.h"
 #include "hand/hand_model.h"
 
 namespace hx::glove {
-
-enum class CalibrationMethod { kPaper, kBest };
-const char* methodName(CalibrationMethod method);
-/// "paper" or "best". @throws std::invalid_argument for anything else.
-CalibrationMethod methodFromName(const std::string& name);
 
 /// The raw samples recorded while the operator held one named pose of the hand model.
 struct PoseRecording {
@@ -41,7 +37,7 @@ struct PoseRecording {
 };
 
 struct CalibrationOptions {
-  CalibrationMethod method = CalibrationMethod::kBest;
+  Method method = Method::kBest;
   /// Two poses calibrate a joint only when its model angles differ by at least this much.
   double min_pose_difference_deg = 10.0;
   /// A sensor whose mean readings in the two poses differ by less is degenerate.
@@ -60,7 +56,7 @@ struct JointResidual {
 
 class GloveCalibration {
  public:
-  GloveCalibration(const GloveProfile& profile, CalibrationMethod method, Eigen::MatrixXd gain_rad_per_raw,
+  GloveCalibration(const GloveProfile& profile, Method method, Eigen::MatrixXd gain_rad_per_raw,
                    Eigen::VectorXd offset_rad);
 
   /// Joint angles (radians, model order) for one raw sample (profile sensor order). Invalid
@@ -68,7 +64,7 @@ class GloveCalibration {
   /// @throws std::invalid_argument when raw has the wrong size.
   hand::JointVector jointAngles(const Eigen::VectorXd& raw) const;
 
-  CalibrationMethod method() const { return method_; }
+  Method method() const { return method_; }
   const GloveProfile& profile() const { return *profile_; }
   /// C: rows are joints, columns sensors; zero for joints not driven by a sensor.
   const Eigen::MatrixXd& gain() const { return gain_; }
@@ -82,7 +78,7 @@ class GloveCalibration {
 
  private:
   const GloveProfile* profile_;
-  CalibrationMethod method_;
+  Method method_;
   Eigen::MatrixXd gain_;
   Eigen::VectorXd offset_;
 };

@@ -15,7 +15,6 @@ namespace hx::hand {
 namespace {
 constexpr const char* kFormat = "haptic-explorer-hand 1";
 
-double roundTo(double value, double step) { return std::round(value / step) * step; }
 }  // namespace
 
 std::filesystem::path sidecarPathFor(const std::filesystem::path& inventor_file) {

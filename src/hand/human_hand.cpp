@@ -75,7 +75,7 @@ Matrix3 rotationZ(double angle) { return Eigen::AngleAxisd(angle, Vector3::UnitZ
 
 }  // namespace
 
-Transform3 defaultBandToWrist() {
+Transform3 defaultT_band_wrist() {
   // Band axes in the wrist frame: x along wrist x; y (green) halfway between the back of the
   // wrist (z) and its thumb side (y), where cameras in front of a pointing hand see it.
   const Vector3 y = (Vector3::UnitY() + Vector3::UnitZ()).normalized();

@@ -49,7 +49,7 @@ struct HumanHand {
 /// forearm with ring A 45 mm proximal of the wrist, its axis along the forearm towards the
 /// hand (wrist x) and its green marker between the back of the wrist and its thumb side (45
 /// deg from wrist z towards wrist y). A setup (scenario, calibration) may set another.
-Transform3 defaultBandToWrist();
+Transform3 defaultT_band_wrist();
 
 /// The hand of the given size, with its "flat" and "fist" configurations.
 /// @throws std::invalid_argument unless 0.10 m <= length <= 0.30 m and

@@ -150,23 +150,30 @@ Eigen::VectorXd doublesOf(const std::vector<unsigned char>& bytes, const std::fi
   return values;
 }
 
-sqlite3* openExisting(const std::filesystem::path& file) {
+// The database at `file`, opened with `flags`; `doing` names what failed.
+Database openDatabase(const std::filesystem::path& file, int flags, const char* doing) {
+  sqlite3* handle = nullptr;
+  const int rc = sqlite3_open_v2(file.c_str(), &handle, flags, nullptr);
+  Database db(handle);  // closed on every way out, even when opening failed
+  if (rc != SQLITE_OK) {
+    const std::string message = handle ? sqlite3_errmsg(handle) : "out of memory";
+    throw FileError({file, std::nullopt, std::nullopt}, std::string(doing) + ": " + message);
+  }
+  return db;
+}
+
+Database openExisting(const std::filesystem::path& file) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {
     throw FileError({file, std::nullopt, std::nullopt}, "no such session file");
   }
-  sqlite3* db = nullptr;
   // Read-write: opening is what recovers a file a crash left behind.
-  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
-    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
-    sqlite3_close(db);
-    throw FileError({file, std::nullopt, std::nullopt}, "cannot open the session: " + message);
-  }
-  sqlite3_busy_timeout(db, 2000);
+  Database db = openDatabase(file, SQLITE_OPEN_READWRITE, "cannot open the session");
+  sqlite3_busy_timeout(db.get(), 2000);
   const std::string expected = std::string("expected a session file of format '") + kFormat + "'";
   std::string got;
   try {
-    Statement format(db, file, "SELECT value FROM meta WHERE key = 'format'");
+    Statement format(db.get(), file, "SELECT value FROM meta WHERE key = 'format'");
     if (!format.step())
       got = "it has no format";
     else if (format.text(0) != kFormat)
@@ -174,10 +181,7 @@ sqlite3* openExisting(const std::filesystem::path& file) {
   } catch (const FileError& failure) {
     got = failure.reason();
   }
-  if (!got.empty()) {
-    sqlite3_close(db);
-    throw FileError({file, std::nullopt, std::nullopt}, expected + "; " + got);
-  }
+  if (!got.empty()) throw FileError({file, std::nullopt, std::nullopt}, expected + "; " + got);
   return db;
 }
 
@@ -193,9 +197,13 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   SessionInfo info;
   info.config.scenario_name = metaValue(db, file, "scenario_name");
   info.config.scenario_yaml = metaValue(db, file, "scenario_yaml");
-  info.config.method = metaValue(db, file, "method");
   info.config.tool_version = metaValue(db, file, "tool_version");
-  info.config.frames = metaValue(db, file, "frames");
+  try {
+    info.config.method = methodFromName(metaValue(db, file, "method"));
+    info.config.frames = frameStorageFromName(metaValue(db, file, "frames"));
+  } catch (const std::invalid_argument& e) {
+    throw FileError({file, std::nullopt, std::nullopt}, std::string("the session's configuration: ") + e.what());
+  }
   try {
     info.config.seed = std::stoull(metaValue(db, file, "seed"));
     info.config.duration_s = std::stod(metaValue(db, file, "duration_s"));
@@ -205,8 +213,9 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   info.complete = metaValue(db, file, "complete") == "1";
   // Sessions before live recording have no source: simulated.
   Statement source(db, file, "SELECT value FROM meta WHERE key = 'source'");
-  info.config.source = source.step() ? source.text(0) : "simulation";
-  if (info.config.source == "live") {
+  const std::string source_name = source.step() ? source.text(0) : "simulation";
+  if (source_name == "live") {
+    info.config.source = SessionSource::kLive;
     SessionConfig::Live& live = info.config.live;
     live.glove = metaValue(db, file, "live.glove");
     live.glove_profile = metaValue(db, file, "live.glove_profile");
@@ -222,9 +231,9 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
       throw FileError({file, std::nullopt, std::nullopt},
                       "the live session's frame rate or hand size is not a number");
     }
-  } else if (info.config.source != "simulation") {
+  } else if (source_name != "simulation") {
     throw FileError({file, std::nullopt, std::nullopt},
-                    "the session's source is '" + info.config.source + "', expected 'simulation' or 'live'");
+                    "the session's source is '" + source_name + "', expected 'simulation' or 'live'");
   }
   Statement counts(
       db, file,
@@ -247,14 +256,8 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   return info;
 }
 
-sqlite3* openForWriting(const std::filesystem::path& file) {
-  sqlite3* db = nullptr;
-  if (sqlite3_open_v2(file.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
-    const std::string message = db ? sqlite3_errmsg(db) : "out of memory";
-    sqlite3_close(db);
-    throw FileError({file, std::nullopt, std::nullopt}, "cannot create the session: " + message);
-  }
-  return db;
+Database openForWriting(const std::filesystem::path& file) {
+  return openDatabase(file, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, "cannot create the session");
 }
 
 // A new name is durable only once its directory is synced.
@@ -290,6 +293,20 @@ void insertEdits(sqlite3* db, const std::filesystem::path& file, const std::vect
 
 }  // namespace
 
+void DatabaseCloser::operator()(sqlite3* db) const { sqlite3_close(db); }
+
+const char* frameStorageName(FrameStorage frames) { return frames == FrameStorage::kPng ? "png" : "rendered"; }
+
+FrameStorage frameStorageFromName(const std::string& name) {
+  if (name == "png") return FrameStorage::kPng;
+  if (name == "rendered") return FrameStorage::kRendered;
+  throwInvalidArgument("hx::record::frameStorageFromName()", expectedGot("frames 'png' or 'rendered'", "'" + name + "'"));
+}
+
+const char* sessionSourceName(SessionSource source) {
+  return source == SessionSource::kLive ? "live" : "simulation";
+}
+
 std::uint64_t pixelsHash(const vision::StereoFrame& frame) {
   std::uint64_t hash = 1469598103934665603ULL;
   for (const cv::Mat* image : {&frame.left, &frame.right}) {
@@ -304,18 +321,12 @@ std::uint64_t pixelsHash(const vision::StereoFrame& frame) {
 
 SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionConfig& config,
                              ContactCallback on_durable)
-    : file_(file), on_durable_(std::move(on_durable)), rendered_frames_(config.frames == "rendered") {
-  if (config.source != "simulation" && config.source != "live") {
-    throwInvalidArgument("hx::record::SessionWriter",
-                         expectedGot("source 'simulation' or 'live'", "'" + config.source + "'"));
-  }
-  if (config.source == "live" && config.frames != "png") {
+    : file_(file),
+      on_durable_(std::move(on_durable)),
+      rendered_frames_(config.frames == FrameStorage::kRendered) {
+  if (config.source == SessionSource::kLive && config.frames != FrameStorage::kPng) {
     throwInvalidArgument("hx::record::SessionWriter",
                          "a live session keeps its frames as png: nothing can render them again");
-  }
-  if (config.frames != "png" && config.frames != "rendered") {
-    throwInvalidArgument("hx::record::SessionWriter",
-                         expectedGot("frames 'png' or 'rendered'", "'" + config.frames + "'"));
   }
   if (std::filesystem::exists(file)) {
     throw FileError({file, std::nullopt, std::nullopt},
@@ -329,22 +340,22 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
   for (const char* suffix : {"", "-journal"}) std::filesystem::remove(part.string() + suffix, ignored);
   db_ = openForWriting(part);
   try {
-    execute(db_, part, "PRAGMA synchronous = FULL;", "setting up the session");
-    execute(db_, part, "BEGIN", "creating the session");
-    execute(db_, part, kSchema, "creating the session");
-    Statement meta(db_, part, "INSERT INTO meta(key, value) VALUES (?1, ?2)");
+    execute(db_.get(), part, "PRAGMA synchronous = FULL;", "setting up the session");
+    execute(db_.get(), part, "BEGIN", "creating the session");
+    execute(db_.get(), part, kSchema, "creating the session");
+    Statement meta(db_.get(), part, "INSERT INTO meta(key, value) VALUES (?1, ?2)");
     const std::pair<const char*, std::string> values[] = {{"format", kFormat},
                                                           {"tool_version", config.tool_version},
                                                           {"scenario_name", config.scenario_name},
                                                           {"scenario_yaml", config.scenario_yaml},
-                                                          {"method", config.method},
+                                                          {"method", methodName(config.method)},
                                                           {"seed", std::to_string(config.seed)},
                                                           {"duration_s", std::to_string(config.duration_s)},
                                                           {"created_utc", utcNow()},
-                                                          {"frames", config.frames},
+                                                          {"frames", frameStorageName(config.frames)},
                                                           {"complete", "0"}};
     for (const auto& [key, value] : values) meta.bind(1, std::string(key)).bind(2, value).run();
-    if (config.source == "live") {
+    if (config.source == SessionSource::kLive) {
       const SessionConfig::Live& live = config.live;
       const auto exact = [](double value) {  // every bit back on reading
         char text[32];
@@ -352,7 +363,7 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
         return std::string(text);
       };
       const std::pair<const char*, std::string> live_values[] = {
-          {"source", "live"},
+          {"source", sessionSourceName(SessionSource::kLive)},
           {"live.glove", live.glove},
           {"live.glove_profile", live.glove_profile},
           {"live.cameras", live.cameras},
@@ -364,15 +375,13 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
           {"live.stereo_calibration_yaml", live.stereo_calibration_yaml}};
       for (const auto& [key, value] : live_values) meta.bind(1, std::string(key)).bind(2, value).run();
     }
-    execute(db_, part, "COMMIT", "creating the session");
+    execute(db_.get(), part, "COMMIT", "creating the session");
   } catch (...) {
-    sqlite3_close(db_);
-    db_ = nullptr;
+    db_.reset();
     std::filesystem::remove(part, ignored);
     throw;
   }
-  sqlite3_close(db_);
-  db_ = nullptr;
+  db_.reset();
   // link() and unlink() rather than rename(): a file that appeared meanwhile is never replaced.
   if (::link(part.c_str(), file.c_str()) != 0) {
     const int error = errno;
@@ -386,11 +395,10 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
   db_ = openForWriting(file);
   try {
     // WAL with full syncs: a commit is on disk when it returns, and a crash cannot tear it.
-    execute(db_, file_, "PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;", "setting up the session");
-    execute(db_, file_, "BEGIN", "writing the session");
+    execute(db_.get(), file_, "PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;", "setting up the session");
+    execute(db_.get(), file_, "BEGIN", "writing the session");
   } catch (...) {
-    sqlite3_close(db_);
-    db_ = nullptr;
+    db_.reset();
     throw;
   }
 }
@@ -400,32 +408,30 @@ void SessionWriter::editContacts(const std::vector<long long>& numbers, ContactE
     throw FileError({file_, std::nullopt, std::nullopt},
                     "the recording stopped after an error: it takes no edits");
   try {
-    insertEdits(db_, file_, numbers, edit);
-    execute(db_, file_, "COMMIT; BEGIN", "committing the edit");
+    insertEdits(db_.get(), file_, numbers, edit);
+    execute(db_.get(), file_, "COMMIT; BEGIN", "committing the edit");
   } catch (const FileError&) {
     fail("committing an edit");
   }
 }
 
 SessionWriter::~SessionWriter() {
-  if (db_ == nullptr) return;
   // What is pending is committed (still incomplete unless finish() ran); errors are moot now.
-  if (!failed_) sqlite3_exec(db_, "COMMIT", nullptr, nullptr, nullptr);
-  sqlite3_close(db_);
+  if (db_ && !failed_) sqlite3_exec(db_.get(), "COMMIT", nullptr, nullptr, nullptr);
 }
 
 void SessionWriter::fail(const std::string& what) {
   failed_ = true;
-  std::string message = std::string(sqlite3_errmsg(db_));
-  sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  std::string message = std::string(sqlite3_errmsg(db_.get()));
+  sqlite3_exec(db_.get(), "ROLLBACK", nullptr, nullptr, nullptr);
   throwFor(
-      file_, db_,
+      file_, db_.get(),
       what + "; acquisition stopped, the " + std::to_string(contacts_) + " contacts acknowledged are intact");
 }
 
 void SessionWriter::calibrationPoses(const std::vector<glove::PoseRecording>& poses) {
   try {
-    Statement insert(db_, file_, "INSERT INTO calibration_sample(pose, n, raw) VALUES (?1, ?2, ?3)");
+    Statement insert(db_.get(), file_, "INSERT INTO calibration_sample(pose, n, raw) VALUES (?1, ?2, ?3)");
     for (const glove::PoseRecording& pose : poses) {
       for (std::size_t n = 0; n < pose.raw.size(); ++n) {
         const auto bytes = bytesOf(pose.raw[n]);
@@ -444,7 +450,7 @@ void SessionWriter::gloveSample(const glove::GloveSample& sample) {
   if (failed_) return;
   try {
     Statement insert(
-        db_, file_,
+        db_.get(), file_,
         "INSERT INTO event(seq, kind, t_ns, glove_raw, glove_contact) VALUES (?1, 0, ?2, ?3, ?4)");
     const auto raw = bytesOf(sample.raw);
     unsigned char contact[hand::kFingerCount];
@@ -471,7 +477,7 @@ void SessionWriter::frame(const vision::StereoFrame& frame) {
                       "cannot encode frame " + std::to_string(frame.index) + " as PNG");
     }
     Statement insert(
-        db_, file_,
+        db_.get(), file_,
         "INSERT INTO event(seq, kind, t_ns, frame_index, left_png, right_png, truth, visible, pixels_hash)"
         " VALUES (?1, 1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
     insert.bind(1, static_cast<std::int64_t>(sequence_++))
@@ -505,7 +511,7 @@ void SessionWriter::contactsAdded(const std::vector<explore::ContactPoint>& cont
                     "the recording stopped after an error: no contact is acquired any more");
   }
   try {
-    Statement insert(db_, file_,
+    Statement insert(db_.get(), file_,
                      "INSERT INTO contact(n, t_ns, finger, x, y, z, quality, wrist, theta) VALUES (?1, ?2, "
                      "?3, ?4, ?5, ?6, ?7, ?8, ?9)");
     for (std::size_t i = first_new; i < contacts.size(); ++i) {
@@ -524,8 +530,8 @@ void SessionWriter::contactsAdded(const std::vector<explore::ContactPoint>& cont
           .run();
     }
     // The commit is the acquisition: only after it do the contacts count.
-    execute(db_, file_, "COMMIT", "committing the contacts");
-    execute(db_, file_, "BEGIN", "writing the session");
+    execute(db_.get(), file_, "COMMIT", "committing the contacts");
+    execute(db_.get(), file_, "BEGIN", "writing the session");
   } catch (const FileError&) {
     fail("committing contacts");
   }
@@ -538,33 +544,23 @@ void SessionWriter::contactsAdded(const std::vector<explore::ContactPoint>& cont
 void SessionWriter::finish() {
   if (failed_) return;
   try {
-    execute(db_, file_, "UPDATE meta SET value = '1' WHERE key = 'complete'; COMMIT",
+    execute(db_.get(), file_, "UPDATE meta SET value = '1' WHERE key = 'complete'; COMMIT",
             "finishing the session");
     // Fold the journal into the file, so that a finished session is one file.
-    execute(db_, file_, "PRAGMA wal_checkpoint(TRUNCATE); BEGIN", "finishing the session");
+    execute(db_.get(), file_, "PRAGMA wal_checkpoint(TRUNCATE); BEGIN", "finishing the session");
   } catch (const FileError&) {
     fail("finishing the session");
   }
 }
 
-SessionInfo readSessionInfo(const std::filesystem::path& file) {
-  sqlite3* db = openExisting(file);
-  try {
-    SessionInfo info = infoOf(db, file);
-    sqlite3_close(db);
-    return info;
-  } catch (...) {
-    sqlite3_close(db);
-    throw;
-  }
-}
+SessionInfo readSessionInfo(const std::filesystem::path& file) { return infoOf(openExisting(file).get(), file); }
 
 std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& file) {
-  sqlite3* db = openExisting(file);
+  const Database db = openExisting(file);
   std::vector<explore::ContactPoint> contacts;
-  try {
+  {
     Statement select(
-        db, file,
+        db.get(), file,
         (std::string("SELECT t_ns, finger, x, y, z, quality, wrist, theta FROM contact WHERE n NOT IN (") +
          kDeletedContacts + ") ORDER BY n")
             .c_str());
@@ -584,42 +580,26 @@ std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& fil
       contact.theta = doublesOf(select.blob(7), file, "a contact's joint angles");
       contacts.push_back(contact);
     }
-  } catch (...) {
-    sqlite3_close(db);
-    throw;
   }
-  sqlite3_close(db);
   return contacts;
 }
 
 void editContacts(const std::filesystem::path& file, const std::vector<long long>& numbers,
                   ContactEdit edit) {
-  sqlite3* db = openExisting(file);
-  try {
-    execute(db, file, "BEGIN", "editing the session");
-    insertEdits(db, file, numbers, edit);
-    execute(db, file, "COMMIT", "editing the session");
-  } catch (...) {
-    sqlite3_close(db);
-    throw;
-  }
-  sqlite3_close(db);
+  const Database db = openExisting(file);
+  execute(db.get(), file, "BEGIN", "editing the session");
+  insertEdits(db.get(), file, numbers, edit);
+  execute(db.get(), file, "COMMIT", "editing the session");
 }
 
 void deleteContact(const std::filesystem::path& file, long long number) {
   editContacts(file, {number}, ContactEdit::kDelete);
 }
 
-SessionPlayback::SessionPlayback(const std::filesystem::path& file) : file_(file), db_(openExisting(file)) {
-  try {
-    info_ = infoOf(db_, file_);
-  } catch (...) {
-    sqlite3_close(db_);
-    throw;
-  }
-}
+SessionPlayback::SessionPlayback(const std::filesystem::path& file)
+    : file_(file), db_(openExisting(file)), info_(infoOf(db_.get(), file_)) {}
 
-SessionPlayback::~SessionPlayback() { sqlite3_close(db_); }
+SessionPlayback::~SessionPlayback() = default;
 
 void SessionPlayback::checkRendered(const vision::StereoFrame& frame) {
   if (!expected_hash_ || static_cast<std::int64_t>(pixelsHash(frame)) != *expected_hash_) {
@@ -634,7 +614,7 @@ void SessionPlayback::checkRendered(const vision::StereoFrame& frame) {
 
 std::vector<glove::PoseRecording> SessionPlayback::calibrationPoses() {
   std::vector<glove::PoseRecording> poses;
-  Statement select(db_, file_, "SELECT pose, raw FROM calibration_sample ORDER BY rowid");
+  Statement select(db_.get(), file_, "SELECT pose, raw FROM calibration_sample ORDER BY rowid");
   while (select.step()) {
     const std::string pose = select.text(0);
     if (poses.empty() || poses.back().pose != pose) poses.push_back({pose, {}});
@@ -644,7 +624,7 @@ std::vector<glove::PoseRecording> SessionPlayback::calibrationPoses() {
 }
 
 std::optional<explore::ExplorationPlayback::Event> SessionPlayback::next() {
-  Statement select(db_, file_,
+  Statement select(db_.get(), file_,
                    "SELECT seq, kind, t_ns, glove_raw, glove_contact, frame_index, left_png, right_png, "
                    "truth, visible, pixels_hash"
                    " FROM event WHERE seq >= ?1 ORDER BY seq LIMIT 1");

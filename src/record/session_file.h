@@ -20,26 +20,49 @@
 #include <string>
 #include <vector>
 
+#include "core/method.h"
 #include "explore/exploration_events.h"
 
 struct sqlite3;
 
 namespace hx::record {
 
+/// Closes the SQLite database it owns.
+struct DatabaseCloser {
+  void operator()(sqlite3* db) const;
+};
+/// An open session database.
+using Database = std::unique_ptr<sqlite3, DatabaseCloser>;
+
+/// How a session keeps its frames.
+enum class FrameStorage {
+  kPng,  ///< their pixels, lossless
+  /// Simulated sessions only: a hash of their pixels; a replay renders them again from the
+  /// scenario and checks every frame against its hash (a minute then takes megabytes, not a
+  /// gigabyte).
+  kRendered,
+};
+/// "png" or "rendered", as the session file and `--session-frames` write them.
+const char* frameStorageName(FrameStorage frames);
+/// @throws std::invalid_argument for another name.
+FrameStorage frameStorageFromName(const std::string& name);
+
+/// What fed the session: the simulator (a scenario) or devices.
+enum class SessionSource { kSimulation, kLive };
+/// "simulation" or "live", as the session file writes them.
+const char* sessionSourceName(SessionSource source);
+
 /// What a session was recorded with, enough to rebuild its pipeline.
 struct SessionConfig {
   std::string scenario_name;
   std::string scenario_yaml;  ///< the scenario file's text, as read
-  std::string method;         ///< paper or best
+  Method method = Method::kBest;
   std::uint64_t seed = 0;
   double duration_s = 0.0;    ///< the scenario's duration as run (cut by --seconds)
   std::string tool_version;
-  /// How frames are kept: "png", their pixels, lossless; or "rendered", for simulated
-  /// sessions, a hash of their pixels only: a replay renders them again from the scenario and
-  /// checks every frame against its hash (a minute then takes kilobytes, not a gigabyte).
-  std::string frames = "png";
-  /// "simulation": the scenario above; "live": devices, set up as below.
-  std::string source = "simulation";
+  FrameStorage frames = FrameStorage::kPng;
+  /// The simulator running the scenario above, or devices set up as below.
+  SessionSource source = SessionSource::kSimulation;
   /// A live session's setup (explore::LiveSetup), with its calibrations as their files' text.
   struct Live {
     std::string glove, glove_profile, cameras, band;
@@ -92,7 +115,7 @@ class SessionWriter : public explore::ExplorationRecorder {
  private:
   void fail(const std::string& what);
   std::filesystem::path file_;
-  sqlite3* db_ = nullptr;
+  Database db_;
   ContactCallback on_durable_;
   long long sequence_ = 0, contacts_ = 0;
   bool rendered_frames_ = false;
@@ -124,7 +147,7 @@ class SessionPlayback : public explore::ExplorationPlayback {
 
  private:
   std::filesystem::path file_;
-  sqlite3* db_ = nullptr;
+  Database db_;
   SessionInfo info_;
   long long next_sequence_ = 0;
   std::optional<std::int64_t> expected_hash_;  // of the last frame recorded as rendered

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-# The simulator: the operator, glove poses, synthetic stereo frames (later the scenarios).
+# The simulator: scenarios, the operator, glove poses, synthetic stereo frames, and the
+# simulated exploration that feeds them to the exploration pipeline.
 hx_module(sim
-  SOURCES pose_hold.cpp stereo_renderer.cpp chessboard.cpp scenario.cpp operator.cpp
-  PUBLIC_LINKS hx::core hx::hand hx::glove hx::vision opencv_imgproc)
+  SOURCES pose_hold.cpp stereo_renderer.cpp chessboard.cpp scenario.cpp operator.cpp simulated_exploration.cpp
+  PUBLIC_LINKS hx::core hx::hand hx::glove hx::vision hx::explore opencv_imgproc)

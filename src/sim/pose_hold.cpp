@@ -23,6 +23,15 @@ glove::PoseRecording simulatePoseHold(glove::SimulatedGlove& glove, const hand::
   return recording;
 }
 
+std::vector<glove::PoseRecording> simulateHeldPoses(glove::SimulatedGlove& glove, const hand::HandModel& model,
+                                                    const PoseHoldOptions& options, std::mt19937_64& rng) {
+  std::vector<glove::PoseRecording> recordings;
+  for (const auto& [pose, theta] : model.configurations()) {
+    recordings.push_back(simulatePoseHold(glove, model, pose, options, rng));
+  }
+  return recordings;
+}
+
 hand::JointVector randomNaturalPose(const hand::HandModel& model, std::mt19937_64& rng) {
   std::gamma_distribution<double> gamma(1.0, 1.0);  // Dirichlet weights over the named poses
   std::normal_distribution<double> normal;

@@ -82,7 +82,7 @@ std::vector<Stroke> boxStrokes(const Vector3& size, const Vector3& centre, doubl
 
 }  // namespace
 
-Transform3 Scenario::worldFromLeftCamera() const {
+Transform3 Scenario::T_world_left() const {
   // OpenCV camera axes: z forward, x right, y down; world z is up.
   const Vector3 z = (camera_target_m - camera_position_m).normalized();
   const Vector3 x = z.cross(Vector3::UnitZ()).normalized();

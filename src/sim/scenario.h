@@ -55,7 +55,7 @@ struct Scenario {
     int black_every = 0, saturated_every = 0, wrong_size_every = 0, drop_every = 0;
   } camera_faults;
   /// The rig's placement: T_world_left.
-  Transform3 worldFromLeftCamera() const;
+  Transform3 T_world_left() const;
   double pathLength() const;
 };
 

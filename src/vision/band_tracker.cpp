@@ -84,14 +84,6 @@ struct RedCoverage {
 
 }  // namespace
 
-const char* trackerMethodName(TrackerMethod method) { return method == TrackerMethod::kPaper ? "paper" : "best"; }
-
-TrackerMethod trackerMethodFromName(const std::string& name) {
-  if (name == "paper") return TrackerMethod::kPaper;
-  if (name == "best") return TrackerMethod::kBest;
-  throwInvalidArgument("hx::vision::trackerMethodFromName()", expectedGot("'paper' or 'best'", "'" + name + "'"));
-}
-
 const char* statusName(TrackingStatus status) {
   switch (status) {
     case TrackingStatus::kInitialized: return "initialized";
@@ -138,7 +130,7 @@ TrackResult BandTracker::track(const StereoFrame& frame) {
                                            " with " + std::to_string(image->channels()) + " channels"));
     }
   }
-  TrackResult result = options_.method == TrackerMethod::kPaper ? trackPaper(frame) : trackBest(frame);
+  TrackResult result = options_.method == Method::kPaper ? trackPaper(frame) : trackBest(frame);
   result.time = frame.time;
   if (result.status == TrackingStatus::kLost) result.T_left_band.reset();
   remember(result);
@@ -150,7 +142,7 @@ std::optional<Transform3> BandTracker::initialize(const cv::Mat& left_labels, co
   const auto left = findMarkerBlobs(left_labels, options_.blobs);
   const auto right = findMarkerBlobs(right_labels, options_.blobs);
   const std::vector<StereoMarker> matched = matchStereoMarkers(rig_, left, right, options_.initialization);
-  const InitializationResult init = options_.method == TrackerMethod::kPaper
+  const InitializationResult init = options_.method == Method::kPaper
                                         ? initializeBandPose(spec_, matched, options_.initialization)
                                         : initializeBandPoseByModelFit(spec_, matched);
   if (!init.success) {

@@ -35,6 +35,7 @@
 #include <string>
 #include <vector>
 
+#include "core/method.h"
 #include "core/transform.h"
 #include "vision/band_initialization.h"
 #include "vision/band_spec.h"
@@ -45,16 +46,11 @@
 
 namespace hx::vision {
 
-enum class TrackerMethod { kPaper, kBest };
-const char* trackerMethodName(TrackerMethod method);
-/// "paper" or "best". @throws std::invalid_argument otherwise.
-TrackerMethod trackerMethodFromName(const std::string& name);
-
 enum class TrackingStatus { kInitialized, kTracking, kLost };
 const char* statusName(TrackingStatus status);
 
 struct TrackerOptions {
-  TrackerMethod method = TrackerMethod::kBest;
+  Method method = Method::kBest;
   std::uint64_t seed = 1;
   double velocity_damping = 1.0;  ///< of the constant-velocity motion model
   // The paper's particle filter.

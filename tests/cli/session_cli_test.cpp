@@ -133,7 +133,9 @@ TEST(SessionCli, KilledAtRandomMomentsEveryAcknowledgedContactIsInTheRecoveredSe
 TEST(SessionCli, ADiskThatFillsStopsTheAcquisitionSaysSoAndKeepsWhatWasAcknowledged) {
   const testing::TemporaryDirectory folder;
   const std::string file = (folder / "full.hxs").string();
-  const Child child = startHx({"explore", "--scenario", "grid", "--seconds", "20", "--session", file}, 12'000'000);
+  // Frames kept as PNG, so that the file grows into the limit.
+  const Child child = startHx(
+      {"explore", "--scenario", "grid", "--seconds", "20", "--session", file, "--session-frames", "png"}, 12'000'000);
   std::string pending;
   const long long acknowledged = readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::seconds(120), pending);
   int status = 0;

@@ -7,7 +7,8 @@
 
 #include "core/data_paths.h"
 #include "core/units.h"
-#include "explore/simulated_exploration.h"
+#include "glove/simulated_glove.h"
+#include "hand/human_hand.h"
 #include "hand/kinematics.h"
 
 namespace hx::explore {
@@ -29,7 +30,7 @@ struct Bench {
     std::vector<glove::PoseRecording> recordings;
     for (const auto& [pose, theta] : hand.model.configurations()) recordings.push_back({pose, {glove.read(theta), glove.read(theta)}});
     calibration = std::make_unique<glove::GloveCalibration>(
-        glove::calibrateGlove(profile, hand.model, recordings, {glove::CalibrationMethod::kPaper}));
+        glove::calibrateGlove(profile, hand.model, recordings, {Method::kPaper}));
   }
   glove::GloveSample sample(double t, bool pressed) {
     std::array<double, hand::kFingerCount> force{};
@@ -57,9 +58,9 @@ TEST(ExplorationSession, RegistersAPointPerGloveSampleWhileTheSwitchIsClosedAndP
   }
   // 0.5 s closed at 100 Hz, less what the debounce holds back at the start.
   EXPECT_NEAR(static_cast<double>(session.contacts().size()), 50.0, 3.0);
-  const Vector3 expected = bench.T_left_band * hand::defaultBandToWrist() *
+  const Vector3 expected = bench.T_left_band * hand::defaultT_band_wrist() *
                            hand::fingertipPoses(bench.hand.model, bench.hand.model.configuration("point"))[1].translation();
-  options.T_band_wrist = hand::defaultBandToWrist();
+  options.T_band_wrist = hand::defaultT_band_wrist();
   ExplorationSession placed(bench.hand.model, *bench.calibration, options);
   for (int i = 0; i <= 60; ++i) {
     placed.addGloveSample(bench.sample(i * 0.01, true));
@@ -122,25 +123,6 @@ TEST(ExplorationSession, ThePaperModeFusesOncePerTrackedFrame) {
     if (i % 3 == 0) session.addTrackResult(bench.frame(i * 0.01, true));
   }
   EXPECT_NEAR(static_cast<double>(session.contacts().size()), 34.0, 2.0);
-}
-
-TEST(SimulatedExploration, TracesTheCircleThroughTheWholePipeline) {
-  sim::Scenario scenario = sim::readScenario(modelFile("scenarios/circle.yaml"));
-  scenario.duration_s = 4.0;
-  SimulatedExploration exploration(scenario, Method::kBest);
-  while (exploration.step()) {
-  }
-  const nlohmann::ordered_json report = exploration.report();
-  EXPECT_GT(report["points"].get<int>(), 300);
-  EXPECT_EQ(report["tracking"]["lost_frames"].get<int>(), 0);
-  EXPECT_LT(report["tracking"]["position_rms_mm"].get<double>(), 1.5);
-  EXPECT_LT(report["truth"]["rms_mm"].get<double>(), 25.0);
-  EXPECT_GT(report["glove"]["joint_rms_deg"].get<double>(), 0.0);
-  EXPECT_EQ(report["rejected_contacts"].get<int>(), 0);
-  EXPECT_TRUE(report["plane"]["valid"].get<bool>());
-  const PointCloud cloud = exploration.cloud();
-  EXPECT_EQ(cloud.size(), report["points"].get<std::size_t>());
-  EXPECT_EQ(cloud.scalars.at("truth_error_mm").size(), cloud.size());
 }
 
 }  // namespace

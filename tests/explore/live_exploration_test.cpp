@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/data_paths.h"
-#include "explore/simulated_exploration.h"
+#include "sim/simulated_exploration.h"
 #include "glove/csv_glove.h"
 #include "glove/glove_protocols.h"
 #include "support/device_tape.h"
@@ -21,7 +21,7 @@ TEST(LiveExploration, DevicesGivingASimulatedSessionRegisterItsContacts) {
   const testing::TemporaryDirectory folder;
   const sim::Scenario scenario = sim::readScenario(sim::scenarioPath("grid"));
   testing::DeviceTape tape;
-  SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
+  sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
   while (simulated.elapsed_s() < 8.0 && simulated.step()) {
   }
   ASSERT_GT(simulated.session().contacts().size(), 100u);
@@ -34,7 +34,7 @@ TEST(LiveExploration, DevicesGivingASimulatedSessionRegisterItsContacts) {
   EXPECT_EQ(live.frameCounters().accepted, static_cast<long long>(tape.frames.size()));
 
   // The live world is the left camera's frame.
-  const Transform3 T_left_world = scenario.worldFromLeftCamera().inverse();
+  const Transform3 T_left_world = scenario.T_world_left().inverse();
   const std::vector<ContactPoint>& expected = simulated.session().contacts();
   const std::vector<ContactPoint>& got = live.session().contacts();
   if (got.size() != expected.size()) {

@@ -64,7 +64,7 @@ TEST(PaperCalibration, RecoversJointAnglesOfAnExactlyLinearGloveToATenthOfADegre
   exact.tremor_sd_deg = 0.0;
   const GloveCalibration calibration =
       calibrateGlove(profile, defaultHand().model, recordPoses(glove, {"flat", "fist", "spread", "fingers_radial", "wrist_flexed", "wrist_ulnar"}, exact, 1),
-                     {CalibrationMethod::kPaper});
+                     {Method::kPaper});
   std::mt19937_64 rng(2);
   for (int i = 0; i < 100; ++i) {
     const hand::JointVector truth = sim::randomNaturalPose(defaultHand().model, rng);
@@ -81,8 +81,8 @@ TEST(Calibration, BestBeatsThePaperOnHeldOutPosesOfARealisticGlove) {
   const GloveProfile& profile = testing::profile("paper-23");
   SimulatedGlove glove(profile, defaultHand().model, {});
   const std::vector<PoseRecording> recordings = recordPoses(glove, kAllPoses, {}, 3);
-  const GloveCalibration paper = calibrateGlove(profile, defaultHand().model, recordings, {CalibrationMethod::kPaper});
-  const GloveCalibration best = calibrateGlove(profile, defaultHand().model, recordings, {CalibrationMethod::kBest});
+  const GloveCalibration paper = calibrateGlove(profile, defaultHand().model, recordings, {Method::kPaper});
+  const GloveCalibration best = calibrateGlove(profile, defaultHand().model, recordings, {Method::kBest});
   const HeldOutError paper_error = measure(paper, glove, 300, 4);
   const HeldOutError best_error = measure(best, glove, 300, 4);
   std::printf("held-out natural poses, paper-23 glove: paper %.2f deg joint RMS, %.2f mm index tip RMS; "
@@ -104,8 +104,8 @@ TEST(Calibration, BestIsNeverWorseThanThePaperAcrossSeeds) {
     options.seed = seed;
     SimulatedGlove glove(profile, defaultHand().model, options);
     const std::vector<PoseRecording> recordings = recordPoses(glove, kAllPoses, {}, seed);
-    const auto paper = calibrateGlove(profile, defaultHand().model, recordings, {CalibrationMethod::kPaper});
-    const auto best = calibrateGlove(profile, defaultHand().model, recordings, {CalibrationMethod::kBest});
+    const auto paper = calibrateGlove(profile, defaultHand().model, recordings, {Method::kPaper});
+    const auto best = calibrateGlove(profile, defaultHand().model, recordings, {Method::kBest});
     EXPECT_LE(measure(best, glove, 200, seed).joint_rms_deg, measure(paper, glove, 200, seed).joint_rms_deg * 1.02)
         << "seed " << seed;
   }
@@ -131,7 +131,7 @@ TEST(Calibration, RoundTripsThroughItsFile) {
   const auto file = folder / "calibration.yaml";
   writeCalibration(calibration, file);
   const auto back = readCalibration(file, profile);
-  EXPECT_EQ(back.method(), CalibrationMethod::kBest);
+  EXPECT_EQ(back.method(), Method::kBest);
   EXPECT_EQ(back.raw_data_hash, hashRecordings(recordings));
   EXPECT_EQ(back.poses, calibration.poses);
   EXPECT_FALSE(back.date_utc.empty());
@@ -148,7 +148,7 @@ TEST(Calibration, ASensorThatReadsTheSameInFlatAndFistIsDegenerate) {
     for (Eigen::VectorXd& sample : recording.raw) sample[dead] = 42.0;
   }
   try {
-    calibrateGlove(profile, defaultHand().model, recordings, {CalibrationMethod::kPaper});
+    calibrateGlove(profile, defaultHand().model, recordings, {Method::kPaper});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("the sensor 'middle_pip' reads the same in 'flat' and 'fist'"), std::string::npos)
@@ -160,7 +160,7 @@ TEST(Calibration, AMissingPoseIsNamed) {
   const GloveProfile& profile = testing::profile("paper-23");
   SimulatedGlove glove(profile, defaultHand().model, {});
   try {
-    calibrateGlove(profile, defaultHand().model, recordPoses(glove, {"flat", "fist"}, {}, 8), {CalibrationMethod::kPaper});
+    calibrateGlove(profile, defaultHand().model, recordPoses(glove, {"flat", "fist"}, {}, 8), {Method::kPaper});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("cannot be calibrated"), std::string::npos) << e.what();

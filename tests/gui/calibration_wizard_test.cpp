@@ -23,27 +23,17 @@
 #include "inventor/hand_graph.h"
 #include "sim/pose_hold.h"
 #include "soqt_setup.h"
+#include "support/gui_test_support.h"
 
 namespace hx::gui {
 namespace {
 
-bool haveDisplay() { return std::getenv("DISPLAY") != nullptr && *std::getenv("DISPLAY") != '\0'; }
-
-QApplication& application() {
-  static int argc = 1;
-  static char name[] = "gui_test";
-  static char* argv[] = {name, nullptr};
-  static QApplication* app = new QApplication(argc, argv);
-  return *app;
-}
+using testing::application;
 
 class CalibrationWizardTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!haveDisplay()) {
-      if (std::getenv("HX_REQUIRE_DISPLAY") != nullptr) FAIL() << "no X display (DISPLAY)";
-      GTEST_SKIP() << "no X display; run under Xvfb (scripts/test does)";
-    }
+    REQUIRE_DISPLAY();
     application();
     ensureSoQtInitialized();
     qputenv("XDG_CONFIG_HOME", home_.filePath("config").toUtf8());
@@ -133,7 +123,7 @@ TEST_F(CalibrationWizardTest, APoseNotHeldStillIsRejectedAndEachMissingPoseIsNam
   CalibrationWizard steady(*profile_, loaded_->model, operatorWho(false));
   ASSERT_TRUE(steady.capture("flat"));
   int attempts = 0;
-  while (!steady.calibrate(glove::CalibrationMethod::kPaper) && attempts++ < 10) {
+  while (!steady.calibrate(Method::kPaper) && attempts++ < 10) {
     const QString message = steady.message();
     const int at = message.indexOf("record the pose '");
     ASSERT_NE(at, -1) << "the message names no pose to take: " << message.toStdString();
@@ -141,7 +131,7 @@ TEST_F(CalibrationWizardTest, APoseNotHeldStillIsRejectedAndEachMissingPoseIsNam
     ASSERT_TRUE(steady.capture(pose.toStdString())) << steady.message().toStdString();
   }
   ASSERT_TRUE(steady.calibration().has_value()) << steady.message().toStdString();
-  EXPECT_EQ(steady.calibration()->method(), glove::CalibrationMethod::kPaper);
+  EXPECT_EQ(steady.calibration()->method(), Method::kPaper);
   EXPECT_GT(steady.recordings().size(), 1u);
 }
 

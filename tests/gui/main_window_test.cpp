@@ -15,12 +15,15 @@
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QGuiApplication>
 #include <QImage>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QPixmap>
 #include <QMessageBox>
 #include <QProcess>
+#include <QScreen>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -33,35 +36,20 @@
 
 #include "core/atomic_file.h"
 #include "exploration_runner.h"
-#include "explore/simulated_exploration.h"
+#include "sim/simulated_exploration.h"
 #include "glove/calibration.h"
 #include "io/point_cloud_io.h"
 #include "record/session_file.h"
 #include "sim/scenario.h"
 #include "support/device_tape.h"
+#include "support/gui_test_support.h"
 #include "vision/stereo_rig.h"
 #include "window_capture.h"
 
 namespace hx::gui {
 namespace {
 
-bool haveDisplay() { return std::getenv("DISPLAY") != nullptr && *std::getenv("DISPLAY") != '\0'; }
-
-#define REQUIRE_DISPLAY()                                                                   \
-  do {                                                                                      \
-    if (!haveDisplay()) {                                                                   \
-      if (std::getenv("HX_REQUIRE_DISPLAY") != nullptr) FAIL() << "no X display (DISPLAY)"; \
-      GTEST_SKIP() << "no X display; run under Xvfb (scripts/test does)";                   \
-    }                                                                                       \
-  } while (false)
-
-QApplication& application() {
-  static int argc = 1;
-  static char name[] = "gui_test";
-  static char* argv[] = {name, nullptr};
-  static QApplication* app = new QApplication(argc, argv);
-  return *app;
-}
+using testing::application;
 
 void processEventsFor(int milliseconds) {
   QElapsedTimer timer;
@@ -239,6 +227,46 @@ TEST_F(MainWindowTest, ASimulatedExplorationGrowsThePointSetInTheView) {
     ASSERT_NE(label, nullptr) << name;
     ASSERT_FALSE(label->pixmap(Qt::ReturnByValue).isNull()) << name;
     EXPECT_GT(label->pixmap(Qt::ReturnByValue).width(), 100) << name;
+  }
+}
+
+// A 1366 x 768 laptop: the screen less a panel (32 px) and a title bar (30 px). The window
+// with all its docks fits, its status bar and the 3D view are inside it, and the camera
+// images shrink with their dock.
+TEST_F(MainWindowTest, TheWindowAndItsDocksFitALaptopScreen) {
+  REQUIRE_DISPLAY();
+  application();
+  constexpr int kWidth = 1366, kHeight = 768 - 32 - 30;
+  MainWindow window;
+  const QRect screen = QGuiApplication::primaryScreen()->availableGeometry();
+  EXPECT_LE(window.width(), screen.width()) << "the first size is larger than the screen";
+  EXPECT_LE(window.height(), screen.height()) << "the first size is larger than the screen";
+  const QSize minimum = window.minimumSizeHint().expandedTo(window.minimumSize());
+  EXPECT_LE(minimum.width(), kWidth);
+  EXPECT_LE(minimum.height(), kHeight);
+  window.resize(kWidth, kHeight);
+  window.show();
+  window.startSimulation("circle");
+  QElapsedTimer waited;
+  waited.start();
+  while (window.exploration()->session().contacts().size() < 10 && waited.elapsed() < 60000)
+    processEventsFor(200);
+  processEventsFor(300);
+  EXPECT_LE(window.width(), kWidth) << "a minimum size pushed the window past the screen";
+  EXPECT_LE(window.height(), kHeight) << "a minimum size pushed the window past the screen";
+  const QRect inside = window.rect();
+  EXPECT_TRUE(inside.contains(window.statusBar()->geometry())) << "the status bar is off the window";
+  QWidget* gl = window.viewer()->getGLWidget();
+  EXPECT_TRUE(inside.contains(QRect(gl->mapTo(&window, QPoint(0, 0)), gl->size()))) << "the 3D view is cut";
+  for (const char* name : {"left_camera", "right_camera"}) {
+    auto* label = window.findChild<QLabel*>(name);
+    ASSERT_NE(label, nullptr) << name;
+    EXPECT_TRUE(inside.contains(QRect(label->mapTo(&window, QPoint(0, 0)), label->size())))
+        << name << " is cut by the window's edge";
+    const QPixmap picture = label->pixmap(Qt::ReturnByValue);
+    ASSERT_FALSE(picture.isNull()) << name;
+    EXPECT_LE(picture.width(), label->width()) << name << ": the image does not scale with its dock";
+    EXPECT_LE(picture.height(), label->height()) << name;
   }
 }
 
@@ -488,12 +516,12 @@ TEST_F(MainWindowTest, ASessionACrashLeftBehindIsOfferedAndReplaysToItsContacts)
     record::SessionConfig config;
     config.scenario_name = "circle";
     config.scenario_yaml = readFile(scenario_file);
-    config.method = "best";
+    config.method = Method::kBest;
     config.seed = 1;
     config.duration_s = 40.0;
-    config.frames = "rendered";
+    config.frames = record::FrameStorage::kRendered;
     record::SessionWriter writer(file, config);
-    explore::SimulatedExploration exploration(sim::readScenario(scenario_file), explore::Method::kBest, 1,
+    sim::SimulatedExploration exploration(sim::readScenario(scenario_file), Method::kBest, 1,
                                               &writer);
     while (exploration.elapsed_s() < 12.0 && exploration.step()) {
     }
@@ -534,7 +562,7 @@ TEST_F(MainWindowTest, SwitchingTheMethodRunsTheSessionWithIt) {
   method->setCurrentIndex(method->findData("paper"));
   emit method->activated(method->currentIndex());
   ASSERT_NE(window.exploration(), nullptr);
-  EXPECT_EQ(window.exploration()->method(), explore::Method::kPaper);
+  EXPECT_EQ(window.exploration()->method(), Method::kPaper);
   exploreUntil(window, 20);
   EXPECT_GE(window.cloud().keptCount(), 20u);
 }
@@ -579,7 +607,7 @@ TEST_F(MainWindowTest, LiveDevicesRunInTheWindowAndAreRecorded) {
   const std::filesystem::path folder = directory.path().toStdString();
   const sim::Scenario scenario = sim::readScenario(sim::scenarioPath("circle"));
   testing::DeviceTape tape;
-  explore::SimulatedExploration simulated(scenario, explore::Method::kBest, std::nullopt, &tape);
+  sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
   while (simulated.elapsed_s() < 8.0 && simulated.step()) {
   }
   ASSERT_GT(simulated.session().contacts().size(), 30u);
@@ -600,7 +628,7 @@ TEST_F(MainWindowTest, LiveDevicesRunInTheWindowAndAreRecorded) {
   const std::filesystem::path recorded = window.runner().sessionFile();
   ASSERT_FALSE(recorded.empty());
   const record::SessionInfo info = record::readSessionInfo(recorded);
-  EXPECT_EQ(info.config.source, "live");
+  EXPECT_EQ(info.config.source, record::SessionSource::kLive);
   EXPECT_TRUE(info.complete);
   EXPECT_EQ(info.contacts, static_cast<long long>(window.cloud().size()));
   EXPECT_TRUE(window.findChild<QLabel*>("status_glove")->text().contains("malformed"))

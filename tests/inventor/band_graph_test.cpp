@@ -28,7 +28,7 @@ TEST(BandGraph, SpansTheBandsWidthAndRadiusAndRoundTripsThroughAFile) {
 }
 
 TEST(BandToWrist, PutsTheBandOnTheForearmWithGreenBetweenTheBackAndTheThumb) {
-  const Transform3 T_wrist_band = hand::defaultBandToWrist().inverse();
+  const Transform3 T_wrist_band = hand::defaultT_band_wrist().inverse();
   EXPECT_LT(T_wrist_band.translation().x(), 0.0) << "proximal of the wrist";
   const Vector3 green = T_wrist_band.linear() * Vector3::UnitY();
   EXPECT_GT(green.z(), 0.5) << "green marker towards the back of the wrist";

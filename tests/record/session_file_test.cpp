@@ -11,9 +11,10 @@
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
 #include "core/error.h"
-#include "explore/simulated_exploration.h"
-#include "record/live_session.h"
-#include "support/device_tape.h"
+#include "core/units.h"
+#include "explore/exploration_summary.h"
+#include "sim/simulated_exploration.h"
+#include "support/contacts.h"
 #include "support/temporary_directory.h"
 
 namespace hx::record {
@@ -25,16 +26,14 @@ sim::Scenario shortGrid(SessionConfig& config, double seconds) {
   sim::Scenario scenario = sim::readScenario(file);
   config.scenario_name = scenario.name;
   config.scenario_yaml = readFile(file);
-  config.method = "best";
+  config.method = Method::kBest;
   config.seed = scenario.seed;
   config.duration_s = seconds;
   config.tool_version = "test";
   return scenario;
 }
 
-bool samePoints(const explore::ContactPoint& a, const explore::ContactPoint& b) {
-  return a.p_world == b.p_world && a.time == b.time && a.finger == b.finger && a.quality == b.quality;
-}
+using testing::samePoints;
 
 TEST(SessionFile, ARecordedSessionReplaysToTheIdenticalCloud) {
   const testing::TemporaryDirectory folder;
@@ -45,7 +44,7 @@ TEST(SessionFile, ARecordedSessionReplaysToTheIdenticalCloud) {
   {
     SessionWriter writer(folder / "s.hxs", config,
                          [&](long long n, const explore::ContactPoint&) { acknowledged.push_back(n); });
-    explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+    sim::SimulatedExploration exploration(scenario, Method::kBest, std::nullopt, &writer);
     while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
     }
     writer.finish();
@@ -62,7 +61,7 @@ TEST(SessionFile, ARecordedSessionReplaysToTheIdenticalCloud) {
 
   SessionPlayback playback(folder / "s.hxs");
   const sim::Scenario replayed_scenario = sim::parseScenario(info.config.scenario_yaml, "replay");
-  explore::SimulatedExploration replay(replayed_scenario, explore::Method::kBest, info.config.seed, nullptr,
+  sim::SimulatedExploration replay(replayed_scenario, Method::kBest, info.config.seed, nullptr,
                                        &playback);
   while (replay.step()) {
   }
@@ -74,7 +73,7 @@ TEST(SessionFile, ARecordedSessionReplaysToTheIdenticalCloud) {
 
   // Another method on the same recording gives its own result, from the same data.
   SessionPlayback again(folder / "s.hxs");
-  explore::SimulatedExploration paper(replayed_scenario, explore::Method::kPaper, info.config.seed, nullptr,
+  sim::SimulatedExploration paper(replayed_scenario, Method::kPaper, info.config.seed, nullptr,
                                       &again);
   while (paper.step()) {
   }
@@ -87,10 +86,10 @@ TEST(SessionFile, FramesKeptAsRenderedReplayIdenticallyFromAFractionOfTheSpace) 
   SessionConfig config;
   const sim::Scenario scenario = shortGrid(config, 2.0);
   PointCloud recorded;
-  for (const char* frames : {"png", "rendered"}) {
+  for (const FrameStorage frames : {FrameStorage::kPng, FrameStorage::kRendered}) {
     config.frames = frames;
-    SessionWriter writer(folder / (std::string(frames) + ".hxs"), config);
-    explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+    SessionWriter writer(folder / (std::string(frameStorageName(frames)) + ".hxs"), config);
+    sim::SimulatedExploration exploration(scenario, Method::kBest, std::nullopt, &writer);
     while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
     }
     writer.finish();
@@ -102,8 +101,8 @@ TEST(SessionFile, FramesKeptAsRenderedReplayIdenticallyFromAFractionOfTheSpace) 
   EXPECT_LT(rendered.file_bytes * 20, png.file_bytes);
 
   SessionPlayback playback(folder / "rendered.hxs");
-  explore::SimulatedExploration replay(sim::parseScenario(rendered.config.scenario_yaml, "replay"),
-                                       explore::Method::kBest, rendered.config.seed, nullptr, &playback);
+  sim::SimulatedExploration replay(sim::parseScenario(rendered.config.scenario_yaml, "replay"),
+                                       Method::kBest, rendered.config.seed, nullptr, &playback);
   while (replay.step()) {
   }
   const PointCloud replayed = replay.cloud();
@@ -115,7 +114,7 @@ TEST(SessionFile, FramesKeptAsRenderedReplayIdenticallyFromAFractionOfTheSpace) 
   sim::Scenario changed = sim::parseScenario(rendered.config.scenario_yaml, "replay");
   changed.image_noise_sd += 1.0;
   SessionPlayback again(folder / "rendered.hxs");
-  explore::SimulatedExploration mismatched(changed, explore::Method::kBest, rendered.config.seed, nullptr,
+  sim::SimulatedExploration mismatched(changed, Method::kBest, rendered.config.seed, nullptr,
                                            &again);
   EXPECT_THROW(
       {
@@ -130,7 +129,7 @@ TEST(SessionFile, AJournalTornAnywhereRecoversAPrefixOfTheContacts) {
   SessionConfig config;
   const sim::Scenario scenario = shortGrid(config, 1.5);
   SessionWriter writer(folder / "s.hxs", config);
-  explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+  sim::SimulatedExploration exploration(scenario, Method::kBest, std::nullopt, &writer);
   while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
   }
   // The writer is still open, as at a crash: the recent commits are in the journal.
@@ -186,7 +185,7 @@ TEST(SessionFile, ADeletionIsANewRecordAndTheContactStaysInTheFile) {
   const sim::Scenario scenario = shortGrid(config, 1.0);
   {
     SessionWriter writer(folder / "s.hxs", config);
-    explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+    sim::SimulatedExploration exploration(scenario, Method::kBest, std::nullopt, &writer);
     while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
     }
     writer.finish();
@@ -214,7 +213,7 @@ TEST(SessionFile, EditsWhileRecordingAreDurableAtOnce) {
   SessionWriter writer(folder / "s.hxs", config);
   EXPECT_FALSE(std::filesystem::exists(folder / "s.hxs.part"))
       << "the set-up name is gone once the session exists";
-  explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+  sim::SimulatedExploration exploration(scenario, Method::kBest, std::nullopt, &writer);
   while (exploration.session().contacts().size() < 5 && exploration.step()) {
   }
   ASSERT_GE(exploration.session().contacts().size(), 5u);
@@ -234,20 +233,20 @@ TEST(SessionFile, BadCameraFramesAreRejectedCountedAndReplayedAlike) {
   const testing::TemporaryDirectory folder;
   SessionConfig config;
   shortGrid(config, 6.0);
-  config.frames = "rendered";
+  config.frames = FrameStorage::kRendered;
   config.scenario_yaml +=
       "\ncamera_faults: {black_every: 7, saturated_every: 11, wrong_size_every: 13, drop_every: 17}\n";
   const sim::Scenario scenario = sim::parseScenario(config.scenario_yaml, "faulty grid");
   ASSERT_EQ(scenario.camera_faults.black_every, 7);
-  nlohmann::ordered_json report;
+  explore::ExplorationSummary summary;
   std::vector<explore::ContactPoint> recorded;
   {
     SessionWriter writer(folder / "s.hxs", config);
-    explore::SimulatedExploration exploration(scenario, explore::Method::kBest, std::nullopt, &writer);
+    sim::SimulatedExploration exploration(scenario, Method::kBest, std::nullopt, &writer);
     while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
     }
     writer.finish();
-    report = exploration.report();
+    summary = explore::summarize(exploration);
     recorded = exploration.session().contacts();
     // The frames the camera spoiled, counted independently of the validator.
     const vision::FrameCounters& counters = exploration.frameCounters();
@@ -272,59 +271,16 @@ TEST(SessionFile, BadCameraFramesAreRejectedCountedAndReplayedAlike) {
         << "a rejected frame gives no pose";
   }
   ASSERT_GT(recorded.size(), 30u) << "the session goes on between bad frames";
-  EXPECT_GT(report["camera_frames"]["rejected"]["black"].get<long long>(), 0);
-  EXPECT_LT(report["truth"]["rms_mm"].get<double>(), 30.0) << "no contact took a pose from a spoiled frame";
+  EXPECT_GT(summary.frames.black, 0);
+  EXPECT_LT(mToMm(summary.simulation->truth.rms_m), 30.0) << "no contact took a pose from a spoiled frame";
 
   SessionPlayback playback(folder / "s.hxs");
-  explore::SimulatedExploration replay(scenario, explore::Method::kBest, config.seed, nullptr, &playback);
+  sim::SimulatedExploration replay(scenario, Method::kBest, config.seed, nullptr, &playback);
   while (replay.step()) {
   }
   const std::vector<explore::ContactPoint>& replayed = replay.session().contacts();
   ASSERT_EQ(replayed.size(), recorded.size());
   for (std::size_t i = 0; i < recorded.size(); ++i) EXPECT_TRUE(samePoints(replayed[i], recorded[i])) << i;
-}
-
-// A live session (devices given as files here) is recorded with its setup and calibrations
-// and replays, from the file alone, to the identical contacts.
-TEST(SessionFile, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
-  const testing::TemporaryDirectory devices, folder;
-  const sim::Scenario scenario = sim::readScenario(modelFile("scenarios/grid.yaml"));
-  testing::DeviceTape tape;
-  explore::SimulatedExploration simulated(scenario, explore::Method::kBest, std::nullopt, &tape);
-  while (simulated.elapsed_s() < 4.0 && simulated.step()) {
-  }
-  const explore::LiveSetup setup = testing::writeDeviceFiles(simulated, scenario, tape, devices.path());
-
-  const SessionConfig config = liveSessionConfig(setup, "test");
-  std::vector<explore::ContactPoint> recorded;
-  {
-    SessionWriter writer(folder / "live.hxs", config);
-    explore::LiveExploration live(setup, &writer);
-    while (live.step()) {
-    }
-    writer.finish();
-    recorded = live.session().contacts();
-  }
-  ASSERT_GT(recorded.size(), 50u);
-  std::filesystem::remove_all(devices.path());  // the devices are gone: the file must do
-
-  SessionPlayback playback(folder / "live.hxs");
-  const SessionInfo& info = playback.info();
-  EXPECT_EQ(info.config.source, "live");
-  EXPECT_EQ(info.config.live.hand_length_m, setup.hand.length_m) << "every bit back";
-  EXPECT_EQ(info.contacts, static_cast<long long>(recorded.size()));
-  const explore::LiveSetup replay_setup = liveSetupOf(info.config, explore::Method::kBest);
-  explore::LiveExploration replay(replay_setup, info.config.live.glove_calibration_yaml,
-                                  info.config.live.stereo_calibration_yaml, playback);
-  while (replay.step()) {
-  }
-  const std::vector<explore::ContactPoint>& replayed = replay.session().contacts();
-  ASSERT_EQ(replayed.size(), recorded.size());
-  for (std::size_t i = 0; i < recorded.size(); ++i) ASSERT_TRUE(samePoints(replayed[i], recorded[i])) << i;
-  // A live session cannot keep its frames as a hash: nothing could render them again.
-  SessionConfig rendered = config;
-  rendered.frames = "rendered";
-  EXPECT_THROW(SessionWriter(folder / "other.hxs", rendered), std::invalid_argument);
 }
 
 }  // namespace

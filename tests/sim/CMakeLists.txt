@@ -1,5 +1,14 @@
 # SPDX-License-Identifier: MIT
 hx_test(sim_test
-  SOURCES scenario_test.cpp
-  LINKS hx::sim hx::explore
+  SOURCES scenario_test.cpp simulated_exploration_test.cpp
+  LINKS hx::sim
   LABELS sim)
+hx_test(sim_targets_test
+  SOURCES scenario_targets_test.cpp
+  LINKS hx::sim
+  LABELS sim)
+# Full sessions over several seeds; scripts/test leaves them out of the sanitizer build.
+hx_test(paper_figures_test
+  SOURCES paper_figures_test.cpp
+  LINKS hx::sim
+  LABELS sim paper-figures)

@@ -9,7 +9,9 @@
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
 #include "core/error.h"
-#include "explore/simulated_exploration.h"
+#include "core/units.h"
+#include "explore/exploration_summary.h"
+#include "sim/simulated_exploration.h"
 #include "sim/scenario.h"
 #include "support/temporary_directory.h"
 
@@ -84,12 +86,12 @@ TEST(Scenario, AUsersOwnPrintoutIsExploredThroughTheWholePipeline) {
   writeFileAtomically(file, circleWith("shape: circle", "shape: strokes\n  strokes_mm: [[[-60, -40], [-20, 40], [20, -40], [60, 40]]]"));
   Scenario scenario = readScenario(file);
   scenario.duration_s = 6.0;
-  explore::SimulatedExploration exploration(scenario, explore::Method::kBest);
+  sim::SimulatedExploration exploration(scenario, Method::kBest);
   while (exploration.step()) {
   }
-  const nlohmann::ordered_json report = exploration.report();
-  EXPECT_GT(report["points"].get<int>(), 200);
-  EXPECT_LT(report["truth"]["rms_mm"].get<double>(), 15.0);
+  const explore::ExplorationSummary summary = explore::summarize(exploration);
+  EXPECT_GT(summary.points, 200u);
+  EXPECT_LT(mToMm(summary.simulation->truth.rms_m), 15.0);
 }
 
 }  // namespace

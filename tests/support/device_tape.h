@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "explore/live_exploration.h"
-#include "explore/simulated_exploration.h"
+#include "sim/simulated_exploration.h"
 #include "glove/csv_glove.h"
 #include "vision/stereo_rig.h"
 
@@ -28,7 +28,7 @@ class DeviceTape final : public explore::ExplorationRecorder {
 };
 
 /// Writes the tape into `folder` and returns the live setup that reads it back.
-inline explore::LiveSetup writeDeviceFiles(const explore::SimulatedExploration& simulated,
+inline explore::LiveSetup writeDeviceFiles(const sim::SimulatedExploration& simulated,
                                            const sim::Scenario& scenario, const DeviceTape& tape,
                                            const std::filesystem::path& folder) {
   // An image sequence numbers its frames from time 0: the glove's clock is shifted to match.

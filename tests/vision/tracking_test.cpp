@@ -35,7 +35,7 @@ struct Errors {
   int lost_while_visible = 0, poses_while_invisible = 0, frames = 0;
 };
 
-Errors trackSequence(TrackerMethod method, const std::vector<std::optional<Transform3>>& poses, sim::SceneOptions scene) {
+Errors trackSequence(Method method, const std::vector<std::optional<Transform3>>& poses, sim::SceneOptions scene) {
   sim::StereoRenderer renderer(shippedBand(), testRig(), scene);
   TrackerOptions options;
   options.method = method;
@@ -109,7 +109,7 @@ TEST(BandInitialization, RecoversThePoseOfABandRenderedWithoutNoise) {
 TEST(BandTracker, BestFollowsARealisticSequenceWithinTheTargets) {
   std::vector<std::optional<Transform3>> poses;
   for (const Transform3& pose : sim::explorationTrajectory(150, 30.0, 3)) poses.emplace_back(pose);
-  const Errors errors = trackSequence(TrackerMethod::kBest, poses, {});
+  const Errors errors = trackSequence(Method::kBest, poses, {});
   std::printf("best: %.3f mm, %.3f deg RMS over %d frames, %d lost while visible\n", errors.position_rms_mm,
               errors.rotation_rms_deg, errors.frames, errors.lost_while_visible);
   EXPECT_LT(errors.position_rms_mm, 1.0);
@@ -121,7 +121,7 @@ TEST(BandTracker, BestFollowsARealisticSequenceWithinTheTargets) {
 TEST(BandTracker, ThePapersFilterFollowsTheSameSequence) {
   std::vector<std::optional<Transform3>> poses;
   for (const Transform3& pose : sim::explorationTrajectory(150, 30.0, 3)) poses.emplace_back(pose);
-  const Errors errors = trackSequence(TrackerMethod::kPaper, poses, {});
+  const Errors errors = trackSequence(Method::kPaper, poses, {});
   std::printf("paper: %.3f mm, %.3f deg RMS over %d frames, %d lost while visible\n", errors.position_rms_mm,
               errors.rotation_rms_deg, errors.frames, errors.lost_while_visible);
   // The paper's weight is flat within about a marker's size (it rewards covering red pixels
@@ -129,20 +129,20 @@ TEST(BandTracker, ThePapersFilterFollowsTheSameSequence) {
   EXPECT_GT(errors.frames, 100);
   EXPECT_LT(errors.position_rms_mm, 60.0);
   EXPECT_EQ(errors.poses_while_invisible, 0);
-  EXPECT_LT(trackSequence(TrackerMethod::kBest, poses, {}).position_rms_mm, errors.position_rms_mm / 5.0);
+  EXPECT_LT(trackSequence(Method::kBest, poses, {}).position_rms_mm, errors.position_rms_mm / 5.0);
 }
 
 TEST(BandTracker, ReportsLostWhileTheBandIsGoneAndReinitializesWhenItReturns) {
   std::vector<std::optional<Transform3>> poses;
   const auto trajectory = sim::explorationTrajectory(60, 30.0, 4);
   for (int i = 0; i < 60; ++i) poses.push_back(i >= 20 && i < 35 ? std::nullopt : std::optional<Transform3>(trajectory[i]));
-  for (TrackerMethod method : {TrackerMethod::kBest, TrackerMethod::kPaper}) {
+  for (Method method : {Method::kBest, Method::kPaper}) {
     const Errors errors = trackSequence(method, poses, {});
-    EXPECT_EQ(errors.poses_while_invisible, 0) << trackerMethodName(method);
-    if (method == TrackerMethod::kBest) {
+    EXPECT_EQ(errors.poses_while_invisible, 0) << methodName(method);
+    if (method == Method::kBest) {
       EXPECT_EQ(errors.lost_while_visible, 0);
     }
-    EXPECT_GT(errors.frames, 35) << trackerMethodName(method) << ": did not re-initialize";
+    EXPECT_GT(errors.frames, 35) << methodName(method) << ": did not re-initialize";
   }
 }
 
@@ -154,8 +154,8 @@ TEST(BandTracker, DistractorsOfTheBandsColoursCauseNoFalseLock) {
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     scene.seed = seed;
     std::vector<std::optional<Transform3>> nothing(30, std::nullopt);
-    for (TrackerMethod method : {TrackerMethod::kBest, TrackerMethod::kPaper}) {
-      EXPECT_EQ(trackSequence(method, nothing, scene).poses_while_invisible, 0) << trackerMethodName(method) << " seed " << seed;
+    for (Method method : {Method::kBest, Method::kPaper}) {
+      EXPECT_EQ(trackSequence(method, nothing, scene).poses_while_invisible, 0) << methodName(method) << " seed " << seed;
     }
   }
 }

@@ -7,17 +7,19 @@
 #include <string>
 
 #include "core/data_paths.h"
-#include "explore/simulated_exploration.h"
+#include "core/units.h"
+#include "explore/exploration_summary.h"
+#include "sim/simulated_exploration.h"
 
-namespace hx::explore {
+namespace hx::sim {
 namespace {
 
-nlohmann::ordered_json explore(const std::string& name, Method method, std::uint64_t seed) {
-  const sim::Scenario scenario = sim::readScenario(modelFile("scenarios/" + name + ".yaml"));
+explore::ExplorationSummary explore(const std::string& name, Method method, std::uint64_t seed) {
+  const Scenario scenario = readScenario(modelFile("scenarios/" + name + ".yaml"));
   SimulatedExploration exploration(scenario, method, seed);
   while (exploration.step()) {
   }
-  return exploration.report();
+  return explore::summarize(exploration);
 }
 
 struct PaperFigures {
@@ -37,9 +39,9 @@ TEST_P(ThePapersFigures, ThePaperMethodAndProfileGiveThemWithinAQuarter) {
   const int seeds = figures.seeds;
   double points = 0.0, sigma_mm = 0.0;
   for (int seed = 1; seed <= seeds; ++seed) {
-    const nlohmann::ordered_json report = explore(figures.scenario, Method::kPaper, seed);
-    points += report["points"].get<double>() / seeds;
-    sigma_mm += report["plane"]["sigma_mm"].get<double>() / seeds;
+    const explore::ExplorationSummary summary = explore(figures.scenario, Method::kPaper, seed);
+    points += static_cast<double>(summary.points) / seeds;
+    sigma_mm += mToMm(summary.plane.sigma_m) / seeds;
   }
   EXPECT_NEAR(points, figures.points, 0.25 * figures.points);
   EXPECT_NEAR(sigma_mm, figures.sigma_mm, 0.25 * figures.sigma_mm);
@@ -51,4 +53,4 @@ INSTANTIATE_TEST_SUITE_P(Shipped, ThePapersFigures,
                          [](const testing::TestParamInfo<PaperFigures>& test) { return std::string(test.param.scenario); });
 
 }  // namespace
-}  // namespace hx::explore
+}  // namespace hx::sim

@@ -6,30 +6,33 @@
 #include <string>
 
 #include "core/data_paths.h"
-#include "explore/simulated_exploration.h"
+#include "core/units.h"
+#include "explore/exploration_summary.h"
+#include "sim/simulated_exploration.h"
 
-namespace hx::explore {
+namespace hx::sim {
 namespace {
 
-nlohmann::ordered_json explore(const std::string& name, Method method, std::uint64_t seed, double seconds = 0.0) {
-  sim::Scenario scenario = sim::readScenario(modelFile("scenarios/" + name + ".yaml"));
+explore::ExplorationSummary explore(const std::string& name, Method method, std::uint64_t seed,
+                                    double seconds = 0.0) {
+  Scenario scenario = readScenario(modelFile("scenarios/" + name + ".yaml"));
   if (seconds > 0.0) scenario.duration_s = seconds;
   SimulatedExploration exploration(scenario, method, seed);
   while (exploration.step()) {
   }
-  return exploration.report();
+  return explore::summarize(exploration);
 }
 
 class EveryScenario : public testing::TestWithParam<const char*> {};
 
 // A part of each scenario (the first 16 s: every stroke kind of each shape) with both methods.
 TEST_P(EveryScenario, TheBestMethodHalvesThePaperMethodsErrorAgainstTheTruth) {
-  const nlohmann::ordered_json paper = explore(GetParam(), Method::kPaper, 1, 16.0);
-  const nlohmann::ordered_json best = explore(GetParam(), Method::kBest, 1, 16.0);
-  ASSERT_GT(paper["points"].get<int>(), 50);
-  ASSERT_GT(best["points"].get<int>(), 50);
-  const double paper_rms = paper["truth"]["rms_mm"].get<double>();
-  const double best_rms = best["truth"]["rms_mm"].get<double>();
+  const explore::ExplorationSummary paper = explore(GetParam(), Method::kPaper, 1, 16.0);
+  const explore::ExplorationSummary best = explore(GetParam(), Method::kBest, 1, 16.0);
+  ASSERT_GT(paper.points, 50u);
+  ASSERT_GT(best.points, 50u);
+  const double paper_rms = mToMm(paper.simulation->truth.rms_m);
+  const double best_rms = mToMm(best.simulation->truth.rms_m);
   EXPECT_LE(best_rms, 0.5 * paper_rms) << "paper " << paper_rms << " mm, best " << best_rms << " mm";
   EXPECT_LT(best_rms, 12.0);
 }
@@ -37,4 +40,4 @@ TEST_P(EveryScenario, TheBestMethodHalvesThePaperMethodsErrorAgainstTheTruth) {
 INSTANTIATE_TEST_SUITE_P(Shipped, EveryScenario, testing::Values("circle", "triangle", "grid", "box"));
 
 }  // namespace
-}  // namespace hx::explore
+}  // namespace hx::sim

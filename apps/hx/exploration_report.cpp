@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: MIT
+#include "exploration_report.h"
+
+#include "core/units.h"
+
+namespace hx::cli {
+
+namespace {
+
+nlohmann::ordered_json rounded(const std::optional<double>& value, double step) {
+  return value ? nlohmann::ordered_json(roundTo(*value, step)) : nlohmann::ordered_json();
+}
+
+}  // namespace
+
+nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
+  const explore::PlaneFit& plane = summary.plane;
+  const explore::SessionCounters& counters = summary.counters;
+  const vision::FrameCounters& frames = summary.frames;
+  nlohmann::ordered_json report;
+  report["scenario"] = summary.name;
+  report["method"] = methodName(summary.method);
+  report["duration_s"] = roundTo(summary.duration_s, 0.01);
+  report["points"] = summary.points;
+  report["plane"] = {
+      {"valid", plane.valid},
+      {"sigma_mm", roundTo(mToMm(plane.sigma_m), 0.001)},
+      {"normal",
+       {roundTo(plane.normal.x(), 1e-4), roundTo(plane.normal.y(), 1e-4), roundTo(plane.normal.z(), 1e-4)}},
+      {"points_below", summary.points_below_plane}};
+  report["tracking"] = {
+      {"method", methodName(summary.method)}, {"frames", counters.frames}, {"lost_frames", counters.frames_lost}};
+  report["camera_frames"] = {{"accepted", frames.accepted},
+                             {"dropped", frames.dropped},
+                             {"rejected",
+                              {{"missing_image", frames.missing_image},
+                               {"wrong_size", frames.wrong_size},
+                               {"black", frames.black},
+                               {"saturated", frames.saturated},
+                               {"out_of_order", frames.out_of_order},
+                               {"unsynchronised", frames.unsynchronised}}}};
+  report["glove"] = {{"profile", summary.glove_profile},
+                     {"calibration", methodName(summary.calibration_method)},
+                     {"samples", counters.glove_samples},
+                     {"flagged_samples", summary.flagged_glove_samples},
+                     {"switch_transitions", counters.switch_transitions},
+                     {"bounces_filtered", counters.bounces_filtered}};
+  report["rejected_contacts"] =
+      counters.rejected_lost_band + counters.rejected_stale_pose + counters.rejected_invalid_joint;
+  report["rejected"] = {{"lost_band", counters.rejected_lost_band},
+                        {"stale_pose", counters.rejected_stale_pose},
+                        {"invalid_joint", counters.rejected_invalid_joint}};
+  report["fused_updates"] = counters.fused_updates;
+  const auto lag = [](const explore::LagStatistic& statistic) {
+    return nlohmann::ordered_json{{"mean_ms", roundTo(statistic.mean_ms(), 0.01)},
+                                  {"max_ms", roundTo(statistic.max_ms, 0.01)}};
+  };
+  report["sync"] = {{"frame_behind_glove", lag(summary.sync.frame_behind_glove)},
+                    {"pose_offset", lag(summary.sync.pose_offset)},
+                    {"sample_wait", lag(summary.sync.sample_wait)}};
+  if (const auto& stream = summary.glove_stream) {
+    report["glove"]["stream"] = {
+        {"malformed", stream->malformed}, {"resyncs", stream->resyncs}, {"disconnects", stream->disconnects}};
+  }
+  if (const auto& simulation = summary.simulation) {
+    report["seed"] = simulation->seed;
+    report["truth"] = {{"rms_mm", roundTo(mToMm(simulation->truth.rms_m), 0.001)},
+                       {"median_mm", roundTo(mToMm(simulation->truth.median_m), 0.001)},
+                       {"max_mm", roundTo(mToMm(simulation->truth.max_m), 0.001)}};
+    report["tracking"]["position_rms_mm"] = rounded(simulation->position_rms_mm, 0.001);
+    report["tracking"]["rotation_rms_deg"] = rounded(simulation->rotation_rms_deg, 0.001);
+    report["glove"]["joint_rms_deg"] = rounded(simulation->joint_rms_deg, 0.001);
+    if (const auto& box = simulation->box) {
+      report["box"] = {{"valid", box->valid},
+                       {"edges_mm",
+                        {roundTo(mToMm(box->edges_m.x()), 0.01), roundTo(mToMm(box->edges_m.y()), 0.01),
+                         roundTo(mToMm(box->edges_m.z()), 0.01)}},
+                       {"yaw_deg", roundTo(radToDeg(box->yaw_rad), 0.01)}};
+    }
+  }
+  return report;
+}
+
+}  // namespace hx::cli

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: MIT
+#include "explore/exploration_pipeline.h"
+
+#include <string>
+#include <utility>
+
+namespace hx::explore {
+
+namespace {
+
+vision::TrackerOptions trackerOptions(const PipelineOptions& options) {
+  vision::TrackerOptions tracker;
+  tracker.method = options.method;
+  if (options.tracker_seed) tracker.seed = *options.tracker_seed;
+  return tracker;
+}
+
+SessionOptions sessionOptions(const PipelineOptions& options) {
+  SessionOptions session;
+  session.method = options.method;
+  session.T_world_left = options.T_world_left;
+  session.T_band_wrist = options.T_band_wrist;
+  return session;
+}
+
+}  // namespace
+
+ExplorationPipeline::ExplorationPipeline(const hand::HandModel& model, const glove::GloveCalibration& calibration,
+                                         vision::BandSpec band, vision::StereoRig rig,
+                                         const PipelineOptions& options, ExplorationRecorder* recorder)
+    : options_(options),
+      calibration_(calibration),
+      band_(std::move(band)),
+      rig_(std::move(rig)),
+      frame_validator_(cv::Size(rig_.left.width, rig_.left.height)),
+      tracker_(band_, rig_, trackerOptions(options_)),
+      session_(model, calibration_, sessionOptions(options_)),
+      recorder_(recorder) {}
+
+void ExplorationPipeline::addGloveSample(const glove::GloveSample& sample) {
+  if (recorder_) recorder_->gloveSample(sample);
+  session_.addGloveSample(sample);
+}
+
+std::size_t ExplorationPipeline::addFrame(vision::StereoFrame frame) {
+  const std::size_t contacts_before = session_.contacts().size();
+  last_frame_ = std::move(frame);
+  if (recorder_) recorder_->frame(last_frame_);
+  const vision::FrameFault fault = frame_validator_.validate(last_frame_);
+  if (fault == vision::FrameFault::kNone) {
+    last_track_ = tracker_.track(last_frame_);
+  } else {
+    last_track_ = vision::TrackResult{};
+    last_track_.time = last_frame_.time;
+    last_track_.why_lost = std::string("frame rejected: ") + vision::frameFaultName(fault);
+  }
+  session_.addTrackResult(last_track_);
+  if (recorder_) recorder_->contactsAdded(session_.contacts(), contacts_before);
+  return contacts_before;
+}
+
+}  // namespace hx::explore

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+/// @file The one path that every exploration's data take, whatever their source (the
+/// simulator, live devices, a recording): each glove sample goes into the session; each stereo
+/// frame is checked, tracked (or rejected before the tracker) and fused; a recorder, when
+/// there is one, sees all of it as it happens.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+
+#include "explore/exploration_events.h"
+#include "explore/exploration_session.h"
+#include "glove/calibration.h"
+#include "hand/hand_model.h"
+#include "vision/band_spec.h"
+#include "vision/band_tracker.h"
+#include "vision/frame_validator.h"
+#include "vision/stereo_frame.h"
+#include "vision/stereo_rig.h"
+
+namespace hx::explore {
+
+struct PipelineOptions {
+  Method method = Method::kBest;
+  Transform3 T_world_left = Transform3::Identity();  ///< where the rig stands in the world
+  Transform3 T_band_wrist = Transform3::Identity();  ///< the setup's band-to-wrist offset
+  /// The tracker's random seed (its initialization samples); the tracker's default if none.
+  std::optional<std::uint64_t> tracker_seed;
+};
+
+class ExplorationPipeline {
+ public:
+  /// `model` and `calibration` must outlive the pipeline; `recorder` may be null.
+  ExplorationPipeline(const hand::HandModel& model, const glove::GloveCalibration& calibration,
+                      vision::BandSpec band, vision::StereoRig rig, const PipelineOptions& options,
+                      ExplorationRecorder* recorder = nullptr);
+
+  void addGloveSample(const glove::GloveSample& sample);
+  /// Checks, tracks and fuses one stereo frame. A bad frame never reaches the tracker: it gives
+  /// no pose, so no contact uses it. @return the index of the first contact this frame added
+  /// (contacts().size() when none).
+  std::size_t addFrame(vision::StereoFrame frame);
+
+  Method method() const { return options_.method; }
+  const ExplorationSession& session() const { return session_; }
+  const vision::StereoFrame& lastFrame() const { return last_frame_; }
+  const vision::TrackResult& lastTrack() const { return last_track_; }
+  const vision::BandSpec& band() const { return band_; }
+  const vision::StereoRig& rig() const { return rig_; }
+  const vision::FrameCounters& frameCounters() const { return frame_validator_.counters(); }
+  const glove::GloveCalibration& calibration() const { return calibration_; }
+  const Transform3& T_world_left() const { return options_.T_world_left; }
+
+ private:
+  PipelineOptions options_;
+  const glove::GloveCalibration& calibration_;
+  vision::BandSpec band_;
+  vision::StereoRig rig_;
+  vision::FrameValidator frame_validator_;
+  vision::BandTracker tracker_;
+  ExplorationSession session_;
+  ExplorationRecorder* recorder_;
+  vision::StereoFrame last_frame_;
+  vision::TrackResult last_track_;
+};
+
+}  // namespace hx::explore

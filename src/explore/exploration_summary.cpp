@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#include "explore/exploration_summary.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/units.h"
+
+namespace hx::explore {
+
+namespace {
+
+SimulationErrors simulationErrors(const ExplorationTruth& truth, const std::vector<Vector3>& points) {
+  SimulationErrors errors;
+  errors.seed = truth.seed;
+  errors.truth = truthError(points, truth.geometry);
+  double position_sum = 0.0, rotation_sum = 0.0;
+  long long tracked = 0;
+  for (const TrackedFrame& frame : truth.tracked_frames) {
+    if (!std::isfinite(frame.position_error_mm)) continue;
+    position_sum += frame.position_error_mm * frame.position_error_mm;
+    rotation_sum += frame.rotation_error_deg * frame.rotation_error_deg;
+    ++tracked;
+  }
+  if (tracked > 0) {
+    errors.position_rms_mm = std::sqrt(position_sum / static_cast<double>(tracked));
+    errors.rotation_rms_deg = std::sqrt(rotation_sum / static_cast<double>(tracked));
+  }
+  if (truth.joint_errors > 0)
+    errors.joint_rms_deg = radToDeg(std::sqrt(truth.joint_error_sum_rad2 / static_cast<double>(truth.joint_errors)));
+  if (truth.solid) errors.box = fitUprightBox(points);
+  return errors;
+}
+
+}  // namespace
+
+ExplorationSummary summarize(const Exploration& exploration) {
+  const ExplorationSession& session = exploration.session();
+  std::vector<Vector3> points;
+  points.reserve(session.contacts().size());
+  for (const ContactPoint& contact : session.contacts()) points.push_back(contact.p_world);
+  ExplorationSummary summary;
+  summary.name = exploration.name();
+  summary.method = exploration.method();
+  summary.duration_s = exploration.elapsed_s();
+  summary.points = points.size();
+  summary.plane = fitPlane(points);
+  summary.points_below_plane = std::count_if(summary.plane.signed_distances_m.begin(),
+                                             summary.plane.signed_distances_m.end(), [](double d) { return d < 0; });
+  summary.counters = session.counters();
+  summary.frames = exploration.frameCounters();
+  summary.glove_profile = exploration.calibration().profile().name();
+  summary.calibration_method = exploration.calibration().method();
+  summary.flagged_glove_samples = session.gloveFaults().samples_with_faults;
+  summary.sync = session.sync();
+  if (const glove::SourceCounters* stream = exploration.gloveStreamCounters()) summary.glove_stream = *stream;
+  if (const ExplorationTruth* truth = exploration.truth()) summary.simulation = simulationErrors(*truth, points);
+  return summary;
+}
+
+}  // namespace hx::explore

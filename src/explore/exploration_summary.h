@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+/// @file What an exploration gives, as typed values: what every exploration knows (its points
+/// and their plane, what was rejected and why, its sources' counters and lags), and what only
+/// a live glove or a simulation knows, present when known. Text (report.json, the terminal)
+/// is written from it at the edge.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/method.h"
+#include "explore/analysis.h"
+#include "explore/exploration.h"
+#include "explore/exploration_session.h"
+#include "glove/glove_source.h"
+#include "vision/frame_validator.h"
+
+namespace hx::explore {
+
+/// What only a simulation knows: how far the result, the tracker and the glove were off.
+struct SimulationErrors {
+  std::uint64_t seed = 0;
+  TruthError truth;                            ///< of the points against the true geometry
+  std::optional<double> position_rms_mm;       ///< of the tracked band poses; none when never tracked
+  std::optional<double> rotation_rms_deg;
+  std::optional<double> joint_rms_deg;         ///< of the glove's sensed joints at the contacts
+  std::optional<BoxFit> box;                   ///< the upright box fitted to a 3D object's points
+};
+
+struct ExplorationSummary {
+  std::string name;  ///< the scenario, or the devices
+  Method method = Method::kBest;
+  double duration_s = 0.0;  ///< session time explored
+  std::size_t points = 0;
+  PlaneFit plane;  ///< of the points, fitted once here
+  long long points_below_plane = 0;
+  SessionCounters counters;
+  vision::FrameCounters frames;
+  std::string glove_profile;
+  Method calibration_method = Method::kBest;
+  std::int64_t flagged_glove_samples = 0;
+  SyncStatistics sync;
+  std::optional<glove::SourceCounters> glove_stream;  ///< a live glove's stream
+  std::optional<SimulationErrors> simulation;        ///< in simulation only
+};
+
+ExplorationSummary summarize(const Exploration& exploration);
+
+}  // namespace hx::explore

@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+/// @file Sessions assembled in one place, for the command line and the window alike: the
+/// configuration that records a scenario or live devices, a recorded session opened for
+/// replay (with its own method and calibrations or others), and the sessions of a folder that
+/// did not end normally.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/method.h"
+#include "explore/exploration.h"
+#include "explore/live_exploration.h"
+#include "record/session_file.h"
+#include "sim/scenario.h"
+
+namespace hx::session {
+
+/// The configuration that records a run of `scenario` (read from `scenario_file`, whose text
+/// it keeps). Simulated frames are kept as rendered unless `frames` says otherwise: a replay
+/// renders them again and checks each one, and a minute takes megabytes, not a gigabyte.
+/// @throws FileError when the scenario file cannot be read.
+record::SessionConfig scenarioSessionConfig(const std::filesystem::path& scenario_file,
+                                            const sim::Scenario& scenario, Method method,
+                                            std::uint64_t seed, double duration_s,
+                                            record::FrameStorage frames = record::FrameStorage::kRendered);
+
+/// The configuration that records `setup` (source live, frames as PNG: nothing can render a
+/// live frame again), with the text of its calibration files.
+/// @throws FileError naming a calibration file that cannot be read.
+record::SessionConfig liveSessionConfig(const explore::LiveSetup& setup);
+
+/// The setup a recorded live session was run with, with `method`; its calibrations come as
+/// text (config.live.*_yaml), not as files.
+explore::LiveSetup liveSetupOf(const record::SessionConfig& config, Method method);
+
+struct ReplayOptions {
+  std::optional<Method> method;  ///< the recorded one when not given
+  /// Live sessions only: calibrations (their files' text) in place of the recorded ones.
+  std::optional<std::string> glove_calibration_yaml, stereo_calibration_yaml;
+};
+
+/// A recorded session opened for replay: its playback, and the exploration that plays it
+/// through the pipeline again.
+struct Replay {
+  std::unique_ptr<record::SessionPlayback> playback;
+  std::unique_ptr<explore::Exploration> exploration;
+};
+
+/// Opens `file` for replay. A simulated session calibrates from its recorded poses with the
+/// method chosen and renders the frames recorded as rendered again; a live one replays its
+/// recorded samples and frames with its recorded calibrations or those given.
+/// @throws FileError naming the file when it is not a readable session; std::invalid_argument
+/// for new calibrations given for a simulated session.
+Replay openReplay(const std::filesystem::path& file, const ReplayOptions& options = {});
+
+/// A session file in a folder that did not end normally (a crash), with what it holds.
+struct IncompleteSession {
+  std::filesystem::path file;
+  record::SessionInfo info;
+};
+
+/// The *.hxsession files in `folder` that are incomplete, by name; files that are no
+/// readable session are left out (hx session info says why). None for a folder that is not
+/// there.
+std::vector<IncompleteSession> incompleteSessions(const std::filesystem::path& folder);
+
+}  // namespace hx::session

@@ -1,0 +1,186 @@
+// SPDX-License-Identifier: MIT
+#include "sim/simulated_exploration.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "core/data_paths.h"
+#include "core/units.h"
+#include "explore/contact_cloud.h"
+#include "sim/pose_hold.h"
+
+namespace hx::sim {
+
+namespace {
+constexpr double kGloveRateHz = 100.0;
+// The cameras' own frame interval, which sets the exposure (motion blur), whatever share of
+// the frames the tracker gets (Scenario::frame_rate_hz).
+constexpr double kCameraFrameInterval_s = 1.0 / 30.0;
+
+// What a failing camera delivers instead of frame `frame.index` (Scenario::camera_faults).
+void applyCameraFaults(const Scenario::CameraFaults& faults, vision::StereoFrame& frame) {
+  const long long n = frame.index + 1;
+  const auto every = [n](int period) { return period > 0 && n % period == 0; };
+  if (every(faults.black_every)) {
+    frame.left.setTo(cv::Scalar::all(0));
+    frame.right.setTo(cv::Scalar::all(0));
+  } else if (every(faults.saturated_every)) {
+    frame.left.setTo(cv::Scalar::all(255));
+  } else if (every(faults.wrong_size_every)) {
+    cv::Mat small;
+    cv::resize(frame.right, small, cv::Size(frame.right.cols / 2, frame.right.rows / 2));
+    frame.right = small;
+  }
+}
+
+}  // namespace
+
+SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
+                                           std::optional<std::uint64_t> seed, explore::ExplorationRecorder* recorder,
+                                           explore::ExplorationPlayback* playback)
+    : scenario_(std::move(scenario)),
+      hand_(hand::makeHumanHand(scenario_.hand)),
+      playback_(playback) {
+  if (seed) scenario_.seed = *seed;
+  profile_ = std::make_unique<glove::GloveProfile>(
+      glove::readGloveProfile(glove::gloveProfilePath(scenario_.glove_profile), hand_.model));
+  glove::SimulatedGloveOptions glove_options;
+  glove_options.seed = scenario_.seed;
+  glove_options.sensors.noise_raw = scenario_.glove_noise_raw;
+  glove_ = std::make_unique<glove::SimulatedGlove>(*profile_, hand_.model, glove_options);
+
+  // The operator calibrates first: every pose of the model, held for a second.
+  std::mt19937_64 rng(scenario_.seed + 101);
+  PoseHoldOptions hold;
+  hold.hold_sd_deg = scenario_.hold_sd_deg;
+  // Simulated either way, so that the random sequence after it is the same in a replay.
+  std::vector<glove::PoseRecording> recordings = simulateHeldPoses(*glove_, hand_.model, hold, rng);
+  if (playback_) recordings = playback_->calibrationPoses();
+  if (recorder) recorder->calibrationPoses(recordings);
+  glove::CalibrationOptions calibration_options;
+  calibration_options.method = method;
+  calibration_ = std::make_unique<glove::GloveCalibration>(
+      glove::calibrateGlove(*profile_, hand_.model, recordings, calibration_options));
+
+  vision::BandSpec band = vision::readBandSpec(
+      scenario_.band_file.is_absolute() ? scenario_.band_file : modelFile(scenario_.band_file.string()));
+  vision::StereoRig rig = vision::makeParallelRig(scenario_.baseline_m, scenario_.focal_px);
+  SceneOptions scene;
+  scene.seed = scenario_.seed;
+  scene.noise_sd = scenario_.image_noise_sd;
+  renderer_ = std::make_unique<StereoRenderer>(band, rig, scene);
+  operator_ = std::make_unique<SimulatedOperator>(scenario_, hand_.model);
+
+  // The cameras and the glove run on their own clocks: the first frame falls anywhere within
+  // a glove sample period.
+  camera_phase_s_ = std::uniform_real_distribution<double>(0.0, 1.0 / kGloveRateHz)(rng);
+  T_world_left_ = scenario_.T_world_left();
+  T_band_wrist_ = hand::defaultT_band_wrist();
+  explore::PipelineOptions options;
+  options.method = method;
+  options.T_world_left = T_world_left_;
+  options.T_band_wrist = T_band_wrist_;
+  options.tracker_seed = scenario_.seed;
+  pipeline_ = std::make_unique<explore::ExplorationPipeline>(hand_.model, *calibration_, std::move(band), std::move(rig),
+                                                    options, recorder);
+
+  for (const Stroke& stroke : scenario_.strokes) {
+    for (std::size_t i = 1; i < stroke.size(); ++i) truth_.geometry.push_back({stroke[i - 1], stroke[i]});
+  }
+  truth_.solid = !scenario_.planar;
+  truth_.seed = scenario_.seed;
+}
+
+double SimulatedExploration::progress() const { return std::min(1.0, elapsed_s() / scenario_.duration_s); }
+
+bool SimulatedExploration::step() {
+  vision::StereoFrame frame;
+  if (playback_) {
+    // The recorded glove samples up to the next frame, then the frame.
+    for (;;) {
+      std::optional<explore::ExplorationPlayback::Event> event = playback_->next();
+      if (!event) return false;
+      if (auto* sample = std::get_if<glove::GloveSample>(&*event)) {
+        pipeline_->addGloveSample(*sample);
+        continue;
+      }
+      frame = std::move(std::get<vision::StereoFrame>(*event));
+      if (frame.left.empty()) {
+        // Recorded as rendered: the same scene at the same time renders the same pixels.
+        const double frame_time = frame.time.seconds();
+        const Timestamp exposure_start =
+            Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
+        const Transform3 T_left_band_before =
+            T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
+        const vision::StereoFrame recorded = std::move(frame);
+        frame = renderer_->render(
+            recorded.time, recorded.index, recorded.T_left_band_true,
+            recorded.T_left_band_true ? std::optional<Transform3>(T_left_band_before) : std::nullopt);
+        applyCameraFaults(scenario_.camera_faults, frame);
+        playback_->checkRendered(frame);
+      }
+      break;
+    }
+  } else {
+    const double frame_time = camera_phase_s_ + frame_index_ / scenario_.frame_rate_hz;
+    if (frame_time > scenario_.duration_s) return false;
+    // The glove samples until this frame's pose arrives, then the frame.
+    while (glove_index_ / kGloveRateHz <= frame_time + scenario_.frame_latency_s) {
+      const Timestamp t = Timestamp::fromSeconds(glove_index_ / kGloveRateHz);
+      const OperatorState state = operator_->at(t);
+      pipeline_->addGloveSample(glove_->sample(t, state.theta, state.force_N));
+      ++glove_index_;
+    }
+    const Timestamp t = Timestamp::fromSeconds(frame_time);
+    const Transform3 T_left_band = T_world_left_.inverse() * operator_->wristAt(t) * T_band_wrist_.inverse();
+    const Timestamp exposure_start =
+        Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
+    const Transform3 T_left_band_before =
+        T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
+    const Scenario::CameraFaults& faults = scenario_.camera_faults;
+    if (faults.drop_every > 0 && (frame_index_ + 1) % faults.drop_every == 0) {
+      ++frame_index_;  // this frame never arrives
+      return true;
+    }
+    frame = renderer_->render(t, frame_index_, T_left_band, T_left_band_before);
+    applyCameraFaults(faults, frame);
+  }
+  pipeline_->addFrame(std::move(frame));
+  const vision::StereoFrame& last_frame = pipeline_->lastFrame();
+  const vision::TrackResult& last_track = pipeline_->lastTrack();
+  explore::TrackedFrame tracked{last_frame.time.seconds(), last_track.status, last_track.quality,
+                       last_frame.band_visible_true.value_or(false)};
+  if (last_track.T_left_band && last_frame.T_left_band_true) {
+    const Transform3& T_left_band = *last_frame.T_left_band_true;
+    tracked.position_error_mm =
+        mToMm((last_track.T_left_band->translation() - T_left_band.translation()).norm());
+    tracked.rotation_error_deg = radToDeg(rotationDistance(*last_track.T_left_band, T_left_band));
+  }
+  truth_.tracked_frames.push_back(tracked);
+  // The glove's joint error at each new contact, over the joints the glove senses.
+  const auto& contacts = pipeline_->session().contacts();
+  for (; contacts_checked_ < contacts.size(); ++contacts_checked_) {
+    const explore::ContactPoint& contact = contacts[contacts_checked_];
+    const hand::JointVector truth = operator_->at(contact.time).theta;
+    for (int j = 0; j < truth.size(); ++j) {
+      if (profile_->jointSources()[j].kind != glove::JointSource::Kind::kSensor ||
+          !std::isfinite(contact.theta[j]))
+        continue;
+      truth_.joint_error_sum_rad2 += std::pow(contact.theta[j] - truth[j], 2);
+      ++truth_.joint_errors;
+    }
+  }
+  ++frame_index_;
+  return true;
+}
+
+PointCloud SimulatedExploration::cloud() const {
+  explore::ContactCloud contacts;
+  contacts.appendContacts(session().contacts());
+  return contacts.exportCloud(truthGeometry());
+}
+
+}  // namespace hx::sim

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: MIT
+/// @file A whole simulated exploration through the real pipeline: the simulated operator
+/// calibrates the glove with pose holds, then traces the scenario; rendered stereo frames go
+/// through the band tracker and simulated raw glove samples through the calibration, into the
+/// same exploration pipeline a live session uses.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/point_cloud.h"
+#include "explore/analysis.h"
+#include "explore/exploration.h"
+#include "explore/exploration_events.h"
+#include "explore/exploration_session.h"
+#include "glove/calibration.h"
+#include "glove/simulated_glove.h"
+#include "hand/human_hand.h"
+#include "sim/operator.h"
+#include "sim/scenario.h"
+#include "sim/stereo_renderer.h"
+#include "vision/band_tracker.h"
+#include "vision/frame_validator.h"
+
+namespace hx::sim {
+
+class SimulatedExploration final : public explore::Exploration {
+ public:
+  /// `seed` replaces the scenario's seed when given. A `recorder` sees everything as it
+  /// happens. With a `playback`, the glove samples, the frames and the calibration poses come
+  /// from a recording instead of the simulator; they go through the same pipeline.
+  SimulatedExploration(Scenario scenario, Method method,
+                       std::optional<std::uint64_t> seed = std::nullopt,
+                       explore::ExplorationRecorder* recorder = nullptr, explore::ExplorationPlayback* playback = nullptr);
+
+  /// Advances by one camera frame and the glove samples before it. False once the scenario's
+  /// time is up, or the playback is over.
+  bool step() override;
+  /// 0..1 of the scenario's duration.
+  double progress() const;
+  double duration_s() const override { return scenario_.duration_s; }
+  std::string name() const override { return scenario_.name; }
+  const explore::ExplorationPipeline& pipeline() const override { return *pipeline_; }
+  const explore::ExplorationTruth* truth() const override { return &truth_; }
+  const Scenario& scenario() const { return scenario_; }
+  const hand::HandModel& model() const { return hand_.model; }
+  /// The true touched geometry.
+  const std::vector<explore::Segment>& truthGeometry() const { return truth_.geometry; }
+  /// The contact points with their attributes, for export.
+  PointCloud cloud() const;
+
+ private:
+  Scenario scenario_;
+  hand::HumanHand hand_;
+  std::unique_ptr<glove::GloveProfile> profile_;
+  std::unique_ptr<glove::SimulatedGlove> glove_;
+  std::unique_ptr<glove::GloveCalibration> calibration_;
+  std::unique_ptr<explore::ExplorationPipeline> pipeline_;
+  std::unique_ptr<StereoRenderer> renderer_;
+  std::unique_ptr<SimulatedOperator> operator_;
+  explore::ExplorationTruth truth_;
+  Transform3 T_world_left_, T_band_wrist_;
+  explore::ExplorationPlayback* playback_ = nullptr;
+  long long frame_index_ = 0, glove_index_ = 0;
+  double camera_phase_s_ = 0.0;
+  std::size_t contacts_checked_ = 0;  // contacts whose joint error is in truth_
+};
+
+}  // namespace hx::sim

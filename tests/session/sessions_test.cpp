@@ -1,0 +1,215 @@
+// SPDX-License-Identifier: MIT
+// Sessions assembled in one place: recorded and replayed through every kind of source to the
+// same contacts, session files of earlier versions replayed bit for bit, and the incomplete
+// sessions of a folder found.
+#include "session/sessions.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/atomic_file.h"
+#include "core/data_paths.h"
+#include "sim/simulated_exploration.h"
+#include "support/device_tape.h"
+#include "support/contacts.h"
+#include "support/temporary_directory.h"
+
+namespace hx::session {
+namespace {
+
+using testing::samePoints;
+
+void runToEnd(explore::Exploration& exploration) {
+  while (exploration.step()) {
+  }
+}
+
+// Files recorded by version 0.1.0, before the exploration pipeline was one object: replayed
+// with their recorded method, they give the contacts they recorded, bit for bit.
+TEST(Sessions, FilesOfEarlierVersionsReplayToTheirRecordedContacts) {
+  const std::filesystem::path folder = std::filesystem::path(HX_SOURCE_DIR) / "tests/data/sessions";
+  int files = 0;
+  for (const char* name : {"circle-best-v0.1.hxsession", "triangle-paper-v0.1.hxsession", "box-best-v0.1.hxsession"}) {
+    SCOPED_TRACE(name);
+    // Replaying opens the file for writing (SQLite's journal): a copy keeps the test data as it is.
+    const testing::TemporaryDirectory copy;
+    std::filesystem::copy_file(folder / name, copy / name);
+    const std::vector<explore::ContactPoint> recorded = record::readContacts(copy / name);
+    ASSERT_GT(recorded.size(), 50u);
+    Replay replay = openReplay(copy / name);
+    runToEnd(*replay.exploration);
+    const std::vector<explore::ContactPoint>& replayed = replay.exploration->session().contacts();
+    ASSERT_EQ(replayed.size(), recorded.size());
+    for (std::size_t i = 0; i < recorded.size(); ++i) ASSERT_TRUE(samePoints(replayed[i], recorded[i])) << i;
+    ++files;
+  }
+  EXPECT_EQ(files, 3);
+}
+
+// One simulated session through each kind of source: the simulator (recorded), its recording
+// played back, its devices' data as files (live), and the live session's recording. The
+// recordings give their sources' contacts bit for bit; the devices the simulator's, in the
+// left camera's frame (the live world) and to the glove file's precision.
+TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
+  const testing::TemporaryDirectory devices, folder;
+  const std::filesystem::path scenario_file = sim::scenarioPath("grid");
+  const sim::Scenario scenario = sim::readScenario(scenario_file);
+  testing::DeviceTape tape;
+  std::vector<explore::ContactPoint> simulated_contacts;
+  explore::LiveSetup setup;
+  {
+    record::SessionWriter writer(folder / "simulated.hxs",
+                                 scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 5.0));
+    // The tape and the file both see everything, through one recorder.
+    struct Both final : explore::ExplorationRecorder {
+      explore::ExplorationRecorder* a;
+      explore::ExplorationRecorder* b;
+      Both(explore::ExplorationRecorder* first, explore::ExplorationRecorder* second) : a(first), b(second) {}
+      void calibrationPoses(const std::vector<glove::PoseRecording>& poses) override {
+        a->calibrationPoses(poses);
+        b->calibrationPoses(poses);
+      }
+      void gloveSample(const glove::GloveSample& sample) override {
+        a->gloveSample(sample);
+        b->gloveSample(sample);
+      }
+      void frame(const vision::StereoFrame& frame) override {
+        a->frame(frame);
+        b->frame(frame);
+      }
+      void contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) override {
+        a->contactsAdded(contacts, first_new);
+        b->contactsAdded(contacts, first_new);
+      }
+    } both(&writer, &tape);
+    sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &both);
+    while (simulated.elapsed_s() < 5.0 && simulated.step()) {
+    }
+    writer.finish();
+    simulated_contacts = simulated.session().contacts();
+    setup = testing::writeDeviceFiles(simulated, scenario, tape, devices.path());
+  }
+  ASSERT_GT(simulated_contacts.size(), 50u);
+
+  Replay simulated_replay = openReplay(folder / "simulated.hxs");
+  runToEnd(*simulated_replay.exploration);
+  const auto& replayed = simulated_replay.exploration->session().contacts();
+  ASSERT_EQ(replayed.size(), simulated_contacts.size());
+  for (std::size_t i = 0; i < replayed.size(); ++i) ASSERT_TRUE(samePoints(replayed[i], simulated_contacts[i])) << i;
+
+  std::vector<explore::ContactPoint> live_contacts;
+  {
+    record::SessionWriter writer(folder / "live.hxs", liveSessionConfig(setup));
+    explore::LiveExploration live(setup, &writer);
+    runToEnd(live);
+    writer.finish();
+    live_contacts = live.session().contacts();
+  }
+  const Transform3 T_left_world = scenario.T_world_left().inverse();
+  ASSERT_EQ(live_contacts.size(), simulated_contacts.size());
+  for (std::size_t i = 0; i < live_contacts.size(); ++i) {
+    EXPECT_LT((live_contacts[i].p_world - T_left_world * simulated_contacts[i].p_world).norm(), 1e-6) << i;
+    EXPECT_EQ(live_contacts[i].finger, simulated_contacts[i].finger) << i;
+  }
+
+  Replay live_replay = openReplay(folder / "live.hxs");
+  runToEnd(*live_replay.exploration);
+  const auto& live_replayed = live_replay.exploration->session().contacts();
+  ASSERT_EQ(live_replayed.size(), live_contacts.size());
+  for (std::size_t i = 0; i < live_replayed.size(); ++i) ASSERT_TRUE(samePoints(live_replayed[i], live_contacts[i])) << i;
+}
+
+TEST(Sessions, NewCalibrationsAreRefusedForASimulatedSession) {
+  const testing::TemporaryDirectory folder;
+  const std::filesystem::path scenario_file = sim::scenarioPath("circle");
+  const sim::Scenario scenario = sim::readScenario(scenario_file);
+  {
+    record::SessionWriter writer(folder / "s.hxs",
+                                 scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 1.0));
+    sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &writer);
+    while (simulated.elapsed_s() < 0.5 && simulated.step()) {
+    }
+    writer.finish();
+  }
+  ReplayOptions options;
+  options.glove_calibration_yaml = "method: best\n";
+  try {
+    openReplay(folder / "s.hxs", options);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("for live sessions"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Sessions, TheIncompleteSessionsOfAFolderAreFoundAndNothingElse) {
+  const testing::TemporaryDirectory folder;
+  EXPECT_TRUE(incompleteSessions(folder / "not-there").empty());
+  const std::filesystem::path scenario_file = sim::scenarioPath("circle");
+  const sim::Scenario scenario = sim::readScenario(scenario_file);
+  const record::SessionConfig config =
+      scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 1.0);
+  for (const char* name : {"b-crashed.hxsession", "a-finished.hxsession", "c-crashed.hxsession"}) {
+    record::SessionWriter writer(folder / name, config);
+    sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &writer);
+    while (simulated.elapsed_s() < 0.3 && simulated.step()) {
+    }
+    if (std::string(name).find("finished") != std::string::npos) writer.finish();
+    // The others end like a crash: the writer goes without finishing. A destructor that
+    // finished them would hide a crash, so the file keeps complete = 0.
+  }
+  std::ofstream(folder / "notes.hxsession") << "not a session";
+  const std::vector<IncompleteSession> found = incompleteSessions(folder.path());
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[0].file.filename(), "b-crashed.hxsession");
+  EXPECT_EQ(found[1].file.filename(), "c-crashed.hxsession");
+  EXPECT_FALSE(found[0].info.complete);
+  EXPECT_EQ(found[0].info.config.scenario_name, scenario.name);
+}
+
+// A live session (devices given as files here) is recorded with its setup and calibrations
+// and replays, from the file alone, to the identical contacts.
+TEST(Sessions, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
+  const testing::TemporaryDirectory devices, folder;
+  const sim::Scenario scenario = sim::readScenario(modelFile("scenarios/grid.yaml"));
+  testing::DeviceTape tape;
+  sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
+  while (simulated.elapsed_s() < 4.0 && simulated.step()) {
+  }
+  const explore::LiveSetup setup = testing::writeDeviceFiles(simulated, scenario, tape, devices.path());
+
+  const record::SessionConfig config = liveSessionConfig(setup);
+  std::vector<explore::ContactPoint> recorded;
+  {
+    record::SessionWriter writer(folder / "live.hxs", config);
+    explore::LiveExploration live(setup, &writer);
+    while (live.step()) {
+    }
+    writer.finish();
+    recorded = live.session().contacts();
+  }
+  ASSERT_GT(recorded.size(), 50u);
+  std::filesystem::remove_all(devices.path());  // the devices are gone: the file must do
+
+  record::SessionPlayback playback(folder / "live.hxs");
+  const record::SessionInfo& info = playback.info();
+  EXPECT_EQ(info.config.source, record::SessionSource::kLive);
+  EXPECT_EQ(info.config.live.hand_length_m, setup.hand.length_m) << "every bit back";
+  EXPECT_EQ(info.contacts, static_cast<long long>(recorded.size()));
+  const explore::LiveSetup replay_setup = liveSetupOf(info.config, Method::kBest);
+  explore::LiveExploration replay(replay_setup, info.config.live.glove_calibration_yaml,
+                                  info.config.live.stereo_calibration_yaml, playback);
+  while (replay.step()) {
+  }
+  const std::vector<explore::ContactPoint>& replayed = replay.session().contacts();
+  ASSERT_EQ(replayed.size(), recorded.size());
+  for (std::size_t i = 0; i < recorded.size(); ++i) ASSERT_TRUE(samePoints(replayed[i], recorded[i])) << i;
+  // A live session cannot keep its frames as a hash: nothing could render them again.
+  record::SessionConfig rendered = config;
+  rendered.frames = record::FrameStorage::kRendered;
+  EXPECT_THROW(record::SessionWriter(folder / "other.hxs", rendered), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hx::session

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// A simulated exploration through the whole pipeline, against the simulator's truth.
+#include <gtest/gtest.h>
+
+#include "core/data_paths.h"
+#include "core/units.h"
+#include "explore/exploration_summary.h"
+#include "sim/simulated_exploration.h"
+
+namespace hx::sim {
+namespace {
+
+TEST(SimulatedExploration, TracesTheCircleThroughTheWholePipeline) {
+  Scenario scenario = readScenario(modelFile("scenarios/circle.yaml"));
+  scenario.duration_s = 4.0;
+  SimulatedExploration exploration(scenario, Method::kBest);
+  while (exploration.step()) {
+  }
+  const explore::ExplorationSummary summary = explore::summarize(exploration);
+  EXPECT_GT(summary.points, 300u);
+  EXPECT_EQ(summary.counters.frames_lost, 0);
+  ASSERT_TRUE(summary.simulation);
+  ASSERT_TRUE(summary.simulation->position_rms_mm);
+  EXPECT_LT(*summary.simulation->position_rms_mm, 1.5);
+  EXPECT_LT(mToMm(summary.simulation->truth.rms_m), 25.0);
+  ASSERT_TRUE(summary.simulation->joint_rms_deg);
+  EXPECT_GT(*summary.simulation->joint_rms_deg, 0.0);
+  EXPECT_EQ(summary.counters.rejected_lost_band + summary.counters.rejected_stale_pose +
+                summary.counters.rejected_invalid_joint,
+            0);
+  EXPECT_TRUE(summary.plane.valid);
+  const PointCloud cloud = exploration.cloud();
+  EXPECT_EQ(cloud.size(), summary.points);
+  EXPECT_EQ(cloud.scalars.at("truth_error_mm").size(), cloud.size());
+}
+
+}  // namespace
+}  // namespace hx::sim
