@@ -3,17 +3,16 @@
 // instead, an AprilTag 3 tag36h11 on the band, on the same seeded rendered sequence. Prints
 // one JSON object. Tracking is timed single-threaded; rendering is not timed.
 //   hx-bench-tracker [--frames N] [--seed S]
-#include <apriltag/apriltag.h>
-#include <apriltag/tag36h11.h>
-
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <apriltag/apriltag.h>
+#include <apriltag/tag36h11.h>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/data_paths.h"
@@ -58,8 +57,8 @@ struct Score {
 };
 
 // The tag pose from its four corners seen in both images: triangulate, then fit rigidly.
-std::optional<Transform3> tagPose(const hx::vision::StereoRig& rig, apriltag_detector_t* detector, const cv::Mat& left,
-                                  const cv::Mat& right, double tag_size_m) {
+std::optional<Transform3> tagPose(const hx::vision::StereoRig& rig, apriltag_detector_t* detector,
+                                  const cv::Mat& left, const cv::Mat& right, double tag_size_m) {
   double corners[2][4][2];
   for (int side = 0; side < 2; ++side) {
     cv::Mat grey;
@@ -84,7 +83,8 @@ std::optional<Transform3> tagPose(const hx::vision::StereoRig& rig, apriltag_det
   const Vector3 model[4] = {{-half, -half, 0}, {half, -half, 0}, {half, half, 0}, {-half, half, 0}};
   Vector3 observed[4];
   for (int c = 0; c < 4; ++c) {
-    const auto p = rig.triangulate({corners[0][c][0], corners[0][c][1]}, {corners[1][c][0], corners[1][c][1]});
+    const auto p =
+        rig.triangulate({corners[0][c][0], corners[0][c][1]}, {corners[1][c][0], corners[1][c][1]});
     if (!p) return std::nullopt;
     observed[c] = *p;
   }
@@ -94,7 +94,8 @@ std::optional<Transform3> tagPose(const hx::vision::StereoRig& rig, apriltag_det
     observed_mean += observed[c] / 4.0;
   }
   hx::Matrix3 covariance = hx::Matrix3::Zero();
-  for (int c = 0; c < 4; ++c) covariance += (observed[c] - observed_mean) * (model[c] - model_mean).transpose();
+  for (int c = 0; c < 4; ++c)
+    covariance += (observed[c] - observed_mean) * (model[c] - model_mean).transpose();
   const Eigen::JacobiSVD<hx::Matrix3> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
   hx::Matrix3 D = hx::Matrix3::Identity();
   D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
@@ -120,7 +121,8 @@ int main(int argc, char** argv) {
   // the 10 cells, 40 mm, about the size of the band's marker area (44 mm wide).
   apriltag_family_t* family = tag36h11_create();
   image_u8_t* tag_image = apriltag_to_image(family, 0);
-  cv::Mat tag_cells(tag_image->height, tag_image->width, CV_8U, tag_image->buf, static_cast<std::size_t>(tag_image->stride));
+  cv::Mat tag_cells(tag_image->height, tag_image->width, CV_8U, tag_image->buf,
+                    static_cast<std::size_t>(tag_image->stride));
   hx::sim::SceneOptions scene;
   scene.seed = seed;
   scene.plate_size_m = 0.050;
@@ -133,8 +135,9 @@ int main(int argc, char** argv) {
   std::vector<hx::vision::StereoFrame> sequence;
   sequence.reserve(static_cast<std::size_t>(frames));
   for (int i = 0; i < frames; ++i) {
-    sequence.push_back(renderer.render(hx::Timestamp::fromSeconds(i / 30.0), i, poses[static_cast<std::size_t>(i)],
-                                       i > 0 ? std::optional<Transform3>(poses[static_cast<std::size_t>(i - 1)]) : std::nullopt));
+    sequence.push_back(renderer.render(
+        hx::Timestamp::fromSeconds(i / 30.0), i, poses[static_cast<std::size_t>(i)],
+        i > 0 ? std::optional<Transform3>(poses[static_cast<std::size_t>(i - 1)]) : std::nullopt));
   }
 
   nlohmann::ordered_json result;
@@ -164,7 +167,8 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const auto T_left_tag = tagPose(rig, detector, frame.left, frame.right, tag_size_m);
     score.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    score.add(T_left_tag ? std::optional<Transform3>(*T_left_tag * T_band_tag.inverse()) : std::nullopt, frame, frame.index == 0);
+    score.add(T_left_tag ? std::optional<Transform3>(*T_left_tag * T_band_tag.inverse()) : std::nullopt,
+              frame, frame.index == 0);
   }
   nlohmann::ordered_json apriltag = score.json(frames);
   apriltag["settings"] = {{"family", "tag36h11"},

@@ -24,7 +24,8 @@ const hx::hand::HumanHand& hand() {
 }
 
 const hx::glove::GloveProfile& profile() {
-  static const hx::glove::GloveProfile paper = hx::glove::readGloveProfile(hx::glove::gloveProfilePath("paper-23"), hand().model);
+  static const hx::glove::GloveProfile paper =
+      hx::glove::readGloveProfile(hx::glove::gloveProfilePath("paper-23"), hand().model);
   return paper;
 }
 
@@ -50,8 +51,10 @@ void read(const std::uint8_t* data, std::size_t size) {
   } else if (reader == "inventor") {
     // Coin's own parser (a system library, not instrumented: a crash inside it still stops
     // the run), then ours, which reads the hand model out of the graph.
-    const auto root = hx::inventor::readInventorText(std::string(reinterpret_cast<const char*>(data), size), "fuzz.iv");
-    static const hx::hand::HandSidecar sidecar = hx::hand::readHandSidecar(hx::modelFile("hand/hand.joints.yaml"));
+    const auto root =
+        hx::inventor::readInventorText(std::string(reinterpret_cast<const char*>(data), size), "fuzz.iv");
+    static const hx::hand::HandSidecar sidecar =
+        hx::hand::readHandSidecar(hx::modelFile("hand/hand.joints.yaml"));
     hx::inventor::handModelFromGraph(root.get(), sidecar, "fuzz.iv");
   } else if (reader == "session") {
     const std::filesystem::path file = inputFile(data, size, ".hxs");

@@ -69,8 +69,7 @@ void ExplorationRunner::startLive(const explore::LiveSetup& setup,
   begin(std::move(exploration), std::move(writer), nullptr, session_file);
 }
 
-void ExplorationRunner::startReplay(const std::filesystem::path& session_file,
-                                    std::optional<Method> method) {
+void ExplorationRunner::startReplay(const std::filesystem::path& session_file, std::optional<Method> method) {
   session::ReplayOptions options;
   options.method = method;
   session::Replay replay = session::openReplay(session_file, options);

@@ -12,8 +12,8 @@
 #include <optional>
 
 #include "explore/live_exploration.h"
-#include "sim/simulated_exploration.h"
 #include "record/session_file.h"
+#include "sim/simulated_exploration.h"
 
 class QTimer;
 
@@ -31,8 +31,7 @@ class ExplorationRunner : public QObject {
   /// A simulated exploration of a scenario (a name or a file), recorded into
   /// `session_file` unless it is empty. @throws what the scenario reader and the session
   /// writer throw (naming the file), before anything starts.
-  void startScenario(const std::string& scenario, Method method,
-                     const std::filesystem::path& session_file);
+  void startScenario(const std::string& scenario, Method method, const std::filesystem::path& session_file);
   /// Live devices (explore::LiveSetup), recorded into `session_file` unless it is empty.
   /// @throws naming the device or file that cannot be opened, before anything starts.
   void startLive(const explore::LiveSetup& setup, const std::filesystem::path& session_file);

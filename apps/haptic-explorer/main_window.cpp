@@ -47,7 +47,6 @@
 #include "core/units.h"
 #include "core/version.h"
 #include "exploration_runner.h"
-#include "sim/simulated_exploration.h"
 #include "inventor/band_graph.h"
 #include "inventor/hand_graph.h"
 #include "inventor/world_scene.h"
@@ -56,6 +55,7 @@
 #include "record/session_file.h"
 #include "session/sessions.h"
 #include "sim/pose_hold.h"
+#include "sim/simulated_exploration.h"
 #include "soqt_setup.h"
 #include "status_panel.h"
 #include "window_capture.h"
@@ -638,7 +638,8 @@ void MainWindow::refreshAnalysis() {
   plane_ = explore::fitPlane(kept);
   // A 3D object (the box) gets its fitted box; a flat one its plane.
   const explore::ExplorationTruth* truth_of_session =
-      cloud_origin_ == CloudOrigin::kSession && runner_->exploration() ? runner_->exploration()->truth() : nullptr;
+      cloud_origin_ == CloudOrigin::kSession && runner_->exploration() ? runner_->exploration()->truth()
+                                                                       : nullptr;
   const bool solid = truth_of_session != nullptr && truth_of_session->solid;
   const explore::BoxFit box = solid ? explore::fitUprightBox(kept) : explore::BoxFit{};
   cloud_graph_.showBox(

@@ -21,7 +21,8 @@ namespace {
 
 // The simulated operator moving through the model's poses, 1.5 s each, blending smoothly
 // over the last half second; or holding one pose with tremor.
-glove::MotionScript poseScript(const hand::HandModel& model, const std::string& only_pose, std::uint64_t seed) {
+glove::MotionScript poseScript(const hand::HandModel& model, const std::string& only_pose,
+                               std::uint64_t seed) {
   std::vector<hand::JointVector> poses;
   if (!only_pose.empty()) {
     poses.push_back(model.configuration(only_pose));
@@ -47,9 +48,10 @@ glove::MotionScript poseScript(const hand::HandModel& model, const std::string& 
 
 }  // namespace
 
-std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec, const glove::GloveProfile& profile,
-                                                    const hand::HandModel& model, std::uint64_t seed, double seconds,
-                                                    const SessionClock& clock) {
+std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec,
+                                                    const glove::GloveProfile& profile,
+                                                    const hand::HandModel& model, std::uint64_t seed,
+                                                    double seconds, const SessionClock& clock) {
   const auto colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   const std::string rest = colon == std::string::npos ? std::string() : spec.substr(colon + 1);
@@ -57,8 +59,8 @@ std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec, con
   if (kind == "sim") {
     glove::SimulatedGloveOptions options;
     options.seed = seed;
-    return std::make_unique<glove::SimulatedGloveSource>(profile, model, options, poseScript(model, rest, seed + 1), 100.0,
-                                                         duration);
+    return std::make_unique<glove::SimulatedGloveSource>(profile, model, options,
+                                                         poseScript(model, rest, seed + 1), 100.0, duration);
   }
   return glove::openGloveDevice(spec, profile, clock);  // names the other specs when it is none
 }

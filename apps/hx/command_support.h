@@ -24,8 +24,9 @@ inventor::LoadedHand loadHand(const std::string& file);
 ///   udp:PORT                  ASCII lines as UDP datagrams
 /// @throws std::invalid_argument for another spelling, std::runtime_error when a device
 ///   cannot be opened.
-std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec, const glove::GloveProfile& profile,
-                                                    const hand::HandModel& model, std::uint64_t seed, double seconds,
-                                                    const SessionClock& clock);
+std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec,
+                                                    const glove::GloveProfile& profile,
+                                                    const hand::HandModel& model, std::uint64_t seed,
+                                                    double seconds, const SessionClock& clock);
 
 }  // namespace hx::cli

@@ -28,8 +28,9 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
       {"normal",
        {roundTo(plane.normal.x(), 1e-4), roundTo(plane.normal.y(), 1e-4), roundTo(plane.normal.z(), 1e-4)}},
       {"points_below", summary.points_below_plane}};
-  report["tracking"] = {
-      {"method", methodName(summary.method)}, {"frames", counters.frames}, {"lost_frames", counters.frames_lost}};
+  report["tracking"] = {{"method", methodName(summary.method)},
+                        {"frames", counters.frames},
+                        {"lost_frames", counters.frames_lost}};
   report["camera_frames"] = {{"accepted", frames.accepted},
                              {"dropped", frames.dropped},
                              {"rejected",

@@ -7,20 +7,20 @@
 #include <optional>
 
 #include "commands.h"
-#include "exploration_report.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/units.h"
 #include "core/version.h"
+#include "exploration_report.h"
 #include "explore/analysis.h"
 #include "explore/cloud_plot.h"
 #include "explore/contact_cloud.h"
 #include "explore/live_exploration.h"
-#include "sim/simulated_exploration.h"
 #include "io/point_cloud_io.h"
 #include "record/session_file.h"
 #include "session/sessions.h"
 #include "sim/scenario.h"
+#include "sim/simulated_exploration.h"
 
 namespace hx::cli {
 
@@ -33,8 +33,8 @@ struct ExploreOptions {
   double seconds = 0.0;
   bool json = false;
   std::optional<long long> seed;
-  int seeds = 1;        // hx paper: average over this many seeds from --seed on
-  std::string session;  // hx explore: record into this session file
+  int seeds = 1;                              // hx paper: average over this many seeds from --seed on
+  std::string session;                        // hx explore: record into this session file
   std::optional<std::string> session_frames;  // the session library's default when not given
   // hx explore --live: devices instead of the simulator (explore::LiveSetup).
   bool live = false;
@@ -210,7 +210,8 @@ int runExplore(const ExploreOptions& options) {
     const record::SessionConfig config =
         options.session_frames
             ? session::scenarioSessionConfig(scenario_file, scenario, methodFromName(options.method), seed,
-                                             duration_s, record::frameStorageFromName(*options.session_frames))
+                                             duration_s,
+                                             record::frameStorageFromName(*options.session_frames))
             : session::scenarioSessionConfig(scenario_file, scenario, methodFromName(options.method), seed,
                                              duration_s);
     // One line per contact, once it is on disk: scripts may rely on every number printed.
@@ -270,11 +271,11 @@ int runSessionInfo(const SessionOptions& options) {
     std::cout << options.file << ": "
               << (info.complete ? "complete"
                                 : "incomplete (the recording did not end normally; what it holds is intact)")
-              << "\n  " << info.config.scenario_name << ", " << methodName(info.config.method) << " method, seed "
-              << info.config.seed << ", recorded by " << kProjectName << " " << info.config.tool_version
-              << "\n  " << info.contacts << " contacts (" << info.deleted << " deleted), " << info.frames
-              << " frames, " << info.glove_samples << " glove samples, " << json["duration_s"] << " s, "
-              << info.file_bytes / 1000000.0 << " MB\n";
+              << "\n  " << info.config.scenario_name << ", " << methodName(info.config.method)
+              << " method, seed " << info.config.seed << ", recorded by " << kProjectName << " "
+              << info.config.tool_version << "\n  " << info.contacts << " contacts (" << info.deleted
+              << " deleted), " << info.frames << " frames, " << info.glove_samples << " glove samples, "
+              << json["duration_s"] << " s, " << info.file_bytes / 1000000.0 << " MB\n";
   }
   return 0;
 }
@@ -282,7 +283,8 @@ int runSessionInfo(const SessionOptions& options) {
 int runReplay(const SessionOptions& options) {
   session::ReplayOptions replay_options;
   if (!options.method.empty()) replay_options.method = methodFromName(options.method);
-  if (!options.glove_calibration.empty()) replay_options.glove_calibration_yaml = readFile(options.glove_calibration);
+  if (!options.glove_calibration.empty())
+    replay_options.glove_calibration_yaml = readFile(options.glove_calibration);
   if (!options.stereo.empty()) replay_options.stereo_calibration_yaml = readFile(options.stereo);
   const session::Replay replay = session::openReplay(options.file, replay_options);
   if (!replay.playback->info().complete)
@@ -388,8 +390,8 @@ int runAnalyze(const CloudOptions& options) {
 
 std::vector<Command> addExploreCommands(CLI::App& app) {
   auto options = std::make_shared<ExploreOptions>();
-  CLI::App* explore =
-      app.add_subcommand("explore", "Run an exploration session (a simulated scenario, or --live devices) and print its report");
+  CLI::App* explore = app.add_subcommand(
+      "explore", "Run an exploration session (a simulated scenario, or --live devices) and print its report");
   explore->add_option("--scenario", options->scenario, "circle, triangle, grid, box, or a scenario file")
       ->capture_default_str();
   explore->add_option("--method", options->method, "paper (as the paper) or best")
@@ -406,10 +408,9 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
   explore->add_option("--session", options->session,
                       "Record into this new session file (SQLite); prints 'contact N' once each is on disk");
   explore
-      ->add_option(
-          "--session-frames", options->session_frames,
-          "png: keep the frames' pixels (lossless); rendered (the default): keep a hash, a replay "
-          "renders them again")
+      ->add_option("--session-frames", options->session_frames,
+                   "png: keep the frames' pixels (lossless); rendered (the default): keep a hash, a replay "
+                   "renders them again")
       ->check(CLI::IsMember({"png", "rendered"}));
   explore->add_flag("--live", options->live,
                     "Explore from devices (or recordings of them) instead of the simulator");

@@ -36,7 +36,8 @@ nlohmann::ordered_json tipsJson(const hand::HandModel& model, const std::string&
 }
 
 int runHandSummary(const HandOptions& options) {
-  const std::filesystem::path file = options.model_file.empty() ? modelFile("hand/hand.iv") : std::filesystem::path(options.model_file);
+  const std::filesystem::path file =
+      options.model_file.empty() ? modelFile("hand/hand.iv") : std::filesystem::path(options.model_file);
   const inventor::LoadedHand loaded = loadHand(options.model_file);
   const hand::HandModel& model = loaded.model;
   if (options.json) {
@@ -65,8 +66,8 @@ int runHandSummary(const HandOptions& options) {
     std::cout << "    " << configuration << ":\n";
     for (hand::Finger finger : hand::kAllFingers) {
       const Vector3 p_mm = tips[static_cast<int>(finger)].translation() * 1e3;
-      std::cout << "      " << std::setw(7) << std::left << hand::fingerName(finger) << std::right << std::setw(8)
-                << p_mm.x() << std::setw(8) << p_mm.y() << std::setw(8) << p_mm.z() << "\n";
+      std::cout << "      " << std::setw(7) << std::left << hand::fingerName(finger) << std::right
+                << std::setw(8) << p_mm.x() << std::setw(8) << p_mm.y() << std::setw(8) << p_mm.z() << "\n";
     }
   }
   return 0;
@@ -85,20 +86,25 @@ int runHandScale(const HandOptions& options) {
 std::vector<Command> addHandCommands(CLI::App& app) {
   auto options = std::make_shared<HandOptions>();
   CLI::App* hand = app.add_subcommand("hand", "The 26-DoF hand model: summary, fingertip positions, scaling");
-  hand->add_option("--model", options->model_file, "Inventor hand model (default: the shipped average adult hand)")
+  hand->add_option("--model", options->model_file,
+                   "Inventor hand model (default: the shipped average adult hand)")
       ->check(CLI::ExistingFile);
-  hand->add_flag("--json", options->json, "Print the summary as JSON (dof, joints, flat and fist fingertips in mm)");
+  hand->add_flag("--json", options->json,
+                 "Print the summary as JSON (dof, joints, flat and fist fingertips in mm)");
   hand->require_subcommand(0, 1);
 
   CLI::App* scale = hand->add_subcommand(
-      "scale", "Write a hand model sized from hand length and breadth (Buchholz, Armstrong and Goldstein 1992)");
+      "scale",
+      "Write a hand model sized from hand length and breadth (Buchholz, Armstrong and Goldstein 1992)");
   scale->add_option("--length-mm", options->length_mm, "Hand length: distal wrist crease to middle fingertip")
       ->required()
       ->check(CLI::Range(100.0, 300.0));
   scale->add_option("--breadth-mm", options->breadth_mm, "Hand breadth across the metacarpal heads")
       ->required()
       ->check(CLI::Range(30.0, 195.0));
-  scale->add_option("--out", options->out, "Output Inventor file; the joint sidecar <stem>.joints.yaml goes beside it")
+  scale
+      ->add_option("--out", options->out,
+                   "Output Inventor file; the joint sidecar <stem>.joints.yaml goes beside it")
       ->required();
 
   return {{scale, [options] { return runHandScale(*options); }},

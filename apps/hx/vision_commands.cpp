@@ -17,8 +17,8 @@
 #include "sim/stereo_renderer.h"
 #include "vision/band_template.h"
 #include "vision/band_tracker.h"
-#include "vision/stereo_calibration.h"
 #include "vision/frame_source.h"
+#include "vision/stereo_calibration.h"
 
 namespace hx::cli {
 
@@ -50,8 +50,8 @@ std::string poseRow(long long frame, const char* status, const std::optional<Tra
   const Vector3 t = T_left_band->translation() * 1e3;
   Quaternion q(T_left_band->linear());
   if (q.w() < 0) q.coeffs() = -q.coeffs();
-  std::snprintf(row, sizeof row, "%lld,%s,%.4f,%.4f,%.4f,%.8f,%.8f,%.8f,%.8f\n", frame, status, t.x(), t.y(), t.z(), q.w(),
-                q.x(), q.y(), q.z());
+  std::snprintf(row, sizeof row, "%lld,%s,%.4f,%.4f,%.4f,%.8f,%.8f,%.8f,%.8f\n", frame, status, t.x(), t.y(),
+                t.z(), q.w(), q.x(), q.y(), q.z());
   return row;
 }
 
@@ -62,7 +62,8 @@ int runTrack(const VisionOptions& options) {
   const vision::BandSpec band = vision::readBandSpec(bandFile(options.band));
   auto source = vision::openImageSequence(options.left, options.right);
   if (source->size().value_or(0) == 0) {
-    throw std::runtime_error("no images match " + options.left + " and " + options.right + " (numbered from 0)");
+    throw std::runtime_error("no images match " + options.left + " and " + options.right +
+                             " (numbered from 0)");
   }
   vision::TrackerOptions tracker_options;
   tracker_options.method = methodFromName(options.method);
@@ -74,8 +75,9 @@ int runTrack(const VisionOptions& options) {
   const long long total = *source->size();
   while (auto frame = source->next()) {
     if (frame->left.size() != cv::Size(rig.left.width, rig.left.height)) {
-      throw std::runtime_error("frame " + std::to_string(frame->index) + " is " + std::to_string(frame->left.cols) + " x " +
-                               std::to_string(frame->left.rows) + ", but the calibration " + options.stereo + " is for " +
+      throw std::runtime_error("frame " + std::to_string(frame->index) + " is " +
+                               std::to_string(frame->left.cols) + " x " + std::to_string(frame->left.rows) +
+                               ", but the calibration " + options.stereo + " is for " +
                                std::to_string(rig.left.width) + " x " + std::to_string(rig.left.height));
     }
     const vision::TrackResult result = tracker.track(*frame);
@@ -87,8 +89,8 @@ int runTrack(const VisionOptions& options) {
     }
   }
   std::cerr << "\n";
-  std::cout << "wrote " << options.out << ": " << counts[0] << " initialized, " << counts[1] << " tracking, " << counts[2]
-            << " lost; " << source->counters().dropped << " pairs dropped\n";
+  std::cout << "wrote " << options.out << ": " << counts[0] << " initialized, " << counts[1] << " tracking, "
+            << counts[2] << " lost; " << source->counters().dropped << " pairs dropped\n";
   return 0;
 }
 
@@ -103,14 +105,16 @@ int runStereoCalibrate(const VisionOptions& options) {
   chessboard.inner_corners = cv::Size(columns, rows);
   chessboard.square_m = mmToM(options.square_mm);
   auto source = vision::openImageSequence(options.left, options.right);
-  std::cerr << "looking for a " << options.board << " chessboard in " << source->size().value_or(0) << " pairs\n";
+  std::cerr << "looking for a " << options.board << " chessboard in " << source->size().value_or(0)
+            << " pairs\n";
   const vision::StereoCalibrationResult result = vision::calibrateStereoFromChessboards(*source, chessboard);
   vision::writeStereoCalibration(result.rig, options.out);
   std::cout << "calibrated from " << result.pairs_used << " pairs (" << result.pairs_skipped.size()
             << " without the board in both images)\n"
-            << "  reprojection RMS: stereo " << result.rms_reprojection_px << " px, left " << result.left_rms_px
-            << " px, right " << result.right_rms_px << " px\n"
-            << "  baseline " << mToMm(result.rig.T_right_left.translation().norm()) << " mm; wrote " << options.out << "\n";
+            << "  reprojection RMS: stereo " << result.rms_reprojection_px << " px, left "
+            << result.left_rms_px << " px, right " << result.right_rms_px << " px\n"
+            << "  baseline " << mToMm(result.rig.T_right_left.translation().norm()) << " mm; wrote "
+            << options.out << "\n";
   return 0;
 }
 
@@ -123,7 +127,8 @@ int runBandTemplate(const VisionOptions& options) {
 
 int runRender(const VisionOptions& options) {
   const vision::BandSpec band = vision::readBandSpec(bandFile(options.band));
-  const vision::StereoRig rig = options.stereo.empty() ? vision::makeParallelRig() : vision::readStereoCalibration(options.stereo);
+  const vision::StereoRig rig =
+      options.stereo.empty() ? vision::makeParallelRig() : vision::readStereoCalibration(options.stereo);
   std::filesystem::create_directories(options.out);
   const std::filesystem::path folder = options.out;
   if (options.stereo.empty()) vision::writeStereoCalibration(rig, folder / "stereo.yaml");
@@ -135,17 +140,20 @@ int runRender(const VisionOptions& options) {
   truth << kPoseHeader;
   for (int i = 0; i < options.frames; ++i) {
     const vision::StereoFrame frame =
-        renderer.render(Timestamp::fromSeconds(i / 30.0), i, poses[i], i > 0 ? std::optional<Transform3>(poses[i - 1]) : std::nullopt);
+        renderer.render(Timestamp::fromSeconds(i / 30.0), i, poses[i],
+                        i > 0 ? std::optional<Transform3>(poses[i - 1]) : std::nullopt);
     char name[64];
     std::snprintf(name, sizeof name, "L_%04d.png", i);
     cv::imwrite((folder / name).string(), frame.left);
     std::snprintf(name, sizeof name, "R_%04d.png", i);
     cv::imwrite((folder / name).string(), frame.right);
     truth << poseRow(i, frame.band_visible_true.value_or(false) ? "visible" : "hidden", poses[i]);
-    if (i % 10 == 0 || i + 1 == options.frames) std::cerr << "\rrendering frame " << i + 1 << " / " << options.frames << std::flush;
+    if (i % 10 == 0 || i + 1 == options.frames)
+      std::cerr << "\rrendering frame " << i + 1 << " / " << options.frames << std::flush;
   }
   std::cerr << "\n";
-  std::cout << "wrote " << options.frames << " stereo pairs, stereo.yaml and truth.csv to " << options.out << "\n";
+  std::cout << "wrote " << options.frames << " stereo pairs, stereo.yaml and truth.csv to " << options.out
+            << "\n";
   return 0;
 }
 
@@ -153,37 +161,51 @@ int runRender(const VisionOptions& options) {
 
 std::vector<Command> addVisionCommands(CLI::App& app) {
   auto options = std::make_shared<VisionOptions>();
-  CLI::App* track = app.add_subcommand("track", "Track the wristband in a stereo image sequence; one pose per frame to CSV");
-  track->add_option("--stereo", options->stereo, "Stereo calibration (OpenCV YAML: image_size, M1, D1, M2, D2, R, T)")
+  CLI::App* track = app.add_subcommand(
+      "track", "Track the wristband in a stereo image sequence; one pose per frame to CSV");
+  track
+      ->add_option("--stereo", options->stereo,
+                   "Stereo calibration (OpenCV YAML: image_size, M1, D1, M2, D2, R, T)")
       ->required()
       ->check(CLI::ExistingFile);
   track->add_option("--band", options->band, "Band spec (default: the shipped band)");
-  track->add_option("--left", options->left, "Left images, a printf pattern from 0 such as L_%04d.png")->required();
+  track->add_option("--left", options->left, "Left images, a printf pattern from 0 such as L_%04d.png")
+      ->required();
   track->add_option("--right", options->right, "Right images, such as R_%04d.png")->required();
-  track->add_option("--out", options->out, "CSV: frame,status,tx_mm,ty_mm,tz_mm,qw,qx,qy,qz (T_left_band)")->required();
+  track->add_option("--out", options->out, "CSV: frame,status,tx_mm,ty_mm,tz_mm,qw,qx,qy,qz (T_left_band)")
+      ->required();
   track->add_option("--method", options->method, "paper (particle filter) or best")
       ->capture_default_str()
       ->check(CLI::IsMember({"paper", "best"}));
 
   CLI::App* stereo = app.add_subcommand("stereo", "Stereo camera tools");
   stereo->require_subcommand(1);
-  CLI::App* render = stereo->add_subcommand("render", "Render a synthetic stereo sequence of the band with its true poses");
-  render->add_option("--out", options->out, "Folder for L_%04d.png, R_%04d.png, stereo.yaml, truth.csv")->required();
-  render->add_option("--frames", options->frames, "Number of stereo pairs (30 per second)")->capture_default_str()->check(CLI::Range(1, 100000));
+  CLI::App* render =
+      stereo->add_subcommand("render", "Render a synthetic stereo sequence of the band with its true poses");
+  render->add_option("--out", options->out, "Folder for L_%04d.png, R_%04d.png, stereo.yaml, truth.csv")
+      ->required();
+  render->add_option("--frames", options->frames, "Number of stereo pairs (30 per second)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   render->add_option("--seed", options->seed, "Seed of the scene and the motion")->capture_default_str();
-  render->add_option("--stereo", options->stereo, "Render with this calibration instead of the default rig")->check(CLI::ExistingFile);
+  render->add_option("--stereo", options->stereo, "Render with this calibration instead of the default rig")
+      ->check(CLI::ExistingFile);
   render->add_option("--band", options->band, "Band spec (default: the shipped band)");
 
   CLI::App* calibrate = stereo->add_subcommand("calibrate", "Chessboard stereo calibration from image pairs");
-  calibrate->add_option("--left", options->left, "Left images, a printf pattern from 0 such as L_%04d.png")->required();
+  calibrate->add_option("--left", options->left, "Left images, a printf pattern from 0 such as L_%04d.png")
+      ->required();
   calibrate->add_option("--right", options->right, "Right images")->required();
   calibrate->add_option("--board", options->board, "Inner corners of the chessboard, WxH")->required();
-  calibrate->add_option("--square-mm", options->square_mm, "Edge of one square in millimetres")->required()->check(CLI::PositiveNumber);
+  calibrate->add_option("--square-mm", options->square_mm, "Edge of one square in millimetres")
+      ->required()
+      ->check(CLI::PositiveNumber);
   calibrate->add_option("--out", options->out, "Stereo calibration to write (OpenCV YAML)")->required();
 
   CLI::App* band = app.add_subcommand("band", "The marker wristband");
   band->require_subcommand(1);
-  CLI::App* band_template = band->add_subcommand("template", "Write a printable 1:1 template of the band (SVG)");
+  CLI::App* band_template =
+      band->add_subcommand("template", "Write a printable 1:1 template of the band (SVG)");
   band_template->add_option("--spec", options->band, "Band spec (default: the shipped band)");
   band_template->add_option("--out", options->out, "SVG file to write")->required();
 

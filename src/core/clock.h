@@ -4,9 +4,9 @@
 #pragma once
 
 #include <chrono>
-#include <string>
 #include <compare>
 #include <cstdint>
+#include <string>
 
 namespace hx {
 

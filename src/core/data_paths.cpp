@@ -9,7 +9,8 @@ namespace hx {
 
 std::filesystem::path modelsDirectory() {
   std::vector<std::filesystem::path> candidates;
-  if (const char* env = std::getenv("HX_MODELS_DIR"); env != nullptr && *env != '\0') candidates.emplace_back(env);
+  if (const char* env = std::getenv("HX_MODELS_DIR"); env != nullptr && *env != '\0')
+    candidates.emplace_back(env);
   // Installed beside the program (a package may use another prefix than the build's).
   std::error_code error;
   const std::filesystem::path program = std::filesystem::read_symlink("/proc/self/exe", error);

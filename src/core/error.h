@@ -42,13 +42,14 @@ class FileError : public std::runtime_error {
 };
 
 namespace detail {
-[[noreturn]] void assertionFailed(const char* condition, const char* file, int line, std::string_view message);
+[[noreturn]] void assertionFailed(const char* condition, const char* file, int line,
+                                  std::string_view message);
 }  // namespace detail
 
 }  // namespace hx
 
 /// A broken invariant is a bug: report it and abort, in every build type.
-#define HX_ASSERT(condition, message)                                          \
-  do {                                                                         \
+#define HX_ASSERT(condition, message)                                                           \
+  do {                                                                                          \
     if (!(condition)) ::hx::detail::assertionFailed(#condition, __FILE__, __LINE__, (message)); \
   } while (false)

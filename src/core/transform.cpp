@@ -2,6 +2,7 @@
 #include "core/transform.h"
 
 #include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <string>
 
@@ -53,8 +54,8 @@ double rotationDistance(const Transform3& T_A_B0, const Transform3& T_A_B1) {
 Quaternion averageRotation(std::span<const Quaternion> rotations, std::span<const double> weights) {
   constexpr const char* kWhere = "hx::averageRotation()";
   if (rotations.size() != weights.size()) {
-    throwInvalidArgument(kWhere, expectedGot(std::to_string(rotations.size()) + " weights",
-                                             std::to_string(weights.size())));
+    throwInvalidArgument(
+        kWhere, expectedGot(std::to_string(rotations.size()) + " weights", std::to_string(weights.size())));
   }
   Eigen::Matrix4d scatter = Eigen::Matrix4d::Zero();
   double total = 0.0;

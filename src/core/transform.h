@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+
 #include <span>
 
 namespace hx {

@@ -12,8 +12,8 @@
 #include "explore/analysis.h"
 #include "explore/exploration_pipeline.h"
 #include "explore/exploration_session.h"
-#include "glove/glove_source.h"
 #include "glove/calibration.h"
+#include "glove/glove_source.h"
 #include "vision/band_spec.h"
 #include "vision/band_tracker.h"
 #include "vision/frame_validator.h"
@@ -36,8 +36,8 @@ struct TrackedFrame {
 /// the tracker and the glove were off.
 struct ExplorationTruth {
   std::uint64_t seed = 0;
-  std::vector<Segment> geometry;  ///< the true touched lines, world frame (m)
-  bool solid = false;             ///< a 3D object (fitted as a box), not a flat printout
+  std::vector<Segment> geometry;             ///< the true touched lines, world frame (m)
+  bool solid = false;                        ///< a 3D object (fitted as a box), not a flat printout
   std::vector<TrackedFrame> tracked_frames;  ///< every frame so far, in order
   /// The glove's squared joint errors (rad^2) over the joints it senses, at every contact, and
   /// their count.

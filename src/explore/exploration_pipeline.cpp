@@ -25,9 +25,10 @@ SessionOptions sessionOptions(const PipelineOptions& options) {
 
 }  // namespace
 
-ExplorationPipeline::ExplorationPipeline(const hand::HandModel& model, const glove::GloveCalibration& calibration,
-                                         vision::BandSpec band, vision::StereoRig rig,
-                                         const PipelineOptions& options, ExplorationRecorder* recorder)
+ExplorationPipeline::ExplorationPipeline(const hand::HandModel& model,
+                                         const glove::GloveCalibration& calibration, vision::BandSpec band,
+                                         vision::StereoRig rig, const PipelineOptions& options,
+                                         ExplorationRecorder* recorder)
     : options_(options),
       calibration_(calibration),
       band_(std::move(band)),

@@ -8,7 +8,6 @@
 
 namespace hx::explore {
 
-
 ExplorationSession::ExplorationSession(const hand::HandModel& model,
                                        const glove::GloveCalibration& calibration, SessionOptions options)
     : model_(model), calibration_(calibration), options_(options), validator_(calibration.profile(), model) {}

@@ -27,7 +27,8 @@ SimulationErrors simulationErrors(const ExplorationTruth& truth, const std::vect
     errors.rotation_rms_deg = std::sqrt(rotation_sum / static_cast<double>(tracked));
   }
   if (truth.joint_errors > 0)
-    errors.joint_rms_deg = radToDeg(std::sqrt(truth.joint_error_sum_rad2 / static_cast<double>(truth.joint_errors)));
+    errors.joint_rms_deg =
+        radToDeg(std::sqrt(truth.joint_error_sum_rad2 / static_cast<double>(truth.joint_errors)));
   if (truth.solid) errors.box = fitUprightBox(points);
   return errors;
 }
@@ -45,8 +46,9 @@ ExplorationSummary summarize(const Exploration& exploration) {
   summary.duration_s = exploration.elapsed_s();
   summary.points = points.size();
   summary.plane = fitPlane(points);
-  summary.points_below_plane = std::count_if(summary.plane.signed_distances_m.begin(),
-                                             summary.plane.signed_distances_m.end(), [](double d) { return d < 0; });
+  summary.points_below_plane =
+      std::count_if(summary.plane.signed_distances_m.begin(), summary.plane.signed_distances_m.end(),
+                    [](double d) { return d < 0; });
   summary.counters = session.counters();
   summary.frames = exploration.frameCounters();
   summary.glove_profile = exploration.calibration().profile().name();
@@ -54,7 +56,8 @@ ExplorationSummary summarize(const Exploration& exploration) {
   summary.flagged_glove_samples = session.gloveFaults().samples_with_faults;
   summary.sync = session.sync();
   if (const glove::SourceCounters* stream = exploration.gloveStreamCounters()) summary.glove_stream = *stream;
-  if (const ExplorationTruth* truth = exploration.truth()) summary.simulation = simulationErrors(*truth, points);
+  if (const ExplorationTruth* truth = exploration.truth())
+    summary.simulation = simulationErrors(*truth, points);
   return summary;
 }
 

@@ -21,11 +21,11 @@ namespace hx::explore {
 /// What only a simulation knows: how far the result, the tracker and the glove were off.
 struct SimulationErrors {
   std::uint64_t seed = 0;
-  TruthError truth;                            ///< of the points against the true geometry
-  std::optional<double> position_rms_mm;       ///< of the tracked band poses; none when never tracked
+  TruthError truth;                       ///< of the points against the true geometry
+  std::optional<double> position_rms_mm;  ///< of the tracked band poses; none when never tracked
   std::optional<double> rotation_rms_deg;
-  std::optional<double> joint_rms_deg;         ///< of the glove's sensed joints at the contacts
-  std::optional<BoxFit> box;                   ///< the upright box fitted to a 3D object's points
+  std::optional<double> joint_rms_deg;  ///< of the glove's sensed joints at the contacts
+  std::optional<BoxFit> box;            ///< the upright box fitted to a 3D object's points
 };
 
 struct ExplorationSummary {
@@ -42,7 +42,7 @@ struct ExplorationSummary {
   std::int64_t flagged_glove_samples = 0;
   SyncStatistics sync;
   std::optional<glove::SourceCounters> glove_stream;  ///< a live glove's stream
-  std::optional<SimulationErrors> simulation;        ///< in simulation only
+  std::optional<SimulationErrors> simulation;         ///< in simulation only
 };
 
 ExplorationSummary summarize(const Exploration& exploration);

@@ -105,8 +105,8 @@ void LiveExploration::startPipeline(const std::filesystem::path& glove_calibrati
   PipelineOptions options;
   options.method = setup_.method;
   options.T_band_wrist = hand::defaultT_band_wrist();
-  pipeline_ = std::make_unique<ExplorationPipeline>(hand_.model, *calibration_, std::move(band), std::move(rig),
-                                                    options, recorder);
+  pipeline_ = std::make_unique<ExplorationPipeline>(hand_.model, *calibration_, std::move(band),
+                                                    std::move(rig), options, recorder);
 }
 
 bool LiveExploration::step() {

@@ -2,16 +2,15 @@
 #include "glove/byte_stream.h"
 
 #include <arpa/inet.h>
+#include <cerrno>
+#include <cstring>
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <stdexcept>
 #include <sys/socket.h>
 #include <termios.h>
 #include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-#include <stdexcept>
 
 namespace hx::glove {
 
@@ -19,11 +18,16 @@ namespace {
 
 speed_t speedFor(int baud) {
   switch (baud) {
-    case 9600: return B9600;
-    case 19200: return B19200;
-    case 38400: return B38400;
-    case 57600: return B57600;
-    case 115200: return B115200;
+    case 9600:
+      return B9600;
+    case 19200:
+      return B19200;
+    case 38400:
+      return B38400;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
     default:
       throw std::runtime_error("unsupported baud rate " + std::to_string(baud) +
                                "; expected 9600, 19200, 38400, 57600 or 115200");
@@ -31,13 +35,15 @@ speed_t speedFor(int baud) {
 }
 
 int pollTimeoutMs(Duration timeout) {
-  return static_cast<int>(std::max<std::int64_t>(0, std::chrono::duration_cast<std::chrono::milliseconds>(timeout).count()));
+  return static_cast<int>(
+      std::max<std::int64_t>(0, std::chrono::duration_cast<std::chrono::milliseconds>(timeout).count()));
 }
 
 class SerialPort final : public ByteStream {
  public:
   SerialPort(std::string device, int baud) : device_(std::move(device)), speed_(speedFor(baud)) {
-    if (!open()) throw std::runtime_error("cannot open the serial device " + device_ + ": " + std::strerror(errno));
+    if (!open())
+      throw std::runtime_error("cannot open the serial device " + device_ + ": " + std::strerror(errno));
   }
   ~SerialPort() override { close(); }
 

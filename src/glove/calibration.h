@@ -20,6 +20,7 @@
 #pragma once
 
 #include <Eigen/Core>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -71,8 +72,8 @@ class GloveCalibration {
   const Eigen::VectorXd& offset() const { return offset_; }
 
   /// Provenance, written to and read from the calibration file.
-  std::string date_utc;         ///< ISO 8601
-  std::string raw_data_hash;    ///< FNV-1a 64 of the recorded samples, hex
+  std::string date_utc;       ///< ISO 8601
+  std::string raw_data_hash;  ///< FNV-1a 64 of the recorded samples, hex
   std::vector<std::string> poses;
   std::vector<JointResidual> residuals;
 
@@ -88,7 +89,8 @@ class GloveCalibration {
 ///   the wrong size or none, a joint has no two poses that differ in it (naming the pose to
 ///   record), or a sensor reads the same in the two poses that calibrate it.
 GloveCalibration calibrateGlove(const GloveProfile& profile, const hand::HandModel& model,
-                                const std::vector<PoseRecording>& recordings, const CalibrationOptions& options = {});
+                                const std::vector<PoseRecording>& recordings,
+                                const CalibrationOptions& options = {});
 
 /// Writes a human-readable YAML calibration file (atomically).
 void writeCalibration(const GloveCalibration& calibration, const std::filesystem::path& file);
@@ -99,14 +101,15 @@ GloveCalibration readCalibration(const std::filesystem::path& file, const GloveP
 /// Whether the operator held a pose still while it was recorded.
 struct HoldCheck {
   bool still = true;
-  std::string sensor;     ///< the sensor that varied most
-  double sd_raw = 0.0;    ///< its standard deviation over the recording
-  double limit_raw = 0.0; ///< the most it may vary
+  std::string sensor;      ///< the sensor that varied most
+  double sd_raw = 0.0;     ///< its standard deviation over the recording
+  double limit_raw = 0.0;  ///< the most it may vary
 };
 /// A pose was held still when no sensor's readings vary (sd) by more than `max_sd_fraction`
 /// of its raw range; tremor stays well below, a hand that moves or drifts does not. NaN
 /// readings are left out.
-HoldCheck checkHold(const PoseRecording& recording, const GloveProfile& profile, double max_sd_fraction = 0.015);
+HoldCheck checkHold(const PoseRecording& recording, const GloveProfile& profile,
+                    double max_sd_fraction = 0.015);
 
 /// FNV-1a 64-bit hash of the samples, as hex: identifies the raw data a calibration came from.
 std::string hashRecordings(const std::vector<PoseRecording>& recordings);

@@ -49,7 +49,8 @@ CsvGloveSource::CsvGloveSource(const std::filesystem::path& file, const GlovePro
     if (!header.empty() && header[0] != '#') break;
     header.clear();
   }
-  if (header.empty()) throw FileError({file, line_number_, {}}, "expected a header line 'time_s,<sensor names>...'");
+  if (header.empty())
+    throw FileError({file, line_number_, {}}, "expected a header line 'time_s,<sensor names>...'");
   const std::vector<std::string> names = splitCells(header);
   std::vector<bool> sensor_seen(static_cast<std::size_t>(profile.sensorCount()), false);
   for (std::size_t c = 0; c < names.size(); ++c) {
@@ -72,14 +73,16 @@ CsvGloveSource::CsvGloveSource(const std::filesystem::path& file, const GlovePro
       }
     }
     if (!is_switch) {
-      throw FileError({file, line_number_, {}}, "the column '" + names[c] + "' is no sensor or switch of the glove profile '" +
-                                                    profile.name() + "'; is this a recording of another glove?");
+      throw FileError({file, line_number_, {}},
+                      "the column '" + names[c] + "' is no sensor or switch of the glove profile '" +
+                          profile.name() + "'; is this a recording of another glove?");
     }
   }
   if (time_column_ < 0) throw FileError({file, line_number_, {}}, "expected a column 'time_s'");
   for (int s = 0; s < profile.sensorCount(); ++s) {
     if (!sensor_seen[s]) {
-      throw FileError({file, line_number_, {}}, "missing the column of the sensor '" + profile.sensors()[s].name + "'");
+      throw FileError({file, line_number_, {}},
+                      "missing the column of the sensor '" + profile.sensors()[s].name + "'");
     }
   }
 }
@@ -92,7 +95,8 @@ bool CsvGloveSource::readLine(std::string& line) {
     any = true;
     if (c == '\n') break;
     if (line.size() >= kMaxLineLength) {
-      throw FileError({file_, line_number_ + 1, {}}, "a line longer than " + std::to_string(kMaxLineLength) + " bytes");
+      throw FileError({file_, line_number_ + 1, {}},
+                      "a line longer than " + std::to_string(kMaxLineLength) + " bytes");
     }
     line.push_back(c);
   }
@@ -127,14 +131,16 @@ std::optional<GloveSample> CsvGloveSource::next(Duration /*timeout*/) {
         sample.raw[column_sensor_[c]] = *value;
       } else if (column_switch_[c] >= 0) {
         if (*value != 0.0 && *value != 1.0) {
-          throw FileError({file_, line_number_, {}}, "column " + std::to_string(c + 1) + ": expected a switch state 0 or 1");
+          throw FileError({file_, line_number_, {}},
+                          "column " + std::to_string(c + 1) + ": expected a switch state 0 or 1");
         }
         sample.contact[column_switch_[c]] = *value == 1.0;
       }
     }
     if (counters_.samples > 0 && sample.time < last_time_) {
-      throw FileError({file_, line_number_, {}}, "the time runs backwards (" + std::to_string(sample.time.seconds()) +
-                                                     " s after " + std::to_string(last_time_.seconds()) + " s)");
+      throw FileError({file_, line_number_, {}}, "the time runs backwards (" +
+                                                     std::to_string(sample.time.seconds()) + " s after " +
+                                                     std::to_string(last_time_.seconds()) + " s)");
     }
     last_time_ = sample.time;
     ++counters_.samples;
@@ -181,15 +187,16 @@ void CsvGloveWriter::close() {
   out_.close();
 }
 
-PoseRecording readPoseRecording(const std::filesystem::path& file, const GloveProfile& profile, const std::string& pose,
-                                int* dropped) {
+PoseRecording readPoseRecording(const std::filesystem::path& file, const GloveProfile& profile,
+                                const std::string& pose, int* dropped) {
   CsvGloveSource source(file, profile);
   PoseRecording recording{pose, {}};
   int left_out = 0;
   while (const auto sample = source.next(Duration::zero())) {
     bool usable = sample->raw.allFinite();
     for (int s = 0; usable && s < sample->raw.size(); ++s) {
-      usable = sample->raw[s] >= profile.sensors()[s].raw_min && sample->raw[s] <= profile.sensors()[s].raw_max;
+      usable =
+          sample->raw[s] >= profile.sensors()[s].raw_min && sample->raw[s] <= profile.sensors()[s].raw_max;
     }
     if (usable) {
       recording.raw.push_back(sample->raw);
@@ -198,7 +205,8 @@ PoseRecording readPoseRecording(const std::filesystem::path& file, const GlovePr
     }
   }
   if (dropped != nullptr) *dropped = left_out;
-  if (recording.raw.empty()) throw FileError({file, {}, {}}, "no complete sample to calibrate the pose '" + pose + "' with");
+  if (recording.raw.empty())
+    throw FileError({file, {}, {}}, "no complete sample to calibrate the pose '" + pose + "' with");
   return recording;
 }
 

@@ -36,8 +36,8 @@ class CsvGloveSource final : public GloveSource {
   const GloveProfile& profile_;
   std::ifstream in_;
   long long line_number_ = 0;
-  std::vector<int> column_sensor_;   // per column: sensor index, or -1
-  std::vector<int> column_switch_;   // per column: finger index, or -1
+  std::vector<int> column_sensor_;  // per column: sensor index, or -1
+  std::vector<int> column_switch_;  // per column: finger index, or -1
   int time_column_ = -1;
   Timestamp last_time_;
   bool finished_ = false;
@@ -63,7 +63,7 @@ class CsvGloveWriter {
 /// All samples of a recording as one pose recording, for calibration. Rows with a NaN or a
 /// value outside a sensor's raw range are left out (and counted in `dropped`).
 /// @throws hx::FileError as CsvGloveSource, or when no usable row remains.
-PoseRecording readPoseRecording(const std::filesystem::path& file, const GloveProfile& profile, const std::string& pose,
-                                int* dropped = nullptr);
+PoseRecording readPoseRecording(const std::filesystem::path& file, const GloveProfile& profile,
+                                const std::string& pose, int* dropped = nullptr);
 
 }  // namespace hx::glove

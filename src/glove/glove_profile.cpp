@@ -37,7 +37,8 @@ GloveProfile::GloveProfile(std::string name, std::string description, int resolu
     int current = static_cast<int>(j);
     while (joint_sources_[current].kind == JointSource::Kind::kFollows) {
       current = joint_sources_[current].followed_joint;
-      if (current < 0 || current >= static_cast<int>(joint_sources_.size()) || ++steps > joint_sources_.size()) {
+      if (current < 0 || current >= static_cast<int>(joint_sources_.size()) ||
+          ++steps > joint_sources_.size()) {
         throwInvalidArgument(kWhere, "joint '" + joint_names_[j] + "' follows a cycle or an unknown joint");
       }
     }
@@ -53,7 +54,8 @@ std::optional<int> GloveProfile::findSensor(const std::string& sensor_name) cons
 
 std::vector<int> GloveProfile::sensorsOfJoint(int joint) const {
   int current = joint;
-  while (joint_sources_[current].kind == JointSource::Kind::kFollows) current = joint_sources_[current].followed_joint;
+  while (joint_sources_[current].kind == JointSource::Kind::kFollows)
+    current = joint_sources_[current].followed_joint;
   if (joint_sources_[current].kind == JointSource::Kind::kSensor) return {joint_sources_[current].sensor};
   return {};
 }
@@ -69,13 +71,16 @@ GloveProfile readGloveProfile(const std::filesystem::path& file, const hand::Han
   std::set<std::string> sensor_names;
   for (const io::YamlNode& entry : root["sensors"].elements()) {
     SensorSpec sensor{entry["name"].asString(), entry["raw_min"].asDouble(), entry["raw_max"].asDouble()};
-    if (!sensor_names.insert(sensor.name).second) entry["name"].fail("the sensor '" + sensor.name + "' is listed twice");
+    if (!sensor_names.insert(sensor.name).second)
+      entry["name"].fail("the sensor '" + sensor.name + "' is listed twice");
     if (!(sensor.raw_min < sensor.raw_max)) entry["raw_max"].fail("expected raw_max > raw_min");
     sensors.push_back(sensor);
   }
   if (sensors.empty()) root["sensors"].fail("expected at least one sensor");
-  if (const auto count = root.find("sensor_count"); count && count->asInteger(1, 1000) != static_cast<long long>(sensors.size())) {
-    count->fail("expected " + count->asString() + " sensors, but the list has " + std::to_string(sensors.size()));
+  if (const auto count = root.find("sensor_count");
+      count && count->asInteger(1, 1000) != static_cast<long long>(sensors.size())) {
+    count->fail("expected " + count->asString() + " sensors, but the list has " +
+                std::to_string(sensors.size()));
   }
 
   std::array<std::optional<std::string>, hand::kFingerCount> switches;
@@ -122,7 +127,8 @@ GloveProfile readGloveProfile(const std::filesystem::path& file, const hand::Han
   std::vector<std::string> joint_names;
   for (const hand::Joint& joint : model.joints()) joint_names.push_back(joint.name);
   try {
-    return GloveProfile(name, description, bits, std::move(sensors), switches, std::move(joint_names), std::move(sources));
+    return GloveProfile(name, description, bits, std::move(sensors), switches, std::move(joint_names),
+                        std::move(sources));
   } catch (const std::invalid_argument& e) {
     joints.fail(e.what());
   }

@@ -28,15 +28,16 @@ struct SensorSpec {
 struct JointSource {
   enum class Kind { kSensor, kFollows, kFixed };
   Kind kind = Kind::kFixed;
-  int sensor = -1;         ///< kSensor: index into GloveProfile::sensors()
-  int followed_joint = -1; ///< kFollows: index of the joint in the hand model
-  double ratio = 1.0;      ///< kFollows
-  double fixed_rad = 0.0;  ///< kFixed
+  int sensor = -1;          ///< kSensor: index into GloveProfile::sensors()
+  int followed_joint = -1;  ///< kFollows: index of the joint in the hand model
+  double ratio = 1.0;       ///< kFollows
+  double fixed_rad = 0.0;   ///< kFixed
 };
 
 class GloveProfile {
  public:
-  GloveProfile(std::string name, std::string description, int resolution_bits, std::vector<SensorSpec> sensors,
+  GloveProfile(std::string name, std::string description, int resolution_bits,
+               std::vector<SensorSpec> sensors,
                std::array<std::optional<std::string>, hand::kFingerCount> switch_channels,
                std::vector<std::string> joint_names, std::vector<JointSource> joint_sources);
 
@@ -47,7 +48,9 @@ class GloveProfile {
   const std::vector<SensorSpec>& sensors() const { return sensors_; }
   std::optional<int> findSensor(const std::string& name) const;
   /// The contact switch channel of each finger, if it has one.
-  const std::array<std::optional<std::string>, hand::kFingerCount>& switchChannels() const { return switch_channels_; }
+  const std::array<std::optional<std::string>, hand::kFingerCount>& switchChannels() const {
+    return switch_channels_;
+  }
   /// Per joint of the hand model (in the model's order).
   const std::vector<JointSource>& jointSources() const { return joint_sources_; }
   const std::vector<std::string>& jointNames() const { return joint_names_; }

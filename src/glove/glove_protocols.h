@@ -82,6 +82,7 @@ class LiveGloveSource final : public GloveSource {
 /// (streaming), `cyberglove-poll:DEVICE[@BAUD]`, `ascii:DEVICE[@BAUD]` or `udp:PORT`.
 /// @throws std::invalid_argument for another spec, naming the ones known; hx::FileError or
 ///   std::runtime_error naming the device when it cannot be opened.
-std::unique_ptr<GloveSource> openGloveDevice(const std::string& spec, const GloveProfile& profile, const SessionClock& clock);
+std::unique_ptr<GloveSource> openGloveDevice(const std::string& spec, const GloveProfile& profile,
+                                             const SessionClock& clock);
 
 }  // namespace hx::glove

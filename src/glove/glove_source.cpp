@@ -12,7 +12,8 @@ SimulatedGloveSource::SimulatedGloveSource(const GloveProfile& profile, const ha
                                            Duration duration)
     : glove_(profile, model, options), script_(std::move(script)), duration_(duration) {
   if (!(rate_hz > 0.0 && rate_hz <= 100000.0)) {
-    throwInvalidArgument("hx::glove::SimulatedGloveSource()", "expected a rate of 0 to 100 kHz, got " + std::to_string(rate_hz));
+    throwInvalidArgument("hx::glove::SimulatedGloveSource()",
+                         "expected a rate of 0 to 100 kHz, got " + std::to_string(rate_hz));
   }
   period_ = Duration(static_cast<Duration::rep>(std::llround(1e9 / rate_hz)));
 }

@@ -17,9 +17,9 @@ namespace hx::glove {
 /// Counters every source keeps, for the status line and the session report.
 struct SourceCounters {
   long long samples = 0;
-  long long malformed = 0;     ///< records or lines that could not be parsed, dropped
-  long long resyncs = 0;       ///< times the byte stream was searched for the next record
-  long long disconnects = 0;   ///< times a live device went away (and was reopened)
+  long long malformed = 0;    ///< records or lines that could not be parsed, dropped
+  long long resyncs = 0;      ///< times the byte stream was searched for the next record
+  long long disconnects = 0;  ///< times a live device went away (and was reopened)
 };
 
 class GloveSource {
@@ -46,8 +46,8 @@ using MotionScript = std::function<HandMotion(Timestamp)>;
 /// The simulated glove sampled at a fixed rate along a motion script, for `duration`.
 class SimulatedGloveSource final : public GloveSource {
  public:
-  SimulatedGloveSource(const GloveProfile& profile, const hand::HandModel& model, SimulatedGloveOptions options,
-                       MotionScript script, double rate_hz, Duration duration);
+  SimulatedGloveSource(const GloveProfile& profile, const hand::HandModel& model,
+                       SimulatedGloveOptions options, MotionScript script, double rate_hz, Duration duration);
   std::optional<GloveSample> next(Duration timeout) override;
   bool finished() const override { return next_time_ > Timestamp(duration_); }
   const GloveProfile& profile() const override { return glove_.profile(); }

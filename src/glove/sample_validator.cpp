@@ -10,11 +10,16 @@ namespace hx::glove {
 
 const char* faultName(SensorFault fault) {
   switch (fault) {
-    case SensorFault::kNone: return "ok";
-    case SensorFault::kNotANumber: return "not a number";
-    case SensorFault::kOutOfRange: return "out of range";
-    case SensorFault::kStuck: return "stuck";
-    case SensorFault::kJump: return "impossible jump";
+    case SensorFault::kNone:
+      return "ok";
+    case SensorFault::kNotANumber:
+      return "not a number";
+    case SensorFault::kOutOfRange:
+      return "out of range";
+    case SensorFault::kStuck:
+      return "stuck";
+    case SensorFault::kJump:
+      return "impossible jump";
   }
   return "unknown";
 }
@@ -38,12 +43,14 @@ SampleValidator::SampleValidator(const GloveProfile& profile, const hand::HandMo
                                  SampleValidatorOptions options)
     : profile_(profile), options_(options) {
   if (static_cast<int>(profile.jointSources().size()) != model.dof()) {
-    throwInvalidArgument("hx::glove::SampleValidator()",
-                         "the profile '" + profile.name() + "' is bound to a model of " +
-                             std::to_string(profile.jointSources().size()) + " joints, " +
-                             expectedGot(std::to_string(model.dof()), std::to_string(profile.jointSources().size())));
+    throwInvalidArgument(
+        "hx::glove::SampleValidator()",
+        "the profile '" + profile.name() + "' is bound to a model of " +
+            std::to_string(profile.jointSources().size()) + " joints, " +
+            expectedGot(std::to_string(model.dof()), std::to_string(profile.jointSources().size())));
   }
-  for (hand::Finger finger : hand::kAllFingers) joints_of_finger_.push_back(jointsOnChain(model, model.fingertipFrame(finger)));
+  for (hand::Finger finger : hand::kAllFingers)
+    joints_of_finger_.push_back(jointsOnChain(model, model.fingertipFrame(finger)));
   reset();
 }
 
@@ -70,7 +77,8 @@ ValidatedSample SampleValidator::validate(const GloveSample& sample) {
   double largest_step = 0.0;
   for (int s = 0; s < n; ++s) {
     const double x = sample.raw[s];
-    if (std::isfinite(x) && std::isfinite(last_raw_[s])) largest_step = std::max(largest_step, std::abs(x - last_raw_[s]));
+    if (std::isfinite(x) && std::isfinite(last_raw_[s]))
+      largest_step = std::max(largest_step, std::abs(x - last_raw_[s]));
   }
   for (int s = 0; s < n; ++s) {
     const SensorSpec& spec = profile_.sensors()[s];
@@ -81,8 +89,9 @@ ValidatedSample SampleValidator::validate(const GloveSample& sample) {
     } else if (!(x >= spec.raw_min && x <= spec.raw_max)) {
       fault = SensorFault::kOutOfRange;
     } else if (std::isfinite(last_raw_[s]) &&
-               std::abs(x - last_raw_[s]) > options_.max_range_per_second * (spec.raw_max - spec.raw_min) *
-                                                std::max(1e-3, toSeconds(sample.time - last_valid_time_[s]))) {
+               std::abs(x - last_raw_[s]) >
+                   options_.max_range_per_second * (spec.raw_max - spec.raw_min) *
+                       std::max(1e-3, toSeconds(sample.time - last_valid_time_[s]))) {
       fault = SensorFault::kJump;
     } else {
       if (x != unchanged_value_[s]) {
@@ -111,7 +120,8 @@ ValidatedSample SampleValidator::validate(const GloveSample& sample) {
   }
   for (int f = 0; f < hand::kFingerCount; ++f) {
     result.fingertip_valid[f] = true;
-    for (int joint : joints_of_finger_[f]) result.fingertip_valid[f] = result.fingertip_valid[f] && result.joint_valid[joint];
+    for (int joint : joints_of_finger_[f])
+      result.fingertip_valid[f] = result.fingertip_valid[f] && result.joint_valid[joint];
   }
 
   ++counts_.samples;

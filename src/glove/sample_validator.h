@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -29,8 +30,8 @@ struct SampleValidatorOptions {
 };
 
 struct ValidatedSample {
-  std::vector<SensorFault> sensor_faults;  ///< per sensor
-  std::vector<bool> joint_valid;           ///< per joint of the hand model
+  std::vector<SensorFault> sensor_faults;                  ///< per sensor
+  std::vector<bool> joint_valid;                           ///< per joint of the hand model
   std::array<bool, hand::kFingerCount> fingertip_valid{};  ///< all joints on the finger's chain valid
   bool allValid() const;
 };
@@ -45,7 +46,8 @@ struct FaultCounts {
 /// Keeps the short history that stuck and jump detection need; one per glove stream.
 class SampleValidator {
  public:
-  SampleValidator(const GloveProfile& profile, const hand::HandModel& model, SampleValidatorOptions options = {});
+  SampleValidator(const GloveProfile& profile, const hand::HandModel& model,
+                  SampleValidatorOptions options = {});
 
   /// @throws std::invalid_argument when the sample has the wrong number of sensors.
   ValidatedSample validate(const GloveSample& sample);
@@ -57,8 +59,8 @@ class SampleValidator {
   const GloveProfile& profile_;
   SampleValidatorOptions options_;
   std::vector<std::vector<int>> joints_of_finger_;  // per finger: joints on the chain to its tip
-  Eigen::VectorXd last_raw_;              // per sensor: the last plausible reading
-  std::vector<Timestamp> last_valid_time_;  // and when it came
+  Eigen::VectorXd last_raw_;                        // per sensor: the last plausible reading
+  std::vector<Timestamp> last_valid_time_;          // and when it came
   std::vector<Timestamp> unchanged_since_;
   Eigen::VectorXd unchanged_value_;
   Eigen::VectorXd motion_since_unchanged_;

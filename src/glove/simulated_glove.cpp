@@ -16,7 +16,8 @@ GloveSensorModel GloveSensorModel::exactlyLinear() {
   return model;
 }
 
-SimulatedGlove::SimulatedGlove(const GloveProfile& profile, const hand::HandModel& model, SimulatedGloveOptions options)
+SimulatedGlove::SimulatedGlove(const GloveProfile& profile, const hand::HandModel& model,
+                               SimulatedGloveOptions options)
     : profile_(profile), options_(options), rng_(options.seed) {
   const int n = profile.sensorCount();
   joint_of_sensor_.assign(n, -1);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -19,12 +20,12 @@ namespace hx::glove {
 /// The bend sensors. Defaults follow a CyberGlove's specification (PAPER-NOTES section 7):
 /// under 1 degree resolution, at most 0.6 % non-linearity, 8-bit values.
 struct GloveSensorModel {
-  double gain_spread = 0.15;          ///< relative sd of each sensor's gain around nominal
-  double offset_spread_raw = 10.0;    ///< sd of each sensor's zero, raw units
-  double abduction_coupling = 0.15;   ///< apparent abduction (deg) per degree of neighbouring MCP flexion
-  double nonlinearity = 0.006;        ///< mid-range bow, as a fraction of full scale
-  double noise_raw = 0.5;             ///< sd per sample, raw units
-  bool quantize = true;               ///< round to whole raw units and saturate at the raw range
+  double gain_spread = 0.15;         ///< relative sd of each sensor's gain around nominal
+  double offset_spread_raw = 10.0;   ///< sd of each sensor's zero, raw units
+  double abduction_coupling = 0.15;  ///< apparent abduction (deg) per degree of neighbouring MCP flexion
+  double nonlinearity = 0.006;       ///< mid-range bow, as a fraction of full scale
+  double noise_raw = 0.5;            ///< sd per sample, raw units
+  bool quantize = true;              ///< round to whole raw units and saturate at the raw range
 
   /// A glove that is exactly linear: no coupling, bow, noise or quantisation.
   static GloveSensorModel exactlyLinear();
@@ -44,7 +45,8 @@ struct SimulatedGloveOptions {
 
 class SimulatedGlove {
  public:
-  SimulatedGlove(const GloveProfile& profile, const hand::HandModel& model, SimulatedGloveOptions options = {});
+  SimulatedGlove(const GloveProfile& profile, const hand::HandModel& model,
+                 SimulatedGloveOptions options = {});
 
   /// Raw readings for the true joint angles (radians, model order), with noise.
   Eigen::VectorXd read(const hand::JointVector& theta_true);
@@ -60,8 +62,8 @@ class SimulatedGlove {
   const GloveProfile& profile_;
   SimulatedGloveOptions options_;
   std::mt19937_64 rng_;
-  std::vector<int> joint_of_sensor_;           // -1 when a sensor drives nothing
-  std::vector<std::vector<int>> coupled_;      // per sensor: coupled flexion joints
+  std::vector<int> joint_of_sensor_;       // -1 when a sensor drives nothing
+  std::vector<std::vector<int>> coupled_;  // per sensor: coupled flexion joints
   Eigen::VectorXd gain_raw_per_rad_, zero_raw_;
   std::array<bool, hand::kFingerCount> pressed_{};
   std::array<std::optional<Timestamp>, hand::kFingerCount> changed_at_{};  // last switch transition

@@ -33,9 +33,11 @@ HandModel::HandModel(std::vector<Frame> frames, std::vector<Joint> joints,
   std::set<std::string> frame_names;
   for (int i = 0; i < static_cast<int>(frames_.size()); ++i) {
     const Frame& frame = frames_[i];
-    if (!frame_names.insert(frame.name).second) throwInvalidArgument(kWhere, "two frames are named '" + frame.name + "'");
+    if (!frame_names.insert(frame.name).second)
+      throwInvalidArgument(kWhere, "two frames are named '" + frame.name + "'");
     if (frame.parent >= i || (frame.parent < 0 && i != 0)) {
-      throwInvalidArgument(kWhere, "frame '" + frame.name + "' must come after its parent, and only frame 0 may be the root");
+      throwInvalidArgument(
+          kWhere, "frame '" + frame.name + "' must come after its parent, and only frame 0 may be the root");
     }
     if (frame.joint >= static_cast<int>(joints_.size())) {
       throwInvalidArgument(kWhere, "frame '" + frame.name + "' names joint " + std::to_string(frame.joint) +
@@ -48,13 +50,15 @@ HandModel::HandModel(std::vector<Frame> frames, std::vector<Joint> joints,
       frame_of_joint_[frame.joint] = i;
     }
     if (!frame.offset.matrix().allFinite() || !isRotation(frame.offset.linear(), 1e-6)) {
-      throwInvalidArgument(kWhere, "frame '" + frame.name + "' has an offset that is not a finite rigid transform");
+      throwInvalidArgument(kWhere,
+                           "frame '" + frame.name + "' has an offset that is not a finite rigid transform");
     }
   }
   std::set<std::string> joint_names;
   for (std::size_t j = 0; j < joints_.size(); ++j) {
     const Joint& joint = joints_[j];
-    if (!joint_names.insert(joint.name).second) throwInvalidArgument(kWhere, "two joints are named '" + joint.name + "'");
+    if (!joint_names.insert(joint.name).second)
+      throwInvalidArgument(kWhere, "two joints are named '" + joint.name + "'");
     if (frame_of_joint_[j] < 0) throwInvalidArgument(kWhere, "joint '" + joint.name + "' drives no frame");
     if (!joint.axis.allFinite() || std::abs(joint.axis.norm() - 1.0) > 1e-9) {
       throwInvalidArgument(kWhere, "joint '" + joint.name + "' needs a unit axis");
@@ -71,8 +75,9 @@ HandModel::HandModel(std::vector<Frame> frames, std::vector<Joint> joints,
   }
   for (const auto& [name, theta] : configurations_) {
     if (theta.size() != dof()) {
-      throwInvalidArgument(kWhere, "configuration '" + name + "': " +
-                                       expectedGot(std::to_string(dof()) + " joint angles", std::to_string(theta.size())));
+      throwInvalidArgument(
+          kWhere, "configuration '" + name + "': " +
+                      expectedGot(std::to_string(dof()) + " joint angles", std::to_string(theta.size())));
     }
   }
 }
@@ -94,7 +99,8 @@ std::optional<int> HandModel::findJoint(const std::string& name) const {
 const JointVector& HandModel::configuration(const std::string& name) const {
   const auto found = configurations_.find(name);
   if (found == configurations_.end()) {
-    throwInvalidArgument("hx::hand::HandModel::configuration()", "the model has no configuration '" + name + "'");
+    throwInvalidArgument("hx::hand::HandModel::configuration()",
+                         "the model has no configuration '" + name + "'");
   }
   return found->second;
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+
 #include <array>
 #include <map>
 #include <optional>
@@ -54,7 +55,8 @@ class HandModel {
   /// @throws std::invalid_argument when the tree is malformed: a parent after its child,
   ///   a joint used by two frames or by none, a non-unit axis, lower > upper, a fingertip
   ///   or configuration that names no frame or has the wrong length, duplicate names.
-  HandModel(std::vector<Frame> frames, std::vector<Joint> joints, std::array<int, kFingerCount> fingertip_frames,
+  HandModel(std::vector<Frame> frames, std::vector<Joint> joints,
+            std::array<int, kFingerCount> fingertip_frames,
             std::map<std::string, JointVector> configurations);
 
   int dof() const { return static_cast<int>(joints_.size()); }

@@ -34,7 +34,8 @@ HandSidecar readHandSidecar(const std::filesystem::path& file) {
   for (const io::YamlNode& entry : root["joints"].elements()) {
     Joint joint;
     joint.name = entry["name"].asString();
-    if (!names.insert(joint.name).second) entry["name"].fail("the joint '" + joint.name + "' is listed twice");
+    if (!names.insert(joint.name).second)
+      entry["name"].fail("the joint '" + joint.name + "' is listed twice");
     const Vector3 axis = entry["axis"].asVector3();
     if (axis.norm() < 1e-9) entry["axis"].fail("expected a non-zero axis");
     joint.axis = axis.normalized();
@@ -45,7 +46,8 @@ HandSidecar readHandSidecar(const std::filesystem::path& file) {
   }
   if (sidecar.joints.empty()) root["joints"].fail("expected at least one joint");
   const io::YamlNode tips = root["fingertips"];
-  for (Finger finger : kAllFingers) sidecar.fingertip_frames[static_cast<int>(finger)] = tips[fingerName(finger)].asString();
+  for (Finger finger : kAllFingers)
+    sidecar.fingertip_frames[static_cast<int>(finger)] = tips[fingerName(finger)].asString();
   for (const auto& [name, configuration] : root["configurations"].entries()) {
     auto& angles = sidecar.configurations[name];
     for (const auto& [joint, value] : configuration.entries()) {
@@ -72,14 +74,14 @@ std::string sidecarText(const HandModel& model, const std::optional<HandDimensio
   out << YAML::Key << "inventor_file" << YAML::Value << inventor_file_name;
   out << YAML::Key << "root_frame" << YAML::Value << model.frames().front().name;
   if (dimensions) {
-    out << YAML::Key << "dimensions_mm" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "length"
-        << YAML::Value << roundTo(mToMm(dimensions->length_m), 0.01) << YAML::Key << "breadth" << YAML::Value
-        << roundTo(mToMm(dimensions->breadth_m), 0.01) << YAML::EndMap;
+    out << YAML::Key << "dimensions_mm" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+        << "length" << YAML::Value << roundTo(mToMm(dimensions->length_m), 0.01) << YAML::Key << "breadth"
+        << YAML::Value << roundTo(mToMm(dimensions->breadth_m), 0.01) << YAML::EndMap;
   }
   out << YAML::Key << "joints" << YAML::Value << YAML::BeginSeq;
   for (const Joint& joint : model.joints()) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << joint.name << YAML::Key << "axis"
-        << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << joint.name << YAML::Key
+        << "axis" << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (int i = 0; i < 3; ++i) out << roundTo(joint.axis[i], 1e-9);
     out << YAML::EndSeq << YAML::Key << "min_deg" << YAML::Value << roundTo(radToDeg(joint.lower_rad), 1e-6)
         << YAML::Key << "max_deg" << YAML::Value << roundTo(radToDeg(joint.upper_rad), 1e-6) << YAML::EndMap;
@@ -87,14 +89,16 @@ std::string sidecarText(const HandModel& model, const std::optional<HandDimensio
   out << YAML::EndSeq;
   out << YAML::Key << "fingertips" << YAML::Value << YAML::BeginMap;
   for (Finger finger : kAllFingers) {
-    out << YAML::Key << fingerName(finger) << YAML::Value << model.frames()[model.fingertipFrame(finger)].name;
+    out << YAML::Key << fingerName(finger) << YAML::Value
+        << model.frames()[model.fingertipFrame(finger)].name;
   }
   out << YAML::EndMap;
   out << YAML::Key << "configurations" << YAML::Value << YAML::BeginMap;
   for (const auto& [name, theta] : model.configurations()) {
     out << YAML::Key << name << YAML::Value << YAML::BeginMap;
     for (int j = 0; j < model.dof(); ++j) {
-      if (theta[j] != 0.0) out << YAML::Key << model.joints()[j].name << YAML::Value << roundTo(radToDeg(theta[j]), 1e-6);
+      if (theta[j] != 0.0)
+        out << YAML::Key << model.joints()[j].name << YAML::Value << roundTo(radToDeg(theta[j]), 1e-6);
     }
     out << YAML::EndMap;
   }
@@ -111,7 +115,8 @@ std::map<std::string, JointVector> configurationVectors(const HandSidecar& sidec
       for (std::size_t j = 0; j < sidecar.joints.size(); ++j) {
         if (sidecar.joints[j].name == joint) index = static_cast<int>(j);
       }
-      if (index < 0) throwInvalidArgument("hx::hand::configurationVectors()", "no joint '" + joint + "' in " + name);
+      if (index < 0)
+        throwInvalidArgument("hx::hand::configurationVectors()", "no joint '" + joint + "' in " + name);
       theta[index] = angle;
     }
     vectors.emplace(name, theta);

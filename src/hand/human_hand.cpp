@@ -45,8 +45,8 @@ class Builder {
     frames_.push_back({name, parent, offset, -1});
     return static_cast<int>(frames_.size()) - 1;
   }
-  int addJoint(const std::string& name, int parent, const Transform3& offset, const Vector3& axis, double lower_deg,
-               double upper_deg, double fist_deg) {
+  int addJoint(const std::string& name, int parent, const Transform3& offset, const Vector3& axis,
+               double lower_deg, double upper_deg, double fist_deg) {
     joints_.push_back({name, axis, degToRad(lower_deg), degToRad(upper_deg)});
     fist_.push_back(degToRad(fist_deg));
     const int frame = addFrame(name, parent, offset);
@@ -100,7 +100,8 @@ HumanHand makeHumanHand(const HandDimensions& dimensions) {
 
   const int wrist = b.addFrame("wrist", -1, Transform3::Identity());
   const int wrist_flexion = b.addJoint("wrist_flexion", wrist, Transform3::Identity(), kFlexion, -70, 80, 0);
-  const int palm = b.addJoint("wrist_deviation", wrist_flexion, Transform3::Identity(), kAbduction, -30, 20, 0);
+  const int palm =
+      b.addJoint("wrist_deviation", wrist_flexion, Transform3::Identity(), kAbduction, -30, 20, 0);
 
   // The middle finger's metacarpal head lies where its three phalanges end at hand length.
   const FingerProportions& middle = kFingers[1];
@@ -123,14 +124,18 @@ HumanHand makeHumanHand(const HandDimensions& dimensions) {
       metacarpal_frame = b.addFrame(name + "_metacarpal", palm, base);
     }
     // Undo the fan so that the flat hand's fingers point along the wrist's x axis.
-    const int abduction = b.addJoint(name + "_mcp_abduction", metacarpal_frame,
-                                     pose(rotationZ(-spread), Vector3(metacarpal, 0, 0)), kAbduction, -20, 20, 0);
-    const int mcp = b.addJoint(name + "_mcp_flexion", abduction, Transform3::Identity(), kFlexion, -20, 90, 85);
-    const int pip = b.addJoint(name + "_pip", mcp, translation({finger.proximal * L, 0, 0}), kFlexion, 0, 110, 100);
-    const int dip = b.addJoint(name + "_dip", pip, translation({finger.middle * L, 0, 0}), kFlexion, -5, 90, 65);
-    tips[static_cast<int>(fingerFromName(name))] =
-        b.addFrame(name + "_tip", dip,
-                   translation({kSensorAlongDistal * finger.distal * L, 0, -kSensorDepth * kDistalRadius * B}));
+    const int abduction =
+        b.addJoint(name + "_mcp_abduction", metacarpal_frame,
+                   pose(rotationZ(-spread), Vector3(metacarpal, 0, 0)), kAbduction, -20, 20, 0);
+    const int mcp =
+        b.addJoint(name + "_mcp_flexion", abduction, Transform3::Identity(), kFlexion, -20, 90, 85);
+    const int pip =
+        b.addJoint(name + "_pip", mcp, translation({finger.proximal * L, 0, 0}), kFlexion, 0, 110, 100);
+    const int dip =
+        b.addJoint(name + "_dip", pip, translation({finger.middle * L, 0, 0}), kFlexion, -5, 90, 65);
+    tips[static_cast<int>(fingerFromName(name))] = b.addFrame(
+        name + "_tip", dip,
+        translation({kSensorAlongDistal * finger.distal * L, 0, -kSensorDepth * kDistalRadius * B}));
     segments.push_back({mcp, finger.proximal * L, kProximalRadius * B});
     segments.push_back({pip, finger.middle * L, kMiddleRadius * B});
     segments.push_back({dip, finger.distal * L, kDistalRadius * B});
@@ -146,18 +151,19 @@ HumanHand makeHumanHand(const HandDimensions& dimensions) {
   const Vector3 p_palm_thumb_cmc(0.06 * L, 0.20 * B, -0.08 * B);
   const int cmc_flexion =
       b.addJoint("thumb_cmc_flexion", palm, pose(R_palm_thumb, p_palm_thumb_cmc), kFlexion, -20, 50, 25);
-  const int cmc_abduction = b.addJoint("thumb_cmc_abduction", cmc_flexion, Transform3::Identity(), kAbduction, -20, 40, 10);
+  const int cmc_abduction =
+      b.addJoint("thumb_cmc_abduction", cmc_flexion, Transform3::Identity(), kAbduction, -20, 40, 10);
   const int cmc_rotation =
       b.addJoint("thumb_cmc_rotation", cmc_abduction, Transform3::Identity(), Vector3::UnitX(), -10, 40, 20);
   const int thumb_mcp_flexion = b.addJoint("thumb_mcp_flexion", cmc_rotation,
                                            translation({kThumbMetacarpal * L, 0, 0}), kFlexion, -10, 60, 45);
   const int thumb_mcp_abduction =
       b.addJoint("thumb_mcp_abduction", thumb_mcp_flexion, Transform3::Identity(), kAbduction, -10, 15, 0);
-  const int thumb_ip =
-      b.addJoint("thumb_ip", thumb_mcp_abduction, translation({kThumbProximal * L, 0, 0}), kFlexion, -15, 80, 50);
-  tips[static_cast<int>(Finger::kThumb)] = b.addFrame(
-      "thumb_tip", thumb_ip,
-      translation({kSensorAlongDistal * kThumbDistal * L, 0, -kSensorDepth * kDistalRadius * B}));
+  const int thumb_ip = b.addJoint("thumb_ip", thumb_mcp_abduction, translation({kThumbProximal * L, 0, 0}),
+                                  kFlexion, -15, 80, 50);
+  tips[static_cast<int>(Finger::kThumb)] =
+      b.addFrame("thumb_tip", thumb_ip,
+                 translation({kSensorAlongDistal * kThumbDistal * L, 0, -kSensorDepth * kDistalRadius * B}));
   segments.push_back({cmc_rotation, kThumbMetacarpal * L, kThumbRadius * B});
   segments.push_back({thumb_mcp_abduction, kThumbProximal * L, 0.9 * kThumbRadius * B});
   segments.push_back({thumb_ip, kThumbDistal * L, 0.8 * kThumbRadius * B});
@@ -177,29 +183,55 @@ HumanHand makeHumanHand(const HandDimensions& dimensions) {
     }
     return theta;
   };
-  configurations["spread"] = pose({{"index_mcp_abduction", 15}, {"ring_mcp_abduction", -12}, {"little_mcp_abduction", -20},
+  configurations["spread"] = pose({{"index_mcp_abduction", 15},
+                                   {"ring_mcp_abduction", -12},
+                                   {"little_mcp_abduction", -20},
                                    {"thumb_cmc_abduction", 35}});
-  configurations["fingers_radial"] = pose({{"index_mcp_abduction", 15}, {"middle_mcp_abduction", 15},
-                                           {"ring_mcp_abduction", 15}, {"little_mcp_abduction", 15}});
+  configurations["fingers_radial"] = pose({{"index_mcp_abduction", 15},
+                                           {"middle_mcp_abduction", 15},
+                                           {"ring_mcp_abduction", 15},
+                                           {"little_mcp_abduction", 15}});
   // Pointing with the index, the other fingers curled: it decouples each finger's flexion from
   // its neighbours', as the abduction sensors need, and it is the pose of exploration.
-  configurations["point"] = pose({{"middle_mcp_flexion", 80}, {"middle_pip", 95}, {"middle_dip", 55},
-                                  {"ring_mcp_flexion", 80}, {"ring_pip", 95}, {"ring_dip", 55},
-                                  {"little_mcp_flexion", 80}, {"little_pip", 95}, {"little_dip", 55},
-                                  {"thumb_cmc_flexion", 35}, {"thumb_cmc_rotation", 17.5}, {"thumb_mcp_flexion", 30},
+  configurations["point"] = pose({{"middle_mcp_flexion", 80},
+                                  {"middle_pip", 95},
+                                  {"middle_dip", 55},
+                                  {"ring_mcp_flexion", 80},
+                                  {"ring_pip", 95},
+                                  {"ring_dip", 55},
+                                  {"little_mcp_flexion", 80},
+                                  {"little_pip", 95},
+                                  {"little_dip", 55},
+                                  {"thumb_cmc_flexion", 35},
+                                  {"thumb_cmc_rotation", 17.5},
+                                  {"thumb_mcp_flexion", 30},
                                   {"thumb_ip", 30}});
-  configurations["hook"] = pose({{"index_pip", 90}, {"index_dip", 60}, {"middle_pip", 90}, {"middle_dip", 60},
-                                 {"ring_pip", 90}, {"ring_dip", 60}, {"little_pip", 90}, {"little_dip", 60}});
-  configurations["table"] = pose({{"index_mcp_flexion", 80}, {"middle_mcp_flexion", 80}, {"ring_mcp_flexion", 80},
-                                  {"little_mcp_flexion", 80}, {"little_cmc", 10}, {"ring_cmc", 5}});
-  configurations["thumb_in"] = pose({{"thumb_cmc_flexion", 45}, {"thumb_cmc_abduction", 20}, {"thumb_cmc_rotation", 22.5},
-                                     {"thumb_mcp_flexion", 40}, {"thumb_ip", 60}});
+  configurations["hook"] = pose({{"index_pip", 90},
+                                 {"index_dip", 60},
+                                 {"middle_pip", 90},
+                                 {"middle_dip", 60},
+                                 {"ring_pip", 90},
+                                 {"ring_dip", 60},
+                                 {"little_pip", 90},
+                                 {"little_dip", 60}});
+  configurations["table"] = pose({{"index_mcp_flexion", 80},
+                                  {"middle_mcp_flexion", 80},
+                                  {"ring_mcp_flexion", 80},
+                                  {"little_mcp_flexion", 80},
+                                  {"little_cmc", 10},
+                                  {"ring_cmc", 5}});
+  configurations["thumb_in"] = pose({{"thumb_cmc_flexion", 45},
+                                     {"thumb_cmc_abduction", 20},
+                                     {"thumb_cmc_rotation", 22.5},
+                                     {"thumb_mcp_flexion", 40},
+                                     {"thumb_ip", 60}});
   configurations["wrist_flexed"] = pose({{"wrist_flexion", 50}});
   configurations["wrist_ulnar"] = pose({{"wrist_deviation", -25}});
 
-  PalmShape palm_shape{palm, Vector3(0.03 * L, -0.48 * B, -0.28 * B), Vector3(middle_mcp_x, 0.34 * B, 0.10 * B)};
-  return HumanHand{HandModel(std::move(b.frames_), std::move(b.joints_), tips, std::move(configurations)), dimensions,
-                   std::move(segments), palm_shape};
+  PalmShape palm_shape{palm, Vector3(0.03 * L, -0.48 * B, -0.28 * B),
+                       Vector3(middle_mcp_x, 0.34 * B, 0.10 * B)};
+  return HumanHand{HandModel(std::move(b.frames_), std::move(b.joints_), tips, std::move(configurations)),
+                   dimensions, std::move(segments), palm_shape};
 }
 
 }  // namespace hx::hand

@@ -12,13 +12,14 @@ namespace {
 
 void checkTheta(const HandModel& model, const JointVector& theta, const char* where) {
   if (theta.size() != model.dof()) {
-    throwInvalidArgument(where, expectedGot(std::to_string(model.dof()) + " joint angles", std::to_string(theta.size())));
+    throwInvalidArgument(
+        where, expectedGot(std::to_string(model.dof()) + " joint angles", std::to_string(theta.size())));
   }
   if (!theta.allFinite()) {
     for (int j = 0; j < theta.size(); ++j) {
       if (!std::isfinite(theta[j])) {
-        throwInvalidArgument(where, "expected finite joint angles, got " + std::to_string(theta[j]) + " for '" +
-                                        model.joints()[j].name + "'");
+        throwInvalidArgument(where, "expected finite joint angles, got " + std::to_string(theta[j]) +
+                                        " for '" + model.joints()[j].name + "'");
       }
     }
   }
@@ -60,16 +61,18 @@ Matrix3 rotateAboutAxis(const Matrix3& R, const Vector3& axis, double angle) {
 
 }  // namespace
 
-void forwardKinematics(const HandModel& model, const JointVector& theta, std::vector<Transform3>& T_wrist_frames) {
+void forwardKinematics(const HandModel& model, const JointVector& theta,
+                       std::vector<Transform3>& T_wrist_frames) {
   checkTheta(model, theta, "hx::hand::forwardKinematics()");
   const std::vector<Frame>& frames = model.frames();
   const std::vector<Joint>& joints = model.joints();
   T_wrist_frames.resize(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Frame& frame = frames[i];
-    const Matrix3 R_parent_frame = frame.joint >= 0 ? rotateAboutAxis(frame.offset.linear(), joints[frame.joint].axis,
-                                                                      theta[frame.joint])
-                                                    : Matrix3(frame.offset.linear());
+    const Matrix3 R_parent_frame =
+        frame.joint >= 0
+            ? rotateAboutAxis(frame.offset.linear(), joints[frame.joint].axis, theta[frame.joint])
+            : Matrix3(frame.offset.linear());
     Transform3& T_wrist_frame = T_wrist_frames[i];
     if (frame.parent < 0) {
       T_wrist_frame.linear() = R_parent_frame;

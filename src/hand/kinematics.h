@@ -19,7 +19,8 @@ namespace hx::hand {
 /// (radians), into `T_wrist_frames` (resized to the number of frames). This overload does
 /// not allocate once the output has the right size: it is the hot path.
 /// @throws std::invalid_argument when theta has the wrong size or a non-finite entry.
-void forwardKinematics(const HandModel& model, const JointVector& theta, std::vector<Transform3>& T_wrist_frames);
+void forwardKinematics(const HandModel& model, const JointVector& theta,
+                       std::vector<Transform3>& T_wrist_frames);
 
 /// As above, returning the poses.
 std::vector<Transform3> forwardKinematics(const HandModel& model, const JointVector& theta);

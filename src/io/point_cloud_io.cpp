@@ -32,7 +32,8 @@ std::vector<std::size_t> finiteIndices(const PointCloud& cloud) {
 
 template <typename T>
 void append(std::string& bytes, T value) {
-  static_assert(std::endian::native == std::endian::little, "the binary writers assume a little-endian machine");
+  static_assert(std::endian::native == std::endian::little,
+                "the binary writers assume a little-endian machine");
   char raw[sizeof(T)];
   std::memcpy(raw, &value, sizeof(T));
   bytes.append(raw, sizeof(T));
@@ -46,7 +47,8 @@ CloudFormat cloudFormatOf(const std::filesystem::path& file) {
   if (extension == ".pcd") return CloudFormat::kPcd;
   if (extension == ".xyz") return CloudFormat::kXyz;
   if (extension == ".csv") return CloudFormat::kCsv;
-  throwInvalidArgument("hx::io::cloudFormatOf()", expectedGot("a .ply, .pcd, .xyz or .csv file", "'" + file.string() + "'"));
+  throwInvalidArgument("hx::io::cloudFormatOf()",
+                       expectedGot("a .ply, .pcd, .xyz or .csv file", "'" + file.string() + "'"));
 }
 
 std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudWriteOptions& options) {
@@ -67,8 +69,9 @@ std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudW
   };
   switch (format) {
     case CloudFormat::kPly:
-      bytes = std::string("ply\nformat ") + (options.ascii ? "ascii" : "binary_little_endian") + " 1.0\ncomment " +
-              options.comment + "\nelement vertex " + n + "\nproperty double x\nproperty double y\nproperty double z\n";
+      bytes = std::string("ply\nformat ") + (options.ascii ? "ascii" : "binary_little_endian") +
+              " 1.0\ncomment " + options.comment + "\nelement vertex " + n +
+              "\nproperty double x\nproperty double y\nproperty double z\n";
       for (const auto& [name, values] : cloud.scalars) bytes += "property double " + name + "\n";
       bytes += "end_header\n";
       for (std::size_t i : points) {
@@ -87,8 +90,9 @@ std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudW
         types += " F";
         counts += " 1";
       }
-      bytes = "# .PCD v0.7 - " + options.comment + "\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes + "\nTYPE " + types +
-              "\nCOUNT " + counts + "\nWIDTH " + n + "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA " +
+      bytes = "# .PCD v0.7 - " + options.comment + "\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes +
+              "\nTYPE " + types + "\nCOUNT " + counts + "\nWIDTH " + n +
+              "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA " +
               (options.ascii ? "ascii" : "binary") + "\n";
       for (std::size_t i : points) {
         if (options.ascii) {
@@ -102,7 +106,8 @@ std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudW
     case CloudFormat::kXyz:
       for (std::size_t i : points) {
         const Vector3& p = cloud.positions[i];
-        bytes += number("%.6f", mToMm(p.x())) + " " + number("%.6f", mToMm(p.y())) + " " + number("%.6f", mToMm(p.z())) + "\n";
+        bytes += number("%.6f", mToMm(p.x())) + " " + number("%.6f", mToMm(p.y())) + " " +
+                 number("%.6f", mToMm(p.z())) + "\n";
       }
       break;
     case CloudFormat::kCsv:
@@ -115,15 +120,18 @@ std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudW
   return bytes;
 }
 
-void writePointCloud(const PointCloud& cloud, const std::filesystem::path& file, const CloudWriteOptions& options) {
+void writePointCloud(const PointCloud& cloud, const std::filesystem::path& file,
+                     const CloudWriteOptions& options) {
   for (const auto& [name, values] : cloud.scalars) {
     if (values.size() != cloud.size()) {
-      throwInvalidArgument("hx::io::writePointCloud()", "the attribute '" + name + "' has " + std::to_string(values.size()) +
-                                                            " values for " + std::to_string(cloud.size()) + " points");
+      throwInvalidArgument("hx::io::writePointCloud()", "the attribute '" + name + "' has " +
+                                                            std::to_string(values.size()) + " values for " +
+                                                            std::to_string(cloud.size()) + " points");
     }
   }
   if (finiteIndices(cloud).empty()) {
-    throwInvalidArgument("hx::io::writePointCloud()", "the cloud has no finite point; " + file.string() + " was not written");
+    throwInvalidArgument("hx::io::writePointCloud()",
+                         "the cloud has no finite point; " + file.string() + " was not written");
   }
   writeFileAtomically(file, cloudBytes(cloud, cloudFormatOf(file), options));
 }
@@ -139,7 +147,9 @@ struct Property {
 int sizeOf(const std::string& type) {
   if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
   if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32") return 4;
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+      type == "float32")
+    return 4;
   if (type == "double" || type == "float64") return 8;
   return 0;
 }
@@ -149,8 +159,10 @@ double readBinary(const char* data, const std::string& type, bool swap) {
   const int size = sizeOf(type);
   std::memcpy(raw, data, static_cast<std::size_t>(size));
   if (swap) std::reverse(raw, raw + size);
-  if (type == "char" || type == "int8") return static_cast<double>(*reinterpret_cast<const std::int8_t*>(raw));
-  if (type == "uchar" || type == "uint8") return static_cast<double>(*reinterpret_cast<const std::uint8_t*>(raw));
+  if (type == "char" || type == "int8")
+    return static_cast<double>(*reinterpret_cast<const std::int8_t*>(raw));
+  if (type == "uchar" || type == "uint8")
+    return static_cast<double>(*reinterpret_cast<const std::uint8_t*>(raw));
   std::int16_t i16;
   std::uint16_t u16;
   std::int32_t i32;
@@ -169,7 +181,9 @@ class Reader {
  public:
   Reader(std::filesystem::path file) : file_(std::move(file)), bytes_(readFile(file_)) {}
 
-  [[noreturn]] void failLine(const std::string& message) const { throw FileError({file_, line_, {}}, message); }
+  [[noreturn]] void failLine(const std::string& message) const {
+    throw FileError({file_, line_, {}}, message);
+  }
   [[noreturn]] void failByte(std::size_t offset, const std::string& message) const {
     throw FileError({file_, {}, static_cast<std::int64_t>(offset)}, message);
   }
@@ -192,7 +206,8 @@ class Reader {
   long long count(const std::string& word) const {
     long long value = -1;
     const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
-    if (error != std::errc() || end != word.data() + word.size() || value < 0) failLine("expected a count, got '" + word + "'");
+    if (error != std::errc() || end != word.data() + word.size() || value < 0)
+      failLine("expected a count, got '" + word + "'");
     return value;
   }
 
@@ -202,8 +217,8 @@ class Reader {
   long long line_ = 0;
 };
 
-PointCloud fromRows(Reader& reader, const std::vector<Property>& properties, long long points, bool binary, bool swap,
-                    std::size_t row_size) {
+PointCloud fromRows(Reader& reader, const std::vector<Property>& properties, long long points, bool binary,
+                    bool swap, std::size_t row_size) {
   int ix = -1, iy = -1, iz = -1;
   for (std::size_t p = 0; p < properties.size(); ++p) {
     if (properties[p].name == "x") ix = static_cast<int>(p);
@@ -216,7 +231,8 @@ PointCloud fromRows(Reader& reader, const std::vector<Property>& properties, lon
   const std::size_t remaining = reader.bytes_.size() - reader.at_;
   const std::size_t least_per_point = binary ? row_size : 2 * properties.size();
   if (static_cast<unsigned long long>(points) > remaining / std::max<std::size_t>(1, least_per_point)) {
-    reader.failLine("the header declares " + std::to_string(points) + " points, but the file has room for at most " +
+    reader.failLine("the header declares " + std::to_string(points) +
+                    " points, but the file has room for at most " +
                     std::to_string(remaining / std::max<std::size_t>(1, least_per_point)));
   }
   cloud.positions.reserve(static_cast<std::size_t>(points));
@@ -232,8 +248,9 @@ PointCloud fromRows(Reader& reader, const std::vector<Property>& properties, lon
     } else {
       const std::vector<std::string> cells = Reader::words(reader.line());
       if (cells.size() < properties.size()) {
-        reader.failLine(expectedGot(std::to_string(properties.size()) + " values for point " + std::to_string(i),
-                                    std::to_string(cells.size())));
+        reader.failLine(
+            expectedGot(std::to_string(properties.size()) + " values for point " + std::to_string(i),
+                        std::to_string(cells.size())));
       }
       for (std::size_t p = 0; p < properties.size(); ++p) {
         double value = 0.0;
@@ -242,7 +259,8 @@ PointCloud fromRows(Reader& reader, const std::vector<Property>& properties, lon
         row[p] = value;
       }
     }
-    cloud.positions.emplace_back(mmToM(row[static_cast<std::size_t>(ix)]), mmToM(row[static_cast<std::size_t>(iy)]),
+    cloud.positions.emplace_back(mmToM(row[static_cast<std::size_t>(ix)]),
+                                 mmToM(row[static_cast<std::size_t>(iy)]),
                                  mmToM(row[static_cast<std::size_t>(iz)]));
     for (std::size_t p = 0; p < properties.size(); ++p) {
       if (static_cast<int>(p) != ix && static_cast<int>(p) != iy && static_cast<int>(p) != iz) {
@@ -275,7 +293,8 @@ PointCloud readPly(Reader& reader) {
         seen_other_element = true;
       }
     } else if (w[0] == "property" && in_vertex) {
-      if (w.size() != 3 || sizeOf(w[1]) == 0) reader.failLine("expected 'property TYPE NAME' with a scalar type, got '" + text + "'");
+      if (w.size() != 3 || sizeOf(w[1]) == 0)
+        reader.failLine("expected 'property TYPE NAME' with a scalar type, got '" + text + "'");
       properties.push_back({w[2], w[1], sizeOf(w[1])});
     } else if (w[0] != "property") {
       reader.failLine("unexpected header line '" + text + "'");
@@ -289,9 +308,10 @@ PointCloud readPly(Reader& reader) {
   std::size_t row_size = 0;
   for (const Property& p : properties) row_size += static_cast<std::size_t>(p.size);
   const bool binary = format != "ascii";
-  if (binary && static_cast<unsigned long long>(vertices) > (reader.bytes_.size() - reader.at_) / std::max<std::size_t>(1, row_size)) {
-    reader.failByte(reader.at_, "the file ends inside the vertex data: expected " + std::to_string(vertices) + " vertices of " +
-                                    std::to_string(row_size) + " bytes");
+  if (binary && static_cast<unsigned long long>(vertices) >
+                    (reader.bytes_.size() - reader.at_) / std::max<std::size_t>(1, row_size)) {
+    reader.failByte(reader.at_, "the file ends inside the vertex data: expected " + std::to_string(vertices) +
+                                    " vertices of " + std::to_string(row_size) + " bytes");
   }
   return fromRows(reader, properties, vertices, binary, format == "binary_big_endian", row_size);
 }
@@ -306,44 +326,63 @@ PointCloud readPcd(Reader& reader) {
     if (w.empty() || text[0] == '#') continue;
     const std::vector<std::string> rest(w.begin() + 1, w.end());
     if (w[0] == "VERSION" || w[0] == "WIDTH" || w[0] == "HEIGHT" || w[0] == "VIEWPOINT") continue;
-    if (w[0] == "FIELDS") fields = rest;
-    else if (w[0] == "SIZE") sizes = rest;
-    else if (w[0] == "TYPE") types = rest;
-    else if (w[0] == "COUNT") counts = rest;
-    else if (w[0] == "POINTS" && w.size() == 2) points = reader.count(w[1]);
-    else if (w[0] == "DATA" && w.size() == 2) data = w[1];
-    else reader.failLine("unexpected header line '" + text + "'");
+    if (w[0] == "FIELDS")
+      fields = rest;
+    else if (w[0] == "SIZE")
+      sizes = rest;
+    else if (w[0] == "TYPE")
+      types = rest;
+    else if (w[0] == "COUNT")
+      counts = rest;
+    else if (w[0] == "POINTS" && w.size() == 2)
+      points = reader.count(w[1]);
+    else if (w[0] == "DATA" && w.size() == 2)
+      data = w[1];
+    else
+      reader.failLine("unexpected header line '" + text + "'");
   }
   if (fields.empty() || sizes.size() != fields.size() || types.size() != fields.size() ||
       (!counts.empty() && counts.size() != fields.size())) {
     reader.failLine("expected FIELDS, SIZE, TYPE (and COUNT) lines of the same length before DATA");
   }
   if (points < 0) reader.failLine("expected a POINTS line before DATA");
-  if (data != "ascii" && data != "binary") reader.failLine("expected DATA ascii or binary (binary_compressed is not supported), got '" + data + "'");
+  if (data != "ascii" && data != "binary")
+    reader.failLine("expected DATA ascii or binary (binary_compressed is not supported), got '" + data + "'");
   std::vector<Property> properties;
   std::size_t row_size = 0;
   for (std::size_t f = 0; f < fields.size(); ++f) {
     const int count = counts.empty() ? 1 : static_cast<int>(reader.count(counts[f]));
     const int size = static_cast<int>(reader.count(sizes[f]));
     std::string type;
-    if (types[f] == "F" && size == 4) type = "float";
-    else if (types[f] == "F" && size == 8) type = "double";
-    else if (types[f] == "U" && size == 1) type = "uchar";
-    else if (types[f] == "U" && size == 2) type = "ushort";
-    else if (types[f] == "U" && size == 4) type = "uint";
-    else if (types[f] == "I" && size == 1) type = "char";
-    else if (types[f] == "I" && size == 2) type = "short";
-    else if (types[f] == "I" && size == 4) type = "int";
-    else reader.failLine("unsupported field type " + types[f] + " of size " + sizes[f] + " for '" + fields[f] + "'");
+    if (types[f] == "F" && size == 4)
+      type = "float";
+    else if (types[f] == "F" && size == 8)
+      type = "double";
+    else if (types[f] == "U" && size == 1)
+      type = "uchar";
+    else if (types[f] == "U" && size == 2)
+      type = "ushort";
+    else if (types[f] == "U" && size == 4)
+      type = "uint";
+    else if (types[f] == "I" && size == 1)
+      type = "char";
+    else if (types[f] == "I" && size == 2)
+      type = "short";
+    else if (types[f] == "I" && size == 4)
+      type = "int";
+    else
+      reader.failLine("unsupported field type " + types[f] + " of size " + sizes[f] + " for '" + fields[f] +
+                      "'");
     for (int c = 0; c < count; ++c) {
       properties.push_back({count == 1 ? fields[f] : fields[f] + "_" + std::to_string(c), type, size});
       row_size += static_cast<std::size_t>(size);
     }
   }
   const bool binary = data == "binary";
-  if (binary && static_cast<unsigned long long>(points) > (reader.bytes_.size() - reader.at_) / std::max<std::size_t>(1, row_size)) {
-    reader.failByte(reader.at_, "the file ends inside the point data: expected " + std::to_string(points) + " points of " +
-                                    std::to_string(row_size) + " bytes");
+  if (binary && static_cast<unsigned long long>(points) >
+                    (reader.bytes_.size() - reader.at_) / std::max<std::size_t>(1, row_size)) {
+    reader.failByte(reader.at_, "the file ends inside the point data: expected " + std::to_string(points) +
+                                    " points of " + std::to_string(row_size) + " bytes");
   }
   return fromRows(reader, properties, points, binary, false, row_size);
 }
@@ -363,16 +402,20 @@ PointCloud readText(Reader& reader, bool csv) {
     if (csv) std::replace(text.begin(), text.end(), ',', ' ');
     const std::vector<std::string> cells = Reader::words(text);
     if (cells.size() < 3 || (csv && cells.size() != names.size())) {
-      reader.failLine(expectedGot(std::to_string(csv ? names.size() : 3) + " values", std::to_string(cells.size())));
+      reader.failLine(
+          expectedGot(std::to_string(csv ? names.size() : 3) + " values", std::to_string(cells.size())));
     }
     double v[3];
     for (int k = 0; k < 3; ++k) {
-      const auto [end, error] = std::from_chars(cells[static_cast<std::size_t>(k)].data(),
-                                                cells[static_cast<std::size_t>(k)].data() + cells[static_cast<std::size_t>(k)].size(), v[k]);
-      if (error != std::errc()) reader.failLine("expected a number, got '" + cells[static_cast<std::size_t>(k)] + "'");
+      const auto [end, error] = std::from_chars(
+          cells[static_cast<std::size_t>(k)].data(),
+          cells[static_cast<std::size_t>(k)].data() + cells[static_cast<std::size_t>(k)].size(), v[k]);
+      if (error != std::errc())
+        reader.failLine("expected a number, got '" + cells[static_cast<std::size_t>(k)] + "'");
     }
     cloud.positions.emplace_back(mmToM(v[0]), mmToM(v[1]), mmToM(v[2]));
-    for (std::size_t c = 3; csv && c < cells.size(); ++c) cloud.scalars[names[c]].push_back(std::stod(cells[c]));
+    for (std::size_t c = 3; csv && c < cells.size(); ++c)
+      cloud.scalars[names[c]].push_back(std::stod(cells[c]));
   }
   return cloud;
 }
@@ -383,10 +426,18 @@ PointCloud readPointCloud(const std::filesystem::path& file) {
   Reader reader(file);
   PointCloud cloud;
   switch (cloudFormatOf(file)) {
-    case CloudFormat::kPly: cloud = readPly(reader); break;
-    case CloudFormat::kPcd: cloud = readPcd(reader); break;
-    case CloudFormat::kXyz: cloud = readText(reader, false); break;
-    case CloudFormat::kCsv: cloud = readText(reader, true); break;
+    case CloudFormat::kPly:
+      cloud = readPly(reader);
+      break;
+    case CloudFormat::kPcd:
+      cloud = readPcd(reader);
+      break;
+    case CloudFormat::kXyz:
+      cloud = readText(reader, false);
+      break;
+    case CloudFormat::kCsv:
+      cloud = readText(reader, true);
+      break;
   }
   return cloud;
 }

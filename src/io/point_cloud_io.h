@@ -32,7 +32,8 @@ std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudW
 /// Writes a cloud in the format of the file's extension.
 /// @throws std::invalid_argument for an empty cloud (no finite point) or attributes of the
 ///   wrong length; hx::FileError when the file cannot be written.
-void writePointCloud(const PointCloud& cloud, const std::filesystem::path& file, const CloudWriteOptions& options = {});
+void writePointCloud(const PointCloud& cloud, const std::filesystem::path& file,
+                     const CloudWriteOptions& options = {});
 
 /// Reads a PLY (ASCII, binary little- or big-endian) or PCD (ASCII or binary) file, or XYZ or
 /// CSV as written here. Positions are taken as millimetres. Other vertex properties become

@@ -43,7 +43,8 @@ std::optional<YamlNode> YamlNode::find(const std::string& key) const {
 }
 
 YamlNode YamlNode::at(std::size_t index) const {
-  if (!node_.IsSequence() || index >= node_.size()) fail("expected a list with an element " + std::to_string(index));
+  if (!node_.IsSequence() || index >= node_.size())
+    fail("expected a list with an element " + std::to_string(index));
   return {node_[index], file_, key_path_ + "[" + std::to_string(index) + "]"};
 }
 
@@ -54,7 +55,8 @@ double YamlNode::asDouble() const {
   in.imbue(std::locale::classic());
   double value = 0.0;
   in >> value;
-  if (in.fail() || !in.eof() || !std::isfinite(value)) fail("expected a finite number, got " + describeValue());
+  if (in.fail() || !in.eof() || !std::isfinite(value))
+    fail("expected a finite number, got " + describeValue());
   return value;
 }
 
@@ -83,7 +85,8 @@ long long YamlNode::asInteger(long long lower, long long upper) const {
 
 bool YamlNode::asBool() const {
   bool value = false;
-  if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value)) fail("expected true or false, got " + describeValue());
+  if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value))
+    fail("expected true or false, got " + describeValue());
   return value;
 }
 
@@ -127,8 +130,9 @@ YamlNode parseYaml(const std::string& text, const std::filesystem::path& name) {
   try {
     return {YAML::Load(text), file, ""};
   } catch (const YAML::Exception& e) {
-    throw FileError({name, e.mark.line >= 0 ? std::optional<std::int64_t>(e.mark.line + 1) : std::nullopt, {}},
-                    "not valid YAML: " + e.msg);
+    throw FileError(
+        {name, e.mark.line >= 0 ? std::optional<std::int64_t>(e.mark.line + 1) : std::nullopt, {}},
+        "not valid YAML: " + e.msg);
   }
 }
 

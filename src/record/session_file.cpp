@@ -202,7 +202,8 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
     info.config.method = methodFromName(metaValue(db, file, "method"));
     info.config.frames = frameStorageFromName(metaValue(db, file, "frames"));
   } catch (const std::invalid_argument& e) {
-    throw FileError({file, std::nullopt, std::nullopt}, std::string("the session's configuration: ") + e.what());
+    throw FileError({file, std::nullopt, std::nullopt},
+                    std::string("the session's configuration: ") + e.what());
   }
   try {
     info.config.seed = std::stoull(metaValue(db, file, "seed"));
@@ -295,12 +296,15 @@ void insertEdits(sqlite3* db, const std::filesystem::path& file, const std::vect
 
 void DatabaseCloser::operator()(sqlite3* db) const { sqlite3_close(db); }
 
-const char* frameStorageName(FrameStorage frames) { return frames == FrameStorage::kPng ? "png" : "rendered"; }
+const char* frameStorageName(FrameStorage frames) {
+  return frames == FrameStorage::kPng ? "png" : "rendered";
+}
 
 FrameStorage frameStorageFromName(const std::string& name) {
   if (name == "png") return FrameStorage::kPng;
   if (name == "rendered") return FrameStorage::kRendered;
-  throwInvalidArgument("hx::record::frameStorageFromName()", expectedGot("frames 'png' or 'rendered'", "'" + name + "'"));
+  throwInvalidArgument("hx::record::frameStorageFromName()",
+                       expectedGot("frames 'png' or 'rendered'", "'" + name + "'"));
 }
 
 const char* sessionSourceName(SessionSource source) {
@@ -395,7 +399,8 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
   db_ = openForWriting(file);
   try {
     // WAL with full syncs: a commit is on disk when it returns, and a crash cannot tear it.
-    execute(db_.get(), file_, "PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;", "setting up the session");
+    execute(db_.get(), file_, "PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;",
+            "setting up the session");
     execute(db_.get(), file_, "BEGIN", "writing the session");
   } catch (...) {
     db_.reset();
@@ -553,7 +558,9 @@ void SessionWriter::finish() {
   }
 }
 
-SessionInfo readSessionInfo(const std::filesystem::path& file) { return infoOf(openExisting(file).get(), file); }
+SessionInfo readSessionInfo(const std::filesystem::path& file) {
+  return infoOf(openExisting(file).get(), file);
+}
 
 std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& file) {
   const Database db = openExisting(file);

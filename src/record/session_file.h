@@ -58,7 +58,7 @@ struct SessionConfig {
   std::string scenario_yaml;  ///< the scenario file's text, as read
   Method method = Method::kBest;
   std::uint64_t seed = 0;
-  double duration_s = 0.0;    ///< the scenario's duration as run (cut by --seconds)
+  double duration_s = 0.0;  ///< the scenario's duration as run (cut by --seconds)
   std::string tool_version;
   FrameStorage frames = FrameStorage::kPng;
   /// The simulator running the scenario above, or devices set up as below.
@@ -74,11 +74,11 @@ struct SessionConfig {
 
 struct SessionInfo {
   SessionConfig config;
-  bool complete = false;  ///< false when the recording did not end normally (a crash)
+  bool complete = false;   ///< false when the recording did not end normally (a crash)
   long long contacts = 0;  ///< acquired, minus deleted
   long long deleted = 0;
   long long frames = 0, glove_samples = 0;
-  double duration_s = 0.0;  ///< of what was recorded: the last frame's time
+  double duration_s = 0.0;      ///< of what was recorded: the last frame's time
   std::int64_t file_bytes = 0;  ///< the database and its journal
 };
 
@@ -96,7 +96,8 @@ class SessionWriter : public explore::ExplorationRecorder {
   /// Called with each contact's number (1, 2, ...) once it is durable.
   using ContactCallback = std::function<void(long long number, const explore::ContactPoint& contact)>;
   /// @throws FileError when `file` exists or cannot be created.
-  SessionWriter(const std::filesystem::path& file, const SessionConfig& config, ContactCallback on_durable = {});
+  SessionWriter(const std::filesystem::path& file, const SessionConfig& config,
+                ContactCallback on_durable = {});
   ~SessionWriter() override;
   SessionWriter(const SessionWriter&) = delete;
   SessionWriter& operator=(const SessionWriter&) = delete;

@@ -11,9 +11,8 @@
 namespace hx::session {
 
 record::SessionConfig scenarioSessionConfig(const std::filesystem::path& scenario_file,
-                                            const sim::Scenario& scenario, Method method,
-                                            std::uint64_t seed, double duration_s,
-                                            record::FrameStorage frames) {
+                                            const sim::Scenario& scenario, Method method, std::uint64_t seed,
+                                            double duration_s, record::FrameStorage frames) {
   record::SessionConfig config;
   config.scenario_name = scenario.name;
   config.scenario_yaml = readFile(scenario_file);
@@ -64,7 +63,8 @@ Replay openReplay(const std::filesystem::path& file, const ReplayOptions& option
   if (config.source == record::SessionSource::kLive) {
     // A new calibration replaces the recorded one; the recorded samples and frames stay.
     replay.exploration = std::make_unique<explore::LiveExploration>(
-        liveSetupOf(config, method), options.glove_calibration_yaml.value_or(config.live.glove_calibration_yaml),
+        liveSetupOf(config, method),
+        options.glove_calibration_yaml.value_or(config.live.glove_calibration_yaml),
         options.stereo_calibration_yaml.value_or(config.live.stereo_calibration_yaml), *replay.playback);
     return replay;
   }

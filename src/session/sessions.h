@@ -25,8 +25,8 @@ namespace hx::session {
 /// renders them again and checks each one, and a minute takes megabytes, not a gigabyte.
 /// @throws FileError when the scenario file cannot be read.
 record::SessionConfig scenarioSessionConfig(const std::filesystem::path& scenario_file,
-                                            const sim::Scenario& scenario, Method method,
-                                            std::uint64_t seed, double duration_s,
+                                            const sim::Scenario& scenario, Method method, std::uint64_t seed,
+                                            double duration_s,
                                             record::FrameStorage frames = record::FrameStorage::kRendered);
 
 /// The configuration that records `setup` (source live, frames as PNG: nothing can render a

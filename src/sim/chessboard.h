@@ -14,7 +14,7 @@ namespace hx::sim {
 /// `square_m`, whose first inner corner is the origin of its frame (x along rows, y down
 /// the columns, z into the board), at `T_left_board`. Lens distortion is not rendered: use
 /// a rig without it.
-vision::StereoFrame renderChessboard(const vision::StereoRig& rig, const cv::Size& inner_corners, double square_m,
-                                     const Transform3& T_left_board, long long index);
+vision::StereoFrame renderChessboard(const vision::StereoRig& rig, const cv::Size& inner_corners,
+                                     double square_m, const Transform3& T_left_board, long long index);
 
 }  // namespace hx::sim

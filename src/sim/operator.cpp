@@ -2,6 +2,7 @@
 #include "sim/operator.h"
 
 #include <Eigen/Cholesky>
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -23,7 +24,8 @@ Vector3 alongStroke(const Stroke& stroke, double distance) {
   for (std::size_t i = 1; i < stroke.size(); ++i) {
     const double piece = (stroke[i] - stroke[i - 1]).norm();
     if (distance <= piece || i + 1 == stroke.size()) {
-      return stroke[i - 1] + std::clamp(distance / std::max(piece, 1e-12), 0.0, 1.0) * (stroke[i] - stroke[i - 1]);
+      return stroke[i - 1] +
+             std::clamp(distance / std::max(piece, 1e-12), 0.0, 1.0) * (stroke[i] - stroke[i - 1]);
     }
     distance -= piece;
   }
@@ -61,8 +63,10 @@ SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandM
   const Vector3 x(-std::cos(pitch), 0.0, -std::sin(pitch));
   const Vector3 z(-std::sin(pitch), 0.0, std::cos(pitch));
   R_world_wrist_ << x, z.cross(x), z;
-  p_wrist_tip_pointing_ = hand::fingertipPoses(model, pointing_)[static_cast<int>(hand::Finger::kIndex)].translation();
-  for (const char* joint : {"wrist_flexion", "wrist_deviation", "index_mcp_abduction", "index_mcp_flexion", "index_pip", "index_dip"}) {
+  p_wrist_tip_pointing_ =
+      hand::fingertipPoses(model, pointing_)[static_cast<int>(hand::Finger::kIndex)].translation();
+  for (const char* joint : {"wrist_flexion", "wrist_deviation", "index_mcp_abduction", "index_mcp_flexion",
+                            "index_pip", "index_dip"}) {
     if (const auto j = model.findJoint(joint)) ik_joints_.push_back(*j);
   }
   std::mt19937_64 rng(scenario.seed * 31 + 7);
@@ -82,7 +86,8 @@ Vector3 SimulatedOperator::target(double t_s, bool& contact) const {
     contact = within <= tracing_s;
     if (contact) return alongStroke(stroke, within * speed_m_s_);
     // After the last stroke: lifting, then hovering.
-    return stroke.back() + scenario_.hover_m * smoothstep((within - tracing_s) / half_transition_s) * Vector3::UnitZ();
+    return stroke.back() +
+           scenario_.hover_m * smoothstep((within - tracing_s) / half_transition_s) * Vector3::UnitZ();
   }
   // Between strokes: lift, move over, lower.
   contact = false;
@@ -99,7 +104,8 @@ Transform3 SimulatedOperator::wristAt(Timestamp t) const {
   const Vector3 lagged = target(std::max(0.0, t.seconds() - 0.1), ignored);
   Vector3 tremor = Vector3::Zero();
   for (int axis = 0; axis < 3; ++axis) {
-    tremor[axis] = scenario_.tremor_m * std::sin(2.0 * std::numbers::pi * (9.0 + axis) * t.seconds() + tremor_phase_[axis]);
+    tremor[axis] = scenario_.tremor_m *
+                   std::sin(2.0 * std::numbers::pi * (9.0 + axis) * t.seconds() + tremor_phase_[axis]);
   }
   return makeTransform(Quaternion(R_world_wrist_), lagged - R_world_wrist_ * p_wrist_tip_pointing_ + tremor);
 }

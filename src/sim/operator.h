@@ -14,10 +14,10 @@
 namespace hx::sim {
 
 struct OperatorState {
-  hand::JointVector theta;                   ///< true joint angles (radians)
-  Transform3 T_world_wrist;                  ///< true pose of the hand model's root
+  hand::JointVector theta;   ///< true joint angles (radians)
+  Transform3 T_world_wrist;  ///< true pose of the hand model's root
   std::array<double, hand::kFingerCount> force_N{};
-  Vector3 target_world = Vector3::Zero();    ///< where the index fingertip is meant to be
+  Vector3 target_world = Vector3::Zero();  ///< where the index fingertip is meant to be
   bool in_contact = false;
 };
 
@@ -36,7 +36,7 @@ class SimulatedOperator {
   const hand::HandModel& model_;
   double speed_m_s_ = 0.0;
   std::vector<double> stroke_start_s_;
-  hand::JointVector pointing_;           // the hand's shape while tracing
+  hand::JointVector pointing_;  // the hand's shape while tracing
   Matrix3 R_world_wrist_;
   Vector3 p_wrist_tip_pointing_;
   std::vector<int> ik_joints_;

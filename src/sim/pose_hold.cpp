@@ -7,8 +7,9 @@
 
 namespace hx::sim {
 
-glove::PoseRecording simulatePoseHold(glove::SimulatedGlove& glove, const hand::HandModel& model, const std::string& pose,
-                                      const PoseHoldOptions& options, std::mt19937_64& rng) {
+glove::PoseRecording simulatePoseHold(glove::SimulatedGlove& glove, const hand::HandModel& model,
+                                      const std::string& pose, const PoseHoldOptions& options,
+                                      std::mt19937_64& rng) {
   std::normal_distribution<double> normal;
   hand::JointVector held = model.configuration(pose);
   for (int j = 0; j < held.size(); ++j) held[j] += degToRad(options.hold_sd_deg) * normal(rng);
@@ -23,7 +24,8 @@ glove::PoseRecording simulatePoseHold(glove::SimulatedGlove& glove, const hand::
   return recording;
 }
 
-std::vector<glove::PoseRecording> simulateHeldPoses(glove::SimulatedGlove& glove, const hand::HandModel& model,
+std::vector<glove::PoseRecording> simulateHeldPoses(glove::SimulatedGlove& glove,
+                                                    const hand::HandModel& model,
                                                     const PoseHoldOptions& options, std::mt19937_64& rng) {
   std::vector<glove::PoseRecording> recordings;
   for (const auto& [pose, theta] : model.configurations()) {

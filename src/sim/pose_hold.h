@@ -24,12 +24,14 @@ struct PoseHoldOptions {
 
 /// Samples of the operator holding the model pose `pose` (one hold), through `glove`.
 /// @throws std::invalid_argument when the model has no such pose.
-glove::PoseRecording simulatePoseHold(glove::SimulatedGlove& glove, const hand::HandModel& model, const std::string& pose,
-                                      const PoseHoldOptions& options, std::mt19937_64& rng);
+glove::PoseRecording simulatePoseHold(glove::SimulatedGlove& glove, const hand::HandModel& model,
+                                      const std::string& pose, const PoseHoldOptions& options,
+                                      std::mt19937_64& rng);
 
 /// The operator holding every configuration of the model in turn (the calibration poses),
 /// each through `simulatePoseHold()`, drawing from `rng` in that order.
-std::vector<glove::PoseRecording> simulateHeldPoses(glove::SimulatedGlove& glove, const hand::HandModel& model,
+std::vector<glove::PoseRecording> simulateHeldPoses(glove::SimulatedGlove& glove,
+                                                    const hand::HandModel& model,
                                                     const PoseHoldOptions& options, std::mt19937_64& rng);
 
 /// A natural hand pose: a random blend of the model's named poses with a few degrees of

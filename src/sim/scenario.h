@@ -48,7 +48,7 @@ struct Scenario {
   double frame_latency_s = 0.08;
   double image_noise_sd = 2.5;
   double glove_noise_raw = 0.5;
-  double hold_sd_deg = 4.0;   ///< how well the operator holds the calibration poses
+  double hold_sd_deg = 4.0;  ///< how well the operator holds the calibration poses
   /// A failing camera, for testing what the session does with bad frames: every Nth frame
   /// (0: never) comes black, saturated, at the wrong size, or not at all (dropped).
   struct CameraFaults {

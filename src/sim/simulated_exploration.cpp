@@ -39,11 +39,10 @@ void applyCameraFaults(const Scenario::CameraFaults& faults, vision::StereoFrame
 }  // namespace
 
 SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
-                                           std::optional<std::uint64_t> seed, explore::ExplorationRecorder* recorder,
+                                           std::optional<std::uint64_t> seed,
+                                           explore::ExplorationRecorder* recorder,
                                            explore::ExplorationPlayback* playback)
-    : scenario_(std::move(scenario)),
-      hand_(hand::makeHumanHand(scenario_.hand)),
-      playback_(playback) {
+    : scenario_(std::move(scenario)), hand_(hand::makeHumanHand(scenario_.hand)), playback_(playback) {
   if (seed) scenario_.seed = *seed;
   profile_ = std::make_unique<glove::GloveProfile>(
       glove::readGloveProfile(glove::gloveProfilePath(scenario_.glove_profile), hand_.model));
@@ -84,8 +83,8 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   options.T_world_left = T_world_left_;
   options.T_band_wrist = T_band_wrist_;
   options.tracker_seed = scenario_.seed;
-  pipeline_ = std::make_unique<explore::ExplorationPipeline>(hand_.model, *calibration_, std::move(band), std::move(rig),
-                                                    options, recorder);
+  pipeline_ = std::make_unique<explore::ExplorationPipeline>(hand_.model, *calibration_, std::move(band),
+                                                             std::move(rig), options, recorder);
 
   for (const Stroke& stroke : scenario_.strokes) {
     for (std::size_t i = 1; i < stroke.size(); ++i) truth_.geometry.push_back({stroke[i - 1], stroke[i]});
@@ -152,7 +151,7 @@ bool SimulatedExploration::step() {
   const vision::StereoFrame& last_frame = pipeline_->lastFrame();
   const vision::TrackResult& last_track = pipeline_->lastTrack();
   explore::TrackedFrame tracked{last_frame.time.seconds(), last_track.status, last_track.quality,
-                       last_frame.band_visible_true.value_or(false)};
+                                last_frame.band_visible_true.value_or(false)};
   if (last_track.T_left_band && last_frame.T_left_band_true) {
     const Transform3& T_left_band = *last_frame.T_left_band_true;
     tracked.position_error_mm =

@@ -35,9 +35,9 @@ class SimulatedExploration final : public explore::Exploration {
   /// `seed` replaces the scenario's seed when given. A `recorder` sees everything as it
   /// happens. With a `playback`, the glove samples, the frames and the calibration poses come
   /// from a recording instead of the simulator; they go through the same pipeline.
-  SimulatedExploration(Scenario scenario, Method method,
-                       std::optional<std::uint64_t> seed = std::nullopt,
-                       explore::ExplorationRecorder* recorder = nullptr, explore::ExplorationPlayback* playback = nullptr);
+  SimulatedExploration(Scenario scenario, Method method, std::optional<std::uint64_t> seed = std::nullopt,
+                       explore::ExplorationRecorder* recorder = nullptr,
+                       explore::ExplorationPlayback* playback = nullptr);
 
   /// Advances by one camera frame and the glove samples before it. False once the scenario's
   /// time is up, or the playback is over.

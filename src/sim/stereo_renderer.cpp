@@ -30,8 +30,8 @@ std::vector<Vector3> cylinderQuad(double x0, double x1, double a0, double a1, do
           Vector3(x1, r * std::cos(a1), r * std::sin(a1)), Vector3(x0, r * std::cos(a1), r * std::sin(a1))};
 }
 
-void addCylinder(std::vector<std::vector<Vector3>>& quads, std::vector<Vector3>& normals, double x0, double x1, double r,
-                 int segments) {
+void addCylinder(std::vector<std::vector<Vector3>>& quads, std::vector<Vector3>& normals, double x0,
+                 double x1, double r, int segments) {
   for (int i = 0; i < segments; ++i) {
     const double a0 = 2.0 * std::numbers::pi * i / segments;
     const double a1 = 2.0 * std::numbers::pi * (i + 1) / segments;
@@ -43,7 +43,8 @@ void addCylinder(std::vector<std::vector<Vector3>>& quads, std::vector<Vector3>&
 
 }  // namespace
 
-StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::StereoRig& rig, SceneOptions options)
+StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::StereoRig& rig,
+                               SceneOptions options)
     : spec_(spec), rig_(rig), options_(options) {
   const double r = spec.radius_m;
   const double half_width = spec.band_width_m / 2.0;
@@ -51,7 +52,8 @@ StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::Stere
   std::vector<std::vector<Vector3>> quads;
   std::vector<Vector3> normals;
   addCylinder(quads, normals, x_centre - half_width, x_centre + half_width, r, kSegments);
-  for (std::size_t i = 0; i < quads.size(); ++i) band_polygons_.push_back({quads[i], normals[i], kYellow, true, true});
+  for (std::size_t i = 0; i < quads.size(); ++i)
+    band_polygons_.push_back({quads[i], normals[i], kYellow, true, true});
 
   // Markers follow the curvature: four strips each, a hair above the band.
   const double half_marker = spec.marker_size_m / 2.0;
@@ -66,8 +68,8 @@ StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::Stere
       const double mid = 0.5 * (a0 + a1);
       band_polygons_.push_back({cylinderQuad(x - half_marker, x + half_marker, a0, a1, r * 1.004),
                                 Vector3(0.0, std::cos(mid), std::sin(mid)),
-                                marker.colour == vision::MarkerColour::kGreen ? kGreen : kRed, true, true, -0.01,
-                                static_cast<int>(m)});
+                                marker.colour == vision::MarkerColour::kGreen ? kGreen : kRed, true, true,
+                                -0.01, static_cast<int>(m)});
     }
   }
 
@@ -76,16 +78,22 @@ StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::Stere
     quads.clear();
     normals.clear();
     addCylinder(quads, normals, x_centre - 0.25, x_centre - half_width + 0.002, 0.92 * r, 24);
-    for (std::size_t i = 0; i < quads.size(); ++i) band_polygons_.push_back({quads[i], normals[i], kSkin, true, true});
+    for (std::size_t i = 0; i < quads.size(); ++i)
+      band_polygons_.push_back({quads[i], normals[i], kSkin, true, true});
     const double hx0 = x_centre + half_width + 0.004, hx1 = hx0 + 0.17, hy = 0.85 * r, hz = 0.45 * r;
     const Vector3 corners[8] = {{hx0, -hy, -hz}, {hx1, -hy, -hz}, {hx1, hy, -hz}, {hx0, hy, -hz},
                                 {hx0, -hy, hz},  {hx1, -hy, hz},  {hx1, hy, hz},  {hx0, hy, hz}};
-    const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {3, 7, 6, 2}, {1, 2, 6, 5}, {0, 4, 7, 3}};
+    const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                             {3, 7, 6, 2}, {1, 2, 6, 5}, {0, 4, 7, 3}};
     const Vector3 face_normals[6] = {-Vector3::UnitZ(), Vector3::UnitZ(), -Vector3::UnitY(),
-                                     Vector3::UnitY(), Vector3::UnitX(), -Vector3::UnitX()};
+                                     Vector3::UnitY(),  Vector3::UnitX(), -Vector3::UnitX()};
     for (int f = 0; f < 6; ++f) {
-      band_polygons_.push_back({{corners[faces[f][0]], corners[faces[f][1]], corners[faces[f][2]], corners[faces[f][3]]},
-                                face_normals[f], kSkin, true, true});
+      band_polygons_.push_back(
+          {{corners[faces[f][0]], corners[faces[f][1]], corners[faces[f][2]], corners[faces[f][3]]},
+           face_normals[f],
+           kSkin,
+           true,
+           true});
     }
   }
 
@@ -93,23 +101,31 @@ StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::Stere
   std::mt19937_64 rng(options.seed * 7919 + 17);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const auto addPatch = [&](double cx, double cy, double z, double w, double h, const cv::Scalar& colour) {
-    background_polygons_.push_back({{Vector3(cx - w, cy - h, z), Vector3(cx + w, cy - h, z), Vector3(cx + w, cy + h, z),
-                                     Vector3(cx - w, cy + h, z)},
-                                    -Vector3::UnitZ(), colour, false, false});
+    background_polygons_.push_back({{Vector3(cx - w, cy - h, z), Vector3(cx + w, cy - h, z),
+                                     Vector3(cx + w, cy + h, z), Vector3(cx - w, cy + h, z)},
+                                    -Vector3::UnitZ(),
+                                    colour,
+                                    false,
+                                    false});
   };
   // A back wall and a table top.
   addPatch(0.0, 0.0, 2.6, 3.0, 3.0, cv::Scalar(150, 140, 130));
-  background_polygons_.push_back({{Vector3(-1.5, 0.35, 0.3), Vector3(1.5, 0.35, 0.3), Vector3(1.5, 0.35, 2.5),
-                                   Vector3(-1.5, 0.35, 2.5)},
-                                  -Vector3::UnitY(), cv::Scalar(90, 110, 140), false, false});
+  background_polygons_.push_back(
+      {{Vector3(-1.5, 0.35, 0.3), Vector3(1.5, 0.35, 0.3), Vector3(1.5, 0.35, 2.5), Vector3(-1.5, 0.35, 2.5)},
+       -Vector3::UnitY(),
+       cv::Scalar(90, 110, 140),
+       false,
+       false});
   for (int i = 0; i < options.clutter; ++i) {
     const double z = 1.3 + 1.0 * unit(rng);
-    addPatch((unit(rng) - 0.5) * 1.6 * z, (unit(rng) - 0.5) * 1.2 * z, z, 0.03 + 0.12 * unit(rng), 0.03 + 0.12 * unit(rng),
+    addPatch((unit(rng) - 0.5) * 1.6 * z, (unit(rng) - 0.5) * 1.2 * z, z, 0.03 + 0.12 * unit(rng),
+             0.03 + 0.12 * unit(rng),
              cv::Scalar(40 + 180 * unit(rng), 40 + 180 * unit(rng), 40 + 180 * unit(rng)));
   }
   for (int i = 0; i < options.red_distractors; ++i) {
     const double z = 1.2 + 0.8 * unit(rng);
-    addPatch((unit(rng) - 0.5) * 1.2 * z, (unit(rng) - 0.5) * 0.9 * z, z, 0.01 + 0.03 * unit(rng), 0.01 + 0.03 * unit(rng), kRed);
+    addPatch((unit(rng) - 0.5) * 1.2 * z, (unit(rng) - 0.5) * 0.9 * z, z, 0.01 + 0.03 * unit(rng),
+             0.01 + 0.03 * unit(rng), kRed);
   }
   for (int i = 0; i < options.yellow_distractors; ++i) {
     const double z = 1.2 + 0.8 * unit(rng);
@@ -117,7 +133,8 @@ StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::Stere
     addPatch(cx, cy, z, 0.06, 0.04, kYellow);
     if (i == 0) {
       // The hard one: red squares on yellow, like markers on a band, but flat.
-      for (int k = 0; k < 4; ++k) addPatch(cx - 0.036 + 0.024 * k, cy - 0.012 + 0.024 * (k % 2), z - 0.01, 0.006, 0.006, kRed);
+      for (int k = 0; k < 4; ++k)
+        addPatch(cx - 0.036 + 0.024 * k, cy - 0.012 + 0.024 * (k % 2), z - 0.01, 0.006, 0.006, kRed);
       addPatch(cx, cy + 0.02, z - 0.01, 0.006, 0.006, kGreen);
     }
   }
@@ -139,7 +156,8 @@ StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::Stere
     const int rows = 2 * std::max(rig_.left.height, rig_.right.height);
     const int cols = 2 * std::max(rig_.left.width, rig_.right.width);
     cv::Mat noise(rows, cols, CV_32FC3);
-    cv::RNG(options.seed * 104729 + 3).fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(options_.noise_sd));
+    cv::RNG(options.seed * 104729 + 3)
+        .fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(options_.noise_sd));
     noise.convertTo(noise_bank_, CV_8SC3);  // saturates at +-127, far beyond any noise we use
   }
 }
@@ -156,7 +174,8 @@ Transform3 platePose(const vision::BandSpec& spec) {
 
 void StereoRenderer::drawPlate(cv::Mat& image, bool right, const Transform3& T_left_band) const {
   const vision::Camera& camera = right ? rig_.right : rig_.left;
-  const Transform3 T_camera_plate = (right ? rig_.T_right_left : Transform3::Identity()) * T_left_band * platePose(spec_);
+  const Transform3 T_camera_plate =
+      (right ? rig_.T_right_left : Transform3::Identity()) * T_left_band * platePose(spec_);
   const Vector3 centre = T_camera_plate.translation();
   if ((T_camera_plate.linear().col(2)).dot(-centre) <= 0.0) return;  // facing away
   const double half = options_.plate_size_m / 2.0;
@@ -171,12 +190,15 @@ void StereoRenderer::drawPlate(cv::Mat& image, bool right, const Transform3& T_l
   const std::vector<cv::Point2f> source{{0, 0}, {n, 0}, {n, n}, {0, n}};
   const cv::Mat H = cv::getPerspectiveTransform(source, target);
   cv::Mat grey, bgr, mask;
-  cv::warpPerspective(options_.plate_image, grey, H, image.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::warpPerspective(cv::Mat(options_.plate_image.size(), CV_8U, cv::Scalar(255)), mask, H, image.size(), cv::INTER_NEAREST);
+  cv::warpPerspective(options_.plate_image, grey, H, image.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
+                      cv::Scalar(0));
+  cv::warpPerspective(cv::Mat(options_.plate_image.size(), CV_8U, cv::Scalar(255)), mask, H, image.size(),
+                      cv::INTER_NEAREST);
   // Lit like the rest of the scene: a matte print under the same light.
   const Matrix3 R_camera_left = right ? Matrix3(rig_.T_right_left.linear()) : Matrix3::Identity();
   const Vector3 light = (R_camera_left * options_.light_left).normalized();
-  const double shade = options_.ambient + (1.0 - options_.ambient) * std::max(0.0, -T_camera_plate.linear().col(2).dot(light));
+  const double shade =
+      options_.ambient + (1.0 - options_.ambient) * std::max(0.0, -T_camera_plate.linear().col(2).dot(light));
   cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
   bgr.convertTo(bgr, CV_8UC3, std::min(1.0, shade) * 0.9, 10.0);
   bgr.copyTo(image, mask);
@@ -227,13 +249,16 @@ cv::Rect StereoRenderer::bandRegion(bool right, const std::vector<Transform3>& T
   }
   if (u_min > u_max) return {};
   constexpr int kMargin = 3;  // anti-aliased edges reach a pixel beyond the polygon
-  const cv::Point top_left(static_cast<int>(std::floor(u_min)) - kMargin, static_cast<int>(std::floor(v_min)) - kMargin);
-  const cv::Point bottom_right(static_cast<int>(std::ceil(u_max)) + kMargin, static_cast<int>(std::ceil(v_max)) + kMargin);
+  const cv::Point top_left(static_cast<int>(std::floor(u_min)) - kMargin,
+                           static_cast<int>(std::floor(v_min)) - kMargin);
+  const cv::Point bottom_right(static_cast<int>(std::ceil(u_max)) + kMargin,
+                               static_cast<int>(std::ceil(v_max)) + kMargin);
   return cv::Rect(top_left, bottom_right) & whole;
 }
 
 void StereoRenderer::drawPolygons(cv::Mat& image, const std::vector<const Polygon*>& polygons, bool right,
-                                  const std::optional<Transform3>& T_left_band, bool ids, cv::Point origin) const {
+                                  const std::optional<Transform3>& T_left_band, bool ids,
+                                  cv::Point origin) const {
   const vision::Camera& camera = right ? rig_.right : rig_.left;
   const Transform3 T_camera_left = right ? rig_.T_right_left : Transform3::Identity();
   const Vector3 light = (T_camera_left.linear() * options_.light_left).normalized();
@@ -265,20 +290,25 @@ void StereoRenderer::drawPolygons(cv::Mat& image, const std::vector<const Polygo
                               static_cast<int>(std::lround((uv->y() - origin.y) * (1 << kShift))));
     }
     if (!ok) continue;
-    const double shade = options_.ambient + (1.0 - options_.ambient) * std::max(0.0, -n.normalized().dot(light));
+    const double shade =
+        options_.ambient + (1.0 - options_.ambient) * std::max(0.0, -n.normalized().dot(light));
     out.colour = ids ? cv::Scalar(polygon->marker + 1) : polygon->colour * std::min(1.0, shade);
     projected.push_back(std::move(out));
   }
-  std::sort(projected.begin(), projected.end(), [](const Projected& a, const Projected& b) { return a.depth > b.depth; });
-  for (const Projected& p : projected) cv::fillConvexPoly(image, p.points, p.colour, ids ? cv::LINE_8 : cv::LINE_AA, kShift);
+  std::sort(projected.begin(), projected.end(),
+            [](const Projected& a, const Projected& b) { return a.depth > b.depth; });
+  for (const Projected& p : projected)
+    cv::fillConvexPoly(image, p.points, p.colour, ids ? cv::LINE_8 : cv::LINE_AA, kShift);
 }
 
-double StereoRenderer::blurLength(const Transform3& T_left_band_start, const Transform3& T_left_band_end) const {
+double StereoRenderer::blurLength(const Transform3& T_left_band_start,
+                                  const Transform3& T_left_band_end) const {
   double longest = 0.0;
   for (int image = 0; image < 2; ++image) {
     const vision::Camera& camera = image == 0 ? rig_.left : rig_.right;
     const Transform3 T_camera_left = image == 0 ? Transform3::Identity() : rig_.T_right_left;
-    const Transform3 T_camera_start = T_camera_left * T_left_band_start, T_camera_end = T_camera_left * T_left_band_end;
+    const Transform3 T_camera_start = T_camera_left * T_left_band_start,
+                     T_camera_end = T_camera_left * T_left_band_end;
     for (const Polygon& polygon : band_polygons_) {
       for (const Vector3& p : polygon.points) {
         const auto start = camera.project(T_camera_start * p), end = camera.project(T_camera_end * p);
@@ -304,7 +334,8 @@ void StereoRenderer::addNoise(const cv::Mat& from, cv::Mat& to, cv::Point noise_
   }
 }
 
-vision::StereoFrame StereoRenderer::render(Timestamp time, long long index, const std::optional<Transform3>& T_left_band,
+vision::StereoFrame StereoRenderer::render(Timestamp time, long long index,
+                                           const std::optional<Transform3>& T_left_band,
                                            const std::optional<Transform3>& T_left_band_previous) {
   vision::StereoFrame frame;
   frame.time = time;
@@ -317,7 +348,9 @@ vision::StereoFrame StereoRenderer::render(Timestamp time, long long index, cons
   if (T_left_band) {
     const int samples = T_left_band_previous ? std::max(1, options_.motion_blur_samples) : 1;
     for (int s = 0; s < samples; ++s) {
-      const double u = samples == 1 ? 1.0 : 1.0 + options_.exposure_fraction * (static_cast<double>(s) / (samples - 1) - 0.5);
+      const double u =
+          samples == 1 ? 1.0
+                       : 1.0 + options_.exposure_fraction * (static_cast<double>(s) / (samples - 1) - 0.5);
       poses.push_back(samples == 1 ? *T_left_band : interpolate(*T_left_band_previous, *T_left_band, u));
     }
     // A band that moves less than half a pixel during the exposure is drawn once: sub-frames
@@ -330,9 +363,10 @@ vision::StereoFrame StereoRenderer::render(Timestamp time, long long index, cons
     const bool right = image == 1;
     const cv::Mat& background = background_[image];
     cv::Mat& out = right ? frame.right : frame.left;
-    const cv::Point noise_origin = noise_bank_.empty() ? cv::Point()
-                                                       : cv::Point(noise.uniform(0, noise_bank_.cols - background.cols + 1),
-                                                                   noise.uniform(0, noise_bank_.rows - background.rows + 1));
+    const cv::Point noise_origin = noise_bank_.empty()
+                                       ? cv::Point()
+                                       : cv::Point(noise.uniform(0, noise_bank_.cols - background.cols + 1),
+                                                   noise.uniform(0, noise_bank_.rows - background.rows + 1));
     out.create(background.size(), CV_8UC3);
     addNoise(background, out, noise_origin);
     if (poses.empty()) continue;
@@ -341,7 +375,8 @@ vision::StereoFrame StereoRenderer::render(Timestamp time, long long index, cons
     // starts from the background and draws, back to front, the band and every background
     // polygon that could be in front of any of it; that is the painter's algorithm over the
     // whole scene, as the background was drawn in the same order.
-    const cv::Rect region = options_.plate_image.empty() ? bandRegion(right, poses) : cv::Rect(0, 0, out.cols, out.rows);
+    const cv::Rect region =
+        options_.plate_image.empty() ? bandRegion(right, poses) : cv::Rect(0, 0, out.cols, out.rows);
     if (region.empty()) continue;
     const Transform3 T_camera_left = right ? rig_.T_right_left : Transform3::Identity();
     double farthest_band_m = 0.0;
@@ -391,7 +426,8 @@ std::vector<Transform3> explorationTrajectory(int frames, double rate_hz, std::u
     double v[6];
     for (int a = 0; a < 6; ++a) {
       v[a] = 0.0;
-      for (int k = 0; k < 3; ++k) v[a] += std::sin(2.0 * std::numbers::pi * frequency[a][k] * t + phase[a][k]) / (k + 1);
+      for (int k = 0; k < 3; ++k)
+        v[a] += std::sin(2.0 * std::numbers::pi * frequency[a][k] * t + phase[a][k]) / (k + 1);
       v[a] /= 1.83;  // about -1..1
     }
     // Centre 0.75 m in front; sweep +-0.15 m across, +-0.08 m up and down, +-0.2 m in depth.

@@ -22,15 +22,15 @@ namespace hx::sim {
 
 struct SceneOptions {
   std::uint64_t seed = 1;
-  double ambient = 0.45;                       ///< share of light that is not directional
+  double ambient = 0.45;                          ///< share of light that is not directional
   Vector3 light_left = Vector3(0.3, -0.6, -1.0);  ///< direction the light travels, left camera frame
-  double noise_sd = 2.5;                       ///< sensor noise per channel, 8-bit units
-  int motion_blur_samples = 3;                 ///< sub-frames averaged over the exposure (1: none)
-  double exposure_fraction = 0.5;              ///< of the frame interval
-  int clutter = 24;                            ///< background boxes of random colours
-  int red_distractors = 3;                     ///< red patches in the background
-  int yellow_distractors = 3;                  ///< yellow patches, one with red squares on it
-  bool hand_and_arm = true;                    ///< draw the hand and forearm through the band
+  double noise_sd = 2.5;                          ///< sensor noise per channel, 8-bit units
+  int motion_blur_samples = 3;                    ///< sub-frames averaged over the exposure (1: none)
+  double exposure_fraction = 0.5;                 ///< of the frame interval
+  int clutter = 24;                               ///< background boxes of random colours
+  int red_distractors = 3;                        ///< red patches in the background
+  int yellow_distractors = 3;                     ///< yellow patches, one with red squares on it
+  bool hand_and_arm = true;                       ///< draw the hand and forearm through the band
   /// A flat plate on the back of the hand beside the band carrying this image (a fiducial
   /// such as an AprilTag, grey levels, square), for measuring a peer in the same scene.
   cv::Mat plate_image;
@@ -66,7 +66,8 @@ class StereoRenderer {
   /// Draws back to front; with `ids`, into a 1-channel image of marker index + 1 (0 elsewhere).
   /// `image` is the part of the camera image whose top-left pixel is `origin`.
   void drawPolygons(cv::Mat& image, const std::vector<const Polygon*>& polygons, bool right,
-                    const std::optional<Transform3>& T_left_band, bool ids = false, cv::Point origin = {}) const;
+                    const std::optional<Transform3>& T_left_band, bool ids = false,
+                    cv::Point origin = {}) const;
   /// The pixels the band, the hand and the arm can cover at these poses, a little enlarged;
   /// the whole image when any of it is behind the camera.
   cv::Rect bandRegion(bool right, const std::vector<Transform3>& T_left_band) const;

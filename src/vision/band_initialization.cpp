@@ -8,7 +8,8 @@
 namespace hx::vision {
 
 std::vector<StereoMarker> matchStereoMarkers(const StereoRig& rig, const std::vector<MarkerBlob>& left,
-                                             const std::vector<MarkerBlob>& right, const InitializationOptions& options) {
+                                             const std::vector<MarkerBlob>& right,
+                                             const InitializationOptions& options) {
   std::vector<StereoMarker> matched;
   for (const MarkerBlob& l : left) {
     const MarkerBlob* best = nullptr;
@@ -32,7 +33,8 @@ std::vector<StereoMarker> matchStereoMarkers(const StereoRig& rig, const std::ve
 namespace {
 
 // The centre of the ring through a and b, on the side of `third`, in the plane with normal n.
-Vector3 centreFromChord(const Vector3& a, const Vector3& b, const Vector3& third, const Vector3& n, double radius) {
+Vector3 centreFromChord(const Vector3& a, const Vector3& b, const Vector3& third, const Vector3& n,
+                        double radius) {
   const Vector3 d = b - a;
   const Vector3 midpoint = 0.5 * (a + b);
   Vector3 v = d.cross(n).normalized();
@@ -48,7 +50,8 @@ InitializationResult initializeBandPose(const BandSpec& spec, const std::vector<
   InitializationResult result;
   result.markers = markers;
   std::vector<const StereoMarker*> red, green;
-  for (const StereoMarker& marker : markers) (marker.colour == MarkerColour::kGreen ? green : red).push_back(&marker);
+  for (const StereoMarker& marker : markers)
+    (marker.colour == MarkerColour::kGreen ? green : red).push_back(&marker);
   if (green.empty()) {
     result.failure = "no green marker seen in both images";
     return result;
@@ -109,7 +112,8 @@ Transform3 rigidFit(const std::vector<Vector3>& model, const std::vector<Vector3
   model_mean /= static_cast<double>(model.size());
   observed_mean /= static_cast<double>(model.size());
   Matrix3 covariance = Matrix3::Zero();
-  for (std::size_t i = 0; i < model.size(); ++i) covariance += (observed[i] - observed_mean) * (model[i] - model_mean).transpose();
+  for (std::size_t i = 0; i < model.size(); ++i)
+    covariance += (observed[i] - observed_mean) * (model[i] - model_mean).transpose();
   const Eigen::JacobiSVD<Matrix3> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Matrix3 D = Matrix3::Identity();
   D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
@@ -119,14 +123,16 @@ Transform3 rigidFit(const std::vector<Vector3>& model, const std::vector<Vector3
 
 }  // namespace
 
-InitializationResult initializeBandPoseByModelFit(const BandSpec& spec, const std::vector<StereoMarker>& markers,
+InitializationResult initializeBandPoseByModelFit(const BandSpec& spec,
+                                                  const std::vector<StereoMarker>& markers,
                                                   double tolerance_m) {
   InitializationResult result;
   result.markers = markers;
   const std::vector<BandMarker> model = spec.markers();  // reds, then the green one last
   const Vector3 model_green = model.back().p_band;
   std::vector<const StereoMarker*> red, green;
-  for (const StereoMarker& marker : markers) (marker.colour == MarkerColour::kGreen ? green : red).push_back(&marker);
+  for (const StereoMarker& marker : markers)
+    (marker.colour == MarkerColour::kGreen ? green : red).push_back(&marker);
   if (green.empty()) {
     result.failure = "no green marker seen in both images";
     return result;
@@ -150,7 +156,8 @@ InitializationResult initializeBandPoseByModelFit(const BandSpec& spec, const st
                 std::abs((model[kb].p_band - model[ka].p_band).norm() - dab) > tolerance_m) {
               continue;
             }
-            Transform3 T = rigidFit({model_green, model[ka].p_band, model[kb].p_band}, {g->p_left, red[a]->p_left, red[b]->p_left});
+            Transform3 T = rigidFit({model_green, model[ka].p_band, model[kb].p_band},
+                                    {g->p_left, red[a]->p_left, red[b]->p_left});
             // Gather every red marker that this pose explains, and fit again to all of them.
             for (int round = 0; round < 2; ++round) {
               std::vector<Vector3> from{model_green}, to{g->p_left};

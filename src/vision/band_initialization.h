@@ -44,7 +44,8 @@ struct InitializationResult {
 
 /// Left-right matching of same-coloured blobs by the least epipolar distance.
 std::vector<StereoMarker> matchStereoMarkers(const StereoRig& rig, const std::vector<MarkerBlob>& left,
-                                             const std::vector<MarkerBlob>& right, const InitializationOptions& options = {});
+                                             const std::vector<MarkerBlob>& right,
+                                             const InitializationOptions& options = {});
 
 /// The paper's initialization from matched markers. Every green marker is tried.
 InitializationResult initializeBandPose(const BandSpec& spec, const std::vector<StereoMarker>& markers,
@@ -54,7 +55,8 @@ InitializationResult initializeBandPose(const BandSpec& spec, const std::vector<
 /// each other fit the band model identify their model markers; the pose is the rigid fit
 /// (Kabsch) of all markers that agree with it. Unlike the paper's rule it needs neither
 /// ring-A neighbour of the green marker, so it also works when one is hidden.
-InitializationResult initializeBandPoseByModelFit(const BandSpec& spec, const std::vector<StereoMarker>& markers,
+InitializationResult initializeBandPoseByModelFit(const BandSpec& spec,
+                                                  const std::vector<StereoMarker>& markers,
                                                   double tolerance_m = 0.003);
 
 }  // namespace hx::vision

@@ -47,7 +47,9 @@ std::vector<BandMarker> BandSpec::redMarkers() const {
   return red;
 }
 
-BandMarker BandSpec::greenMarker() const { return makeMarker(*this, MarkerColour::kGreen, green_ring, green_rad); }
+BandMarker BandSpec::greenMarker() const {
+  return makeMarker(*this, MarkerColour::kGreen, green_ring, green_rad);
+}
 
 std::vector<BandMarker> BandSpec::markers() const {
   std::vector<BandMarker> all = redMarkers();
@@ -58,8 +60,10 @@ std::vector<BandMarker> BandSpec::markers() const {
 std::array<Vector3, 4> markerCorners(const BandSpec& spec, const BandMarker& marker) {
   const Vector3 tangent(0.0, -std::sin(marker.angle_rad), std::cos(marker.angle_rad));
   const double half = spec.marker_size_m / 2.0;
-  return {marker.p_band + half * (-Vector3::UnitX() - tangent), marker.p_band + half * (Vector3::UnitX() - tangent),
-          marker.p_band + half * (Vector3::UnitX() + tangent), marker.p_band + half * (-Vector3::UnitX() + tangent)};
+  return {marker.p_band + half * (-Vector3::UnitX() - tangent),
+          marker.p_band + half * (Vector3::UnitX() - tangent),
+          marker.p_band + half * (Vector3::UnitX() + tangent),
+          marker.p_band + half * (-Vector3::UnitX() + tangent)};
 }
 
 std::vector<std::string> bandSpecProblems(const BandSpec& spec) {
@@ -73,9 +77,9 @@ std::vector<std::string> bandSpecProblems(const BandSpec& spec) {
       double angle = std::abs(all[i].angle_rad - all[j].angle_rad);
       angle = std::min(angle, 2.0 * std::numbers::pi - angle);
       if (along < spec.marker_size_m && angle * spec.radius_m < spec.marker_size_m) {
-        problems.push_back("markers at " + std::to_string(radToDeg(all[i].angle_rad)) + " deg (ring " + all[i].ring +
-                           ") and " + std::to_string(radToDeg(all[j].angle_rad)) + " deg (ring " + all[j].ring +
-                           ") overlap");
+        problems.push_back("markers at " + std::to_string(radToDeg(all[i].angle_rad)) + " deg (ring " +
+                           all[i].ring + ") and " + std::to_string(radToDeg(all[j].angle_rad)) +
+                           " deg (ring " + all[j].ring + ") overlap");
       }
     }
   }
@@ -92,8 +96,9 @@ std::vector<std::string> bandSpecProblems(const BandSpec& spec) {
       return (a.p_band - green.p_band).norm() < (b.p_band - green.p_band).norm();
     });
     if (red[1].ring != green.ring || red[2].ring != green.ring) {
-      problems.push_back("the green marker's 2nd and 3rd closest red markers are not on its ring, as the "
-                         "initialization needs; the ring spacing must stay below 2 r sin(half the red spacing)");
+      problems.push_back(
+          "the green marker's 2nd and 3rd closest red markers are not on its ring, as the "
+          "initialization needs; the ring spacing must stay below 2 r sin(half the red spacing)");
     }
   }
   return problems;

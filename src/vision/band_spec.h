@@ -28,7 +28,7 @@ struct BandMarker {
 
 /// An HSV colour class as the paper segments it: a hue with a tolerance, and S and V ranges.
 struct HsvRange {
-  double hue_deg = 0.0;            ///< 0-360
+  double hue_deg = 0.0;  ///< 0-360
   double hue_tolerance_deg = 10.0;
   int s_min = 0, s_max = 255;
   int v_min = 0, v_max = 255;

@@ -28,11 +28,14 @@ std::string bandTemplateSvg(const BandSpec& spec) {
   // Ring A lies half the free width from the top edge; ring B the ring spacing below it.
   const double ring_a = margin + (width - mToMm(spec.ring_spacing_m)) / 2.0;
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(page_width) + "mm\" height=\"" + number(page_height) +
-         "mm\" viewBox=\"0 0 " + number(page_width) + " " + number(page_height) + "\">\n";
-  svg += "  <title>Haptic Explorer wristband, radius " + number(mToMm(spec.radius_m)) + " mm: print at 100 %</title>\n";
-  svg += "  <rect x=\"" + number(margin) + "\" y=\"" + number(margin) + "\" width=\"" + number(circumference + overlap) +
-         "\" height=\"" + number(width) + "\" fill=\"#f2d50f\" stroke=\"#000\" stroke-width=\"0.2\"/>\n";
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(page_width) + "mm\" height=\"" +
+         number(page_height) + "mm\" viewBox=\"0 0 " + number(page_width) + " " + number(page_height) +
+         "\">\n";
+  svg += "  <title>Haptic Explorer wristband, radius " + number(mToMm(spec.radius_m)) +
+         " mm: print at 100 %</title>\n";
+  svg += "  <rect x=\"" + number(margin) + "\" y=\"" + number(margin) + "\" width=\"" +
+         number(circumference + overlap) + "\" height=\"" + number(width) +
+         "\" fill=\"#f2d50f\" stroke=\"#000\" stroke-width=\"0.2\"/>\n";
   svg += "  <line x1=\"" + number(margin + circumference) + "\" y1=\"" + number(margin) + "\" x2=\"" +
          number(margin + circumference) + "\" y2=\"" + number(margin + width) +
          "\" stroke=\"#000\" stroke-width=\"0.2\" stroke-dasharray=\"1,1\"/>\n";
@@ -46,15 +49,17 @@ std::string bandTemplateSvg(const BandSpec& spec) {
     const double along = margin + mToMm(spec.radius_m) * angle;
     const double across = ring_a + (m.ring == 'a' ? 0.0 : mToMm(spec.ring_spacing_m));
     const char* fill = m.colour == MarkerColour::kGreen ? "#1faa2e" : "#d81f1f";
-    svg += "  <rect x=\"" + number(along - marker / 2) + "\" y=\"" + number(across - marker / 2) + "\" width=\"" +
-           number(marker) + "\" height=\"" + number(marker) + "\" fill=\"" + fill + "\"/>\n";
+    svg += "  <rect x=\"" + number(along - marker / 2) + "\" y=\"" + number(across - marker / 2) +
+           "\" width=\"" + number(marker) + "\" height=\"" + number(marker) + "\" fill=\"" + fill + "\"/>\n";
   }
   // A 50 mm scale bar to check the print.
   const double bar_y = margin + width + 10.0;
-  svg += "  <rect x=\"" + number(margin) + "\" y=\"" + number(bar_y) + "\" width=\"50\" height=\"2\" fill=\"#000\"/>\n";
-  svg += "  <text x=\"" + number(margin + 52) + "\" y=\"" + number(bar_y + 2) +
-         "\" font-size=\"3.5\" font-family=\"sans-serif\">50 mm: check with a ruler. Ring A on top; the green "
-         "marker is 0 deg</text>\n";
+  svg += "  <rect x=\"" + number(margin) + "\" y=\"" + number(bar_y) +
+         "\" width=\"50\" height=\"2\" fill=\"#000\"/>\n";
+  svg +=
+      "  <text x=\"" + number(margin + 52) + "\" y=\"" + number(bar_y + 2) +
+      "\" font-size=\"3.5\" font-family=\"sans-serif\">50 mm: check with a ruler. Ring A on top; the green "
+      "marker is 0 deg</text>\n";
   svg += "</svg>\n";
   return svg;
 }

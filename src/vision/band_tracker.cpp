@@ -2,6 +2,7 @@
 #include "vision/band_tracker.h"
 
 #include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 
@@ -86,15 +87,23 @@ struct RedCoverage {
 
 const char* statusName(TrackingStatus status) {
   switch (status) {
-    case TrackingStatus::kInitialized: return "initialized";
-    case TrackingStatus::kTracking: return "tracking";
-    case TrackingStatus::kLost: return "lost";
+    case TrackingStatus::kInitialized:
+      return "initialized";
+    case TrackingStatus::kTracking:
+      return "tracking";
+    case TrackingStatus::kLost:
+      return "lost";
   }
   return "lost";
 }
 
 BandTracker::BandTracker(const BandSpec& spec, const StereoRig& rig, TrackerOptions options)
-    : spec_(spec), rig_(rig), options_(options), segmenter_(spec.colours), markers_(spec.markers()), rng_(options.seed) {}
+    : spec_(spec),
+      rig_(rig),
+      options_(options),
+      segmenter_(spec.colours),
+      markers_(spec.markers()),
+      rng_(options.seed) {}
 
 void BandTracker::reset() {
   previous_.reset();
@@ -196,7 +205,10 @@ TrackResult BandTracker::trackPaper(const StereoFrame& frame) {
         const std::array<Vector3, 4> corners = markerCorners(spec_, marker);
         for (int c = 0; c < 4 && inside; ++c) {
           const auto uv = camera.project(T_camera_band * corners[c]);
-          if (!uv) inside = false; else quad[c] = *uv;
+          if (!uv)
+            inside = false;
+          else
+            quad[c] = *uv;
         }
         if (inside) m += coverage[image].countInside(quad);
       }
@@ -254,14 +266,15 @@ cv::Rect BandTracker::regionAround(const Transform3& T_left_band, bool right) co
   }
   if (x1 < x0) return {};
   const int margin = options_.roi_margin_px;
-  const cv::Rect box(static_cast<int>(x0) - margin, static_cast<int>(y0) - margin, static_cast<int>(x1 - x0) + 2 * margin,
-                     static_cast<int>(y1 - y0) + 2 * margin);
+  const cv::Rect box(static_cast<int>(x0) - margin, static_cast<int>(y0) - margin,
+                     static_cast<int>(x1 - x0) + 2 * margin, static_cast<int>(y1 - y0) + 2 * margin);
   return box & cv::Rect(0, 0, camera.width, camera.height);
 }
 
 std::vector<BandTracker::Association> BandTracker::associate(const Transform3& T_left_band,
                                                              const std::vector<MarkerBlob>& left,
-                                                             const std::vector<MarkerBlob>& right, int& visible) const {
+                                                             const std::vector<MarkerBlob>& right,
+                                                             int& visible) const {
   std::vector<Association> associations;
   visible = 0;
   const double cos_max = std::cos(degToRad(options_.max_refine_view_angle_deg));
@@ -295,7 +308,8 @@ std::vector<BandTracker::Association> BandTracker::associate(const Transform3& T
       // a prediction that is off never takes a neighbour's blob.
       double gate = options_.association_gate_px;
       for (const Predicted& other : predicted) {
-        if (other.marker != prediction.marker && markers_[static_cast<std::size_t>(other.marker)].colour == colour) {
+        if (other.marker != prediction.marker &&
+            markers_[static_cast<std::size_t>(other.marker)].colour == colour) {
           gate = std::min(gate, 0.5 * (other.uv - prediction.uv).norm());
         }
       }
@@ -319,7 +333,8 @@ std::vector<BandTracker::Association> BandTracker::associate(const Transform3& T
   return associations;
 }
 
-Transform3 BandTracker::refine(const Transform3& T_start, const std::vector<Association>& associations, double& rms_px) const {
+Transform3 BandTracker::refine(const Transform3& T_start, const std::vector<Association>& associations,
+                               double& rms_px) const {
   Transform3 T = T_start;
   const auto residuals = [&](const Transform3& T_left_band, Eigen::VectorXd& r) {
     r.resize(static_cast<Eigen::Index>(2 * associations.size()));
@@ -380,7 +395,8 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
     Transform3 T = start;
     std::vector<Association> associations = associate(T, left, right, visible);
     double rms = 0.0;
-    for (int round = 0; round < 2 && static_cast<int>(associations.size()) >= options_.min_associations; ++round) {
+    for (int round = 0; round < 2 && static_cast<int>(associations.size()) >= options_.min_associations;
+         ++round) {
       T = refine(T, associations, rms);
       associations = associate(T, left, right, visible);
     }

@@ -56,9 +56,9 @@ struct TrackerOptions {
   // The paper's particle filter.
   int particles = 100;
   double spread_variance = 0.45;
-  double translation_unit_m = 0.001;                  ///< the unit of the paper's variance for translation
+  double translation_unit_m = 0.001;                ///< the unit of the paper's variance for translation
   double rotation_unit_rad = 0.017453292519943295;  ///< and for rotation (a degree)
-  double lambda = 300.0;  /// the paper leaves it open; chosen by experiment (docs/vision.md)
+  double lambda = 300.0;                /// the paper leaves it open; chosen by experiment (docs/vision.md)
   double max_visible_angle_deg = 75.0;  ///< between the principal axis and a marker's normal
   double min_coverage = 0.2;            ///< m / f of the estimate below this: lost
   int min_red_pixels = 30;
@@ -107,10 +107,12 @@ class BandTracker {
   TrackResult trackPaper(const StereoFrame& frame);
   TrackResult trackBest(const StereoFrame& frame);
   /// The paper's initialization (paper) or the model fit (best).
-  std::optional<Transform3> initialize(const cv::Mat& left_labels, const cv::Mat& right_labels, std::string& why) const;
+  std::optional<Transform3> initialize(const cv::Mat& left_labels, const cv::Mat& right_labels,
+                                       std::string& why) const;
   std::vector<Association> associate(const Transform3& T_left_band, const std::vector<MarkerBlob>& left,
                                      const std::vector<MarkerBlob>& right, int& visible) const;
-  Transform3 refine(const Transform3& T_left_band, const std::vector<Association>& associations, double& rms_px) const;
+  Transform3 refine(const Transform3& T_left_band, const std::vector<Association>& associations,
+                    double& rms_px) const;
   cv::Rect regionAround(const Transform3& T_left_band, bool right) const;
   void remember(const TrackResult& result);
 

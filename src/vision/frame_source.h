@@ -37,8 +37,8 @@ class StereoSource {
 /// A missing or unreadable image ends the sequence when both are missing, and is a dropped
 /// pair when only one side is.
 /// @throws std::invalid_argument when a pattern has no single integer conversion.
-std::unique_ptr<StereoSource> openImageSequence(const std::string& left_pattern, const std::string& right_pattern,
-                                                double rate_hz = 30.0);
+std::unique_ptr<StereoSource> openImageSequence(const std::string& left_pattern,
+                                                const std::string& right_pattern, double rate_hz = 30.0);
 
 /// Two video files, frame by frame.
 /// @throws std::runtime_error naming the file when one cannot be opened.
@@ -49,7 +49,7 @@ std::unique_ptr<StereoSource> openVideoPair(const std::string& left_file, const 
 std::unique_ptr<StereoSource> openCameraPair(int left_device, int right_device);
 
 /// Frames made by a function (a renderer), `count` of them.
-std::unique_ptr<StereoSource> makeGeneratedSource(std::function<StereoFrame(long long index)> generate, long long count,
-                                                  std::string description);
+std::unique_ptr<StereoSource> makeGeneratedSource(std::function<StereoFrame(long long index)> generate,
+                                                  long long count, std::string description);
 
 }  // namespace hx::vision

@@ -12,8 +12,9 @@ namespace {
 // The fraction of yellow among the non-marker pixels of a ring around `box`.
 double yellowSurround(const cv::Mat& labels, const cv::Rect& box) {
   const int margin = std::max(2, std::min(box.width, box.height) / 3);
-  const cv::Rect outer = cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
-                         cv::Rect(0, 0, labels.cols, labels.rows);
+  const cv::Rect outer =
+      cv::Rect(box.x - margin, box.y - margin, box.width + 2 * margin, box.height + 2 * margin) &
+      cv::Rect(0, 0, labels.cols, labels.rows);
   int yellow = 0, other = 0;
   for (int y = outer.y; y < outer.y + outer.height; ++y) {
     const std::uint8_t* row = labels.ptr<std::uint8_t>(y);
@@ -31,8 +32,8 @@ double yellowSurround(const cv::Mat& labels, const cv::Rect& box) {
   return yellow + other == 0 ? 0.0 : static_cast<double>(yellow) / (yellow + other);
 }
 
-void findBlobsOf(const cv::Mat& labels, ColourBit bit, MarkerColour colour, const BlobOptions& options, const cv::Rect& area,
-                 std::vector<MarkerBlob>& blobs) {
+void findBlobsOf(const cv::Mat& labels, ColourBit bit, MarkerColour colour, const BlobOptions& options,
+                 const cv::Rect& area, std::vector<MarkerBlob>& blobs) {
   cv::Mat mask;
   cv::compare(labels(area) & bit, 0, mask, cv::CMP_NE);
   cv::Mat components, stats, centroids;
@@ -40,10 +41,13 @@ void findBlobsOf(const cv::Mat& labels, ColourBit bit, MarkerColour colour, cons
   for (int i = 1; i < count; ++i) {
     const int blob_area = stats.at<int>(i, cv::CC_STAT_AREA);
     if (blob_area < options.min_area || blob_area > options.max_area) continue;
-    const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT) + area.x, stats.at<int>(i, cv::CC_STAT_TOP) + area.y,
-                       stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT));
+    const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT) + area.x,
+                       stats.at<int>(i, cv::CC_STAT_TOP) + area.y, stats.at<int>(i, cv::CC_STAT_WIDTH),
+                       stats.at<int>(i, cv::CC_STAT_HEIGHT));
     if (yellowSurround(labels, box) < options.min_yellow_surround) continue;
-    blobs.push_back({colour, Vector2(centroids.at<double>(i, 0) + area.x, centroids.at<double>(i, 1) + area.y), blob_area, box});
+    blobs.push_back({colour,
+                     Vector2(centroids.at<double>(i, 0) + area.x, centroids.at<double>(i, 1) + area.y),
+                     blob_area, box});
   }
 }
 
@@ -63,7 +67,8 @@ double projectedMarkerArea(const Camera& camera, const Transform3& T_camera_band
   return std::abs(twice) / 2.0;
 }
 
-std::vector<MarkerBlob> findMarkerBlobs(const cv::Mat& labels, const BlobOptions& options, const cv::Rect& roi) {
+std::vector<MarkerBlob> findMarkerBlobs(const cv::Mat& labels, const BlobOptions& options,
+                                        const cv::Rect& roi) {
   const cv::Rect full(0, 0, labels.cols, labels.rows);
   const cv::Rect area = roi.area() > 0 ? (roi & full) : full;
   std::vector<MarkerBlob> blobs;

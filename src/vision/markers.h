@@ -4,6 +4,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+
 #include <vector>
 
 #include "vision/band_spec.h"

@@ -28,7 +28,8 @@ Segmenter::Segmenter(const BandColours& colours) {
 void Segmenter::segment(const cv::Mat& bgr, cv::Mat& labels, const cv::Rect& roi) const {
   CV_Assert(bgr.type() == CV_8UC3);
   labels.create(bgr.size(), CV_8U);
-  const cv::Rect area = roi.area() > 0 ? (roi & cv::Rect(0, 0, bgr.cols, bgr.rows)) : cv::Rect(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect area =
+      roi.area() > 0 ? (roi & cv::Rect(0, 0, bgr.cols, bgr.rows)) : cv::Rect(0, 0, bgr.cols, bgr.rows);
   if (area != cv::Rect(0, 0, bgr.cols, bgr.rows)) labels.setTo(0);
   if (area.area() == 0) return;
   cv::Mat hsv;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ struct ChessboardOptions {
 
 struct StereoCalibrationResult {
   StereoRig rig;
-  double rms_reprojection_px = 0.0;   ///< of the stereo fit, over both images
+  double rms_reprojection_px = 0.0;              ///< of the stereo fit, over both images
   double left_rms_px = 0.0, right_rms_px = 0.0;  ///< of each camera on its own
   int pairs_used = 0;
   std::vector<long long> pairs_skipped;  ///< frame indices where a side showed no board
@@ -28,6 +29,7 @@ struct StereoCalibrationResult {
 /// Calibrates both cameras and their extrinsics from the pairs of `source`.
 /// @throws std::runtime_error when fewer than `min_pairs` pairs show the whole board in both
 ///   images, naming how many did.
-StereoCalibrationResult calibrateStereoFromChessboards(StereoSource& source, const ChessboardOptions& options);
+StereoCalibrationResult calibrateStereoFromChessboards(StereoSource& source,
+                                                       const ChessboardOptions& options);
 
 }  // namespace hx::vision

@@ -19,7 +19,8 @@ std::optional<Vector2> Camera::project(const Vector3& p) const {
   const double x = p.x() / p.z();
   const double y = p.y() / p.z();
   const double r2 = x * x + y * y;
-  const double k1 = distortion[0], k2 = distortion[1], p1 = distortion[2], p2 = distortion[3], k3 = distortion[4];
+  const double k1 = distortion[0], k2 = distortion[1], p1 = distortion[2], p2 = distortion[3],
+               k3 = distortion[4];
   const double radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3));
   const double xd = x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x);
   const double yd = y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y;
@@ -31,7 +32,8 @@ Vector2 Camera::normalise(const Vector2& uv) const {
   const double yd = (uv.y() - cy) / fy;
   if (distortion.isZero()) return {xd, yd};
   // Invert the distortion by fixed-point iteration, as cv::undistortPoints does.
-  const double k1 = distortion[0], k2 = distortion[1], p1 = distortion[2], p2 = distortion[3], k3 = distortion[4];
+  const double k1 = distortion[0], k2 = distortion[1], p1 = distortion[2], p2 = distortion[3],
+               k3 = distortion[4];
   double x = xd, y = yd;
   for (int i = 0; i < 10; ++i) {
     const double r2 = x * x + y * y;
@@ -102,9 +104,10 @@ Eigen::MatrixXd readOpenCvMatrix(const io::YamlNode& node, int rows, int cols) {
   for (long long i = 0; i < r; ++i) {
     for (long long j = 0; j < c; ++j) matrix(i, j) = data[static_cast<std::size_t>(i * c + j)];
   }
-  if (rows > 0 && (r != rows || c != cols) && !(rows == 1 && r * c == cols) && !(cols == 1 && r * c == rows)) {
-    node.fail("expected a " + std::to_string(rows) + " x " + std::to_string(cols) + " matrix, got " + std::to_string(r) +
-              " x " + std::to_string(c));
+  if (rows > 0 && (r != rows || c != cols) && !(rows == 1 && r * c == cols) &&
+      !(cols == 1 && r * c == rows)) {
+    node.fail("expected a " + std::to_string(rows) + " x " + std::to_string(cols) + " matrix, got " +
+              std::to_string(r) + " x " + std::to_string(c));
   }
   return matrix;
 }
@@ -114,7 +117,8 @@ Eigen::MatrixXd readOpenCvMatrix(const io::YamlNode& node, int rows, int cols) {
 Camera cameraFrom(const io::YamlNode& K_node, const io::YamlNode& d_node, int width, int height) {
   const Eigen::MatrixXd K = readOpenCvMatrix(K_node, 3, 3);
   const Eigen::MatrixXd d = readOpenCvMatrix(d_node, -1, -1);
-  if (d.size() < 4 || d.size() > 14) d_node.fail("expected 4 to 14 distortion coefficients, got " + std::to_string(d.size()));
+  if (d.size() < 4 || d.size() > 14)
+    d_node.fail("expected 4 to 14 distortion coefficients, got " + std::to_string(d.size()));
   for (Eigen::Index i = 5; i < d.size(); ++i) {
     if (d.data()[i] != 0.0) d_node.fail("only the k1, k2, p1, p2, k3 distortion model is supported");
   }
@@ -163,7 +167,8 @@ StereoRig readStereoCalibration(const std::filesystem::path& file) {
     const Eigen::MatrixXd m = readOpenCvMatrix(size, 1, 2);
     wh = {m.data()[0], m.data()[1]};
   }
-  if (!(wh[0] >= 16 && wh[1] >= 16 && wh[0] <= 16384 && wh[1] <= 16384)) size.fail("expected [width, height] of 16 to 16384 pixels");
+  if (!(wh[0] >= 16 && wh[1] >= 16 && wh[0] <= 16384 && wh[1] <= 16384))
+    size.fail("expected [width, height] of 16 to 16384 pixels");
   const int width = static_cast<int>(wh[0]);
   const int height = static_cast<int>(wh[1]);
   StereoRig rig;
@@ -174,7 +179,8 @@ StereoRig readStereoCalibration(const std::filesystem::path& file) {
   if (!isRotation(R, 1e-4)) root["R"].fail("expected a rotation matrix (orthonormal, det +1)");
   rig.T_right_left.linear() = R;
   rig.T_right_left.translation() = Vector3(T.data()[0], T.data()[1], T.data()[2]) * kMetresPerMillimetre;
-  if (rig.T_right_left.translation().norm() < 1e-4) root["T"].fail("expected a baseline of more than 0.1 mm (T is in millimetres)");
+  if (rig.T_right_left.translation().norm() < 1e-4)
+    root["T"].fail("expected a baseline of more than 0.1 mm (T is in millimetres)");
   return rig;
 }
 
@@ -201,12 +207,14 @@ Camera readRosCameraInfo(const std::filesystem::path& file) {
   return cameraFrom(root["camera_matrix"], root["distortion_coefficients"], width, height);
 }
 
-void writeRosCameraInfo(const Camera& camera, const std::string& camera_name, const std::filesystem::path& file) {
+void writeRosCameraInfo(const Camera& camera, const std::string& camera_name,
+                        const std::filesystem::path& file) {
   YAML::Emitter out;
   out.SetDoublePrecision(12);
   const auto matrix = [&](const char* key, int rows, int cols, const std::vector<double>& data) {
-    out << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "rows" << YAML::Value << rows << YAML::Key
-        << "cols" << YAML::Value << cols << YAML::Key << "data" << YAML::Value << YAML::Flow << data << YAML::EndMap;
+    out << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "rows" << YAML::Value << rows
+        << YAML::Key << "cols" << YAML::Value << cols << YAML::Key << "data" << YAML::Value << YAML::Flow
+        << data << YAML::EndMap;
   };
   out << YAML::BeginMap;
   out << YAML::Key << "image_width" << YAML::Value << camera.width;
@@ -215,7 +223,8 @@ void writeRosCameraInfo(const Camera& camera, const std::string& camera_name, co
   matrix("camera_matrix", 3, 3, {camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1});
   out << YAML::Key << "distortion_model" << YAML::Value << "plumb_bob";
   matrix("distortion_coefficients", 1, 5,
-         {camera.distortion[0], camera.distortion[1], camera.distortion[2], camera.distortion[3], camera.distortion[4]});
+         {camera.distortion[0], camera.distortion[1], camera.distortion[2], camera.distortion[3],
+          camera.distortion[4]});
   matrix("rectification_matrix", 3, 3, {1, 0, 0, 0, 1, 0, 0, 0, 1});
   matrix("projection_matrix", 3, 4, {camera.fx, 0, camera.cx, 0, 0, camera.fy, camera.cy, 0, 0, 0, 1, 0});
   out << YAML::EndMap;

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -47,7 +48,8 @@ struct StereoRig {
 
 /// A rig of two identical 640 x 480 cameras `baseline_m` apart, the right one to the right of
 /// the left one (+x of the left camera), both looking along +z.
-StereoRig makeParallelRig(double baseline_m = 0.12, double focal_px = 700.0, int width = 640, int height = 480);
+StereoRig makeParallelRig(double baseline_m = 0.12, double focal_px = 700.0, int width = 640,
+                          int height = 480);
 
 /// Reads an OpenCV stereo calibration YAML.
 /// @throws hx::FileError naming file and line: a missing key, a matrix of the wrong size, a
@@ -59,6 +61,7 @@ void writeStereoCalibration(const StereoRig& rig, const std::filesystem::path& f
 /// ROS camera_info YAML (image_width, image_height, camera_matrix, distortion_model
 /// plumb_bob, distortion_coefficients, rectification_matrix, projection_matrix).
 Camera readRosCameraInfo(const std::filesystem::path& file);
-void writeRosCameraInfo(const Camera& camera, const std::string& camera_name, const std::filesystem::path& file);
+void writeRosCameraInfo(const Camera& camera, const std::string& camera_name,
+                        const std::filesystem::path& file);
 
 }  // namespace hx::vision

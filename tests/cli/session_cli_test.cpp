@@ -4,20 +4,19 @@
 // acquiring, says so and keeps what it acknowledged; session info and replay keep their
 // contracts.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <cstdlib>
 #include <fcntl.h>
+#include <filesystem>
 #include <poll.h>
+#include <random>
 #include <signal.h>
+#include <string>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <chrono>
-#include <filesystem>
-#include <cstdlib>
-#include <nlohmann/json.hpp>
-#include <random>
-#include <string>
 #include <vector>
 
 #include "core/atomic_file.h"
@@ -61,12 +60,14 @@ Child startHx(const std::vector<std::string>& arguments, long file_limit_bytes =
 
 // Reads the child's "contact N" lines until it ends, `deadline` passes or contact `until`
 // is read; returns the largest N.
-long long readAcknowledged(const Child& child, std::chrono::steady_clock::time_point deadline, std::string& pending,
-                           long long until = -1) {
+long long readAcknowledged(const Child& child, std::chrono::steady_clock::time_point deadline,
+                           std::string& pending, long long until = -1) {
   long long acknowledged = 0;
   char buffer[4096];
   for (;;) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now())
+            .count();
     if (left <= 0) break;
     pollfd fd{child.stdout_fd, POLLIN, 0};
     if (::poll(&fd, 1, static_cast<int>(left)) <= 0) break;
@@ -96,8 +97,13 @@ TEST(SessionCli, KilledAtRandomMomentsEveryAcknowledgedContactIsInTheRecoveredSe
     // Kill at a random moment after the first contact (however long the calibration takes on
     // this build), or, every third time, before it.
     long long acknowledged = 0;
-    if (kill % 3 != 0) acknowledged = readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::seconds(60), pending, 1);
-    acknowledged = std::max(acknowledged, readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::milliseconds(delay_ms(rng)), pending));
+    if (kill % 3 != 0)
+      acknowledged =
+          readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::seconds(60), pending, 1);
+    acknowledged = std::max(
+        acknowledged,
+        readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::milliseconds(delay_ms(rng)),
+                         pending));
     ::kill(child.pid, SIGKILL);
     int status = 0;
     ::waitpid(child.pid, &status, 0);
@@ -110,7 +116,8 @@ TEST(SessionCli, KilledAtRandomMomentsEveryAcknowledgedContactIsInTheRecoveredSe
       // lost; a file, if there is one, either opens or is refused with a clear error.
       if (std::filesystem::exists(file)) {
         try {
-          EXPECT_EQ(record::readSessionInfo(file).contacts, static_cast<long long>(record::readContacts(file).size()));
+          EXPECT_EQ(record::readSessionInfo(file).contacts,
+                    static_cast<long long>(record::readContacts(file).size()));
         } catch (const FileError& error) {
           EXPECT_NE(std::string(error.what()).find(file), std::string::npos);
         }
@@ -135,9 +142,11 @@ TEST(SessionCli, ADiskThatFillsStopsTheAcquisitionSaysSoAndKeepsWhatWasAcknowled
   const std::string file = (folder / "full.hxs").string();
   // Frames kept as PNG, so that the file grows into the limit.
   const Child child = startHx(
-      {"explore", "--scenario", "grid", "--seconds", "20", "--session", file, "--session-frames", "png"}, 12'000'000);
+      {"explore", "--scenario", "grid", "--seconds", "20", "--session", file, "--session-frames", "png"},
+      12'000'000);
   std::string pending;
-  const long long acknowledged = readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::seconds(120), pending);
+  const long long acknowledged =
+      readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::seconds(120), pending);
   int status = 0;
   ::waitpid(child.pid, &status, 0);
   ::close(child.stdout_fd);
@@ -153,26 +162,33 @@ TEST(SessionCli, SessionInfoAndReplayKeepTheirContracts) {
   const std::string file = (folder / "s.hxs").string();
   const std::string hx = HX_CLI_BINARY;
   const std::string out = (folder / "recorded").string(), replayed = (folder / "replayed").string();
-  ASSERT_EQ(std::system((hx + " explore --scenario circle --seconds 2 --session " + file + " --out " + out + " > " +
-                         (folder / "stdout.txt").string() + " 2>/dev/null")
+  ASSERT_EQ(std::system((hx + " explore --scenario circle --seconds 2 --session " + file + " --out " + out +
+                         " > " + (folder / "stdout.txt").string() + " 2>/dev/null")
                             .c_str()),
             0);
   const std::string printed = readFile(folder / "stdout.txt");
   EXPECT_EQ(printed.rfind("contact 1\ncontact 2\n", 0), 0u) << printed.substr(0, 200);
 
-  ASSERT_EQ(std::system((hx + " session info " + file + " --json > " + (folder / "info.json").string()).c_str()), 0);
+  ASSERT_EQ(
+      std::system((hx + " session info " + file + " --json > " + (folder / "info.json").string()).c_str()),
+      0);
   const nlohmann::json info = nlohmann::json::parse(readFile(folder / "info.json"));
-  for (const char* key : {"contacts", "complete", "duration_s", "frames"}) EXPECT_TRUE(info.contains(key)) << key;
+  for (const char* key : {"contacts", "complete", "duration_s", "frames"})
+    EXPECT_TRUE(info.contains(key)) << key;
   EXPECT_TRUE(info["complete"].get<bool>());
   EXPECT_GT(info["contacts"].get<int>(), 10);
 
   ASSERT_EQ(std::system((hx + " replay " + file + " --out " + replayed + " > /dev/null 2>&1").c_str()), 0);
-  for (const char* name : {"cloud.ply", "report.json", "plot.png"}) EXPECT_TRUE(std::filesystem::exists(folder / "replayed" / name)) << name;
-  EXPECT_EQ(readFile(folder / "recorded" / "cloud.ply"), readFile(folder / "replayed" / "cloud.ply")) << "replay is not bit-identical";
+  for (const char* name : {"cloud.ply", "report.json", "plot.png"})
+    EXPECT_TRUE(std::filesystem::exists(folder / "replayed" / name)) << name;
+  EXPECT_EQ(readFile(folder / "recorded" / "cloud.ply"), readFile(folder / "replayed" / "cloud.ply"))
+      << "replay is not bit-identical";
   const nlohmann::json report = nlohmann::json::parse(readFile(folder / "replayed" / "report.json"));
   EXPECT_EQ(report["points"].get<int>(), info["contacts"].get<int>());
 
-  EXPECT_NE(std::system((hx + " session info " + (folder / "stdout.txt").string() + " > /dev/null 2>&1").c_str()), 0);
+  EXPECT_NE(
+      std::system((hx + " session info " + (folder / "stdout.txt").string() + " > /dev/null 2>&1").c_str()),
+      0);
 }
 
 }  // namespace

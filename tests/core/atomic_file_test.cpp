@@ -53,7 +53,8 @@ TEST_F(AtomicFile, ReadingAMissingFileNamesIt) {
     readFile(directory_ / "missing.yaml");
     FAIL();
   } catch (const FileError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.yaml: cannot open for reading"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("missing.yaml: cannot open for reading"), std::string::npos)
+        << e.what();
   }
 }
 

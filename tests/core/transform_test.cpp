@@ -34,7 +34,8 @@ TEST(Transform, MakeTransformRejectsAMatrixThatIsNotARotation) {
     makeTransform(reflection, Vector3::Zero());
     FAIL() << "a reflection was accepted as a rotation";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("hx::makeTransform(): expected a rotation matrix"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("hx::makeTransform(): expected a rotation matrix"),
+              std::string::npos)
         << e.what();
   }
   EXPECT_FALSE(isRotation(Matrix3::Constant(std::nan(""))));

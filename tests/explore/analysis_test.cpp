@@ -16,7 +16,8 @@ TEST(PlaneFit, RecoversAKnownPlaneAndTheSpreadOfThePointsAboutIt) {
   const Vector3 origin(0.01, 0.02, 0.03);
   const Vector3 u = normal.unitOrthogonal(), v = normal.cross(u);
   std::vector<Vector3> points;
-  for (int i = 0; i < 5000; ++i) points.push_back(origin + across(rng) * u + across(rng) * v + noise(rng) * normal);
+  for (int i = 0; i < 5000; ++i)
+    points.push_back(origin + across(rng) * u + across(rng) * v + noise(rng) * normal);
   const PlaneFit fit = fitPlane(points);
   ASSERT_TRUE(fit.valid);
   EXPECT_GT(fit.normal.dot(normal), 0.9999) << fit.normal.transpose();
@@ -33,7 +34,8 @@ TEST(PlaneFit, NeedsThreePointsThatAreNotOnALine) {
 }
 
 TEST(TruthError, MeasuresTheDistanceToTheNearestSegment) {
-  const std::vector<Segment> square{{Vector3(0, 0, 0), Vector3(1, 0, 0)}, {Vector3(1, 0, 0), Vector3(1, 1, 0)}};
+  const std::vector<Segment> square{{Vector3(0, 0, 0), Vector3(1, 0, 0)},
+                                    {Vector3(1, 0, 0), Vector3(1, 1, 0)}};
   const TruthError error = truthError({Vector3(0.5, 0.1, 0), Vector3(1.2, 0.5, 0), Vector3(2, 0, 0)}, square);
   EXPECT_NEAR(error.distances_m[0], 0.1, 1e-12);
   EXPECT_NEAR(error.distances_m[1], 0.2, 1e-12);
@@ -49,8 +51,9 @@ TEST(BoxFit, RecoversTheEdgesOfAnUprightBoxFromPointsOnItsEdges) {
   const double x = 0.075, y = 0.025, z = 0.12;
   for (int i = 0; i <= 100; ++i) {
     const double s = i / 100.0;
-    for (const Vector3& p : {Vector3(-x + 2 * x * s, -y, z), Vector3(-x + 2 * x * s, y, z), Vector3(-x, -y + 2 * y * s, z),
-                             Vector3(x, -y + 2 * y * s, z), Vector3(x, y, z * s), Vector3(-x, -y, z * s)}) {
+    for (const Vector3& p :
+         {Vector3(-x + 2 * x * s, -y, z), Vector3(-x + 2 * x * s, y, z), Vector3(-x, -y + 2 * y * s, z),
+          Vector3(x, -y + 2 * y * s, z), Vector3(x, y, z * s), Vector3(-x, -y, z * s)}) {
       points.push_back(centre + R * p);
     }
   }

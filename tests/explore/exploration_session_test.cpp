@@ -28,7 +28,8 @@ struct Bench {
 
   Bench() {
     std::vector<glove::PoseRecording> recordings;
-    for (const auto& [pose, theta] : hand.model.configurations()) recordings.push_back({pose, {glove.read(theta), glove.read(theta)}});
+    for (const auto& [pose, theta] : hand.model.configurations())
+      recordings.push_back({pose, {glove.read(theta), glove.read(theta)}});
     calibration = std::make_unique<glove::GloveCalibration>(
         glove::calibrateGlove(profile, hand.model, recordings, {Method::kPaper}));
   }
@@ -58,8 +59,9 @@ TEST(ExplorationSession, RegistersAPointPerGloveSampleWhileTheSwitchIsClosedAndP
   }
   // 0.5 s closed at 100 Hz, less what the debounce holds back at the start.
   EXPECT_NEAR(static_cast<double>(session.contacts().size()), 50.0, 3.0);
-  const Vector3 expected = bench.T_left_band * hand::defaultT_band_wrist() *
-                           hand::fingertipPoses(bench.hand.model, bench.hand.model.configuration("point"))[1].translation();
+  const Vector3 expected =
+      bench.T_left_band * hand::defaultT_band_wrist() *
+      hand::fingertipPoses(bench.hand.model, bench.hand.model.configuration("point"))[1].translation();
   options.T_band_wrist = hand::defaultT_band_wrist();
   ExplorationSession placed(bench.hand.model, *bench.calibration, options);
   for (int i = 0; i <= 60; ++i) {

@@ -7,9 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "core/data_paths.h"
-#include "sim/simulated_exploration.h"
 #include "glove/csv_glove.h"
 #include "glove/glove_protocols.h"
+#include "sim/simulated_exploration.h"
 #include "support/device_tape.h"
 #include "support/temporary_directory.h"
 #include "vision/stereo_rig.h"

@@ -8,22 +8,24 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "glove_test_support.h"
-#include "support/temporary_directory.h"
 #include "hand/kinematics.h"
 #include "sim/pose_hold.h"
+#include "support/temporary_directory.h"
 
 namespace hx::glove {
 namespace {
 
 using testing::defaultHand;
 
-const std::vector<std::string> kAllPoses{"flat", "fist", "spread", "fingers_radial", "hook", "table", "thumb_in", "wrist_flexed", "wrist_ulnar"};
+const std::vector<std::string> kAllPoses{"flat",  "fist",     "spread",       "fingers_radial", "hook",
+                                         "table", "thumb_in", "wrist_flexed", "wrist_ulnar"};
 
 std::vector<PoseRecording> recordPoses(SimulatedGlove& glove, const std::vector<std::string>& poses,
                                        const sim::PoseHoldOptions& hold, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::vector<PoseRecording> recordings;
-  for (const std::string& pose : poses) recordings.push_back(sim::simulatePoseHold(glove, defaultHand().model, pose, hold, rng));
+  for (const std::string& pose : poses)
+    recordings.push_back(sim::simulatePoseHold(glove, defaultHand().model, pose, hold, rng));
   return recordings;
 }
 
@@ -33,7 +35,8 @@ struct HeldOutError {
 };
 
 // Errors on natural poses the calibration never saw, over the joints the glove senses.
-HeldOutError measure(const GloveCalibration& calibration, SimulatedGlove& glove, int poses, std::uint64_t seed) {
+HeldOutError measure(const GloveCalibration& calibration, SimulatedGlove& glove, int poses,
+                     std::uint64_t seed) {
   const hand::HandModel& model = defaultHand().model;
   std::mt19937_64 rng(seed);
   double joint_sum = 0.0, tip_sum = 0.0;
@@ -48,7 +51,8 @@ HeldOutError measure(const GloveCalibration& calibration, SimulatedGlove& glove,
     }
     const int index = static_cast<int>(hand::Finger::kIndex);
     const double tip_error = (hand::fingertipPoses(model, estimate)[index].translation() -
-                              hand::fingertipPoses(model, truth)[index].translation()).norm();
+                              hand::fingertipPoses(model, truth)[index].translation())
+                                 .norm();
     tip_sum += std::pow(mToMm(tip_error), 2);
   }
   return {std::sqrt(joint_sum / joint_count), std::sqrt(tip_sum / poses)};
@@ -62,9 +66,11 @@ TEST(PaperCalibration, RecoversJointAnglesOfAnExactlyLinearGloveToATenthOfADegre
   sim::PoseHoldOptions exact;
   exact.hold_sd_deg = 0.0;
   exact.tremor_sd_deg = 0.0;
-  const GloveCalibration calibration =
-      calibrateGlove(profile, defaultHand().model, recordPoses(glove, {"flat", "fist", "spread", "fingers_radial", "wrist_flexed", "wrist_ulnar"}, exact, 1),
-                     {Method::kPaper});
+  const GloveCalibration calibration = calibrateGlove(
+      profile, defaultHand().model,
+      recordPoses(glove, {"flat", "fist", "spread", "fingers_radial", "wrist_flexed", "wrist_ulnar"}, exact,
+                  1),
+      {Method::kPaper});
   std::mt19937_64 rng(2);
   for (int i = 0; i < 100; ++i) {
     const hand::JointVector truth = sim::randomNaturalPose(defaultHand().model, rng);
@@ -85,10 +91,11 @@ TEST(Calibration, BestBeatsThePaperOnHeldOutPosesOfARealisticGlove) {
   const GloveCalibration best = calibrateGlove(profile, defaultHand().model, recordings, {Method::kBest});
   const HeldOutError paper_error = measure(paper, glove, 300, 4);
   const HeldOutError best_error = measure(best, glove, 300, 4);
-  std::printf("held-out natural poses, paper-23 glove: paper %.2f deg joint RMS, %.2f mm index tip RMS; "
-              "best %.2f deg, %.2f mm\n",
-              paper_error.joint_rms_deg, paper_error.index_tip_rms_mm, best_error.joint_rms_deg,
-              best_error.index_tip_rms_mm);
+  std::printf(
+      "held-out natural poses, paper-23 glove: paper %.2f deg joint RMS, %.2f mm index tip RMS; "
+      "best %.2f deg, %.2f mm\n",
+      paper_error.joint_rms_deg, paper_error.index_tip_rms_mm, best_error.joint_rms_deg,
+      best_error.index_tip_rms_mm);
   RecordProperty("paper_joint_rms_deg", std::to_string(paper_error.joint_rms_deg));
   RecordProperty("paper_index_tip_rms_mm", std::to_string(paper_error.index_tip_rms_mm));
   RecordProperty("best_joint_rms_deg", std::to_string(best_error.joint_rms_deg));
@@ -106,7 +113,8 @@ TEST(Calibration, BestIsNeverWorseThanThePaperAcrossSeeds) {
     const std::vector<PoseRecording> recordings = recordPoses(glove, kAllPoses, {}, seed);
     const auto paper = calibrateGlove(profile, defaultHand().model, recordings, {Method::kPaper});
     const auto best = calibrateGlove(profile, defaultHand().model, recordings, {Method::kBest});
-    EXPECT_LE(measure(best, glove, 200, seed).joint_rms_deg, measure(paper, glove, 200, seed).joint_rms_deg * 1.02)
+    EXPECT_LE(measure(best, glove, 200, seed).joint_rms_deg,
+              measure(paper, glove, 200, seed).joint_rms_deg * 1.02)
         << "seed " << seed;
   }
 }
@@ -151,7 +159,8 @@ TEST(Calibration, ASensorThatReadsTheSameInFlatAndFistIsDegenerate) {
     calibrateGlove(profile, defaultHand().model, recordings, {Method::kPaper});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("the sensor 'middle_pip' reads the same in 'flat' and 'fist'"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("the sensor 'middle_pip' reads the same in 'flat' and 'fist'"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -160,7 +169,8 @@ TEST(Calibration, AMissingPoseIsNamed) {
   const GloveProfile& profile = testing::profile("paper-23");
   SimulatedGlove glove(profile, defaultHand().model, {});
   try {
-    calibrateGlove(profile, defaultHand().model, recordPoses(glove, {"flat", "fist"}, {}, 8), {Method::kPaper});
+    calibrateGlove(profile, defaultHand().model, recordPoses(glove, {"flat", "fist"}, {}, 8),
+                   {Method::kPaper});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("cannot be calibrated"), std::string::npos) << e.what();
@@ -170,8 +180,10 @@ TEST(Calibration, AMissingPoseIsNamed) {
 
 TEST(Calibration, RejectsSamplesOfTheWrongSizeAndUnknownPoses) {
   const GloveProfile& profile = testing::profile("paper-23");
-  EXPECT_THROW(calibrateGlove(profile, defaultHand().model, {{"flat", {Eigen::VectorXd::Zero(22)}}}), std::invalid_argument);
-  EXPECT_THROW(calibrateGlove(profile, defaultHand().model, {{"salute", {Eigen::VectorXd::Zero(23)}}}), std::invalid_argument);
+  EXPECT_THROW(calibrateGlove(profile, defaultHand().model, {{"flat", {Eigen::VectorXd::Zero(22)}}}),
+               std::invalid_argument);
+  EXPECT_THROW(calibrateGlove(profile, defaultHand().model, {{"salute", {Eigen::VectorXd::Zero(23)}}}),
+               std::invalid_argument);
 }
 
 TEST(Calibration, AFileForAnotherProfileIsRejected) {
@@ -185,7 +197,8 @@ TEST(Calibration, AFileForAnotherProfileIsRejected) {
     readCalibration(file, testing::profile("cyberglove-22"));
     FAIL();
   } catch (const FileError& e) {
-    EXPECT_NE(std::string(e.what()).find("for the glove profile 'paper-23', not 'cyberglove-22'"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("for the glove profile 'paper-23', not 'cyberglove-22'"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -193,7 +206,8 @@ TEST(Calibration, AFileForAnotherProfileIsRejected) {
 TEST(Calibration, AMalformedFileNamesTheLineAndTheProblem) {
   const GloveProfile& profile = testing::profile("paper-23");
   SimulatedGlove glove(profile, defaultHand().model, {});
-  const auto calibration = calibrateGlove(profile, defaultHand().model, recordPoses(glove, kAllPoses, {}, 11));
+  const auto calibration =
+      calibrateGlove(profile, defaultHand().model, recordPoses(glove, kAllPoses, {}, 11));
   const hx::testing::TemporaryDirectory folder;
   writeCalibration(calibration, folder / "c.yaml");
   const std::string good = readFile(folder / "c.yaml");
@@ -220,7 +234,8 @@ TEST(Calibration, AMalformedFileNamesTheLineAndTheProblem) {
 TEST(Calibration, NanReadingsGiveNanJointsNeverNumbers) {
   const GloveProfile& profile = testing::profile("paper-23");
   SimulatedGlove glove(profile, defaultHand().model, {});
-  const auto calibration = calibrateGlove(profile, defaultHand().model, recordPoses(glove, kAllPoses, {}, 10));
+  const auto calibration =
+      calibrateGlove(profile, defaultHand().model, recordPoses(glove, kAllPoses, {}, 10));
   Eigen::VectorXd raw = glove.read(defaultHand().model.configuration("flat"));
   raw[*profile.findSensor("index_pip")] = std::nan("");
   const hand::JointVector theta = calibration.jointAngles(raw);
@@ -237,12 +252,14 @@ TEST(HoldCheck, TremorIsStillAndAMovingHandIsNot) {
   for (const char* pose : {"flat", "fist"}) {
     const PoseRecording held = sim::simulatePoseHold(glove, model, pose, {}, rng);
     const HoldCheck check = checkHold(held, profile);
-    EXPECT_TRUE(check.still) << pose << ": " << check.sensor << " sd " << check.sd_raw << " > " << check.limit_raw;
+    EXPECT_TRUE(check.still) << pose << ": " << check.sensor << " sd " << check.sd_raw << " > "
+                             << check.limit_raw;
   }
   // The same hold with the hand closing during it: the sensor that moved is named.
   PoseRecording moving = sim::simulatePoseHold(glove, model, "flat", {}, rng);
   const int sensor = 2;
-  for (std::size_t i = 0; i < moving.raw.size(); ++i) moving.raw[i][sensor] += 60.0 * static_cast<double>(i) / moving.raw.size();
+  for (std::size_t i = 0; i < moving.raw.size(); ++i)
+    moving.raw[i][sensor] += 60.0 * static_cast<double>(i) / moving.raw.size();
   const HoldCheck check = checkHold(moving, profile);
   EXPECT_FALSE(check.still);
   EXPECT_EQ(check.sensor, profile.sensors()[2].name);

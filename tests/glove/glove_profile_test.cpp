@@ -68,8 +68,10 @@ class ProfileFile : public ::testing::Test {
 };
 
 TEST_F(ProfileFile, AnUnknownSensorIsNamedWithItsLine) {
-  const std::string message = messageFor(replaced("index_pip: {sensor: index_pij}", "index_pip: {sensor: index_pjj}"));
-  EXPECT_NE(message.find("joints.index_pip.sensor: names no sensor of this profile"), std::string::npos) << message;
+  const std::string message =
+      messageFor(replaced("index_pip: {sensor: index_pij}", "index_pip: {sensor: index_pjj}"));
+  EXPECT_NE(message.find("joints.index_pip.sensor: names no sensor of this profile"), std::string::npos)
+      << message;
   EXPECT_NE(message.find("profile.yaml:"), std::string::npos) << message;
 }
 
@@ -84,16 +86,18 @@ TEST_F(ProfileFile, AWrongSensorCountIsRejected) {
 }
 
 TEST_F(ProfileFile, AFollowsCycleIsRejected) {
-  std::string text = replaced("index_pip: {sensor: index_pij}", "index_pip: {follows: index_dip, ratio: 1.5}");
+  std::string text =
+      replaced("index_pip: {sensor: index_pij}", "index_pip: {follows: index_dip, ratio: 1.5}");
   const auto at = text.find("index_dip: {sensor: index_dij}");
-  text.replace(at, std::string("index_dip: {sensor: index_dij}").size(), "index_dip: {follows: index_pip, ratio: 0.6}");
+  text.replace(at, std::string("index_dip: {sensor: index_dij}").size(),
+               "index_dip: {follows: index_pip, ratio: 0.6}");
   const std::string message = messageFor(text);
   EXPECT_NE(message.find("follows a cycle"), std::string::npos) << message;
 }
 
 TEST_F(ProfileFile, AnInvertedRawRangeIsRejected) {
-  const std::string message =
-      messageFor(replaced("{name: thumb_ij, raw_min: 1, raw_max: 254}", "{name: thumb_ij, raw_min: 254, raw_max: 1}"));
+  const std::string message = messageFor(
+      replaced("{name: thumb_ij, raw_min: 1, raw_max: 254}", "{name: thumb_ij, raw_min: 254, raw_max: 1}"));
   EXPECT_NE(message.find("expected raw_max > raw_min"), std::string::npos) << message;
 }
 

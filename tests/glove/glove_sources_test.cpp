@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
 #include <arpa/inet.h>
 #include <fcntl.h>
-#include <gtest/gtest.h>
+#include <filesystem>
 #include <netinet/in.h>
 #include <pty.h>
 #include <sys/socket.h>
 #include <unistd.h>
-
-#include <filesystem>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -54,7 +54,8 @@ TEST(CyberGloveParser, ASensorByteThatLooksLikeAHeaderDoesNotConfuseIt) {
   std::vector<std::uint8_t> values(18, 'S');
   values[3] = 'G';
   std::vector<GloveRecord> records;
-  parser->feed(bytesOf(encodeCyberGloveRecord('G', values, std::nullopt) + encodeCyberGloveRecord('G', values, std::nullopt)),
+  parser->feed(bytesOf(encodeCyberGloveRecord('G', values, std::nullopt) +
+                       encodeCyberGloveRecord('G', values, std::nullopt)),
                records);
   ASSERT_EQ(records.size(), 2u);
   EXPECT_EQ(records[1].raw[3], 'G');
@@ -82,8 +83,13 @@ class Pty {
     EXPECT_EQ(::openpty(&master_, &slave_, name, nullptr, nullptr), 0);
     name_ = name;
   }
-  ~Pty() { closeMaster(); if (slave_ >= 0) ::close(slave_); }
-  void send(const std::string& bytes) { ASSERT_EQ(::write(master_, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size())); }
+  ~Pty() {
+    closeMaster();
+    if (slave_ >= 0) ::close(slave_);
+  }
+  void send(const std::string& bytes) {
+    ASSERT_EQ(::write(master_, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
+  }
   std::string received() {
     char buffer[256];
     const ssize_t n = ::read(master_, buffer, sizeof buffer);
@@ -179,7 +185,8 @@ TEST(CsvGlove, RoundTripsSamples) {
     for (int i = 0; i < 50; ++i) {
       std::array<double, hand::kFingerCount> force{};
       force[1] = i > 25 ? 2.0 : 0.0;
-      written.push_back(glove.sample(Timestamp::fromSeconds(i * 0.01), defaultHand().model.configuration("fist"), force));
+      written.push_back(
+          glove.sample(Timestamp::fromSeconds(i * 0.01), defaultHand().model.configuration("fist"), force));
       writer.write(written.back());
     }
     writer.close();
@@ -230,7 +237,8 @@ TEST_F(CsvErrors, ABadNumberNamesTheLineAndTheColumn) {
 TEST_F(CsvErrors, AMissingSensorColumnIsNamed) {
   std::string text = header();
   text = text.substr(0, text.rfind(','));
-  EXPECT_NE(messageFor(text + "\n").find("missing the column of the sensor 'wrist_abduction'"), std::string::npos);
+  EXPECT_NE(messageFor(text + "\n").find("missing the column of the sensor 'wrist_abduction'"),
+            std::string::npos);
 }
 
 TEST_F(CsvErrors, AnotherGlovesColumnIsNamed) {
@@ -255,7 +263,8 @@ TEST_F(CsvErrors, EmptyCellsReadAsNanAndArePassedOnForTheValidator) {
   ASSERT_TRUE(sample.has_value());
   EXPECT_TRUE(std::isnan(sample->raw[0]));
   int dropped = 0;
-  EXPECT_THROW(readPoseRecording(folder_ / "gaps.csv", testing::profile("cyberglove-18"), "flat", &dropped), FileError);
+  EXPECT_THROW(readPoseRecording(folder_ / "gaps.csv", testing::profile("cyberglove-18"), "flat", &dropped),
+               FileError);
   EXPECT_EQ(dropped, 1);
 }
 

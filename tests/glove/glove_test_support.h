@@ -24,7 +24,8 @@ inline std::filesystem::path shippedProfile(const std::string& name) {
 inline const GloveProfile& profile(const std::string& name) {
   static std::map<std::string, GloveProfile> profiles;
   auto found = profiles.find(name);
-  if (found == profiles.end()) found = profiles.emplace(name, readGloveProfile(shippedProfile(name), defaultHand().model)).first;
+  if (found == profiles.end())
+    found = profiles.emplace(name, readGloveProfile(shippedProfile(name), defaultHand().model)).first;
   return found->second;
 }
 

@@ -90,14 +90,16 @@ TEST(SampleValidator, AStillHandIsNotStuck) {
   options.sensors.noise_raw = 0.0;
   SimulatedGlove quiet(stream.profile, defaultHand().model, options);
   for (int i = 0; i < 500; ++i) {
-    const ValidatedSample result = stream.validator.validate({Timestamp::fromSeconds(i * 0.01), quiet.read(flat), {}});
+    const ValidatedSample result =
+        stream.validator.validate({Timestamp::fromSeconds(i * 0.01), quiet.read(flat), {}});
     EXPECT_TRUE(result.allValid()) << i;
   }
 }
 
 TEST(SampleValidator, RejectsAWrongSensorCount) {
   Stream stream;
-  EXPECT_THROW(stream.validator.validate({Timestamp(), Eigen::VectorXd::Zero(22), {}}), std::invalid_argument);
+  EXPECT_THROW(stream.validator.validate({Timestamp(), Eigen::VectorXd::Zero(22), {}}),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ TEST(SimulatedGlove, IsReproducibleForASeed) {
 TEST(SimulatedGlove, QuantisesToWholeUnitsWithinTheRawRange) {
   const GloveProfile& profile = testing::profile("cyberglove-22");
   SimulatedGlove glove(profile, defaultHand().model, {});
-  hand::JointVector extreme = defaultHand().model.configuration("fist") * 3.0;  // beyond the limits: saturates
+  hand::JointVector extreme =
+      defaultHand().model.configuration("fist") * 3.0;  // beyond the limits: saturates
   const Eigen::VectorXd raw = glove.read(extreme);
   for (int s = 0; s < raw.size(); ++s) {
     EXPECT_EQ(raw[s], std::round(raw[s]));

@@ -20,8 +20,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
-#include <QPixmap>
 #include <QMessageBox>
+#include <QPixmap>
 #include <QProcess>
 #include <QScreen>
 #include <QStatusBar>
@@ -36,11 +36,11 @@
 
 #include "core/atomic_file.h"
 #include "exploration_runner.h"
-#include "sim/simulated_exploration.h"
 #include "glove/calibration.h"
 #include "io/point_cloud_io.h"
 #include "record/session_file.h"
 #include "sim/scenario.h"
+#include "sim/simulated_exploration.h"
 #include "support/device_tape.h"
 #include "support/gui_test_support.h"
 #include "vision/stereo_rig.h"
@@ -521,8 +521,7 @@ TEST_F(MainWindowTest, ASessionACrashLeftBehindIsOfferedAndReplaysToItsContacts)
     config.duration_s = 40.0;
     config.frames = record::FrameStorage::kRendered;
     record::SessionWriter writer(file, config);
-    sim::SimulatedExploration exploration(sim::readScenario(scenario_file), Method::kBest, 1,
-                                              &writer);
+    sim::SimulatedExploration exploration(sim::readScenario(scenario_file), Method::kBest, 1, &writer);
     while (exploration.elapsed_s() < 12.0 && exploration.step()) {
     }
   }

@@ -9,7 +9,8 @@ namespace {
 std::array<int, kFingerCount> allTipsAt(int frame) { return {frame, frame, frame, frame, frame}; }
 
 TEST(HandModel, RejectsAParentAfterItsChild) {
-  std::vector<Frame> frames{{"root", -1, Transform3::Identity(), -1}, {"a", 2, Transform3::Identity(), -1},
+  std::vector<Frame> frames{{"root", -1, Transform3::Identity(), -1},
+                            {"a", 2, Transform3::Identity(), -1},
                             {"b", 0, Transform3::Identity(), -1}};
   EXPECT_THROW(HandModel(frames, {}, allTipsAt(0), {}), std::invalid_argument);
 }
@@ -44,7 +45,8 @@ TEST(HandModel, RejectsAConfigurationOfTheWrongLength) {
 
 TEST(HandModel, FindsFramesAndJointsByName) {
   std::vector<Frame> frames{{"root", -1, Transform3::Identity(), -1}, {"j", 0, Transform3::Identity(), 0}};
-  const HandModel model(frames, {{"j", Vector3::UnitY(), -1, 1}}, allTipsAt(1), {{"flat", JointVector::Zero(1)}});
+  const HandModel model(frames, {{"j", Vector3::UnitY(), -1, 1}}, allTipsAt(1),
+                        {{"flat", JointVector::Zero(1)}});
   EXPECT_EQ(model.findFrame("j"), 1);
   EXPECT_EQ(model.findJoint("j"), 0);
   EXPECT_EQ(model.frameOfJoint(0), 1);

@@ -43,7 +43,8 @@ TEST(HumanHand, TheFlatIndexTipLiesAboutAHandLengthFromTheWrist) {
   EXPECT_LT(middle, dimensions.length_m);
   EXPECT_GT(middle, 0.9 * dimensions.length_m);
   // Digits in anatomical order from radial (+y) to ulnar (-y).
-  for (int f = 1; f + 1 < kFingerCount; ++f) EXPECT_GT(tips[f].translation().y(), tips[f + 1].translation().y());
+  for (int f = 1; f + 1 < kFingerCount; ++f)
+    EXPECT_GT(tips[f].translation().y(), tips[f + 1].translation().y());
   EXPECT_GT(tips[0].translation().y(), tips[1].translation().y()) << "the thumb is on the radial side";
 }
 
@@ -81,7 +82,8 @@ TEST(HumanHand, RejectsDimensionsOfNoAdultHand) {
     makeHumanHand({0.19, std::nan("")});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("hx::hand::makeHumanHand(): expected a hand length"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("hx::hand::makeHumanHand(): expected a hand length"),
+              std::string::npos);
   }
 }
 

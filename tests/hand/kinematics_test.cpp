@@ -68,8 +68,10 @@ TEST(ForwardKinematics, WorldPosesChainTheBandAndTheWristOffset) {
   const HumanHand hand = makeHumanHand();
   std::mt19937 rng(5);
   const JointVector theta = randomTheta(hand.model, rng);
-  const Transform3 T_world_band = makeTransform(Quaternion(0.9, 0.1, -0.3, 0.2).normalized(), Vector3(0.3, -0.1, 0.2));
-  const Transform3 T_band_wrist = makeTransform(Quaternion(Eigen::AngleAxisd(0.2, Vector3::UnitX())), Vector3(0.05, 0, 0));
+  const Transform3 T_world_band =
+      makeTransform(Quaternion(0.9, 0.1, -0.3, 0.2).normalized(), Vector3(0.3, -0.1, 0.2));
+  const Transform3 T_band_wrist =
+      makeTransform(Quaternion(Eigen::AngleAxisd(0.2, Vector3::UnitX())), Vector3(0.05, 0, 0));
   const auto T_wrist_tips = fingertipPoses(hand.model, theta);
   const auto T_world_tips = fingertipPosesInWorld(hand.model, theta, T_world_band, T_band_wrist);
   for (int f = 0; f < kFingerCount; ++f) {

@@ -43,7 +43,8 @@ TEST(PointCloudFiles, BinaryPlyAndPcdRoundTripExactly) {
     const PointCloud back = readPointCloud(folder / name);
     ASSERT_EQ(back.size(), cloud.size()) << name;
     EXPECT_EQ(back.scalars.at("finger"), cloud.scalars.at("finger")) << name;
-    for (std::size_t i = 0; i < cloud.size(); ++i) EXPECT_LT((back.positions[i] - cloud.positions[i]).norm(), 1e-15) << name;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      EXPECT_LT((back.positions[i] - cloud.positions[i]).norm(), 1e-15) << name;
     // Written again, the bytes are the same.
     writePointCloud(back, folder / (std::string("again-") + name));
     EXPECT_EQ(readFile(folder / name), readFile(folder / (std::string("again-") + name))) << name;
@@ -57,10 +58,12 @@ TEST(PointCloudFiles, AsciiFormatsRoundTripToTheNanometre) {
     writePointCloud(cloud, folder / name, {.ascii = true});
     const PointCloud back = readPointCloud(folder / name);
     ASSERT_EQ(back.size(), cloud.size()) << name;
-    for (std::size_t i = 0; i < cloud.size(); ++i) EXPECT_LT((back.positions[i] - cloud.positions[i]).norm(), 1e-9) << name;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      EXPECT_LT((back.positions[i] - cloud.positions[i]).norm(), 1e-9) << name;
   }
   EXPECT_EQ(readFile(folder / "a.ply").rfind("ply\nformat ascii 1.0\ncomment Haptic Explorer", 0), 0u);
-  EXPECT_NE(readFile(folder / "a.csv").find("x_mm,y_mm,z_mm,finger,time_s\n"), std::string::npos) << "units in the header";
+  EXPECT_NE(readFile(folder / "a.csv").find("x_mm,y_mm,z_mm,finger,time_s\n"), std::string::npos)
+      << "units in the header";
 }
 
 TEST(PointCloudFiles, NonFinitePointsAreNeverWrittenAndAnEmptyCloudIsAnError) {
@@ -78,7 +81,8 @@ TEST(PointCloudFiles, ReadsWhatOtherToolsWrite) {
   // A float PLY with colours and a face element, as MeshLab and CloudCompare write them.
   const hx::testing::TemporaryDirectory folder;
   std::string ply =
-      "ply\nformat binary_little_endian 1.0\ncomment made elsewhere\nelement vertex 2\nproperty float x\nproperty float y\n"
+      "ply\nformat binary_little_endian 1.0\ncomment made elsewhere\nelement vertex 2\nproperty float "
+      "x\nproperty float y\n"
       "property float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nelement face 0\n"
       "property list uchar int vertex_indices\nend_header\n";
   for (const float v : {1.0f, 2.0f, 3.0f}) ply.append(reinterpret_cast<const char*>(&v), 4);
@@ -92,7 +96,8 @@ TEST(PointCloudFiles, ReadsWhatOtherToolsWrite) {
   EXPECT_EQ(cloud.scalars.at("red")[0], 10.0);
   // PCL's ASCII PCD with float fields.
   writeFileAtomically(folder / "pcl.pcd",
-                      "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+                      "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 "
+                      "4\nTYPE F F F\nCOUNT 1 1 1\n"
                       "WIDTH 2\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
   EXPECT_EQ(readPointCloud(folder / "pcl.pcd").size(), 2u);
 }
@@ -103,7 +108,8 @@ TEST(PointCloudFiles, MalformedFilesNameTheLineOrByteAndWhatWasExpected) {
   const std::string good = readFile(folder / "good.ply");
   writeFileAtomically(folder / "truncated.ply", good.substr(0, good.size() - 20));
   EXPECT_NE(messageOf(folder / "truncated.ply").find("byte"), std::string::npos);
-  EXPECT_NE(messageOf(folder / "truncated.ply").find("the file ends inside the vertex data"), std::string::npos);
+  EXPECT_NE(messageOf(folder / "truncated.ply").find("the file ends inside the vertex data"),
+            std::string::npos);
 
   std::string absurd = good;
   absurd.replace(absurd.find("element vertex 10"), 17, "element vertex 999999999999");
@@ -111,34 +117,42 @@ TEST(PointCloudFiles, MalformedFilesNameTheLineOrByteAndWhatWasExpected) {
   EXPECT_NE(messageOf(folder / "absurd.ply").find("the file ends inside the vertex data"), std::string::npos)
       << messageOf(folder / "absurd.ply");
 
-  writeFileAtomically(folder / "noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float u\nend_header\n1\n");
+  writeFileAtomically(folder / "noxyz.ply",
+                      "ply\nformat ascii 1.0\nelement vertex 1\nproperty float u\nend_header\n1\n");
   EXPECT_NE(messageOf(folder / "noxyz.ply").find("expected vertex properties x, y and z"), std::string::npos);
 
-  writeFileAtomically(folder / "bad.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
-                                          "property float z\nend_header\n1 2 3\n4 five 6\n");
+  writeFileAtomically(folder / "bad.ply",
+                      "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                      "property float z\nend_header\n1 2 3\n4 five 6\n");
   EXPECT_NE(messageOf(folder / "bad.ply").find("bad.ply:9: expected a number, got 'five'"), std::string::npos)
       << messageOf(folder / "bad.ply");
 
   writeFileAtomically(folder / "notply.ply", "hello\n");
   EXPECT_NE(messageOf(folder / "notply.ply").find("notply.ply:1: expected 'ply'"), std::string::npos);
 
-  writeFileAtomically(folder / "compressed.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\n"
-                                                 "HEIGHT 1\nPOINTS 1\nDATA binary_compressed\n");
-  EXPECT_NE(messageOf(folder / "compressed.pcd").find("binary_compressed is not supported"), std::string::npos);
+  writeFileAtomically(folder / "compressed.pcd",
+                      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\n"
+                      "HEIGHT 1\nPOINTS 1\nDATA binary_compressed\n");
+  EXPECT_NE(messageOf(folder / "compressed.pcd").find("binary_compressed is not supported"),
+            std::string::npos);
 
   // Found by fuzz-pcd: a COUNT line shorter than FIELDS was read past its end.
-  writeFileAtomically(folder / "short-count.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 2 1\nWIDTH 1\n"
-                                                  "HEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
-  EXPECT_NE(messageOf(folder / "short-count.pcd").find("expected FIELDS, SIZE, TYPE (and COUNT) lines of the same length"),
+  writeFileAtomically(folder / "short-count.pcd",
+                      "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 2 1\nWIDTH 1\n"
+                      "HEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_NE(messageOf(folder / "short-count.pcd")
+                .find("expected FIELDS, SIZE, TYPE (and COUNT) lines of the same length"),
             std::string::npos)
       << messageOf(folder / "short-count.pcd");
 }
 
 TEST(PointCloudFiles, PclToolsConvertOurFiles) {
-  if (std::system("command -v pcl_ply2pcd > /dev/null 2>&1") != 0) GTEST_SKIP() << "pcl-tools is not installed";
+  if (std::system("command -v pcl_ply2pcd > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "pcl-tools is not installed";
   const hx::testing::TemporaryDirectory folder;
   writePointCloud(randomCloud(100), folder / "ours.ply");
-  const std::string command = "pcl_ply2pcd " + (folder / "ours.ply").string() + " " + (folder / "pcl.pcd").string() + " > /dev/null 2>&1";
+  const std::string command = "pcl_ply2pcd " + (folder / "ours.ply").string() + " " +
+                              (folder / "pcl.pcd").string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0);
   EXPECT_EQ(readPointCloud(folder / "pcl.pcd").size(), 100u);
 }

@@ -29,19 +29,24 @@ TEST(YamlFile, ReadsNumbersListsAndMaps) {
 
 TEST(YamlFile, AMissingKeyNamesTheFileTheLineAndTheKey) {
   const YamlNode root = parseYaml("band:\n  radius_mm: 40\n", "band.yaml");
-  EXPECT_EQ(messageOf([&] { root["band"]["ring_spacing_mm"]; }), "band.yaml:2: band: missing the key 'ring_spacing_mm'");
+  EXPECT_EQ(messageOf([&] { root["band"]["ring_spacing_mm"]; }),
+            "band.yaml:2: band: missing the key 'ring_spacing_mm'");
 }
 
 TEST(YamlFile, AWrongValueSaysWhatWasExpectedAndWhatCame) {
   const YamlNode root = parseYaml("a: 1\nb: nan\nc: [1, 2]\nd: 7\n", "x.yaml");
   EXPECT_EQ(messageOf([&] { root["b"].asDouble(); }), "x.yaml:2: b: expected a finite number, got 'nan'");
-  EXPECT_EQ(messageOf([&] { root["c"].asVector3(); }), "x.yaml:3: c: expected a list of 3 numbers, got a list of 2");
-  EXPECT_EQ(messageOf([&] { root["d"].asDouble(0, 5); }), "x.yaml:4: d: expected a number from 0 to 5, got '7'");
-  EXPECT_EQ(messageOf([&] { root["a"].asInteger(2, 3); }), "x.yaml:1: a: expected a whole number from 2 to 3, got '1'");
+  EXPECT_EQ(messageOf([&] { root["c"].asVector3(); }),
+            "x.yaml:3: c: expected a list of 3 numbers, got a list of 2");
+  EXPECT_EQ(messageOf([&] { root["d"].asDouble(0, 5); }),
+            "x.yaml:4: d: expected a number from 0 to 5, got '7'");
+  EXPECT_EQ(messageOf([&] { root["a"].asInteger(2, 3); }),
+            "x.yaml:1: a: expected a whole number from 2 to 3, got '1'");
 }
 
 TEST(YamlFile, SyntaxErrorsNameTheLine) {
-  EXPECT_EQ(messageOf([] { parseYaml("a: 1\nb: [1, 2\nc: 3\n", "broken.yaml"); }).rfind("broken.yaml:", 0), 0u);
+  EXPECT_EQ(messageOf([] { parseYaml("a: 1\nb: [1, 2\nc: 3\n", "broken.yaml"); }).rfind("broken.yaml:", 0),
+            0u);
   try {
     parseYaml("a: 1\nb: [1, 2\nc: 3\n", "broken.yaml");
   } catch (const FileError& e) {
@@ -50,7 +55,9 @@ TEST(YamlFile, SyntaxErrorsNameTheLine) {
   }
 }
 
-TEST(YamlFile, AMissingFileIsAFileError) { EXPECT_THROW(loadYamlFile("/nonexistent/profile.yaml"), FileError); }
+TEST(YamlFile, AMissingFileIsAFileError) {
+  EXPECT_THROW(loadYamlFile("/nonexistent/profile.yaml"), FileError);
+}
 
 }  // namespace
 }  // namespace hx::io

@@ -61,8 +61,7 @@ TEST(SessionFile, ARecordedSessionReplaysToTheIdenticalCloud) {
 
   SessionPlayback playback(folder / "s.hxs");
   const sim::Scenario replayed_scenario = sim::parseScenario(info.config.scenario_yaml, "replay");
-  sim::SimulatedExploration replay(replayed_scenario, Method::kBest, info.config.seed, nullptr,
-                                       &playback);
+  sim::SimulatedExploration replay(replayed_scenario, Method::kBest, info.config.seed, nullptr, &playback);
   while (replay.step()) {
   }
   const PointCloud replayed = replay.cloud();
@@ -73,8 +72,7 @@ TEST(SessionFile, ARecordedSessionReplaysToTheIdenticalCloud) {
 
   // Another method on the same recording gives its own result, from the same data.
   SessionPlayback again(folder / "s.hxs");
-  sim::SimulatedExploration paper(replayed_scenario, Method::kPaper, info.config.seed, nullptr,
-                                      &again);
+  sim::SimulatedExploration paper(replayed_scenario, Method::kPaper, info.config.seed, nullptr, &again);
   while (paper.step()) {
   }
   EXPECT_GT(paper.cloud().size(), 5u);
@@ -101,8 +99,8 @@ TEST(SessionFile, FramesKeptAsRenderedReplayIdenticallyFromAFractionOfTheSpace) 
   EXPECT_LT(rendered.file_bytes * 20, png.file_bytes);
 
   SessionPlayback playback(folder / "rendered.hxs");
-  sim::SimulatedExploration replay(sim::parseScenario(rendered.config.scenario_yaml, "replay"),
-                                       Method::kBest, rendered.config.seed, nullptr, &playback);
+  sim::SimulatedExploration replay(sim::parseScenario(rendered.config.scenario_yaml, "replay"), Method::kBest,
+                                   rendered.config.seed, nullptr, &playback);
   while (replay.step()) {
   }
   const PointCloud replayed = replay.cloud();
@@ -114,8 +112,7 @@ TEST(SessionFile, FramesKeptAsRenderedReplayIdenticallyFromAFractionOfTheSpace) 
   sim::Scenario changed = sim::parseScenario(rendered.config.scenario_yaml, "replay");
   changed.image_noise_sd += 1.0;
   SessionPlayback again(folder / "rendered.hxs");
-  sim::SimulatedExploration mismatched(changed, Method::kBest, rendered.config.seed, nullptr,
-                                           &again);
+  sim::SimulatedExploration mismatched(changed, Method::kBest, rendered.config.seed, nullptr, &again);
   EXPECT_THROW(
       {
         while (mismatched.step()) {

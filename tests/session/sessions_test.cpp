@@ -12,8 +12,8 @@
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
 #include "sim/simulated_exploration.h"
-#include "support/device_tape.h"
 #include "support/contacts.h"
+#include "support/device_tape.h"
 #include "support/temporary_directory.h"
 
 namespace hx::session {
@@ -31,7 +31,8 @@ void runToEnd(explore::Exploration& exploration) {
 TEST(Sessions, FilesOfEarlierVersionsReplayToTheirRecordedContacts) {
   const std::filesystem::path folder = std::filesystem::path(HX_SOURCE_DIR) / "tests/data/sessions";
   int files = 0;
-  for (const char* name : {"circle-best-v0.1.hxsession", "triangle-paper-v0.1.hxsession", "box-best-v0.1.hxsession"}) {
+  for (const char* name :
+       {"circle-best-v0.1.hxsession", "triangle-paper-v0.1.hxsession", "box-best-v0.1.hxsession"}) {
     SCOPED_TRACE(name);
     // Replaying opens the file for writing (SQLite's journal): a copy keeps the test data as it is.
     const testing::TemporaryDirectory copy;
@@ -60,8 +61,9 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
   std::vector<explore::ContactPoint> simulated_contacts;
   explore::LiveSetup setup;
   {
-    record::SessionWriter writer(folder / "simulated.hxs",
-                                 scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 5.0));
+    record::SessionWriter writer(
+        folder / "simulated.hxs",
+        scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 5.0));
     // The tape and the file both see everything, through one recorder.
     struct Both final : explore::ExplorationRecorder {
       explore::ExplorationRecorder* a;
@@ -97,7 +99,8 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
   runToEnd(*simulated_replay.exploration);
   const auto& replayed = simulated_replay.exploration->session().contacts();
   ASSERT_EQ(replayed.size(), simulated_contacts.size());
-  for (std::size_t i = 0; i < replayed.size(); ++i) ASSERT_TRUE(samePoints(replayed[i], simulated_contacts[i])) << i;
+  for (std::size_t i = 0; i < replayed.size(); ++i)
+    ASSERT_TRUE(samePoints(replayed[i], simulated_contacts[i])) << i;
 
   std::vector<explore::ContactPoint> live_contacts;
   {
@@ -118,7 +121,8 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
   runToEnd(*live_replay.exploration);
   const auto& live_replayed = live_replay.exploration->session().contacts();
   ASSERT_EQ(live_replayed.size(), live_contacts.size());
-  for (std::size_t i = 0; i < live_replayed.size(); ++i) ASSERT_TRUE(samePoints(live_replayed[i], live_contacts[i])) << i;
+  for (std::size_t i = 0; i < live_replayed.size(); ++i)
+    ASSERT_TRUE(samePoints(live_replayed[i], live_contacts[i])) << i;
 }
 
 TEST(Sessions, NewCalibrationsAreRefusedForASimulatedSession) {
@@ -126,8 +130,8 @@ TEST(Sessions, NewCalibrationsAreRefusedForASimulatedSession) {
   const std::filesystem::path scenario_file = sim::scenarioPath("circle");
   const sim::Scenario scenario = sim::readScenario(scenario_file);
   {
-    record::SessionWriter writer(folder / "s.hxs",
-                                 scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 1.0));
+    record::SessionWriter writer(
+        folder / "s.hxs", scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 1.0));
     sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &writer);
     while (simulated.elapsed_s() < 0.5 && simulated.step()) {
     }

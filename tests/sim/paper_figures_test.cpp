@@ -48,9 +48,12 @@ TEST_P(ThePapersFigures, ThePaperMethodAndProfileGiveThemWithinAQuarter) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ThePapersFigures,
-                         testing::Values(PaperFigures{"circle", 245, 5.37, 8}, PaperFigures{"triangle", 259, 6.02, 8},
+                         testing::Values(PaperFigures{"circle", 245, 5.37, 8},
+                                         PaperFigures{"triangle", 259, 6.02, 8},
                                          PaperFigures{"grid", 1387, 5.86, 4}),
-                         [](const testing::TestParamInfo<PaperFigures>& test) { return std::string(test.param.scenario); });
+                         [](const testing::TestParamInfo<PaperFigures>& test) {
+                           return std::string(test.param.scenario);
+                         });
 
 }  // namespace
 }  // namespace hx::sim

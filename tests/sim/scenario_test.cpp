@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Scenario files: what a user writes is read as documented, and what is wrong in it is named
 // with its file and line, and what was expected.
+#include "sim/scenario.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -12,7 +14,6 @@
 #include "core/units.h"
 #include "explore/exploration_summary.h"
 #include "sim/simulated_exploration.h"
-#include "sim/scenario.h"
 #include "support/temporary_directory.h"
 
 namespace hx::sim {
@@ -63,9 +64,11 @@ TEST(Scenario, AMalformedFileNamesItsLineAndWhatWasExpected) {
 TEST(Scenario, StrokesGivenPointByPointArePlacedAtTheObjectsPose) {
   const testing::TemporaryDirectory folder;
   const std::filesystem::path file = folder / "letter-l.yaml";
-  writeFileAtomically(file, circleWith("  shape: circle\n  bounding_box_mm: 160\n  pose: {x_mm: 0, y_mm: 0, yaw_deg: 0}",
-                                       "  shape: strokes\n  strokes_mm: [[[0, 100], [0, 0], [60, 0]], [[-50, -50], [-50, 50]]]\n"
-                                       "  pose: {x_mm: 20, y_mm: -10, yaw_deg: 90}"));
+  writeFileAtomically(
+      file,
+      circleWith("  shape: circle\n  bounding_box_mm: 160\n  pose: {x_mm: 0, y_mm: 0, yaw_deg: 0}",
+                 "  shape: strokes\n  strokes_mm: [[[0, 100], [0, 0], [60, 0]], [[-50, -50], [-50, 50]]]\n"
+                 "  pose: {x_mm: 20, y_mm: -10, yaw_deg: 90}"));
   const Scenario scenario = readScenario(file);
   ASSERT_EQ(scenario.strokes.size(), 2u);
   ASSERT_EQ(scenario.strokes[0].size(), 3u);
@@ -83,7 +86,9 @@ TEST(Scenario, StrokesGivenPointByPointArePlacedAtTheObjectsPose) {
 TEST(Scenario, AUsersOwnPrintoutIsExploredThroughTheWholePipeline) {
   const testing::TemporaryDirectory folder;
   const std::filesystem::path file = folder / "zigzag.yaml";
-  writeFileAtomically(file, circleWith("shape: circle", "shape: strokes\n  strokes_mm: [[[-60, -40], [-20, 40], [20, -40], [60, 40]]]"));
+  writeFileAtomically(
+      file, circleWith("shape: circle",
+                       "shape: strokes\n  strokes_mm: [[[-60, -40], [-20, 40], [20, -40], [60, 40]]]"));
   Scenario scenario = readScenario(file);
   scenario.duration_s = 6.0;
   sim::SimulatedExploration exploration(scenario, Method::kBest);

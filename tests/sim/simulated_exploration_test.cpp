@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
 // A simulated exploration through the whole pipeline, against the simulator's truth.
+#include "sim/simulated_exploration.h"
+
 #include <gtest/gtest.h>
 
 #include "core/data_paths.h"
 #include "core/units.h"
 #include "explore/exploration_summary.h"
-#include "sim/simulated_exploration.h"
 
 namespace hx::sim {
 namespace {

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "explore/live_exploration.h"
-#include "sim/simulated_exploration.h"
 #include "glove/csv_glove.h"
+#include "sim/simulated_exploration.h"
 #include "vision/stereo_rig.h"
 
 namespace hx::testing {

@@ -4,11 +4,11 @@
 #pragma once
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
 #include <string>
+#include <unistd.h>
 
 namespace hx::testing {
 
@@ -19,7 +19,8 @@ class TemporaryDirectory {
     const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = std::filesystem::temp_directory_path() /
             ("hx-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" +
-             (test != nullptr ? std::string(test->test_suite_name()) + "." + test->name() : std::string("static")));
+             (test != nullptr ? std::string(test->test_suite_name()) + "." + test->name()
+                              : std::string("static")));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -25,8 +25,9 @@ TEST(BandSpec, TheGreensClosestRedIsOnRingBAndTheNextTwoAreItsRingANeighbours) {
   const BandSpec& spec = testing::shippedBand();
   std::vector<BandMarker> red = spec.redMarkers();
   const Vector3 green = spec.greenMarker().p_band;
-  std::sort(red.begin(), red.end(),
-            [&](const BandMarker& a, const BandMarker& b) { return (a.p_band - green).norm() < (b.p_band - green).norm(); });
+  std::sort(red.begin(), red.end(), [&](const BandMarker& a, const BandMarker& b) {
+    return (a.p_band - green).norm() < (b.p_band - green).norm();
+  });
   EXPECT_EQ(red[0].ring, 'b');
   EXPECT_EQ(red[1].ring, 'a');
   EXPECT_EQ(red[2].ring, 'a');
@@ -63,7 +64,8 @@ TEST_F(BadBand, OverlappingMarkersAreAContradiction) {
 }
 
 TEST_F(BadBand, AGreenMarkerNotAtZeroIsRejected) {
-  EXPECT_NE(messageFor("green: { ring: a, deg: 0 }", "green: { ring: a, deg: 15 }").find("expected 0"), std::string::npos);
+  EXPECT_NE(messageFor("green: { ring: a, deg: 0 }", "green: { ring: a, deg: 15 }").find("expected 0"),
+            std::string::npos);
 }
 
 TEST_F(BadBand, AMissingKeyIsNamedWithItsLine) {

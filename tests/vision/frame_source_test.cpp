@@ -2,8 +2,8 @@
 #include "vision/frame_source.h"
 
 #include <gtest/gtest.h>
-
 #include <opencv2/imgcodecs.hpp>
+
 #include <regex>
 
 #include "support/temporary_directory.h"

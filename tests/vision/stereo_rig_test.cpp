@@ -2,15 +2,15 @@
 #include "vision/stereo_rig.h"
 
 #include <gtest/gtest.h>
-
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
+
 #include <random>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "support/temporary_directory.h"
 #include "sim/chessboard.h"
+#include "support/temporary_directory.h"
 #include "vision/frame_source.h"
 #include "vision/stereo_calibration.h"
 #include "vision_test_support.h"
@@ -141,13 +141,15 @@ TEST(StereoCalibration, RecoversAKnownRigFromRenderedChessboards) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::vector<StereoFrame> frames;
   for (int i = 0; i < 14; ++i) {
-    const Matrix3 R = (Eigen::AngleAxisd(0.4 * unit(rng), Vector3::UnitX()) * Eigen::AngleAxisd(0.4 * unit(rng), Vector3::UnitY()) *
+    const Matrix3 R = (Eigen::AngleAxisd(0.4 * unit(rng), Vector3::UnitX()) *
+                       Eigen::AngleAxisd(0.4 * unit(rng), Vector3::UnitY()) *
                        Eigen::AngleAxisd(0.3 * unit(rng), Vector3::UnitZ()))
                           .toRotationMatrix();
     // Board centre in view, 0.6 to 0.9 m away.
     const Vector3 centre(0.03 * unit(rng), 0.03 * unit(rng), 0.75 + 0.15 * unit(rng));
     const Vector3 offset = R * Vector3(4 * square, 2.5 * square, 0.0);
-    frames.push_back(sim::renderChessboard(truth, inner, square, makeTransform(Quaternion(R), centre - offset), i));
+    frames.push_back(
+        sim::renderChessboard(truth, inner, square, makeTransform(Quaternion(R), centre - offset), i));
   }
   auto source = makeGeneratedSource([&](long long i) { return frames[static_cast<std::size_t>(i)]; },
                                     static_cast<long long>(frames.size()), "chessboards");
@@ -165,7 +167,8 @@ TEST(StereoCalibration, TooFewBoardsSaysWhatToCheck) {
     frame.left = cv::Mat(480, 640, CV_8UC3, cv::Scalar::all(90));
     frame.right = frame.left.clone();
   }
-  auto source = makeGeneratedSource([&](long long i) { return frames[static_cast<std::size_t>(i)]; }, 3, "blank");
+  auto source =
+      makeGeneratedSource([&](long long i) { return frames[static_cast<std::size_t>(i)]; }, 3, "blank");
   try {
     calibrateStereoFromChessboards(*source, {});
     FAIL();

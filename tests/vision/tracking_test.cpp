@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
-
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/units.h"
@@ -27,7 +26,8 @@ sim::SceneOptions cleanScene() {
 }
 
 Transform3 facingPose(double z = 0.7) {
-  return makeTransform(Quaternion(Eigen::AngleAxisd(degToRad(-80.0), Vector3::UnitX())), Vector3(0.02, 0.01, z));
+  return makeTransform(Quaternion(Eigen::AngleAxisd(degToRad(-80.0), Vector3::UnitX())),
+                       Vector3(0.02, 0.01, z));
 }
 
 struct Errors {
@@ -35,7 +35,8 @@ struct Errors {
   int lost_while_visible = 0, poses_while_invisible = 0, frames = 0;
 };
 
-Errors trackSequence(Method method, const std::vector<std::optional<Transform3>>& poses, sim::SceneOptions scene) {
+Errors trackSequence(Method method, const std::vector<std::optional<Transform3>>& poses,
+                     sim::SceneOptions scene) {
   sim::StereoRenderer renderer(shippedBand(), testRig(), scene);
   TrackerOptions options;
   options.method = method;
@@ -45,7 +46,8 @@ Errors trackSequence(Method method, const std::vector<std::optional<Transform3>>
   int measured = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const auto previous = i > 0 ? poses[i - 1] : std::nullopt;
-    const StereoFrame frame = renderer.render(Timestamp::fromSeconds(i / 30.0), static_cast<long long>(i), poses[i], previous);
+    const StereoFrame frame =
+        renderer.render(Timestamp::fromSeconds(i / 30.0), static_cast<long long>(i), poses[i], previous);
     const TrackResult result = tracker.track(frame);
     const bool visible = frame.band_visible_true.value_or(false);
     if (!visible && result.T_left_band) ++errors.poses_while_invisible;
@@ -84,15 +86,16 @@ TEST(Segmentation, LabelsTheBandsColoursWhereTheMarkersAre) {
   EXPECT_GT(red_visible, 0);
   EXPECT_EQ(red_hits, red_visible);
   // On the band between the rings, away from every marker.
-  const auto yellow = testRig().left.project(T_left_band * Vector3(0.009, 0.04 * std::cos(0.5), 0.04 * std::sin(0.5)));
+  const auto yellow =
+      testRig().left.project(T_left_band * Vector3(0.009, 0.04 * std::cos(0.5), 0.04 * std::sin(0.5)));
   EXPECT_EQ(labels.at<std::uint8_t>(cvRound(yellow->y()), cvRound(yellow->x())), kYellowBit);
 }
 
 TEST(BandInitialization, RecoversThePoseOfABandRenderedWithoutNoise) {
   sim::StereoRenderer renderer(shippedBand(), testRig(), cleanScene());
   for (double roll_deg : {-100.0, -80.0, -60.0}) {
-    const Transform3 T_left_band =
-        makeTransform(Quaternion(Eigen::AngleAxisd(degToRad(roll_deg), Vector3::UnitX())), Vector3(-0.03, 0.02, 0.65));
+    const Transform3 T_left_band = makeTransform(
+        Quaternion(Eigen::AngleAxisd(degToRad(roll_deg), Vector3::UnitX())), Vector3(-0.03, 0.02, 0.65));
     const StereoFrame frame = renderer.render(Timestamp(), 0, T_left_band);
     Segmenter segmenter(shippedBand().colours);
     cv::Mat left, right;
@@ -135,7 +138,8 @@ TEST(BandTracker, ThePapersFilterFollowsTheSameSequence) {
 TEST(BandTracker, ReportsLostWhileTheBandIsGoneAndReinitializesWhenItReturns) {
   std::vector<std::optional<Transform3>> poses;
   const auto trajectory = sim::explorationTrajectory(60, 30.0, 4);
-  for (int i = 0; i < 60; ++i) poses.push_back(i >= 20 && i < 35 ? std::nullopt : std::optional<Transform3>(trajectory[i]));
+  for (int i = 0; i < 60; ++i)
+    poses.push_back(i >= 20 && i < 35 ? std::nullopt : std::optional<Transform3>(trajectory[i]));
   for (Method method : {Method::kBest, Method::kPaper}) {
     const Errors errors = trackSequence(method, poses, {});
     EXPECT_EQ(errors.poses_while_invisible, 0) << methodName(method);
@@ -155,7 +159,8 @@ TEST(BandTracker, DistractorsOfTheBandsColoursCauseNoFalseLock) {
     scene.seed = seed;
     std::vector<std::optional<Transform3>> nothing(30, std::nullopt);
     for (Method method : {Method::kBest, Method::kPaper}) {
-      EXPECT_EQ(trackSequence(method, nothing, scene).poses_while_invisible, 0) << methodName(method) << " seed " << seed;
+      EXPECT_EQ(trackSequence(method, nothing, scene).poses_while_invisible, 0)
+          << methodName(method) << " seed " << seed;
     }
   }
 }

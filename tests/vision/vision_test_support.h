@@ -10,7 +10,8 @@
 namespace hx::vision::testing {
 
 inline const BandSpec& shippedBand() {
-  static const BandSpec spec = readBandSpec(std::filesystem::path(HX_SOURCE_DIR) / "models/wristband/band.yaml");
+  static const BandSpec spec =
+      readBandSpec(std::filesystem::path(HX_SOURCE_DIR) / "models/wristband/band.yaml");
   return spec;
 }
 
