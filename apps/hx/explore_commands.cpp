@@ -207,13 +207,10 @@ int runExplore(const ExploreOptions& options) {
     const std::uint64_t seed = options.seed ? static_cast<std::uint64_t>(*options.seed) : scenario.seed;
     const double duration_s =
         options.seconds > 0.0 ? std::min(options.seconds, scenario.duration_s) : scenario.duration_s;
-    const record::SessionConfig config =
-        options.session_frames
-            ? session::scenarioSessionConfig(scenario_file, scenario, methodFromName(options.method), seed,
-                                             duration_s,
-                                             record::frameStorageFromName(*options.session_frames))
-            : session::scenarioSessionConfig(scenario_file, scenario, methodFromName(options.method), seed,
-                                             duration_s);
+    std::optional<record::FrameStorage> frames;  // the session library's default when not given
+    if (options.session_frames) frames = record::frameStorageFromName(*options.session_frames);
+    const record::SessionConfig config = session::scenarioSessionConfig(
+        scenario_file, scenario, methodFromName(options.method), seed, duration_s, frames);
     // One line per contact, once it is on disk: scripts may rely on every number printed.
     writer = std::make_unique<record::SessionWriter>(
         options.session, config, [](long long number, const explore::ContactPoint&) {

@@ -12,7 +12,7 @@ namespace hx::session {
 
 record::SessionConfig scenarioSessionConfig(const std::filesystem::path& scenario_file,
                                             const sim::Scenario& scenario, Method method, std::uint64_t seed,
-                                            double duration_s, record::FrameStorage frames) {
+                                            double duration_s, std::optional<record::FrameStorage> frames) {
   record::SessionConfig config;
   config.scenario_name = scenario.name;
   config.scenario_yaml = readFile(scenario_file);
@@ -20,7 +20,7 @@ record::SessionConfig scenarioSessionConfig(const std::filesystem::path& scenari
   config.seed = seed;
   config.duration_s = duration_s;
   config.tool_version = kVersion;
-  config.frames = frames;
+  config.frames = frames.value_or(record::FrameStorage::kRendered);
   return config;
 }
 

@@ -21,13 +21,13 @@
 namespace hx::session {
 
 /// The configuration that records a run of `scenario` (read from `scenario_file`, whose text
-/// it keeps). Simulated frames are kept as rendered unless `frames` says otherwise: a replay
-/// renders them again and checks each one, and a minute takes megabytes, not a gigabyte.
+/// it keeps). Simulated frames are kept as rendered unless `frames` is given: a replay renders
+/// them again and checks each one, and a minute takes megabytes, not a gigabyte.
 /// @throws FileError when the scenario file cannot be read.
 record::SessionConfig scenarioSessionConfig(const std::filesystem::path& scenario_file,
                                             const sim::Scenario& scenario, Method method, std::uint64_t seed,
                                             double duration_s,
-                                            record::FrameStorage frames = record::FrameStorage::kRendered);
+                                            std::optional<record::FrameStorage> frames = std::nullopt);
 
 /// The configuration that records `setup` (source live, frames as PNG: nothing can render a
 /// live frame again), with the text of its calibration files.
