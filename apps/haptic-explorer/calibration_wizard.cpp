@@ -5,20 +5,14 @@
 #include <Inventor/nodes/SoDirectionalLight.h>
 #include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
-#include <QComboBox>
 #include <QCoreApplication>
 #include <QFileDialog>
-#include <QGridLayout>
-#include <QGroupBox>
-#include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
-#include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -29,6 +23,8 @@
 #include "glove/csv_glove.h"
 #include "glove/glove_protocols.h"
 #include "inventor/hand_graph.h"
+#include "sim/pose_hold.h"
+#include "ui_calibration_wizard.h"
 
 namespace hx::gui {
 
@@ -80,32 +76,17 @@ std::function<glove::PoseRecording(const std::string& pose)> takePosesFromDevice
 
 CalibrationWizard::CalibrationWizard(const glove::GloveProfile& profile, const hand::HandModel& model,
                                      TakePose take_pose, QWidget* parent)
-    : QDialog(parent), profile_(profile), model_(model), take_pose_(std::move(take_pose)) {
+    : QDialog(parent),
+      ui_(std::make_unique<Ui::CalibrationWizard>()),
+      profile_(profile),
+      model_(model),
+      take_pose_(std::move(take_pose)) {
+  ui_->setupUi(this);
   setWindowTitle(tr("Calibrate the glove (%1)").arg(QString::fromStdString(profile.name())));
-  setObjectName("calibration_wizard");
-  auto* layout = new QGridLayout(this);
-
-  auto* steps = new QGroupBox(tr("1. Take each pose and hold it still for a second"));
-  auto* steps_layout = new QVBoxLayout(steps);
-  poses_ = new QListWidget;
-  poses_->setObjectName("poses");
   for (const auto& [pose, theta] : model_.configurations()) {
-    auto* item = new QListWidgetItem(poses_);
+    auto* item = new QListWidgetItem(ui_->poses);
     item->setData(Qt::UserRole, QString::fromStdString(pose));
   }
-  steps_layout->addWidget(poses_);
-  instruction_ = new QLabel;
-  instruction_->setObjectName("instruction");
-  instruction_->setWordWrap(true);
-  instruction_->setMinimumHeight(60);
-  steps_layout->addWidget(instruction_);
-  auto* capture_button = new QPushButton(tr("&Capture the Pose"));
-  capture_button->setObjectName("capture");
-  steps_layout->addWidget(capture_button);
-  layout->addWidget(steps, 0, 0, 2, 1);
-
-  auto* sensors = new QGroupBox(tr("Sensors (raw)"));
-  auto* sensors_layout = new QGridLayout(sensors);
   for (int i = 0; i < profile_.sensorCount(); ++i) {
     const glove::SensorSpec& spec = profile_.sensors()[static_cast<std::size_t>(i)];
     auto* bar = new QProgressBar;
@@ -114,55 +95,13 @@ CalibrationWizard::CalibrationWizard(const glove::GloveProfile& profile, const h
     bar->setFormat("%v");
     bar->setMaximumHeight(14);
     bars_.push_back(bar);
-    sensors_layout->addWidget(new QLabel(QString::fromStdString(spec.name)), i, 0);
-    sensors_layout->addWidget(bar, i, 1);
+    ui_->sensors_layout->addWidget(new QLabel(QString::fromStdString(spec.name)), i, 0);
+    ui_->sensors_layout->addWidget(bar, i, 1);
   }
-  layout->addWidget(sensors, 0, 1, 2, 1);
-
-  auto* result = new QGroupBox(tr("2. Calibrate"));
-  auto* result_layout = new QVBoxLayout(result);
-  auto* method_row = new QHBoxLayout;
-  method_row->addWidget(new QLabel(tr("Method")));
-  method_ = new QComboBox;
-  method_->setObjectName("calibration_method");
-  method_->addItem(tr("best (least squares, coupling; uses every pose)"), "best");
-  method_->addItem(tr("paper (two points per joint)"), "paper");
-  method_row->addWidget(method_, 1);
-  auto* calibrate_button = new QPushButton(tr("Ca&librate"));
-  calibrate_button->setObjectName("calibrate");
-  method_row->addWidget(calibrate_button);
-  result_layout->addLayout(method_row);
-  residuals_ = new QTableWidget(0, 2);
-  residuals_->setObjectName("residuals");
-  residuals_->setHorizontalHeaderLabels({tr("Joint"), tr("Held-out RMS (deg)")});
-  residuals_->horizontalHeader()->setStretchLastSection(true);
-  residuals_->verticalHeader()->hide();
-  residuals_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  result_layout->addWidget(residuals_, 1);
-  auto* views = new QHBoxLayout;
-  for (auto [title, view, poser, root] :
-       {std::tuple{tr("uncalibrated"), &raw_view_, &raw_poser_, &raw_root_},
-        std::tuple{tr("calibrated"), &calibrated_view_, &calibrated_poser_, &calibrated_root_}}) {
-    auto* box = new QGroupBox(title);
-    auto* box_layout = new QVBoxLayout(box);
-    auto* host = new QWidget;
-    host->setMinimumSize(220, 200);
-    box_layout->addWidget(host);
-    *view = makeHandView(host, *poser, *root);
-    views->addWidget(box);
-  }
-  result_layout->addLayout(views);
-  layout->addWidget(result, 0, 2, 2, 1);
-
-  auto* buttons = new QHBoxLayout;
-  auto* load = new QPushButton(tr("L&oad Calibration..."));
-  auto* save = new QPushButton(tr("&Save Calibration..."));
-  auto* save_recordings = new QPushButton(tr("Save &Recordings..."));
-  auto* close = new QPushButton(tr("Close"));
-  for (QPushButton* button : {load, save, save_recordings}) buttons->addWidget(button);
-  buttons->addStretch();
-  buttons->addWidget(close);
-  layout->addLayout(buttons, 2, 0, 1, 3);
+  ui_->calibration_method->setItemData(0, "best");
+  ui_->calibration_method->setItemData(1, "paper");
+  raw_view_ = makeHandView(ui_->raw_host, raw_poser_, raw_root_);
+  calibrated_view_ = makeHandView(ui_->calibrated_host, calibrated_poser_, calibrated_root_);
 
   playback_ = new QTimer(this);
   connect(playback_, &QTimer::timeout, this, [this] {
@@ -172,18 +111,19 @@ CalibrationWizard::CalibrationWizard(const glove::GloveProfile& profile, const h
     }
     showSample(playing_[playing_index_++]);
   });
-  connect(poses_, &QListWidget::currentRowChanged, this, [this](int row) {
+  connect(ui_->poses, &QListWidget::currentRowChanged, this, [this](int row) {
     if (row < 0) return;
-    const std::string pose = poses_->item(row)->data(Qt::UserRole).toString().toStdString();
-    instruction_->setText(instructionFor(pose));
+    const std::string pose = ui_->poses->item(row)->data(Qt::UserRole).toString().toStdString();
+    ui_->instruction->setText(instructionFor(pose));
     showPoseOf(pose);
   });
-  connect(capture_button, &QPushButton::clicked, this, [this] {
-    if (poses_->currentItem() != nullptr)
-      capture(poses_->currentItem()->data(Qt::UserRole).toString().toStdString());
+  connect(ui_->capture, &QPushButton::clicked, this, [this] {
+    if (ui_->poses->currentItem() != nullptr)
+      capture(ui_->poses->currentItem()->data(Qt::UserRole).toString().toStdString());
   });
-  connect(calibrate_button, &QPushButton::clicked, this,
-          [this] { calibrate(methodFromName(method_->currentData().toString().toStdString())); });
+  connect(ui_->calibrate, &QPushButton::clicked, this, [this] {
+    calibrate(methodFromName(ui_->calibration_method->currentData().toString().toStdString()));
+  });
   const auto guarded = [this](auto&& what) {
     try {
       what();
@@ -191,7 +131,7 @@ CalibrationWizard::CalibrationWizard(const glove::GloveProfile& profile, const h
       QMessageBox::warning(this, tr("Calibration"), QString::fromStdString(e.what()));
     }
   };
-  connect(save, &QPushButton::clicked, this, [this, guarded] {
+  connect(ui_->save, &QPushButton::clicked, this, [this, guarded] {
     if (!calibration_) return say(tr("Calibrate first: there is nothing to save yet."), true);
     const QString file = QFileDialog::getSaveFileName(this, tr("Save the calibration"),
                                                       QSettings().value("paths/calibrations").toString(),
@@ -200,20 +140,19 @@ CalibrationWizard::CalibrationWizard(const glove::GloveProfile& profile, const h
     QSettings().setValue("paths/calibrations", QFileInfo(file).absolutePath());
     guarded([&] { saveCalibration(file.toStdString()); });
   });
-  connect(load, &QPushButton::clicked, this, [this, guarded] {
+  connect(ui_->load, &QPushButton::clicked, this, [this, guarded] {
     const QString file = QFileDialog::getOpenFileName(this, tr("Load a calibration"),
                                                       QSettings().value("paths/calibrations").toString(),
                                                       tr("Calibrations (*.yaml)"));
     if (!file.isEmpty()) guarded([&] { loadCalibration(file.toStdString()); });
   });
-  connect(save_recordings, &QPushButton::clicked, this, [this, guarded] {
+  connect(ui_->save_recordings, &QPushButton::clicked, this, [this, guarded] {
     const QString folder =
         QFileDialog::getExistingDirectory(this, tr("Save the recorded poses (one CSV each)"));
     if (!folder.isEmpty()) guarded([&] { saveRecordings(folder.toStdString()); });
   });
-  connect(close, &QPushButton::clicked, this, &QDialog::accept);
   refreshList();
-  poses_->setCurrentRow(0);
+  ui_->poses->setCurrentRow(0);
   say(
       tr("Start with the flat hand and the fist. The other poses calibrate the joints those two leave alike "
          "(thumb, abduction, wrist); Calibrate says which one is still missing."));
@@ -253,16 +192,16 @@ SoQtRenderArea* CalibrationWizard::makeHandView(QWidget* parent, std::unique_ptr
 }
 
 void CalibrationWizard::say(const QString& text, bool problem) {
-  instruction_->setText(problem ? QString("<b style='color:#d03020'>%1</b>").arg(text.toHtmlEscaped())
-                                : text.toHtmlEscaped());
-  instruction_->setProperty("plain", text);
+  ui_->instruction->setText(problem ? QString("<b style='color:#d03020'>%1</b>").arg(text.toHtmlEscaped())
+                                    : text.toHtmlEscaped());
+  ui_->instruction->setProperty("plain", text);
 }
 
-QString CalibrationWizard::message() const { return instruction_->property("plain").toString(); }
+QString CalibrationWizard::message() const { return ui_->instruction->property("plain").toString(); }
 
 void CalibrationWizard::refreshList() {
-  for (int row = 0; row < poses_->count(); ++row) {
-    QListWidgetItem* item = poses_->item(row);
+  for (int row = 0; row < ui_->poses->count(); ++row) {
+    QListWidgetItem* item = ui_->poses->item(row);
     const std::string pose = item->data(Qt::UserRole).toString().toStdString();
     const auto found = accepted_.find(pose);
     QString text = QString::fromStdString(pose);
@@ -338,19 +277,19 @@ std::vector<glove::PoseRecording> CalibrationWizard::recordings() const {
 }
 
 void CalibrationWizard::showResult() {
-  residuals_->setRowCount(0);
+  ui_->residuals->setRowCount(0);
   if (!calibration_) return;
   for (const glove::JointResidual& residual : calibration_->residuals) {
-    const int row = residuals_->rowCount();
-    residuals_->insertRow(row);
-    residuals_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(residual.joint)));
-    residuals_->setItem(row, 1,
-                        new QTableWidgetItem(std::isfinite(residual.heldout_rms_deg)
-                                                 ? QString::number(residual.heldout_rms_deg, 'f', 2)
-                                                 : tr("- (no held-out pose)")));
+    const int row = ui_->residuals->rowCount();
+    ui_->residuals->insertRow(row);
+    ui_->residuals->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(residual.joint)));
+    ui_->residuals->setItem(row, 1,
+                            new QTableWidgetItem(std::isfinite(residual.heldout_rms_deg)
+                                                     ? QString::number(residual.heldout_rms_deg, 'f', 2)
+                                                     : tr("- (no held-out pose)")));
   }
-  if (poses_->currentItem() != nullptr)
-    showPoseOf(poses_->currentItem()->data(Qt::UserRole).toString().toStdString());
+  if (ui_->poses->currentItem() != nullptr)
+    showPoseOf(ui_->poses->currentItem()->data(Qt::UserRole).toString().toStdString());
 }
 
 void CalibrationWizard::showSample(const Eigen::VectorXd& raw) {
@@ -399,7 +338,8 @@ void CalibrationWizard::saveCalibration(const std::filesystem::path& file) const
 
 void CalibrationWizard::loadCalibration(const std::filesystem::path& file) {
   calibration_ = glove::readCalibration(file, profile_);
-  method_->setCurrentIndex(method_->findData(methodName(calibration_->method())));
+  ui_->calibration_method->setCurrentIndex(
+      ui_->calibration_method->findData(methodName(calibration_->method())));
   showResult();
   say(tr("Loaded %1 (%2 method, made %3).")
           .arg(QString::fromStdString(file.string()), methodName(calibration_->method()),
@@ -420,6 +360,37 @@ void CalibrationWizard::saveRecordings(const std::filesystem::path& folder) cons
     }
     writer.close();
   }
+}
+
+void runCalibrationWizard(QWidget* parent, const hand::HandModel& model, bool live_glove,
+                          const std::string& session_profile) {
+  // The live glove's profile is the one set with it; otherwise the running session's.
+  const std::string profile_name =
+      live_glove ? QSettings().value("live/profile", "paper-23").toString().toStdString() : session_profile;
+  std::unique_ptr<glove::GloveProfile> profile;
+  try {
+    profile = std::make_unique<glove::GloveProfile>(
+        glove::readGloveProfile(glove::gloveProfilePath(profile_name), model));
+  } catch (const std::exception& e) {
+    QMessageBox::warning(parent, QObject::tr("Calibration"), QString::fromStdString(e.what()));
+    return;
+  }
+  CalibrationWizard::TakePose take_pose;
+  if (live_glove) {
+    // The glove of Session > Live Devices, read for a second per pose.
+    const QString spec = QSettings().value("live/glove").toString();
+    if (spec.isEmpty()) {
+      QMessageBox::information(parent, QObject::tr("Calibration"),
+                               QObject::tr("Set the glove's port in Session > Live Devices first."));
+      return;
+    }
+    take_pose = takePosesFromDevice(spec.toStdString(), *profile);
+  } else {
+    // The simulated operator takes each pose when asked, as `hx glove calibrate --simulate`.
+    take_pose = sim::simulatedPoseTaker(*profile, model);
+  }
+  CalibrationWizard wizard(*profile, model, take_pose, parent);
+  wizard.exec();
 }
 
 }  // namespace hx::gui

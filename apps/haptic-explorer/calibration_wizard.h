@@ -20,15 +20,14 @@
 #include "hand/hand_model.h"
 #include "inventor/node_ref.h"
 
-class QComboBox;
-class QLabel;
-class QListWidget;
 class QProgressBar;
-class QTableWidget;
 class QTimer;
 class SoQtRenderArea;
 class SoSeparator;
 
+namespace Ui {
+class CalibrationWizard;
+}
 namespace hx::inventor {
 class HandPoser;
 }
@@ -81,17 +80,14 @@ class CalibrationWizard : public QDialog {
   SoQtRenderArea* makeHandView(QWidget* parent, std::unique_ptr<inventor::HandPoser>& poser,
                                inventor::NodeRef<SoSeparator>& root);
 
+  std::unique_ptr<Ui::CalibrationWizard> ui_;  // ui/calibration_wizard.ui
   const glove::GloveProfile& profile_;
   const hand::HandModel& model_;
   TakePose take_pose_;
   std::map<std::string, glove::PoseRecording> accepted_;
   std::optional<glove::GloveCalibration> calibration_;
 
-  QListWidget* poses_ = nullptr;
-  QLabel* instruction_ = nullptr;
   std::vector<QProgressBar*> bars_;
-  QComboBox* method_ = nullptr;
-  QTableWidget* residuals_ = nullptr;
   QTimer* playback_ = nullptr;
   std::vector<Eigen::VectorXd> playing_;
   std::size_t playing_index_ = 0;
@@ -100,5 +96,10 @@ class CalibrationWizard : public QDialog {
   inventor::NodeRef<SoSeparator> raw_root_, calibrated_root_;
   std::unique_ptr<inventor::HandPoser> raw_poser_, calibrated_poser_;
 };
+
+/// Opens the wizard for the glove of Session > Live Devices (`live_glove`, with its profile),
+/// or for the simulated operator wearing a glove of `session_profile`. Says why when it cannot.
+void runCalibrationWizard(QWidget* parent, const hand::HandModel& model, bool live_glove,
+                          const std::string& session_profile);
 
 }  // namespace hx::gui

@@ -91,6 +91,14 @@ void ExplorationRunner::begin(std::unique_ptr<explore::Exploration> exploration,
   timer_->start(kTickInterval_ms);
 }
 
+void ExplorationRunner::recordEdit(const std::vector<std::size_t>& indices, explore::CloudEdit edit) {
+  if (!recording()) return;
+  std::vector<long long> numbers(indices.begin(), indices.end());
+  for (long long& number : numbers) ++number;
+  writer_->editContacts(numbers, edit == explore::CloudEdit::kRestore ? record::ContactEdit::kRestore
+                                                                      : record::ContactEdit::kDelete);
+}
+
 double ExplorationRunner::duration_s() const {
   if (playback_) return playback_->info().duration_s;
   return exploration_ ? exploration_->duration_s() : 0.0;

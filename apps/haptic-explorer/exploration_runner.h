@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 
+#include "explore/cloud_editor.h"
 #include "explore/live_exploration.h"
 #include "record/session_file.h"
 #include "sim/simulated_exploration.h"
@@ -52,7 +53,11 @@ class ExplorationRunner : public QObject {
   const explore::Exploration* exploration() const { return exploration_.get(); }
   /// The session file being written, or played back; empty for neither.
   const std::filesystem::path& sessionFile() const { return session_file_; }
-  record::SessionWriter* writer() const { return writer_.get(); }
+  /// True when the session is being recorded (not a replay) and can still take edits.
+  bool recording() const { return writer_ && !replaying() && state_ != State::kFailed; }
+  /// Records an edit of the session's cloud: cloud index i is contact i + 1. Nothing when
+  /// not recording(). @throws what the writer throws (a full disk, naming the file).
+  void recordEdit(const std::vector<std::size_t>& indices, explore::CloudEdit edit);
   /// What the session played back was recorded with. Only while replaying.
   const record::SessionConfig& playbackConfig() const { return playback_->info().config; }
   /// The session's length when known (the scenario's duration, or the recording's).

@@ -5,12 +5,13 @@
 
 #include <QDialog>
 
+#include <memory>
+
 #include "explore/live_exploration.h"
 
-class QComboBox;
-class QDoubleSpinBox;
-class QFormLayout;
-class QLineEdit;
+namespace Ui {
+class LiveDialog;
+}
 
 namespace hx::gui {
 
@@ -19,21 +20,14 @@ class LiveDialog : public QDialog {
 
  public:
   explicit LiveDialog(QWidget* parent = nullptr);
+  ~LiveDialog() override;
   /// What the fields say, with the method given.
   explore::LiveSetup setup(Method method) const;
 
  private:
-  QLineEdit* addFileRow(QFormLayout* form, const QString& title, const QString& key, const QString& filter);
   void remember() const;
 
-  QLineEdit* glove_ = nullptr;
-  QComboBox* profile_ = nullptr;
-  QLineEdit* glove_calibration_ = nullptr;
-  QLineEdit* cameras_ = nullptr;
-  QDoubleSpinBox* frame_rate_ = nullptr;
-  QLineEdit* stereo_calibration_ = nullptr;
-  QDoubleSpinBox* hand_length_ = nullptr;
-  QDoubleSpinBox* hand_breadth_ = nullptr;
+  std::unique_ptr<Ui::LiveDialog> ui_;  // ui/live_dialog.ui
 };
 
 }  // namespace hx::gui

@@ -2,52 +2,42 @@
 /// @file The operator's main window: the 3D view of the exploration (hand, band, object,
 /// contact points and their fitted plane), the camera views, the session's status and the
 /// analysis, with the session controls, inspection, editing, export and open.
+///
+/// The window shows and asks; the scene pieces are built in src/inventor, the editing is
+/// decided by explore::CloudEditor and sessions are assembled by src/session.
 #pragma once
 
 #include <Inventor/nodes/SoSeparator.h>
 #include <QElapsedTimer>
 #include <QMainWindow>
-#include <QPoint>
 
 #include <filesystem>
 #include <memory>
 #include <optional>
 
-#include "cloud_colours.h"
-#include "explore/analysis.h"
-#include "explore/contact_cloud.h"
+#include "cloud_inspector.h"
+#include "explore/cloud_editor.h"
 #include "explore/live_exploration.h"
-#include "inventor/cloud_graph.h"
 #include "inventor/node_ref.h"
 
 class SoQtExaminerViewer;
-class SoTransform;
-class QAction;
-class QActionGroup;
 class QComboBox;
-class QLabel;
-class QMenu;
 class QProgressBar;
-class QRubberBand;
-class QUndoStack;
 
-namespace hx::hand {
-class HandModel;
+namespace Ui {
+class MainWindow;
 }
 namespace hx::inventor {
-class HandPoser;
+class HandInWorld;
 }
 namespace hx::explore {
 class Exploration;
-class SimulatedExploration;
-}  // namespace hx::explore
+}
 
 namespace hx::gui {
 
-class AnalysisPanel;
-class CameraView;
 class ExplorationRunner;
-class StatusPanel;
+class RecentFiles;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -81,17 +71,14 @@ class MainWindow : public QMainWindow {
   /// The running or last exploration, if any (for tests).
   const explore::Exploration* exploration() const;
   const ExplorationRunner& runner() const { return *runner_; }
-  /// The cloud shown, with its deletions.
-  const explore::ContactCloud& cloud() const { return cloud_; }
-  /// Selection and editing, as the inspect tool and the Edit menu do them.
-  void selectRegion(const SbBox2f& normalised_region, bool add);
-  void selectNear(const SbVec2f& normalised_position);
+  /// The cloud shown, with its deletions, selection, history and fits, and the inspect tool
+  /// and Edit menu that change it.
+  CloudInspector& inspector() const { return *inspector_; }
+  const explore::CloudEditor& editor() const { return inspector_->editor(); }
+  const explore::ContactCloud& cloud() const { return editor().cloud(); }
+  const explore::PlaneFit& plane() const { return editor().plane(); }
+  /// Deletes the selected points (Edit > Delete), or says how to select some.
   void deleteSelection();
-  QUndoStack* undoStack() const { return undo_stack_; }
-  const std::vector<std::size_t>& selection() const { return selection_; }
-  /// The plane fitted to the kept points (refreshed a few times a second while running).
-  const explore::PlaneFit& plane() const { return plane_; }
-  void setColouring(Colouring colouring);
   /// What the 3D view shows; each can be hidden (View menu), and tests see what each adds.
   enum class Layer { kHand, kPoints, kPlane };
   void setLayerVisible(Layer layer, bool visible);
@@ -101,87 +88,45 @@ class MainWindow : public QMainWindow {
  protected:
   void showEvent(QShowEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
-  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
-  friend class EditCloudCommand;
-
-  void buildActions();
-  void buildDocks();
-  void addHand();
-  void showObject(const explore::Exploration* exploration);
+  void connectActions();
+  void buildToolBar();
+  void loadHand();
   void onAdvanced();
   void onFinished();
+  /// Redraws the cloud; refits and recolours too when `rebuild`, when the session is not
+  /// running, or a quarter second after the last fit.
   void refreshCloud(bool rebuild);
-  void refreshAnalysis();
-  std::vector<inventor::Rgb> coloursOf(const std::vector<std::size_t>& indices) const;
-  void showPicked(std::optional<std::size_t> index);
-  /// Deletes (or with `restore`, brings back) points; recorded as edits in the session file
-  /// when the cloud is the one being recorded.
-  void applyEdit(const std::vector<std::size_t>& indices, bool restore);
-  void clearCloud();
   void updateControls();
   void restartWithMethod(Method method);
   void openCalibrationWizard(bool live_glove);
   void chooseLiveDevices();
   /// Shows the new session that the runner started: its object, an empty cloud, controls.
   void showNewSession(const QString& name);
-  void chooseScenarioFile();
-  void chooseSessionFile();
-  void chooseCloudFile();
+  void openRecent(const QString& file);
   void chooseExportFile();
-  void saveScreenshot();
-  void saveViewImage();
+  void saveImage(const QImage& image, const QString& title);
   void showAbout();
-  void addRecentFile(const QString& file);
-  void rebuildRecentMenu();
   void lookAtTheTable();
   void restoreSettings();
-  void saveSettings() const;
-  SbViewVolume viewVolume() const;
   Method chosenMethod() const;
+  std::filesystem::path newSessionFile(const QString& stem) const;
 
+  std::unique_ptr<Ui::MainWindow> ui_;  // menus, actions, tool bar and docks: ui/main_window.ui
   SoQtExaminerViewer* viewer_ = nullptr;
   inventor::NodeRef<SoSeparator> scene_root_;
-  inventor::NodeRef<SoSeparator> hand_graph_;
-  std::unique_ptr<hand::HandModel> hand_model_;
-  std::unique_ptr<inventor::HandPoser> hand_poser_;
-  SoTransform* hand_pose_ = nullptr;       // owned by the scene graph
-  class SoSwitch* hand_switch_ = nullptr;  // owned by the scene graph
-  SoSeparator* object_node_ = nullptr;     // the scenario's object, owned by the scene graph
-  inventor::CloudGraph cloud_graph_;
+  std::unique_ptr<inventor::HandInWorld> hand_;
+  inventor::NodeRef<SoSeparator> scenery_;  // the session's object and cameras
+  CloudInspector* inspector_ = nullptr;     // owned by Qt
+  QElapsedTimer since_analysis_;
   ExplorationRunner* runner_ = nullptr;  // owned by Qt
 
-  // The cloud: the session's contacts, or a file's points, with deletions.
-  explore::ContactCloud cloud_;
-  enum class CloudOrigin { kNone, kSession, kFile } cloud_origin_ = CloudOrigin::kNone;
-  QString cloud_name_;
-  std::vector<std::size_t> shown_;  // cloud indices in the order the graph holds them
-  std::vector<std::size_t> selection_;
-  std::vector<explore::Segment> truth_;  // the true geometry, in simulation
-  explore::PlaneFit plane_;
-  Colouring colouring_ = Colouring::kBySignedDistance;
-  QElapsedTimer since_analysis_;
-  QUndoStack* undo_stack_ = nullptr;
-
-  CameraView* camera_view_ = nullptr;
-  StatusPanel* status_panel_ = nullptr;
-  AnalysisPanel* analysis_panel_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QComboBox* method_box_ = nullptr;
   QComboBox* speed_box_ = nullptr;
   QComboBox* colouring_box_ = nullptr;
-  QAction* start_action_ = nullptr;
-  QAction* pause_action_ = nullptr;
-  QAction* stop_action_ = nullptr;
-  QAction* inspect_action_ = nullptr;
-  QAction* record_action_ = nullptr;
-  QMenu* recent_menu_ = nullptr;
-  QMenu* view_menu_ = nullptr;
-  std::vector<class QDockWidget*> docks_;
-  QRubberBand* rubber_band_ = nullptr;
-  QPoint press_position_;
-  bool pressing_ = false;
+  RecentFiles* recent_files_ = nullptr;
   QString last_scenario_ = "circle";
   std::unique_ptr<explore::LiveSetup> last_live_;  // to restart it with the other method
   bool first_show_ = true;

@@ -2,17 +2,15 @@
 #include "status_panel.h"
 
 #include <QFileInfo>
-#include <QFormLayout>
+#include <QRegularExpression>
 
 #include "exploration_runner.h"
 #include "explore/contact_cloud.h"
+#include "ui_status_panel.h"
 
 namespace hx::gui {
 
 namespace {
-const std::pair<const char*, const char*> kRows[] = {
-    {"source", "Source"},     {"glove", "Glove"},       {"cameras", "Cameras"},   {"tracker", "Tracker"},
-    {"contacts", "Contacts"}, {"rejected", "Rejected"}, {"time", "Session time"}, {"recording", "Recording"}};
 
 QString stateName(ExplorationRunner::State state) {
   switch (state) {
@@ -31,22 +29,16 @@ QString stateName(ExplorationRunner::State state) {
 }
 }  // namespace
 
-StatusPanel::StatusPanel(QWidget* parent) : QWidget(parent) {
-  auto* layout = new QFormLayout(this);
-  layout->setLabelAlignment(Qt::AlignRight);
-  for (const auto& [key, title] : kRows) {
-    auto* value = new QLabel("-");
-    value->setObjectName(QString("status_") + key);
-    value->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    value->setWordWrap(true);
-    layout->addRow(tr(title), value);
-    rows_[key] = value;
+StatusPanel::StatusPanel(QWidget* parent) : QWidget(parent), ui_(std::make_unique<Ui::StatusPanel>()) {
+  ui_->setupUi(this);
+  for (QLabel* value : findChildren<QLabel*>(QRegularExpression("^status_"))) {
+    rows_[value->objectName().mid(QString("status_").size())] = value;
   }
 }
 
-void StatusPanel::set(const QString& key, const QString& text) { rows_.at(key)->setText(text); }
+StatusPanel::~StatusPanel() = default;
 
-QString StatusPanel::row(const QString& key) const { return rows_.at(key)->text(); }
+void StatusPanel::set(const QString& key, const QString& text) { rows_.at(key)->setText(text); }
 
 void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCloud& cloud,
                        const QString& source) {

@@ -7,6 +7,11 @@
 #include <QWidget>
 
 #include <map>
+#include <memory>
+
+namespace Ui {
+class StatusPanel;
+}
 
 namespace hx::explore {
 class ContactCloud;
@@ -21,15 +26,14 @@ class StatusPanel : public QWidget {
 
  public:
   explicit StatusPanel(QWidget* parent = nullptr);
+  ~StatusPanel() override;
   /// What `runner` runs (or ran), and the cloud shown; `source` says where the cloud came from.
   void show(const ExplorationRunner& runner, const explore::ContactCloud& cloud, const QString& source);
-  /// The text of one row (source, glove, cameras, tracker, contacts, rejected, time,
-  /// recording), for tests.
-  QString row(const QString& key) const;
 
  private:
   void set(const QString& key, const QString& text);
-  std::map<QString, QLabel*> rows_;
+  std::unique_ptr<Ui::StatusPanel> ui_;  // ui/status_panel.ui
+  std::map<QString, QLabel*> rows_;      // by key: the labels status_<key> of the form
 };
 
 }  // namespace hx::gui

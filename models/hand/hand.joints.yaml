@@ -36,6 +36,7 @@ fingertips:
   middle: middle_tip
   ring: ring_tip
   little: little_tip
+rest_pose: point
 configurations:
   fingers_radial:
     index_mcp_abduction: 15

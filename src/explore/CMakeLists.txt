@@ -2,6 +2,7 @@
 # Exploration sessions: fusing glove and tracker into contact points, their analysis, and the
 # simulated exploration that drives the same session from the simulator.
 hx_module(explore
-  SOURCES exploration.cpp exploration_pipeline.cpp exploration_summary.cpp exploration_session.cpp analysis.cpp cloud_plot.cpp contact_cloud.cpp live_exploration.cpp
+  SOURCES exploration.cpp exploration_pipeline.cpp exploration_summary.cpp exploration_session.cpp analysis.cpp
+          cloud_plot.cpp contact_cloud.cpp cloud_colours.cpp cloud_editor.cpp live_exploration.cpp
   PUBLIC_LINKS hx::core hx::io hx::hand hx::glove hx::vision nlohmann_json::nlohmann_json
   PRIVATE_LINKS opencv_imgcodecs)

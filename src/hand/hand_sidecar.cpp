@@ -60,11 +60,15 @@ HandSidecar readHandSidecar(const std::filesystem::path& file) {
       root["configurations"].fail(std::string("missing the configuration '") + required + "'");
     }
   }
+  if (const auto rest = root.find("rest_pose")) {
+    sidecar.rest_pose = rest->asString();
+    if (!sidecar.configurations.count(sidecar.rest_pose)) rest->fail("expected the name of a configuration");
+  }
   return sidecar;
 }
 
 std::string sidecarText(const HandModel& model, const std::optional<HandDimensions>& dimensions,
-                        const std::string& inventor_file_name) {
+                        const std::string& rest_pose, const std::string& inventor_file_name) {
   YAML::Emitter out;
   out << YAML::Comment("Joint data of " + inventor_file_name +
                        ": axes (in each joint's frame), limits, fingertip sensor frames and reference "
@@ -93,6 +97,7 @@ std::string sidecarText(const HandModel& model, const std::optional<HandDimensio
         << model.frames()[model.fingertipFrame(finger)].name;
   }
   out << YAML::EndMap;
+  out << YAML::Key << "rest_pose" << YAML::Value << rest_pose;
   out << YAML::Key << "configurations" << YAML::Value << YAML::BeginMap;
   for (const auto& [name, theta] : model.configurations()) {
     out << YAML::Key << name << YAML::Value << YAML::BeginMap;

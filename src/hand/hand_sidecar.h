@@ -24,6 +24,8 @@ struct HandSidecar {
   /// Configuration name -> joint name -> angle (radians); joints not listed are zero.
   std::map<std::string, std::map<std::string, double>> configurations;
   std::optional<HandDimensions> dimensions;
+  /// The configuration a display shows while nothing drives the hand.
+  std::string rest_pose = "flat";
 };
 
 /// The sidecar file of an Inventor hand model: same folder, `<stem>.joints.yaml`.
@@ -34,7 +36,7 @@ HandSidecar readHandSidecar(const std::filesystem::path& file);
 
 /// The sidecar of `model` as YAML text, referring to `inventor_file_name`.
 std::string sidecarText(const HandModel& model, const std::optional<HandDimensions>& dimensions,
-                        const std::string& inventor_file_name);
+                        const std::string& rest_pose, const std::string& inventor_file_name);
 
 /// Full joint vectors from a sidecar's configurations.
 /// @throws std::invalid_argument when a configuration names a joint that is not in `joints`.

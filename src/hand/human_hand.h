@@ -43,6 +43,8 @@ struct HumanHand {
   HandDimensions dimensions;
   std::vector<SegmentShape> segments;
   PalmShape palm;
+  /// The configuration the hand is shown in while nothing drives it (the sidecar's rest_pose).
+  std::string rest_pose = "point";
 };
 
 /// The usual offset of the wrist from the marker band, `T_band_wrist`: the band sits on the

@@ -2,5 +2,6 @@
 # Everything that touches Coin3D: reading and writing Inventor files and building the
 # scene graphs that the GUI draws. No Qt here, so the CLI can use it headless.
 hx_module(inventor
-  SOURCES coin.cpp world_scene.cpp hand_graph.cpp band_graph.cpp cloud_graph.cpp
+  SOURCES coin.cpp sb_convert.cpp unlit_lines.cpp world_scene.cpp hand_graph.cpp hand_in_world.cpp band_graph.cpp
+          cloud_graph.cpp
   PUBLIC_LINKS hx::core hx::hand hx::vision Coin::Coin)

@@ -20,16 +20,10 @@
 #include <limits>
 
 #include "core/error.h"
+#include "inventor/sb_convert.h"
+#include "inventor/unlit_lines.h"
 
 namespace hx::inventor {
-
-namespace {
-
-SbVec3f toSb(const Vector3& p) {
-  return SbVec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
-}
-
-}  // namespace
 
 PlaneShape planeOver(const std::vector<Vector3>& points_world, const Vector3& centroid, const Vector3& normal,
                      double margin_m, std::string label) {
@@ -112,16 +106,7 @@ CloudGraph::CloudGraph() : root_(makeNode<SoSeparator>()) {
   box_switch_ = new SoSwitch;
   box_switch_->setName("fitted_box");
   box_switch_->whichChild = SO_SWITCH_NONE;
-  auto* box = new SoSeparator;
-  auto* box_unlit = new SoLightModel;
-  box_unlit->model = SoLightModel::BASE_COLOR;
-  box->addChild(box_unlit);
-  auto* box_colour = new SoBaseColor;
-  box_colour->rgb.setValue(0.35f, 0.7f, 1.0f);
-  box->addChild(box_colour);
-  auto* box_style = new SoDrawStyle;
-  box_style->lineWidth = 2.0f;
-  box->addChild(box_style);
+  NodeRef<SoSeparator> box = makeUnlitGroup({0.35f, 0.7f, 1.0f}, 2.0f);
   box_corners_ = new SoCoordinate3;
   box->addChild(box_corners_);
   auto* edges = new SoIndexedLineSet;
@@ -129,7 +114,7 @@ CloudGraph::CloudGraph() : root_(makeNode<SoSeparator>()) {
   const int32_t indices[] = {0, 1, 2, 3, 0, -1, 4, 5, 6, 7, 4, -1, 0, 4, -1, 1, 5, -1, 2, 6, -1, 3, 7, -1};
   edges->coordIndex.setValues(0, static_cast<int>(std::size(indices)), indices);
   box->addChild(edges);
-  box_switch_->addChild(box);
+  box_switch_->addChild(box.get());
   root_->addChild(box_switch_);
 }
 

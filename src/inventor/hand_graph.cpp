@@ -17,19 +17,11 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "inventor/coin.h"
+#include "inventor/sb_convert.h"
 
 namespace hx::inventor {
 
 namespace {
-
-SbVec3f toSb(const Vector3& v) {
-  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
-}
-
-SbRotation toSb(const Quaternion& q) {
-  return {static_cast<float>(q.x()), static_cast<float>(q.y()), static_cast<float>(q.z()),
-          static_cast<float>(q.w())};
-}
 
 SoMaterial* skin() {
   auto* material = new SoMaterial;
@@ -217,8 +209,9 @@ void writeHandModel(const hand::HumanHand& human, const std::filesystem::path& i
   const auto graph = makeHandGraph(human);
   std::string text = toInventorText(graph.get());
   writeFileAtomically(inventor_file, text);
-  writeFileAtomically(hand::sidecarPathFor(inventor_file),
-                      hand::sidecarText(human.model, human.dimensions, inventor_file.filename().string()));
+  writeFileAtomically(
+      hand::sidecarPathFor(inventor_file),
+      hand::sidecarText(human.model, human.dimensions, human.rest_pose, inventor_file.filename().string()));
 }
 
 hand::HandModel handModelFromGraph(SoNode* root, const hand::HandSidecar& sidecar,
@@ -262,7 +255,7 @@ hand::HandModel handModelFromGraph(SoNode* root, const hand::HandSidecar& sideca
 LoadedHand loadHandModel(const std::filesystem::path& inventor_file) {
   auto graph = readInventorFile(inventor_file);
   const hand::HandSidecar sidecar = hand::readHandSidecar(hand::sidecarPathFor(inventor_file));
-  return {handModelFromGraph(graph.get(), sidecar, inventor_file), graph};
+  return {handModelFromGraph(graph.get(), sidecar, inventor_file), graph, sidecar.rest_pose};
 }
 
 HandPoser::HandPoser(SoNode* graph, const hand::HandModel& model) {

@@ -39,6 +39,7 @@ hand::HandModel handModelFromGraph(SoNode* root, const hand::HandSidecar& sideca
 struct LoadedHand {
   hand::HandModel model;
   NodeRef<SoSeparator> graph;
+  std::string rest_pose;  ///< the configuration shown while nothing drives the hand
 };
 /// @throws hx::FileError as readInventorFile(), readHandSidecar() and handModelFromGraph().
 LoadedHand loadHandModel(const std::filesystem::path& inventor_file);

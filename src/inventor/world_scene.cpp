@@ -1,19 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "inventor/world_scene.h"
 
-#include <Inventor/nodes/SoBaseColor.h>
 #include <Inventor/nodes/SoCone.h>
-#include <Inventor/nodes/SoCoordinate3.h>
 #include <Inventor/nodes/SoCube.h>
 #include <Inventor/nodes/SoCylinder.h>
-#include <Inventor/nodes/SoLightModel.h>
-#include <Inventor/nodes/SoLineSet.h>
 #include <Inventor/nodes/SoMaterial.h>
 #include <Inventor/nodes/SoTransform.h>
 
 #include <numbers>
 
 #include "inventor/coin.h"
+#include "inventor/unlit_lines.h"
 
 namespace hx::inventor {
 
@@ -97,45 +94,42 @@ NodeRef<SoSeparator> makeWorldScene(const WorldSceneOptions& options) {
 
 NodeRef<SoSeparator> makeCameraFrustums(const vision::StereoRig& rig, const Transform3& T_world_left,
                                         double depth_m) {
-  ensureCoinInitialized();
-  auto frustums = makeNode<SoSeparator>();
+  NodeRef<SoSeparator> frustums = makeUnlitGroup({0.75f, 0.8f, 0.9f});
   frustums->setName("camera_frustums");
-  auto* unlit = new SoLightModel;
-  unlit->model = SoLightModel::BASE_COLOR;
-  frustums->addChild(unlit);
-  auto* colour = new SoBaseColor;
-  colour->rgb.setValue(0.75f, 0.8f, 0.9f);
-  frustums->addChild(colour);
-  auto* coordinates = new SoCoordinate3;
-  auto* lines = new SoLineSet;
-  int point = 0, line = 0;
-  const auto add = [&](const Vector3& p_world) {
-    coordinates->point.set1Value(point++, static_cast<float>(p_world.x()), static_cast<float>(p_world.y()),
-                                 static_cast<float>(p_world.z()));
-  };
+  std::vector<Polyline> lines;
   const Transform3 T_world_right = T_world_left * rig.T_right_left.inverse();
   for (const auto& [camera, T_world_camera] :
        {std::pair{rig.left, T_world_left}, std::pair{rig.right, T_world_right}}) {
     // The image corners at the given depth, in the camera frame (x right, y down, z forward).
-    std::vector<Vector3> corners;
+    Polyline far_rectangle;
     for (const auto& [u, v] :
          {std::pair{0.0, 0.0}, std::pair{double(camera.width), 0.0},
           std::pair{double(camera.width), double(camera.height)}, std::pair{0.0, double(camera.height)}}) {
-      corners.push_back(T_world_camera *
-                        (Vector3((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0) * depth_m));
+      far_rectangle.push_back(
+          T_world_camera *
+          (Vector3((u - camera.cx) / camera.fx, (v - camera.cy) / camera.fy, 1.0) * depth_m));
     }
     const Vector3 apex = T_world_camera.translation();
-    for (const Vector3& corner : corners) {  // the four edges from the centre
-      add(apex);
-      add(corner);
-      lines->numVertices.set1Value(line++, 2);
-    }
-    for (int i = 0; i <= 4; ++i) add(corners[static_cast<std::size_t>(i % 4)]);  // the far rectangle
-    lines->numVertices.set1Value(line++, 5);
+    for (const Vector3& corner : far_rectangle) lines.push_back({apex, corner});  // edges from the centre
+    far_rectangle.push_back(far_rectangle.front());
+    lines.push_back(far_rectangle);
   }
-  frustums->addChild(coordinates);
-  frustums->addChild(lines);
+  addPolylines(*frustums, lines);
   return frustums;
+}
+
+NodeRef<SoSeparator> makeObjectScenery(const std::vector<Polyline>& edges_world, const vision::StereoRig& rig,
+                                       const Transform3& T_world_left) {
+  NodeRef<SoSeparator> scenery = makeUnlitGroup({0.1f, 0.1f, 0.12f}, 2.0f);
+  scenery->setName("scenario_object");
+  // Lifted half a millimetre, so that the table does not hide the contour printed on it.
+  std::vector<Polyline> lifted = edges_world;
+  for (Polyline& line : lifted) {
+    for (Vector3& p_world : line) p_world.z() += 0.0005;
+  }
+  addPolylines(*scenery, lifted);
+  scenery->addChild(makeCameraFrustums(rig, T_world_left, 0.35).get());
+  return scenery;
 }
 
 }  // namespace hx::inventor

@@ -6,6 +6,7 @@
 
 #include "core/transform.h"
 #include "inventor/node_ref.h"
+#include "inventor/unlit_lines.h"
 #include "vision/stereo_rig.h"
 
 namespace hx::inventor {
@@ -24,6 +25,11 @@ NodeRef<SoSeparator> makeWorldScene(const WorldSceneOptions& options = {});
 /// right camera from the rig's T_right_left). Lines only, unlit.
 NodeRef<SoSeparator> makeCameraFrustums(const vision::StereoRig& rig, const Transform3& T_world_left,
                                         double depth_m);
+
+/// What a session shows of its setting: the touched object's edges or contour (known in
+/// simulation; none otherwise) and the cameras' viewing pyramids out to the table.
+NodeRef<SoSeparator> makeObjectScenery(const std::vector<Polyline>& edges_world, const vision::StereoRig& rig,
+                                       const Transform3& T_world_left);
 
 /// Three coloured arrows of the given length (metres) along a frame's x, y and z axes.
 NodeRef<SoSeparator> makeAxes(double length_m);

@@ -27,7 +27,6 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
-#include <QUndoStack>
 #include <QWidget>
 #include <gtest/gtest.h>
 
@@ -449,16 +448,16 @@ TEST_F(MainWindowTest, PickSelectDeleteAndUndoAreRecordedInTheSession) {
   view.projectToScreen(
       SbVec3f(static_cast<float>(target.x()), static_cast<float>(target.y()), static_cast<float>(target.z())),
       screen);
-  window.selectNear(SbVec2f(screen[0], screen[1]));
-  ASSERT_EQ(window.selection().size(), 1u);
-  EXPECT_LT((window.cloud().point(window.selection()[0]).p_world - target).norm(), 0.002)
+  window.inspector().selectNear(SbVec2f(screen[0], screen[1]));
+  ASSERT_EQ(window.editor().selection().size(), 1u);
+  EXPECT_LT((window.cloud().point(window.editor().selection()[0]).p_world - target).norm(), 0.002)
       << "the picked point lies under the cursor";
   EXPECT_NE(window.findChild<QLabel*>("analysis_picked")->text().indexOf("finger index"), -1)
       << window.findChild<QLabel*>("analysis_picked")->text().toStdString();
 
   // The left half of the screen: some points, not all.
-  window.selectRegion(SbBox2f(0.0f, 0.0f, screen[0], 1.0f), false);
-  const std::size_t selected = window.selection().size();
+  window.inspector().selectRegion(SbBox2f(0.0f, 0.0f, screen[0], 1.0f), false);
+  const std::size_t selected = window.editor().selection().size();
   ASSERT_GT(selected, 0u);
   ASSERT_LT(selected, total);
   const double sigma_before = window.plane().sigma_m;
@@ -468,13 +467,13 @@ TEST_F(MainWindowTest, PickSelectDeleteAndUndoAreRecordedInTheSession) {
       << "the deletion is recorded";
   EXPECT_EQ(window.plane().signed_distances_m.size(), total - selected)
       << "the plane is fitted to the kept points";
-  window.undoStack()->undo();
+  window.inspector().edit(&explore::CloudEditor::undo);
   EXPECT_EQ(window.cloud().keptCount(), total);
   EXPECT_EQ(record::readSessionInfo(session).deleted, 0) << "the undo is recorded";
   EXPECT_NEAR(window.plane().sigma_m, sigma_before, 1e-12);
-  window.undoStack()->redo();
+  window.inspector().edit(&explore::CloudEditor::redo);
   EXPECT_EQ(window.cloud().keptCount(), total - selected);
-  window.undoStack()->undo();
+  window.inspector().edit(&explore::CloudEditor::undo);
 }
 
 TEST_F(MainWindowTest, OpeningABadFileShowsAMessageAndKeepsTheCloud) {

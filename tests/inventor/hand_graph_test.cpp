@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "inventor/hand_graph.h"
 
-#include <Inventor/SbViewportRegion.h>
-#include <Inventor/actions/SoGetMatrixAction.h>
-#include <Inventor/actions/SoSearchAction.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,6 +12,7 @@
 #include "core/error.h"
 #include "hand/kinematics.h"
 #include "inventor/coin.h"
+#include "support/coin_pose.h"
 #include "support/temporary_directory.h"
 
 namespace hx::inventor {
@@ -31,18 +29,7 @@ hand::JointVector randomTheta(const hand::HandModel& model, std::mt19937& rng) {
   return theta;
 }
 
-// Coin's own traversal: the accumulated matrix at the frame's SoTransform, inclusive.
-Transform3 coinPoseOf(SoNode* graph, const std::string& frame) {
-  SoSearchAction search;
-  search.setName(frame.c_str());
-  search.setInterest(SoSearchAction::FIRST);
-  search.apply(graph);
-  EXPECT_NE(search.getPath(), nullptr) << frame;
-  if (search.getPath() == nullptr) return Transform3::Identity();
-  SoGetMatrixAction matrix(SbViewportRegion(1, 1));
-  matrix.apply(search.getPath());
-  return toTransform(matrix.getMatrix());
-}
+using testing::coinPoseOf;
 
 class TemporaryFolder : public ::testing::Test {
  protected:
@@ -74,7 +61,7 @@ TEST(HandGraph, TheShippedModelIsWhatTheGeneratorWritesForTheDefaultHand) {
   const hand::HumanHand human = hand::makeHumanHand();
   EXPECT_EQ(readFile(kShippedHand), toInventorText(makeHandGraph(human).get()));
   EXPECT_EQ(readFile(hand::sidecarPathFor(kShippedHand)),
-            hand::sidecarText(human.model, human.dimensions, "hand.iv"));
+            hand::sidecarText(human.model, human.dimensions, human.rest_pose, "hand.iv"));
 }
 
 TEST(HandGraph, LoadingTheShippedFileGivesTheGeneratedModel) {
@@ -82,6 +69,7 @@ TEST(HandGraph, LoadingTheShippedFileGivesTheGeneratedModel) {
   const LoadedHand loaded = loadHandModel(kShippedHand);
   ASSERT_EQ(loaded.model.dof(), 26);
   ASSERT_EQ(loaded.model.frames().size(), human.model.frames().size());
+  EXPECT_EQ(loaded.rest_pose, human.rest_pose);
   for (const char* configuration : {"flat", "fist"}) {
     const auto expected = hand::fingertipPoses(human.model, human.model.configuration(configuration));
     const auto loaded_tips = hand::fingertipPoses(loaded.model, loaded.model.configuration(configuration));

@@ -1,0 +1,107 @@
+// SPDX-License-Identifier: MIT
+#include "cloud_inspector.h"
+
+#include <Inventor/Qt/viewers/SoQtExaminerViewer.h>
+#include <Inventor/nodes/SoCamera.h>
+
+#include "analysis_panel.h"
+#include "core/units.h"
+#include "inspect_tool.h"
+
+namespace hx::gui {
+
+CloudInspector::CloudInspector(SoQtExaminerViewer* viewer, QAction* inspect, AnalysisPanel* panel,
+                               QObject* parent)
+    : QObject(parent), viewer_(viewer), panel_(panel) {
+  auto* tool = new InspectTool(viewer->getGLWidget(), inspect);
+  connect(tool, &InspectTool::clicked, this, &CloudInspector::selectNear);
+  connect(tool, &InspectTool::dragged, this, &CloudInspector::selectRegion);
+}
+
+std::vector<Vector3> CloudInspector::positions(const std::vector<std::size_t>& indices) const {
+  std::vector<Vector3> p_world;
+  p_world.reserve(indices.size());
+  for (std::size_t i : indices) p_world.push_back(editor_.cloud().point(i).p_world);
+  return p_world;
+}
+
+void CloudInspector::refresh(bool rebuild, bool refit) {
+  if (refit) {
+    editor_.analyse();
+    panel_->show(editor_.plane(), editor_.cloud().keptCount(), editor_.truthError());
+  }
+  const explore::ContactCloud& cloud = editor_.cloud();
+  if (rebuild || shown_.size() > cloud.keptCount()) {
+    shown_ = cloud.keptIndices();
+    graph_.reset(positions(shown_), editor_.colours(shown_, colouring_));
+  } else {
+    std::vector<std::size_t> added;
+    for (std::size_t i = shown_.empty() ? 0 : shown_.back() + 1; i < cloud.size(); ++i) {
+      if (!cloud.isDeleted(i)) added.push_back(i);
+    }
+    if (refit) graph_.recolour(editor_.colours(shown_, colouring_));
+    graph_.append(positions(added), editor_.colours(added, colouring_));
+    shown_.insert(shown_.end(), added.begin(), added.end());
+  }
+  if (rebuild || refit) showFit();
+}
+
+void CloudInspector::showFit() {
+  const explore::BoxFit& box = editor_.box();
+  graph_.showBox(box.valid ? std::optional<inventor::BoxShape>({box.centre, box.yaw_rad, box.edges_m})
+                           : std::nullopt);
+  const explore::PlaneFit& plane = editor_.plane();
+  if (!plane.valid || editor_.solid()) {
+    graph_.showPlane(std::nullopt);
+    return;
+  }
+  const QString label = tr("sigma %1 mm").arg(mToMm(plane.sigma_m), 0, 'f', 2);
+  graph_.showPlane(inventor::planeOver(editor_.cloud().keptPositions(), plane.centroid, plane.normal, 0.01,
+                                       label.toStdString()));
+}
+
+void CloudInspector::setColouring(explore::Colouring colouring) {
+  colouring_ = colouring;
+  refresh(true, false);
+}
+
+SbViewVolume CloudInspector::viewVolume(float* aspect) const {
+  const SbVec2s size = viewer_->getViewportRegion().getWindowSize();
+  *aspect = size[1] > 0 ? static_cast<float>(size[0]) / static_cast<float>(size[1]) : 1.0f;
+  return viewer_->getCamera()->getViewVolume(*aspect);
+}
+
+void CloudInspector::selectRegion(const SbBox2f& region, bool add) {
+  float aspect = 1.0f;
+  std::vector<std::size_t> inside;
+  for (std::size_t rank : inventor::pointsInRegion(viewVolume(&aspect), positions(shown_), region)) {
+    inside.push_back(shown_[rank]);
+  }
+  editor_.select(inside, add);
+  refresh(true, false);
+  emit message(
+      tr("%1 points selected: Delete removes them, Ctrl+Z brings them back").arg(editor_.selection().size()));
+}
+
+void CloudInspector::selectNear(const SbVec2f& at) {
+  float aspect = 1.0f;
+  const SbViewVolume view = viewVolume(&aspect);
+  const float radius = 8.0f / std::max<short>(viewer_->getViewportRegion().getWindowSize()[1], 1);
+  const std::optional<std::size_t> rank = inventor::pointNear(view, positions(shown_), at, radius, aspect);
+  const std::optional<std::size_t> index = rank ? std::optional(shown_[*rank]) : std::nullopt;
+  editor_.select(index ? std::vector<std::size_t>{*index} : std::vector<std::size_t>{}, false);
+  panel_->showPicked(index ? std::optional(editor_.cloud().point(*index)) : std::nullopt, index.value_or(0));
+  refresh(true, false);
+}
+
+void CloudInspector::edit(const std::function<void(explore::CloudEditor&)>& change) {
+  try {
+    change(editor_);
+  } catch (const std::exception& e) {
+    emit message(tr("The edit is shown but not recorded: %1").arg(QString::fromStdString(e.what())));
+  }
+  refresh(true, true);
+  emit edited();
+}
+
+}  // namespace hx::gui

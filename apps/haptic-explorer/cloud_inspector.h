@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+/// @file The cloud shown in the 3D view and edited there: the editor's points and fits drawn,
+/// the inspect tool's clicks and rectangles turned into selections, the Edit menu's steps run,
+/// and the analysis panel following every change.
+///
+/// While a session grows only its new points are written into the graph; an edit rebuilds it.
+#pragma once
+
+#include <Inventor/SbBox2f.h>
+#include <QObject>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "explore/cloud_editor.h"
+#include "inventor/cloud_graph.h"
+
+class QAction;
+class SoQtExaminerViewer;
+
+namespace hx::gui {
+
+class AnalysisPanel;
+
+class CloudInspector : public QObject {
+  Q_OBJECT
+
+ public:
+  /// Picks in `viewer` while `inspect` is checked; shows the fits and picks in `panel`.
+  CloudInspector(SoQtExaminerViewer* viewer, QAction* inspect, AnalysisPanel* panel, QObject* parent);
+
+  const explore::CloudEditor& editor() const { return editor_; }
+  explore::CloudEditor& editor() { return editor_; }
+  SoSeparator* root() const { return graph_.root(); }
+  inventor::CloudGraph& graph() { return graph_; }
+
+  /// Draws the editor's kept points: every one when `rebuild`, else the new ones. `refit`
+  /// refits the plane (or box), recolours every point and refreshes the analysis panel.
+  void refresh(bool rebuild, bool refit);
+  void setColouring(explore::Colouring colouring);
+  explore::Colouring colouring() const { return colouring_; }
+
+  /// Selects the points drawn inside `region` (normalised viewport, y up), or added to it.
+  void selectRegion(const SbBox2f& region, bool add);
+  /// Selects the point drawn nearest to `at` and shows it in the panel.
+  void selectNear(const SbVec2f& at);
+  /// Runs an edit of the editor (delete, clear, undo, redo) and shows it.
+  void edit(const std::function<void(explore::CloudEditor&)>& change);
+
+ signals:
+  /// The cloud or its history changed by an edit.
+  void edited();
+  /// Something to tell the person in the status bar.
+  void message(const QString& text);
+
+ private:
+  std::vector<Vector3> positions(const std::vector<std::size_t>& indices) const;
+  SbViewVolume viewVolume(float* aspect) const;
+  void showFit();
+
+  SoQtExaminerViewer* viewer_;
+  AnalysisPanel* panel_;
+  explore::CloudEditor editor_;
+  explore::Colouring colouring_ = explore::Colouring::kBySignedDistance;
+  inventor::CloudGraph graph_;
+  std::vector<std::size_t> shown_;  // cloud indices in the order the graph holds them
+};
+
+}  // namespace hx::gui
