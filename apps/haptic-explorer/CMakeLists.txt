@@ -3,7 +3,7 @@
 # window the user sees.
 
 hx_module(gui
-  SOURCES main_window.cpp cloud_inspector.cpp inspect_tool.cpp file_dialogs.cpp recent_files.cpp recovery_prompt.cpp
+  SOURCES main_window.cpp session_choices.cpp cloud_inspector.cpp inspect_tool.cpp file_dialogs.cpp recent_files.cpp recovery_prompt.cpp
           about_dialog.cpp exploration_runner.cpp camera_view.cpp status_panel.cpp analysis_panel.cpp
           histogram_widget.cpp calibration_wizard.cpp live_dialog.cpp window_capture.cpp soqt_setup.cpp
           "${PROJECT_SOURCE_DIR}/resources/haptic-explorer.qrc"

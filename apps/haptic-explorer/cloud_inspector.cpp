@@ -3,6 +3,7 @@
 
 #include <Inventor/Qt/viewers/SoQtExaminerViewer.h>
 #include <Inventor/nodes/SoCamera.h>
+#include <QAction>
 
 #include "analysis_panel.h"
 #include "core/units.h"
@@ -10,12 +11,39 @@
 
 namespace hx::gui {
 
-CloudInspector::CloudInspector(SoQtExaminerViewer* viewer, QAction* inspect, AnalysisPanel* panel,
-                               QObject* parent)
-    : QObject(parent), viewer_(viewer), panel_(panel) {
-  auto* tool = new InspectTool(viewer->getGLWidget(), inspect);
+CloudInspector::CloudInspector(SoQtExaminerViewer* viewer, AnalysisPanel* panel, QObject* parent)
+    : QObject(parent), viewer_(viewer), panel_(panel) {}
+
+void CloudInspector::takeActions(const Actions& actions) {
+  actions_ = actions;
+  auto* tool = new InspectTool(viewer_->getGLWidget(), actions.inspect);
   connect(tool, &InspectTool::clicked, this, &CloudInspector::selectNear);
   connect(tool, &InspectTool::dragged, this, &CloudInspector::selectRegion);
+  connect(actions.undo, &QAction::triggered, this, [this] { edit(&explore::CloudEditor::undo); });
+  connect(actions.redo, &QAction::triggered, this, [this] { edit(&explore::CloudEditor::redo); });
+  connect(actions.delete_selected, &QAction::triggered, this, &CloudInspector::deleteSelection);
+  connect(actions.clear, &QAction::triggered, this, [this] { edit(&explore::CloudEditor::clear); });
+  connect(actions.select_none, &QAction::triggered, this, [this] {
+    editor_.clearSelection();
+    refresh(true, false);
+  });
+  updateActions();
+}
+
+void CloudInspector::updateActions() {
+  if (actions_.undo == nullptr) return;
+  actions_.undo->setEnabled(editor_.canUndo());
+  actions_.undo->setText(tr("&Undo %1").arg(QString::fromStdString(editor_.undoText())).trimmed());
+  actions_.redo->setEnabled(editor_.canRedo());
+  actions_.redo->setText(tr("&Redo %1").arg(QString::fromStdString(editor_.redoText())).trimmed());
+}
+
+void CloudInspector::deleteSelection() {
+  if (editor_.selection().empty()) {
+    emit message(tr("Nothing selected: turn on Inspect (I), then drag a rectangle over points"));
+    return;
+  }
+  edit(&explore::CloudEditor::deleteSelection);
 }
 
 std::vector<Vector3> CloudInspector::positions(const std::vector<std::size_t>& indices) const {
@@ -101,6 +129,7 @@ void CloudInspector::edit(const std::function<void(explore::CloudEditor&)>& chan
     emit message(tr("The edit is shown but not recorded: %1").arg(QString::fromStdString(e.what())));
   }
   refresh(true, true);
+  updateActions();
   emit edited();
 }
 

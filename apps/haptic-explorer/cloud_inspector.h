@@ -27,8 +27,14 @@ class CloudInspector : public QObject {
   Q_OBJECT
 
  public:
-  /// Picks in `viewer` while `inspect` is checked; shows the fits and picks in `panel`.
-  CloudInspector(SoQtExaminerViewer* viewer, QAction* inspect, AnalysisPanel* panel, QObject* parent);
+  /// Draws into `viewer`'s scene; shows the fits and picks in `panel`.
+  CloudInspector(SoQtExaminerViewer* viewer, AnalysisPanel* panel, QObject* parent);
+
+  /// The actions this drives: the inspect tool's toggle and the Edit menu's steps.
+  struct Actions {
+    QAction *inspect, *undo, *redo, *delete_selected, *select_none, *clear;
+  };
+  void takeActions(const Actions& actions);
 
   const explore::CloudEditor& editor() const { return editor_; }
   explore::CloudEditor& editor() { return editor_; }
@@ -47,6 +53,10 @@ class CloudInspector : public QObject {
   void selectNear(const SbVec2f& at);
   /// Runs an edit of the editor (delete, clear, undo, redo) and shows it.
   void edit(const std::function<void(explore::CloudEditor&)>& change);
+  /// Deletes the selected points, or says how to select some.
+  void deleteSelection();
+  /// Enables Undo and Redo, saying what they would do.
+  void updateActions();
 
  signals:
   /// The cloud or its history changed by an edit.
@@ -60,6 +70,7 @@ class CloudInspector : public QObject {
   void showFit();
 
   SoQtExaminerViewer* viewer_;
+  Actions actions_{};
   AnalysisPanel* panel_;
   explore::CloudEditor editor_;
   explore::Colouring colouring_ = explore::Colouring::kBySignedDistance;

@@ -3,30 +3,20 @@
 
 #include <Inventor/Qt/viewers/SoQtExaminerViewer.h>
 #include <Inventor/nodes/SoCamera.h>
-#include <Inventor/nodes/SoPerspectiveCamera.h>
-#include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QComboBox>
 #include <QDateTime>
-#include <QDockWidget>
 #include <QFileInfo>
 #include <QGuiApplication>
-#include <QLabel>
-#include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QScreen>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
-#include <QTimer>
-#include <QToolBar>
 
 #include "about_dialog.h"
-#include "analysis_panel.h"
 #include "calibration_wizard.h"
-#include "camera_view.h"
 #include "cloud_inspector.h"
 #include "core/data_paths.h"
 #include "core/units.h"
@@ -38,10 +28,9 @@
 #include "io/point_cloud_io.h"
 #include "live_dialog.h"
 #include "recent_files.h"
-#include "record/session_file.h"
 #include "recovery_prompt.h"
+#include "session_choices.h"
 #include "soqt_setup.h"
-#include "status_panel.h"
 #include "ui_main_window.h"
 #include "window_capture.h"
 
@@ -69,21 +58,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   scene_root_->addChild(inventor::makeWorldScene().get());
   loadHand();
 
-  viewer_ = new SoQtExaminerViewer(ui_->viewerHost);
-  viewer_->setSceneGraph(scene_root_.get());
-  viewer_->setBackgroundColor(SbColor(0.16f, 0.19f, 0.23f));
-  viewer_->setHeadlight(TRUE);
-  viewer_->setCameraType(SoPerspectiveCamera::getClassTypeId());
-  ui_->viewer_layout->addWidget(viewer_->getWidget());
-  lookAtTheTable();
-  inspector_ = new CloudInspector(viewer_, ui_->action_inspect, ui_->analysis_panel, this);
+  viewer_ = makeSceneViewer(ui_->viewerHost, scene_root_.get());
+  inventor::lookAtTheTable(*viewer_->getCamera());
+  inspector_ = new CloudInspector(viewer_, ui_->analysis_panel, this);
+  inspector_->takeActions({ui_->action_inspect, ui_->action_undo, ui_->action_redo,
+                           ui_->action_delete_selected, ui_->action_select_none, ui_->action_clear_cloud});
   scene_root_->addChild(inspector_->root());
   connect(inspector_, &CloudInspector::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 5000); });
   connect(inspector_, &CloudInspector::edited, this, [this] {
-    updateControls();
-    if (runner_->exploration())
-      ui_->status_panel->show(*runner_, cloud(), QString::fromStdString(editor().name()));
+    if (runner_->exploration()) showStatus();
   });
 
   runner_ = new ExplorationRunner(this);
@@ -105,7 +89,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   tabifyDockWidget(ui_->status, ui_->analysis);
   ui_->status->raise();
   connectActions();
-  buildToolBar();
+  choices_ = new SessionChoices(ui_->session_tools, ui_->action_inspect);
+  connect(choices_, &SessionChoices::methodChosen, this, &MainWindow::restartWithMethod);
+  connect(choices_, &SessionChoices::speedChosen, runner_, &ExplorationRunner::setSpeed);
+  connect(choices_, &SessionChoices::colouringChosen, inspector_, &CloudInspector::setColouring);
+  inspector_->setColouring(choices_->colouring());
   progress_ = new QProgressBar;
   progress_->setObjectName("session_progress");
   progress_->setMaximumWidth(220);
@@ -114,6 +102,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   statusBar()->addPermanentWidget(progress_);
   statusBar()->showMessage(tr("Ready"));
   restoreSettings();
+  resizeViewportOnFirstShow(this);
   since_analysis_.start();
   updateControls();
 }
@@ -153,15 +142,6 @@ void MainWindow::connectActions() {
      [this] { saveImage(captureViewer(viewer_), tr("Save the 3D view as an image")); });
   on(ui_->action_save_screenshot, [this] { saveImage(capture(), tr("Save a screenshot of the window")); });
   on(ui_->action_quit, &QWidget::close);
-
-  on(ui_->action_undo, [this] { inspector_->edit(&explore::CloudEditor::undo); });
-  on(ui_->action_redo, [this] { inspector_->edit(&explore::CloudEditor::redo); });
-  on(ui_->action_delete_selected, &MainWindow::deleteSelection);
-  on(ui_->action_select_none, [this] {
-    inspector_->editor().clearSelection();
-    inspector_->refresh(true, false);
-  });
-  on(ui_->action_clear_cloud, [this] { inspector_->edit(&explore::CloudEditor::clear); });
 
   for (const char* name : {"circle", "triangle", "grid", "box"}) {
     ui_->menu_scenarios->addAction(QString(name), this, [this, name] { startSimulation(name); });
@@ -204,7 +184,7 @@ void MainWindow::connectActions() {
         tr("Recorded sessions are in\n%1\n\nOpen one with File > Open Session.").arg(sessions_folder));
   });
 
-  on(ui_->action_view_table, &MainWindow::lookAtTheTable);
+  on(ui_->action_view_table, [this] { inventor::lookAtTheTable(*viewer_->getCamera()); });
   on(ui_->action_view_all, [this] { viewer_->viewAll(); });
   for (const auto& [layer, toggle] :
        {std::pair{Layer::kHand, ui_->action_show_hand}, std::pair{Layer::kPoints, ui_->action_show_points},
@@ -223,47 +203,6 @@ void MainWindow::connectActions() {
   on(ui_->action_about, &MainWindow::showAbout);
 }
 
-void MainWindow::buildToolBar() {
-  // The session controls a person reaches for during a session.
-  QToolBar* tools = ui_->session_tools;
-  tools->addSeparator();
-  const auto box = [tools](const QString& title, const char* name) {
-    tools->addWidget(new QLabel(" " + title + " "));
-    auto* combo = new QComboBox;
-    combo->setObjectName(name);
-    tools->addWidget(combo);
-    return combo;
-  };
-  method_box_ = box(tr("Method"), "method");
-  method_box_->addItem(tr("best"), "best");
-  method_box_->addItem(tr("paper"), "paper");
-  method_box_->setToolTip(
-      tr("paper: the paper's tracker and fusion; best: ours. Switching restarts the scenario, "
-         "or replays the session with the other method."));
-  connect(method_box_, qOverload<int>(&QComboBox::activated), this, [this] {
-    QSettings().setValue("session/method", method_box_->currentData());
-    restartWithMethod(chosenMethod());
-  });
-  speed_box_ = box(tr("Speed"), "speed");
-  speed_box_->addItem(tr("1x"), 1.0);
-  speed_box_->addItem(tr("4x"), 4.0);
-  speed_box_->addItem(tr("as fast as possible"), 0.0);
-  connect(speed_box_, qOverload<int>(&QComboBox::activated), this, [this] {
-    runner_->setSpeed(speed_box_->currentData().toDouble());
-    QSettings().setValue("session/speed", speed_box_->currentData());
-  });
-  tools->addSeparator();
-  tools->addAction(ui_->action_inspect);
-  colouring_box_ = box(tr("Colour"), "colouring");
-  colouring_box_->addItem(tr("by distance to the plane"),
-                          static_cast<int>(explore::Colouring::kBySignedDistance));
-  colouring_box_->addItem(tr("by finger"), static_cast<int>(explore::Colouring::kByFinger));
-  connect(colouring_box_, qOverload<int>(&QComboBox::activated), this, [this] {
-    inspector_->setColouring(static_cast<explore::Colouring>(colouring_box_->currentData().toInt()));
-    QSettings().setValue("view/colouring", colouring_box_->currentData());
-  });
-}
-
 void MainWindow::updateControls() {
   const ExplorationRunner::State state = runner_->state();
   ui_->action_start->setEnabled(state != ExplorationRunner::State::kRunning);
@@ -271,14 +210,18 @@ void MainWindow::updateControls() {
   ui_->action_pause->setEnabled(state == ExplorationRunner::State::kRunning);
   ui_->action_stop->setEnabled(state == ExplorationRunner::State::kRunning ||
                                state == ExplorationRunner::State::kPaused);
-  ui_->action_undo->setEnabled(editor().canUndo());
-  ui_->action_undo->setText(tr("&Undo %1").arg(QString::fromStdString(editor().undoText())).trimmed());
-  ui_->action_redo->setEnabled(editor().canRedo());
-  ui_->action_redo->setText(tr("&Redo %1").arg(QString::fromStdString(editor().redoText())).trimmed());
 }
 
-Method MainWindow::chosenMethod() const {
-  return methodFromName(method_box_->currentData().toString().toStdString());
+bool MainWindow::attempt(const QString& title, const QString& advice, const std::function<void()>& action) {
+  try {
+    action();
+    return true;
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(title, 5000);
+    QMessageBox::warning(this, title, QString("%1\n\n%2").arg(QString::fromStdString(e.what()), advice));
+    updateControls();
+    return false;
+  }
 }
 
 std::filesystem::path MainWindow::newSessionFile(const QString& stem) const {
@@ -290,28 +233,23 @@ std::filesystem::path MainWindow::newSessionFile(const QString& stem) const {
 void MainWindow::startSimulation(const QString& scenario_name) {
   statusBar()->showMessage(tr("Calibrating the glove: the simulated operator holds the poses ..."));
   QApplication::processEvents();
-  try {
-    runner_->startScenario(scenario_name.toStdString(), chosenMethod(),
-                           newSessionFile(QFileInfo(scenario_name).baseName()));
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Scenario not started"), 5000);
-    QMessageBox::warning(
-        this, tr("Scenario not started"),
-        tr("%1\n\nChoose one of circle, triangle, grid, box, or a scenario file (docs/scenarios.md).")
-            .arg(QString::fromStdString(e.what())));
-    updateControls();
-    return;
-  }
+  const bool started =
+      attempt(tr("Scenario not started"),
+              tr("Choose one of circle, triangle, grid, box, or a scenario file (docs/scenarios.md)."), [&] {
+                runner_->startScenario(scenario_name.toStdString(), choices_->method(),
+                                       newSessionFile(QFileInfo(scenario_name).baseName()));
+              });
+  if (!started) return;
   last_scenario_ = scenario_name;
   QSettings().setValue("session/scenario", scenario_name);
   showNewSession(
       tr("%1 (simulated, %2 method)")
-          .arg(QString::fromStdString(runner_->exploration()->name()), methodName(chosenMethod())));
+          .arg(QString::fromStdString(runner_->exploration()->name()), methodName(choices_->method())));
   statusBar()->showMessage(tr("Exploring %1").arg(QString::fromStdString(editor().name())));
 }
 
 void MainWindow::showNewSession(const QString& name) {
-  runner_->setSpeed(speed_box_->currentData().toDouble());
+  runner_->setSpeed(choices_->speed());
   const explore::Exploration& exploration = *runner_->exploration();
   const explore::ExplorationTruth* truth = exploration.truth();  // known in simulation only
   inspector_->editor().open({}, explore::CloudEditor::Origin::kSession, name.toStdString(),
@@ -323,29 +261,20 @@ void MainWindow::showNewSession(const QString& name) {
         });
   }
   std::vector<inventor::Polyline> edges;
-  if (truth) {
-    for (const explore::Segment& segment : truth->geometry) edges.push_back({segment.a, segment.b});
-  }
-  if (scenery_) scene_root_->removeChild(scenery_.get());
-  scenery_ = inventor::makeObjectScenery(edges, exploration.rig(), exploration.T_world_left());
-  scene_root_->addChild(scenery_.get());
+  for (const explore::Segment& segment : editor().truth()) edges.push_back({segment.a, segment.b});
+  showScenery(inventor::makeObjectScenery(edges, exploration.rig(), exploration.T_world_left()));
   refreshCloud(true);
   updateControls();
 }
 
 bool MainWindow::startLive(const explore::LiveSetup& setup) {
-  try {
-    runner_->startLive(setup, newSessionFile("live"));
-  } catch (const std::exception& e) {
-    QMessageBox::warning(
-        this, tr("Live devices not started"),
-        tr("%1\n\nThe session shown is unchanged. Check that the glove is connected and its port "
-           "is right (cyberglove:/dev/ttyUSB0, ascii:DEVICE@BAUD, udp:PORT), that the cameras are "
-           "plugged in, and that the calibration files exist.")
-            .arg(QString::fromStdString(e.what())));
-    updateControls();
-    return false;
-  }
+  const bool started =
+      attempt(tr("Live devices not started"),
+              tr("The session shown is unchanged. Check that the glove is connected and its port is right "
+                 "(cyberglove:/dev/ttyUSB0, ascii:DEVICE@BAUD, udp:PORT), that the cameras are plugged in, "
+                 "and that the calibration files exist."),
+              [&] { runner_->startLive(setup, newSessionFile("live")); });
+  if (!started) return false;
   showNewSession(tr("live devices (%1 method)").arg(methodName(setup.method)));
   statusBar()->showMessage(
       tr("Exploring from %1").arg(QString::fromStdString(runner_->exploration()->name())));
@@ -353,46 +282,41 @@ bool MainWindow::startLive(const explore::LiveSetup& setup) {
 }
 
 void MainWindow::openSession(const QString& file, std::optional<Method> method) {
-  try {
-    runner_->startReplay(file.toStdString(), method);
-  } catch (const std::exception& e) {
-    QMessageBox::warning(
-        this, tr("Session not opened"),
-        tr("%1\n\nThe session shown is unchanged. Open a .hxsession file recorded by Haptic Explorer "
-           "(hx explore --session, or this window).")
-            .arg(QString::fromStdString(e.what())));
-    return;
-  }
+  const bool opened = attempt(tr("Session not opened"),
+                              tr("The session shown is unchanged. Open a .hxsession file recorded by Haptic "
+                                 "Explorer (hx explore --session, or this window)."),
+                              [&] { runner_->startReplay(file.toStdString(), method); });
+  if (!opened) return;
   recent_files_->add(file);
   // The method box shows what the replay runs: the recorded method unless one was chosen.
-  const QString method_name = methodName(method.value_or(runner_->playbackConfig().method));
-  method_box_->setCurrentIndex(std::max(0, method_box_->findData(method_name)));
+  choices_->showMethod(method.value_or(runner_->playbackConfig().method));
   showNewSession(tr("replay of %1").arg(QFileInfo(file).fileName()));
   statusBar()->showMessage(tr("Replaying %1").arg(file));
 }
 
 void MainWindow::openCloud(const QString& file) {
   explore::ContactCloud opened;
-  try {
-    opened = explore::ContactCloud::fromPointCloud(io::readPointCloud(file.toStdString()));
-  } catch (const std::exception& e) {
-    QMessageBox::warning(
-        this, tr("Cloud not opened"),
-        tr("%1\n\nThe cloud shown is unchanged. Haptic Explorer opens PLY, PCD, XYZ and CSV point "
-           "clouds in millimetres.")
-            .arg(QString::fromStdString(e.what())));
-    return;
-  }
+  const bool read = attempt(
+      tr("Cloud not opened"),
+      tr("The cloud shown is unchanged. Haptic Explorer opens PLY, PCD, XYZ and CSV point "
+         "clouds in millimetres."),
+      [&] { opened = explore::ContactCloud::fromPointCloud(io::readPointCloud(file.toStdString())); });
+  if (!read) return;
   runner_->stop();
   recent_files_->add(file);
   inspector_->editor().open(std::move(opened), explore::CloudEditor::Origin::kFile,
                             QFileInfo(file).fileName().toStdString());
-  if (scenery_) scene_root_->removeChild(scenery_.get());
-  scenery_ = {};
+  showScenery({});
   refreshCloud(true);
   viewer_->viewAll();
   statusBar()->showMessage(tr("Opened %1: %2 points").arg(file).arg(editor().cloud().size()), 5000);
   updateControls();
+}
+
+void MainWindow::showScenery(inventor::NodeRef<SoSeparator> scenery) {
+  if (scenery_) scene_root_->removeChild(scenery_.get());
+  scenery_ = std::move(scenery);
+  if (scenery_) scene_root_->addChild(scenery_.get());
 }
 
 void MainWindow::openRecent(const QString& file) {
@@ -404,16 +328,12 @@ void MainWindow::openRecent(const QString& file) {
 }
 
 bool MainWindow::exportCloud(const QString& file) {
-  try {
-    io::writePointCloud(editor().cloud().exportCloud(editor().truth()), file.toStdString());
-  } catch (const std::exception& e) {
-    QMessageBox::warning(
-        this, tr("Cloud not exported"),
-        tr("%1\n\nAny file that was there is unchanged. Choose a .ply, .pcd, .xyz or .csv name in a "
-           "writable folder.")
-            .arg(QString::fromStdString(e.what())));
-    return false;
-  }
+  const bool written = attempt(
+      tr("Cloud not exported"),
+      tr("Any file that was there is unchanged. Choose a .ply, .pcd, .xyz or .csv name in a writable "
+         "folder."),
+      [&] { io::writePointCloud(editor().cloud().exportCloud(editor().truth()), file.toStdString()); });
+  if (!written) return false;
   statusBar()->showMessage(tr("Exported %1 points to %2").arg(editor().cloud().keptCount()).arg(file), 5000);
   return true;
 }
@@ -457,6 +377,10 @@ void MainWindow::onAdvanced() {
   const double duration_s = runner_->duration_s();
   progress_->setValue(
       duration_s > 0.0 ? static_cast<int>(std::min(1.0, exploration->elapsed_s() / duration_s) * 1000) : 0);
+  showStatus();
+}
+
+void MainWindow::showStatus() {
   ui_->status_panel->show(*runner_, editor().cloud(), QString::fromStdString(editor().name()));
 }
 
@@ -464,7 +388,7 @@ void MainWindow::onFinished() {
   updateControls();
   refreshCloud(true);
   if (runner_->exploration() == nullptr) return;
-  ui_->status_panel->show(*runner_, editor().cloud(), QString::fromStdString(editor().name()));
+  showStatus();
   QString message =
       tr("%1: %2 points").arg(QString::fromStdString(editor().name())).arg(editor().cloud().keptCount());
   if (plane().valid) message += tr(", sigma to the plane %1 mm").arg(mToMm(plane().sigma_m), 0, 'f', 2);
@@ -495,15 +419,6 @@ void MainWindow::setLayerVisible(Layer layer, bool visible) {
   }
 }
 
-void MainWindow::deleteSelection() {
-  if (editor().selection().empty()) {
-    statusBar()->showMessage(tr("Nothing selected: turn on Inspect (I), then drag a rectangle over points"),
-                             5000);
-    return;
-  }
-  inspector_->edit(&explore::CloudEditor::deleteSelection);
-}
-
 bool MainWindow::offerRecovery() {
   const std::optional<QString> file = askWhichSessionToRecover(this, sessionsFolder());
   if (file) openSession(*file);
@@ -524,7 +439,7 @@ void MainWindow::openCalibrationWizard(bool live_glove) {
 void MainWindow::chooseLiveDevices() {
   LiveDialog dialog(this);
   if (dialog.exec() != QDialog::Accepted) return;
-  const explore::LiveSetup setup = dialog.setup(chosenMethod());
+  const explore::LiveSetup setup = dialog.setup(choices_->method());
   if (startLive(setup)) last_live_ = std::make_unique<explore::LiveSetup>(setup);
 }
 
@@ -540,29 +455,6 @@ void MainWindow::loadHand() {
                             "of Haptic Explorer.")
                              .arg(QString::fromStdString(e.what())));
   }
-}
-
-void MainWindow::lookAtTheTable() {
-  SoCamera* camera = viewer_->getCamera();
-  if (camera == nullptr) return;
-  camera->position.setValue(0.30f, -0.42f, 0.36f);
-  camera->pointAt(SbVec3f(-0.03f, 0.0f, 0.09f), SbVec3f(0.0f, 0.0f, 1.0f));
-  camera->nearDistance = 0.01f;
-  camera->farDistance = 10.0f;
-  camera->focalDistance = 0.6f;
-}
-
-void MainWindow::showEvent(QShowEvent* event) {
-  QMainWindow::showEvent(event);
-  if (!first_show_) return;
-  first_show_ = false;
-  // SoQt's GL viewport keeps the widget's initial size (about 100 x 30 pixels) until the
-  // window is resized after it has been shown; nudge it once.
-  QTimer::singleShot(0, this, [this] {
-    const QSize size = this->size();
-    resize(size.width() + 1, size.height());
-    QTimer::singleShot(0, this, [this, size] { resize(size); });
-  });
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
@@ -597,12 +489,6 @@ void MainWindow::restoreSettings() {
     // First start: the 3D view gets most of the width.
     resizeDocks({ui_->cameras, ui_->status}, {340, 290}, Qt::Horizontal);
   }
-  method_box_->setCurrentIndex(std::max(0, method_box_->findData(settings.value("session/method", "best"))));
-  const int colouring = settings.value("view/colouring", static_cast<int>(inspector_->colouring())).toInt();
-  colouring_box_->setCurrentIndex(std::max(0, colouring_box_->findData(colouring)));
-  inspector_->setColouring(static_cast<explore::Colouring>(colouring_box_->currentData().toInt()));
-  speed_box_->setCurrentIndex(
-      std::max(0, speed_box_->findData(settings.value("session/speed", 1.0).toDouble())));
   last_scenario_ = settings.value("session/scenario", "circle").toString();
 }
 

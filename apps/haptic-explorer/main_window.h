@@ -21,7 +21,6 @@
 #include "inventor/node_ref.h"
 
 class SoQtExaminerViewer;
-class QComboBox;
 class QProgressBar;
 
 namespace Ui {
@@ -38,6 +37,7 @@ namespace hx::gui {
 
 class ExplorationRunner;
 class RecentFiles;
+class SessionChoices;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -77,8 +77,6 @@ class MainWindow : public QMainWindow {
   const explore::CloudEditor& editor() const { return inspector_->editor(); }
   const explore::ContactCloud& cloud() const { return editor().cloud(); }
   const explore::PlaneFit& plane() const { return editor().plane(); }
-  /// Deletes the selected points (Edit > Delete), or says how to select some.
-  void deleteSelection();
   /// What the 3D view shows; each can be hidden (View menu), and tests see what each adds.
   enum class Layer { kHand, kPoints, kPlane };
   void setLayerVisible(Layer layer, bool visible);
@@ -86,12 +84,10 @@ class MainWindow : public QMainWindow {
   static std::filesystem::path sessionsFolder();
 
  protected:
-  void showEvent(QShowEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
 
  private:
   void connectActions();
-  void buildToolBar();
   void loadHand();
   void onAdvanced();
   void onFinished();
@@ -108,9 +104,12 @@ class MainWindow : public QMainWindow {
   void chooseExportFile();
   void saveImage(const QImage& image, const QString& title);
   void showAbout();
-  void lookAtTheTable();
   void restoreSettings();
-  Method chosenMethod() const;
+  /// Runs `action`; on an error shows it with `advice` and returns false.
+  bool attempt(const QString& title, const QString& advice, const std::function<void()>& action);
+  /// Replaces the session's object and cameras in the 3D view (none: a file's cloud).
+  void showScenery(inventor::NodeRef<SoSeparator> scenery);
+  void showStatus();
   std::filesystem::path newSessionFile(const QString& stem) const;
 
   std::unique_ptr<Ui::MainWindow> ui_;  // menus, actions, tool bar and docks: ui/main_window.ui
@@ -123,13 +122,10 @@ class MainWindow : public QMainWindow {
   ExplorationRunner* runner_ = nullptr;  // owned by Qt
 
   QProgressBar* progress_ = nullptr;
-  QComboBox* method_box_ = nullptr;
-  QComboBox* speed_box_ = nullptr;
-  QComboBox* colouring_box_ = nullptr;
+  SessionChoices* choices_ = nullptr;  // the tool bar's method, speed and colouring
   RecentFiles* recent_files_ = nullptr;
   QString last_scenario_ = "circle";
   std::unique_ptr<explore::LiveSetup> last_live_;  // to restart it with the other method
-  bool first_show_ = true;
 };
 
 }  // namespace hx::gui

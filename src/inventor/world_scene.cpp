@@ -92,6 +92,14 @@ NodeRef<SoSeparator> makeWorldScene(const WorldSceneOptions& options) {
   return world;
 }
 
+void lookAtTheTable(SoCamera& camera) {
+  camera.position.setValue(0.30f, -0.42f, 0.36f);
+  camera.pointAt(SbVec3f(-0.03f, 0.0f, 0.09f), SbVec3f(0.0f, 0.0f, 1.0f));
+  camera.nearDistance = 0.01f;
+  camera.farDistance = 10.0f;
+  camera.focalDistance = 0.6f;
+}
+
 NodeRef<SoSeparator> makeCameraFrustums(const vision::StereoRig& rig, const Transform3& T_world_left,
                                         double depth_m) {
   NodeRef<SoSeparator> frustums = makeUnlitGroup({0.75f, 0.8f, 0.9f});

@@ -2,6 +2,7 @@
 /// @file The static part of the 3D view: the table the object stands on and the world axes.
 #pragma once
 
+#include <Inventor/nodes/SoCamera.h>
 #include <Inventor/nodes/SoSeparator.h>
 
 #include "core/transform.h"
@@ -30,6 +31,9 @@ NodeRef<SoSeparator> makeCameraFrustums(const vision::StereoRig& rig, const Tran
 /// simulation; none otherwise) and the cameras' viewing pyramids out to the table.
 NodeRef<SoSeparator> makeObjectScenery(const std::vector<Polyline>& edges_world, const vision::StereoRig& rig,
                                        const Transform3& T_world_left);
+
+/// Points `camera` at the table from the front right, above it: the view a session starts with.
+void lookAtTheTable(SoCamera& camera);
 
 /// Three coloured arrows of the given length (metres) along a frame's x, y and z axes.
 NodeRef<SoSeparator> makeAxes(double length_m);

@@ -461,7 +461,7 @@ TEST_F(MainWindowTest, PickSelectDeleteAndUndoAreRecordedInTheSession) {
   ASSERT_GT(selected, 0u);
   ASSERT_LT(selected, total);
   const double sigma_before = window.plane().sigma_m;
-  window.deleteSelection();
+  window.inspector().deleteSelection();
   EXPECT_EQ(window.cloud().keptCount(), total - selected);
   EXPECT_EQ(record::readSessionInfo(session).deleted, static_cast<long long>(selected))
       << "the deletion is recorded";
