@@ -23,7 +23,7 @@
 #include "glove/csv_glove.h"
 #include "glove/glove_protocols.h"
 #include "inventor/hand_graph.h"
-#include "sim/pose_hold.h"
+#include "session/sessions.h"
 #include "ui_calibration_wizard.h"
 
 namespace hx::gui {
@@ -387,7 +387,7 @@ void runCalibrationWizard(QWidget* parent, const hand::HandModel& model, bool li
     take_pose = takePosesFromDevice(spec.toStdString(), *profile);
   } else {
     // The simulated operator takes each pose when asked, as `hx glove calibrate --simulate`.
-    take_pose = sim::simulatedPoseTaker(*profile, model);
+    take_pose = session::simulatedPoseTaker(*profile, model);
   }
   CalibrationWizard wizard(*profile, model, take_pose, parent);
   wizard.exec();

@@ -42,6 +42,8 @@ LiveDialog::LiveDialog(QWidget* parent) : QDialog(parent), ui_(std::make_unique<
 
 LiveDialog::~LiveDialog() = default;
 
+explore::LiveSetup LiveDialog::rememberedSetup(Method method) { return LiveDialog().setup(method); }
+
 void LiveDialog::remember() const {
   QSettings settings;
   settings.setValue("live/glove", ui_->live_glove->text());

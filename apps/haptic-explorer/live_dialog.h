@@ -23,6 +23,8 @@ class LiveDialog : public QDialog {
   ~LiveDialog() override;
   /// What the fields say, with the method given.
   explore::LiveSetup setup(Method method) const;
+  /// The setup last started, as the dialog would open with it.
+  static explore::LiveSetup rememberedSetup(Method method);
 
  private:
   void remember() const;

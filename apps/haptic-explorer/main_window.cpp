@@ -426,13 +426,11 @@ bool MainWindow::offerRecovery() {
 }
 
 void MainWindow::openCalibrationWizard(bool live_glove) {
-  if (!hand_) {
-    QMessageBox::warning(this, tr("Calibration"),
-                         tr("The hand model is not loaded; set HX_MODELS_DIR to the models/ folder."));
-    return;
-  }
+  // The hand the sessions use: the live operator's size when set, else the default hand.
+  const hand::HumanHand hand = hand::makeHumanHand(
+      live_glove ? LiveDialog::rememberedSetup(Method::kBest).hand : hand::HandDimensions{});
   const explore::Exploration* exploration = runner_->exploration();
-  runCalibrationWizard(this, hand_->model(), live_glove,
+  runCalibrationWizard(this, hand.model, live_glove,
                        exploration ? exploration->calibration().profile().name() : std::string("paper-23"));
 }
 

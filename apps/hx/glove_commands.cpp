@@ -5,7 +5,6 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <random>
 
 #include "command_support.h"
 #include "commands.h"
@@ -13,7 +12,7 @@
 #include "glove/calibration.h"
 #include "glove/csv_glove.h"
 #include "glove/sample_validator.h"
-#include "sim/pose_hold.h"
+#include "session/sessions.h"
 
 namespace hx::cli {
 
@@ -32,7 +31,7 @@ struct GloveOptions {
 };
 
 int runRecord(const GloveOptions& options) {
-  const inventor::LoadedHand hand = loadHand(options.model);
+  const hand::HumanHand hand = inventor::openSessionHand(options.model);
   const glove::GloveProfile profile =
       glove::readGloveProfile(glove::gloveProfilePath(options.profile), hand.model);
   SessionClock clock;
@@ -76,17 +75,13 @@ int runRecord(const GloveOptions& options) {
 }
 
 int runCalibrate(const GloveOptions& options) {
-  const inventor::LoadedHand hand = loadHand(options.model);
+  const hand::HumanHand hand = inventor::openSessionHand(options.model);
   const glove::GloveProfile profile =
       glove::readGloveProfile(glove::gloveProfilePath(options.profile), hand.model);
   std::vector<glove::PoseRecording> recordings;
   if (options.simulate) {
     // The simulated operator takes every pose of the model when asked.
-    glove::SimulatedGloveOptions glove_options;
-    glove_options.seed = options.seed;
-    glove::SimulatedGlove simulated(profile, hand.model, glove_options);
-    std::mt19937_64 rng(options.seed + 1);
-    recordings = sim::simulateHeldPoses(simulated, hand.model, {}, rng);
+    recordings = session::simulatedCalibrationPoses(profile, hand.model, options.seed);
   }
   for (const std::string& entry : options.poses) {
     const auto equals = entry.find('=');
@@ -138,7 +133,9 @@ std::vector<Command> addGloveCommands(CLI::App& app) {
         ->add_option("--profile", options->profile,
                      "Glove profile: paper-23, cyberglove-22, cyberglove-18 or a file")
         ->capture_default_str();
-    command->add_option("--model", options->model, "Inventor hand model (default: the shipped hand)");
+    command->add_option(
+        "--model", options->model,
+        "Inventor hand model of a size, as hx hand scale writes it (default: the shipped hand)");
     command->add_option("--seed", options->seed, "Seed of the simulated glove")->capture_default_str();
   };
 

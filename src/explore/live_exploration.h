@@ -62,7 +62,6 @@ class LiveExploration final : public Exploration {
   const glove::SourceCounters* gloveStreamCounters() const override {
     return glove_ ? &glove_->counters() : nullptr;
   }
-  const hand::HandModel& model() const { return hand_.model; }
 
  private:
   // The hand and the glove profile of `setup`; the constructors above open the rest.

@@ -13,9 +13,12 @@
 
 #include <map>
 #include <numbers>
+#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/units.h"
+#include "hand/kinematics.h"
 #include "inventor/coin.h"
 #include "inventor/sb_convert.h"
 
@@ -256,6 +259,46 @@ LoadedHand loadHandModel(const std::filesystem::path& inventor_file) {
   auto graph = readInventorFile(inventor_file);
   const hand::HandSidecar sidecar = hand::readHandSidecar(hand::sidecarPathFor(inventor_file));
   return {handModelFromGraph(graph.get(), sidecar, inventor_file), graph, sidecar.rest_pose};
+}
+
+hand::HumanHand openSessionHand(const std::filesystem::path& inventor_file) {
+  if (inventor_file.empty()) return hand::makeHumanHand();
+  const LoadedHand loaded = loadHandModel(inventor_file);
+  const hand::HandSidecar sidecar = hand::readHandSidecar(hand::sidecarPathFor(inventor_file));
+  const auto fail = [&](const std::string& why) {
+    throw FileError({inventor_file, std::nullopt, std::nullopt},
+                    why + "; sessions use the human hand of a size (write one with hx hand scale)");
+  };
+  if (!sidecar.dimensions) fail("its sidecar names no hand size (dimensions_mm)");
+  hand::HumanHand human = hand::makeHumanHand(*sidecar.dimensions);
+  if (loaded.model.dof() != human.model.dof()) {
+    fail("not a human hand: " +
+         expectedGot(std::to_string(human.model.dof()) + " joints", std::to_string(loaded.model.dof())));
+  }
+  // The same frames within a micrometre: the fingertips in the reference poses agree.
+  double worst_m = 0.0;
+  std::string worst;
+  for (const auto& [name, theta] : human.model.configurations()) {
+    if (!loaded.model.configurations().count(name)) fail("it has no configuration '" + name + "'");
+    const auto expected = hand::fingertipPoses(human.model, theta);
+    const auto found = hand::fingertipPoses(loaded.model, loaded.model.configuration(name));
+    for (hand::Finger finger : hand::kAllFingers) {
+      const int f = static_cast<int>(finger);
+      const double off_m = (expected[f].translation() - found[f].translation()).norm();
+      if (off_m > worst_m) {
+        worst_m = off_m;
+        worst = std::string(hand::fingerName(finger)) + " tip in '" + name + "'";
+      }
+    }
+  }
+  if (worst_m > 1e-6) {
+    std::ostringstream why;
+    why << "not the human hand of its size (" << mToMm(sidecar.dimensions->length_m) << " x "
+        << mToMm(sidecar.dimensions->breadth_m) << " mm): the " << worst << " is " << mToMm(worst_m)
+        << " mm off";
+    fail(why.str());
+  }
+  return human;
 }
 
 HandPoser::HandPoser(SoNode* graph, const hand::HandModel& model) {

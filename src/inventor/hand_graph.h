@@ -44,6 +44,15 @@ struct LoadedHand {
 /// @throws hx::FileError as readInventorFile(), readHandSidecar() and handModelFromGraph().
 LoadedHand loadHandModel(const std::filesystem::path& inventor_file);
 
+/// The one door to the kinematic hand of sessions and glove calibrations. Sessions use the
+/// human hand of the operator's size (hand::makeHumanHand() of the scenario's or the live
+/// setup's dimensions); a model file (`hx glove calibrate --model`, written by `hx hand scale`)
+/// names that size in its sidecar, and its frames must be those of the hand of that size, so
+/// that a calibration made with it fits the sessions of that hand. Empty: the shipped hand.
+/// @throws hx::FileError naming the file when it cannot be read, names no size, or is not the
+///         human hand of its size (naming the fingertip furthest off, and by how much).
+hand::HumanHand openSessionHand(const std::filesystem::path& inventor_file);
+
 /// Poses a hand graph: sets each joint's SoTransform rotation to rest * R(axis, theta).
 class HandPoser {
  public:

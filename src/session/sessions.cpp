@@ -6,6 +6,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/version.h"
+#include "sim/pose_hold.h"
 #include "sim/simulated_exploration.h"
 
 namespace hx::session {
@@ -95,6 +96,26 @@ std::vector<IncompleteSession> incompleteSessions(const std::filesystem::path& f
   std::sort(incomplete.begin(), incomplete.end(),
             [](const IncompleteSession& a, const IncompleteSession& b) { return a.file < b.file; });
   return incomplete;
+}
+
+std::vector<glove::PoseRecording> simulatedCalibrationPoses(const glove::GloveProfile& profile,
+                                                            const hand::HandModel& model,
+                                                            std::uint64_t seed) {
+  glove::SimulatedGloveOptions options;
+  options.seed = seed;
+  glove::SimulatedGlove glove(profile, model, options);
+  std::mt19937_64 rng(seed + 1);
+  return sim::simulateHeldPoses(glove, model, {}, rng);
+}
+
+std::function<glove::PoseRecording(const std::string& pose)> simulatedPoseTaker(
+    const glove::GloveProfile& profile, const hand::HandModel& model) {
+  const glove::SimulatedGloveOptions options;
+  auto glove = std::make_shared<glove::SimulatedGlove>(profile, model, options);
+  auto rng = std::make_shared<std::mt19937_64>(options.seed + 1);
+  return [glove, rng, &model](const std::string& pose) {
+    return sim::simulatePoseHold(*glove, model, pose, {}, *rng);
+  };
 }
 
 }  // namespace hx::session

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "core/method.h"
 #include "explore/exploration.h"
 #include "explore/live_exploration.h"
+#include "glove/calibration.h"
 #include "record/session_file.h"
 #include "sim/scenario.h"
 
@@ -59,6 +61,16 @@ struct Replay {
 Replay openReplay(const std::filesystem::path& file, const ReplayOptions& options = {});
 
 /// A session file in a folder that did not end normally (a crash), with what it holds.
+/// The simulated operator holding every calibration pose of `model` once, through a glove of
+/// `profile` seeded with `seed` (`hx glove calibrate --simulate`).
+std::vector<glove::PoseRecording> simulatedCalibrationPoses(const glove::GloveProfile& profile,
+                                                            const hand::HandModel& model, std::uint64_t seed);
+
+/// The simulated operator asked for one pose at a time (the window's calibration wizard):
+/// each call holds the named pose once. `profile` and `model` must outlive the function.
+std::function<glove::PoseRecording(const std::string& pose)> simulatedPoseTaker(
+    const glove::GloveProfile& profile, const hand::HandModel& model);
+
 struct IncompleteSession {
   std::filesystem::path file;
   record::SessionInfo info;

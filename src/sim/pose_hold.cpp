@@ -2,7 +2,6 @@
 #include "sim/pose_hold.h"
 
 #include <cmath>
-#include <memory>
 
 #include "core/units.h"
 
@@ -33,16 +32,6 @@ std::vector<glove::PoseRecording> simulateHeldPoses(glove::SimulatedGlove& glove
     recordings.push_back(simulatePoseHold(glove, model, pose, options, rng));
   }
   return recordings;
-}
-
-std::function<glove::PoseRecording(const std::string& pose)> simulatedPoseTaker(
-    const glove::GloveProfile& profile, const hand::HandModel& model,
-    const glove::SimulatedGloveOptions& options) {
-  auto glove = std::make_shared<glove::SimulatedGlove>(profile, model, options);
-  auto rng = std::make_shared<std::mt19937_64>(options.seed + 1);
-  return [glove, rng, &model](const std::string& pose) {
-    return simulatePoseHold(*glove, model, pose, {}, *rng);
-  };
 }
 
 hand::JointVector randomNaturalPose(const hand::HandModel& model, std::mt19937_64& rng) {

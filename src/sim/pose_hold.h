@@ -3,7 +3,6 @@
 /// for testing a calibration on poses it has not seen.
 #pragma once
 
-#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -34,13 +33,6 @@ glove::PoseRecording simulatePoseHold(glove::SimulatedGlove& glove, const hand::
 std::vector<glove::PoseRecording> simulateHeldPoses(glove::SimulatedGlove& glove,
                                                     const hand::HandModel& model,
                                                     const PoseHoldOptions& options, std::mt19937_64& rng);
-
-/// The simulated operator asked for one pose at a time (the calibration wizard): each call
-/// holds the named pose once, as simulatePoseHold(), through a glove simulated for `profile`.
-/// `profile` and `model` must outlive the function returned.
-std::function<glove::PoseRecording(const std::string& pose)> simulatedPoseTaker(
-    const glove::GloveProfile& profile, const hand::HandModel& model,
-    const glove::SimulatedGloveOptions& options = {});
 
 /// A natural hand pose: a random blend of the model's named poses with a few degrees of
 /// individual variation, within the joint limits.

@@ -49,7 +49,6 @@ class SimulatedExploration final : public explore::Exploration {
   const explore::ExplorationPipeline& pipeline() const override { return *pipeline_; }
   const explore::ExplorationTruth* truth() const override { return &truth_; }
   const Scenario& scenario() const { return scenario_; }
-  const hand::HandModel& model() const { return hand_.model; }
   /// The true touched geometry.
   const std::vector<explore::Segment>& truthGeometry() const { return truth_.geometry; }
   /// The contact points with their attributes, for export.

@@ -160,5 +160,44 @@ TEST(HandPoser, RejectsAWrongLength) {
   EXPECT_THROW(poser.setJointAngles(hand::JointVector::Zero(3)), std::invalid_argument);
 }
 
+TEST_F(TemporaryFolder, TheSessionHandOfAModelFileIsTheHumanHandOfItsSize) {
+  EXPECT_EQ(openSessionHand({}).dimensions.length_m, hand::makeHumanHand().dimensions.length_m);
+  const hand::HumanHand shipped = openSessionHand(kShippedHand);
+  EXPECT_EQ(shipped.dimensions.length_m, hand::makeHumanHand().dimensions.length_m);
+
+  // A hand scaled by hx hand scale: the same model a session with that hand size uses, bit for bit.
+  const hand::HandDimensions small{0.170, 0.075};
+  const auto file = folder_ / "small.iv";
+  writeHandModel(hand::makeHumanHand(small), file);
+  const hand::HumanHand opened = openSessionHand(file);
+  const hand::JointVector fist = opened.model.configuration("fist");
+  const auto expected = hand::fingertipPoses(hand::makeHumanHand(small).model, fist);
+  const auto found = hand::fingertipPoses(opened.model, fist);
+  for (int f = 0; f < hand::kFingerCount; ++f) EXPECT_EQ(found[f].translation(), expected[f].translation());
+
+  // A sidecar that claims another size is not the hand of that size.
+  std::string yaml = readFile(hand::sidecarPathFor(file));
+  const std::string size = "dimensions_mm: {length: 170, breadth: 75}";
+  ASSERT_NE(yaml.find(size), std::string::npos) << yaml;
+  yaml.replace(yaml.find(size), size.size(), "dimensions_mm: {length: 190, breadth: 85}");
+  writeFileAtomically(hand::sidecarPathFor(file), yaml);
+  try {
+    openSessionHand(file);
+    FAIL();
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("small.iv: not the human hand of its size (190 x 85 mm): the "),
+              std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("mm off; sessions use the human hand of a size"), std::string::npos)
+        << e.what();
+  }
+
+  // One that names no size cannot be matched to a session's hand.
+  yaml.replace(yaml.find("dimensions_mm: {length: 190, breadth: 85}\n"),
+               std::string("dimensions_mm: {length: 190, breadth: 85}\n").size(), "");
+  writeFileAtomically(hand::sidecarPathFor(file), yaml);
+  EXPECT_THROW(openSessionHand(file), FileError);
+}
+
 }  // namespace
 }  // namespace hx::inventor
