@@ -10,8 +10,8 @@ namespace hx::gui {
 QString chooseFileToOpen(QWidget* parent, const QString& title, const QString& folder_key,
                          const QString& filter, const QString& default_folder) {
   QSettings settings;
-  const QString file = QFileDialog::getOpenFileName(
-      parent, title, settings.value(folder_key, default_folder).toString(), filter);
+  QString file = QFileDialog::getOpenFileName(parent, title,
+                                              settings.value(folder_key, default_folder).toString(), filter);
   if (!file.isEmpty()) settings.setValue(folder_key, QFileInfo(file).absolutePath());
   return file;
 }

@@ -18,7 +18,6 @@ class HistogramWidget : public QWidget {
   void setValues(const std::vector<double>& values_mm);
   /// The counts per bin, for tests and for reading off.
   const std::vector<int>& counts() const { return counts_; }
-  double range_mm() const { return range_mm_; }
   QSize sizeHint() const override { return {320, 160}; }
 
  protected:

@@ -148,7 +148,7 @@ nlohmann::ordered_json exploreToEnd(explore::Exploration& exploration, const std
                                     double stop_after_s) {
   const auto start = std::chrono::steady_clock::now();
   runToEnd(exploration, methodName(exploration.method()), stop_after_s);
-  const nlohmann::ordered_json report = withTiming(reportJson(explore::summarize(exploration)), start);
+  nlohmann::ordered_json report = withTiming(reportJson(explore::summarize(exploration)), start);
   const explore::ExplorationTruth* truth = exploration.truth();
   if (!out.empty()) writeOutputs(out, exploration, report, truth ? explore::trackingCsv(*truth) : "");
   return report;

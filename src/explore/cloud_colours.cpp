@@ -16,7 +16,7 @@ Rgb fingerColour(int finger) {
 }
 
 Rgb signedDistanceColour(double distance_m, double sigma_m) {
-  const Rgb on_plane(0.6f, 0.6f, 0.6f);
+  Rgb on_plane(0.6f, 0.6f, 0.6f);
   if (!std::isfinite(distance_m)) return on_plane;
   const double scale = sigma_m > 0.0 ? 2.0 * sigma_m : 1e-3;
   const float strength = static_cast<float>(std::clamp(std::abs(distance_m) / scale, 0.0, 1.0));

@@ -41,13 +41,13 @@ cv::Mat plotCloud(const std::vector<Vector3>& points, const std::vector<Segment>
   const double side_scale = kPanel / (2.4 * depth);
   const auto top = [&](const Vector3& p) {
     const Vector3 q = local(p);
-    return cv::Point(kMargin + static_cast<int>(kPanel / 2 + q.x() * scale),
-                     kMargin + static_cast<int>(kPanel / 2 - q.y() * scale));
+    return cv::Point(kMargin + static_cast<int>(kPanel / 2.0 + q.x() * scale),
+                     kMargin + static_cast<int>(kPanel / 2.0 - q.y() * scale));
   };
   const auto side = [&](const Vector3& p) {
     const Vector3 q = local(p);
-    return cv::Point(2 * kMargin + kPanel + static_cast<int>(kPanel / 2 + q.x() * scale),
-                     kMargin + static_cast<int>(kPanel / 2 - q.z() * side_scale));
+    return cv::Point(2 * kMargin + kPanel + static_cast<int>(kPanel / 2.0 + q.x() * scale),
+                     kMargin + static_cast<int>(kPanel / 2.0 - q.z() * side_scale));
   };
   for (const Segment& s : truth) {
     cv::line(image, top(s.a), top(s.b), cv::Scalar(170, 170, 170), 2, cv::LINE_AA);

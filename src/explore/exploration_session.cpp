@@ -10,7 +10,10 @@ namespace hx::explore {
 
 ExplorationSession::ExplorationSession(const hand::HandModel& model,
                                        const glove::GloveCalibration& calibration, SessionOptions options)
-    : model_(model), calibration_(calibration), options_(options), validator_(calibration.profile(), model) {}
+    : model_(model),
+      calibration_(calibration),
+      options_(std::move(options)),
+      validator_(calibration.profile(), model) {}
 
 bool ExplorationSession::fingerCounts(hand::Finger finger) const {
   if (!calibration_.profile().switchChannels()[static_cast<int>(finger)]) return false;

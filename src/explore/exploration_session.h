@@ -99,7 +99,6 @@ class ExplorationSession {
   /// The latest fused state, for display: the wrist pose and the joint angles.
   const std::optional<Transform3>& lastWristPose() const { return last_T_world_wrist_; }
   const hand::JointVector& lastJointAngles() const { return last_theta_; }
-  const SessionOptions& options() const { return options_; }
 
  private:
   struct Frame {

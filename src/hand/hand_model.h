@@ -63,7 +63,6 @@ class HandModel {
   const std::vector<Frame>& frames() const { return frames_; }
   const std::vector<Joint>& joints() const { return joints_; }
   /// The frame index of each fingertip sensor frame, by Finger.
-  const std::array<int, kFingerCount>& fingertipFrames() const { return fingertip_frames_; }
   int fingertipFrame(Finger finger) const { return fingertip_frames_[static_cast<int>(finger)]; }
 
   std::optional<int> findFrame(const std::string& name) const;

@@ -121,7 +121,8 @@ std::map<std::string, JointVector> configurationVectors(const HandSidecar& sidec
         if (sidecar.joints[j].name == joint) index = static_cast<int>(j);
       }
       if (index < 0)
-        throwInvalidArgument("hx::hand::configurationVectors()", "no joint '" + joint + "' in " + name);
+        throwInvalidArgument("hx::hand::configurationVectors()",
+                             std::string("no joint '").append(joint).append("' in ").append(name));
       theta[index] = angle;
     }
     vectors.emplace(name, theta);

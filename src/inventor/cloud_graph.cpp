@@ -57,9 +57,9 @@ CloudGraph::CloudGraph() : root_(makeNode<SoSeparator>()) {
   auto* unlit = new SoLightModel;
   unlit->model = SoLightModel::BASE_COLOR;
   points->addChild(unlit);
-  style_ = new SoDrawStyle;
-  style_->pointSize = 4.0f;
-  points->addChild(style_);
+  auto* style = new SoDrawStyle;
+  style->pointSize = 4.0f;
+  points->addChild(style);
   auto* binding = new SoMaterialBinding;
   binding->value = SoMaterialBinding::PER_VERTEX;
   points->addChild(binding);
@@ -203,8 +203,6 @@ void CloudGraph::setPlaneVisible(bool visible) {
   plane_visible_ = visible;
   plane_switch_->whichChild = plane_visible_ && plane_set_ ? 0 : SO_SWITCH_NONE;
 }
-
-void CloudGraph::setPointSize(float pixels) { style_->pointSize = pixels; }
 
 std::vector<std::size_t> pointsInRegion(const SbViewVolume& view, const std::vector<Vector3>& p_world,
                                         const SbBox2f& region) {

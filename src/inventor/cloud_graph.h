@@ -20,7 +20,6 @@
 #include "inventor/node_ref.h"
 
 class SoCoordinate3;
-class SoDrawStyle;
 class SoTranslation;
 class SoMaterial;
 class SoPointSet;
@@ -70,7 +69,6 @@ class CloudGraph {
   void showBox(const std::optional<BoxShape>& box);
   bool boxShown() const;
   bool planeShown() const;
-  void setPointSize(float pixels);
   /// The points and the plane can be hidden each, without losing them.
   void setPointsVisible(bool visible);
   void setPlaneVisible(bool visible);
@@ -80,7 +78,6 @@ class CloudGraph {
   SoCoordinate3* coordinates_ = nullptr;  // the nodes belong to root_
   SoMaterial* colours_ = nullptr;
   SoPointSet* points_ = nullptr;
-  SoDrawStyle* style_ = nullptr;
   SoSwitch* points_switch_ = nullptr;
   SoSwitch* box_switch_ = nullptr;
   SoCoordinate3* box_corners_ = nullptr;

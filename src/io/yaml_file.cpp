@@ -9,8 +9,9 @@
 
 namespace hx::io {
 
-YamlNode::YamlNode(YAML::Node node, std::shared_ptr<const std::filesystem::path> file, std::string key_path)
-    : node_(std::move(node)), file_(std::move(file)), key_path_(std::move(key_path)) {}
+YamlNode::YamlNode(const YAML::Node& node, std::shared_ptr<const std::filesystem::path> file,
+                   std::string key_path)
+    : node_(node), file_(std::move(file)), key_path_(std::move(key_path)) {}
 
 int YamlNode::line() const {
   const YAML::Mark mark = node_.Mark();

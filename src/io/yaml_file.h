@@ -20,7 +20,7 @@ namespace hx::io {
 /// error reads "<file>:<line>: <key path>: expected ..., got ...".
 class YamlNode {
  public:
-  YamlNode(YAML::Node node, std::shared_ptr<const std::filesystem::path> file, std::string key_path);
+  YamlNode(const YAML::Node& node, std::shared_ptr<const std::filesystem::path> file, std::string key_path);
 
   /// The child under `key`.
   /// @throws hx::FileError when this is not a map or the key is missing.
@@ -30,7 +30,6 @@ class YamlNode {
   /// The i-th element of a sequence.
   YamlNode at(std::size_t index) const;
 
-  bool isMap() const { return node_.IsMap(); }
   bool isSequence() const { return node_.IsSequence(); }
   bool isNull() const { return !node_.IsDefined() || node_.IsNull(); }
   std::size_t size() const { return node_.size(); }
@@ -53,7 +52,6 @@ class YamlNode {
 
   /// The 1-based line of this node in its file.
   int line() const;
-  const std::string& keyPath() const { return key_path_; }
   const std::filesystem::path& file() const { return *file_; }
   /// @throws hx::FileError "<file>:<line>: <key path>: <message>".
   [[noreturn]] void fail(const std::string& message) const;

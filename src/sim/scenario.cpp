@@ -204,7 +204,7 @@ Scenario scenarioFrom(const io::YamlNode& root) {
 
 std::filesystem::path scenarioPath(const std::string& name_or_file) {
   if (name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".yaml")) return name_or_file;
-  const std::filesystem::path file = modelFile("scenarios/" + name_or_file + ".yaml");
+  std::filesystem::path file = modelFile("scenarios/" + name_or_file + ".yaml");
   if (!std::filesystem::exists(file)) {
     std::string known;
     for (const auto& entry : std::filesystem::directory_iterator(file.parent_path())) {

@@ -93,8 +93,6 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   truth_.seed = scenario_.seed;
 }
 
-double SimulatedExploration::progress() const { return std::min(1.0, elapsed_s() / scenario_.duration_s); }
-
 bool SimulatedExploration::step() {
   vision::StereoFrame frame;
   if (playback_) {

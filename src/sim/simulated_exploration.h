@@ -42,8 +42,6 @@ class SimulatedExploration final : public explore::Exploration {
   /// Advances by one camera frame and the glove samples before it. False once the scenario's
   /// time is up, or the playback is over.
   bool step() override;
-  /// 0..1 of the scenario's duration.
-  double progress() const;
   double duration_s() const override { return scenario_.duration_s; }
   std::string name() const override { return scenario_.name; }
   const explore::ExplorationPipeline& pipeline() const override { return *pipeline_; }

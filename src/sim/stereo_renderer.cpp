@@ -44,7 +44,7 @@ void addCylinder(std::vector<std::vector<Vector3>>& quads, std::vector<Vector3>&
 }  // namespace
 
 StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::StereoRig& rig,
-                               SceneOptions options)
+                               const SceneOptions& options)
     : spec_(spec), rig_(rig), options_(options) {
   const double r = spec.radius_m;
   const double half_width = spec.band_width_m / 2.0;

@@ -42,7 +42,8 @@ Transform3 platePose(const vision::BandSpec& spec);
 
 class StereoRenderer {
  public:
-  StereoRenderer(const vision::BandSpec& spec, const vision::StereoRig& rig, SceneOptions options = {});
+  StereoRenderer(const vision::BandSpec& spec, const vision::StereoRig& rig,
+                 const SceneOptions& options = {});
 
   /// Renders the band at `T_left_band` (nothing when the band is out of the scene). With a
   /// previous pose, the band moves between it and this one during the exposure.

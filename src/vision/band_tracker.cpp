@@ -437,9 +437,9 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
   // A fit that explains few of the markers it expects may have slipped: then a fresh
   // initialization competes with it below.
   std::optional<TrackResult> tracked;
-  if (const std::optional<Transform3> prediction = predict(); prediction && attempt(*prediction, false)) {
-    tracked = result;
-  } else if (previous_ && before_previous_ && attempt(*previous_, false)) {
+  const std::optional<Transform3> prediction = predict();
+  if ((prediction && attempt(*prediction, false)) ||
+      (previous_ && before_previous_ && attempt(*previous_, false))) {
     tracked = result;
   }
   if (tracked) {

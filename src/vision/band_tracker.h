@@ -95,7 +95,6 @@ class BandTracker {
   TrackResult track(const StereoFrame& frame);
   /// Forgets the motion history: the next frame initializes.
   void reset();
-  const TrackerOptions& options() const { return options_; }
 
  private:
   struct Association {

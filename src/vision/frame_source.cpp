@@ -72,8 +72,8 @@ class ImageSequence final : public StereoSource {
 
 class CapturePair final : public StereoSource {
  public:
-  CapturePair(cv::VideoCapture left, cv::VideoCapture right, std::string description, bool live)
-      : left_(std::move(left)), right_(std::move(right)), description_(std::move(description)), live_(live) {
+  CapturePair(const cv::VideoCapture& left, const cv::VideoCapture& right, std::string description, bool live)
+      : left_(left), right_(right), description_(std::move(description)), live_(live) {
     const double fps = left_.get(cv::CAP_PROP_FPS);
     period_s_ = fps > 1.0 && fps < 1000.0 ? 1.0 / fps : 1.0 / 30.0;
     if (!live) {

@@ -187,9 +187,9 @@ TEST_F(MainWindowTest, TheViewportRendersTheSceneAtTheWidgetsFullSize) {
   ASSERT_FALSE(frame.isNull());
   EXPECT_EQ(frame.size(), gl->size());
   const SbColor background = window.viewer()->getBackgroundColor();
-  const QRgb background_rgb =
-      qRgb(static_cast<int>(background[0] * 255 + 0.5), static_cast<int>(background[1] * 255 + 0.5),
-           static_cast<int>(background[2] * 255 + 0.5));
+  const QRgb background_rgb = qRgb(static_cast<int>(std::lround(background[0] * 255)),
+                                   static_cast<int>(std::lround(background[1] * 255)),
+                                   static_cast<int>(std::lround(background[2] * 255)));
   const ImageStats stats = statsOf(frame, background_rgb);
   EXPECT_LT(stats.black_fraction, 0.5) << "the viewport is mostly black";
   EXPECT_GT(stats.distinct_colours, 20u) << "the viewport is blank: the scene was not shaded";

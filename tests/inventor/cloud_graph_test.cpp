@@ -53,7 +53,8 @@ TEST(CloudGraph, AppendsInPlaceUpTo100kPointsWithTheirColours) {
     const SbVec3f p = coordinates->point[static_cast<int>(i)];
     EXPECT_NEAR(p[0], all[i].x(), 1e-6);
     EXPECT_NEAR(p[2], all[i].z(), 1e-6);
-    EXPECT_NEAR(material->diffuseColor[static_cast<int>(i)][0], static_cast<float>(i / 1000) / 100.0f, 1e-6);
+    EXPECT_NEAR(material->diffuseColor[static_cast<int>(i)][0],
+                static_cast<float>(i - i % 1000) / 1000.0f / 100.0f, 1e-6);
   }
   graph.reset({Vector3(1, 2, 3)}, {Rgb(1, 0, 0)});
   EXPECT_EQ(graph.size(), 1u);

@@ -36,7 +36,7 @@ struct Errors {
 };
 
 Errors trackSequence(Method method, const std::vector<std::optional<Transform3>>& poses,
-                     sim::SceneOptions scene) {
+                     const sim::SceneOptions& scene) {
   sim::StereoRenderer renderer(shippedBand(), testRig(), scene);
   TrackerOptions options;
   options.method = method;
