@@ -38,7 +38,7 @@ void AnalysisPanel::show(const explore::PlaneFit& plane, std::size_t points,
     for (double d : plane.signed_distances_m) distances_mm.push_back(mToMm(d));
     ui_->histogram->setValues(distances_mm);
   } else {
-    ui_->analysis_plane->setText(tr("none (needs three points not on a line)"));
+    ui_->analysis_plane->setText(tr("none (%1)").arg(QString::fromStdString(plane.reason)));
     ui_->analysis_sigma->setText("-");
     ui_->histogram->setValues({});
   }

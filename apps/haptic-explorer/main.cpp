@@ -5,6 +5,7 @@
 #include <QSettings>
 #include <QTimer>
 
+#include <clocale>
 #include <cstdio>
 
 #include "core/version.h"
@@ -15,6 +16,9 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("HapticExplorer");
   QApplication::setApplicationName("haptic-explorer");
   QApplication::setApplicationVersion(hx::kVersion);
+  // Qt set the C library's numeric locale from the environment (a comma under de_DE). Our
+  // writers never use it (core/number_text.h); this keeps any other printf in the process honest.
+  std::setlocale(LC_NUMERIC, "C");
 
   QCommandLineParser parser;
   parser.setApplicationDescription("Haptic Explorer: visually guided haptic exploration with a data glove.");

@@ -268,12 +268,12 @@ void MainWindow::showNewSession(const QString& name) {
 }
 
 bool MainWindow::startLive(const explore::LiveSetup& setup) {
-  const bool started =
-      attempt(tr("Live devices not started"),
-              tr("The session shown is unchanged. Check that the glove is connected and its port is right "
-                 "(cyberglove:/dev/ttyUSB0, ascii:DEVICE@BAUD, udp:PORT), that the cameras are plugged in, "
-                 "and that the calibration files exist."),
-              [&] { runner_->startLive(setup, newSessionFile("live")); });
+  const bool started = attempt(
+      tr("Live devices not started"),
+      tr("The session shown is unchanged. Check that the glove is connected and its port is right "
+         "(cyberglove:/dev/ttyUSB0, ascii:DEVICE@BAUD, udp:[ADDRESS:]PORT), that the cameras are plugged in, "
+         "and that the calibration files exist."),
+      [&] { runner_->startLive(setup, newSessionFile("live")); });
   if (!started) return false;
   showNewSession(tr("live devices (%1 method)").arg(methodName(setup.method)));
   statusBar()->showMessage(
@@ -296,11 +296,14 @@ void MainWindow::openSession(const QString& file, std::optional<Method> method) 
 
 void MainWindow::openCloud(const QString& file) {
   explore::ContactCloud opened;
+  io::CloudReadReport report;
   const bool read = attempt(
       tr("Cloud not opened"),
       tr("The cloud shown is unchanged. Haptic Explorer opens PLY, PCD, XYZ and CSV point "
          "clouds in millimetres."),
-      [&] { opened = explore::ContactCloud::fromPointCloud(io::readPointCloud(file.toStdString())); });
+      [&] {
+        opened = explore::ContactCloud::fromPointCloud(io::readPointCloud(file.toStdString(), &report));
+      });
   if (!read) return;
   runner_->stop();
   recent_files_->add(file);
@@ -309,7 +312,10 @@ void MainWindow::openCloud(const QString& file) {
   showScenery({});
   refreshCloud(true);
   viewer_->viewAll();
-  statusBar()->showMessage(tr("Opened %1: %2 points").arg(file).arg(editor().cloud().size()), 5000);
+  const QString left_out =
+      report.without_coordinates > 0 ? QString(" (%1)").arg(report.summary().c_str()) : "";
+  statusBar()->showMessage(tr("Opened %1: %2 points%3").arg(file).arg(editor().cloud().size()).arg(left_out),
+                           5000);
   updateControls();
 }
 

@@ -64,10 +64,11 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
                      // A live glove's stream: records it could not read, resyncs, reconnections.
                      const glove::SourceCounters* stream = exploration->gloveStreamCounters();
                      return stream == nullptr ? QString()
-                                              : tr("; %1 malformed, %2 resyncs, %3 disconnects")
+                                              : tr("; %1 malformed, %2 resyncs, %3 disconnects, %4 refused")
                                                     .arg(stream->malformed)
                                                     .arg(stream->resyncs)
-                                                    .arg(stream->disconnects);
+                                                    .arg(stream->disconnects)
+                                                    .arg(stream->refused);
                    }());
   const vision::FrameCounters& frames = exploration->frameCounters();
   QString cameras = tr("%1 frames, %2 Hz, %3 lost the band")

@@ -60,8 +60,10 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                     {"pose_offset", lag(summary.sync.pose_offset)},
                     {"sample_wait", lag(summary.sync.sample_wait)}};
   if (const auto& stream = summary.glove_stream) {
-    report["glove"]["stream"] = {
-        {"malformed", stream->malformed}, {"resyncs", stream->resyncs}, {"disconnects", stream->disconnects}};
+    report["glove"]["stream"] = {{"malformed", stream->malformed},
+                                 {"resyncs", stream->resyncs},
+                                 {"disconnects", stream->disconnects},
+                                 {"refused", stream->refused}};
   }
   if (const auto& simulation = summary.simulation) {
     report["seed"] = simulation->seed;

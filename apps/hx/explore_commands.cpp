@@ -79,7 +79,8 @@ void printReport(const nlohmann::ordered_json& report) {
   if (report["glove"].contains("stream")) {
     const auto& stream = report["glove"]["stream"];
     std::cout << "  glove stream: " << stream["malformed"] << " malformed records, " << stream["resyncs"]
-              << " resyncs, " << stream["disconnects"] << " disconnects\n";
+              << " resyncs, " << stream["disconnects"] << " disconnects, " << stream["refused"]
+              << " datagrams refused (not from the sender named)\n";
   }
   if (report.contains("sync")) {
     const auto& sync = report["sync"];
@@ -353,31 +354,42 @@ struct CloudOptions {
 };
 
 int runConvert(const CloudOptions& options) {
-  const PointCloud cloud = io::readPointCloud(options.in);
+  io::CloudReadReport read;
+  const PointCloud cloud = io::readPointCloud(options.in, &read);
   io::writePointCloud(cloud, options.out, {.ascii = options.ascii});
-  std::cout << "converted " << cloud.size() << " points from " << options.in << " to " << options.out << "\n";
+  std::cout << "converted " << cloud.size() << " points from " << options.in << " to " << options.out
+            << (read.without_coordinates > 0 ? " (" + read.summary() + ")" : std::string()) << "\n";
   return 0;
 }
 
 int runAnalyze(const CloudOptions& options) {
-  const PointCloud cloud = io::readPointCloud(options.in);
+  io::CloudReadReport read;
+  const PointCloud cloud = io::readPointCloud(options.in, &read);
   const explore::PlaneFit plane = explore::fitPlane(cloud.positions);
   nlohmann::ordered_json json;
   json["file"] = options.in;
   json["points"] = cloud.size();
+  json["points_in_file"] = read.points_in_file;
+  json["points_without_coordinates"] = read.without_coordinates;
+  // A fit that cannot be made reports no plane: its values are null, with the reason.
+  const auto known = [&](auto value) { return plane.valid ? nlohmann::ordered_json(value) : nullptr; };
   json["plane"] = {
       {"valid", plane.valid},
-      {"sigma_mm", std::round(plane.sigma_m * 1e6) / 1e3},
-      {"normal", {plane.normal.x(), plane.normal.y(), plane.normal.z()}},
-      {"centroid_mm", {plane.centroid.x() * 1e3, plane.centroid.y() * 1e3, plane.centroid.z() * 1e3}},
-      {"points_below", std::count_if(plane.signed_distances_m.begin(), plane.signed_distances_m.end(),
-                                     [](double d) { return d < 0; })}};
+      {"sigma_mm", known(std::round(plane.sigma_m * 1e6) / 1e3)},
+      {"normal", known(std::vector<double>{plane.normal.x(), plane.normal.y(), plane.normal.z()})},
+      {"centroid_mm", known(std::vector<double>{plane.centroid.x() * 1e3, plane.centroid.y() * 1e3,
+                                                plane.centroid.z() * 1e3})},
+      {"points_below", known(std::count_if(plane.signed_distances_m.begin(), plane.signed_distances_m.end(),
+                                           [](double d) { return d < 0; }))}};
+  if (!plane.valid) json["plane"]["reason"] = plane.reason;
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {
-    std::cout << options.in << ": " << cloud.size() << " points; plane fit "
+    std::cout << options.in << ": " << cloud.size() << " points"
+              << (read.without_coordinates > 0 ? " (" + read.summary() + ")" : std::string())
+              << "; plane fit "
               << (plane.valid ? "sigma " + std::to_string(plane.sigma_m * 1e3) + " mm"
-                              : std::string("not possible (too few points)"))
+                              : "not possible (" + plane.reason + ")")
               << "\n";
   }
   return 0;

@@ -70,7 +70,8 @@ int runRecord(const GloveOptions& options) {
             << ", out of range " << faults.out_of_range << ", stuck " << faults.stuck << ", jumps "
             << faults.jump << ")\n"
             << "  malformed records dropped: " << counters.malformed << ", resyncs: " << counters.resyncs
-            << ", disconnects: " << counters.disconnects << "\n";
+            << ", disconnects: " << counters.disconnects << ", datagrams refused: " << counters.refused
+            << "\n";
   return 0;
 }
 
@@ -130,7 +131,7 @@ std::vector<Command> addGloveCommands(CLI::App& app) {
   glove->require_subcommand(1);
   const auto common = [&](CLI::App* command) {
     command
-        ->add_option("--profile", options->profile,
+        ->add_option("--glove-profile,--profile", options->profile,
                      "Glove profile: paper-23, cyberglove-22, cyberglove-18 or a file")
         ->capture_default_str();
     command->add_option(

@@ -96,10 +96,14 @@ std::vector<Command> addHandCommands(CLI::App& app) {
   CLI::App* scale = hand->add_subcommand(
       "scale",
       "Write a hand model sized from hand length and breadth (Buchholz, Armstrong and Goldstein 1992)");
-  scale->add_option("--length-mm", options->length_mm, "Hand length: distal wrist crease to middle fingertip")
+  scale
+      ->add_option("--hand-length-mm,--length-mm", options->length_mm,
+                   "Hand length: distal wrist crease to middle fingertip")
       ->required()
       ->check(CLI::Range(100.0, 300.0));
-  scale->add_option("--breadth-mm", options->breadth_mm, "Hand breadth across the metacarpal heads")
+  scale
+      ->add_option("--hand-breadth-mm,--breadth-mm", options->breadth_mm,
+                   "Hand breadth across the metacarpal heads")
       ->required()
       ->check(CLI::Range(30.0, 195.0));
   scale

@@ -13,6 +13,7 @@
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/units.h"
 #include "sim/stereo_renderer.h"
 #include "vision/band_template.h"
@@ -42,17 +43,14 @@ std::filesystem::path bandFile(const std::string& option) {
 
 // One CSV row of a pose: frame,status,tx_mm,ty_mm,tz_mm,qw,qx,qy,qz (empty pose when lost).
 std::string poseRow(long long frame, const char* status, const std::optional<Transform3>& T_left_band) {
-  char row[256];
-  if (!T_left_band) {
-    std::snprintf(row, sizeof row, "%lld,%s,,,,,,,\n", frame, status);
-    return row;
-  }
+  std::string row = std::to_string(frame) + "," + status;
+  if (!T_left_band) return row + ",,,,,,,\n";
   const Vector3 t = T_left_band->translation() * 1e3;
   Quaternion q(T_left_band->linear());
   if (q.w() < 0) q.coeffs() = -q.coeffs();
-  std::snprintf(row, sizeof row, "%lld,%s,%.4f,%.4f,%.4f,%.8f,%.8f,%.8f,%.8f\n", frame, status, t.x(), t.y(),
-                t.z(), q.w(), q.x(), q.y(), q.z());
-  return row;
+  for (double value : {t.x(), t.y(), t.z()}) row += "," + fixedText(value, 4);
+  for (double value : {q.w(), q.x(), q.y(), q.z()}) row += "," + fixedText(value, 8);
+  return row + "\n";
 }
 
 constexpr const char* kPoseHeader = "frame,status,tx_mm,ty_mm,tz_mm,qw,qx,qy,qz\n";
@@ -206,7 +204,7 @@ std::vector<Command> addVisionCommands(CLI::App& app) {
   band->require_subcommand(1);
   CLI::App* band_template =
       band->add_subcommand("template", "Write a printable 1:1 template of the band (SVG)");
-  band_template->add_option("--spec", options->band, "Band spec (default: the shipped band)");
+  band_template->add_option("--band,--spec", options->band, "Band spec (default: the shipped band)");
   band_template->add_option("--out", options->out, "SVG file to write")->required();
 
   return {{track, [options] { return runTrack(*options); }},

@@ -14,14 +14,25 @@ namespace hx::explore {
 
 PlaneFit fitPlane(const std::vector<Vector3>& points) {
   PlaneFit fit;
-  if (points.size() < 3) return fit;
+  if (points.size() < 3) {
+    fit.reason = "fewer than three points";
+    return fit;
+  }
+  // A NaN would pass every test below and give a "plane" of NaN: no fit sees one.
+  if (!std::all_of(points.begin(), points.end(), [](const Vector3& p) { return p.allFinite(); })) {
+    fit.reason = "a point has no finite coordinates";
+    return fit;
+  }
   for (const Vector3& p : points) fit.centroid += p;
   fit.centroid /= static_cast<double>(points.size());
   Matrix3 scatter = Matrix3::Zero();
   for (const Vector3& p : points) scatter += (p - fit.centroid) * (p - fit.centroid).transpose();
   const Eigen::SelfAdjointEigenSolver<Matrix3> solver(scatter);
   // Collinear points span no plane: the two largest spreads must both be there.
-  if (solver.eigenvalues()[1] <= 1e-12 * std::max(1.0, solver.eigenvalues()[2])) return fit;
+  if (solver.eigenvalues()[1] <= 1e-12 * std::max(1.0, solver.eigenvalues()[2])) {
+    fit.reason = "the points lie on a line";
+    return fit;
+  }
   fit.normal = solver.eigenvectors().col(0).normalized();
   if (fit.normal.z() < 0) fit.normal = -fit.normal;
   double sum = 0.0, sum_squares = 0.0;

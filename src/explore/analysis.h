@@ -4,6 +4,7 @@
 /// true touched geometry.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/transform.h"
@@ -11,7 +12,8 @@
 namespace hx::explore {
 
 struct PlaneFit {
-  bool valid = false;  ///< false for fewer than three points or collinear ones
+  bool valid = false;  ///< false for fewer than three points, collinear ones, or a non-finite one
+  std::string reason;  ///< why there is no plane, when not valid
   Vector3 centroid = Vector3::Zero();
   Vector3 normal = Vector3::UnitZ();       ///< unit, oriented towards world +z (up from the table)
   double sigma_m = 0.0;                    ///< standard deviation of the point-to-plane distances

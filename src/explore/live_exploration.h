@@ -25,7 +25,7 @@ namespace hx::explore {
 /// What to open, as the window's "Live devices" dialog and `hx explore --live` take it.
 struct LiveSetup {
   /// glove::openGloveDevice(): csv:FILE, cyberglove:DEVICE[@BAUD], cyberglove-poll:DEVICE,
-  /// ascii:DEVICE or udp:PORT.
+  /// ascii:DEVICE or udp:[ADDRESS:]PORT[,from=HOST].
   std::string glove;
   std::string glove_profile = "paper-23";   ///< a shipped profile or a file
   std::filesystem::path glove_calibration;  ///< from hx glove calibrate or the window's wizard

@@ -3,14 +3,18 @@
 
 #include <arpa/inet.h>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <optional>
 #include <poll.h>
 #include <stdexcept>
 #include <sys/socket.h>
 #include <termios.h>
 #include <unistd.h>
+
+#include "core/error.h"
 
 namespace hx::glove {
 
@@ -113,19 +117,30 @@ class SerialPort final : public ByteStream {
   Timestamp last_attempt_;
 };
 
+in_addr ipv4(const std::string& text, const std::string& spec) {
+  in_addr address{};
+  if (::inet_pton(AF_INET, text.c_str(), &address) != 1) {
+    throwInvalidArgument("udp:", expectedGot("an IPv4 address in '" + spec + "'", "'" + text + "'"));
+  }
+  return address;
+}
+
 class UdpPort final : public ByteStream {
  public:
-  explicit UdpPort(int port) : port_(port) {
-    fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    if (fd_ < 0) throw std::runtime_error(std::string("cannot create a UDP socket: ") + std::strerror(errno));
+  explicit UdpPort(const UdpEndpoint& endpoint) : endpoint_(endpoint) {
+    const std::string spec = "udp:" + endpoint.address + ":" + std::to_string(endpoint.port);
     sockaddr_in address{};
     address.sin_family = AF_INET;
-    address.sin_port = htons(static_cast<std::uint16_t>(port));
-    address.sin_addr.s_addr = htonl(INADDR_ANY);
+    address.sin_port = htons(static_cast<std::uint16_t>(endpoint.port));
+    address.sin_addr = ipv4(endpoint.address, spec);
+    if (!endpoint.from.empty()) from_ = ipv4(endpoint.from, spec);
+    fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+    if (fd_ < 0) throw std::runtime_error(std::string("cannot create a UDP socket: ") + std::strerror(errno));
     if (::bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
       const std::string reason = std::strerror(errno);
       ::close(fd_);
-      throw std::runtime_error("cannot listen on UDP port " + std::to_string(port) + ": " + reason);
+      throw std::runtime_error("cannot listen on UDP " + endpoint.address + " port " +
+                               std::to_string(endpoint.port) + ": " + reason);
     }
   }
   ~UdpPort() override { ::close(fd_); }
@@ -134,7 +149,14 @@ class UdpPort final : public ByteStream {
     pollfd poll_fd{fd_, POLLIN, 0};
     if (::poll(&poll_fd, 1, pollTimeoutMs(timeout)) <= 0) return true;
     std::uint8_t buffer[65536];
-    const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
+    sockaddr_in sender{};
+    socklen_t sender_size = sizeof sender;
+    const ssize_t n =
+        ::recvfrom(fd_, buffer, sizeof buffer, 0, reinterpret_cast<sockaddr*>(&sender), &sender_size);
+    if (n > 0 && from_ && sender.sin_addr.s_addr != from_->s_addr) {
+      ++refused_;  // not the glove that was named: no sample of it reaches the session
+      return true;
+    }
     if (n > 0) {
       bytes.insert(bytes.end(), buffer, buffer + n);
       // A datagram is a whole message: end its last line even if the sender did not.
@@ -143,12 +165,18 @@ class UdpPort final : public ByteStream {
     return true;
   }
   bool write(const std::string&) override { return true; }  // the ASCII protocol needs no commands
-  std::string description() const override { return "UDP port " + std::to_string(port_); }
+  std::string description() const override {
+    return "UDP " + endpoint_.address + " port " + std::to_string(endpoint_.port) +
+           (endpoint_.from.empty() ? std::string() : " from " + endpoint_.from);
+  }
   long long disconnects() const override { return 0; }
+  long long refused() const override { return refused_; }
 
  private:
-  int port_;
+  UdpEndpoint endpoint_;
+  std::optional<in_addr> from_;
   int fd_ = -1;
+  long long refused_ = 0;
 };
 
 }  // namespace
@@ -157,6 +185,35 @@ std::unique_ptr<ByteStream> openSerialPort(const std::string& device, int baud) 
   return std::make_unique<SerialPort>(device, baud);
 }
 
-std::unique_ptr<ByteStream> openUdpPort(int port) { return std::make_unique<UdpPort>(port); }
+UdpEndpoint parseUdpEndpoint(const std::string& spec) {
+  // udp:[ADDRESS:]PORT[,from=HOST]
+  const std::string body = spec.starts_with("udp:") ? spec.substr(4) : spec;
+  const auto comma = body.find(',');
+  const std::string where = body.substr(0, comma);
+  UdpEndpoint endpoint;
+  if (comma != std::string::npos) {
+    const std::string option = body.substr(comma + 1);
+    if (!option.starts_with("from=") || option.size() == 5) {
+      throwInvalidArgument("udp:",
+                           expectedGot("',from=HOST' after the port in '" + spec + "'", "'" + option + "'"));
+    }
+    endpoint.from = option.substr(5);
+  }
+  const auto colon = where.rfind(':');
+  if (colon != std::string::npos) endpoint.address = where.substr(0, colon);
+  const std::string port = colon == std::string::npos ? where : where.substr(colon + 1);
+  int value = 0;
+  const auto [end, error] = std::from_chars(port.data(), port.data() + port.size(), value);
+  if (error != std::errc() || end != port.data() + port.size() || value <= 0 || value > 65535) {
+    throwInvalidArgument("udp:",
+                         expectedGot("a port number from 1 to 65535 in '" + spec + "'", "'" + port + "'"));
+  }
+  endpoint.port = value;
+  return endpoint;
+}
+
+std::unique_ptr<ByteStream> openUdpPort(const UdpEndpoint& endpoint) {
+  return std::make_unique<UdpPort>(endpoint);
+}
 
 }  // namespace hx::glove

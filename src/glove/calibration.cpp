@@ -16,6 +16,7 @@
 #include "core/atomic_file.h"
 #include "core/clock.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/units.h"
 #include "io/yaml_file.h"
 
@@ -33,11 +34,7 @@ struct PoseData {
   Eigen::VectorXd mean;     // per sensor
 };
 
-std::string formatNumber(double value, int precision = 1) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", precision, value);
-  return text;
-}
+std::string formatNumber(double value, int precision = 1) { return fixedText(value, precision); }
 
 std::vector<PoseData> collectPoses(const GloveProfile& profile, const hand::HandModel& model,
                                    const std::vector<PoseRecording>& recordings) {
@@ -447,6 +444,7 @@ GloveCalibration readCalibration(const std::filesystem::path& file, const GloveP
   calibration.raw_data_hash = root["raw_data_fnv1a64"].asString();
   for (const io::YamlNode& pose : root["poses"].elements()) calibration.poses.push_back(pose.asString());
   calibration.residuals = std::move(residuals);
+  root.rejectUnknownKeys();
   return calibration;
 }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/number_text.h"
 
 namespace hx::glove {
 
@@ -163,16 +164,10 @@ CsvGloveWriter::CsvGloveWriter(const std::filesystem::path& file, const GlovePro
 }
 
 void CsvGloveWriter::write(const GloveSample& sample) {
-  char number[32];
-  std::snprintf(number, sizeof number, "%.6f", sample.time.seconds());
-  out_ << number;
+  out_ << fixedText(sample.time.seconds(), 6);
   for (int s = 0; s < sample.raw.size(); ++s) {
-    if (std::isnan(sample.raw[s])) {
-      out_ << ",";
-    } else {
-      std::snprintf(number, sizeof number, ",%.10g", sample.raw[s]);
-      out_ << number;
-    }
+    out_ << ",";
+    if (!std::isnan(sample.raw[s])) out_ << generalText(sample.raw[s], 10);
   }
   for (int f = 0; f < hand::kFingerCount; ++f) {
     if (profile_.switchChannels()[f]) out_ << "," << (sample.contact[f].value_or(false) ? 1 : 0);

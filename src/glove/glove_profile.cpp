@@ -126,6 +126,7 @@ GloveProfile readGloveProfile(const std::filesystem::path& file, const hand::Han
   }
   std::vector<std::string> joint_names;
   for (const hand::Joint& joint : model.joints()) joint_names.push_back(joint.name);
+  root.rejectUnknownKeys();
   try {
     return GloveProfile(name, description, bits, std::move(sensors), switches, std::move(joint_names),
                         std::move(sources));

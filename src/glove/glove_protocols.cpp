@@ -194,6 +194,7 @@ const SourceCounters& LiveGloveSource::counters() const {
   counters_.malformed = parser_->malformed();
   counters_.resyncs = parser_->resyncs();
   counters_.disconnects = stream_->disconnects();
+  counters_.refused = stream_->refused();
   return counters_;
 }
 
@@ -223,12 +224,13 @@ std::unique_ptr<GloveSource> openGloveDevice(const std::string& spec, const Glov
     return std::make_unique<LiveGloveSource>(profile, openSerialPort(device, baud), protocol, clock);
   }
   if (kind == "udp" && !rest.empty()) {
-    return std::make_unique<LiveGloveSource>(profile, openUdpPort(number(rest, "port number")),
+    return std::make_unique<LiveGloveSource>(profile, openUdpPort(parseUdpEndpoint(spec)),
                                              LiveProtocol::kAscii, clock);
   }
   throwInvalidArgument(
       "hx::glove::openGloveDevice()",
-      expectedGot("csv:FILE, cyberglove:DEVICE[@BAUD], cyberglove-poll:DEVICE, ascii:DEVICE or udp:PORT",
+      expectedGot("csv:FILE, cyberglove:DEVICE[@BAUD], cyberglove-poll:DEVICE, ascii:DEVICE or "
+                  "udp:[ADDRESS:]PORT[,from=HOST]",
                   "'" + spec + "'"));
 }
 

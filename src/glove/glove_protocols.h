@@ -79,7 +79,8 @@ class LiveGloveSource final : public GloveSource {
 };
 
 /// A glove device or a recording of one, by spec: `csv:FILE`, `cyberglove:DEVICE[@BAUD]`
-/// (streaming), `cyberglove-poll:DEVICE[@BAUD]`, `ascii:DEVICE[@BAUD]` or `udp:PORT`.
+/// (streaming), `cyberglove-poll:DEVICE[@BAUD]`, `ascii:DEVICE[@BAUD]` or `udp:[ADDRESS:]PORT[,from=HOST]`
+/// (loopback unless an address is given).
 /// @throws std::invalid_argument for another spec, naming the ones known; hx::FileError or
 ///   std::runtime_error naming the device when it cannot be opened.
 std::unique_ptr<GloveSource> openGloveDevice(const std::string& spec, const GloveProfile& profile,

@@ -20,6 +20,7 @@ struct SourceCounters {
   long long malformed = 0;    ///< records or lines that could not be parsed, dropped
   long long resyncs = 0;      ///< times the byte stream was searched for the next record
   long long disconnects = 0;  ///< times a live device went away (and was reopened)
+  long long refused = 0;      ///< datagrams from a sender that was not named, dropped
 };
 
 class GloveSource {

@@ -26,6 +26,7 @@ HandSidecar readHandSidecar(const std::filesystem::path& file) {
   if (root["format"].asString() != kFormat) root["format"].fail(std::string("expected '") + kFormat + "'");
   HandSidecar sidecar;
   sidecar.root_frame = root["root_frame"].asString();
+  root.find("inventor_file");  // names the graph it belongs to; the file is found by its own name
   if (const auto dimensions = root.find("dimensions_mm")) {
     sidecar.dimensions = HandDimensions{mmToM((*dimensions)["length"].asDouble(50, 400)),
                                         mmToM((*dimensions)["breadth"].asDouble(20, 250))};
@@ -64,6 +65,7 @@ HandSidecar readHandSidecar(const std::filesystem::path& file) {
     sidecar.rest_pose = rest->asString();
     if (!sidecar.configurations.count(sidecar.rest_pose)) rest->fail("expected the name of a configuration");
   }
+  root.rejectUnknownKeys();
   return sidecar;
 }
 

@@ -10,17 +10,12 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/number_text.h"
 #include "core/units.h"
 
 namespace hx::io {
 
 namespace {
-
-std::string number(const char* pattern, double value) {
-  char text[48];
-  std::snprintf(text, sizeof text, pattern, value);
-  return text;
-}
 
 std::vector<std::size_t> finiteIndices(const PointCloud& cloud) {
   std::vector<std::size_t> indices;
@@ -57,9 +52,9 @@ std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudW
   std::string bytes;
   const auto textRow = [&](std::size_t i, char separator) {
     const Vector3& p = cloud.positions[i];
-    std::string row = number("%.6f", mToMm(p.x())) + separator + number("%.6f", mToMm(p.y())) + separator +
-                      number("%.6f", mToMm(p.z()));
-    for (const auto& [name, values] : cloud.scalars) row += separator + number("%.10g", values[i]);
+    std::string row = fixedText(mToMm(p.x()), 6) + separator + fixedText(mToMm(p.y()), 6) + separator +
+                      fixedText(mToMm(p.z()), 6);
+    for (const auto& [name, values] : cloud.scalars) row += separator + generalText(values[i], 10);
     return row + "\n";
   };
   const auto binaryRow = [&](std::size_t i) {
@@ -106,8 +101,8 @@ std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudW
     case CloudFormat::kXyz:
       for (std::size_t i : points) {
         const Vector3& p = cloud.positions[i];
-        bytes += number("%.6f", mToMm(p.x())) + " " + number("%.6f", mToMm(p.y())) + " " +
-                 number("%.6f", mToMm(p.z())) + "\n";
+        bytes += fixedText(mToMm(p.x()), 6) + " " + fixedText(mToMm(p.y()), 6) + " " +
+                 fixedText(mToMm(p.z()), 6) + "\n";
       }
       break;
     case CloudFormat::kCsv:
@@ -405,24 +400,29 @@ PointCloud readText(Reader& reader, bool csv) {
       reader.failLine(
           expectedGot(std::to_string(csv ? names.size() : 3) + " values", std::to_string(cells.size())));
     }
-    double v[3];
-    for (int k = 0; k < 3; ++k) {
-      const auto [end, error] = std::from_chars(
-          cells[static_cast<std::size_t>(k)].data(),
-          cells[static_cast<std::size_t>(k)].data() + cells[static_cast<std::size_t>(k)].size(), v[k]);
-      if (error != std::errc())
-        reader.failLine("expected a number, got '" + cells[static_cast<std::size_t>(k)] + "'");
+    std::vector<double> values(cells.size());
+    for (std::size_t c = 0; c < (csv ? cells.size() : 3); ++c) {
+      // from_chars, not stod: the same in every locale, and it names the line.
+      const auto [end, error] =
+          std::from_chars(cells[c].data(), cells[c].data() + cells[c].size(), values[c]);
+      if (error != std::errc() || end != cells[c].data() + cells[c].size())
+        reader.failLine("expected a number, got '" + cells[c] + "'");
     }
-    cloud.positions.emplace_back(mmToM(v[0]), mmToM(v[1]), mmToM(v[2]));
-    for (std::size_t c = 3; csv && c < cells.size(); ++c)
-      cloud.scalars[names[c]].push_back(std::stod(cells[c]));
+    cloud.positions.emplace_back(mmToM(values[0]), mmToM(values[1]), mmToM(values[2]));
+    for (std::size_t c = 3; csv && c < cells.size(); ++c) cloud.scalars[names[c]].push_back(values[c]);
   }
   return cloud;
 }
 
 }  // namespace
 
-PointCloud readPointCloud(const std::filesystem::path& file) {
+std::string CloudReadReport::summary() const {
+  if (without_coordinates == 0) return {};
+  return std::to_string(points_in_file - without_coordinates) + " of " + std::to_string(points_in_file) +
+         " points kept: " + std::to_string(without_coordinates) + " had no coordinates";
+}
+
+PointCloud readPointCloud(const std::filesystem::path& file, CloudReadReport* report) {
   Reader reader(file);
   PointCloud cloud;
   switch (cloudFormatOf(file)) {
@@ -439,7 +439,19 @@ PointCloud readPointCloud(const std::filesystem::path& file) {
       cloud = readText(reader, true);
       break;
   }
-  return cloud;
+  // No fit, view or export downstream may see a point without coordinates.
+  const std::vector<std::size_t> finite = finiteIndices(cloud);
+  if (report != nullptr) *report = {cloud.size(), cloud.size() - finite.size()};
+  if (finite.size() == cloud.size()) return cloud;
+  PointCloud kept;
+  kept.positions.reserve(finite.size());
+  for (std::size_t i : finite) kept.positions.push_back(cloud.positions[i]);
+  for (const auto& [name, values] : cloud.scalars) {
+    std::vector<double>& kept_values = kept.scalars[name];
+    kept_values.reserve(finite.size());
+    for (std::size_t i : finite) kept_values.push_back(values[i]);
+  }
+  return kept;
 }
 
 }  // namespace hx::io

@@ -35,10 +35,20 @@ std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudW
 void writePointCloud(const PointCloud& cloud, const std::filesystem::path& file,
                      const CloudWriteOptions& options = {});
 
-/// Reads a PLY (ASCII, binary little- or big-endian) or PCD (ASCII or binary) file, or XYZ or
-/// CSV as written here. Positions are taken as millimetres. Other vertex properties become
-/// scalars; faces and other elements are skipped.
+/// What a reader left out of the points a file holds.
+struct CloudReadReport {
+  std::size_t points_in_file = 0;
+  /// Points with a NaN or infinite coordinate (a depth camera's pixel without depth), left out.
+  std::size_t without_coordinates = 0;
+  /// "4 of 6 points kept: 2 had no coordinates"; empty when every point was kept.
+  std::string summary() const;
+};
+
+/// Reads a PLY (ASCII, binary little- or big-endian) or PCD (ASCII or binary, organized or
+/// not) file, or XYZ or CSV as written here. Positions are taken as millimetres. Other vertex
+/// properties become scalars; faces and other elements are skipped. Points without finite
+/// coordinates are left out, with their scalars, and counted in `report`.
 /// @throws hx::FileError naming the file, line or byte and what was expected.
-PointCloud readPointCloud(const std::filesystem::path& file);
+PointCloud readPointCloud(const std::filesystem::path& file, CloudReadReport* report = nullptr);
 
 }  // namespace hx::io

@@ -16,11 +16,16 @@
 
 namespace hx::io {
 
+/// What the nodes of one document share: its file, and every key a reader asked for.
+struct YamlDocument;
+
 /// One node of a YAML document, which remembers its file and its key path so that every
-/// error reads "<file>:<line>: <key path>: expected ..., got ...".
+/// error reads "<file>:<line>: <key path>: expected ..., got ...". The document remembers
+/// the keys its reader asks for (found or not), so that a key it never asked for, a typo,
+/// can be named: rejectUnknownKeys().
 class YamlNode {
  public:
-  YamlNode(const YAML::Node& node, std::shared_ptr<const std::filesystem::path> file, std::string key_path);
+  YamlNode(const YAML::Node& node, std::shared_ptr<YamlDocument> document, std::string key_path);
 
   /// The child under `key`.
   /// @throws hx::FileError when this is not a map or the key is missing.
@@ -52,16 +57,23 @@ class YamlNode {
 
   /// The 1-based line of this node in its file.
   int line() const;
-  const std::filesystem::path& file() const { return *file_; }
+  const std::filesystem::path& file() const;
   /// @throws hx::FileError "<file>:<line>: <key path>: <message>".
   [[noreturn]] void fail(const std::string& message) const;
+  /// Call when the reader is done: every key below this node must be one it asked for.
+  /// @throws hx::FileError naming the file, the line and the key, with the nearest key the
+  ///   reader knows there ("unknown key 'pace_mm_sec' (did you mean 'pace_mm_s'?)").
+  void rejectUnknownKeys() const;
 
  private:
   static Vector3 vector3(const std::vector<double>& v) { return {v[0], v[1], v[2]}; }
   std::string describeValue() const;
 
+  std::string childPath(const std::string& key) const;
+  void rejectUnknownKeys(const YAML::Node& node, const std::string& path) const;
+
   YAML::Node node_;
-  std::shared_ptr<const std::filesystem::path> file_;
+  std::shared_ptr<YamlDocument> document_;
   std::string key_path_;
 };
 

@@ -14,6 +14,7 @@
 
 #include "core/clock.h"
 #include "core/error.h"
+#include "core/number_text.h"
 
 namespace hx::record {
 
@@ -193,6 +194,17 @@ std::string metaValue(sqlite3* db, const std::filesystem::path& file, const char
   return statement.text(0);
 }
 
+// A number of the meta table, read the same in every locale.
+double metaNumber(sqlite3* db, const std::filesystem::path& file, const char* key) {
+  const std::string text = metaValue(db, file, key);
+  const std::optional<double> value = parseNumber(text);
+  if (!value) {
+    throw FileError({file, std::nullopt, std::nullopt},
+                    std::string("the session's '") + key + "' is not a number: '" + text + "'");
+  }
+  return *value;
+}
+
 SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   SessionInfo info;
   info.config.scenario_name = metaValue(db, file, "scenario_name");
@@ -207,10 +219,10 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   }
   try {
     info.config.seed = std::stoull(metaValue(db, file, "seed"));
-    info.config.duration_s = std::stod(metaValue(db, file, "duration_s"));
   } catch (const std::logic_error&) {
-    throw FileError({file, std::nullopt, std::nullopt}, "the session's seed or duration is not a number");
+    throw FileError({file, std::nullopt, std::nullopt}, "the session's seed is not a number");
   }
+  info.config.duration_s = metaNumber(db, file, "duration_s");
   info.complete = metaValue(db, file, "complete") == "1";
   // Sessions before live recording have no source: simulated.
   Statement source(db, file, "SELECT value FROM meta WHERE key = 'source'");
@@ -224,14 +236,9 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
     live.band = metaValue(db, file, "live.band");
     live.glove_calibration_yaml = metaValue(db, file, "live.glove_calibration_yaml");
     live.stereo_calibration_yaml = metaValue(db, file, "live.stereo_calibration_yaml");
-    try {
-      live.frame_rate_hz = std::stod(metaValue(db, file, "live.frame_rate_hz"));
-      live.hand_length_m = std::stod(metaValue(db, file, "live.hand_length_m"));
-      live.hand_breadth_m = std::stod(metaValue(db, file, "live.hand_breadth_m"));
-    } catch (const std::logic_error&) {
-      throw FileError({file, std::nullopt, std::nullopt},
-                      "the live session's frame rate or hand size is not a number");
-    }
+    live.frame_rate_hz = metaNumber(db, file, "live.frame_rate_hz");
+    live.hand_length_m = metaNumber(db, file, "live.hand_length_m");
+    live.hand_breadth_m = metaNumber(db, file, "live.hand_breadth_m");
   } else if (source_name != "simulation") {
     throw FileError({file, std::nullopt, std::nullopt},
                     "the session's source is '" + source_name + "', expected 'simulation' or 'live'");
@@ -354,18 +361,14 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
                                                           {"scenario_yaml", config.scenario_yaml},
                                                           {"method", methodName(config.method)},
                                                           {"seed", std::to_string(config.seed)},
-                                                          {"duration_s", std::to_string(config.duration_s)},
+                                                          {"duration_s", exactText(config.duration_s)},
                                                           {"created_utc", utcNow()},
                                                           {"frames", frameStorageName(config.frames)},
                                                           {"complete", "0"}};
     for (const auto& [key, value] : values) meta.bind(1, std::string(key)).bind(2, value).run();
     if (config.source == SessionSource::kLive) {
       const SessionConfig::Live& live = config.live;
-      const auto exact = [](double value) {  // every bit back on reading
-        char text[32];
-        std::snprintf(text, sizeof text, "%.17g", value);
-        return std::string(text);
-      };
+      const auto exact = [](double value) { return exactText(value); };  // every bit back on reading
       const std::pair<const char*, std::string> live_values[] = {
           {"source", sessionSourceName(SessionSource::kLive)},
           {"live.glove", live.glove},

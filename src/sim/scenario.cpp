@@ -198,6 +198,7 @@ Scenario scenarioFrom(const io::YamlNode& root) {
                          " s the strokes leave; expected at least " +
                          std::to_string(std::lround(mToMm(scenario.pathLength()) / tracing)) + " mm/s");
   }
+  root.rejectUnknownKeys();
   return scenario;
 }
 }  // namespace

@@ -126,6 +126,7 @@ BandSpec readBandSpec(const std::filesystem::path& file) {
   spec.colours = {readRange(colours["yellow"]), readRange(colours["red"]), readRange(colours["green"])};
   const std::vector<std::string> problems = bandSpecProblems(spec);
   if (!problems.empty()) root.fail("the band spec contradicts itself: " + problems.front());
+  root.rejectUnknownKeys();
   return spec;
 }
 

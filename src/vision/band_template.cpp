@@ -5,16 +5,13 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/number_text.h"
 #include "core/units.h"
 
 namespace hx::vision {
 
 namespace {
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3f", value);
-  return text;
-}
+std::string number(double value) { return fixedText(value, 3); }
 }  // namespace
 
 std::string bandTemplateSvg(const BandSpec& spec) {

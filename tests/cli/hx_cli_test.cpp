@@ -70,6 +70,30 @@ TEST(HxCli, HandScaleWritesAModelThatHandReads) {
   const nlohmann::json json = nlohmann::json::parse(run.output);
   EXPECT_LT(json["flat"]["middle"][0].get<double>(), 160.0);
   EXPECT_GT(json["flat"]["middle"][0].get<double>(), 140.0);
+
+  // The glove calibrates for that hand through the same door the sessions use.
+  const CommandResult calibrated =
+      runHx("glove calibrate --simulate --model " + file + " --out " + (folder / "glove.yaml").string());
+  EXPECT_EQ(calibrated.exit_code, 0) << calibrated.output;
+}
+
+// The same kind of file has the same flag in every command; the old names still work.
+TEST(HxCli, OneNameForOneKindOfFile) {
+  const testing::TemporaryDirectory folder;
+  const std::string dir = folder.path().string();
+  EXPECT_EQ(runHx("hand scale --hand-length-mm 180 --hand-breadth-mm 80 --out " + dir + "/a.iv").exit_code,
+            0);
+  const std::string band = std::string(HX_SOURCE_DIR) + "/models/wristband/band.yaml";
+  EXPECT_EQ(runHx("band template --band " + band + " --out " + dir + "/a.svg").exit_code, 0);
+  EXPECT_EQ(runHx("band template --spec " + band + " --out " + dir + "/b.svg").exit_code, 0);
+  EXPECT_EQ(runHx("glove record --source sim:flat --seconds 0.2 --glove-profile cyberglove-22 --out " + dir +
+                  "/a.csv")
+                .exit_code,
+            0);
+  EXPECT_EQ(
+      runHx("glove record --source sim:flat --seconds 0.2 --profile cyberglove-22 --out " + dir + "/b.csv")
+          .exit_code,
+      0);
 }
 
 TEST(HxCli, RecordAndCalibrateFromSimulatedPoses) {
@@ -169,6 +193,39 @@ TEST(HxCli, ExploreWritesTheCloudThePlotAndTheReportKeys) {
   ASSERT_EQ(runHx("convert " + dir + "/cloud.ply " + dir + "/cloud.pcd").exit_code, 0);
   EXPECT_EQ(nlohmann::json::parse(runHx("analyze --json " + dir + "/cloud.pcd").output)["points"],
             report["points"]);
+}
+
+// A depth camera's cloud with pixels without depth, and points that span no plane: the
+// analysis counts what it left out and reports no plane rather than one of NaN or zeros.
+TEST(HxCli, AnalyzeLeavesOutPointsWithoutCoordinatesAndSaysWhenThereIsNoPlane) {
+  const testing::TemporaryDirectory folder;
+  const std::string header =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 2\n"
+      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 6\nDATA ascii\n";
+  writeFileAtomically(folder / "depth.pcd",
+                      header + "0 0 1\nnan nan nan\n10 0 1\n0 10 1\nnan nan nan\n10 10 1\n");
+  const CommandResult depth = runHx("analyze --json " + (folder / "depth.pcd").string());
+  ASSERT_EQ(depth.exit_code, 0) << depth.output;
+  const nlohmann::json analysis = nlohmann::json::parse(depth.output);
+  EXPECT_EQ(analysis["points"], 4);
+  EXPECT_EQ(analysis["points_in_file"], 6);
+  EXPECT_EQ(analysis["points_without_coordinates"], 2);
+  EXPECT_TRUE(analysis["plane"]["valid"].get<bool>());
+  EXPECT_EQ(analysis["plane"]["sigma_mm"].get<double>(), 0.0);
+  EXPECT_NE(runHx("analyze " + (folder / "depth.pcd").string())
+                .output.find("4 of 6 points kept: 2 had no coordinates"),
+            std::string::npos);
+
+  writeFileAtomically(folder / "line.pcd", header + "0 0 1\nnan nan nan\n1 0 1\n2 0 1\nnan nan nan\n3 0 1\n");
+  const nlohmann::json line =
+      nlohmann::json::parse(runHx("analyze --json " + (folder / "line.pcd").string()).output);
+  EXPECT_FALSE(line["plane"]["valid"].get<bool>());
+  EXPECT_TRUE(line["plane"]["sigma_mm"].is_null()) << "no sigma of a plane that is not there";
+  EXPECT_TRUE(line["plane"]["normal"].is_null());
+  EXPECT_EQ(line["plane"]["reason"], "the points lie on a line");
+  EXPECT_NE(runHx("analyze " + (folder / "line.pcd").string())
+                .output.find("plane fit not possible (the points lie on a line)"),
+            std::string::npos);
 }
 
 TEST(HxCli, BadInputSaysWhatIsWrong) {

@@ -28,9 +28,21 @@ TEST(PlaneFit, RecoversAKnownPlaneAndTheSpreadOfThePointsAboutIt) {
 }
 
 TEST(PlaneFit, NeedsThreePointsThatAreNotOnALine) {
-  EXPECT_FALSE(fitPlane({Vector3::Zero(), Vector3::UnitX()}).valid);
-  EXPECT_FALSE(fitPlane({Vector3::Zero(), Vector3::UnitX(), 2 * Vector3::UnitX()}).valid);
+  EXPECT_EQ(fitPlane({Vector3::Zero(), Vector3::UnitX()}).reason, "fewer than three points");
+  const PlaneFit on_a_line = fitPlane({Vector3::Zero(), Vector3::UnitX(), 2 * Vector3::UnitX()});
+  EXPECT_FALSE(on_a_line.valid);
+  EXPECT_EQ(on_a_line.reason, "the points lie on a line");
   EXPECT_TRUE(fitPlane({Vector3::Zero(), Vector3::UnitX(), Vector3::UnitY()}).valid);
+}
+
+TEST(PlaneFit, NeverFitsAPointWithoutCoordinates) {
+  const double nan = std::nan("");
+  for (const Vector3& bad : {Vector3(nan, 0, 0), Vector3(0, 0, INFINITY)}) {
+    const PlaneFit fit = fitPlane({Vector3::Zero(), Vector3::UnitX(), Vector3::UnitY(), bad});
+    EXPECT_FALSE(fit.valid) << "a NaN passes every other test and gives a plane of NaN";
+    EXPECT_EQ(fit.reason, "a point has no finite coordinates");
+    EXPECT_TRUE(fit.signed_distances_m.empty());
+  }
 }
 
 TEST(TruthError, MeasuresTheDistanceToTheNearestSegment) {

@@ -75,6 +75,13 @@ TEST_F(ProfileFile, AnUnknownSensorIsNamedWithItsLine) {
   EXPECT_NE(message.find("profile.yaml:"), std::string::npos) << message;
 }
 
+TEST_F(ProfileFile, AMisspeltKeyIsNamedWithTheKeyMeant) {
+  const std::string message = messageFor(replaced("sensor_count: 22", "sensor_cuont: 22"));
+  EXPECT_NE(message.find("profile.yaml:"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown key 'sensor_cuont' (did you mean 'sensor_count'?)"), std::string::npos)
+      << message;
+}
+
 TEST_F(ProfileFile, AMissingJointIsNamed) {
   const std::string message = messageFor(replaced("  thumb_ip: {sensor: thumb_ij}\n", ""));
   EXPECT_NE(message.find("missing the joint 'thumb_ip'"), std::string::npos) << message;

@@ -153,11 +153,64 @@ TEST(LiveGloveSource, AGloveThatDisconnectsAndReconnectsKeepsTheSessionGoing) {
   EXPECT_EQ(sample->raw[0], 60);
 }
 
+TEST(UdpEndpoint, ListensOnLoopbackUnlessToldAndNamesWhatIsWrong) {
+  EXPECT_EQ(parseUdpEndpoint("udp:5005").address, "127.0.0.1") << "nobody else on the network by default";
+  const UdpEndpoint every = parseUdpEndpoint("udp:0.0.0.0:5005,from=192.168.1.20");
+  EXPECT_EQ(every.address, "0.0.0.0");
+  EXPECT_EQ(every.port, 5005);
+  EXPECT_EQ(every.from, "192.168.1.20");
+  for (const char* bad : {"udp:0", "udp:70000", "udp:x", "udp:5005,form=1.2.3.4", "udp:5005,from="}) {
+    EXPECT_THROW(parseUdpEndpoint(bad), std::invalid_argument) << bad;
+  }
+  try {
+    openUdpPort(parseUdpEndpoint("udp:localhost:5005"));
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("expected an IPv4 address in 'udp:localhost:5005', got 'localhost'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// A sender filter: the glove named is heard; a datagram from 127.0.0.2 is dropped and counted.
+TEST(LiveGloveSource, RefusesDatagramsFromASenderThatWasNotNamed) {
+  const GloveProfile& profile = testing::profile("cyberglove-18");
+  const int port = 48000 + static_cast<int>(::getpid() % 1000);
+  SessionClock clock;
+  LiveGloveSource source(
+      profile, openUdpPort(parseUdpEndpoint("udp:0.0.0.0:" + std::to_string(port) + ",from=127.0.0.1")),
+      LiveProtocol::kAscii, clock);
+  const auto send = [port](const char* from, int first) {
+    const int sender = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in local{};
+    local.sin_family = AF_INET;
+    ::inet_pton(AF_INET, from, &local.sin_addr);
+    EXPECT_EQ(::bind(sender, reinterpret_cast<sockaddr*>(&local), sizeof local), 0) << from;
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_port = htons(static_cast<std::uint16_t>(port));
+    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    std::string line;
+    for (int s = 0; s < 18; ++s) line += (s ? "," : "") + std::to_string(first + s);
+    EXPECT_GT(::sendto(sender, line.data(), line.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to), 0);
+    ::close(sender);
+  };
+  send("127.0.0.2", 500);  // another machine, as far as the filter knows
+  send("127.0.0.1", 100);
+  std::optional<GloveSample> sample;
+  for (int i = 0; i < 20 && !sample; ++i) sample = source.next(std::chrono::milliseconds(50));
+  ASSERT_TRUE(sample.has_value());
+  EXPECT_EQ(sample->raw[0], 100) << "the sample of the sender named, not the other's";
+  EXPECT_EQ(source.counters().refused, 1);
+  EXPECT_NE(source.description().find("from 127.0.0.1"), std::string::npos) << source.description();
+}
+
 TEST(LiveGloveSource, ReadsAsciiLinesFromUdp) {
   const GloveProfile& profile = testing::profile("cyberglove-18");
   const int port = 47000 + static_cast<int>(::getpid() % 1000);
   SessionClock clock;
-  LiveGloveSource source(profile, openUdpPort(port), LiveProtocol::kAscii, clock);
+  LiveGloveSource source(profile, openUdpPort(parseUdpEndpoint("udp:" + std::to_string(port))),
+                         LiveProtocol::kAscii, clock);
   const int sender = ::socket(AF_INET, SOCK_DGRAM, 0);
   sockaddr_in to{};
   to.sin_family = AF_INET;

@@ -77,6 +77,38 @@ TEST(PointCloudFiles, NonFinitePointsAreNeverWrittenAndAnEmptyCloudIsAnError) {
   EXPECT_FALSE(std::filesystem::exists(folder / "empty.ply"));
 }
 
+// A depth camera's organized cloud: 3 x 2 pixels, two without depth (NaN), as PCL writes it.
+TEST(PointCloudFiles, PointsWithoutCoordinatesAreLeftOutAndCounted) {
+  const hx::testing::TemporaryDirectory folder;
+  writeFileAtomically(folder / "depth.pcd",
+                      "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z intensity\n"
+                      "SIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 1\nWIDTH 3\nHEIGHT 2\n"
+                      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 6\nDATA ascii\n"
+                      "1 2 3 10\nnan nan nan 11\n4 5 6 12\n7 8 9 13\nnan nan nan 14\n1 5 9 15\n");
+  CloudReadReport report;
+  const PointCloud cloud = readPointCloud(folder / "depth.pcd", &report);
+  ASSERT_EQ(cloud.size(), 4u);
+  EXPECT_EQ(report.points_in_file, 6u);
+  EXPECT_EQ(report.without_coordinates, 2u);
+  EXPECT_EQ(report.summary(), "4 of 6 points kept: 2 had no coordinates");
+  EXPECT_EQ(cloud.scalars.at("intensity"), (std::vector<double>{10, 12, 13, 15}))
+      << "scalars stay with their points";
+  EXPECT_LT((cloud.positions[1] - Vector3(0.004, 0.005, 0.006)).norm(), 1e-12);
+  for (const Vector3& p : cloud.positions) EXPECT_TRUE(p.allFinite());
+
+  // The same in a PLY with an infinite coordinate; a file with every point kept says nothing.
+  writeFileAtomically(folder / "holes.ply",
+                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                      "property float z\nend_header\n1 2 3\ninf 0 0\n4 5 6\n");
+  CloudReadReport ply_report;
+  EXPECT_EQ(readPointCloud(folder / "holes.ply", &ply_report).size(), 2u);
+  EXPECT_EQ(ply_report.summary(), "2 of 3 points kept: 1 had no coordinates");
+  writePointCloud(cloud, folder / "kept.ply");
+  CloudReadReport kept_report;
+  EXPECT_EQ(readPointCloud(folder / "kept.ply", &kept_report).size(), 4u);
+  EXPECT_TRUE(kept_report.summary().empty());
+}
+
 TEST(PointCloudFiles, ReadsWhatOtherToolsWrite) {
   // A float PLY with colours and a face element, as MeshLab and CloudCompare write them.
   const hx::testing::TemporaryDirectory folder;

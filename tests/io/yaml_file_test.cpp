@@ -55,6 +55,34 @@ TEST(YamlFile, SyntaxErrorsNameTheLine) {
   }
 }
 
+TEST(YamlFile, AKeyTheReaderNeverAskedForIsNamedWithTheNearestItKnows) {
+  const YamlNode root = parseYaml(
+      "pace_mm_s: 25\nlines:\n  - {width_mm: 2, colour: black}\n  - {width_mm: 3, colour: red, widht_mm: "
+      "4}\nnote: hi\n",
+      "scenario.yaml");
+  root["pace_mm_s"].asDouble();
+  root.find("seed");  // asked for, though absent: a key the reader knows
+  for (const YamlNode& line : root["lines"].elements()) {
+    line["width_mm"].asDouble();
+    line["colour"].asString();
+  }
+  EXPECT_EQ(messageOf([&] { root.rejectUnknownKeys(); }),
+            "scenario.yaml:4: lines[1]: unknown key 'widht_mm' (did you mean 'width_mm'?)");
+  const YamlNode typo = parseYaml("pace_mm_sec: 25\n", "circle.yaml");
+  typo.find("pace_mm_s");
+  typo.find("seed");
+  EXPECT_EQ(messageOf([&] { typo.rejectUnknownKeys(); }),
+            "circle.yaml:1: unknown key 'pace_mm_sec' (did you mean 'pace_mm_s'?)");
+  const YamlNode far = parseYaml("seed: 1\ncolour: red\n", "x.yaml");
+  far["seed"].asDouble();
+  EXPECT_EQ(messageOf([&] { far.rejectUnknownKeys(); }),
+            "x.yaml:2: unknown key 'colour'; expected one of seed");
+  // A map read whole (entries()) has no unknown keys; nothing else asked is fine.
+  const YamlNode whole = parseYaml("poses:\n  flat: {a: 1}\n  fist: {b: 2}\n", "y.yaml");
+  for (const auto& [name, pose] : whole["poses"].entries()) pose.entries();
+  EXPECT_NO_THROW(whole.rejectUnknownKeys());
+}
+
 TEST(YamlFile, AMissingFileIsAFileError) {
   EXPECT_THROW(loadYamlFile("/nonexistent/profile.yaml"), FileError);
 }

@@ -55,6 +55,11 @@ TEST(Scenario, AMalformedFileNamesItsLineAndWhatWasExpected) {
     EXPECT_NE(message.find("bad.yaml:"), std::string::npos) << message;
     EXPECT_NE(message.find(c.expected), std::string::npos) << c.to << " gave: " << message;
   }
+  // A misspelt key is named, with the key meant, on its line.
+  writeFileAtomically(folder / "typo.yaml", circleWith("pace_mm_s: 25", "pace_mm_sec: 25"));
+  const std::string typo = errorOf(folder / "typo.yaml");
+  EXPECT_NE(typo.find("typo.yaml:"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("unknown key 'pace_mm_sec' (did you mean 'pace_mm_s'?)"), std::string::npos) << typo;
   const std::filesystem::path broken = folder / "broken.yaml";
   writeFileAtomically(broken, "format: haptic-explorer-scenario 1\nname: [unclosed\n");
   EXPECT_NE(errorOf(broken).find("broken.yaml:"), std::string::npos);
@@ -87,7 +92,7 @@ TEST(Scenario, AUsersOwnPrintoutIsExploredThroughTheWholePipeline) {
   const testing::TemporaryDirectory folder;
   const std::filesystem::path file = folder / "zigzag.yaml";
   writeFileAtomically(
-      file, circleWith("shape: circle",
+      file, circleWith("shape: circle\n  bounding_box_mm: 160",
                        "shape: strokes\n  strokes_mm: [[[-60, -40], [-20, 40], [20, -40], [60, 40]]]"));
   Scenario scenario = readScenario(file);
   scenario.duration_s = 6.0;

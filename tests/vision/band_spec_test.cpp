@@ -68,6 +68,13 @@ TEST_F(BadBand, AGreenMarkerNotAtZeroIsRejected) {
             std::string::npos);
 }
 
+TEST_F(BadBand, AMisspeltKeyIsNamedWithTheKeyMeant) {
+  const std::string message = messageFor("band_width_mm", "band_widht_mm");
+  EXPECT_NE(message.find("band.yaml:"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown key 'band_widht_mm' (did you mean 'band_width_mm'?)"), std::string::npos)
+      << message;
+}
+
 TEST_F(BadBand, AMissingKeyIsNamedWithItsLine) {
   const std::string message = messageFor("radius_mm: 40", "radius: 40");
   EXPECT_NE(message.find("missing the key 'radius_mm'"), std::string::npos) << message;
