@@ -35,8 +35,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 
-# Every dependency is a Debian 12 package found through its CMake config package
-# (Coin ships no pkg-config file). scripts/install-deps installs them.
+# Every dependency is a Debian 12 package found through its CMake config package (Coin
+# ships no pkg-config file), or through pkg-config where it has no config package (liblzf).
+# scripts/install-deps installs them.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
 find_package(Coin REQUIRED)
@@ -44,6 +45,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LZF REQUIRED IMPORTED_TARGET liblzf)
 if(HX_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
   find_package(SoQt REQUIRED)

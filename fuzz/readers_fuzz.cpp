@@ -14,6 +14,7 @@
 #include "record/session_file.h"
 #include "sim/scenario.h"
 #include "vision/band_spec.h"
+#include "vision/image_files.h"
 #include "vision/stereo_rig.h"
 
 namespace {
@@ -56,6 +57,8 @@ void read(const std::uint8_t* data, std::size_t size) {
     static const hx::hand::HandSidecar sidecar =
         hx::hand::readHandSidecar(hx::modelFile("hand/hand.joints.yaml"));
     hx::inventor::handModelFromGraph(root.get(), sidecar, "fuzz.iv");
+  } else if (reader == "image-list") {
+    hx::vision::findImages(inputFile(data, size, ".txt").string());
   } else if (reader == "session") {
     const std::filesystem::path file = inputFile(data, size, ".hxs");
     for (const char* journal : {"-wal", "-shm", "-journal"}) std::filesystem::remove(file.string() + journal);

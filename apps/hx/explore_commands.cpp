@@ -350,13 +350,14 @@ int runPaper(const ExploreOptions& options) {
 struct CloudOptions {
   std::string in, out;
   bool ascii = false;
+  bool compressed = false;
   bool json = false;
 };
 
 int runConvert(const CloudOptions& options) {
   io::CloudReadReport read;
   const PointCloud cloud = io::readPointCloud(options.in, &read);
-  io::writePointCloud(cloud, options.out, {.ascii = options.ascii});
+  io::writePointCloud(cloud, options.out, {.ascii = options.ascii, .compressed = options.compressed});
   std::cout << "converted " << cloud.size() << " points from " << options.in << " to " << options.out
             << (read.without_coordinates > 0 ? " (" + read.summary() + ")" : std::string()) << "\n";
   return 0;
@@ -436,8 +437,9 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->check(CLI::ExistingFile);
   explore->add_option(
       "--cameras", options->cameras,
-      "--live: LEFT,RIGHT as device numbers (0,1), videos, or image patterns (L_%04d.png,R_%04d.png)");
-  explore->add_option("--frame-rate", options->frame_rate_hz, "--live: frames per second of image patterns")
+      "--live: LEFT,RIGHT as device numbers (0,1), videos, image patterns (L_%04d.png,R_%04d.png), "
+      "globs ('left*.jpg','right*.jpg') or image lists (.txt); images pair by number");
+  explore->add_option("--frame-rate", options->frame_rate_hz, "--live: frames per second of image sequences")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   explore->add_option("--stereo", options->stereo, "--live: stereo calibration (OpenCV YAML)")
@@ -464,6 +466,10 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
   convert->add_option("IN", cloud->in, "Input cloud")->required()->check(CLI::ExistingFile);
   convert->add_option("OUT", cloud->out, "Output cloud")->required();
   convert->add_flag("--ascii", cloud->ascii, "Write PLY or PCD as text instead of binary");
+  convert
+      ->add_flag("--compressed", cloud->compressed,
+                 "Write PCD as binary_compressed (LZF), as PCL's own tools do; smaller, and PCL reads it")
+      ->excludes("--ascii");
   CLI::App* analyze =
       app.add_subcommand("analyze", "The plane fit and sigma of any PLY, PCD, XYZ or CSV cloud");
   analyze->add_option("CLOUD", cloud->in, "Cloud file (millimetres)")->required()->check(CLI::ExistingFile);

@@ -53,16 +53,17 @@ std::string poseRow(long long frame, const char* status, const std::optional<Tra
   return row + "\n";
 }
 
+constexpr const char* kLeftImagesHelp =
+    "Left images: a printf pattern (L_%04d.png), a glob in quotes ('left*.jpg') or a list file (.txt, one "
+    "image per line); numbered by the digits in their names, from any first number, gaps allowed";
+
 constexpr const char* kPoseHeader = "frame,status,tx_mm,ty_mm,tz_mm,qw,qx,qy,qz\n";
 
 int runTrack(const VisionOptions& options) {
   const vision::StereoRig rig = vision::readStereoCalibration(options.stereo);
   const vision::BandSpec band = vision::readBandSpec(bandFile(options.band));
   auto source = vision::openImageSequence(options.left, options.right);
-  if (source->size().value_or(0) == 0) {
-    throw std::runtime_error("no images match " + options.left + " and " + options.right +
-                             " (numbered from 0)");
-  }
+  std::cerr << source->description() << "\n";
   vision::TrackerOptions tracker_options;
   tracker_options.method = methodFromName(options.method);
   vision::BandTracker tracker(band, rig, tracker_options);
@@ -71,6 +72,7 @@ int runTrack(const VisionOptions& options) {
   out << kPoseHeader;
   long long counts[3] = {0, 0, 0};
   const long long total = *source->size();
+  long long pairs_read = 0;
   while (auto frame = source->next()) {
     if (frame->left.size() != cv::Size(rig.left.width, rig.left.height)) {
       throw std::runtime_error("frame " + std::to_string(frame->index) + " is " +
@@ -82,8 +84,9 @@ int runTrack(const VisionOptions& options) {
     ++counts[static_cast<int>(result.status)];
     out << poseRow(frame->index, vision::statusName(result.status), result.T_left_band);
     if (!out) throw FileError({options.out, {}, {}}, "cannot write the pose file (is the disk full?)");
-    if (frame->index % 10 == 0 || frame->index + 1 == total) {
-      std::cerr << "\rtracking frame " << frame->index + 1 << " / " << total << std::flush;
+    if (++pairs_read % 10 == 0 || source->finished()) {
+      std::cerr << "\rtracking pair " << pairs_read << " / " << total << " (image " << frame->index << ")"
+                << std::flush;
     }
   }
   std::cerr << "\n";
@@ -103,8 +106,7 @@ int runStereoCalibrate(const VisionOptions& options) {
   chessboard.inner_corners = cv::Size(columns, rows);
   chessboard.square_m = mmToM(options.square_mm);
   auto source = vision::openImageSequence(options.left, options.right);
-  std::cerr << "looking for a " << options.board << " chessboard in " << source->size().value_or(0)
-            << " pairs\n";
+  std::cerr << source->description() << "\nlooking for a " << options.board << " chessboard in them\n";
   const vision::StereoCalibrationResult result = vision::calibrateStereoFromChessboards(*source, chessboard);
   vision::writeStereoCalibration(result.rig, options.out);
   std::cout << "calibrated from " << result.pairs_used << " pairs (" << result.pairs_skipped.size()
@@ -167,9 +169,9 @@ std::vector<Command> addVisionCommands(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   track->add_option("--band", options->band, "Band spec (default: the shipped band)");
-  track->add_option("--left", options->left, "Left images, a printf pattern from 0 such as L_%04d.png")
+  track->add_option("--left", options->left, kLeftImagesHelp)->required();
+  track->add_option("--right", options->right, "Right images, paired with the left ones by number")
       ->required();
-  track->add_option("--right", options->right, "Right images, such as R_%04d.png")->required();
   track->add_option("--out", options->out, "CSV: frame,status,tx_mm,ty_mm,tz_mm,qw,qx,qy,qz (T_left_band)")
       ->required();
   track->add_option("--method", options->method, "paper (particle filter) or best")
@@ -191,9 +193,9 @@ std::vector<Command> addVisionCommands(CLI::App& app) {
   render->add_option("--band", options->band, "Band spec (default: the shipped band)");
 
   CLI::App* calibrate = stereo->add_subcommand("calibrate", "Chessboard stereo calibration from image pairs");
-  calibrate->add_option("--left", options->left, "Left images, a printf pattern from 0 such as L_%04d.png")
+  calibrate->add_option("--left", options->left, kLeftImagesHelp)->required();
+  calibrate->add_option("--right", options->right, "Right images, paired with the left ones by number")
       ->required();
-  calibrate->add_option("--right", options->right, "Right images")->required();
   calibrate->add_option("--board", options->board, "Inner corners of the chessboard, WxH")->required();
   calibrate->add_option("--square-mm", options->square_mm, "Edge of one square in millimetres")
       ->required()

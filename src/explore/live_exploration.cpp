@@ -9,6 +9,7 @@
 #include "core/data_paths.h"
 #include "core/error.h"
 #include "glove/glove_protocols.h"
+#include "vision/image_files.h"
 
 namespace hx::explore {
 
@@ -52,14 +53,15 @@ std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, doubl
   if (comma == std::string::npos || comma == 0 || comma + 1 == spec.size()) {
     throwInvalidArgument(
         "hx::explore::openCameras()",
-        expectedGot("LEFT,RIGHT: two device numbers (0,1), two video files or two image patterns "
-                    "(L_%04d.png,R_%04d.png)",
+        expectedGot("LEFT,RIGHT: two device numbers (0,1), two video files, two image patterns "
+                    "(L_%04d.png,R_%04d.png), globs ('left*.jpg','right*.jpg') or image lists (.txt)",
                     "'" + spec + "'"));
   }
   const std::string left = spec.substr(0, comma), right = spec.substr(comma + 1);
   const std::optional<int> left_device = deviceNumber(left), right_device = deviceNumber(right);
   if (left_device && right_device) return vision::openCameraPair(*left_device, *right_device);
-  if (left.find('%') != std::string::npos) return vision::openImageSequence(left, right, frame_rate_hz);
+  if (vision::imageSpecKind(left) != vision::ImageSpecKind::kNone)
+    return vision::openImageSequence(left, right, frame_rate_hz);
   return vision::openVideoPair(left, right);
 }
 

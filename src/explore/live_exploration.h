@@ -29,8 +29,9 @@ struct LiveSetup {
   std::string glove;
   std::string glove_profile = "paper-23";   ///< a shipped profile or a file
   std::filesystem::path glove_calibration;  ///< from hx glove calibrate or the window's wizard
-  /// Cameras: "LEFT,RIGHT" as device numbers (0,1), video files, or image patterns
-  /// (L_%04d.png,R_%04d.png, numbered from 0, at `frame_rate_hz`).
+  /// Cameras: "LEFT,RIGHT" as device numbers (0,1), video files, or images as
+  /// vision::openImageSequence() takes them (patterns L_%04d.png, globs, lists; paired by
+  /// number, at `frame_rate_hz`).
   std::string cameras;
   double frame_rate_hz = 30.0;                         ///< image sequences only
   std::filesystem::path stereo_calibration;            ///< OpenCV YAML, ROS camera_info pairs are not taken

@@ -2,4 +2,5 @@
 # File formats and the helpers that read them with errors that name file and line.
 hx_module(io
   SOURCES yaml_file.cpp point_cloud_io.cpp
-  PUBLIC_LINKS hx::core yaml-cpp)
+  PUBLIC_LINKS hx::core yaml-cpp
+  PRIVATE_LINKS PkgConfig::LZF)

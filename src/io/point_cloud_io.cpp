@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <lzf.h>
 #include <sstream>
 
 #include "core/atomic_file.h"
@@ -34,6 +35,29 @@ void append(std::string& bytes, T value) {
   bytes.append(raw, sizeof(T));
 }
 
+// PCL's binary_compressed data: the fields one after another (all x, then all y ...), LZF
+// compressed, after its compressed and uncompressed sizes as 32-bit words.
+std::string compressedColumns(const PointCloud& cloud, const std::vector<std::size_t>& points) {
+  std::string columns;
+  columns.reserve(points.size() * (3 + cloud.scalars.size()) * sizeof(double));
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t i : points) append(columns, mToMm(cloud.positions[i][k]));
+  }
+  for (const auto& [name, values] : cloud.scalars) {
+    for (std::size_t i : points) append(columns, values[i]);
+  }
+  // LZF grows incompressible data by at most one byte in 32.
+  std::string compressed(columns.size() + columns.size() / 16 + 64, '\0');
+  const unsigned int size = lzf_compress(columns.data(), static_cast<unsigned int>(columns.size()),
+                                         compressed.data(), static_cast<unsigned int>(compressed.size()));
+  HX_ASSERT(size > 0, "LZF output fits its worst case");
+  compressed.resize(size);
+  std::string bytes;
+  append(bytes, static_cast<std::uint32_t>(size));
+  append(bytes, static_cast<std::uint32_t>(columns.size()));
+  return bytes + compressed;
+}
+
 }  // namespace
 
 CloudFormat cloudFormatOf(const std::filesystem::path& file) {
@@ -47,6 +71,9 @@ CloudFormat cloudFormatOf(const std::filesystem::path& file) {
 }
 
 std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudWriteOptions& options) {
+  if (options.compressed && (options.ascii || format != CloudFormat::kPcd)) {
+    throwInvalidArgument("hx::io::cloudBytes()", "compression is for binary PCD files only");
+  }
   const std::vector<std::size_t> points = finiteIndices(cloud);
   const std::string n = std::to_string(points.size());
   std::string bytes;
@@ -88,7 +115,14 @@ std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudW
       bytes = "# .PCD v0.7 - " + options.comment + "\nVERSION 0.7\nFIELDS " + fields + "\nSIZE " + sizes +
               "\nTYPE " + types + "\nCOUNT " + counts + "\nWIDTH " + n +
               "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " + n + "\nDATA " +
-              (options.ascii ? "ascii" : "binary") + "\n";
+              (options.ascii        ? "ascii"
+               : options.compressed ? "binary_compressed"
+                                    : "binary") +
+              "\n";
+      if (options.compressed) {
+        bytes += compressedColumns(cloud, points);
+        break;
+      }
       for (std::size_t i : points) {
         if (options.ascii) {
           bytes += textRow(i, ' ');
@@ -258,7 +292,9 @@ PointCloud fromRows(Reader& reader, const std::vector<Property>& properties, lon
                                  mmToM(row[static_cast<std::size_t>(iy)]),
                                  mmToM(row[static_cast<std::size_t>(iz)]));
     for (std::size_t p = 0; p < properties.size(); ++p) {
-      if (static_cast<int>(p) != ix && static_cast<int>(p) != iy && static_cast<int>(p) != iz) {
+      // PCL names padding "_": it is no attribute.
+      if (static_cast<int>(p) != ix && static_cast<int>(p) != iy && static_cast<int>(p) != iz &&
+          properties[p].name != "_") {
         cloud.scalars[properties[p].name].push_back(row[p]);
       }
     }
@@ -311,6 +347,55 @@ PointCloud readPly(Reader& reader) {
   return fromRows(reader, properties, vertices, binary, format == "binary_big_endian", row_size);
 }
 
+// Replaces PCL's binary_compressed data after the header with the same points as binary
+// rows, so that the binary reader takes them.
+void decompressColumns(Reader& reader, const std::vector<Property>& properties, std::size_t points,
+                       std::size_t row_size) {
+  const std::size_t start = reader.at_;
+  if (reader.bytes_.size() - start < 8)
+    reader.failByte(start, "expected the compressed and uncompressed sizes (two 32-bit words) after DATA");
+  std::uint32_t compressed_size = 0, size = 0;
+  std::memcpy(&compressed_size, reader.bytes_.data() + start, 4);
+  std::memcpy(&size, reader.bytes_.data() + start + 4, 4);
+  if (compressed_size > reader.bytes_.size() - start - 8) {
+    reader.failByte(start, "the compressed data should be " + std::to_string(compressed_size) +
+                               " bytes, but the file has " +
+                               std::to_string(reader.bytes_.size() - start - 8) + " after the sizes");
+  }
+  if (size % row_size != 0 || points != size / row_size) {
+    reader.failByte(start + 4, "the uncompressed size is " + std::to_string(size) + " bytes, but " +
+                                   std::to_string(points) + " points of " + std::to_string(row_size) +
+                                   " bytes each do not");
+  }
+  // LZF expands at most about 100-fold (a 3-byte back reference copies up to 264 bytes): a
+  // larger claim is a damaged file, not a reason to allocate gigabytes.
+  if (size > 128ULL * compressed_size + 64) {
+    reader.failByte(start + 4, "the uncompressed size " + std::to_string(size) +
+                                   " is more than LZF can make of " + std::to_string(compressed_size) +
+                                   " compressed bytes");
+  }
+  std::string columns(size, '\0');
+  const unsigned int got =
+      size == 0 ? 0 : lzf_decompress(reader.bytes_.data() + start + 8, compressed_size, columns.data(), size);
+  if (got != size) {
+    reader.failByte(start + 8, "the LZF data does not decompress to the " + std::to_string(size) +
+                                   " bytes the header declares (it is damaged or cut short)");
+  }
+  std::string rows(size, '\0');
+  std::size_t column_start = 0, field_offset = 0;
+  for (const Property& property : properties) {
+    const auto field_size = static_cast<std::size_t>(property.size);
+    for (std::size_t i = 0; i < points; ++i) {
+      std::memcpy(rows.data() + i * row_size + field_offset, columns.data() + column_start + i * field_size,
+                  field_size);
+    }
+    column_start += points * field_size;
+    field_offset += field_size;
+  }
+  reader.bytes_.resize(start);
+  reader.bytes_ += rows;
+}
+
 PointCloud readPcd(Reader& reader) {
   std::vector<std::string> fields, sizes, types, counts;
   long long points = -1;
@@ -341,8 +426,8 @@ PointCloud readPcd(Reader& reader) {
     reader.failLine("expected FIELDS, SIZE, TYPE (and COUNT) lines of the same length before DATA");
   }
   if (points < 0) reader.failLine("expected a POINTS line before DATA");
-  if (data != "ascii" && data != "binary")
-    reader.failLine("expected DATA ascii or binary (binary_compressed is not supported), got '" + data + "'");
+  if (data != "ascii" && data != "binary" && data != "binary_compressed")
+    reader.failLine("expected DATA ascii, binary or binary_compressed, got '" + data + "'");
   std::vector<Property> properties;
   std::size_t row_size = 0;
   for (std::size_t f = 0; f < fields.size(); ++f) {
@@ -373,7 +458,9 @@ PointCloud readPcd(Reader& reader) {
       row_size += static_cast<std::size_t>(size);
     }
   }
-  const bool binary = data == "binary";
+  if (data == "binary_compressed")
+    decompressColumns(reader, properties, static_cast<std::size_t>(points), row_size);
+  const bool binary = data != "ascii";
   if (binary && static_cast<unsigned long long>(points) >
                     (reader.bytes_.size() - reader.at_) / std::max<std::size_t>(1, row_size)) {
     reader.failByte(reader.at_, "the file ends inside the point data: expected " + std::to_string(points) +

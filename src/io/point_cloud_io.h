@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: MIT
 /// @file Point cloud files other tools open: PLY (binary little-endian or ASCII), PCD v0.7
-/// (binary or ASCII), XYZ and CSV. Positions are written in millimetres; non-finite points are
-/// never written; every writer goes through a temporary file and an atomic rename, so a failed
-/// export never damages an existing file. The readers accept what PCL, CloudCompare, MeshLab
-/// and Open3D write for point clouds, and name the file, the line or byte, and what was
-/// expected when a file is malformed.
+/// (binary, binary_compressed or ASCII), XYZ and CSV. Positions are written in millimetres; non-finite points
+/// are never written; every writer goes through a temporary file and an atomic rename, so a failed export
+/// never damages an existing file. The readers accept what PCL, CloudCompare, MeshLab and Open3D write for
+/// point clouds, and name the file, the line or byte, and what was expected when a file is malformed.
 #pragma once
 
 #include <filesystem>
@@ -21,7 +20,8 @@ enum class CloudFormat { kPly, kPcd, kXyz, kCsv };
 CloudFormat cloudFormatOf(const std::filesystem::path& file);
 
 struct CloudWriteOptions {
-  bool ascii = false;  ///< PLY and PCD only; XYZ and CSV are always text
+  bool ascii = false;       ///< PLY and PCD only; XYZ and CSV are always text
+  bool compressed = false;  ///< PCD only: DATA binary_compressed (LZF), as PCL writes it
   std::string comment = "Haptic Explorer contact points; millimetres; world frame (table top z = 0, z up)";
 };
 
@@ -44,10 +44,10 @@ struct CloudReadReport {
   std::string summary() const;
 };
 
-/// Reads a PLY (ASCII, binary little- or big-endian) or PCD (ASCII or binary, organized or
-/// not) file, or XYZ or CSV as written here. Positions are taken as millimetres. Other vertex
-/// properties become scalars; faces and other elements are skipped. Points without finite
-/// coordinates are left out, with their scalars, and counted in `report`.
+/// Reads a PLY (ASCII, binary little- or big-endian) or PCD (ASCII, binary or
+/// binary_compressed, organized or not) file, or XYZ or CSV as written here. Positions are taken as
+/// millimetres. Other vertex properties become scalars; faces and other elements are skipped. Points without
+/// finite coordinates are left out, with their scalars, and counted in `report`.
 /// @throws hx::FileError naming the file, line or byte and what was expected.
 PointCloud readPointCloud(const std::filesystem::path& file, CloudReadReport* report = nullptr);
 

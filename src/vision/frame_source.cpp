@@ -5,50 +5,32 @@
 #include <opencv2/videoio.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <regex>
 #include <stdexcept>
 
 #include "core/error.h"
+#include "vision/image_files.h"
 
 namespace hx::vision {
 
 namespace {
 
-std::string formatPattern(const std::string& pattern, long long index) {
-  char name[4096];
-  std::snprintf(name, sizeof name, pattern.c_str(), static_cast<int>(index));
-  return name;
-}
-
-void checkPattern(const std::string& pattern) {
-  static const std::regex kOneInteger(R"(^[^%]*(%%[^%]*)*%0?\d*d([^%]*(%%[^%]*)*)$)");
-  if (!std::regex_match(pattern, kOneInteger)) {
-    throwInvalidArgument(
-        "hx::vision::openImageSequence()",
-        "expected a printf pattern with one integer conversion such as L_%04d.png, got '" + pattern + "'");
-  }
-}
-
+// Pairs by number, read in the order of their numbers; a frame's index is its number, and its
+// time counts from the first number at `rate_hz`, so a gap is a gap in time too.
 class ImageSequence final : public StereoSource {
  public:
-  ImageSequence(std::string left, std::string right, double rate_hz)
-      : left_(std::move(left)), right_(std::move(right)), period_s_(1.0 / rate_hz) {
-    // Count the pairs ahead, so long sequences can show progress.
-    while (std::filesystem::exists(formatPattern(left_, count_)) ||
-           std::filesystem::exists(formatPattern(right_, count_))) {
-      ++count_;
-    }
-  }
+  ImageSequence(const std::string& left, const std::string& right, double rate_hz)
+      : paired_(pairImages(findImages(left), findImages(right))),
+        description_("images " + left + " and " + right + ": " + paired_.summary),
+        period_s_(1.0 / rate_hz) {}
   std::optional<StereoFrame> next() override {
-    while (index_ < count_) {
-      const long long index = index_++;
+    while (next_ < paired_.pairs.size()) {
+      const ImagePair& pair = paired_.pairs[next_++];
       StereoFrame frame;
-      frame.index = index;
-      frame.time = Timestamp::fromSeconds(index * period_s_);
-      frame.left = cv::imread(formatPattern(left_, index), cv::IMREAD_COLOR);
-      frame.right = cv::imread(formatPattern(right_, index), cv::IMREAD_COLOR);
+      frame.index = pair.number;
+      frame.time =
+          Timestamp::fromSeconds(static_cast<double>(pair.number - paired_.pairs.front().number) * period_s_);
+      if (!pair.left.empty()) frame.left = cv::imread(pair.left.string(), cv::IMREAD_COLOR);
+      if (!pair.right.empty()) frame.right = cv::imread(pair.right.string(), cv::IMREAD_COLOR);
       if (frame.left.empty() || frame.right.empty() || frame.left.size() != frame.right.size()) {
         ++counters_.dropped;
         continue;
@@ -58,15 +40,16 @@ class ImageSequence final : public StereoSource {
     }
     return std::nullopt;
   }
-  bool finished() const override { return index_ >= count_; }
-  std::optional<long long> size() const override { return count_; }
-  std::string description() const override { return "images " + left_ + " and " + right_; }
+  bool finished() const override { return next_ >= paired_.pairs.size(); }
+  std::optional<long long> size() const override { return static_cast<long long>(paired_.pairs.size()); }
+  std::string description() const override { return description_; }
   const FrameSourceCounters& counters() const override { return counters_; }
 
  private:
-  std::string left_, right_;
+  PairedImages paired_;
+  std::string description_;
   double period_s_;
-  long long count_ = 0, index_ = 0;
+  std::size_t next_ = 0;
   FrameSourceCounters counters_;
 };
 
@@ -146,11 +129,9 @@ class Generated final : public StereoSource {
 
 }  // namespace
 
-std::unique_ptr<StereoSource> openImageSequence(const std::string& left_pattern,
-                                                const std::string& right_pattern, double rate_hz) {
-  checkPattern(left_pattern);
-  checkPattern(right_pattern);
-  return std::make_unique<ImageSequence>(left_pattern, right_pattern, rate_hz);
+std::unique_ptr<StereoSource> openImageSequence(const std::string& left, const std::string& right,
+                                                double rate_hz) {
+  return std::make_unique<ImageSequence>(left, right, rate_hz);
 }
 
 std::unique_ptr<StereoSource> openVideoPair(const std::string& left_file, const std::string& right_file) {

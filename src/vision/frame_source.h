@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file Stereo frame sources behind one interface: image sequences (printf patterns such as
-/// `L_%04d.png`, from 0), video files, live cameras (OpenCV's capture API), and anything that
+/// `L_%04d.png`, globs, list files), video files, live cameras (OpenCV's capture API), and anything that
 /// renders frames (the simulator, sim/stereo_renderer.h).
 #pragma once
 
@@ -33,12 +33,14 @@ class StereoSource {
   virtual void restartClock() {}
 };
 
-/// Image pairs named by printf patterns (`L_%04d.png`), numbered from 0, at `rate_hz`.
-/// A missing or unreadable image ends the sequence when both are missing, and is a dropped
-/// pair when only one side is.
-/// @throws std::invalid_argument when a pattern has no single integer conversion.
-std::unique_ptr<StereoSource> openImageSequence(const std::string& left_pattern,
-                                                const std::string& right_pattern, double rate_hz = 30.0);
+/// Image pairs named by printf patterns (`L_%04d.png`), globs (`left*.jpg`) or list files
+/// (vision/image_files.h), paired by number, from the first number on, at `rate_hz`. A frame's
+/// index is its images' number. A number only one side has, or an unreadable image, is a
+/// dropped pair; description() says how the images paired.
+/// @throws std::invalid_argument or FileError (vision::findImages(), vision::pairImages())
+///   when a side names no image or the two sides do not pair.
+std::unique_ptr<StereoSource> openImageSequence(const std::string& left, const std::string& right,
+                                                double rate_hz = 30.0);
 
 /// Two video files, frame by frame.
 /// @throws std::runtime_error naming the file when one cannot be opened.

@@ -14,3 +14,11 @@ hx_test(session_cli_test
   LABELS cli record)
 target_compile_definitions(session_cli_test PRIVATE HX_CLI_BINARY="$<TARGET_FILE:hx>")
 add_dependencies(session_cli_test hx)
+
+# hx stereo calibrate on OpenCV's own photographs (opencv-doc), named as shipped.
+hx_test(stereo_photos_test
+  SOURCES stereo_photos_test.cpp
+  LINKS hx::vision opencv_calib3d opencv_imgcodecs opencv_imgproc
+  LABELS cli vision)
+target_compile_definitions(stereo_photos_test PRIVATE HX_CLI_BINARY="$<TARGET_FILE:hx>")
+add_dependencies(stereo_photos_test hx)

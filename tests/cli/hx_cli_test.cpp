@@ -2,38 +2,22 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "support/hx_command.h"
 #include "support/temporary_directory.h"
 
 namespace hx {
 namespace {
 
-struct CommandResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult runHx(const std::string& arguments) {
-  const std::string command = std::string(HX_CLI_BINARY) + " " + arguments + " 2>&1";
-  CommandResult run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using testing::CommandResult;
+using testing::runHx;
 
 TEST(HxCli, HelpListsTheSubcommands) {
   const CommandResult run = runHx("--help");
@@ -284,6 +268,75 @@ TEST(HxCli, ExploreLiveRecordsAndReplays) {
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.output.find("/dev/no-such-glove"), std::string::npos) << missing.output;
   EXPECT_NE(runHx("explore --live --cameras 0,1").output.find("expected --glove"), std::string::npos);
+}
+
+// Images named as cameras and other tools name them: numbered from 1 without padding, one
+// left image missing, given as globs and a list file, paired by number in track, explore --live
+// and the replay of that live session.
+TEST(HxCli, ImagesNumberedFromOneWithAGapTrackExploreLiveAndReplay) {
+  const testing::TemporaryDirectory folder;
+  const std::string dir = folder.path().string();
+  ASSERT_EQ(runHx("stereo render --frames 40 --seed 3 --out " + dir).exit_code, 0);
+  std::filesystem::create_directories(folder / "cam");
+  std::string left_list = "# left camera, 10 lost\n";
+  for (int i = 0; i < 40; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%04d.png", i);
+    const std::string number = std::to_string(i + 1);
+    if (i + 1 != 10) {
+      std::filesystem::rename(folder / ("L_" + std::string(name)),
+                              folder / "cam" / ("left_" + number + ".png"));
+      left_list += "cam/left_" + number + ".png\n";
+    }
+    std::filesystem::rename(folder / ("R_" + std::string(name)),
+                            folder / "cam" / ("right_" + number + ".png"));
+  }
+  writeFileAtomically(folder / "left.txt", left_list);
+  const std::string globs = "--left '" + dir + "/cam/left_*.png' --right '" + dir + "/cam/right_*.png'";
+  const CommandResult track =
+      runHx("track --stereo " + dir + "/stereo.yaml " + globs + " --out " + dir + "/poses.csv");
+  ASSERT_EQ(track.exit_code, 0) << track.output;
+  EXPECT_NE(track.output.find("39 pairs numbered 1 to 40; right 10 has no left image"), std::string::npos)
+      << track.output;
+  const auto poses = readRows(dir + "/poses.csv");
+  const auto truth = readRows(dir + "/truth.csv");
+  ASSERT_EQ(poses.size(), 39u);
+  EXPECT_EQ(poses.front()[0], "1");
+  EXPECT_EQ(poses[9][0], "11") << "the frame column is the images' number";
+  int compared = 0;
+  for (const auto& pose : poses) {
+    if (pose[1] == "lost") continue;
+    const auto& true_pose = truth[static_cast<std::size_t>(std::stoi(pose[0]) - 1)];
+    const double dx = std::stod(pose[2]) - std::stod(true_pose[2]);
+    const double dy = std::stod(pose[3]) - std::stod(true_pose[3]);
+    const double dz = std::stod(pose[4]) - std::stod(true_pose[4]);
+    EXPECT_LT(std::sqrt(dx * dx + dy * dy + dz * dz), 5.0)
+        << "image " << pose[0] << " paired with its own truth";
+    ++compared;
+  }
+  EXPECT_GT(compared, 30);
+
+  ASSERT_EQ(runHx("glove record --source sim:flat --seconds 1.5 --out " + dir + "/glove.csv").exit_code, 0);
+  ASSERT_EQ(runHx("glove calibrate --simulate --out " + dir + "/glove.yaml").exit_code, 0);
+  const CommandResult live =
+      runHx("explore --live --glove csv:" + dir + "/glove.csv --glove-calibration " + dir +
+            "/glove.yaml --cameras " + dir + "/left.txt,'" + dir + "/cam/right_*.png' --stereo " + dir +
+            "/stereo.yaml --session " + dir + "/live.hxs --json");
+  ASSERT_EQ(live.exit_code, 0) << live.output;
+  const nlohmann::json report = nlohmann::json::parse(live.output.substr(live.output.find('{')));
+  EXPECT_EQ(report["camera_frames"]["accepted"], 39);
+  const CommandResult replay = runHx("replay " + dir + "/live.hxs --json");
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  const nlohmann::json replayed = nlohmann::json::parse(replay.output.substr(replay.output.find('{')));
+  EXPECT_EQ(replayed["camera_frames"], report["camera_frames"]);
+  EXPECT_EQ(replayed["points"], report["points"]);
+
+  // Sides that share no number, and a glob that matches nothing, are named.
+  const CommandResult unpaired =
+      runHx("track --stereo " + dir + "/stereo.yaml --left '" + dir + "/cam/left_*.png' --right '" + dir +
+            "/truth*.png' --out " + dir + "/none.csv");
+  EXPECT_EQ(unpaired.exit_code, 1);
+  EXPECT_NE(unpaired.output.find("no image matches the glob"), std::string::npos) << unpaired.output;
 }
 
 }  // namespace

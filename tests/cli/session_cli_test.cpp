@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fcntl.h>
@@ -83,11 +84,19 @@ long long readAcknowledged(const Child& child, std::chrono::steady_clock::time_p
   return acknowledged;
 }
 
+// The number of kills: 12 in the suite; scripts/soak asks for hundreds (HX_SOAK_KILLS), with
+// another seed for the moments (HX_SOAK_SEED).
+int killsToMake() {
+  const char* kills = std::getenv("HX_SOAK_KILLS");
+  return kills != nullptr ? std::max(1, std::atoi(kills)) : 12;
+}
+
 TEST(SessionCli, KilledAtRandomMomentsEveryAcknowledgedContactIsInTheRecoveredSession) {
   const testing::TemporaryDirectory folder;
-  std::mt19937 rng(12345);
+  const char* seed = std::getenv("HX_SOAK_SEED");
+  std::mt19937 rng(seed != nullptr ? static_cast<unsigned>(std::strtoul(seed, nullptr, 10)) : 12345u);
   std::uniform_int_distribution<int> delay_ms(0, 1500);
-  constexpr int kKills = 12;
+  const int kKills = killsToMake();
   long long acknowledged_total = 0, lost = 0;
   for (int kill = 0; kill < kKills; ++kill) {
     const std::string file = (folder / ("killed" + std::to_string(kill) + ".hxs")).string();
@@ -122,6 +131,7 @@ TEST(SessionCli, KilledAtRandomMomentsEveryAcknowledgedContactIsInTheRecoveredSe
           EXPECT_NE(std::string(error.what()).find(file), std::string::npos);
         }
       }
+      std::filesystem::remove(file);
       continue;
     }
     const record::SessionInfo info = record::readSessionInfo(file);
@@ -131,6 +141,7 @@ TEST(SessionCli, KilledAtRandomMomentsEveryAcknowledgedContactIsInTheRecoveredSe
     EXPECT_EQ(info.contacts, recovered);
     lost += std::max(0LL, acknowledged - recovered);
     acknowledged_total += acknowledged;
+    std::filesystem::remove(file);  // hundreds of kills would fill the disk
   }
   EXPECT_EQ(lost, 0);
   EXPECT_GT(acknowledged_total, 8) << "the kills should come after the first contacts";

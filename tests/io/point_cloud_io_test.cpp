@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <random>
 
 #include "core/atomic_file.h"
@@ -49,6 +50,37 @@ TEST(PointCloudFiles, BinaryPlyAndPcdRoundTripExactly) {
     writePointCloud(back, folder / (std::string("again-") + name));
     EXPECT_EQ(readFile(folder / name), readFile(folder / (std::string("again-") + name))) << name;
   }
+}
+
+TEST(PointCloudFiles, CompressedPcdRoundTripsExactlyAndShrinksARegularCloud) {
+  const hx::testing::TemporaryDirectory folder;
+  const PointCloud cloud = randomCloud(500);
+  writePointCloud(cloud, folder / "compressed.pcd", {.compressed = true});
+  EXPECT_NE(readFile(folder / "compressed.pcd").find("\nDATA binary_compressed\n"), std::string::npos);
+  const PointCloud back = readPointCloud(folder / "compressed.pcd");
+  ASSERT_EQ(back.size(), cloud.size());
+  EXPECT_EQ(back.scalars.at("finger"), cloud.scalars.at("finger"));
+  EXPECT_EQ(back.scalars.at("time_s"), cloud.scalars.at("time_s"));
+  // Exact in millimetres, as the binary files: metres differ by the rounding of the conversion.
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    EXPECT_LT((back.positions[i] - cloud.positions[i]).norm(), 1e-15) << i;
+  // A traced line (contacts on a plane, fingers and times in steps) is what compression is for.
+  PointCloud line;
+  for (int i = 0; i < 2000; ++i) {
+    const int millimetre = i / 10;  // ten contacts a millimetre
+    line.positions.emplace_back(0.001 * millimetre, 0.05, 0.0);
+    line.scalars["finger"].push_back(1);
+  }
+  writePointCloud(line, folder / "line.pcd");
+  writePointCloud(line, folder / "line-compressed.pcd", {.compressed = true});
+  EXPECT_LT(readFile(folder / "line-compressed.pcd").size(), readFile(folder / "line.pcd").size() / 4);
+  const PointCloud line_back = readPointCloud(folder / "line-compressed.pcd");
+  ASSERT_EQ(line_back.size(), line.size());
+  for (std::size_t i = 0; i < line.size(); ++i)
+    EXPECT_LT((line_back.positions[i] - line.positions[i]).norm(), 1e-15);
+  EXPECT_THROW(writePointCloud(line, folder / "line.ply", {.compressed = true}), std::invalid_argument);
+  EXPECT_THROW(writePointCloud(line, folder / "line.pcd", {.ascii = true, .compressed = true}),
+               std::invalid_argument);
 }
 
 TEST(PointCloudFiles, AsciiFormatsRoundTripToTheNanometre) {
@@ -162,11 +194,35 @@ TEST(PointCloudFiles, MalformedFilesNameTheLineOrByteAndWhatWasExpected) {
   writeFileAtomically(folder / "notply.ply", "hello\n");
   EXPECT_NE(messageOf(folder / "notply.ply").find("notply.ply:1: expected 'ply'"), std::string::npos);
 
-  writeFileAtomically(folder / "compressed.pcd",
-                      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\n"
-                      "HEIGHT 1\nPOINTS 1\nDATA binary_compressed\n");
-  EXPECT_NE(messageOf(folder / "compressed.pcd").find("binary_compressed is not supported"),
-            std::string::npos);
+  const std::string compressed_header =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\n"
+      "DATA binary_compressed\n";
+  writeFileAtomically(folder / "no-sizes.pcd", compressed_header);
+  EXPECT_NE(messageOf(folder / "no-sizes.pcd")
+                .find("no-sizes.pcd: byte " + std::to_string(compressed_header.size()) +
+                      ": expected the compressed and uncompressed sizes"),
+            std::string::npos)
+      << messageOf(folder / "no-sizes.pcd");
+  const auto sizes = [](std::uint32_t compressed, std::uint32_t uncompressed) {
+    std::string bytes(8, '\0');
+    std::memcpy(bytes.data(), &compressed, 4);
+    std::memcpy(bytes.data() + 4, &uncompressed, 4);
+    return bytes;
+  };
+  writeFileAtomically(folder / "cut.pcd", compressed_header + sizes(40, 12) + "abc");
+  EXPECT_NE(messageOf(folder / "cut.pcd").find("the compressed data should be 40 bytes, but the file has 3"),
+            std::string::npos)
+      << messageOf(folder / "cut.pcd");
+  writeFileAtomically(folder / "wrong-size.pcd", compressed_header + sizes(3, 16) + "abc");
+  EXPECT_NE(
+      messageOf(folder / "wrong-size.pcd").find("the uncompressed size is 16 bytes, but 1 points of 12"),
+      std::string::npos)
+      << messageOf(folder / "wrong-size.pcd");
+  // A back reference before the start of the output: not LZF of 12 bytes.
+  writeFileAtomically(folder / "damaged.pcd",
+                      compressed_header + sizes(3, 12) + std::string("\xe0\xff\x00", 3));
+  EXPECT_NE(messageOf(folder / "damaged.pcd").find("does not decompress to the 12 bytes"), std::string::npos)
+      << messageOf(folder / "damaged.pcd");
 
   // Found by fuzz-pcd: a COUNT line shorter than FIELDS was read past its end.
   writeFileAtomically(folder / "short-count.pcd",
@@ -187,6 +243,38 @@ TEST(PointCloudFiles, PclToolsConvertOurFiles) {
                               (folder / "pcl.pcd").string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0);
   EXPECT_EQ(readPointCloud(folder / "pcl.pcd").size(), 100u);
+
+  // PCL's binary_compressed, written by PCL from its own binary file, and ours read by PCL.
+  const auto convert = [&](const std::string& in, const std::string& out, int data) {
+    const std::string line = "pcl_convert_pcd_ascii_binary " + (folder / in).string() + " " +
+                             (folder / out).string() + " " + std::to_string(data) + " > /dev/null 2>&1";
+    return std::system(line.c_str());
+  };
+  ASSERT_EQ(convert("pcl.pcd", "pcl-compressed.pcd", 2), 0);
+  EXPECT_NE(readFile(folder / "pcl-compressed.pcd").find("DATA binary_compressed"), std::string::npos);
+  const PointCloud from_pcl = readPointCloud(folder / "pcl-compressed.pcd");
+  const PointCloud original = randomCloud(100);
+  ASSERT_EQ(from_pcl.size(), 100u);
+  for (std::size_t i = 0; i < from_pcl.size(); ++i)
+    EXPECT_LT((from_pcl.positions[i] - original.positions[i]).norm(), 1e-7) << "float precision, point " << i;
+  writePointCloud(original, folder / "ours-compressed.pcd", {.compressed = true});
+  ASSERT_EQ(convert("ours-compressed.pcd", "ours-by-pcl.pcd", 0), 0);
+  const PointCloud through_pcl = readPointCloud(folder / "ours-by-pcl.pcd");
+  ASSERT_EQ(through_pcl.size(), 100u);
+  EXPECT_EQ(through_pcl.scalars.at("finger"), original.scalars.at("finger"));
+  for (std::size_t i = 0; i < through_pcl.size(); ++i)
+    EXPECT_LT((through_pcl.positions[i] - original.positions[i]).norm(), 1e-6)
+        << "PCL's ASCII precision, point " << i;
+
+  // An organized depth image with holes, compressed by PCL: the holes are left out and counted.
+  writeFileAtomically(folder / "depth.pcd",
+                      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 2\n"
+                      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 6\nDATA ascii\n1 2 3\nnan nan nan\n4 5 6\n7 8 9\n"
+                      "nan nan nan\n10 11 12\n");
+  ASSERT_EQ(convert("depth.pcd", "depth-compressed.pcd", 2), 0);
+  CloudReadReport report;
+  EXPECT_EQ(readPointCloud(folder / "depth-compressed.pcd", &report).size(), 4u);
+  EXPECT_EQ(report.summary(), "4 of 6 points kept: 2 had no coordinates");
 }
 
 }  // namespace
