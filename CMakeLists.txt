@@ -24,6 +24,11 @@ option(HX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HX_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 option(HX_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only; scripts/fuzz)" OFF)
 option(HX_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
+# Eigen, OpenCV, Qt and Coin headers are most of what a source costs to compile; a unity build
+# parses them once a batch. It halves a cold build on 2 cores (docs/platform.md). Precompiled
+# headers would do it too, but GCC's are not reproducible, so ccache would miss on every one.
+option(HX_UNITY_BUILD "Compile each target's sources in batches, as one translation unit a batch (off: faster rebuilds of one file)" ON)
+set(HX_UNITY_BATCH_SIZE 6 CACHE STRING "Sources per translation unit of HX_UNITY_BUILD")
 set(HX_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
 
 find_program(HX_CCACHE ccache)

@@ -24,8 +24,8 @@ namespace hx::glove {
 
 namespace {
 
-constexpr const char* kFormat = "haptic-explorer-glove-calibration 1";
-constexpr const char* kWhere = "hx::glove::calibrateGlove()";
+constexpr const char* kCalibrationFormat = "haptic-explorer-glove-calibration 1";
+constexpr const char* kCalibrateWhere = "hx::glove::calibrateGlove()";
 
 struct PoseData {
   std::string name;
@@ -43,23 +43,24 @@ std::vector<PoseData> collectPoses(const GloveProfile& profile, const hand::Hand
     if (!model.configurations().count(recording.pose)) {
       std::string known;
       for (const auto& [name, theta] : model.configurations()) known += (known.empty() ? "" : ", ") + name;
-      throwInvalidArgument(kWhere,
+      throwInvalidArgument(kCalibrateWhere,
                            "the hand model has no pose '" + recording.pose + "' (it has " + known + ")");
     }
     if (recording.raw.empty())
-      throwInvalidArgument(kWhere, "the recording of '" + recording.pose + "' has no samples");
+      throwInvalidArgument(kCalibrateWhere, "the recording of '" + recording.pose + "' has no samples");
     PoseData pose{recording.pose,
                   model.configuration(recording.pose),
                   Eigen::MatrixXd(static_cast<Eigen::Index>(recording.raw.size()), profile.sensorCount()),
                   {}};
     for (std::size_t i = 0; i < recording.raw.size(); ++i) {
       if (recording.raw[i].size() != profile.sensorCount()) {
-        throwInvalidArgument(kWhere, "pose '" + recording.pose + "', sample " + std::to_string(i) + ": " +
-                                         expectedGot(std::to_string(profile.sensorCount()) + " sensor values",
-                                                     std::to_string(recording.raw[i].size())));
+        throwInvalidArgument(kCalibrateWhere,
+                             "pose '" + recording.pose + "', sample " + std::to_string(i) + ": " +
+                                 expectedGot(std::to_string(profile.sensorCount()) + " sensor values",
+                                             std::to_string(recording.raw[i].size())));
       }
       if (!recording.raw[i].allFinite()) {
-        throwInvalidArgument(kWhere,
+        throwInvalidArgument(kCalibrateWhere,
                              "pose '" + recording.pose + "', sample " + std::to_string(i) +
                                  ": expected finite sensor values; drop flagged samples before calibrating");
       }
@@ -121,20 +122,22 @@ TwoPointFit fitTwoPoint(const GloveProfile& profile, const hand::HandModel& mode
         }
       }
       throwInvalidArgument(
-          kWhere, "the joint '" + model.joints()[joint].name +
-                      "' cannot be calibrated: no two recorded poses differ in it by " +
-                      formatNumber(options.min_pose_difference_deg) + " deg" +
-                      (suggestion.empty() ? std::string() : "; record the pose '" + suggestion + "' too"));
+          kCalibrateWhere,
+          "the joint '" + model.joints()[joint].name +
+              "' cannot be calibrated: no two recorded poses differ in it by " +
+              formatNumber(options.min_pose_difference_deg) + " deg" +
+              (suggestion.empty() ? std::string() : "; record the pose '" + suggestion + "' too"));
     }
   }
   const double x_a = poses[fit.pose_a].mean[sensor];
   const double x_b = poses[fit.pose_b].mean[sensor];
   if (std::abs(x_b - x_a) < options.min_sensor_span_raw) {
-    throwInvalidArgument(kWhere, "the sensor '" + profile.sensors()[sensor].name + "' reads the same in '" +
-                                     poses[fit.pose_a].name + "' and '" + poses[fit.pose_b].name +
-                                     "' (mean " + formatNumber(x_a) + " and " + formatNumber(x_b) +
-                                     " raw), so it cannot calibrate '" + model.joints()[joint].name +
-                                     "'; check that the sensor is connected and the poses were held");
+    throwInvalidArgument(kCalibrateWhere,
+                         "the sensor '" + profile.sensors()[sensor].name + "' reads the same in '" +
+                             poses[fit.pose_a].name + "' and '" + poses[fit.pose_b].name + "' (mean " +
+                             formatNumber(x_a) + " and " + formatNumber(x_b) +
+                             " raw), so it cannot calibrate '" + model.joints()[joint].name +
+                             "'; check that the sensor is connected and the poses were held");
   }
   fit.gain = (poses[fit.pose_b].theta[joint] - poses[fit.pose_a].theta[joint]) / (x_b - x_a);
   fit.offset = poses[fit.pose_a].theta[joint] - fit.gain * x_a;
@@ -260,7 +263,8 @@ GloveCalibration calibrateGlove(const GloveProfile& profile, const hand::HandMod
                                 const std::vector<PoseRecording>& recordings,
                                 const CalibrationOptions& options) {
   if (static_cast<int>(profile.jointSources().size()) != model.dof()) {
-    throwInvalidArgument(kWhere, "the profile '" + profile.name() + "' does not belong to this hand model");
+    throwInvalidArgument(kCalibrateWhere,
+                         "the profile '" + profile.name() + "' does not belong to this hand model");
   }
   const std::vector<PoseData> poses = collectPoses(profile, model, recordings);
   Eigen::MatrixXd gain = Eigen::MatrixXd::Zero(model.dof(), profile.sensorCount());
@@ -368,7 +372,7 @@ void writeCalibration(const GloveCalibration& calibration, const std::filesystem
   out << YAML::Comment(
       "Glove calibration: theta_deg = offset_deg + sum(gain_deg_per_raw * raw) per sensed joint");
   out << YAML::BeginMap;
-  out << YAML::Key << "format" << YAML::Value << kFormat;
+  out << YAML::Key << "format" << YAML::Value << kCalibrationFormat;
   out << YAML::Key << "profile" << YAML::Value << profile.name();
   out << YAML::Key << "method" << YAML::Value << methodName(calibration.method());
   out << YAML::Key << "date_utc" << YAML::Value << calibration.date_utc;
@@ -401,7 +405,8 @@ void writeCalibration(const GloveCalibration& calibration, const std::filesystem
 
 GloveCalibration readCalibration(const std::filesystem::path& file, const GloveProfile& profile) {
   const io::YamlNode root = io::loadYamlFile(file);
-  if (root["format"].asString() != kFormat) root["format"].fail(std::string("expected '") + kFormat + "'");
+  if (root["format"].asString() != kCalibrationFormat)
+    root["format"].fail(std::string("expected '") + kCalibrationFormat + "'");
   if (root["profile"].asString() != profile.name()) {
     root["profile"].fail("this calibration is for the glove profile '" + root["profile"].asString() +
                          "', not '" + profile.name() + "'");
