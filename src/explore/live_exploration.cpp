@@ -75,6 +75,14 @@ LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* re
     : LiveExploration(setup, HandAndProfile{}) {
   startPipeline(setup_.glove_calibration, setup_.stereo_calibration, recorder);
   cameras_ = openCameras(setup_.cameras, setup_.frame_rate_hz);
+  const vision::Camera& left = pipeline_->rig().left;
+  if (const std::optional<cv::Size> size = cameras_->imageSize();
+      size && *size != cv::Size(left.width, left.height)) {
+    throw std::runtime_error("the " + cameras_->description() + " give " + std::to_string(size->width) +
+                             " x " + std::to_string(size->height) + " images, but the stereo calibration " +
+                             setup_.stereo_calibration.string() + " is for " + std::to_string(left.width) +
+                             " x " + std::to_string(left.height) + ": calibrate these cameras at this size");
+  }
   glove_ = glove::openGloveDevice(setup_.glove, *profile_, clock_);
   name_ = "live: glove " + setup_.glove + ", cameras " + setup_.cameras;
   // Both streams on one clock from here on (live sources stamp their own arrivals).

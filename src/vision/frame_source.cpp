@@ -53,6 +53,19 @@ class ImageSequence final : public StereoSource {
   FrameSourceCounters counters_;
 };
 
+// What a capture says its frames are, if it says.
+std::optional<cv::Size> sizeOf(const cv::VideoCapture& capture) {
+  const auto width = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH));
+  const auto height = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT));
+  if (width <= 0 || height <= 0) return std::nullopt;
+  return cv::Size(width, height);
+}
+
+std::string sizeText(const std::optional<cv::Size>& size) {
+  return size ? std::to_string(size->width) + " x " + std::to_string(size->height)
+              : std::string("of unknown size");
+}
+
 class CapturePair final : public StereoSource {
  public:
   CapturePair(const cv::VideoCapture& left, const cv::VideoCapture& right, std::string description, bool live)
@@ -91,6 +104,7 @@ class CapturePair final : public StereoSource {
   }
   bool finished() const override { return finished_; }
   std::optional<long long> size() const override { return count_; }
+  std::optional<cv::Size> imageSize() const override { return sizeOf(left_); }
   std::string description() const override { return description_; }
   const FrameSourceCounters& counters() const override { return counters_; }
 
@@ -138,6 +152,14 @@ std::unique_ptr<StereoSource> openVideoPair(const std::string& left_file, const 
   cv::VideoCapture left(left_file), right(right_file);
   if (!left.isOpened()) throw std::runtime_error("cannot open the video " + left_file);
   if (!right.isOpened()) throw std::runtime_error("cannot open the video " + right_file);
+  for (const auto& [capture, file] : {std::pair{&left, &left_file}, std::pair{&right, &right_file}}) {
+    if (capture->get(cv::CAP_PROP_FRAME_COUNT) == 0.0 || !sizeOf(*capture))
+      throw std::runtime_error("the video " + *file + " has no frames");
+  }
+  if (sizeOf(left) != sizeOf(right)) {
+    throw std::runtime_error("the videos are of two sizes: " + left_file + " is " + sizeText(sizeOf(left)) +
+                             ", " + right_file + " is " + sizeText(sizeOf(right)));
+  }
   return std::make_unique<CapturePair>(std::move(left), std::move(right),
                                        "videos " + left_file + " and " + right_file, false);
 }
@@ -153,6 +175,14 @@ std::unique_ptr<StereoSource> openCameraPair(int left_device, int right_device) 
   return std::make_unique<CapturePair>(
       std::move(left), std::move(right),
       "cameras " + std::to_string(left_device) + " and " + std::to_string(right_device), true);
+}
+
+std::unique_ptr<StereoSource> openCapturePair(const std::string& left, const std::string& right) {
+  cv::VideoCapture left_capture(left), right_capture(right);
+  if (!left_capture.isOpened()) throw std::runtime_error("cannot open the capture " + left);
+  if (!right_capture.isOpened()) throw std::runtime_error("cannot open the capture " + right);
+  return std::make_unique<CapturePair>(std::move(left_capture), std::move(right_capture),
+                                       "captures " + left + " and " + right, true);
 }
 
 std::unique_ptr<StereoSource> makeGeneratedSource(std::function<StereoFrame(long long index)> generate,

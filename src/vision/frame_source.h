@@ -26,6 +26,8 @@ class StereoSource {
   virtual bool finished() const = 0;
   /// The number of pairs, when known in advance (sequences, files).
   virtual std::optional<long long> size() const { return std::nullopt; }
+  /// The size of the images, when known before the first pair (videos, cameras).
+  virtual std::optional<cv::Size> imageSize() const { return std::nullopt; }
   virtual std::string description() const = 0;
   virtual const FrameSourceCounters& counters() const = 0;
   /// Live sources stamp frames with the time since they opened; this restarts that clock,
@@ -42,9 +44,15 @@ class StereoSource {
 std::unique_ptr<StereoSource> openImageSequence(const std::string& left, const std::string& right,
                                                 double rate_hz = 30.0);
 
-/// Two video files, frame by frame.
-/// @throws std::runtime_error naming the file when one cannot be opened.
+/// Two video files, frame by frame, timed by their frame rate from 0.
+/// @throws std::runtime_error naming the file when one cannot be opened, has no frames, or the
+///   two differ in size.
 std::unique_ptr<StereoSource> openVideoPair(const std::string& left_file, const std::string& right_file);
+
+/// Two live captures OpenCV opens by name, such as GStreamer pipelines
+/// (`videotestsrc ! videoconvert ! appsink`) or network cameras, stamped as they arrive.
+/// @throws std::runtime_error naming the capture that cannot be opened.
+std::unique_ptr<StereoSource> openCapturePair(const std::string& left, const std::string& right);
 
 /// Two live cameras by OpenCV device index, at 640 x 480.
 /// @throws std::runtime_error when a camera cannot be opened.

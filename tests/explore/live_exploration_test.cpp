@@ -5,6 +5,7 @@
 #include "explore/live_exploration.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/videoio.hpp>
 
 #include "core/data_paths.h"
 #include "glove/csv_glove.h"
@@ -56,6 +57,32 @@ TEST(LiveExploration, DevicesGivingASimulatedSessionRegisterItsContacts) {
     EXPECT_EQ(got[i].finger, expected[i].finger);
   }
   EXPECT_LT(worst_m, 1e-6) << "the same samples and frames through the same pipeline";
+}
+
+TEST(LiveExploration, VideosOfAnotherSizeThanTheCalibrationAreRefusedBeforeTheSessionStarts) {
+  const testing::TemporaryDirectory folder;
+  const sim::Scenario scenario = sim::readScenario(sim::scenarioPath("grid"));
+  testing::DeviceTape tape;
+  sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
+  while (simulated.elapsed_s() < 0.5 && simulated.step()) {
+  }
+  LiveSetup setup = writeDeviceFiles(simulated, scenario, tape, folder.path());
+  for (const char* name : {"left.avi", "right.avi"}) {
+    cv::VideoWriter video((folder / name).string(), cv::CAP_FFMPEG,
+                          cv::VideoWriter::fourcc('F', 'F', 'V', '1'), 30.0, cv::Size(320, 240));
+    for (int i = 0; i < 3; ++i) video.write(cv::Mat(240, 320, CV_8UC3, cv::Scalar(30, 60, 90)));
+  }
+  setup.cameras = (folder / "left.avi").string() + "," + (folder / "right.avi").string();
+  std::string message = "no error";
+  try {
+    LiveExploration live(setup);
+  } catch (const std::runtime_error& error) {
+    message = error.what();
+  }
+  EXPECT_NE(message.find("give 320 x 240 images, but the stereo calibration " +
+                         setup.stereo_calibration.string() + " is for 640 x 480"),
+            std::string::npos)
+      << message;
 }
 
 TEST(LiveExploration, WhatCannotBeOpenedIsNamed) {
