@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 // hx-bench-tracker: the wristband trackers (paper, best) beside the peer a user would pick
 // instead, an AprilTag 3 tag36h11 on the band, on the same seeded rendered sequence. Prints
-// one JSON object. Tracking is timed single-threaded; rendering is not timed.
-//   hx-bench-tracker [--frames N] [--seed S]
+// one JSON object. Tracking is timed single-threaded, RUNS times over the whole sequence
+// (a fresh tracker each time); the time is the median of the runs, with their spread, since
+// one run on a shared machine says little. Rendering is not timed.
+//   hx-bench-tracker [--frames N] [--seed S] [--runs RUNS]
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 #include <chrono>
@@ -14,6 +17,7 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "core/data_paths.h"
 #include "core/units.h"
@@ -26,7 +30,7 @@ using hx::Transform3;
 using hx::Vector3;
 
 struct Score {
-  double seconds = 0.0;
+  std::vector<double> run_seconds;  // one per run; the accuracy is of the first run
   double position_sum = 0.0, rotation_sum = 0.0;
   int measured = 0, lost_frames = 0, poses_while_hidden = 0;
 
@@ -45,8 +49,13 @@ struct Score {
     ++measured;
   }
   nlohmann::ordered_json json(int frames) const {
+    std::vector<double> ms;
+    for (double seconds : run_seconds) ms.push_back(1e3 * seconds / frames);
+    std::sort(ms.begin(), ms.end());
     nlohmann::ordered_json out;
-    out["ms_per_stereo_frame"] = 1e3 * seconds / frames;
+    out["ms_per_stereo_frame"] = ms[ms.size() / 2];
+    out["ms_per_stereo_frame_min_max"] = {ms.front(), ms.back()};
+    out["runs"] = ms.size();
     out["position_rms_mm"] = measured > 0 ? hx::mToMm(std::sqrt(position_sum / measured)) : -1.0;
     out["rotation_rms_deg"] = measured > 0 ? hx::radToDeg(std::sqrt(rotation_sum / measured)) : -1.0;
     out["lost_frames"] = lost_frames;
@@ -106,10 +115,11 @@ std::optional<Transform3> tagPose(const hx::vision::StereoRig& rig, apriltag_det
 }  // namespace
 
 int main(int argc, char** argv) {
-  int frames = 300;
+  int frames = 300, runs = 5;
   std::uint64_t seed = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::string(argv[i]) == "--frames") frames = std::max(1, std::atoi(argv[i + 1]));
+    if (std::string(argv[i]) == "--runs") runs = std::max(1, std::atoi(argv[i + 1]));
     if (std::string(argv[i]) == "--seed") seed = std::strtoull(argv[i + 1], nullptr, 10);
   }
   const hx::vision::BandSpec band = hx::vision::readBandSpec(hx::modelFile("wristband/band.yaml"));
@@ -145,16 +155,21 @@ int main(int argc, char** argv) {
   result["image_size"] = {rig.left.width, rig.left.height};
   result["seed"] = seed;
   result["distance_m"] = {0.5, 1.0};
+  result["runs"] = runs;
   for (const auto method : {hx::Method::kPaper, hx::Method::kBest}) {
     hx::vision::TrackerOptions options;
     options.method = method;
-    hx::vision::BandTracker tracker(band, rig, options);
     Score score;
-    for (const auto& frame : sequence) {
-      const auto start = std::chrono::steady_clock::now();
-      const hx::vision::TrackResult tracked = tracker.track(frame);
-      score.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      score.add(tracked.T_left_band, frame, frame.index == 0);
+    for (int run = 0; run < runs; ++run) {
+      hx::vision::BandTracker tracker(band, rig, options);
+      double seconds = 0.0;
+      for (const auto& frame : sequence) {
+        const auto start = std::chrono::steady_clock::now();
+        const hx::vision::TrackResult tracked = tracker.track(frame);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (run == 0) score.add(tracked.T_left_band, frame, frame.index == 0);
+      }
+      score.run_seconds.push_back(seconds);
     }
     result[hx::methodName(method)] = score.json(frames);
   }
@@ -163,12 +178,17 @@ int main(int argc, char** argv) {
   apriltag_detector_add_family(detector, family);
   detector->nthreads = 1;
   Score score;
-  for (const auto& frame : sequence) {
-    const auto start = std::chrono::steady_clock::now();
-    const auto T_left_tag = tagPose(rig, detector, frame.left, frame.right, tag_size_m);
-    score.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    score.add(T_left_tag ? std::optional<Transform3>(*T_left_tag * T_band_tag.inverse()) : std::nullopt,
-              frame, frame.index == 0);
+  for (int run = 0; run < runs; ++run) {
+    double seconds = 0.0;
+    for (const auto& frame : sequence) {
+      const auto start = std::chrono::steady_clock::now();
+      const auto T_left_tag = tagPose(rig, detector, frame.left, frame.right, tag_size_m);
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (run == 0)
+        score.add(T_left_tag ? std::optional<Transform3>(*T_left_tag * T_band_tag.inverse()) : std::nullopt,
+                  frame, frame.index == 0);
+    }
+    score.run_seconds.push_back(seconds);
   }
   nlohmann::ordered_json apriltag = score.json(frames);
   apriltag["settings"] = {{"family", "tag36h11"},
