@@ -7,9 +7,11 @@
 
 #include "command_support.h"
 #include "commands.h"
+#include "core/atomic_file.h"
 #include "core/data_paths.h"
 #include "core/units.h"
 #include "hand/kinematics.h"
+#include "hand/urdf_hand.h"
 #include "inventor/hand_graph.h"
 
 namespace hx::cli {
@@ -81,6 +83,17 @@ int runHandScale(const HandOptions& options) {
   return 0;
 }
 
+int runExportUrdf(const HandOptions& options) {
+  const inventor::LoadedHand loaded = loadHand(options.model_file);
+  writeFileAtomically(options.out, hand::handModelUrdf(loaded.model, "haptic_explorer_human_hand"));
+  std::string tips;
+  for (hand::Finger finger : hand::kAllFingers)
+    tips += (tips.empty() ? "" : ",") + loaded.model.frames()[loaded.model.fingertipFrame(finger)].name;
+  std::cout << "wrote " << options.out << ": " << loaded.model.frames().size() << " links, "
+            << loaded.model.dof() << " revolute joints; fingertip links (thumb first) " << tips << "\n";
+  return 0;
+}
+
 }  // namespace
 
 std::vector<Command> addHandCommands(CLI::App& app) {
@@ -111,7 +124,12 @@ std::vector<Command> addHandCommands(CLI::App& app) {
                    "Output Inventor file; the joint sidecar <stem>.joints.yaml goes beside it")
       ->required();
 
+  CLI::App* export_urdf = hand->add_subcommand(
+      "export-urdf", "Write the hand model as URDF, for ROS, MoveIt and robot simulators");
+  export_urdf->add_option("--out", options->out, "Output URDF file")->required();
+
   return {{scale, [options] { return runHandScale(*options); }},
+          {export_urdf, [options] { return runExportUrdf(*options); }},
           {hand, [options] { return runHandSummary(*options); }}};
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -268,6 +269,18 @@ TEST(HxCli, ExploreLiveRecordsAndReplays) {
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.output.find("/dev/no-such-glove"), std::string::npos) << missing.output;
   EXPECT_NE(runHx("explore --live --cameras 0,1").output.find("expected --glove"), std::string::npos);
+}
+
+TEST(HxCli, HandExportUrdfWritesWhatUrdfdomAccepts) {
+  const testing::TemporaryDirectory folder;
+  const std::string file = (folder / "hand.urdf").string();
+  const CommandResult run = runHx("hand export-urdf --out " + file);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(
+      run.output.find("34 links, 26 revolute joints; fingertip links (thumb first) thumb_tip,index_tip"),
+      std::string::npos)
+      << run.output;
+  EXPECT_EQ(std::system(("check_urdf " + file + " > /dev/null 2>&1").c_str()), 0);
 }
 
 // Images named as cameras and other tools name them: numbered from 1 without padding, one

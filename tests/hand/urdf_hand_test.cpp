@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: MIT
+// The hand model as URDF: what we write is accepted by urdfdom's check_urdf and reads back
+// through urdfdom into a model with the same kinematics; what a hand cannot have is named.
+#include "hand/urdf_hand.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <random>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "hand/human_hand.h"
+#include "hand/kinematics.h"
+#include "support/temporary_directory.h"
+
+namespace hx::hand {
+namespace {
+
+constexpr std::array<std::string_view, kFingerCount> kTipNames{"thumb_tip", "index_tip", "middle_tip",
+                                                               "ring_tip", "little_tip"};
+
+std::array<std::string, kFingerCount> humanTips() {
+  std::array<std::string, kFingerCount> tips;
+  for (std::size_t i = 0; i < tips.size(); ++i) tips[i] = std::string(kTipNames[i]);
+  return tips;
+}
+
+template <typename F>
+std::string fileErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const FileError& error) {
+    return error.what();
+  }
+  return "(no error)";
+}
+
+TEST(UrdfHand, TheHumanModelWrittenAsUrdfReadsBackWithTheSameFingertips) {
+  const HumanHand human = makeHumanHand({});
+  const hx::testing::TemporaryDirectory folder;
+  const std::filesystem::path file = folder / "hand.urdf";
+  writeFileAtomically(file, handModelUrdf(human.model, "human_hand"));
+  const HandModel back = readUrdfHand(file, humanTips());
+  ASSERT_EQ(back.dof(), human.model.dof());
+  EXPECT_EQ(back.frames().size(), human.model.frames().size());
+  // The joints may come in another order: match them by name.
+  std::vector<int> index_in_back;
+  for (const Joint& joint : human.model.joints()) {
+    const std::optional<int> j = back.findJoint(joint.name);
+    ASSERT_TRUE(j) << joint.name;
+    EXPECT_EQ(back.joints()[*j].lower_rad, joint.lower_rad) << joint.name;
+    EXPECT_EQ(back.joints()[*j].upper_rad, joint.upper_rad) << joint.name;
+    index_in_back.push_back(*j);
+  }
+  std::mt19937_64 rng(7);
+  std::vector<JointVector> poses{human.model.configuration("flat"), human.model.configuration("fist")};
+  for (int k = 0; k < 20; ++k) {
+    JointVector theta(human.model.dof());
+    for (int j = 0; j < human.model.dof(); ++j) {
+      const Joint& joint = human.model.joints()[j];
+      theta[j] = std::uniform_real_distribution<double>(joint.lower_rad, joint.upper_rad)(rng);
+    }
+    poses.push_back(theta);
+  }
+  double worst_m = 0.0;
+  for (const JointVector& theta : poses) {
+    JointVector theta_back(back.dof());
+    for (int j = 0; j < human.model.dof(); ++j) theta_back[index_in_back[j]] = theta[j];
+    const auto expected = fingertipPoses(human.model, theta);
+    const auto got = fingertipPoses(back, theta_back);
+    for (Finger finger : kAllFingers) {
+      const int f = static_cast<int>(finger);
+      worst_m = std::max(worst_m, (got[f].translation() - expected[f].translation()).norm());
+      EXPECT_LT(rotationDistance(got[f], expected[f]), 1e-9) << fingerName(finger);
+    }
+  }
+  EXPECT_LT(worst_m, 1e-12);
+}
+
+TEST(UrdfHand, UrdfdomsCheckerAcceptsWhatWeWrite) {
+  const hx::testing::TemporaryDirectory folder;
+  const std::filesystem::path file = folder / "hand.urdf";
+  writeFileAtomically(file, handModelUrdf(makeHumanHand({}).model, "human_hand"));
+  ASSERT_EQ(std::system("command -v check_urdf > /dev/null"), 0)
+      << "check_urdf comes with Debian's liburdfdom-tools (scripts/install-deps installs it)";
+  EXPECT_EQ(std::system(("check_urdf " + file.string() + " > /dev/null").c_str()), 0);
+}
+
+TEST(UrdfHand, WhatAHandCannotHaveIsNamed) {
+  const hx::testing::TemporaryDirectory folder;
+  const auto hand = [&](const std::string& joints) {
+    std::filesystem::path file = folder / "robot.urdf";
+    writeFileAtomically(
+        file, "<robot name=\"r\"><link name=\"palm\"/><link name=\"tip\"/><link name=\"tip2\"/>" + joints +
+                  "</robot>");
+    return file;
+  };
+  const std::string two_revolute =
+      "<joint name=\"a\" type=\"revolute\"><parent link=\"palm\"/><child link=\"tip\"/><axis xyz=\"0 0 1\"/>"
+      "<limit lower=\"0\" upper=\"1.5\" effort=\"1\" velocity=\"1\"/></joint>"
+      "<joint name=\"b\" type=\"continuous\"><parent link=\"tip\"/><child link=\"tip2\"/></joint>";
+  const std::array<std::string, kFingerCount> tips{"tip", "tip", "tip2", "tip2", "tip2"};
+  const HandModel small = readUrdfHand(hand(two_revolute), tips);
+  EXPECT_EQ(small.dof(), 2);
+  EXPECT_EQ(small.configuration("fist")[0], 1.5);
+
+  const std::string prismatic =
+      "<joint name=\"slide\" type=\"prismatic\"><parent link=\"palm\"/><child link=\"tip\"/>"
+      "<limit lower=\"0\" upper=\"0.1\" effort=\"1\" velocity=\"1\"/></joint>"
+      "<joint name=\"b\" type=\"fixed\"><parent link=\"tip\"/><child link=\"tip2\"/></joint>";
+  EXPECT_NE(fileErrorOf([&] { readUrdfHand(hand(prismatic), tips); }).find("the joint 'slide' is prismatic"),
+            std::string::npos);
+  const std::array<std::string, kFingerCount> wrong_tips{"tip", "nail", "tip2", "tip2", "tip2"};
+  EXPECT_NE(fileErrorOf([&] {
+              readUrdfHand(hand(two_revolute), wrong_tips);
+            }).find("has no link 'nail' for the index fingertip"),
+            std::string::npos);
+  const std::string mimic =
+      "<joint name=\"a\" type=\"revolute\"><parent link=\"palm\"/><child link=\"tip\"/>"
+      "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
+      "<joint name=\"b\" type=\"revolute\"><parent link=\"tip\"/><child link=\"tip2\"/><mimic joint=\"a\"/>"
+      "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+  EXPECT_NE(fileErrorOf([&] { readUrdfHand(hand(mimic), tips); }).find("'b' mimics 'a'"), std::string::npos);
+  writeFileAtomically(folder / "broken.urdf", "<robot name=\"r\"><link name=\"palm\">");
+  EXPECT_NE(fileErrorOf([&] { readUrdfHand(folder / "broken.urdf", tips); }).find("broken.urdf"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace hx::hand
