@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "hand/hand_model.h"
 
+#include <cmath>
 #include <set>
 
 #include "core/error.h"
@@ -66,6 +67,15 @@ HandModel::HandModel(std::vector<Frame> frames, std::vector<Joint> joints,
     if (!(joint.lower_rad <= joint.upper_rad)) {
       throwInvalidArgument(kWhere, "joint '" + joint.name + "' has its lower limit above its upper limit");
     }
+    if (joint.mimic) {
+      const int master = joint.mimic->joint;
+      if (master < 0 || master >= dof() || master == static_cast<int>(j) || joints_[master].mimic ||
+          !std::isfinite(joint.mimic->multiplier) || !std::isfinite(joint.mimic->offset_rad)) {
+        throwInvalidArgument(kWhere, "joint '" + joint.name +
+                                         "' mimics no other joint that moves by itself, or with a "
+                                         "non-finite multiplier or offset");
+      }
+    }
   }
   for (Finger finger : kAllFingers) {
     const int frame = fingertip_frames_[static_cast<int>(finger)];
@@ -111,6 +121,15 @@ JointVector HandModel::clampToLimits(const JointVector& theta) const {
     clamped[j] = std::clamp(theta[j], joints_[j].lower_rad, joints_[j].upper_rad);
   }
   return clamped;
+}
+
+JointVector HandModel::withMimics(const JointVector& theta) const {
+  JointVector resolved = theta;
+  for (int j = 0; j < dof() && j < theta.size(); ++j) {
+    if (const std::optional<JointMimic>& mimic = joints_[j].mimic)
+      resolved[j] = mimic->multiplier * theta[mimic->joint] + mimic->offset_rad;
+  }
+  return resolved;
 }
 
 }  // namespace hx::hand

@@ -30,12 +30,21 @@ const char* fingerName(Finger finger);
 /// @throws std::invalid_argument for any other name.
 Finger fingerFromName(const std::string& name);
 
+/// A joint coupled to another, as robot hands couple their distal joints: its angle is
+/// `multiplier * theta[joint] + offset_rad`, whatever theta holds for it.
+struct JointMimic {
+  int joint = -1;  ///< the joint it follows, index into HandModel::joints()
+  double multiplier = 1.0;
+  double offset_rad = 0.0;
+};
+
 /// A revolute joint: a rotation by theta about `axis`, a unit vector in the joint frame.
 struct Joint {
   std::string name;
   Vector3 axis = Vector3::UnitZ();
   double lower_rad = -3.14159265358979;
   double upper_rad = 3.14159265358979;
+  std::optional<JointMimic> mimic = std::nullopt;
 };
 
 /// One node of the tree. Its pose in its parent is `T_parent_frame = offset * R(axis, theta)`
@@ -53,7 +62,8 @@ using JointVector = Eigen::VectorXd;
 class HandModel {
  public:
   /// @throws std::invalid_argument when the tree is malformed: a parent after its child,
-  ///   a joint used by two frames or by none, a non-unit axis, lower > upper, a fingertip
+  ///   a joint used by two frames or by none, a non-unit axis, lower > upper, a mimic of no
+  ///   joint, of itself or of another mimic joint, a fingertip
   ///   or configuration that names no frame or has the wrong length, duplicate names.
   HandModel(std::vector<Frame> frames, std::vector<Joint> joints,
             std::array<int, kFingerCount> fingertip_frames,
@@ -77,6 +87,9 @@ class HandModel {
 
   /// theta clamped to the joint limits.
   JointVector clampToLimits(const JointVector& theta) const;
+  /// theta with every mimic joint's entry set from the joint it follows (the angles the
+  /// kinematics use).
+  JointVector withMimics(const JointVector& theta) const;
 
  private:
   std::vector<Frame> frames_;

@@ -69,10 +69,14 @@ void forwardKinematics(const HandModel& model, const JointVector& theta,
   T_wrist_frames.resize(frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const Frame& frame = frames[i];
-    const Matrix3 R_parent_frame =
-        frame.joint >= 0
-            ? rotateAboutAxis(frame.offset.linear(), joints[frame.joint].axis, theta[frame.joint])
-            : Matrix3(frame.offset.linear());
+    Matrix3 R_parent_frame = frame.offset.linear();
+    if (frame.joint >= 0) {
+      const Joint& joint = joints[frame.joint];
+      const double angle = joint.mimic
+                               ? joint.mimic->multiplier * theta[joint.mimic->joint] + joint.mimic->offset_rad
+                               : theta[frame.joint];
+      R_parent_frame = rotateAboutAxis(frame.offset.linear(), joint.axis, angle);
+    }
     Transform3& T_wrist_frame = T_wrist_frames[i];
     if (frame.parent < 0) {
       T_wrist_frame.linear() = R_parent_frame;

@@ -16,7 +16,8 @@
 namespace hx::hand {
 
 /// The pose of every frame of `model` in the wrist (root) frame, for joint angles `theta`
-/// (radians), into `T_wrist_frames` (resized to the number of frames). This overload does
+/// (radians), into `T_wrist_frames` (resized to the number of frames). A mimic joint turns
+/// by its rule (HandModel::withMimics()), whatever theta holds for it. This overload does
 /// not allocate once the output has the right size: it is the hot path.
 /// @throws std::invalid_argument when theta has the wrong size or a non-finite entry.
 void forwardKinematics(const HandModel& model, const JointVector& theta,

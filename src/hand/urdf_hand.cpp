@@ -53,6 +53,11 @@ std::string handModelUrdf(const HandModel& model, const std::string& robot_name)
       urdf += "    <axis xyz=\"" + xyzText(joint.axis) + "\"/>\n";
       urdf += "    <limit lower=\"" + exactText(joint.lower_rad) + "\" upper=\"" +
               exactText(joint.upper_rad) + "\" effort=\"1\" velocity=\"1\"/>\n";
+      if (joint.mimic) {
+        urdf += "    <mimic joint=\"" + model.joints()[joint.mimic->joint].name + "\" multiplier=\"" +
+                exactText(joint.mimic->multiplier) + "\" offset=\"" + exactText(joint.mimic->offset_rad) +
+                "\"/>\n";
+      }
     }
     urdf += "  </joint>\n";
   }
@@ -66,6 +71,7 @@ HandModel readUrdfHand(const std::filesystem::path& file,
     throw FileError({file, {}, {}}, "is not a URDF robot that urdfdom can read (see the lines above)");
   std::vector<Frame> frames;
   std::vector<Joint> joints;
+  std::vector<std::pair<int, urdf::JointMimicSharedPtr>> mimics;  // each joint that follows another
   // Breadth first from the root: every parent before its children.
   std::deque<std::pair<urdf::LinkConstSharedPtr, int>> pending{{robot->getRoot(), -1}};
   while (!pending.empty()) {
@@ -76,10 +82,6 @@ HandModel readUrdfHand(const std::filesystem::path& file,
     frame.parent = parent;
     if (const urdf::JointConstSharedPtr& joint = link->parent_joint) {
       frame.offset = transformOf(joint->parent_to_joint_origin_transform);
-      if (joint->mimic) {
-        throw FileError({file, {}, {}}, "the joint '" + joint->name + "' mimics '" +
-                                            joint->mimic->joint_name + "': mimic joints are not read yet");
-      }
       switch (joint->type) {
         case urdf::Joint::FIXED:
           break;
@@ -92,6 +94,7 @@ HandModel readUrdfHand(const std::filesystem::path& file,
             revolute.lower_rad = joint->limits->lower;
             revolute.upper_rad = joint->limits->upper;
           }
+          if (joint->mimic) mimics.emplace_back(static_cast<int>(joints.size()), joint->mimic);
           frame.joint = static_cast<int>(joints.size());
           joints.push_back(revolute);
           break;
@@ -106,6 +109,17 @@ HandModel readUrdfHand(const std::filesystem::path& file,
     const int index = static_cast<int>(frames.size());
     frames.push_back(frame);
     for (const urdf::LinkSharedPtr& child : link->child_links) pending.emplace_back(child, index);
+  }
+  for (const auto& [follower, rule] : mimics) {
+    Joint& joint = joints[static_cast<std::size_t>(follower)];
+    const urdf::JointMimicSharedPtr& mimic = rule;  // a lambda may not capture a structured binding
+    const auto master = std::find_if(joints.begin(), joints.end(),
+                                     [&](const Joint& other) { return other.name == mimic->joint_name; });
+    if (master == joints.end() || master->name == joint.name) {
+      throw FileError({file, {}, {}}, "the joint '" + joint.name + "' mimics '" + mimic->joint_name +
+                                          "', which is no other revolute joint");
+    }
+    joint.mimic = JointMimic{static_cast<int>(master - joints.begin()), mimic->multiplier, mimic->offset};
   }
   std::array<int, kFingerCount> tips{};
   for (Finger finger : kAllFingers) {

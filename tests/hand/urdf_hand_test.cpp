@@ -87,6 +87,46 @@ TEST(UrdfHand, UrdfdomsCheckerAcceptsWhatWeWrite) {
   EXPECT_EQ(std::system(("check_urdf " + file.string() + " > /dev/null").c_str()), 0);
 }
 
+// A robot finger whose distal joint is coupled to its middle one, as in many robot hands.
+TEST(UrdfHand, AMimicJointFollowsItsJointAndSurvivesTheRoundTrip) {
+  const hx::testing::TemporaryDirectory folder;
+  const std::filesystem::path file = folder / "finger.urdf";
+  writeFileAtomically(
+      file,
+      "<robot name=\"finger\"><link name=\"palm\"/><link name=\"middle\"/><link name=\"distal\"/><link "
+      "name=\"tip\"/>"
+      "<joint name=\"pip\" type=\"revolute\"><parent link=\"palm\"/><child link=\"middle\"/>"
+      "<origin xyz=\"0 0 0.05\"/><axis xyz=\"1 0 0\"/><limit lower=\"0\" upper=\"1.6\" effort=\"1\" "
+      "velocity=\"1\"/></joint>"
+      "<joint name=\"dip\" type=\"revolute\"><parent link=\"middle\"/><child link=\"distal\"/>"
+      "<origin xyz=\"0 0 0.03\"/><axis xyz=\"1 0 0\"/><mimic joint=\"pip\" multiplier=\"0.8\" "
+      "offset=\"0.1\"/>"
+      "<limit lower=\"0\" upper=\"1.6\" effort=\"1\" velocity=\"1\"/></joint>"
+      "<joint name=\"tip_fixed\" type=\"fixed\"><parent link=\"distal\"/><child link=\"tip\"/>"
+      "<origin xyz=\"0 0 0.02\"/></joint></robot>");
+  const std::array<std::string, kFingerCount> tips{"tip", "tip", "tip", "tip", "tip"};
+  const HandModel finger = readUrdfHand(file, tips);
+  ASSERT_EQ(finger.dof(), 2);
+  ASSERT_TRUE(finger.joints()[1].mimic);
+  EXPECT_EQ(finger.joints()[1].mimic->joint, 0);
+  // Whatever theta says for dip, it turns by 0.8 pip + 0.1.
+  JointVector theta(2);
+  theta << 0.5, 1.3;
+  const Transform3 T_wrist_tip = fingertipPoses(finger, theta)[0];
+  const double pip = 0.5, dip = 0.8 * 0.5 + 0.1;
+  const Vector3 expected(0.0, -0.03 * std::sin(pip) - 0.02 * std::sin(pip + dip),
+                         0.05 + 0.03 * std::cos(pip) + 0.02 * std::cos(pip + dip));
+  EXPECT_LT((T_wrist_tip.translation() - expected).norm(), 1e-12) << T_wrist_tip.translation().transpose();
+  EXPECT_EQ(finger.withMimics(theta)[1], dip);
+
+  writeFileAtomically(folder / "again.urdf", handModelUrdf(finger, "finger"));
+  const HandModel again = readUrdfHand(folder / "again.urdf", tips);
+  ASSERT_TRUE(again.joints()[1].mimic);
+  EXPECT_EQ(again.joints()[1].mimic->multiplier, 0.8);
+  EXPECT_EQ(again.joints()[1].mimic->offset_rad, 0.1);
+  EXPECT_LT((fingertipPoses(again, theta)[0].translation() - expected).norm(), 1e-12);
+}
+
 TEST(UrdfHand, WhatAHandCannotHaveIsNamed) {
   const hx::testing::TemporaryDirectory folder;
   const auto hand = [&](const std::string& joints) {
@@ -121,7 +161,14 @@ TEST(UrdfHand, WhatAHandCannotHaveIsNamed) {
       "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
       "<joint name=\"b\" type=\"revolute\"><parent link=\"tip\"/><child link=\"tip2\"/><mimic joint=\"a\"/>"
       "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
-  EXPECT_NE(fileErrorOf([&] { readUrdfHand(hand(mimic), tips); }).find("'b' mimics 'a'"), std::string::npos);
+  const std::string mimic_of_nothing =
+      "<joint name=\"a\" type=\"revolute\"><parent link=\"palm\"/><child link=\"tip\"/>"
+      "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"
+      "<joint name=\"b\" type=\"revolute\"><parent link=\"tip\"/><child link=\"tip2\"/><mimic joint=\"z\"/>"
+      "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+  EXPECT_NE(
+      fileErrorOf([&] { readUrdfHand(hand(mimic_of_nothing), tips); }).find("'b' mimics 'z', which is no"),
+      std::string::npos);
   writeFileAtomically(folder / "broken.urdf", "<robot name=\"r\"><link name=\"palm\">");
   EXPECT_NE(fileErrorOf([&] { readUrdfHand(folder / "broken.urdf", tips); }).find("broken.urdf"),
             std::string::npos);
