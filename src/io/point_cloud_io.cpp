@@ -72,7 +72,8 @@ CloudFormat cloudFormatOf(const std::filesystem::path& file) {
 
 std::string cloudBytes(const PointCloud& cloud, CloudFormat format, const CloudWriteOptions& options) {
   if (options.compressed && (options.ascii || format != CloudFormat::kPcd)) {
-    throwInvalidArgument("hx::io::cloudBytes()", "compression is for binary PCD files only");
+    throwInvalidArgument("hx::io::cloudBytes()",
+                         "compression is for binary PCD files only: write to a .pcd file, without --ascii");
   }
   const std::vector<std::size_t> points = finiteIndices(cloud);
   const std::string n = std::to_string(points.size());

@@ -14,12 +14,18 @@ namespace hx::vision {
 
 namespace {
 
+// The left side is looked for first, so that a mistake in both is named where a person reads first.
+PairedImages pairedInOrder(const std::string& left, const std::string& right) {
+  ImageFiles left_files = findImages(left);
+  return pairImages(left_files, findImages(right));
+}
+
 // Pairs by number, read in the order of their numbers; a frame's index is its number, and its
 // time counts from the first number at `rate_hz`, so a gap is a gap in time too.
 class ImageSequence final : public StereoSource {
  public:
   ImageSequence(const std::string& left, const std::string& right, double rate_hz)
-      : paired_(pairImages(findImages(left), findImages(right))),
+      : paired_(pairedInOrder(left, right)),
         description_("images " + left + " and " + right + ": " + paired_.summary),
         period_s_(1.0 / rate_hz) {}
   std::optional<StereoFrame> next() override {
