@@ -19,3 +19,9 @@ hx_program(hx-bench-exploration
 hx_program(hx-bench-cloud-graph
   SOURCES cloud_graph_bench.cpp
   LINKS hx::inventor benchmark::benchmark)
+
+# The superquadric fitter on EMS's stress test beside plain least squares, and its refit times.
+hx_program(hx-bench-shape-fit
+  SOURCES shape_fit_bench.cpp
+  LINKS hx::shape nlohmann_json::nlohmann_json)
+target_include_directories(hx-bench-shape-fit PRIVATE "${PROJECT_SOURCE_DIR}/tests")

@@ -2,6 +2,7 @@
 # Modules, in dependency order: each may use only those above it.
 #   core      shared vocabulary: transforms, clock, units, errors
 #   io        file formats and their readers (YAML helpers, point clouds)
+#   shape     fitted shapes: plane, box, superquadrics and their decomposition; surface distances
 #   hand      the kinematic hand model and forward kinematics (pure Eigen)
 #   glove     data glove profiles, sample validation, calibration, glove sources
 #   vision    wristband, stereo rig, segmentation, initialization, tracking
@@ -12,6 +13,7 @@
 #   inventor  Coin3D: Inventor files in and out, scene graphs, offscreen rendering
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(shape)
 add_subdirectory(hand)
 add_subdirectory(glove)
 add_subdirectory(vision)

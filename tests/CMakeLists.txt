@@ -2,6 +2,7 @@
 include(GoogleTest)
 add_subdirectory(core)
 add_subdirectory(io)
+add_subdirectory(shape)
 add_subdirectory(hand)
 add_subdirectory(glove)
 add_subdirectory(vision)

@@ -24,5 +24,7 @@ std::vector<Command> addGloveCommands(CLI::App& app);
 std::vector<Command> addVisionCommands(CLI::App& app);
 /// `hx explore`, `hx convert`, `hx analyze`.
 std::vector<Command> addExploreCommands(CLI::App& app);
+/// `hx fit`.
+std::vector<Command> addShapeCommands(CLI::App& app);
 
 }  // namespace hx::cli

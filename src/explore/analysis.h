@@ -1,27 +1,22 @@
 // SPDX-License-Identifier: MIT
 /// @file Analysis of a contact point cloud: the paper's PCA plane fit and the standard
-/// deviation of the points to it, signed distances, and, in simulation, the error against the
-/// true touched geometry.
+/// deviation of the points to it (shape/plane_and_box.h), and, in simulation, the error
+/// against the true touched geometry.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "core/transform.h"
+#include "shape/plane_and_box.h"
 
 namespace hx::explore {
 
-struct PlaneFit {
-  bool valid = false;  ///< false for fewer than three points, collinear ones, or a non-finite one
-  std::string reason;  ///< why there is no plane, when not valid
-  Vector3 centroid = Vector3::Zero();
-  Vector3 normal = Vector3::UnitZ();       ///< unit, oriented towards world +z (up from the table)
-  double sigma_m = 0.0;                    ///< standard deviation of the point-to-plane distances
-  std::vector<double> signed_distances_m;  ///< per point, positive above the plane
-};
-
-/// PCA: the plane through the centroid normal to the direction of least spread.
-PlaneFit fitPlane(const std::vector<Vector3>& points_world);
+// The plane and the box are fits of the shape module; the analysis knows them by these names.
+using shape::BoxFit;
+using shape::fitPlane;
+using shape::fitUprightBox;
+using shape::PlaneFit;
 
 /// A straight piece of the true touched geometry (a contour's edge, a box's edge).
 struct Segment {
@@ -37,15 +32,5 @@ struct TruthError {
 TruthError truthError(const std::vector<Vector3>& points_world, const std::vector<Segment>& geometry);
 
 double distanceToSegment(const Vector3& p, const Segment& segment);
-
-/// An upright box fitted to points on its edges: standing on the table (z = 0, world z up),
-/// its yaw from the principal axes of the points seen from above.
-struct BoxFit {
-  bool valid = false;
-  Vector3 centre = Vector3::Zero();   ///< of the footprint, on the table
-  double yaw_rad = 0.0;               ///< of the longer side
-  Vector3 edges_m = Vector3::Zero();  ///< longer side, shorter side, height
-};
-BoxFit fitUprightBox(const std::vector<Vector3>& points_world);
 
 }  // namespace hx::explore

@@ -22,3 +22,11 @@ hx_test(stereo_photos_test
   LABELS cli vision)
 target_compile_definitions(stereo_photos_test PRIVATE HX_CLI_BINARY="$<TARGET_FILE:hx>")
 add_dependencies(stereo_photos_test hx)
+
+# hx fit: the JSON contract, the shapes recovered, the surfaces written.
+hx_test(fit_command_test
+  SOURCES fit_command_test.cpp
+  LINKS hx::io hx::shape hx::inventor nlohmann_json::nlohmann_json
+  LABELS cli shape)
+target_compile_definitions(fit_command_test PRIVATE HX_CLI_BINARY="$<TARGET_FILE:hx>")
+add_dependencies(fit_command_test hx)

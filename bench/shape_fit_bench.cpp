@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// hx-bench-shape-fit: the superquadric fitter on EMS's own stress test, beside the classic
+// radial least-squares fit (every point trusted, as Solina's) on the same clouds, and the
+// times of the refits the window runs: one superquadric to 300 contacts, a decomposition of
+// 2,000. One core. Prints one JSON object.
+//   hx-bench-shape-fit [--trials N] [--seed S]        (default: 100 trials)
+//
+// A trial: a random superquadric (exponents in [0.1, 2], semi-axes in [0.5, 2.5]), 2,000
+// surface points of which the 60 % nearest one of them are seen, each coordinate moved by
+// uniform noise of 10 % of the smallest semi-axis (peak to peak), and 40 % as many outliers
+// again from a Gaussian of the largest semi-axis around the centre. It succeeds when the
+// fitted surface's Chamfer distance to the truth is at most 5 % of the largest semi-axis.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "shape/decomposition.h"
+#include "shape/superquadric_fit.h"
+#include "support/superquadric_clouds.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double millisecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  return values.empty() ? 0.0 : values[values.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int trials = 100;
+  std::uint64_t seed = 1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (std::strcmp(argv[i], "--trials") == 0) trials = std::atoi(argv[i + 1]);
+    if (std::strcmp(argv[i], "--seed") == 0) seed = std::strtoull(argv[i + 1], nullptr, 10);
+  }
+  std::mt19937_64 random(seed);
+  nlohmann::ordered_json out;
+  out["trials"] = trials;
+  struct Method {
+    const char* name;
+    double outlier_ratio;
+    int successes = 0;
+    std::vector<double> chamfer_share, ms;
+  };
+  std::vector<Method> methods{{"ems", 0.2, 0, {}, {}}, {"least_squares", 0.0, 0, {}, {}}};
+  for (int trial = 0; trial < trials; ++trial) {
+    const hx::testing::SampledCloud cloud = hx::testing::stressCloud(
+        hx::testing::randomSuperquadric(random), 2000, 0.6, 0.1, 0.4, seed * 1000 + trial);
+    const double largest = cloud.truth.size_m.maxCoeff();
+    for (Method& method : methods) {
+      hx::shape::SuperquadricFitOptions options;
+      options.outlier_ratio = method.outlier_ratio;
+      const auto start = Clock::now();
+      const hx::shape::SuperquadricFit fit = hx::shape::fitSuperquadric(cloud.points, options);
+      method.ms.push_back(millisecondsSince(start));
+      const double share = hx::testing::surfaceChamfer(fit.shape, cloud.truth) / largest;
+      method.chamfer_share.push_back(share);
+      method.successes += share <= 0.05;
+    }
+  }
+  for (const Method& method : methods) {
+    out["stress"][method.name] = {{"successes", method.successes},
+                                  {"median_chamfer_share_of_largest_size", median(method.chamfer_share)},
+                                  {"median_ms", median(method.ms)}};
+  }
+
+  // The window's refits: contacts on a touched object, few outliers.
+  const hx::shape::Superquadric mug_body = [] {
+    hx::shape::Superquadric sq;
+    sq.size_m = hx::Vector3(0.04, 0.04, 0.05);
+    sq.epsilon = Eigen::Vector2d(0.2, 1.0);
+    return sq;
+  }();
+  std::vector<double> single_ms, decomposition_ms;
+  for (int repeat = 0; repeat < 10; ++repeat) {
+    const auto contacts = hx::testing::stressCloud(mug_body, 300, 0.8, 0.02, 0.05, 50 + repeat).points;
+    auto start = Clock::now();
+    hx::shape::fitSuperquadric(contacts);
+    single_ms.push_back(millisecondsSince(start));
+    const auto many = hx::testing::stressCloud(mug_body, 2000, 0.8, 0.02, 0.05, 80 + repeat).points;
+    start = Clock::now();
+    hx::shape::decompose(many);
+    decomposition_ms.push_back(millisecondsSince(start));
+  }
+  out["refit_300_contacts_median_ms"] = median(single_ms);
+  out["decomposition_2000_contacts_median_ms"] = median(decomposition_ms);
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}

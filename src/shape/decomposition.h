@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+/// @file An object taken apart into superquadrics (a mug's body and handle): a hierarchy of
+/// splits, each the better of two cuts of one part's points (two clusters, or the points its
+/// superquadric explains against those it does not), kept while it makes the whole fit
+/// markedly closer, up to a number of parts.
+#pragma once
+
+#include <vector>
+
+#include "core/transform.h"
+#include "shape/shape_fit.h"
+
+namespace hx::shape {
+
+struct DecompositionOptions {
+  double outlier_ratio = 0.2;
+  int max_parts = 5;
+  /// A split is kept when it lowers the fit's clipped mean distance by at least this share.
+  double min_gain = 0.25;
+};
+
+/// The decomposition as a fit of kind kSuperquadrics: one primitive a part, each point's part
+/// in `parts` (-1 for a point no part explains, counted as an outlier).
+/// @throws std::invalid_argument as fitSuperquadric() does for the whole cloud.
+ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOptions& options = {});
+
+}  // namespace hx::shape

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+#include "shape/shape_fit.h"
+
+#include <gtest/gtest.h>
+
+#include "shape/superquadric_fit.h"
+#include "support/superquadric_clouds.h"
+
+namespace hx::shape {
+namespace {
+
+TEST(ShapeFit, KindsHaveTheirFileNames) {
+  for (ShapeKind kind :
+       {ShapeKind::kPlane, ShapeKind::kBox, ShapeKind::kSuperquadric, ShapeKind::kSuperquadrics}) {
+    EXPECT_EQ(parseShapeKind(shapeKindName(kind)), kind);
+  }
+  EXPECT_FALSE(parseShapeKind("cylinder"));
+}
+
+TEST(ShapeFit, APlaneIsAFlatPrimitiveWithTheNormalAsZ) {
+  std::vector<Vector3> points;
+  for (int i = 0; i < 10; ++i) {
+    for (int j = 0; j < 5; ++j) points.emplace_back(0.01 * i, 0.01 * j, 0.002 * (i % 2));
+  }
+  points.emplace_back(0.05, 0.02, 0.05);  // one far off
+  const ShapeFit fit = fitShape(points, ShapeKind::kPlane);
+  ASSERT_EQ(fit.primitives.size(), 1u);
+  const Primitive& plane = fit.primitives[0];
+  EXPECT_EQ(plane.kind, Primitive::Kind::kPlane);
+  EXPECT_GT(plane.T_cloud_primitive.linear().col(2).z(), 0.99);
+  EXPECT_NEAR(plane.size_m.x(), 0.045, 1e-3);
+  EXPECT_FALSE(fit.inliers.back());
+  EXPECT_EQ(fit.parts.back(), -1);
+  EXPECT_EQ(fit.inlierCount(), points.size() - 1);
+  EXPECT_NEAR(fit.quality, 50.0 / 51.0, 1e-12);
+}
+
+TEST(ShapeFit, ABoxHasHalfItsEdgesAsSizesAndStandsOnTheTable) {
+  Superquadric truth;
+  truth.size_m = Vector3(0.04, 0.025, 0.03);
+  truth.epsilon = Eigen::Vector2d(0.1, 0.1);
+  truth.T_cloud_sq.translation() = Vector3(0.1, 0.0, 0.03);
+  std::vector<Vector3> points = testing::surfacePoints(truth, 400, 3);
+  const ShapeFit fit = fitShape(points, ShapeKind::kBox);
+  const Primitive& box = fit.primitives.at(0);
+  EXPECT_EQ(box.kind, Primitive::Kind::kBox);
+  EXPECT_NEAR(box.size_m.x(), 0.04, 1e-3);
+  EXPECT_NEAR(box.size_m.y(), 0.025, 1e-3);
+  EXPECT_NEAR(box.T_cloud_primitive.translation().z(), 0.03, 1e-3);
+  EXPECT_LT(fit.rms_m, 1e-3);
+  EXPECT_EQ(box.surface().triangles.size(), 12u);
+}
+
+TEST(ShapeFit, ASuperquadricFitReportsEveryPoint) {
+  Superquadric truth;
+  truth.size_m = Vector3(0.05, 0.03, 0.04);
+  const auto cloud = testing::stressCloud(truth, 300, 1.0, 0.02, 0.2, 5);
+  const ShapeFit fit = fitShape(cloud.points, ShapeKind::kSuperquadric);
+  EXPECT_EQ(fit.residuals_m.size(), cloud.points.size());
+  EXPECT_EQ(fit.inliers.size(), cloud.points.size());
+  EXPECT_NEAR(fit.quality, 300.0 / 360.0, 0.05);
+  EXPECT_LT(fit.rms_m, 0.002);
+}
+
+TEST(ShapeFit, TwoSeparateShapesDecomposeIntoTwoParts) {
+  // A tall body and, beside it, a small flat block: every point goes to its own part.
+  Superquadric body, block;
+  body.size_m = Vector3(0.03, 0.03, 0.05);
+  body.epsilon = Eigen::Vector2d(0.3, 1.0);
+  block.size_m = Vector3(0.02, 0.012, 0.008);
+  block.epsilon = Eigen::Vector2d(0.3, 0.3);
+  block.T_cloud_sq.translation() = Vector3(0.055, 0.0, 0.0);
+  std::vector<Vector3> points = testing::surfacePoints(body, 500, 1);
+  const std::size_t on_body = points.size();
+  for (const Vector3& p : testing::surfacePoints(block, 150, 2)) points.push_back(p);
+  const ShapeFit fit = fitShape(points, ShapeKind::kSuperquadrics);
+  ASSERT_EQ(fit.primitives.size(), 2u);
+  const int body_part = fit.parts.front();
+  int wrong = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) wrong += (fit.parts[i] == body_part) != (i < on_body);
+  EXPECT_LT(wrong, 10);
+  EXPECT_LT(fit.rms_m, 0.002);
+}
+
+TEST(ShapeFit, OneShapeIsNotCutInPieces) {
+  Superquadric truth;
+  truth.size_m = Vector3(0.05, 0.03, 0.04);
+  truth.epsilon = Eigen::Vector2d(0.6, 1.2);
+  const ShapeFit fit = fitShape(testing::surfacePoints(truth, 400, 1), ShapeKind::kSuperquadrics);
+  EXPECT_EQ(fit.primitives.size(), 1u);
+}
+
+}  // namespace
+}  // namespace hx::shape
