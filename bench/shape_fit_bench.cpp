@@ -54,7 +54,9 @@ int main(int argc, char** argv) {
     int successes = 0;
     std::vector<double> chamfer_share, ms;
   };
-  std::vector<Method> methods{{"ems", 0.2, 0, {}, {}}, {"least_squares", 0.0, 0, {}, {}}};
+  // EMS's outlier prior set to the stress test's share of outliers (0.4 as many again: 29 %,
+  // rounded up), as its authors tune it; least squares trusts every point.
+  std::vector<Method> methods{{"ems", 0.4, 0, {}, {}}, {"least_squares", 0.0, 0, {}, {}}};
   for (int trial = 0; trial < trials; ++trial) {
     const hx::testing::SampledCloud cloud = hx::testing::stressCloud(
         hx::testing::randomSuperquadric(random), 2000, 0.6, 0.1, 0.4, seed * 1000 + trial);

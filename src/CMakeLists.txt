@@ -6,19 +6,19 @@
 #   hand      the kinematic hand model and forward kinematics (pure Eigen)
 #   glove     data glove profiles, sample validation, calibration, glove sources
 #   vision    wristband, stereo rig, segmentation, initialization, tracking
+#   inventor  Coin3D: Inventor files in and out, 3D models as triangles, scene graphs
 #   explore   exploration sessions: the pipeline from glove and tracker to contact points; analysis
 #   sim       the simulator: scenarios, operator, glove poses, stereo frames, simulated explorations
 #   record    session files: crash-safe recording (SQLite) and playback
 #   session   sessions assembled once: recording configurations, replays, incomplete sessions
-#   inventor  Coin3D: Inventor files in and out, scene graphs, offscreen rendering
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(shape)
 add_subdirectory(hand)
 add_subdirectory(glove)
 add_subdirectory(vision)
+add_subdirectory(inventor)
 add_subdirectory(explore)
 add_subdirectory(sim)
 add_subdirectory(record)
 add_subdirectory(session)
-add_subdirectory(inventor)

@@ -8,7 +8,9 @@
 #include <limits>
 #include <stdexcept>
 
+#include "shape/nearest_points.h"
 #include "shape/superquadric_fit.h"
+#include "shape/surface_metrics.h"
 
 namespace hx::shape {
 namespace {
@@ -25,17 +27,37 @@ std::vector<Vector3> pointsOf(const std::vector<Vector3>& points, const std::vec
   return selected;
 }
 
-/// How far the parts are from the cloud: each point's distance to its nearest part, clipped at
-/// `clip_m` so that a point no part explains counts once, not by how far away it is.
-double clippedMeanDistance(const std::vector<Vector3>& points, const std::vector<Part>& parts,
-                           double clip_m) {
-  double sum = 0.0;
+/// How far the parts and the cloud are from each other, both ways, each distance clipped at
+/// `clip_m` (so a point no part explains counts once, not by how far away it is): from each
+/// point to its nearest part, and from the parts' outer surface to the nearest point beyond
+/// the cloud's own spacing. The second half keeps a part fitted to a small patch from bulging
+/// where nothing was touched.
+double clippedChamfer(const std::vector<Vector3>& points, const NearestPoints& cloud, double spacing_m,
+                      const std::vector<Part>& parts, double clip_m) {
+  double to_parts = 0.0;
   for (const Vector3& p : points) {
     double nearest = clip_m;
     for (const Part& part : parts) nearest = std::min(nearest, std::abs(radialDistance(part.shape, p)));
-    sum += nearest;
+    to_parts += nearest;
   }
-  return sum / static_cast<double>(points.size());
+  double to_points = 0.0;
+  std::size_t outer_samples = 0;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    for (const Vector3& facet_point : sampleSurface(surfaceMesh(parts[k].shape, 16), 400, k + 1)) {
+      const Vector3 s = projectRadially(parts[k].shape, facet_point);
+      // A part's surface inside another part is not the object's surface.
+      bool inside_another = false;
+      for (std::size_t other = 0; other < parts.size() && !inside_another; ++other) {
+        inside_another = other != k && insideOutside(parts[other].shape, s) < 1.0;
+      }
+      if (inside_another) continue;
+      to_points += std::clamp(cloud.distance(s) - spacing_m, 0.0, clip_m);
+      ++outer_samples;
+    }
+  }
+  const double from_points = to_parts / static_cast<double>(points.size());
+  return outer_samples > 0 ? 0.5 * (from_points + to_points / static_cast<double>(outer_samples))
+                           : from_points;
 }
 
 /// Two clusters of a part's points (k-means from the two ends of their longest axis).
@@ -83,11 +105,13 @@ std::pair<std::vector<std::size_t>, std::vector<std::size_t>> explainedAndNot(
 
 /// A superquadric for these points, or nothing when they cannot carry one (too few, flat).
 std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
-                                    const std::vector<std::size_t>& members, double outlier_ratio) {
+                                    const std::vector<std::size_t>& members, double outlier_ratio,
+                                    const std::optional<Superquadric>& start = std::nullopt) {
   if (members.size() < kMinSuperquadricPoints) return std::nullopt;
   try {
     SuperquadricFitOptions options;
     options.outlier_ratio = outlier_ratio;
+    options.start = start;
     return fitSuperquadric(pointsOf(points, members), options).shape;
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // a cut that leaves a flat or tiny piece is not a split
@@ -115,7 +139,16 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
   // Distances are judged against the cloud's own size, so the scheme is free of units.
   const double radius = rmsRadius(points);
   const double clip_m = 0.1 * radius, explained_m = 0.03 * radius;
-  double score = clippedMeanDistance(points, parts, clip_m);
+  const NearestPoints cloud(points);
+  // The cloud's spacing: the median distance from a point to its nearest neighbour.
+  std::vector<double> neighbour_m;
+  neighbour_m.reserve(points.size());
+  for (const Vector3& p : points) neighbour_m.push_back(cloud.distance(p, 2));
+  std::nth_element(neighbour_m.begin(),
+                   neighbour_m.begin() + static_cast<std::ptrdiff_t>(neighbour_m.size() / 2),
+                   neighbour_m.end());
+  const double spacing_m = neighbour_m[neighbour_m.size() / 2];
+  double score = clippedChamfer(points, cloud, spacing_m, parts, clip_m);
   while (static_cast<int>(parts.size()) < options.max_parts) {
     std::optional<std::vector<Part>> best;
     double best_score = score;
@@ -129,16 +162,49 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
         std::vector<Part> candidate = parts;
         candidate[j] = Part{first, *first_shape};
         candidate.push_back(Part{second, *second_shape});
-        const double candidate_score = clippedMeanDistance(points, candidate, clip_m);
+        const double candidate_score = clippedChamfer(points, cloud, spacing_m, candidate, clip_m);
         if (candidate_score < best_score) {
           best_score = candidate_score;
           best = std::move(candidate);
         }
       }
     }
-    if (!best || best_score > (1.0 - options.min_gain) * score) break;
+    // A gain must be a share of the score and more than a sliver of the cloud's size: a fit
+    // already as close as the points' own spacing gains nothing real from a cut.
+    if (!best || best_score > (1.0 - options.min_gain) * score || score - best_score < 0.003 * radius) break;
     parts = std::move(*best);
     score = best_score;
+  }
+
+  // Each point to the part nearest it, each part refitted from where it was: a cut's border
+  // settles where the shapes meet. Kept while it helps.
+  for (int round = 0; round < 2 && parts.size() > 1; ++round) {
+    std::vector<Part> settled = parts;
+    for (Part& part : settled) part.members.clear();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      std::size_t nearest = 0;
+      for (std::size_t k = 1; k < parts.size(); ++k) {
+        if (std::abs(radialDistance(parts[k].shape, points[i])) <
+            std::abs(radialDistance(parts[nearest].shape, points[i]))) {
+          nearest = k;
+        }
+      }
+      settled[nearest].members.push_back(i);
+    }
+    bool refitted = true;
+    for (Part& part : settled) {
+      const auto shape = fitPart(points, part.members, options.outlier_ratio, part.shape);
+      if (!shape) {
+        refitted = false;
+        break;
+      }
+      part.shape = *shape;
+    }
+    if (!refitted) break;
+    const double settled_score = clippedChamfer(points, cloud, spacing_m, settled, clip_m);
+    if (settled_score >= score) break;
+    parts = std::move(settled);
+    score = settled_score;
   }
 
   ShapeFit fit;

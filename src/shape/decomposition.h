@@ -15,8 +15,9 @@ namespace hx::shape {
 struct DecompositionOptions {
   double outlier_ratio = 0.2;
   int max_parts = 5;
-  /// A split is kept when it lowers the fit's clipped mean distance by at least this share.
-  double min_gain = 0.25;
+  /// A split is kept when it lowers the clipped two-way distance between the parts and the
+  /// points by at least this share.
+  double min_gain = 0.15;
 };
 
 /// The decomposition as a fit of kind kSuperquadrics: one primitive a part, each point's part

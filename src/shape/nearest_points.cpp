@@ -40,12 +40,18 @@ NearestPoints& NearestPoints::operator=(NearestPoints&&) noexcept = default;
 
 std::size_t NearestPoints::size() const { return tree_->data.points.size(); }
 
-double NearestPoints::distance(const Vector3& query) const {
-  if (tree_->data.points.empty()) return std::numeric_limits<double>::infinity();
-  std::size_t nearest = 0;
-  double distance_squared = 0.0;
-  tree_->index.knnSearch(query.data(), 1, &nearest, &distance_squared);
-  return std::sqrt(distance_squared);
+double NearestPoints::distance(const Vector3& query, std::size_t nth) const {
+  if (nth == 0 || tree_->data.points.size() < nth) return std::numeric_limits<double>::infinity();
+  if (nth == 1) {
+    std::size_t nearest = 0;
+    double distance_squared = 0.0;
+    tree_->index.knnSearch(query.data(), 1, &nearest, &distance_squared);
+    return std::sqrt(distance_squared);
+  }
+  std::vector<std::size_t> indices(nth);
+  std::vector<double> distances_squared(nth);
+  tree_->index.knnSearch(query.data(), nth, indices.data(), distances_squared.data());
+  return std::sqrt(distances_squared.back());
 }
 
 }  // namespace hx::shape

@@ -17,8 +17,9 @@ class NearestPoints {
   NearestPoints(NearestPoints&&) noexcept;
   NearestPoints& operator=(NearestPoints&&) noexcept;
 
-  /// The distance from `query` to the nearest of the points; infinity when there are none.
-  double distance(const Vector3& query) const;
+  /// The distance from `query` to the nearest of the points (the `nth` nearest: 2 for a
+  /// point of the set itself, which is its own nearest); infinity when there are too few.
+  double distance(const Vector3& query, std::size_t nth = 1) const;
   std::size_t size() const;
 
  private:

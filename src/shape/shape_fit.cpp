@@ -11,6 +11,7 @@
 #include "shape/decomposition.h"
 #include "shape/plane_and_box.h"
 #include "shape/superquadric_fit.h"
+#include "shape/surface_metrics.h"
 
 namespace hx::shape {
 namespace {
@@ -173,6 +174,38 @@ double Primitive::distance(const Vector3& p_cloud) const {
       return std::abs(radialDistance(superquadric(), p_cloud));
   }
   return std::numeric_limits<double>::infinity();
+}
+
+bool Primitive::contains(const Vector3& p_cloud) const {
+  switch (kind) {
+    case Kind::kPlane:
+      return false;
+    case Kind::kBox:
+      return ((T_cloud_primitive.inverse() * p_cloud).cwiseAbs() - size_m).maxCoeff() < 0.0;
+    case Kind::kSuperquadric:
+      return insideOutside(superquadric(), p_cloud) < 1.0;
+  }
+  return false;
+}
+
+std::vector<Vector3> ShapeFit::outerSurfaceSamples(std::size_t count, std::uint64_t seed) const {
+  const TriangleMesh whole = surface();
+  std::vector<Vector3> samples;
+  for (const Vector3& facet_point : sampleSurface(whole, count, seed)) {
+    // Which primitive the point is on: the one nearest (its own, up to the facets' sag).
+    std::size_t own = 0;
+    for (std::size_t k = 1; k < primitives.size(); ++k) {
+      if (primitives[k].distance(facet_point) < primitives[own].distance(facet_point)) own = k;
+    }
+    const Vector3 p = primitives[own].kind == Primitive::Kind::kSuperquadric
+                          ? projectRadially(primitives[own].superquadric(), facet_point)
+                          : facet_point;
+    bool inside_another = false;
+    for (std::size_t k = 0; k < primitives.size() && !inside_another; ++k)
+      inside_another = k != own && primitives[k].contains(p);
+    if (!inside_another) samples.push_back(p);
+  }
+  return samples;
 }
 
 std::size_t ShapeFit::inlierCount() const {

@@ -5,6 +5,7 @@
 /// decomposition into several are fits of this kind.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -39,6 +40,8 @@ struct Primitive {
   TriangleMesh surface() const;
   /// The distance from a point to its surface (radial for a superquadric, exact for the rest).
   double distance(const Vector3& p_cloud) const;
+  /// Whether a point is strictly inside (a plane has no inside).
+  bool contains(const Vector3& p_cloud) const;
 };
 
 struct ShapeFit {
@@ -58,6 +61,10 @@ struct ShapeFit {
   void summarize(const std::vector<bool>* inlier = nullptr);
   /// Every primitive's surface in one mesh.
   TriangleMesh surface() const;
+  /// About `count` points spread uniformly over the shape's outer surface: where parts
+  /// overlap, the surface of one inside another is left out. What the shape's distances to
+  /// the truth (Chamfer, F-score) are measured on.
+  std::vector<Vector3> outerSurfaceSamples(std::size_t count, std::uint64_t seed = 1) const;
 };
 
 struct ShapeFitOptions {

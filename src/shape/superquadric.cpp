@@ -32,6 +32,14 @@ double radialDistance(const Superquadric& sq, const Vector3& p_cloud) {
   return radialDistanceInFrame(p.x(), p.y(), p.z(), sq.size_m.data(), sq.epsilon.data());
 }
 
+Vector3 projectRadially(const Superquadric& sq, const Vector3& p_cloud) {
+  const Vector3 local = inShapeFrame(sq, p_cloud);
+  // F scales as |p|^(2/e1) along a ray, so F^(-e1/2) is the factor that brings it to 1.
+  const double f = insideOutside(sq, p_cloud);
+  if (!(f > 0.0) || !std::isfinite(f)) return p_cloud;
+  return sq.T_cloud_sq * (local * std::pow(f, -sq.epsilon[0] / 2.0));
+}
+
 double volume(const Superquadric& sq) {
   const double e1 = sq.epsilon[0], e2 = sq.epsilon[1];
   return 2.0 * sq.size_m.prod() * e1 * e2 * betaFunction(e1 / 2.0 + 1.0, e1) *

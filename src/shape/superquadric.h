@@ -56,4 +56,8 @@ double volume(const Superquadric& sq);
 /// superellipses: `rings` steps of latitude, twice as many of longitude.
 TriangleMesh surfaceMesh(const Superquadric& sq, int rings = 48);
 
+/// The point of the surface on the ray from the centre through `p_cloud` (the radial
+/// projection: a point of a mesh facet moved out onto the true surface).
+Vector3 projectRadially(const Superquadric& sq, const Vector3& p_cloud);
+
 }  // namespace hx::shape

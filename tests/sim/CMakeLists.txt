@@ -12,3 +12,8 @@ hx_test(paper_figures_test
   SOURCES paper_figures_test.cpp
   LINKS hx::sim
   LABELS sim paper-figures)
+# Real 3D objects (inventor-data) on the table, and their decomposition into superquadrics.
+hx_test(table_object_test
+  SOURCES table_object_test.cpp
+  LINKS hx::sim
+  LABELS sim shape)
