@@ -2,6 +2,7 @@
 #include "exploration_report.h"
 
 #include "core/units.h"
+#include "shape/shape_json.h"
 
 namespace hx::cli {
 
@@ -28,6 +29,19 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
       {"normal",
        {roundTo(plane.normal.x(), 1e-4), roundTo(plane.normal.y(), 1e-4), roundTo(plane.normal.z(), 1e-4)}},
       {"points_below", summary.points_below_plane}};
+  if (summary.shape) {
+    report["shape"] = shape::shapeFitJson(*summary.shape);
+    report["shape"]["kind"] = report["shape"]["shape"];
+    for (const char* key : {"chamfer_mm", "f_score_5mm", "coverage"}) report["shape"][key] = nullptr;
+    if (summary.simulation && summary.simulation->shape) {
+      const explore::ShapeErrors& errors = *summary.simulation->shape;
+      report["shape"]["chamfer_mm"] = roundTo(mToMm(errors.chamfer_m), 0.001);
+      report["shape"]["f_score_5mm"] = roundTo(errors.f_score_5mm, 1e-4);
+      report["shape"]["coverage"] = roundTo(errors.coverage, 1e-4);
+    }
+  } else {
+    report["shape"] = {{"kind", nullptr}, {"error", summary.shape_error}};
+  }
   report["tracking"] = {{"method", methodName(summary.method)},
                         {"frames", counters.frames},
                         {"lost_frames", counters.frames_lost}};

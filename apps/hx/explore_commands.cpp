@@ -16,6 +16,7 @@
 #include "explore/cloud_plot.h"
 #include "explore/contact_cloud.h"
 #include "explore/live_exploration.h"
+#include "io/mesh_io.h"
 #include "io/point_cloud_io.h"
 #include "record/session_file.h"
 #include "session/sessions.h"
@@ -94,6 +95,19 @@ void printReport(const nlohmann::ordered_json& report) {
     const auto& edges = report["box"]["edges_mm"];
     std::cout << "  fitted box: " << edges[0] << " x " << edges[1] << " x " << edges[2] << " mm\n";
   }
+  const auto& shape = report["shape"];
+  if (!shape["kind"].is_null()) {
+    std::cout << "  fitted shape: " << shape["kind"].get<std::string>() << ", " << shape["primitives"].size()
+              << " primitive" << (shape["primitives"].size() == 1 ? "" : "s") << ", RMS " << shape["rms_mm"]
+              << " mm";
+    if (!shape["chamfer_mm"].is_null()) {
+      std::cout << "; against the true surface: Chamfer " << shape["chamfer_mm"] << " mm, F-score at 5 mm "
+                << shape["f_score_5mm"] << ", coverage " << shape["coverage"];
+    }
+    std::cout << "\n";
+  } else {
+    std::cout << "  no shape fitted: " << shape["error"].get<std::string>() << "\n";
+  }
 }
 
 // Runs an exploration until its end or `stop_after_s` (0: none), with progress on stderr.
@@ -116,9 +130,11 @@ void runToEnd(explore::Exploration& exploration, const std::string& method, doub
   std::cerr << "\n";
 }
 
-// cloud.ply, .pcd, .xyz, .csv, plot.png, report.json and (when given) tracking.csv in `out`.
+// cloud.ply, .pcd, .xyz, .csv, plot.png, report.json, shape.json and shape.iv (when a shape
+// was fitted) and tracking.csv (when given) in `out`.
 void writeOutputs(const std::filesystem::path& folder, const explore::Exploration& exploration,
-                  const nlohmann::ordered_json& report, const std::string& tracking_csv) {
+                  const nlohmann::ordered_json& report, const std::optional<shape::ShapeFit>& shape,
+                  const std::string& tracking_csv) {
   std::filesystem::create_directories(folder);
   explore::ContactCloud contacts;
   contacts.appendContacts(exploration.session().contacts());
@@ -131,6 +147,10 @@ void writeOutputs(const std::filesystem::path& folder, const explore::Exploratio
     io::writePointCloud(cloud, folder / name);
   explore::writeCloudPlot(cloud.positions, truth, folder / "plot.png");
   writeFileAtomically(folder / "report.json", report.dump(2) + "\n");
+  if (shape) {
+    writeFileAtomically(folder / "shape.json", report["shape"].dump(2) + "\n");
+    io::writeMesh(shape->surface(), folder / "shape.iv");
+  }
   if (!tracking_csv.empty()) writeFileAtomically(folder / "tracking.csv", tracking_csv);
 }
 
@@ -149,9 +169,11 @@ nlohmann::ordered_json exploreToEnd(explore::Exploration& exploration, const std
                                     double stop_after_s) {
   const auto start = std::chrono::steady_clock::now();
   runToEnd(exploration, methodName(exploration.method()), stop_after_s);
-  nlohmann::ordered_json report = withTiming(reportJson(explore::summarize(exploration)), start);
+  const explore::ExplorationSummary summary = explore::summarize(exploration);
+  nlohmann::ordered_json report = withTiming(reportJson(summary), start);
   const explore::ExplorationTruth* truth = exploration.truth();
-  if (!out.empty()) writeOutputs(out, exploration, report, truth ? explore::trackingCsv(*truth) : "");
+  if (!out.empty())
+    writeOutputs(out, exploration, report, summary.shape, truth ? explore::trackingCsv(*truth) : "");
   return report;
 }
 
@@ -193,7 +215,8 @@ int runExploreLive(const ExploreOptions& options) {
   } else {
     printReport(report);
     if (!options.out.empty())
-      std::cout << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png and report.json to "
+      std::cout << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png, report.json and "
+                   "shape.json/.iv to "
                 << options.out << "\n";
   }
   return 0;
@@ -229,9 +252,9 @@ int runExplore(const ExploreOptions& options) {
   } else {
     printReport(report);
     if (!options.out.empty()) {
-      std::cout
-          << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png, report.json and tracking.csv to "
-          << options.out << "\n";
+      std::cout << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png, report.json, "
+                   "shape.json/.iv and tracking.csv to "
+                << options.out << "\n";
     }
   }
   return 0;

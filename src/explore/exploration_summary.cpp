@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/units.h"
+#include "shape/surface_metrics.h"
 
 namespace hx::explore {
 
@@ -33,6 +35,22 @@ SimulationErrors simulationErrors(const ExplorationTruth& truth, const std::vect
   return errors;
 }
 
+/// The kind of shape a session's points get: a 3D object is taken apart into superquadrics;
+/// a printout (and a live session, which does not say) is a plane.
+shape::ShapeKind sessionShapeKind(const ExplorationTruth* truth) {
+  return truth != nullptr && truth->solid ? shape::ShapeKind::kSuperquadrics : shape::ShapeKind::kPlane;
+}
+
+ShapeErrors shapeErrors(const shape::ShapeFit& fit, const TriangleMesh& surface,
+                        const std::vector<Vector3>& points) {
+  constexpr std::size_t kSamples = 20000;
+  constexpr double kTolerance = 0.005;
+  const std::vector<Vector3> fitted = fit.outerSurfaceSamples(kSamples, 1);
+  const std::vector<Vector3> truth = shape::sampleSurface(surface, kSamples, 2);
+  return {shape::chamferDistance(fitted, truth), shape::fScore(fitted, truth, kTolerance),
+          shape::coverage(truth, points, kTolerance)};
+}
+
 }  // namespace
 
 ExplorationSummary summarize(const Exploration& exploration) {
@@ -56,8 +74,18 @@ ExplorationSummary summarize(const Exploration& exploration) {
   summary.flagged_glove_samples = session.gloveFaults().samples_with_faults;
   summary.sync = session.sync();
   if (const glove::SourceCounters* stream = exploration.gloveStreamCounters()) summary.glove_stream = *stream;
-  if (const ExplorationTruth* truth = exploration.truth())
+  const ExplorationTruth* truth = exploration.truth();
+  try {
+    summary.shape = shape::fitShape(points, sessionShapeKind(truth));
+  } catch (const std::invalid_argument& e) {
+    summary.shape_error = e.what();
+  }
+  if (truth != nullptr) {
     summary.simulation = simulationErrors(*truth, points);
+    if (summary.shape && !truth->surface.triangles.empty()) {
+      summary.simulation->shape = shapeErrors(*summary.shape, truth->surface, points);
+    }
+  }
   return summary;
 }
 

@@ -14,9 +14,18 @@
 #include "explore/exploration.h"
 #include "explore/exploration_session.h"
 #include "glove/glove_source.h"
+#include "shape/shape_fit.h"
 #include "vision/frame_validator.h"
 
 namespace hx::explore {
+
+/// How far a fitted shape's outer surface is from the true surface, and how much of the
+/// truth the contacts reached.
+struct ShapeErrors {
+  double chamfer_m = 0.0;    ///< symmetric Chamfer distance, sampled
+  double f_score_5mm = 0.0;  ///< of the fit against the truth at 5 mm
+  double coverage = 0.0;     ///< the share of the true surface within 5 mm of a contact
+};
 
 /// What only a simulation knows: how far the result, the tracker and the glove were off.
 struct SimulationErrors {
@@ -26,6 +35,7 @@ struct SimulationErrors {
   std::optional<double> rotation_rms_deg;
   std::optional<double> joint_rms_deg;  ///< of the glove's sensed joints at the contacts
   std::optional<BoxFit> box;            ///< the upright box fitted to a 3D object's points
+  std::optional<ShapeErrors> shape;     ///< of the fitted shape, for a 3D object
 };
 
 struct ExplorationSummary {
@@ -34,6 +44,10 @@ struct ExplorationSummary {
   double duration_s = 0.0;  ///< session time explored
   std::size_t points = 0;
   PlaneFit plane;  ///< of the points, fitted once here
+  /// The shape fitted to the points: superquadrics for a 3D object, the plane for a
+  /// printout. None with too few points for one, `shape_error` saying why.
+  std::optional<shape::ShapeFit> shape;
+  std::string shape_error;
   long long points_below_plane = 0;
   SessionCounters counters;
   vision::FrameCounters frames;

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "io/yaml_file.h"
+#include "shape/shape_fit.h"
 
 namespace hx::sim {
 
@@ -140,8 +141,14 @@ Scenario scenarioFrom(const io::YamlNode& root) {
                        centre, yaw, object["shape"]);
     scenario.planar = true;
   } else if (kind == "box") {
-    scenario.strokes = boxStrokes(object["size_mm"].asVector3() * kMetresPerMillimetre, centre, yaw);
+    const Vector3 size = object["size_mm"].asVector3() * kMetresPerMillimetre;
+    scenario.strokes = boxStrokes(size, centre, yaw);
     scenario.planar = false;
+    shape::Primitive box{shape::Primitive::Kind::kBox, size / 2.0, Eigen::Vector2d::Zero(),
+                         Transform3::Identity()};
+    box.T_cloud_primitive.linear() = Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
+    box.T_cloud_primitive.translation() = centre + Vector3(0.0, 0.0, size.z() / 2.0);
+    scenario.surface = box.surface();
   } else {
     object["kind"].fail("expected contour or box");
   }

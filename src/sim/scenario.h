@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/transform.h"
+#include "core/triangle_mesh.h"
 #include "hand/human_hand.h"
 
 namespace hx::sim {
@@ -25,6 +26,9 @@ struct Scenario {
   std::vector<Stroke> strokes;
   /// The true touched geometry for the ground-truth error: the strokes' segments.
   bool planar = true;  ///< a printout on the table (plane fit meaningful), else a 3D object
+  /// A 3D object's true surface, world frame: what its fitted shape is measured against
+  /// (empty for a printout).
+  TriangleMesh surface;
   // Rig: the left camera's position and what it looks at, world frame.
   Vector3 camera_position_m = Vector3(0.0, -0.55, 0.50);
   Vector3 camera_target_m = Vector3(0.0, 0.0, 0.06);

@@ -90,6 +90,7 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
     for (std::size_t i = 1; i < stroke.size(); ++i) truth_.geometry.push_back({stroke[i - 1], stroke[i]});
   }
   truth_.solid = !scenario_.planar;
+  truth_.surface = scenario_.surface;
   truth_.seed = scenario_.seed;
 }
 

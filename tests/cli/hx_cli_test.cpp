@@ -168,6 +168,10 @@ TEST(HxCli, ExploreWritesTheCloudThePlotAndTheReportKeys) {
   }
   EXPECT_TRUE(report["glove"].contains("joint_rms_deg"));
   EXPECT_TRUE(report["timing"].contains("wall_s"));
+  // A printout's shape is its plane; no true surface to measure it against.
+  EXPECT_EQ(report["shape"]["kind"], "plane");
+  EXPECT_TRUE(report["shape"]["chamfer_mm"].is_null());
+  EXPECT_EQ(nlohmann::json::parse(readFile(folder / "shape.json")), report["shape"]);
 
   // The cloud converts and analyses the same way.
   const CommandResult analyzed = runHx("analyze --json " + dir + "/cloud.ply");
@@ -178,6 +182,28 @@ TEST(HxCli, ExploreWritesTheCloudThePlotAndTheReportKeys) {
   ASSERT_EQ(runHx("convert " + dir + "/cloud.ply " + dir + "/cloud.pcd").exit_code, 0);
   EXPECT_EQ(nlohmann::json::parse(runHx("analyze --json " + dir + "/cloud.pcd").output)["points"],
             report["points"]);
+}
+
+TEST(HxCli, ExploreOnA3DObjectFitsSuperquadricsAndMeasuresThemAgainstTheTruth) {
+  const testing::TemporaryDirectory folder;
+  const CommandResult run = runHx("explore --scenario box --seconds 20 --out " + folder.path().string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("fitted shape: superquadrics"), std::string::npos) << run.output;
+  const nlohmann::json report = nlohmann::json::parse(readFile(folder / "report.json"));
+  const nlohmann::json& shape = report["shape"];
+  EXPECT_EQ(shape["kind"], "superquadrics");
+  ASSERT_GE(shape["primitives"].size(), 1u);
+  for (const char* key : {"size_mm", "epsilon", "t_mm", "q_wxyz"})
+    EXPECT_TRUE(shape["primitives"][0].contains(key)) << key;
+  EXPECT_GT(shape["chamfer_mm"].get<double>(), 0.0);
+  for (const char* key : {"f_score_5mm", "coverage"}) {
+    EXPECT_GE(shape[key].get<double>(), 0.0) << key;
+    EXPECT_LE(shape[key].get<double>(), 1.0) << key;
+  }
+  // Twenty seconds trace only the top rim: most of the box is not reached.
+  EXPECT_LT(shape["coverage"].get<double>(), 0.5);
+  EXPECT_EQ(nlohmann::json::parse(readFile(folder / "shape.json")), shape);
+  EXPECT_NE(readFile(folder / "shape.iv").find("#Inventor V2.1 ascii"), std::string::npos);
 }
 
 // A depth camera's cloud with pixels without depth, and points that span no plane: the

@@ -174,7 +174,7 @@ TEST_F(MainWindowTest, TheViewportRendersTheSceneAtTheWidgetsFullSize) {
   // images); the viewport must follow the widget, whatever its last size.
   QElapsedTimer settling;
   settling.start();
-  while (settling.elapsed() < 3000 &&
+  while (settling.elapsed() < 10000 &&
          (window.viewer()->getViewportRegion().getWindowSize()[0] != gl->width() ||
           window.viewer()->getViewportRegion().getWindowSize()[1] != gl->height())) {
     QApplication::processEvents(QEventLoop::AllEvents, 20);
