@@ -28,11 +28,11 @@ int main(int argc, char** argv) {
       "screenshot", "Write a PNG of the whole main window to FILE, then exit (needs --quit-after).", "FILE");
   const QCommandLineOption quit_after_option(
       "quit-after", "Run for SECONDS, then (with --screenshot) capture the window and exit.", "SECONDS");
-  const QCommandLineOption scenario_option(
-      "scenario",
-      "Run a simulated exploration: circle, triangle, grid, box or a scenario file (default: the last one, "
-      "circle at first start).",
-      "NAME|FILE");
+  const QCommandLineOption scenario_option("scenario",
+                                           "Run a simulated exploration: a shipped scenario (circle, box, "
+                                           "mug ...) or a scenario file (default: the last one, "
+                                           "circle at first start).",
+                                           "NAME|FILE");
   parser.addOption(scenario_option);
   parser.addOption(screenshot_option);
   parser.addOption(quit_after_option);

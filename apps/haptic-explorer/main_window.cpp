@@ -30,6 +30,7 @@
 #include "recent_files.h"
 #include "recovery_prompt.h"
 #include "session_choices.h"
+#include "sim/scenario.h"
 #include "soqt_setup.h"
 #include "ui_main_window.h"
 #include "window_capture.h"
@@ -143,8 +144,9 @@ void MainWindow::connectActions() {
   on(ui_->action_save_screenshot, [this] { saveImage(capture(), tr("Save a screenshot of the window")); });
   on(ui_->action_quit, &QWidget::close);
 
-  for (const char* name : {"circle", "triangle", "grid", "box"}) {
-    ui_->menu_scenarios->addAction(QString(name), this, [this, name] { startSimulation(name); });
+  for (const std::string& name : sim::shippedScenarios()) {
+    const QString scenario = QString::fromStdString(name);
+    ui_->menu_scenarios->addAction(scenario, this, [this, scenario] { startSimulation(scenario); });
   }
   ui_->menu_scenarios->addSeparator();
   ui_->menu_scenarios->addAction(ui_->action_scenario_file);
@@ -235,7 +237,9 @@ void MainWindow::startSimulation(const QString& scenario_name) {
   QApplication::processEvents();
   const bool started =
       attempt(tr("Scenario not started"),
-              tr("Choose one of circle, triangle, grid, box, or a scenario file (docs/scenarios.md)."), [&] {
+              tr("Choose a shipped scenario (Session > Simulated Scenario), or a scenario file "
+                 "(docs/scenarios.md)."),
+              [&] {
                 runner_->startScenario(scenario_name.toStdString(), choices_->method(),
                                        newSessionFile(QFileInfo(scenario_name).baseName()));
               });

@@ -118,6 +118,30 @@ std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
   }
 }
 
+/// Each point to the part whose surface is nearest it, then each part refitted from where it
+/// was; nothing when a part is left with too few points or a flat piece.
+std::optional<std::vector<Part>> settle(const std::vector<Vector3>& points, const std::vector<Part>& parts,
+                                        double outlier_ratio) {
+  std::vector<Part> settled = parts;
+  for (Part& part : settled) part.members.clear();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    std::size_t nearest = 0;
+    for (std::size_t k = 1; k < parts.size(); ++k) {
+      if (std::abs(radialDistance(parts[k].shape, points[i])) <
+          std::abs(radialDistance(parts[nearest].shape, points[i]))) {
+        nearest = k;
+      }
+    }
+    settled[nearest].members.push_back(i);
+  }
+  for (Part& part : settled) {
+    const auto shape = fitPart(points, part.members, outlier_ratio, part.shape);
+    if (!shape) return std::nullopt;
+    part.shape = *shape;
+  }
+  return settled;
+}
+
 double rmsRadius(const std::vector<Vector3>& points) {
   Vector3 centroid = Vector3::Zero();
   for (const Vector3& p : points) centroid += p;
@@ -179,32 +203,23 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
   // Each point to the part nearest it, each part refitted from where it was: a cut's border
   // settles where the shapes meet. Kept while it helps.
   for (int round = 0; round < 2 && parts.size() > 1; ++round) {
-    std::vector<Part> settled = parts;
-    for (Part& part : settled) part.members.clear();
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      std::size_t nearest = 0;
-      for (std::size_t k = 1; k < parts.size(); ++k) {
-        if (std::abs(radialDistance(parts[k].shape, points[i])) <
-            std::abs(radialDistance(parts[nearest].shape, points[i]))) {
-          nearest = k;
-        }
-      }
-      settled[nearest].members.push_back(i);
-    }
-    bool refitted = true;
-    for (Part& part : settled) {
-      const auto shape = fitPart(points, part.members, options.outlier_ratio, part.shape);
-      if (!shape) {
-        refitted = false;
-        break;
-      }
-      part.shape = *shape;
-    }
-    if (!refitted) break;
-    const double settled_score = clippedChamfer(points, cloud, spacing_m, settled, clip_m);
+    const auto settled = settle(points, parts, options.outlier_ratio);
+    if (!settled) break;
+    const double settled_score = clippedChamfer(points, cloud, spacing_m, *settled, clip_m);
     if (settled_score >= score) break;
-    parts = std::move(settled);
+    parts = *settled;
     score = settled_score;
+  }
+
+  // The previous parts, carried over to the new points, stand unless the fresh ones are
+  // markedly closer.
+  if (!options.previous.empty()) {
+    std::vector<Part> previous;
+    for (const Superquadric& shape : options.previous) previous.push_back(Part{{}, shape});
+    if (const auto carried = settle(points, previous, options.outlier_ratio)) {
+      const double carried_score = clippedChamfer(points, cloud, spacing_m, *carried, clip_m);
+      if (score > (1.0 - options.min_gain) * carried_score) parts = *carried;
+    }
   }
 
   ShapeFit fit;

@@ -18,6 +18,11 @@ struct DecompositionOptions {
   /// A split is kept when it lowers the clipped two-way distance between the parts and the
   /// points by at least this share.
   double min_gain = 0.15;
+  /// The parts of the previous decomposition of nearly the same points (a session's refit
+  /// after a few more contacts): they are carried over (each point to its nearest, each part
+  /// refitted from where it was), and a fresh decomposition replaces them only when it is
+  /// closer by `min_gain`, so that successive fits do not jump.
+  std::vector<Superquadric> previous;
 };
 
 /// The decomposition as a fit of kind kSuperquadrics: one primitive a part, each point's part

@@ -247,8 +247,15 @@ ShapeFit fitShape(const std::vector<Vector3>& points, ShapeKind kind, const Shap
       return boxFit(points);
     case ShapeKind::kSuperquadric:
       return superquadricFit(points, options);
-    case ShapeKind::kSuperquadrics:
-      return decompose(points, DecompositionOptions{options.outlier_ratio});
+    case ShapeKind::kSuperquadrics: {
+      DecompositionOptions decomposition;
+      decomposition.outlier_ratio = options.outlier_ratio;
+      if (options.previous && options.previous->kind == ShapeKind::kSuperquadrics) {
+        for (const Primitive& primitive : options.previous->primitives)
+          decomposition.previous.push_back(primitive.superquadric());
+      }
+      return decompose(points, decomposition);
+    }
   }
   return superquadricFit(points, options);
 }

@@ -1,14 +1,20 @@
 // SPDX-License-Identifier: MIT
 #include "sim/scenario.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/data_paths.h"
 #include "core/error.h"
 #include "core/units.h"
 #include "io/yaml_file.h"
 #include "shape/shape_fit.h"
+#include "shape/superquadric_fit.h"
+#include "sim/table_object.h"
+#include "vision/stereo_rig.h"
 
 namespace hx::sim {
 
@@ -81,6 +87,124 @@ std::vector<Stroke> boxStrokes(const Vector3& size, const Vector3& centre, doubl
   return strokes;
 }
 
+/// Where a horizontal ray from (x, y, z) in direction (cos a, sin a, 0) leaves the surface for
+/// the last time (Moller and Trumbore's ray-triangle test), if it meets it at all.
+std::optional<Vector3> outermostHit(const TriangleMesh& surface, const Vector3& origin,
+                                    const Vector3& direction) {
+  std::optional<double> farthest;
+  for (const auto& t : surface.triangles) {
+    const Vector3 &a = surface.vertices[t[0]], &b = surface.vertices[t[1]], &c = surface.vertices[t[2]];
+    const Vector3 ab = b - a, ac = c - a;
+    const Vector3 h = direction.cross(ac);
+    const double det = ab.dot(h);
+    if (std::abs(det) < 1e-15) continue;
+    const Vector3 s = origin - a;
+    const double u = s.dot(h) / det;
+    if (u < 0.0 || u > 1.0) continue;
+    const Vector3 q = s.cross(ab);
+    const double v = direction.dot(q) / det;
+    if (v < 0.0 || u + v > 1.0) continue;
+    const double distance = ac.dot(q) / det;
+    if (distance > 0.0 && (!farthest || distance > *farthest)) farthest = distance;
+  }
+  if (!farthest) return std::nullopt;
+  return origin + *farthest * direction;
+}
+
+/// A 3D object explored as a person runs a fingertip over it: rings at five heights around
+/// its outer surface, then two lines across its top, each a stroke (broken where the surface
+/// turns away, or, on top, drops below the upper third: a mug's opening is not dipped into).
+std::vector<Stroke> explorationStrokes(const TriangleMesh& surface) {
+  Vector3 low = Vector3::Constant(1e300), high = Vector3::Constant(-1e300);
+  for (const Vector3& v : surface.vertices) {
+    low = low.cwiseMin(v);
+    high = high.cwiseMax(v);
+  }
+  const Vector3 axis = 0.5 * (low + high);
+  constexpr int kRings = 5, kSteps = 72;
+  std::vector<Stroke> strokes;
+  for (int ring = 0; ring < kRings; ++ring) {
+    const double z = low.z() + (high.z() - low.z()) * (0.12 + 0.76 * ring / (kRings - 1));
+    Stroke stroke;
+    for (int step = 0; step <= kSteps; ++step) {
+      const double angle = 2.0 * std::numbers::pi * step / kSteps;
+      const auto hit = outermostHit(surface, Vector3(axis.x(), axis.y(), z),
+                                    Vector3(std::cos(angle), std::sin(angle), 0.0));
+      if (hit) {
+        stroke.push_back(*hit);
+      } else {
+        if (stroke.size() > 1) strokes.push_back(stroke);
+        stroke.clear();
+      }
+    }
+    if (stroke.size() > 1) strokes.push_back(stroke);
+  }
+  constexpr int kAcross = 40;
+  for (int direction = 0; direction < 2; ++direction) {
+    const Vector3 along = direction == 0 ? Vector3::UnitX() : Vector3::UnitY();
+    const double half = 0.5 * (high - low).dot(along);
+    Stroke stroke;
+    for (int step = 0; step <= kAcross; ++step) {
+      const Vector3 below =
+          Vector3(axis.x(), axis.y(), low.z() - 0.01) + (-half + 2.0 * half * step / kAcross) * along;
+      const auto hit = outermostHit(surface, below, Vector3::UnitZ());
+      if (hit && hit->z() > low.z() + 2.0 / 3.0 * (high.z() - low.z())) {
+        stroke.push_back(*hit);
+      } else {
+        if (stroke.size() > 1) strokes.push_back(stroke);
+        stroke.clear();
+      }
+    }
+    if (stroke.size() > 1) strokes.push_back(stroke);
+  }
+  return strokes;
+}
+
+/// How much of the surface (the share of its vertices) either camera of the rig misses.
+double shareOutOfView(const TriangleMesh& surface, const Transform3& T_world_left,
+                      const vision::StereoRig& rig) {
+  const Transform3 T_left_world = T_world_left.inverse();
+  std::size_t outside = 0;
+  for (const Vector3& v_world : surface.vertices) {
+    const Vector3 p_left = T_left_world * v_world;
+    for (const auto& [camera, p_camera] :
+         {std::pair{&rig.left, p_left}, std::pair{&rig.right, rig.T_right_left * p_left}}) {
+      const auto uv = camera->project(p_camera);
+      if (!uv || uv->x() < 0.0 || uv->y() < 0.0 || uv->x() > camera->width - 1 ||
+          uv->y() > camera->height - 1) {
+        ++outside;
+        break;
+      }
+    }
+  }
+  return surface.vertices.empty()
+             ? 0.0
+             : static_cast<double>(outside) / static_cast<double>(surface.vertices.size());
+}
+
+/// A cylinder standing on the table: `segments` sides and its two caps.
+TriangleMesh cylinderMesh(double radius, double height, const Vector3& centre, int segments = 96) {
+  TriangleMesh mesh;
+  for (int i = 0; i < segments; ++i) {
+    const double angle = 2.0 * std::numbers::pi * i / segments;
+    const Vector3 rim = centre + Vector3(radius * std::cos(angle), radius * std::sin(angle), 0.0);
+    mesh.vertices.push_back(rim);
+    mesh.vertices.push_back(rim + Vector3(0.0, 0.0, height));
+  }
+  const auto bottom = static_cast<std::uint32_t>(mesh.vertices.size());
+  mesh.vertices.push_back(centre);
+  mesh.vertices.push_back(centre + Vector3(0.0, 0.0, height));
+  for (int i = 0; i < segments; ++i) {
+    const auto a = static_cast<std::uint32_t>(2 * i),
+               b = static_cast<std::uint32_t>(2 * ((i + 1) % segments));
+    mesh.triangles.push_back({a, b, b + 1});
+    mesh.triangles.push_back({a, b + 1, a + 1});
+    mesh.triangles.push_back({bottom, b, a});
+    mesh.triangles.push_back({bottom + 1, a + 1, b + 1});
+  }
+  return mesh;
+}
+
 }  // namespace
 
 Transform3 Scenario::T_world_left() const {
@@ -149,8 +273,42 @@ Scenario scenarioFrom(const io::YamlNode& root) {
     box.T_cloud_primitive.linear() = Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
     box.T_cloud_primitive.translation() = centre + Vector3(0.0, 0.0, size.z() / 2.0);
     scenario.surface = box.surface();
+  } else if (kind == "superquadric" || kind == "sphere" || kind == "cylinder" || kind == "model") {
+    const TablePose on_table{centre.x(), centre.y(), yaw};
+    if (kind == "superquadric") {
+      const Vector3 size = object["size_mm"].asVector3() * kMetresPerMillimetre;
+      const std::vector<double> epsilon = object["epsilon"].asDoubles(2);
+      for (double e : epsilon) {
+        if (e < shape::kMinEpsilon || e > shape::kMaxEpsilon)
+          object["epsilon"].fail("expected exponents from 0.1 to 2");
+      }
+      if (size.minCoeff() < 0.005 || size.maxCoeff() > 0.2)
+        object["size_mm"].fail("expected semi-axes from 5 to 200 mm");
+      scenario.surface = shape::surfaceMesh(
+          superquadricOnTable(size, Eigen::Vector2d(epsilon[0], epsilon[1]), on_table), 64);
+    } else if (kind == "sphere") {
+      const double radius = mmToM(object["radius_mm"].asDouble(5, 200));
+      scenario.surface = shape::surfaceMesh(
+          superquadricOnTable(Vector3::Constant(radius), Eigen::Vector2d(1.0, 1.0), on_table), 64);
+    } else if (kind == "cylinder") {
+      scenario.surface = cylinderMesh(mmToM(object["radius_mm"].asDouble(5, 200)),
+                                      mmToM(object["height_mm"].asDouble(10, 400)), centre);
+    } else {
+      // The largest extent: what fits in the cameras' view and the hand's reach.
+      const double size = mmToM(object["size_mm"].asDouble(20, 400));
+      std::filesystem::path file = object["file"].asString();
+      if (file.is_relative()) file = modelFile(file.string());
+      try {
+        scenario.surface = modelOnTable(file, size, on_table);
+      } catch (const FileError& error) {
+        object["file"].fail(error.what());
+      }
+    }
+    scenario.strokes = explorationStrokes(scenario.surface);
+    if (scenario.strokes.empty()) object["kind"].fail("no ring around the object meets its surface");
+    scenario.planar = false;
   } else {
-    object["kind"].fail("expected contour or box");
+    object["kind"].fail("expected contour, box, superquadric, sphere, cylinder or model");
   }
 
   const io::YamlNode rig = root["rig"];
@@ -160,6 +318,13 @@ Scenario scenarioFrom(const io::YamlNode& root) {
     rig["look_at_mm"].fail("expected a point at least 100 mm from the camera");
   scenario.baseline_m = mmToM(rig["baseline_mm"].asDouble(20, 1000));
   scenario.focal_px = rig["focal_px"].asDouble(100, 5000);
+  if (!scenario.planar && !scenario.surface.vertices.empty() &&
+      shareOutOfView(scenario.surface, scenario.T_world_left(),
+                     vision::makeParallelRig(scenario.baseline_m, scenario.focal_px)) > 0.0) {
+    object.fail(
+        "the object does not fit in the cameras' view from rig.position_mm; expected a smaller object, or "
+        "a camera farther away");
+  }
   scenario.band_file = root["band"].asString();
   scenario.hand = {mmToM(root["hand"]["length_mm"].asDouble(100, 300)),
                    mmToM(root["hand"]["breadth_mm"].asDouble(30, 195))};
@@ -210,15 +375,30 @@ Scenario scenarioFrom(const io::YamlNode& root) {
 }
 }  // namespace
 
+std::vector<std::string> shippedScenarios() {
+  const std::filesystem::path folder = modelFile("scenarios");
+  std::vector<std::string> names;
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  // The paper's four, in its order, ahead of the solids.
+  const auto rank = [](const std::string& name) {
+    const std::array<std::string_view, 4> paper{"circle", "triangle", "grid", "box"};
+    return std::find(paper.begin(), paper.end(), name) - paper.begin();
+  };
+  std::sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
+    return std::pair(rank(a), a) < std::pair(rank(b), b);
+  });
+  return names;
+}
+
 std::filesystem::path scenarioPath(const std::string& name_or_file) {
   if (name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".yaml")) return name_or_file;
   std::filesystem::path file = modelFile("scenarios/" + name_or_file + ".yaml");
   if (!std::filesystem::exists(file)) {
     std::string known;
-    for (const auto& entry : std::filesystem::directory_iterator(file.parent_path())) {
-      if (entry.path().extension() == ".yaml")
-        known += (known.empty() ? "" : ", ") + entry.path().stem().string();
-    }
+    for (const std::string& name : shippedScenarios()) known += (known.empty() ? "" : ", ") + name;
     throwInvalidArgument("--scenario", "there is no scenario '" + name_or_file + "'; the shipped ones are " +
                                            known + ", or give a scenario file (docs/scenarios.md)");
   }

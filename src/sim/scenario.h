@@ -83,7 +83,10 @@ Scenario readScenario(const std::filesystem::path& file);
 
 /// Reads a scenario from its text; errors name `name` as the file.
 Scenario parseScenario(const std::string& text, const std::filesystem::path& name);
-/// A shipped scenario by name (circle, triangle, grid, box) or a path to a file.
+/// A shipped scenario by name (circle, triangle, grid, box, sphere, mug ...) or a path to a file.
 std::filesystem::path scenarioPath(const std::string& name_or_file);
+/// The names of the shipped scenarios (models/scenarios), the paper's first, then the rest
+/// in alphabetical order.
+std::vector<std::string> shippedScenarios();
 
 }  // namespace hx::sim

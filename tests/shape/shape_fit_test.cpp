@@ -62,14 +62,20 @@ TEST(ShapeFit, ASuperquadricFitReportsEveryPoint) {
   EXPECT_LT(fit.rms_m, 0.002);
 }
 
-TEST(ShapeFit, TwoSeparateShapesDecomposeIntoTwoParts) {
-  // A tall body and, beside it, a small flat block: every point goes to its own part.
+// A tall body and, beside it, a small flat block.
+std::pair<Superquadric, Superquadric> bodyAndBlock() {
   Superquadric body, block;
   body.size_m = Vector3(0.03, 0.03, 0.05);
   body.epsilon = Eigen::Vector2d(0.3, 1.0);
   block.size_m = Vector3(0.02, 0.012, 0.008);
   block.epsilon = Eigen::Vector2d(0.3, 0.3);
   block.T_cloud_sq.translation() = Vector3(0.055, 0.0, 0.0);
+  return {body, block};
+}
+
+TEST(ShapeFit, TwoSeparateShapesDecomposeIntoTwoParts) {
+  // Every point goes to its own part.
+  const auto [body, block] = bodyAndBlock();
   std::vector<Vector3> points = testing::surfacePoints(body, 500, 1);
   const std::size_t on_body = points.size();
   for (const Vector3& p : testing::surfacePoints(block, 150, 2)) points.push_back(p);
@@ -80,6 +86,30 @@ TEST(ShapeFit, TwoSeparateShapesDecomposeIntoTwoParts) {
   for (std::size_t i = 0; i < points.size(); ++i) wrong += (fit.parts[i] == body_part) != (i < on_body);
   EXPECT_LT(wrong, 10);
   EXPECT_LT(fit.rms_m, 0.002);
+}
+
+// A session's refit after a few more contacts starts from the fit before: its parts stay
+// where they were, while a previous fit far from the points gives way to a fresh one.
+TEST(ShapeFit, ARefitAfterAFewMorePointsDoesNotJump) {
+  const auto [body, block] = bodyAndBlock();
+  std::vector<Vector3> points = testing::surfacePoints(body, 400, 1);
+  for (const Vector3& p : testing::surfacePoints(block, 120, 2)) points.push_back(p);
+  ShapeFitOptions options;
+  options.previous = fitShape(points, ShapeKind::kSuperquadrics);
+  ASSERT_EQ(options.previous->primitives.size(), 2u);
+  for (const Vector3& p : testing::surfacePoints(body, 20, 3)) points.push_back(p);
+  const ShapeFit refit = fitShape(points, ShapeKind::kSuperquadrics, options);
+  ASSERT_EQ(refit.primitives.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Primitive &before = options.previous->primitives[k], &after = refit.primitives[k];
+    EXPECT_LT((after.T_cloud_primitive.translation() - before.T_cloud_primitive.translation()).norm(), 0.001);
+    EXPECT_LT((after.size_m - before.size_m).cwiseAbs().maxCoeff(), 0.001);
+  }
+
+  ShapeFit one_part = fitShape(points, ShapeKind::kSuperquadric);
+  one_part.kind = ShapeKind::kSuperquadrics;
+  options.previous = one_part;
+  EXPECT_EQ(fitShape(points, ShapeKind::kSuperquadrics, options).primitives.size(), 2u);
 }
 
 TEST(ShapeFit, OneShapeIsNotCutInPieces) {

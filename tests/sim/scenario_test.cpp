@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 
@@ -25,6 +26,15 @@ std::string circleWith(const std::string& from, const std::string& to) {
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return text.replace(at, from.size(), to);
+}
+
+// The shipped sphere with its object replaced.
+std::string solidWith(const std::string& object) {
+  std::string text = readFile(modelFile("scenarios/sphere.yaml"));
+  const std::string from = "  kind: sphere\n  radius_mm: 40\n";
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos);
+  return text.replace(at, from.size(), object);
 }
 
 std::string errorOf(const std::filesystem::path& file) {
@@ -102,6 +112,108 @@ TEST(Scenario, AUsersOwnPrintoutIsExploredThroughTheWholePipeline) {
   const explore::ExplorationSummary summary = explore::summarize(exploration);
   EXPECT_GT(summary.points, 200u);
   EXPECT_LT(mToMm(summary.simulation->truth.rms_m), 15.0);
+}
+
+TEST(Scenario, EveryShippedScenarioReadsThePapersFirst) {
+  const std::vector<std::string> names = shippedScenarios();
+  ASSERT_GE(names.size(), 9u);
+  EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 4),
+            (std::vector<std::string>{"circle", "triangle", "grid", "box"}));
+  EXPECT_TRUE(std::is_sorted(names.begin() + 4, names.end()));
+  for (const std::string& name : names) {
+    const Scenario scenario = readScenario(scenarioPath(name));
+    EXPECT_EQ(scenario.name, name);
+    EXPECT_FALSE(scenario.strokes.empty()) << name;
+  }
+  EXPECT_THROW(scenarioPath("teapot"), std::invalid_argument);
+}
+
+// Every solid kind stands on the table at its size, with its true surface, and its strokes
+// run over that surface.
+TEST(Scenario, SolidObjectsStandOnTheTableAndAreTracedOverTheirSurface) {
+  const Scenario sphere = parseScenario(solidWith("  kind: sphere\n  radius_mm: 40\n"), "sphere.yaml");
+  EXPECT_FALSE(sphere.planar);
+  ASSERT_FALSE(sphere.strokes.empty());
+  const Vector3 centre(0.0, 0.0, 0.040);
+  for (const Stroke& stroke : sphere.strokes) {
+    for (const Vector3& p : stroke) EXPECT_NEAR((p - centre).norm(), 0.040, 0.0005);  // the mesh's chords
+  }
+  for (const Vector3& v : sphere.surface.vertices) EXPECT_GE(v.z(), -1e-9);
+
+  const Scenario cylinder =
+      parseScenario(solidWith("  kind: cylinder\n  radius_mm: 30\n  height_mm: 90\n"), "cylinder.yaml");
+  bool on_top = false, on_side = false;
+  for (const Stroke& stroke : cylinder.strokes) {
+    for (const Vector3& p : stroke) {
+      const bool top = std::abs(p.z() - 0.090) < 1e-9, side = std::abs(p.head<2>().norm() - 0.030) < 0.0005;
+      EXPECT_TRUE(top || side) << p.transpose();
+      on_top = on_top || top;
+      on_side = on_side || side;
+    }
+  }
+  EXPECT_TRUE(on_top && on_side);
+
+  const Scenario box =
+      parseScenario(solidWith("  kind: superquadric\n  size_mm: [50, 30, 20]\n  epsilon: [0.2, 0.2]\n"),
+                    "rounded-box.yaml");
+  Vector3 low = Vector3::Constant(1.0), high = Vector3::Constant(-1.0);
+  for (const Vector3& v : box.surface.vertices) {
+    low = low.cwiseMin(v);
+    high = high.cwiseMax(v);
+  }
+  EXPECT_LT(((high - low) - Vector3(0.100, 0.060, 0.040)).norm(), 1e-6);
+  EXPECT_NEAR(low.z(), 0.0, 1e-9);
+
+  const Scenario mug = parseScenario(
+      solidWith("  kind: model\n  file: /usr/share/inventor/data/models/household/mug.iv\n  size_mm: 95\n"),
+      "mug.yaml");
+  low = Vector3::Constant(1.0), high = Vector3::Constant(-1.0);
+  for (const Vector3& v : mug.surface.vertices) {
+    low = low.cwiseMin(v);
+    high = high.cwiseMax(v);
+  }
+  EXPECT_NEAR((high - low).maxCoeff(), 0.095, 1e-6);
+  EXPECT_GE(mug.strokes.size(), 5u);
+}
+
+TEST(Scenario, ASolidThatCannotBeShownOrMadeIsNamed) {
+  const testing::TemporaryDirectory folder;
+  const struct {
+    std::string object, expected;
+  } cases[] = {
+      {"  kind: superquadric\n  size_mm: [50, 30, 20]\n  epsilon: [0.05, 1]\n", "exponents from 0.1 to 2"},
+      {"  kind: superquadric\n  size_mm: [50, 30]\n  epsilon: [1, 1]\n", "size_mm"},
+      {"  kind: sphere\n  radius_mm: 180\n", "does not fit in the cameras' view"},
+      {"  kind: model\n  file: " + (folder / "missing.iv").string() + "\n  size_mm: 95\n", "missing.iv"},
+      {"  kind: model\n  file: " + (folder / "empty.iv").string() + "\n  size_mm: 95\n", "no triangles"},
+      {"  kind: teapot\n", "expected contour, box, superquadric, sphere, cylinder or model"},
+  };
+  writeFileAtomically(folder / "empty.iv", "#Inventor V2.1 ascii\n\nSeparator { PerspectiveCamera {} }\n");
+  for (const auto& c : cases) {
+    const std::filesystem::path file = folder / "bad.yaml";
+    writeFileAtomically(file, solidWith(c.object));
+    const std::string message = errorOf(file);
+    EXPECT_NE(message.find("bad.yaml:"), std::string::npos) << message;
+    EXPECT_NE(message.find(c.expected), std::string::npos) << c.object << " gave: " << message;
+  }
+}
+
+// A solid goes through the whole pipeline, to superquadrics measured against its surface.
+TEST(Scenario, ASolidIsExploredToAShapeMeasuredAgainstItsSurface) {
+  Scenario scenario = readScenario(modelFile("scenarios/sphere.yaml"));
+  scenario.duration_s = 12.0;
+  sim::SimulatedExploration exploration(scenario, Method::kBest);
+  while (exploration.step()) {
+  }
+  const explore::ExplorationSummary summary = explore::summarize(exploration);
+  ASSERT_TRUE(summary.shape) << summary.shape_error;
+  EXPECT_EQ(summary.shape->kind, shape::ShapeKind::kSuperquadrics);
+  ASSERT_TRUE(summary.simulation && summary.simulation->shape);
+  const explore::ShapeErrors& errors = *summary.simulation->shape;
+  // Within the cloud's own error of the true ball, and not everywhere yet after 12 s.
+  EXPECT_LT(mToMm(errors.chamfer_m), mToMm(summary.simulation->truth.rms_m) + 5.0);
+  EXPECT_GT(errors.coverage, 0.02);
+  EXPECT_LT(errors.coverage, 0.6);
 }
 
 }  // namespace

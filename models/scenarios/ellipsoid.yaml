@@ -1,0 +1,25 @@
+# Exploration scenario (docs/scenarios.md). Lengths in mm, angles in degrees.
+format: haptic-explorer-scenario 1
+name: ellipsoid
+description: "A rounded block (a superquadric of semi-axes 60, 35 and 45 mm) traced in five rings"
+duration_s: 60
+seed: 1
+object:
+  kind: superquadric
+  size_mm: [60, 35, 45]      # semi-axes a1, a2, a3 (Barr, Solina)
+  epsilon: [0.5, 0.7]        # e1 along z, e2 around it
+  pose: {x_mm: 0, y_mm: 0, yaw_deg: 0}   # standing on the table, world z up
+rig:                        # the left camera; the right one is baseline_mm to its right
+  position_mm: [0, -550, 500]
+  look_at_mm: [0, 0, 60]
+  baseline_mm: 120
+  focal_px: 700               # 640 x 480 images
+band: wristband/band.yaml     # relative to models/
+hand: {length_mm: 190, breadth_mm: 85}
+glove: {profile: paper-23, noise_raw: 0.5}
+operator:
+  hover_mm: 15                # fingertip lift between strokes
+  transition_s: 1.2           # lift, move to the next stroke, lower
+  tremor_mm: 0.2
+  calibration_hold_sd_deg: 4  # how closely the flat hand, fist ... match the model's
+noise: {profile: lab}         # a current setup: 30 Hz cameras (docs/scenarios.md)
