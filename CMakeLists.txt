@@ -54,7 +54,7 @@ find_package(urdfdom REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZF REQUIRED IMPORTED_TARGET liblzf)
 if(HX_BUILD_GUI)
-  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Test)
+  find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Concurrent Test)
   find_package(SoQt REQUIRED)
 endif()
 

@@ -12,7 +12,65 @@
 namespace hx::gui {
 
 CloudInspector::CloudInspector(SoQtExaminerViewer* viewer, AnalysisPanel* panel, QObject* parent)
-    : QObject(parent), viewer_(viewer), panel_(panel) {}
+    : QObject(parent),
+      viewer_(viewer),
+      panel_(panel),
+      root_(new SoSeparator),
+      fitter_(new ShapeFitter(this)) {
+  root_->addChild(graph_.root());
+  root_->addChild(shape_graph_.root());
+  connect(fitter_, &ShapeFitter::fitted, this, &CloudInspector::showShape);
+  connect(panel_, &AnalysisPanel::shapeChoiceChanged, this, [this] {
+    fitter_->reset();
+    refitShape();
+  });
+}
+
+void CloudInspector::startOver(const TriangleMesh& truth_surface) {
+  truth_surface_ = truth_surface;
+  fitter_->reset();
+  shape_graph_.show({});
+  panel_->showShape(nullptr, false);
+}
+
+void CloudInspector::refitShape() {
+  using Choice = AnalysisPanel::ShapeChoice;
+  std::optional<shape::ShapeKind> kind;
+  switch (panel_->shapeChoice()) {
+    case Choice::kAutomatic:
+      if (editor_.solid()) kind = shape::ShapeKind::kSuperquadrics;
+      break;
+    case Choice::kSuperquadrics:
+      kind = shape::ShapeKind::kSuperquadrics;
+      break;
+    case Choice::kSuperquadric:
+      kind = shape::ShapeKind::kSuperquadric;
+      break;
+    case Choice::kBox:
+      kind = shape::ShapeKind::kBox;
+      break;
+    case Choice::kNone:
+      break;
+  }
+  if (!kind) {
+    fitter_->reset();
+    shape_graph_.show({});
+    panel_->showShape(nullptr, false);
+    return;
+  }
+  fitter_->request(editor_.cloud().keptPositions(), *kind, truth_surface_);
+  panel_->showShape(fitter_->latest() ? &*fitter_->latest() : nullptr, true);
+}
+
+void CloudInspector::showShape(const FittedShape& shape) {
+  std::vector<TriangleMesh> parts_world;  // the cloud's frame is the world's
+  if (shape.fit) {
+    for (const shape::Primitive& primitive : shape.fit->primitives)
+      parts_world.push_back(primitive.surface());
+  }
+  shape_graph_.show(parts_world);
+  panel_->showShape(&shape, fitter_->busy());
+}
 
 void CloudInspector::takeActions(const Actions& actions) {
   actions_ = actions;
@@ -72,6 +130,7 @@ void CloudInspector::refresh(bool rebuild, bool refit) {
     shown_.insert(shown_.end(), added.begin(), added.end());
   }
   if (rebuild || refit) showFit();
+  if (refit) refitShape();
 }
 
 void CloudInspector::showFit() {

@@ -4,6 +4,8 @@
 /// and the analysis panel following every change.
 ///
 /// While a session grows only its new points are written into the graph; an edit rebuilds it.
+/// The fitted shape (superquadrics for a solid) is refitted on a worker thread at every refit
+/// of the plane, and drawn when it arrives.
 #pragma once
 
 #include <Inventor/SbBox2f.h>
@@ -15,6 +17,8 @@
 
 #include "explore/cloud_editor.h"
 #include "inventor/cloud_graph.h"
+#include "inventor/shape_graph.h"
+#include "shape_fitter.h"
 
 class QAction;
 class SoQtExaminerViewer;
@@ -38,8 +42,17 @@ class CloudInspector : public QObject {
 
   const explore::CloudEditor& editor() const { return editor_; }
   explore::CloudEditor& editor() { return editor_; }
-  SoSeparator* root() const { return graph_.root(); }
+  SoSeparator* root() const { return root_.get(); }
   inventor::CloudGraph& graph() { return graph_; }
+  inventor::ShapeGraph& shapeGraph() { return shape_graph_; }
+
+  /// A new cloud in the editor: the fitted shape is forgotten. `truth_surface` is a solid's
+  /// true surface, known in simulation, that fits are measured against.
+  void startOver(const TriangleMesh& truth_surface = {});
+  /// The newest fitted shape, if any.
+  const std::optional<FittedShape>& shape() const { return fitter_->latest(); }
+  /// Whether a shape fit runs on the worker thread.
+  bool fitting() const { return fitter_->busy(); }
 
   /// Draws the editor's kept points: every one when `rebuild`, else the new ones. `refit`
   /// refits the plane (or box), recolours every point and refreshes the analysis panel.
@@ -68,6 +81,9 @@ class CloudInspector : public QObject {
   std::vector<Vector3> positions(const std::vector<std::size_t>& indices) const;
   SbViewVolume viewVolume(float* aspect) const;
   void showFit();
+  /// Asks the worker for the shape the panel's Fit box chooses, or clears it.
+  void refitShape();
+  void showShape(const FittedShape& shape);
 
   SoQtExaminerViewer* viewer_;
   Actions actions_{};
@@ -75,6 +91,10 @@ class CloudInspector : public QObject {
   explore::CloudEditor editor_;
   explore::Colouring colouring_ = explore::Colouring::kBySignedDistance;
   inventor::CloudGraph graph_;
+  inventor::ShapeGraph shape_graph_;
+  inventor::NodeRef<SoSeparator> root_;  // the cloud's graph and the shape's
+  ShapeFitter* fitter_;
+  TriangleMesh truth_surface_;
   std::vector<std::size_t> shown_;  // cloud indices in the order the graph holds them
 };
 

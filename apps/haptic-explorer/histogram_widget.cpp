@@ -37,6 +37,11 @@ void HistogramWidget::setValues(const std::vector<double>& values_mm) {
   update();
 }
 
+void HistogramWidget::setOfShape(bool of_shape) {
+  of_shape_ = of_shape;
+  update();
+}
+
 void HistogramWidget::paintEvent(QPaintEvent*) {
   QPainter painter(this);
   painter.fillRect(rect(), palette().base());
@@ -45,7 +50,8 @@ void HistogramWidget::paintEvent(QPaintEvent*) {
   const int highest = counts_.empty() ? 0 : *std::max_element(counts_.begin(), counts_.end());
   if (highest == 0) {
     painter.setPen(palette().text().color());
-    painter.drawText(rect(), Qt::AlignCenter, tr("no plane fitted yet"));
+    painter.drawText(rect(), Qt::AlignCenter,
+                     of_shape_ ? tr("no shape fitted yet") : tr("no plane fitted yet"));
     return;
   }
   const double bar_width = static_cast<double>(plot.width()) / static_cast<double>(counts_.size());
@@ -64,7 +70,8 @@ void HistogramWidget::paintEvent(QPaintEvent*) {
   painter.drawLine(plot.bottomLeft(), plot.bottomRight());
   const QRect labels(plot.left(), plot.bottom() + 2, plot.width(), axis_height);
   painter.drawText(labels, Qt::AlignLeft | Qt::AlignTop, QString("-%1 mm").arg(range_mm_, 0, 'f', 0));
-  painter.drawText(labels, Qt::AlignHCenter | Qt::AlignTop, tr("0 (below | above)"));
+  painter.drawText(labels, Qt::AlignHCenter | Qt::AlignTop,
+                   of_shape_ ? tr("0 (inside | outside)") : tr("0 (below | above)"));
   painter.drawText(labels, Qt::AlignRight | Qt::AlignTop, QString("+%1 mm").arg(range_mm_, 0, 'f', 0));
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file A histogram of the points' signed distances to their plane, red below and green
-/// above as in the paper's figure 6.
+/// above as in the paper's figure 6, or to a fitted shape, red inside and green outside.
 #pragma once
 
 #include <QWidget>
@@ -18,6 +18,8 @@ class HistogramWidget : public QWidget {
   void setValues(const std::vector<double>& values_mm);
   /// The counts per bin, for tests and for reading off.
   const std::vector<int>& counts() const { return counts_; }
+  /// To the fitted shape (inside | outside) rather than the plane (below | above).
+  void setOfShape(bool of_shape);
   QSize sizeHint() const override { return {320, 160}; }
 
  protected:
@@ -26,6 +28,7 @@ class HistogramWidget : public QWidget {
  private:
   std::vector<int> counts_;
   double range_mm_ = 1.0;
+  bool of_shape_ = false;
 };
 
 /// Counts of `values` in `bins` equal bins over [-range, range]; values outside go to the end bins.

@@ -18,6 +18,7 @@
 #include "about_dialog.h"
 #include "calibration_wizard.h"
 #include "cloud_inspector.h"
+#include "core/atomic_file.h"
 #include "core/data_paths.h"
 #include "core/units.h"
 #include "core/version.h"
@@ -25,11 +26,14 @@
 #include "file_dialogs.h"
 #include "inventor/hand_in_world.h"
 #include "inventor/world_scene.h"
+#include "io/mesh_io.h"
 #include "io/point_cloud_io.h"
 #include "live_dialog.h"
 #include "recent_files.h"
 #include "recovery_prompt.h"
 #include "session_choices.h"
+#include "shape/shape_json.h"
+#include "shape_fitter.h"
 #include "sim/scenario.h"
 #include "soqt_setup.h"
 #include "ui_main_window.h"
@@ -139,6 +143,7 @@ void MainWindow::connectActions() {
   });
   recent_files_ = new RecentFiles(ui_->menu_recent, [this](const QString& file) { openRecent(file); });
   on(ui_->action_export_cloud, &MainWindow::chooseExportFile);
+  on(ui_->action_export_shape, &MainWindow::chooseShapeExportFile);
   on(ui_->action_save_view_image,
      [this] { saveImage(captureViewer(viewer_), tr("Save the 3D view as an image")); });
   on(ui_->action_save_screenshot, [this] { saveImage(capture(), tr("Save a screenshot of the window")); });
@@ -190,7 +195,7 @@ void MainWindow::connectActions() {
   on(ui_->action_view_all, [this] { viewer_->viewAll(); });
   for (const auto& [layer, toggle] :
        {std::pair{Layer::kHand, ui_->action_show_hand}, std::pair{Layer::kPoints, ui_->action_show_points},
-        std::pair{Layer::kPlane, ui_->action_show_plane}}) {
+        std::pair{Layer::kPlane, ui_->action_show_plane}, std::pair{Layer::kShape, ui_->action_show_shape}}) {
     const QString key = QString("view/layer%1").arg(static_cast<int>(layer));
     toggle->setChecked(QSettings().value(key, true).toBool());
     connect(toggle, &QAction::toggled, this, [this, layer = layer, key](bool visible) {
@@ -258,6 +263,7 @@ void MainWindow::showNewSession(const QString& name) {
   const explore::ExplorationTruth* truth = exploration.truth();  // known in simulation only
   inspector_->editor().open({}, explore::CloudEditor::Origin::kSession, name.toStdString(),
                             truth ? truth->geometry : std::vector<explore::Segment>{}, truth && truth->solid);
+  inspector_->startOver(truth ? truth->surface : TriangleMesh{});
   if (runner_->recording()) {
     inspector_->editor().setEditRecorder(
         [this](const std::vector<std::size_t>& indices, explore::CloudEdit edit) {
@@ -266,7 +272,8 @@ void MainWindow::showNewSession(const QString& name) {
   }
   std::vector<inventor::Polyline> edges;
   for (const explore::Segment& segment : editor().truth()) edges.push_back({segment.a, segment.b});
-  showScenery(inventor::makeObjectScenery(edges, exploration.rig(), exploration.T_world_left()));
+  showScenery(inventor::makeObjectScenery(edges, exploration.rig(), exploration.T_world_left(),
+                                          truth ? truth->surface : TriangleMesh{}));
   refreshCloud(true);
   updateControls();
 }
@@ -313,6 +320,7 @@ void MainWindow::openCloud(const QString& file) {
   recent_files_->add(file);
   inspector_->editor().open(std::move(opened), explore::CloudEditor::Origin::kFile,
                             QFileInfo(file).fileName().toStdString());
+  inspector_->startOver();
   showScenery({});
   refreshCloud(true);
   viewer_->viewAll();
@@ -356,6 +364,42 @@ void MainWindow::chooseExportFile() {
   const QString file = chooseFileToSave(this, tr("Export the cloud"), "paths/exports",
                                         "PLY (*.ply);;PCD (*.pcd);;XYZ (*.xyz);;CSV (*.csv)");
   if (!file.isEmpty()) exportCloud(file);
+}
+
+bool MainWindow::exportShape(const QString& file) {
+  const std::optional<FittedShape>& shape = inspector_->shape();
+  const bool written = attempt(
+      tr("Shape not exported"),
+      tr("Any file that was there is unchanged. Choose a .json, .ply or .iv name in a writable folder."),
+      [&] {
+        if (!shape || !shape->fit) throw std::invalid_argument("there is no fitted shape yet");
+        const std::filesystem::path path = file.toStdString();
+        if (path.extension() == ".json") {
+          writeFileAtomically(path, shape::shapeFitJson(*shape->fit).dump(2) + "\n");
+        } else {
+          io::writeMesh(shape->fit->surface(), path);
+        }
+      });
+  if (!written) return false;
+  statusBar()->showMessage(
+      tr("Exported the %n part(s) of the shape to %1", "", static_cast<int>(shape->fit->primitives.size()))
+          .arg(file),
+      5000);
+  return true;
+}
+
+void MainWindow::chooseShapeExportFile() {
+  const std::optional<FittedShape>& shape = inspector_->shape();
+  if (!shape || !shape->fit) {
+    QMessageBox::information(this, tr("No shape to export"),
+                             tr("No shape is fitted yet. Choose one in the Analysis panel's Fit box, and "
+                                "explore or open a cloud of at least 11 points."));
+    return;
+  }
+  const QString file =
+      chooseFileToSave(this, tr("Export the fitted shape"), "paths/exports",
+                       tr("Shape as JSON (*.json);;Surface mesh, PLY (*.ply);;Open Inventor (*.iv)"));
+  if (!file.isEmpty()) exportShape(file);
 }
 
 void MainWindow::restartWithMethod(Method method) {
@@ -425,6 +469,9 @@ void MainWindow::setLayerVisible(Layer layer, bool visible) {
       break;
     case Layer::kPlane:
       inspector_->graph().setPlaneVisible(visible);
+      break;
+    case Layer::kShape:
+      inspector_->shapeGraph().setVisible(visible);
       break;
   }
 }

@@ -64,6 +64,8 @@ class MainWindow : public QMainWindow {
   void openCloud(const QString& file);
   /// Writes the kept points with the CLI's writers (the format of the extension).
   bool exportCloud(const QString& file);
+  /// Writes the fitted shape: .json as `hx fit --json` writes it, .ply or .iv its surface.
+  bool exportShape(const QString& file);
   /// Offers to replay the sessions a crash left incomplete in the sessions folder; true
   /// when one was opened.
   bool offerRecovery();
@@ -78,7 +80,7 @@ class MainWindow : public QMainWindow {
   const explore::ContactCloud& cloud() const { return editor().cloud(); }
   const explore::PlaneFit& plane() const { return editor().plane(); }
   /// What the 3D view shows; each can be hidden (View menu), and tests see what each adds.
-  enum class Layer { kHand, kPoints, kPlane };
+  enum class Layer { kHand, kPoints, kPlane, kShape };
   void setLayerVisible(Layer layer, bool visible);
   /// Where this window records its sessions.
   static std::filesystem::path sessionsFolder();
@@ -102,6 +104,7 @@ class MainWindow : public QMainWindow {
   void showNewSession(const QString& name);
   void openRecent(const QString& file);
   void chooseExportFile();
+  void chooseShapeExportFile();
   void saveImage(const QImage& image, const QString& title);
   void showAbout();
   void restoreSettings();

@@ -3,6 +3,7 @@
 
 #include <Inventor/Qt/SoQt.h>
 #include <Inventor/Qt/viewers/SoQtExaminerViewer.h>
+#include <Inventor/actions/SoGLRenderAction.h>
 #include <Inventor/nodes/SoPerspectiveCamera.h>
 #include <QApplication>
 #include <QEvent>
@@ -31,6 +32,8 @@ SoQtExaminerViewer* makeSceneViewer(QWidget* host, SoNode* scene) {
   viewer->setBackgroundColor(SbColor(0.16f, 0.19f, 0.23f));
   viewer->setHeadlight(TRUE);
   viewer->setCameraType(SoPerspectiveCamera::getClassTypeId());
+  // Translucent shapes (the fitted parts, a solid's true surface) blend back to front.
+  viewer->setTransparencyType(SoGLRenderAction::SORTED_OBJECT_BLEND);
   host->layout()->addWidget(viewer->getWidget());
   return viewer;
 }

@@ -41,6 +41,8 @@ shape::ShapeKind sessionShapeKind(const ExplorationTruth* truth) {
   return truth != nullptr && truth->solid ? shape::ShapeKind::kSuperquadrics : shape::ShapeKind::kPlane;
 }
 
+}  // namespace
+
 ShapeErrors shapeErrors(const shape::ShapeFit& fit, const TriangleMesh& surface,
                         const std::vector<Vector3>& points) {
   constexpr std::size_t kSamples = 20000;
@@ -50,8 +52,6 @@ ShapeErrors shapeErrors(const shape::ShapeFit& fit, const TriangleMesh& surface,
   return {shape::chamferDistance(fitted, truth), shape::fScore(fitted, truth, kTolerance),
           shape::coverage(truth, points, kTolerance)};
 }
-
-}  // namespace
 
 ExplorationSummary summarize(const Exploration& exploration) {
   const ExplorationSession& session = exploration.session();

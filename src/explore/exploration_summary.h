@@ -61,4 +61,8 @@ struct ExplorationSummary {
 
 ExplorationSummary summarize(const Exploration& exploration);
 
+/// How far `fit` is from the true `surface`, and how much of it the `points` cover (at 5 mm).
+ShapeErrors shapeErrors(const shape::ShapeFit& fit, const TriangleMesh& surface,
+                        const std::vector<Vector3>& points);
+
 }  // namespace hx::explore

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "inventor/coin.h"
+#include "inventor/shape_graph.h"
 #include "inventor/unlit_lines.h"
 
 namespace hx::inventor {
@@ -127,16 +128,21 @@ NodeRef<SoSeparator> makeCameraFrustums(const vision::StereoRig& rig, const Tran
 }
 
 NodeRef<SoSeparator> makeObjectScenery(const std::vector<Polyline>& edges_world, const vision::StereoRig& rig,
-                                       const Transform3& T_world_left) {
-  NodeRef<SoSeparator> scenery = makeUnlitGroup({0.1f, 0.1f, 0.12f}, 2.0f);
+                                       const Transform3& T_world_left, const TriangleMesh& surface_world) {
+  NodeRef<SoSeparator> scenery(new SoSeparator);
   scenery->setName("scenario_object");
+  NodeRef<SoSeparator> lines = makeUnlitGroup({0.1f, 0.1f, 0.12f}, 2.0f);
   // Lifted half a millimetre, so that the table does not hide the contour printed on it.
   std::vector<Polyline> lifted = edges_world;
   for (Polyline& line : lifted) {
     for (Vector3& p_world : line) p_world.z() += 0.0005;
   }
-  addPolylines(*scenery, lifted);
-  scenery->addChild(makeCameraFrustums(rig, T_world_left, 0.35).get());
+  addPolylines(*lines, lifted);
+  lines->addChild(makeCameraFrustums(rig, T_world_left, 0.35).get());
+  scenery->addChild(lines.get());
+  // A solid's true surface, pale and faint: the fitted shape is drawn over it.
+  if (!surface_world.triangles.empty())
+    scenery->addChild(makeSurface(surface_world, {0.8f, 0.8f, 0.78f}, 0.8f).get());
   return scenery;
 }
 

@@ -6,6 +6,7 @@
 #include <Inventor/nodes/SoSeparator.h>
 
 #include "core/transform.h"
+#include "core/triangle_mesh.h"
 #include "inventor/node_ref.h"
 #include "inventor/unlit_lines.h"
 #include "vision/stereo_rig.h"
@@ -30,7 +31,8 @@ NodeRef<SoSeparator> makeCameraFrustums(const vision::StereoRig& rig, const Tran
 /// What a session shows of its setting: the touched object's edges or contour (known in
 /// simulation; none otherwise) and the cameras' viewing pyramids out to the table.
 NodeRef<SoSeparator> makeObjectScenery(const std::vector<Polyline>& edges_world, const vision::StereoRig& rig,
-                                       const Transform3& T_world_left);
+                                       const Transform3& T_world_left,
+                                       const TriangleMesh& surface_world = {});
 
 /// Points `camera` at the table from the front right, above it: the view a session starts with.
 void lookAtTheTable(SoCamera& camera);

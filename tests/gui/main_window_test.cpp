@@ -17,6 +17,7 @@
 #include <QFile>
 #include <QGuiApplication>
 #include <QImage>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -27,17 +28,24 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QTreeWidget>
 #include <QWidget>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <numeric>
 #include <set>
 
+#include "analysis_panel.h"
 #include "core/atomic_file.h"
 #include "exploration_runner.h"
 #include "glove/calibration.h"
+#include "histogram_widget.h"
+#include "inventor/model_mesh.h"
 #include "io/point_cloud_io.h"
 #include "record/session_file.h"
+#include "shape_fitter.h"
 #include "sim/scenario.h"
 #include "sim/simulated_exploration.h"
 #include "support/device_tape.h"
@@ -425,6 +433,79 @@ TEST_F(MainWindowTest, ExportFromTheWindowIsReadByTheCommandLine) {
   QFile after(existing);
   ASSERT_TRUE(after.open(QIODevice::ReadOnly));
   EXPECT_EQ(after.readAll(), before);
+}
+
+// A solid's superquadrics are refitted on a worker thread as the contacts arrive, drawn over
+// the points, listed in the analysis panel and exported as JSON, PLY and Inventor files.
+TEST_F(MainWindowTest, ASolidsShapeIsFittedWhileItIsExploredDrawnListedAndExported) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.resize(1400, 860);
+  window.show();
+  window.startSimulation("sphere");
+  ASSERT_NE(window.exploration(), nullptr);
+  exploreUntil(window, 400);
+  // The refit runs beside the window: the call that asked for it has returned, and the
+  // window goes on drawing until the shape arrives.
+  QElapsedTimer waited;
+  waited.start();
+  while ((window.inspector().fitting() || !window.inspector().shape()) && waited.elapsed() < 120000)
+    processEventsFor(100);
+  const std::optional<FittedShape>& shape = window.inspector().shape();
+  ASSERT_TRUE(shape && shape->fit) << (shape ? shape->error.toStdString() : "no shape");
+  EXPECT_EQ(shape->fit->kind, shape::ShapeKind::kSuperquadrics);
+  EXPECT_EQ(shape->points, window.cloud().keptCount());
+  // Measured against the true ball, of which the first ring covers a little.
+  ASSERT_TRUE(shape->truth_errors);
+  EXPECT_TRUE(std::isfinite(shape->truth_errors->chamfer_m));
+  EXPECT_GT(shape->truth_errors->coverage, 0.0);
+  EXPECT_LT(shape->truth_errors->coverage, 0.5);
+
+  auto* parts = window.findChild<QTreeWidget*>("shape_parts");
+  ASSERT_NE(parts, nullptr);
+  EXPECT_EQ(parts->topLevelItemCount(), static_cast<int>(shape->fit->primitives.size()));
+  const QString summary = window.findChild<QLabel*>("analysis_shape")->text();
+  EXPECT_TRUE(summary.contains("superquadrics") && summary.contains("Chamfer")) << summary.toStdString();
+  // The histogram is of the distances to the shape, every point in it.
+  auto* histogram = window.findChild<HistogramWidget*>("histogram");
+  EXPECT_EQ(std::accumulate(histogram->counts().begin(), histogram->counts().end(), 0),
+            static_cast<int>(shape->points));
+  EXPECT_TRUE(window.findChild<QLabel*>("histogram_title")->text().contains("shape"));
+
+  // The translucent shape covers the sphere's points: hiding it changes what they show.
+  EXPECT_EQ(window.inspector().shapeGraph().partCount(), shape->fit->primitives.size());
+  const QImage all = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+  window.setLayerVisible(MainWindow::Layer::kShape, false);
+  const QImage without = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+  window.setLayerVisible(MainWindow::Layer::kShape, true);
+  EXPECT_GT(differingPixels(all, without), 500);
+
+  QTemporaryDir directory;
+  ASSERT_TRUE(window.exportShape(directory.filePath("shape.json")));
+  QFile json(directory.filePath("shape.json"));
+  ASSERT_TRUE(json.open(QIODevice::ReadOnly));
+  const QJsonObject exported = QJsonDocument::fromJson(json.readAll()).object();
+  EXPECT_EQ(exported["shape"].toString(), "superquadrics");
+  EXPECT_EQ(exported["primitives"].toArray().size(), static_cast<int>(shape->fit->primitives.size()));
+  EXPECT_EQ(exported["points"].toInt(), static_cast<int>(shape->points));
+  const TriangleMesh surface = shape->fit->surface();
+  ASSERT_TRUE(window.exportShape(directory.filePath("shape.iv")));
+  EXPECT_EQ(inventor::readModelMesh(directory.filePath("shape.iv").toStdString()).triangles.size(),
+            surface.triangles.size());
+  ASSERT_TRUE(window.exportShape(directory.filePath("shape.ply")));
+  EXPECT_EQ(io::readPointCloud(directory.filePath("shape.ply").toStdString()).size(),
+            surface.vertices.size());
+  answerMessageBoxes();
+  EXPECT_FALSE(window.exportShape(directory.filePath("shape.stl")));
+
+  // None asked for: the shape goes, and the list with it.
+  window.findChild<QComboBox*>("shape_kind")
+      ->setCurrentIndex(static_cast<int>(AnalysisPanel::ShapeChoice::kNone));
+  EXPECT_FALSE(window.inspector().shape());
+  EXPECT_EQ(window.inspector().shapeGraph().partCount(), 0u);
+  EXPECT_EQ(parts->topLevelItemCount(), 0);
+  EXPECT_TRUE(window.findChild<QLabel*>("histogram_title")->text().contains("plane"));
 }
 
 TEST_F(MainWindowTest, PickSelectDeleteAndUndoAreRecordedInTheSession) {
