@@ -20,5 +20,6 @@ operator:
   hover_mm: 15                # fingertip lift between strokes
   transition_s: 1.2           # lift, move to the next stroke, lower
   tremor_mm: 0.2
+  fingers: [index, middle, ring, little, thumb]   # stroke by stroke, in turn
   calibration_hold_sd_deg: 4  # how closely the flat hand, fist ... match the model's
 noise: {profile: lab}         # a current setup: 30 Hz cameras (docs/scenarios.md)

@@ -3,6 +3,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -37,6 +38,19 @@ double smoothstep(double u) {
   return u * u * (3.0 - 2.0 * u);
 }
 
+/// The horizontal unit vector from the axis out to p, or zero on the axis.
+Vector3 outwards(const Vector3& p, const Vector3& axis) {
+  Vector3 out(p.x() - axis.x(), p.y() - axis.y(), 0.0);
+  return out.norm() > 1e-3 ? Vector3(out.normalized()) : Vector3::Zero();
+}
+
+/// The point a fraction u of the way along a polyline, by length.
+Vector3 alongPath(const std::vector<Vector3>& path, double u) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return alongStroke(path, u * length);
+}
+
 }  // namespace
 
 SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandModel& model)
@@ -50,34 +64,137 @@ SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandM
     stroke_start_s_.push_back(t);
     t += strokeLength(stroke) / speed_m_s_ + scenario.transition_s;
   }
-  // Pointing: the model's "point" pose with the index slightly bent.
-  pointing_ = model.configuration("point");
-  const auto set = [&](const char* joint, double degrees) {
-    if (const auto j = model.findJoint(joint)) pointing_[*j] = degToRad(degrees);
-  };
-  set("index_mcp_flexion", 15);
-  set("index_pip", 25);
-  set("index_dip", 12);
+
   // Fingers pointing along -x and 40 deg down, palm down: the hand comes from the +x side.
   const double pitch = degToRad(40.0);
   const Vector3 x(-std::cos(pitch), 0.0, -std::sin(pitch));
   const Vector3 z(-std::sin(pitch), 0.0, std::cos(pitch));
-  R_world_wrist_ << x, z.cross(x), z;
-  p_wrist_tip_pointing_ =
-      hand::fingertipPoses(model, pointing_)[static_cast<int>(hand::Finger::kIndex)].translation();
-  for (const char* joint : {"wrist_flexion", "wrist_deviation", "index_mcp_abduction", "index_mcp_flexion",
-                            "index_pip", "index_dip"}) {
-    if (const auto j = model.findJoint(joint)) ik_joints_.push_back(*j);
+  Matrix3 R_world_wrist;
+  R_world_wrist << x, z.cross(x), z;
+  const auto tracerFor = [&](hand::Finger finger) {
+    // The model's "point" pose with the tracing finger out and slightly bent, the others
+    // curled as in a fist; the thumb traces from a fist.
+    Tracer tracer;
+    tracer.pose = model.configuration(finger == hand::Finger::kThumb ? "fist" : "point");
+    const hand::JointVector& fist = model.configuration("fist");
+    const auto set = [&](const std::string& joint, double degrees) {
+      if (const auto j = model.findJoint(joint)) tracer.pose[*j] = degToRad(degrees);
+    };
+    const std::string name = hand::fingerName(finger);
+    if (finger == hand::Finger::kThumb) {
+      for (const char* joint : {"thumb_cmc_flexion", "thumb_cmc_abduction", "thumb_cmc_rotation",
+                                "thumb_mcp_flexion", "thumb_ip"}) {
+        set(joint, 0.0);
+      }
+      set("thumb_cmc_abduction", 20);
+      set("thumb_mcp_flexion", 10);
+      set("thumb_ip", 15);
+    } else {
+      if (finger != hand::Finger::kIndex) {
+        for (const char* joint : {"index_mcp_flexion", "index_pip", "index_dip"}) {
+          if (const auto j = model.findJoint(joint)) tracer.pose[*j] = fist[*j];
+        }
+      }
+      set(name + "_mcp_flexion", 15);
+      set(name + "_pip", 25);
+      set(name + "_dip", 12);
+    }
+    tracer.p_wrist_tip = hand::fingertipPoses(model, tracer.pose)[static_cast<int>(finger)].translation();
+    tracer.R_world_wrist = R_world_wrist;
+    if (finger != hand::Finger::kIndex) {
+      // Turned about the back of the hand so that this fingertip leads as the index would.
+      const Vector3 index_tip =
+          tracers_.empty() ? hand::fingertipPoses(
+                                 model, model.configuration("point"))[static_cast<int>(hand::Finger::kIndex)]
+                                 .translation()
+                           : tracers_.front().p_wrist_tip;
+      const double turn = std::atan2(tracer.p_wrist_tip.y(), tracer.p_wrist_tip.x()) -
+                          std::atan2(index_tip.y(), index_tip.x());
+      tracer.R_world_wrist = R_world_wrist * Eigen::AngleAxisd(-turn, Vector3::UnitZ()).toRotationMatrix();
+    }
+    std::vector<std::string> joints{"wrist_flexion", "wrist_deviation"};
+    if (finger == hand::Finger::kThumb) {
+      for (const char* joint : {"thumb_cmc_flexion", "thumb_cmc_abduction", "thumb_mcp_flexion", "thumb_ip"})
+        joints.emplace_back(joint);
+    } else {
+      for (const char* joint : {"_mcp_abduction", "_mcp_flexion", "_pip", "_dip"})
+        joints.push_back(name + joint);
+    }
+    for (const std::string& joint : joints) {
+      if (const auto j = model.findJoint(joint)) tracer.ik_joints.push_back(*j);
+    }
+    return tracer;
+  };
+  for (std::size_t i = 0; i < scenario.strokes.size(); ++i) {
+    const hand::Finger finger = scenario.fingers[i % scenario.fingers.size()];
+    const auto known = std::find(tracer_finger_.begin(), tracer_finger_.end(), finger);
+    if (known == tracer_finger_.end()) {
+      tracers_.push_back(tracerFor(finger));
+      tracer_finger_.push_back(finger);
+    }
+    tracer_of_stroke_.push_back(static_cast<std::size_t>(
+        std::find(tracer_finger_.begin(), tracer_finger_.end(), finger) - tracer_finger_.begin()));
   }
+
+  if (scenario.around_object && !scenario.surface.vertices.empty()) {
+    Vector3 low = Vector3::Constant(1e300), high = Vector3::Constant(-1e300);
+    for (const Vector3& v : scenario.surface.vertices) {
+      low = low.cwiseMin(v);
+      high = high.cwiseMax(v);
+    }
+    axis_ = 0.5 * (low + high);
+    top_z_ = high.z();
+    const double half_width = 0.5 * (high - low).head<2>().minCoeff();
+    // A ring keeps away from the axis; a line across the top passes over it.
+    for (const Stroke& stroke : scenario.strokes) {
+      double nearest = 1e300;
+      for (const Vector3& p : stroke) nearest = std::min(nearest, (p - axis_).head<2>().norm());
+      ring_.push_back(nearest > 0.25 * half_width);
+    }
+  } else {
+    ring_.assign(scenario.strokes.size(), false);
+  }
+
   std::mt19937_64 rng(scenario.seed * 31 + 7);
   std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
   for (double& p : tremor_phase_) p = phase(rng);
 }
 
+std::size_t SimulatedOperator::strokeAt(double t_s) const {
+  std::size_t i = 0;
+  while (i + 1 < scenario_.strokes.size() && t_s >= stroke_start_s_[i + 1]) ++i;
+  return i;
+}
+
+Vector3 SimulatedOperator::transition(std::size_t stroke, double u) const {
+  const Vector3 from = scenario_.strokes[stroke].back();
+  const Vector3 to = scenario_.strokes[stroke + 1].front();
+  if (!scenario_.around_object) {
+    // Lift, move over, lower.
+    const double lift = smoothstep(u / 0.25) * (1.0 - smoothstep((u - 0.75) / 0.25));
+    return from + smoothstep((u - 0.25) / 0.5) * (to - from) + scenario_.hover_m * lift * Vector3::UnitZ();
+  }
+  // Off the surface, outwards and up; then beside the object from ring to ring on the same
+  // side, or else over its top; then in to the next stroke.
+  const double hover = scenario_.hover_m;
+  const Vector3 from_off = from + hover * (outwards(from, axis_) + Vector3::UnitZ());
+  const Vector3 to_off = to + hover * (outwards(to, axis_) + Vector3::UnitZ());
+  std::vector<Vector3> path{from, from_off};
+  const bool beside =
+      ring_[stroke] && ring_[stroke + 1] && outwards(from, axis_).dot(outwards(to, axis_)) > 0.85;
+  if (!beside) {
+    const double over_z = std::max({top_z_ + hover, from_off.z(), to_off.z()});
+    path.emplace_back(from_off.x(), from_off.y(), over_z);
+    path.emplace_back(to_off.x(), to_off.y(), over_z);
+  }
+  path.push_back(to_off);
+  path.push_back(to);
+  return alongPath(path, smoothstep(u));
+}
+
 Vector3 SimulatedOperator::target(double t_s, bool& contact) const {
   const std::size_t n = scenario_.strokes.size();
-  std::size_t i = 0;
-  while (i + 1 < n && t_s >= stroke_start_s_[i + 1]) ++i;
+  const std::size_t i = strokeAt(t_s);
   const Stroke& stroke = scenario_.strokes[i];
   const double tracing_s = strokeLength(stroke) / speed_m_s_;
   const double within = std::max(0.0, t_s - stroke_start_s_[i]);
@@ -89,25 +206,95 @@ Vector3 SimulatedOperator::target(double t_s, bool& contact) const {
     return stroke.back() +
            scenario_.hover_m * smoothstep((within - tracing_s) / half_transition_s) * Vector3::UnitZ();
   }
-  // Between strokes: lift, move over, lower.
   contact = false;
-  const double u = (within - tracing_s) / scenario_.transition_s;
-  const Vector3 from = stroke.back();
-  const Vector3 to = scenario_.strokes[i + 1].front();
-  const double lift = smoothstep(u / 0.25) * (1.0 - smoothstep((u - 0.75) / 0.25));
-  return from + smoothstep((u - 0.25) / 0.5) * (to - from) + scenario_.hover_m * lift * Vector3::UnitZ();
+  return transition(i, (within - tracing_s) / scenario_.transition_s);
+}
+
+Matrix3 SimulatedOperator::orientation(const Tracer& tracer, std::size_t stroke,
+                                       const Vector3& p_world) const {
+  if (!ring_[stroke]) return tracer.R_world_wrist;
+  const Vector3 out = outwards(p_world, axis_);
+  return Eigen::AngleAxisd(std::atan2(out.y(), out.x()), Vector3::UnitZ()).toRotationMatrix() *
+         tracer.R_world_wrist;
+}
+
+SimulatedOperator::Grip SimulatedOperator::gripAt(double t_s) const {
+  const std::size_t i = strokeAt(t_s);
+  const Stroke& stroke = scenario_.strokes[i];
+  const double within = std::max(0.0, t_s - stroke_start_s_[i]);
+  const double tracing_s = strokeLength(stroke) / speed_m_s_;
+  Grip grip;
+  grip.from_tracer = grip.to_tracer = tracer_of_stroke_[i];
+  const Tracer& tracer = tracers_[grip.from_tracer];
+  if (within <= tracing_s || i + 1 == scenario_.strokes.size()) {
+    bool contact = false;
+    grip.pose = tracer.pose;
+    grip.R_world_wrist = orientation(tracer, i, target(t_s, contact));
+    grip.p_wrist_tip = tracer.p_wrist_tip;
+    return grip;
+  }
+  // Between strokes the hand turns and reshapes from this stroke's finger to the next one's.
+  grip.to_tracer = tracer_of_stroke_[i + 1];
+  const Tracer& next = tracers_[grip.to_tracer];
+  grip.blend = smoothstep((within - tracing_s) / scenario_.transition_s);
+  const double w = grip.blend;
+  grip.pose = (1.0 - w) * tracer.pose + w * next.pose;
+  grip.p_wrist_tip = (1.0 - w) * tracer.p_wrist_tip + w * next.p_wrist_tip;
+  const Quaternion from(orientation(tracer, i, stroke.back()));
+  const Quaternion to(orientation(next, i + 1, scenario_.strokes[i + 1].front()));
+  grip.R_world_wrist = from.slerp(w, to).toRotationMatrix();
+  return grip;
 }
 
 Transform3 SimulatedOperator::wristAt(Timestamp t) const {
   // The wrist follows where the fingertip was a moment ago, with physiological tremor.
+  const double lagged_s = std::max(0.0, t.seconds() - 0.1);
   bool ignored = false;
-  const Vector3 lagged = target(std::max(0.0, t.seconds() - 0.1), ignored);
+  const Vector3 lagged = target(lagged_s, ignored);
+  const Grip grip = gripAt(lagged_s);
   Vector3 tremor = Vector3::Zero();
   for (int axis = 0; axis < 3; ++axis) {
     tremor[axis] = scenario_.tremor_m *
                    std::sin(2.0 * std::numbers::pi * (9.0 + axis) * t.seconds() + tremor_phase_[axis]);
   }
-  return makeTransform(Quaternion(R_world_wrist_), lagged - R_world_wrist_ * p_wrist_tip_pointing_ + tremor);
+  return makeTransform(Quaternion(grip.R_world_wrist),
+                       lagged - grip.R_world_wrist * grip.p_wrist_tip + tremor);
+}
+
+hand::JointVector SimulatedOperator::solve(const Tracer& tracer, hand::Finger finger,
+                                           const hand::JointVector& start,
+                                           const Vector3& p_wrist_target) const {
+  // Damped least squares on the wrist and the finger's joints, pulled gently towards `start`.
+  hand::JointVector theta = start;
+  const int tip = model_.fingertipFrame(finger);
+  std::vector<Transform3> frames;
+  const auto tipOf = [&](const hand::JointVector& q) {
+    hand::forwardKinematics(model_, q, frames);
+    return Vector3(frames[tip].translation());
+  };
+  const std::vector<int>& joints = tracer.ik_joints;
+  const int k = static_cast<int>(joints.size());
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    const Vector3 p = tipOf(theta);
+    const Vector3 r = p - p_wrist_target;
+    if (r.norm() < 1e-6) break;
+    // The pull settles which of the many solutions; then it lets go, so that the fingertip
+    // lands on the target, not a compromise short of it.
+    const double pull = iteration < 8 ? 0.02 : 1e-4;  // metres per radian of departure from the start
+    Eigen::MatrixXd J(3, k);
+    for (int c = 0; c < k; ++c) {
+      hand::JointVector q = theta;
+      q[joints[c]] += 1e-6;
+      J.col(c) = (tipOf(q) - p) / 1e-6;
+    }
+    Eigen::MatrixXd H = J.transpose() * J + pull * pull * Eigen::MatrixXd::Identity(k, k);
+    Eigen::VectorXd g = J.transpose() * r;
+    for (int c = 0; c < k; ++c) g[c] += pull * pull * (theta[joints[c]] - start[joints[c]]);
+    const Eigen::VectorXd step = -H.ldlt().solve(g);
+    for (int c = 0; c < k; ++c) theta[joints[c]] += step[c];
+    theta = model_.clampToLimits(theta);
+  }
+  return theta;
 }
 
 OperatorState SimulatedOperator::at(Timestamp t) const {
@@ -116,37 +303,22 @@ OperatorState SimulatedOperator::at(Timestamp t) const {
   state.target_world = target(t.seconds(), contact);
   state.in_contact = contact;
   state.T_world_wrist = wristAt(t);
+  const Grip grip = gripAt(t.seconds());
+  const hand::Finger from = tracer_finger_[grip.from_tracer], to = tracer_finger_[grip.to_tracer];
+  state.finger = grip.blend < 0.5 ? from : to;
 
-  // Damped least squares on the wrist and index joints, pulled gently towards pointing.
   const Vector3 p_wrist_target = state.T_world_wrist.inverse() * state.target_world;
-  hand::JointVector theta = pointing_;
-  const int tip = model_.fingertipFrame(hand::Finger::kIndex);
-  std::vector<Transform3> frames;
-  const auto tipOf = [&](const hand::JointVector& q) {
-    hand::forwardKinematics(model_, q, frames);
-    return Vector3(frames[tip].translation());
-  };
-  const int k = static_cast<int>(ik_joints_.size());
-  for (int iteration = 0; iteration < 12; ++iteration) {
-    const Vector3 p = tipOf(theta);
-    const Vector3 r = p - p_wrist_target;
-    if (r.norm() < 1e-6) break;
-    Eigen::MatrixXd J(3, k);
-    for (int c = 0; c < k; ++c) {
-      hand::JointVector q = theta;
-      q[ik_joints_[c]] += 1e-6;
-      J.col(c) = (tipOf(q) - p) / 1e-6;
-    }
-    constexpr double kPull = 0.02;  // metres per radian of departure from pointing
-    Eigen::MatrixXd H = J.transpose() * J + kPull * kPull * Eigen::MatrixXd::Identity(k, k);
-    Eigen::VectorXd g = J.transpose() * r;
-    for (int c = 0; c < k; ++c) g[c] += kPull * kPull * (theta[ik_joints_[c]] - pointing_[ik_joints_[c]]);
-    const Eigen::VectorXd step = -H.ldlt().solve(g);
-    for (int c = 0; c < k; ++c) theta[ik_joints_[c]] += step[c];
-    theta = model_.clampToLimits(theta);
+  if (grip.from_tracer == grip.to_tracer) {
+    state.theta = solve(tracers_[grip.from_tracer], from, grip.pose, p_wrist_target);
+  } else {
+    // Changing fingers in the air: each finger's solution weighs as its share of the grip, so
+    // that the joints move smoothly from one tracing finger to the next.
+    const hand::JointVector from_theta = solve(tracers_[grip.from_tracer], from, grip.pose, p_wrist_target);
+    const hand::JointVector to_theta = solve(tracers_[grip.to_tracer], to, grip.pose, p_wrist_target);
+    state.theta = model_.clampToLimits(grip.pose + (1.0 - grip.blend) * (from_theta - grip.pose) +
+                                       grip.blend * (to_theta - grip.pose));
   }
-  state.theta = theta;
-  state.force_N[static_cast<int>(hand::Finger::kIndex)] = contact ? 2.0 : 0.0;
+  state.force_N[static_cast<int>(state.finger)] = contact ? 2.0 : 0.0;
   return state;
 }
 

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
-/// @file The simulated operator: follows a scenario's strokes with the index fingertip,
-/// pressing while in contact and lifting between strokes. The wrist follows the path smoothly
-/// and a little late, with tremor; the finger joints are solved from the hand model so that
-/// the fingertip is exactly on the path.
+/// @file The simulated operator: follows a scenario's strokes with a fingertip (the index, or
+/// the scenario's fingers in turn, stroke by stroke), pressing while in contact and lifting
+/// between strokes. The wrist follows the path smoothly and a little late, with tremor; the
+/// finger joints are solved from the hand model so that the fingertip is exactly on the path.
+/// Around a solid the hand turns to meet each ring from outside and crosses over the top.
 #pragma once
 
 #include <array>
+#include <vector>
 
 #include "core/clock.h"
 #include "hand/hand_model.h"
@@ -17,8 +19,9 @@ struct OperatorState {
   hand::JointVector theta;   ///< true joint angles (radians)
   Transform3 T_world_wrist;  ///< true pose of the hand model's root
   std::array<double, hand::kFingerCount> force_N{};
-  Vector3 target_world = Vector3::Zero();  ///< where the index fingertip is meant to be
+  Vector3 target_world = Vector3::Zero();  ///< where the tracing fingertip is meant to be
   bool in_contact = false;
+  hand::Finger finger = hand::Finger::kIndex;  ///< the finger that traces (or will, between strokes)
 };
 
 class SimulatedOperator {
@@ -32,14 +35,43 @@ class SimulatedOperator {
   Vector3 target(double t_s, bool& contact) const;
 
  private:
+  /// How one finger traces: the hand's shape, the wrist's orientation with the hand coming
+  /// from the +x side, where the fingertip is in the wrist frame then, and the joints the
+  /// inverse kinematics moves (the wrist's and the finger's).
+  struct Tracer {
+    hand::JointVector pose;
+    Matrix3 R_world_wrist;
+    Vector3 p_wrist_tip = Vector3::Zero();
+    std::vector<int> ik_joints;
+  };
+  /// The hand at time t: its shape and orientation, and where the tracing tip sits in the
+  /// wrist frame, blended from one stroke's finger to the next over a transition.
+  struct Grip {
+    hand::JointVector pose;
+    Matrix3 R_world_wrist;
+    Vector3 p_wrist_tip;
+    std::size_t from_tracer = 0, to_tracer = 0;
+    double blend = 0.0;  ///< 0: from_tracer's, 1: to_tracer's
+  };
+  std::size_t strokeAt(double t_s) const;
+  Grip gripAt(double t_s) const;
+  /// The wrist's orientation for `tracer` with the fingertip at p_world on stroke `stroke`.
+  Matrix3 orientation(const Tracer& tracer, std::size_t stroke, const Vector3& p_world) const;
+  /// Between strokes, a fraction u of the way from one stroke's end to the next one's start.
+  Vector3 transition(std::size_t stroke, double u) const;
+  hand::JointVector solve(const Tracer& tracer, hand::Finger finger, const hand::JointVector& start,
+                          const Vector3& p_wrist_target) const;
+
   const Scenario& scenario_;
   const hand::HandModel& model_;
   double speed_m_s_ = 0.0;
   std::vector<double> stroke_start_s_;
-  hand::JointVector pointing_;  // the hand's shape while tracing
-  Matrix3 R_world_wrist_;
-  Vector3 p_wrist_tip_pointing_;
-  std::vector<int> ik_joints_;
+  std::vector<std::size_t> tracer_of_stroke_;  // index into tracers_
+  std::vector<hand::Finger> tracer_finger_;
+  std::vector<Tracer> tracers_;
+  std::vector<bool> ring_;          // per stroke: it goes around the object's axis
+  Vector3 axis_ = Vector3::Zero();  // a point on the solid's vertical axis
+  double top_z_ = 0.0;              // the solid's highest point
   double tremor_phase_[3]{};
 };
 

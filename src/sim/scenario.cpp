@@ -305,6 +305,7 @@ Scenario scenarioFrom(const io::YamlNode& root) {
       }
     }
     scenario.strokes = explorationStrokes(scenario.surface);
+    scenario.around_object = true;
     if (scenario.strokes.empty()) object["kind"].fail("no ring around the object meets its surface");
     scenario.planar = false;
   } else {
@@ -336,6 +337,18 @@ Scenario scenarioFrom(const io::YamlNode& root) {
   scenario.tremor_m = mmToM(op["tremor_mm"].asDouble(0, 5));
   scenario.hold_sd_deg = op["calibration_hold_sd_deg"].asDouble(0, 30);
   if (const auto pace = op.find("pace_mm_s")) scenario.pace_m_s = mmToM(pace->asDouble(1, 1000));
+  if (const auto fingers = op.find("fingers")) {
+    if (!fingers->isSequence() || fingers->size() == 0)
+      fingers->fail("expected a list of fingers, e.g. [index, middle, ring, little, thumb]");
+    scenario.fingers.clear();
+    for (const io::YamlNode& name : fingers->elements()) {
+      try {
+        scenario.fingers.push_back(hand::fingerFromName(name.asString()));
+      } catch (const std::invalid_argument&) {
+        name.fail("expected thumb, index, middle, ring or little");
+      }
+    }
+  }
   const io::YamlNode noise = root["noise"];
   NoiseProfile profile = noiseProfile("paper");
   if (const auto name = noise.find("profile")) {

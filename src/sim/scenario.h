@@ -44,6 +44,12 @@ struct Scenario {
   /// Tracing speed; 0: whatever fills the duration. At a faster pace the operator is done
   /// early and holds the hand above the end of the last stroke.
   double pace_m_s = 0.0;
+  /// The fingers that trace, stroke by stroke in turn (`operator.fingers`); the paper's
+  /// operator used the index alone.
+  std::vector<hand::Finger> fingers{hand::Finger::kIndex};
+  /// The strokes go around a solid (its rings and lines across the top): the hand turns to
+  /// meet each ring from outside, and moves between strokes over the object's top.
+  bool around_object = false;
   // Noise and rates: a named profile (noiseProfile()), then the file's own values.
   std::string noise_profile = "paper";
   double frame_rate_hz = 12.5;  ///< stereo frames the tracker gets per second

@@ -56,6 +56,9 @@ TEST(Scenario, AMalformedFileNamesItsLineAndWhatWasExpected) {
       {"focal_px: 700", "focal_px: -3", "focal_px"},
       {"noise: {profile: paper}", "noise: {profile: noisy}", "'paper' or 'lab'"},
       {"pace_mm_s: 25", "pace_mm_s: 2", "too slow"},
+      {"pace_mm_s: 25", "pace_mm_s: 25\n  fingers: [index, pinky]",
+       "expected thumb, index, middle, ring or little"},
+      {"pace_mm_s: 25", "pace_mm_s: 25\n  fingers: index", "expected a list of fingers"},
       {"format: haptic-explorer-scenario 1", "format: something-else 7", "haptic-explorer-scenario 1"},
   };
   for (const auto& c : cases) {
