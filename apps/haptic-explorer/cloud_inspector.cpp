@@ -58,7 +58,11 @@ void CloudInspector::refitShape() {
     panel_->showShape(nullptr, false);
     return;
   }
-  fitter_->request(editor_.cloud().keptPositions(), *kind, truth_surface_);
+  // A session's object stands on its table (z = 0); a cloud from a file says nothing of one.
+  std::optional<shape::HalfSpace> table;
+  if (editor_.origin() == explore::CloudEditor::Origin::kSession)
+    table = shape::HalfSpace{Vector3::UnitZ(), 0.0};
+  fitter_->request(editor_.cloud().keptPositions(), *kind, truth_surface_, table);
   panel_->showShape(fitter_->latest() ? &*fitter_->latest() : nullptr, true);
 }
 

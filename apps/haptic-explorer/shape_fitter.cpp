@@ -14,8 +14,8 @@ ShapeFitter::ShapeFitter(QObject* parent) : QObject(parent) {
 ShapeFitter::~ShapeFitter() { watcher_.waitForFinished(); }
 
 void ShapeFitter::request(std::vector<Vector3> points_world, shape::ShapeKind kind,
-                          const TriangleMesh& truth_surface) {
-  Job job{generation_, std::move(points_world), kind, truth_surface, std::nullopt};
+                          const TriangleMesh& truth_surface, const std::optional<shape::HalfSpace>& support) {
+  Job job{generation_, std::move(points_world), kind, truth_surface, std::nullopt, support};
   if (latest_ && latest_->fit && latest_->fit->kind == kind) job.previous = latest_->fit;
   if (busy()) {
     waiting_ = std::move(job);  // the newest points replace any that wait
@@ -38,6 +38,7 @@ FittedShape ShapeFitter::run(const Job& job) {
   try {
     shape::ShapeFitOptions options;
     options.previous = job.previous;
+    options.support = job.support;
     result.fit = shape::fitShape(job.points_world, job.kind, options);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     result.signed_distances_m.reserve(job.points_world.size());

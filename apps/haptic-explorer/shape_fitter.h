@@ -39,8 +39,10 @@ class ShapeFitter : public QObject {
 
   /// Fits `kind` to the points (world frame), measured against `truth_surface` when it is
   /// not empty; the result comes as fitted().
+  /// `support`: the plane the shape stays above (a session's table).
   void request(std::vector<Vector3> points_world, shape::ShapeKind kind,
-               const TriangleMesh& truth_surface = {});
+               const TriangleMesh& truth_surface = {},
+               const std::optional<shape::HalfSpace>& support = std::nullopt);
   /// Forgets the fit and any waiting request (a new cloud): what still runs is dropped.
   void reset();
   bool busy() const { return watcher_.isRunning(); }
@@ -57,6 +59,7 @@ class ShapeFitter : public QObject {
     shape::ShapeKind kind = shape::ShapeKind::kSuperquadrics;
     TriangleMesh truth_surface;
     std::optional<shape::ShapeFit> previous;
+    std::optional<shape::HalfSpace> support;
   };
   static FittedShape run(const Job& job);
   void start(Job job);

@@ -16,7 +16,7 @@ namespace {
 
 struct FitOptions {
   std::string cloud, shape = "superquadric", out;
-  bool json = false;
+  bool json = false, on_table = false;
   double outlier_ratio = 0.2;
 };
 
@@ -26,6 +26,7 @@ int runFit(const FitOptions& options) {
   const shape::ShapeKind kind = *shape::parseShapeKind(options.shape);  // CLI11 checked the name
   shape::ShapeFitOptions fit_options;
   fit_options.outlier_ratio = options.outlier_ratio;
+  if (options.on_table) fit_options.support = shape::HalfSpace{Vector3::UnitZ(), 0.0};
   const shape::ShapeFit fit = shape::fitShape(cloud.positions, kind, fit_options);
   if (!options.out.empty()) io::writeMesh(fit.surface(), options.out);
   const nlohmann::ordered_json json = shape::shapeFitJson(fit);
@@ -67,6 +68,9 @@ std::vector<Command> addShapeCommands(CLI::App& app) {
   fit->add_option("--outlier-ratio", options->outlier_ratio, "Superquadrics: the prior share of outliers")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.9));
+  fit->add_flag("--on-table", options->on_table,
+                "Superquadrics: the object stands on the plane z = 0 (a session's table), which its surface "
+                "stays above");
   return {{fit, [options] { return runFit(*options); }}};
 }
 

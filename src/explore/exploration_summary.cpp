@@ -76,7 +76,10 @@ ExplorationSummary summarize(const Exploration& exploration) {
   if (const glove::SourceCounters* stream = exploration.gloveStreamCounters()) summary.glove_stream = *stream;
   const ExplorationTruth* truth = exploration.truth();
   try {
-    summary.shape = shape::fitShape(points, sessionShapeKind(truth));
+    // A solid stands on the table, the world's z = 0: its surface ends there.
+    shape::ShapeFitOptions options;
+    options.support = shape::HalfSpace{Vector3::UnitZ(), 0.0};
+    summary.shape = shape::fitShape(points, sessionShapeKind(truth), options);
   } catch (const std::invalid_argument& e) {
     summary.shape_error = e.what();
   }

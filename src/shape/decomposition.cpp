@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <stdexcept>
 
 #include "shape/nearest_points.h"
@@ -105,12 +106,25 @@ std::pair<std::vector<std::size_t>, std::vector<std::size_t>> explainedAndNot(
 
 /// A superquadric for these points, or nothing when they cannot carry one (too few, flat).
 std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
-                                    const std::vector<std::size_t>& members, double outlier_ratio,
+                                    const std::vector<std::size_t>& members,
+                                    const DecompositionOptions& decomposition,
                                     const std::optional<Superquadric>& start = std::nullopt) {
   if (members.size() < kMinSuperquadricPoints) return std::nullopt;
   try {
     SuperquadricFitOptions options;
-    options.outlier_ratio = outlier_ratio;
+    options.outlier_ratio = decomposition.outlier_ratio;
+    options.support = decomposition.support;
+    if (options.support) {
+      // The part that holds the object's lowest point stands on the table; the others keep above it.
+      const auto height = [&](std::size_t i) { return options.support->normal.dot(points[i]); };
+      const auto lowest = [&](const std::vector<std::size_t>& indices) {
+        return height(*std::min_element(indices.begin(), indices.end(),
+                                        [&](std::size_t a, std::size_t b) { return height(a) < height(b); }));
+      };
+      std::vector<std::size_t> all(points.size());
+      std::iota(all.begin(), all.end(), std::size_t{0});
+      options.rests_on_support = lowest(members) <= lowest(all);
+    }
     options.start = start;
     return fitSuperquadric(pointsOf(points, members), options).shape;
   } catch (const std::invalid_argument&) {
@@ -121,7 +135,7 @@ std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
 /// Each point to the part whose surface is nearest it, then each part refitted from where it
 /// was; nothing when a part is left with too few points or a flat piece.
 std::optional<std::vector<Part>> settle(const std::vector<Vector3>& points, const std::vector<Part>& parts,
-                                        double outlier_ratio) {
+                                        const DecompositionOptions& options) {
   std::vector<Part> settled = parts;
   for (Part& part : settled) part.members.clear();
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -135,7 +149,7 @@ std::optional<std::vector<Part>> settle(const std::vector<Vector3>& points, cons
     settled[nearest].members.push_back(i);
   }
   for (Part& part : settled) {
-    const auto shape = fitPart(points, part.members, outlier_ratio, part.shape);
+    const auto shape = fitPart(points, part.members, options, part.shape);
     if (!shape) return std::nullopt;
     part.shape = *shape;
   }
@@ -156,6 +170,7 @@ double rmsRadius(const std::vector<Vector3>& points) {
 ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOptions& options) {
   SuperquadricFitOptions whole_options;
   whole_options.outlier_ratio = options.outlier_ratio;
+  whole_options.support = options.support;
   std::vector<std::size_t> all(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) all[i] = i;
   std::vector<Part> parts{{all, fitSuperquadric(points, whole_options).shape}};  // throws for bad input
@@ -180,8 +195,8 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
       if (parts[j].members.size() < 2 * kMinSuperquadricPoints) continue;
       for (const auto& [first, second] :
            {twoClusters(points, parts[j].members), explainedAndNot(points, parts[j], explained_m)}) {
-        const auto first_shape = fitPart(points, first, options.outlier_ratio);
-        const auto second_shape = fitPart(points, second, options.outlier_ratio);
+        const auto first_shape = fitPart(points, first, options);
+        const auto second_shape = fitPart(points, second, options);
         if (!first_shape || !second_shape) continue;
         std::vector<Part> candidate = parts;
         candidate[j] = Part{first, *first_shape};
@@ -203,7 +218,7 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
   // Each point to the part nearest it, each part refitted from where it was: a cut's border
   // settles where the shapes meet. Kept while it helps.
   for (int round = 0; round < 2 && parts.size() > 1; ++round) {
-    const auto settled = settle(points, parts, options.outlier_ratio);
+    const auto settled = settle(points, parts, options);
     if (!settled) break;
     const double settled_score = clippedChamfer(points, cloud, spacing_m, *settled, clip_m);
     if (settled_score >= score) break;
@@ -216,7 +231,7 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
   if (!options.previous.empty()) {
     std::vector<Part> previous;
     for (const Superquadric& shape : options.previous) previous.push_back(Part{{}, shape});
-    if (const auto carried = settle(points, previous, options.outlier_ratio)) {
+    if (const auto carried = settle(points, previous, options)) {
       const double carried_score = clippedChamfer(points, cloud, spacing_m, *carried, clip_m);
       if (score > (1.0 - options.min_gain) * carried_score) parts = *carried;
     }

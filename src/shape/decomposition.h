@@ -5,10 +5,12 @@
 /// markedly closer, up to a number of parts.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/transform.h"
 #include "shape/shape_fit.h"
+#include "shape/superquadric_fit.h"
 
 namespace hx::shape {
 
@@ -23,6 +25,8 @@ struct DecompositionOptions {
   /// refitted from where it was), and a fresh decomposition replaces them only when it is
   /// closer by `min_gain`, so that successive fits do not jump.
   std::vector<Superquadric> previous;
+  /// The side of a plane every part stays on (the table).
+  std::optional<HalfSpace> support;
 };
 
 /// The decomposition as a fit of kind kSuperquadrics: one primitive a part, each point's part

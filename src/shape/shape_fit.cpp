@@ -81,6 +81,7 @@ ShapeFit boxFit(const std::vector<Vector3>& points) {
 ShapeFit superquadricFit(const std::vector<Vector3>& points, const ShapeFitOptions& options) {
   SuperquadricFitOptions sq_options;
   sq_options.outlier_ratio = options.outlier_ratio;
+  sq_options.support = options.support;
   if (options.previous && options.previous->kind == ShapeKind::kSuperquadric &&
       !options.previous->primitives.empty()) {
     sq_options.start = options.previous->primitives.front().superquadric();
@@ -250,6 +251,7 @@ ShapeFit fitShape(const std::vector<Vector3>& points, ShapeKind kind, const Shap
     case ShapeKind::kSuperquadrics: {
       DecompositionOptions decomposition;
       decomposition.outlier_ratio = options.outlier_ratio;
+      decomposition.support = options.support;
       if (options.previous && options.previous->kind == ShapeKind::kSuperquadrics) {
         for (const Primitive& primitive : options.previous->primitives)
           decomposition.previous.push_back(primitive.superquadric());

@@ -14,6 +14,7 @@
 #include "core/transform.h"
 #include "core/triangle_mesh.h"
 #include "shape/superquadric.h"
+#include "shape/superquadric_fit.h"
 
 namespace hx::shape {
 
@@ -71,6 +72,9 @@ struct ShapeFitOptions {
   double outlier_ratio = 0.2;  ///< prior share of outliers for the superquadric fits
   /// The previous fit of the same kind, so that a refit after a few more points stays near it.
   std::optional<ShapeFit> previous;
+  /// For the superquadric fits: the side of a plane the shape stays on, as an object stands on
+  /// a table (a session's world has the table top at z = 0).
+  std::optional<HalfSpace> support;
 };
 
 /// Fits a shape of `kind` to the points (any frame, any unit).

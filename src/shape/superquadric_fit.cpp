@@ -4,12 +4,14 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <optional>
 #include <string>
 
 #include "core/error.h"
@@ -90,6 +92,46 @@ struct RadialResidual {
   }
 };
 
+/// How far the shape's lowest point is off the plane it stands on, for Ceres: the lowest of
+/// its points at a grid of directions (eta, omega) of its parametrization, which move with its
+/// sizes, exponents and pose. Zero when it rests on the plane; negative below it.
+struct SupportResidual {
+  static constexpr int kLatitudes = 8, kLongitudes = 8;
+  Vector3 normal;  ///< the plane in the shape's frame before this M-step
+  double offset;
+  double weight;
+  bool rests;  ///< else it only keeps above the plane
+
+  template <typename T>
+  static T signedPower(double base, const T& exponent) {
+    return T(base < 0.0 ? -1.0 : 1.0) * ceres::exp(exponent * T(std::log(std::abs(base))));
+  }
+
+  template <typename T>
+  bool operator()(const T* shape, const T* pose, T* residual) const {
+    // Latitudes from close to the poles (where a round shape's lowest point is) to the
+    // equator, none on an axis, where a signed power has no derivative.
+    static constexpr std::array<double, kLatitudes> kEta{-1.56, -1.3, -0.9, -0.35, 0.35, 0.9, 1.3, 1.56};
+    std::optional<T> lowest;
+    for (double eta : kEta) {
+      const T across = signedPower(std::cos(eta), shape[3]);
+      const T up = shape[2] * signedPower(std::sin(eta), shape[3]);
+      for (int j = 0; j < kLongitudes; ++j) {
+        const double omega = std::numbers::pi * (-1.0 + 2.0 * (j + 0.5) / kLongitudes);
+        const T local[3] = {shape[0] * across * signedPower(std::cos(omega), shape[4]),
+                            shape[1] * across * signedPower(std::sin(omega), shape[4]), up};
+        T turned[3];
+        ceres::AngleAxisRotatePoint(pose, local, turned);
+        const T height = T(normal.x()) * (turned[0] + pose[3]) + T(normal.y()) * (turned[1] + pose[4]) +
+                         T(normal.z()) * (turned[2] + pose[5]) - T(offset);
+        if (!lowest || height < *lowest) lowest = height;
+      }
+    }
+    residual[0] = rests || *lowest < T(0.0) ? T(weight) * *lowest : T(0.0);
+    return true;
+  }
+};
+
 std::vector<double> distancesTo(const Superquadric& sq, const std::vector<Vector3>& points) {
   std::vector<double> d;
   d.reserve(points.size());
@@ -124,6 +166,8 @@ std::vector<double> inlierProbabilities(const std::vector<double>& distances, do
 
 struct Bounds {
   double size_low, size_high, shift;
+  std::optional<HalfSpace> support;  ///< in the normalised cloud's frame
+  bool rests = true;
 };
 
 /// The M-step: a few Levenberg-Marquardt steps on the weighted radial distances, from `sq`.
@@ -144,6 +188,15 @@ Superquadric refine(const Superquadric& sq, const std::vector<Vector3>& points,
                              nullptr, shape, pose);
   }
   if (problem.NumResidualBlocks() == 0) return sq;
+  if (bounds.support) {
+    // As heavy as the data, so that the shape rests on the plane rather than near it.
+    const Vector3 normal = sq.T_cloud_sq.linear().transpose() * bounds.support->normal;
+    const double offset = bounds.support->offset - bounds.support->normal.dot(sq.T_cloud_sq.translation());
+    const double weight = std::sqrt(std::max(std::accumulate(weights.begin(), weights.end(), 0.0), 1.0));
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SupportResidual, 1, 5, 6>(
+                                 new SupportResidual{normal, offset, weight, bounds.rests}),
+                             nullptr, shape, pose);
+  }
   for (int i = 0; i < 3; ++i) {
     problem.SetParameterLowerBound(shape, i, bounds.size_low);
     problem.SetParameterUpperBound(shape, i, bounds.size_high);
@@ -349,7 +402,13 @@ SuperquadricFit fitSuperquadric(const std::vector<Vector3>& points_in,
     reach = std::max(reach, p.cwiseAbs().maxCoeff());
   }
   const double outlier_volume = std::max((high - low).prod(), 1e-9);
-  const Bounds bounds{1e-3, 4.0 * reach, 4.0 * reach};
+  Bounds bounds{1e-3, 4.0 * reach, 4.0 * reach, std::nullopt, options.rests_on_support};
+  if (options.support) {
+    const Vector3 normal = options.support->normal.normalized();
+    bounds.support = HalfSpace{
+        normal, (options.support->offset / options.support->normal.norm() - normal.dot(cloud.centroid)) /
+                    cloud.scale};
+  }
   // EMS's start for the variance, in its frame where the farthest coordinate is 10.
   const double ems_scale = reach / 10.0;
   const double sigma2 = std::cbrt(outlier_volume / std::pow(ems_scale, 3)) / 10.0 * ems_scale * ems_scale;

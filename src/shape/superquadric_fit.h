@@ -18,6 +18,13 @@ namespace hx::shape {
 inline constexpr std::size_t kMinSuperquadricPoints = 11;
 inline constexpr double kMinEpsilon = 0.1, kMaxEpsilon = 2.0;
 
+/// The plane an object stands on, as a table: its lowest point rests on it and the rest is on
+/// the side where normal . p >= offset (the cloud's frame and units).
+struct HalfSpace {
+  Vector3 normal = Vector3::UnitZ();
+  double offset = 0.0;
+};
+
 struct SuperquadricFitOptions {
   double outlier_ratio = 0.2;  ///< the prior share of outliers (EMS's w0); 0 trusts every point
   int max_em_iterations = 20;
@@ -26,6 +33,12 @@ struct SuperquadricFitOptions {
   /// Where to start: a previous fit, so that a refit after a few new points stays near it.
   /// Without it the start is the points' principal axes.
   std::optional<Superquadric> start;
+  /// What the object stands on: contacts from above and around an object on a table leave
+  /// its bottom free, and the table says where it ends.
+  std::optional<HalfSpace> support;
+  /// Whether the shape rests on the support (its lowest point on the plane), or only keeps to
+  /// its side (a mug's handle above the table).
+  bool rests_on_support = true;
 };
 
 struct SuperquadricFit {

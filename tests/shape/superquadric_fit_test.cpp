@@ -10,7 +10,8 @@
 namespace hx::shape {
 namespace {
 
-Superquadric shapeOf(const Vector3& size, double e1, double e2, const Transform3& pose = Transform3::Identity()) {
+Superquadric shapeOf(const Vector3& size, double e1, double e2,
+                     const Transform3& pose = Transform3::Identity()) {
   Superquadric sq;
   sq.size_m = size;
   sq.epsilon = Eigen::Vector2d(e1, e2);
@@ -124,6 +125,34 @@ TEST(SuperquadricFit, BadCloudsAreRefusedSayingWhy) {
   auto straight = ball;
   for (Vector3& p : straight) p = Vector3(p.x(), 2.0 * p.x(), -p.x());
   EXPECT_NE(errorOf(straight).find("lie on a line"), std::string::npos);
+}
+
+// Touches from above and around leave an object's bottom unseen; the table it stands on says
+// where it ends. With it the fit rests on the table and comes closer to the truth.
+TEST(SuperquadricFit, AShapeSeenFromAboveRestsOnItsTable) {
+  Superquadric truth = shapeOf({0.04, 0.035, 0.05}, 0.3, 1.0);  // a can
+  truth.T_cloud_sq.translation() = Vector3(0.01, -0.02, 0.05);  // standing on z = 0
+  std::vector<Vector3> seen;
+  std::mt19937_64 random(6);
+  std::uniform_real_distribution<double> noise(-0.0015, 0.0015);
+  for (const Vector3& p : testing::surfacePoints(truth, 1500, 4)) {
+    // The upper half, touched with 1.5 mm of scatter.
+    if (p.z() > 0.05) seen.push_back(p + Vector3(noise(random), noise(random), noise(random)));
+  }
+  SuperquadricFitOptions on_table;
+  on_table.support = HalfSpace{Vector3::UnitZ(), 0.0};
+  const SuperquadricFit free = fitSuperquadric(seen);
+  const SuperquadricFit held = fitSuperquadric(seen, on_table);
+  double lowest = 1.0;
+  for (const Vector3& v : surfaceMesh(held.shape, 48).vertices) lowest = std::min(lowest, v.z());
+  EXPECT_NEAR(lowest, 0.0, 0.002);  // it rests on the table
+  EXPECT_LT(testing::surfaceChamfer(held.shape, truth), 0.5 * testing::surfaceChamfer(free.shape, truth));
+  EXPECT_LT(testing::surfaceChamfer(held.shape, truth), 0.05 * truth.size_m.maxCoeff());
+  // The plane is the cloud's, in any unit: in millimetres it is the same fit.
+  std::vector<Vector3> seen_mm;
+  for (const Vector3& p : seen) seen_mm.push_back(1000.0 * p);
+  const SuperquadricFit held_mm = fitSuperquadric(seen_mm, on_table);
+  EXPECT_LT((held_mm.shape.size_m / 1000.0 - held.shape.size_m).norm(), 1e-4);
 }
 
 TEST(SuperquadricFit, AWarmStartStaysWhereTheFitWas) {
