@@ -55,6 +55,7 @@ void CloudInspector::refitShape() {
   if (!kind) {
     fitter_->reset();
     shape_graph_.show({});
+    showFit();
     panel_->showShape(nullptr, false);
     return;
   }
@@ -73,6 +74,7 @@ void CloudInspector::showShape(const FittedShape& shape) {
       parts_world.push_back(primitive.surface());
   }
   shape_graph_.show(parts_world);
+  showFit();
   panel_->showShape(&shape, fitter_->busy());
 }
 
@@ -138,9 +140,12 @@ void CloudInspector::refresh(bool rebuild, bool refit) {
 }
 
 void CloudInspector::showFit() {
+  // The upright box is a solid's shape until a fitted one is drawn.
   const explore::BoxFit& box = editor_.box();
-  graph_.showBox(box.valid ? std::optional<inventor::BoxShape>({box.centre, box.yaw_rad, box.edges_m})
-                           : std::nullopt);
+  const bool shape_drawn = shape_graph_.partCount() > 0;
+  graph_.showBox(box.valid && !shape_drawn
+                     ? std::optional<inventor::BoxShape>({box.centre, box.yaw_rad, box.edges_m})
+                     : std::nullopt);
   const explore::PlaneFit& plane = editor_.plane();
   if (!plane.valid || editor_.solid()) {
     graph_.showPlane(std::nullopt);

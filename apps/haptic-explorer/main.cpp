@@ -2,6 +2,7 @@
 // haptic-explorer: the operator's window.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QSettings>
 #include <QTimer>
 
@@ -33,7 +34,10 @@ int main(int argc, char** argv) {
                                            "mug ...) or a scenario file (default: the last one, "
                                            "circle at first start).",
                                            "NAME|FILE");
+  const QCommandLineOption dock_option(
+      "dock", "Bring the dock NAME to the front: session, analysis or cameras (for screenshots).", "NAME");
   parser.addOption(scenario_option);
+  parser.addOption(dock_option);
   parser.addOption(screenshot_option);
   parser.addOption(quit_after_option);
   parser.process(app);
@@ -56,6 +60,19 @@ int main(int argc, char** argv) {
 
   hx::gui::MainWindow window;
   window.show();
+  if (parser.isSet(dock_option)) {
+    const QString dock = parser.value(dock_option) == "session" ? "status" : parser.value(dock_option);
+    auto* widget = dock == "status" || dock == "analysis" || dock == "cameras"
+                       ? window.findChild<QDockWidget*>(dock)
+                       : nullptr;
+    if (widget == nullptr) {
+      std::fprintf(stderr, "haptic-explorer: --dock expects session, analysis or cameras, got '%s'\n",
+                   qPrintable(parser.value(dock_option)));
+      return 2;
+    }
+    widget->show();
+    widget->raise();
+  }
   const QString scenario = parser.isSet(scenario_option)
                                ? parser.value(scenario_option)
                                : QSettings().value("session/scenario", "circle").toString();

@@ -274,6 +274,9 @@ void MainWindow::showNewSession(const QString& name) {
   for (const explore::Segment& segment : editor().truth()) edges.push_back({segment.a, segment.b});
   showScenery(inventor::makeObjectScenery(edges, exploration.rig(), exploration.T_world_left(),
                                           truth ? truth->surface : TriangleMesh{}));
+  // A solid is small on the table: the view comes close to it.
+  if (truth && !truth->surface.triangles.empty())
+    inventor::lookAtTheObject(*viewer_->getCamera(), truth->surface);
   refreshCloud(true);
   updateControls();
 }

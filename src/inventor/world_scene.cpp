@@ -101,6 +101,27 @@ void lookAtTheTable(SoCamera& camera) {
   camera.focalDistance = 0.6f;
 }
 
+void lookAtTheObject(SoCamera& camera, const TriangleMesh& surface_world) {
+  lookAtTheTable(camera);
+  if (surface_world.vertices.empty()) return;
+  Vector3 low = surface_world.vertices.front(), high = low;
+  for (const Vector3& v : surface_world.vertices) {
+    low = low.cwiseMin(v);
+    high = high.cwiseMax(v);
+  }
+  const Vector3 centre = 0.5 * (low + high);
+  // The object with a hand's reach about it, inside the camera's view cone (45 degrees).
+  const double radius = 0.5 * (high - low).norm() + 0.08;
+  const Vector3 from_table_view(0.33, -0.42, 0.27);
+  const Vector3 position = centre + radius / std::sin(std::numbers::pi / 8.0) * from_table_view.normalized();
+  camera.position.setValue(static_cast<float>(position.x()), static_cast<float>(position.y()),
+                           static_cast<float>(position.z()));
+  camera.pointAt(
+      SbVec3f(static_cast<float>(centre.x()), static_cast<float>(centre.y()), static_cast<float>(centre.z())),
+      SbVec3f(0.0f, 0.0f, 1.0f));
+  camera.focalDistance = static_cast<float>((position - centre).norm());
+}
+
 NodeRef<SoSeparator> makeCameraFrustums(const vision::StereoRig& rig, const Transform3& T_world_left,
                                         double depth_m) {
   NodeRef<SoSeparator> frustums = makeUnlitGroup({0.75f, 0.8f, 0.9f});

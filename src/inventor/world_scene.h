@@ -36,6 +36,8 @@ NodeRef<SoSeparator> makeObjectScenery(const std::vector<Polyline>& edges_world,
 
 /// Points `camera` at the table from the front right, above it: the view a session starts with.
 void lookAtTheTable(SoCamera& camera);
+/// The same view, closer: a solid of `surface_world` and the hand around it fill the view.
+void lookAtTheObject(SoCamera& camera, const TriangleMesh& surface_world);
 
 /// Three coloured arrows of the given length (metres) along a frame's x, y and z axes.
 NodeRef<SoSeparator> makeAxes(double length_m);
