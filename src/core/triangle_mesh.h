@@ -21,6 +21,16 @@ struct TriangleMesh {
     vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
     for (const auto& t : other.triangles) triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
   }
+  /// The corners of the axis-aligned box around the vertices (low, high); zeros when empty.
+  std::array<Vector3, 2> bounds() const {
+    if (vertices.empty()) return {Vector3::Zero(), Vector3::Zero()};
+    Vector3 low = vertices.front(), high = low;
+    for (const Vector3& v : vertices) {
+      low = low.cwiseMin(v);
+      high = high.cwiseMax(v);
+    }
+    return {low, high};
+  }
   double area() const {
     double sum = 0.0;
     for (const auto& t : triangles) {

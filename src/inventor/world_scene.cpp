@@ -104,11 +104,7 @@ void lookAtTheTable(SoCamera& camera) {
 void lookAtTheObject(SoCamera& camera, const TriangleMesh& surface_world) {
   lookAtTheTable(camera);
   if (surface_world.vertices.empty()) return;
-  Vector3 low = surface_world.vertices.front(), high = low;
-  for (const Vector3& v : surface_world.vertices) {
-    low = low.cwiseMin(v);
-    high = high.cwiseMax(v);
-  }
+  const auto [low, high] = surface_world.bounds();
   const Vector3 centre = 0.5 * (low + high);
   // The object with a hand's reach about it, inside the camera's view cone (45 degrees).
   const double radius = 0.5 * (high - low).norm() + 0.08;

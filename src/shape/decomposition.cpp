@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
 
 #include "shape/nearest_points.h"
@@ -116,14 +115,11 @@ std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
     options.support = decomposition.support;
     if (options.support) {
       // The part that holds the object's lowest point stands on the table; the others keep above it.
-      const auto height = [&](std::size_t i) { return options.support->normal.dot(points[i]); };
-      const auto lowest = [&](const std::vector<std::size_t>& indices) {
-        return height(*std::min_element(indices.begin(), indices.end(),
-                                        [&](std::size_t a, std::size_t b) { return height(a) < height(b); }));
-      };
-      std::vector<std::size_t> all(points.size());
-      std::iota(all.begin(), all.end(), std::size_t{0});
-      options.rests_on_support = lowest(members) <= lowest(all);
+      const Vector3& up = options.support->normal;
+      double lowest_member = std::numeric_limits<double>::infinity(), lowest = lowest_member;
+      for (std::size_t i : members) lowest_member = std::min(lowest_member, up.dot(points[i]));
+      for (const Vector3& p : points) lowest = std::min(lowest, up.dot(p));
+      options.rests_on_support = lowest_member <= lowest;
     }
     options.start = start;
     return fitSuperquadric(pointsOf(points, members), options).shape;

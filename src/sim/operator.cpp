@@ -137,11 +137,7 @@ SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandM
   }
 
   if (scenario.around_object && !scenario.surface.vertices.empty()) {
-    Vector3 low = Vector3::Constant(1e300), high = Vector3::Constant(-1e300);
-    for (const Vector3& v : scenario.surface.vertices) {
-      low = low.cwiseMin(v);
-      high = high.cwiseMax(v);
-    }
+    const auto [low, high] = scenario.surface.bounds();
     axis_ = 0.5 * (low + high);
     top_z_ = high.z();
     const double half_width = 0.5 * (high - low).head<2>().minCoeff();

@@ -115,11 +115,7 @@ std::optional<Vector3> outermostHit(const TriangleMesh& surface, const Vector3& 
 /// its outer surface, then two lines across its top, each a stroke (broken where the surface
 /// turns away, or, on top, drops below the upper third: a mug's opening is not dipped into).
 std::vector<Stroke> explorationStrokes(const TriangleMesh& surface) {
-  Vector3 low = Vector3::Constant(1e300), high = Vector3::Constant(-1e300);
-  for (const Vector3& v : surface.vertices) {
-    low = low.cwiseMin(v);
-    high = high.cwiseMax(v);
-  }
+  const auto [low, high] = surface.bounds();
   const Vector3 axis = 0.5 * (low + high);
   constexpr int kRings = 5, kSteps = 72;
   std::vector<Stroke> strokes;
