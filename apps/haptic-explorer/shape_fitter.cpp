@@ -58,11 +58,13 @@ FittedShape ShapeFitter::run(const Job& job) {
 }
 
 void ShapeFitter::start(Job job) {
+  in_flight_ = true;
   watcher_.setFuture(QtConcurrent::run([job = std::move(job)] { return run(job); }));
 }
 
 void ShapeFitter::delivered() {
   FittedShape result = watcher_.result();
+  in_flight_ = false;
   if (waiting_) {
     // A later request waits: it starts from this fit, unless the cloud has been replaced since.
     Job job = std::move(*waiting_);

@@ -45,7 +45,9 @@ class ShapeFitter : public QObject {
                const std::optional<shape::HalfSpace>& support = std::nullopt);
   /// Forgets the fit and any waiting request (a new cloud): what still runs is dropped.
   void reset();
-  bool busy() const { return watcher_.isRunning(); }
+  /// A fit runs, or its result is not delivered yet: the worker may be done before its
+  /// finished() reaches this thread, and until then the newest fit is not latest().
+  bool busy() const { return in_flight_; }
   /// The newest fit delivered since the last reset().
   const std::optional<FittedShape>& latest() const { return latest_; }
 
@@ -69,6 +71,7 @@ class ShapeFitter : public QObject {
   std::optional<Job> waiting_;
   std::optional<FittedShape> latest_;
   std::uint64_t generation_ = 1;
+  bool in_flight_ = false;  ///< from start() until delivered()
 };
 
 }  // namespace hx::gui
