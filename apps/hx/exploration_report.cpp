@@ -84,6 +84,14 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
     report["truth"] = {{"rms_mm", roundTo(mToMm(simulation->truth.rms_m), 0.001)},
                        {"median_mm", roundTo(mToMm(simulation->truth.median_m), 0.001)},
                        {"max_mm", roundTo(mToMm(simulation->truth.max_m), 0.001)}};
+    const explore::ExplorationTruth::Person& person = simulation->person;
+    report["person"] = {{"segment_sd_pct", person.spec.segment_sd_pct},
+                        {"band_offset_sd_mm", person.spec.band_offset_sd_mm},
+                        {"band_offset_sd_deg", person.spec.band_offset_sd_deg},
+                        {"band_slip_mm_per_min", person.spec.band_slip_mm_per_min}};
+    report["truth"]["person"] = {{"bone_scale_rms_pct", roundTo(person.bone_scale_rms_pct, 0.01)},
+                                 {"band_offset_mm", roundTo(person.band_offset_mm, 0.01)},
+                                 {"band_offset_deg", roundTo(person.band_offset_deg, 0.01)}};
     report["tracking"]["position_rms_mm"] = rounded(simulation->position_rms_mm, 0.001);
     report["tracking"]["rotation_rms_deg"] = rounded(simulation->rotation_rms_deg, 0.001);
     report["glove"]["joint_rms_deg"] = rounded(simulation->joint_rms_deg, 0.001);

@@ -58,6 +58,14 @@ void printReport(const nlohmann::ordered_json& report) {
   if (simulated) {
     std::cout << "  error against the true geometry: RMS " << report["truth"]["rms_mm"] << " mm, median "
               << report["truth"]["median_mm"] << " mm, max " << report["truth"]["max_mm"] << " mm\n";
+    const nlohmann::ordered_json& person = report["truth"]["person"];
+    std::cout << "  the person: bones " << person["bone_scale_rms_pct"] << " % RMS from the model's, band "
+              << person["band_offset_mm"] << " mm and " << person["band_offset_deg"]
+              << " deg from where the model assumes it (drawn from segment_sd_pct "
+              << report["person"]["segment_sd_pct"] << ", band_offset_sd_mm "
+              << report["person"]["band_offset_sd_mm"] << ", band_offset_sd_deg "
+              << report["person"]["band_offset_sd_deg"] << ", band_slip_mm_per_min "
+              << report["person"]["band_slip_mm_per_min"] << ")\n";
   }
   std::cout << "  rejected contacts: " << report["rejected_contacts"] << " (lost band "
             << report["rejected"]["lost_band"] << ", stale pose " << report["rejected"]["stale_pose"]

@@ -15,10 +15,11 @@ rig:                        # the left camera; the right one is baseline_mm to i
   focal_px: 700               # 640 x 480 images
 band: wristband/band.yaml     # relative to models/
 hand: {length_mm: 190, breadth_mm: 85}
+person: {segment_sd_pct: 6, band_offset_sd_mm: 8, band_offset_sd_deg: 6, band_slip_mm_per_min: 1}  # not the model: docs/scenarios.md
 glove: {profile: paper-23, noise_raw: 0.5}
 operator:
   hover_mm: 15                # fingertip height between strokes
   transition_s: 1.2           # lift, move to the next stroke, lower
   tremor_mm: 0.2
   calibration_hold_sd_deg: 4  # how closely the flat hand, fist ... match the model's
-noise: {profile: paper}      # the paper's system: 12.5 stereo frames a second, image noise sd 10 (docs/scenarios.md)
+noise: {profile: paper}      # the paper's system: 12.5 stereo frames a second, image noise sd 12 (docs/scenarios.md)

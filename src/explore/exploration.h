@@ -15,6 +15,7 @@
 #include "explore/exploration_session.h"
 #include "glove/calibration.h"
 #include "glove/glove_source.h"
+#include "hand/person.h"
 #include "vision/band_spec.h"
 #include "vision/band_tracker.h"
 #include "vision/frame_validator.h"
@@ -45,6 +46,14 @@ struct ExplorationTruth {
   /// their count.
   double joint_error_sum_rad2 = 0.0;
   long long joint_errors = 0;
+  /// Who explored: the spread the person was drawn from, and how far they were drawn from
+  /// the model (bones' RMS difference, the band's offset at the start).
+  struct Person {
+    hand::PersonSpec spec;
+    double bone_scale_rms_pct = 0.0;
+    double band_offset_mm = 0.0;
+    double band_offset_deg = 0.0;
+  } person;
 };
 
 /// `truth.tracked_frames` as CSV:

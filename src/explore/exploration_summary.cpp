@@ -15,6 +15,7 @@ namespace {
 SimulationErrors simulationErrors(const ExplorationTruth& truth, const std::vector<Vector3>& points) {
   SimulationErrors errors;
   errors.seed = truth.seed;
+  errors.person = truth.person;
   errors.truth = truthError(points, truth.geometry);
   double position_sum = 0.0, rotation_sum = 0.0;
   long long tracked = 0;

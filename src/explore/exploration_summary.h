@@ -36,6 +36,7 @@ struct SimulationErrors {
   std::optional<double> joint_rms_deg;  ///< of the glove's sensed joints at the contacts
   std::optional<BoxFit> box;            ///< the upright box fitted to a 3D object's points
   std::optional<ShapeErrors> shape;     ///< of the fitted shape, for a 3D object
+  ExplorationTruth::Person person;      ///< who explored
 };
 
 struct ExplorationSummary {

@@ -77,6 +77,9 @@ NodeRef<SoSeparator> makeWorldScene(const WorldSceneOptions& options) {
   table->setName("table");
   auto* wood = new SoMaterial;
   wood->diffuseColor.setValue(0.62f, 0.52f, 0.40f);
+  // A little see-through: contacts that land under the top (a hand not yet calibrated to its
+  // person puts them there) still show, dimmed.
+  wood->transparency = 0.25f;
   table->addChild(wood);
   constexpr float kThickness = 0.02f;
   auto* below_plane = new SoTransform;

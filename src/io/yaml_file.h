@@ -36,6 +36,7 @@ class YamlNode {
   YamlNode at(std::size_t index) const;
 
   bool isSequence() const { return node_.IsSequence(); }
+  bool isMap() const { return node_.IsMap(); }
   bool isNull() const { return !node_.IsDefined() || node_.IsNull(); }
   std::size_t size() const { return node_.size(); }
 

@@ -74,7 +74,10 @@ Replay openReplay(const std::filesystem::path& file, const ReplayOptions& option
                          "new glove or stereo calibrations are for live sessions; a simulated session "
                          "calibrates from its recorded poses with the method given");
   }
-  sim::Scenario scenario = sim::parseScenario(config.scenario_yaml, file.string() + " (its scenario)");
+  const std::string name = file.string() + " (its scenario)";
+  sim::Scenario scenario = config.tool_version.starts_with("0.1.")
+                               ? sim::parseScenarioOfVersion01(config.scenario_yaml, name)
+                               : sim::parseScenario(config.scenario_yaml, name);
   replay.exploration = std::make_unique<sim::SimulatedExploration>(std::move(scenario), method, config.seed,
                                                                    nullptr, replay.playback.get());
   return replay;

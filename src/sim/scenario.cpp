@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <tuple>
 
 #include "core/data_paths.h"
 #include "core/error.h"
@@ -222,7 +223,7 @@ double Scenario::pathLength() const {
 }
 
 NoiseProfile noiseProfile(const std::string& name) {
-  if (name == "paper") return {"paper", 12.5, 0.080, 10.0};
+  if (name == "paper") return {"paper", 12.5, 0.080, 12.0};
   if (name == "lab") return {"lab", 30.0, 0.035, 2.5};
   throwInvalidArgument("hx::sim::noiseProfile()",
                        expectedGot("a noise profile 'paper' or 'lab'", "'" + name + "'"));
@@ -238,7 +239,36 @@ Scenario parseScenario(const std::string& text, const std::filesystem::path& nam
   return scenarioFrom(io::parseYaml(text, name));
 }
 
+Scenario parseScenarioOfVersion01(const std::string& text, const std::filesystem::path& name) {
+  const io::YamlNode root = io::parseYaml(text, name);
+  Scenario scenario = scenarioFrom(root);
+  scenario.person = hand::PersonSpec::ideal();
+  const auto noise = root.find("noise");
+  if (scenario.noise_profile == "paper" && !(noise && noise->find("image_sd")))
+    scenario.image_noise_sd = 10.0;
+  return scenario;
+}
+
 namespace {
+// `person: ideal`, or a map whose keys not given keep the realistic person's values.
+hand::PersonSpec personSpec(const io::YamlNode& node) {
+  if (!node.isMap()) {
+    if (node.asString() != "ideal")
+      node.fail(
+          "expected 'ideal', or a map of segment_sd_pct, band_offset_sd_mm, band_offset_sd_deg, "
+          "band_slip_mm_per_min");
+    return hand::PersonSpec::ideal();
+  }
+  hand::PersonSpec spec;
+  for (auto [key, value, most] : {std::tuple{"segment_sd_pct", &spec.segment_sd_pct, 20.0},
+                                  std::tuple{"band_offset_sd_mm", &spec.band_offset_sd_mm, 30.0},
+                                  std::tuple{"band_offset_sd_deg", &spec.band_offset_sd_deg, 20.0},
+                                  std::tuple{"band_slip_mm_per_min", &spec.band_slip_mm_per_min, 20.0}}) {
+    if (const auto given = node.find(key)) *value = given->asDouble(0, most);
+  }
+  return spec;
+}
+
 Scenario scenarioFrom(const io::YamlNode& root) {
   if (root["format"].asString() != kFormat) root["format"].fail(std::string("expected '") + kFormat + "'");
   Scenario scenario;
@@ -325,6 +355,7 @@ Scenario scenarioFrom(const io::YamlNode& root) {
   scenario.band_file = root["band"].asString();
   scenario.hand = {mmToM(root["hand"]["length_mm"].asDouble(100, 300)),
                    mmToM(root["hand"]["breadth_mm"].asDouble(30, 195))};
+  if (const auto person = root.find("person")) scenario.person = personSpec(*person);
   scenario.glove_profile = root["glove"]["profile"].asString();
   scenario.glove_noise_raw = root["glove"]["noise_raw"].asDouble(0, 50);
   const io::YamlNode op = root["operator"];

@@ -11,6 +11,7 @@
 #include "core/transform.h"
 #include "core/triangle_mesh.h"
 #include "hand/human_hand.h"
+#include "hand/person.h"
 
 namespace hx::sim {
 
@@ -36,6 +37,9 @@ struct Scenario {
   double focal_px = 700.0;
   std::filesystem::path band_file;  ///< relative to models/ unless absolute
   hand::HandDimensions hand;
+  /// How the person differs from the hand model: their bones and where their band sits
+  /// (`person:`; absent, a realistic person; `person: ideal`, the model itself).
+  hand::PersonSpec person;
   std::string glove_profile = "paper-23";
   // Operator.
   double hover_m = 0.015;     ///< fingertip height when lifted between strokes
@@ -73,7 +77,7 @@ struct Scenario {
 /// **paper**: the paper's system, chosen so that its method gives about the paper's figures
 /// (docs/scenarios.md): 12.5 stereo frames a second, as many as the paper's grid session
 /// registered points per second of contact, a tracked frame arriving one frame period
-/// (80 ms) after its capture, and camera noise of sd 10 (8-bit units).
+/// (80 ms) after its capture, and camera noise of sd 12 (8-bit units).
 /// **lab**: a current setup, 30 Hz cameras, 35 ms from capture to pose, noise of sd 2.5.
 struct NoiseProfile {
   std::string name;
@@ -89,6 +93,10 @@ Scenario readScenario(const std::filesystem::path& file);
 
 /// Reads a scenario from its text; errors name `name` as the file.
 Scenario parseScenario(const std::string& text, const std::filesystem::path& name);
+/// A scenario as version 0.1 ran it, to replay that version's recordings: its only person was
+/// the hand model itself (`person: ideal`), and its paper profile's camera noise had sd 10,
+/// where the file does not give its own.
+Scenario parseScenarioOfVersion01(const std::string& text, const std::filesystem::path& name);
 /// A shipped scenario by name (circle, triangle, grid, box, sphere, mug ...) or a path to a file.
 std::filesystem::path scenarioPath(const std::string& name_or_file);
 /// The names of the shipped scenarios (models/scenarios), the paper's first, then the rest

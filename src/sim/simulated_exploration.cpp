@@ -42,7 +42,10 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
                                            std::optional<std::uint64_t> seed,
                                            explore::ExplorationRecorder* recorder,
                                            explore::ExplorationPlayback* playback)
-    : scenario_(std::move(scenario)), hand_(hand::makeHumanHand(scenario_.hand)), playback_(playback) {
+    : scenario_(std::move(scenario)),
+      hand_(hand::makeHumanHand(scenario_.hand)),
+      person_(scenario_.person, hand_.model, hand::defaultT_band_wrist(), seed.value_or(scenario_.seed)),
+      playback_(playback) {
   if (seed) scenario_.seed = *seed;
   profile_ = std::make_unique<glove::GloveProfile>(
       glove::readGloveProfile(glove::gloveProfilePath(scenario_.glove_profile), hand_.model));
@@ -71,17 +74,18 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   scene.seed = scenario_.seed;
   scene.noise_sd = scenario_.image_noise_sd;
   renderer_ = std::make_unique<StereoRenderer>(band, rig, scene);
-  operator_ = std::make_unique<SimulatedOperator>(scenario_, hand_.model);
+  // The person moves their own hand so that its fingertip is on the object; the glove senses
+  // their joints, and the pipeline puts those on the model's bones.
+  operator_ = std::make_unique<SimulatedOperator>(scenario_, person_.hand());
 
   // The cameras and the glove run on their own clocks: the first frame falls anywhere within
   // a glove sample period.
   camera_phase_s_ = std::uniform_real_distribution<double>(0.0, 1.0 / kGloveRateHz)(rng);
   T_world_left_ = scenario_.T_world_left();
-  T_band_wrist_ = hand::defaultT_band_wrist();
   explore::PipelineOptions options;
   options.method = method;
   options.T_world_left = T_world_left_;
-  options.T_band_wrist = T_band_wrist_;
+  options.T_band_wrist = hand::defaultT_band_wrist();  // where the setup assumes the band
   options.tracker_seed = scenario_.seed;
   pipeline_ = std::make_unique<explore::ExplorationPipeline>(hand_.model, *calibration_, std::move(band),
                                                              std::move(rig), options, recorder);
@@ -92,6 +96,8 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   truth_.solid = !scenario_.planar;
   truth_.surface = scenario_.surface;
   truth_.seed = scenario_.seed;
+  truth_.person = {scenario_.person, person_.boneScaleRms_pct(), person_.bandOffset_mm(),
+                   person_.bandOffset_deg()};
 }
 
 bool SimulatedExploration::step() {
@@ -111,8 +117,8 @@ bool SimulatedExploration::step() {
         const double frame_time = frame.time.seconds();
         const Timestamp exposure_start =
             Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
-        const Transform3 T_left_band_before =
-            T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
+        const Transform3 T_left_band_before = T_world_left_.inverse() * operator_->wristAt(exposure_start) *
+                                              person_.T_band_wrist(exposure_start.seconds()).inverse();
         const vision::StereoFrame recorded = std::move(frame);
         frame = renderer_->render(
             recorded.time, recorded.index, recorded.T_left_band_true,
@@ -133,11 +139,12 @@ bool SimulatedExploration::step() {
       ++glove_index_;
     }
     const Timestamp t = Timestamp::fromSeconds(frame_time);
-    const Transform3 T_left_band = T_world_left_.inverse() * operator_->wristAt(t) * T_band_wrist_.inverse();
+    const Transform3 T_left_band =
+        T_world_left_.inverse() * operator_->wristAt(t) * person_.T_band_wrist(t.seconds()).inverse();
     const Timestamp exposure_start =
         Timestamp::fromSeconds(std::max(0.0, frame_time - kCameraFrameInterval_s));
-    const Transform3 T_left_band_before =
-        T_world_left_.inverse() * operator_->wristAt(exposure_start) * T_band_wrist_.inverse();
+    const Transform3 T_left_band_before = T_world_left_.inverse() * operator_->wristAt(exposure_start) *
+                                          person_.T_band_wrist(exposure_start.seconds()).inverse();
     const Scenario::CameraFaults& faults = scenario_.camera_faults;
     if (faults.drop_every > 0 && (frame_index_ + 1) % faults.drop_every == 0) {
       ++frame_index_;  // this frame never arrives

@@ -22,6 +22,7 @@
 #include "glove/calibration.h"
 #include "glove/simulated_glove.h"
 #include "hand/human_hand.h"
+#include "hand/person.h"
 #include "sim/operator.h"
 #include "sim/scenario.h"
 #include "sim/stereo_renderer.h"
@@ -54,7 +55,8 @@ class SimulatedExploration final : public explore::Exploration {
 
  private:
   Scenario scenario_;
-  hand::HumanHand hand_;
+  hand::HumanHand hand_;  ///< the model, what the pipeline knows
+  hand::Person person_;   ///< who explores: their own bones, their band where they strapped it
   std::unique_ptr<glove::GloveProfile> profile_;
   std::unique_ptr<glove::SimulatedGlove> glove_;
   std::unique_ptr<glove::GloveCalibration> calibration_;
@@ -62,7 +64,7 @@ class SimulatedExploration final : public explore::Exploration {
   std::unique_ptr<StereoRenderer> renderer_;
   std::unique_ptr<SimulatedOperator> operator_;
   explore::ExplorationTruth truth_;
-  Transform3 T_world_left_, T_band_wrist_;
+  Transform3 T_world_left_;
   explore::ExplorationPlayback* playback_ = nullptr;
   long long frame_index_ = 0, glove_index_ = 0;
   double camera_phase_s_ = 0.0;

@@ -163,6 +163,13 @@ TEST(HxCli, ExploreWritesTheCloudThePlotAndTheReportKeys) {
   EXPECT_EQ(report["seed"], 4);
   EXPECT_TRUE(report["plane"].contains("sigma_mm"));
   for (const char* key : {"rms_mm", "median_mm", "max_mm"}) EXPECT_TRUE(report["truth"].contains(key)) << key;
+  // The person in force, and what was drawn for them.
+  for (const char* key :
+       {"segment_sd_pct", "band_offset_sd_mm", "band_offset_sd_deg", "band_slip_mm_per_min"})
+    EXPECT_TRUE(report["person"][key].is_number()) << key;
+  EXPECT_EQ(report["person"]["segment_sd_pct"], 6.0);
+  for (const char* key : {"bone_scale_rms_pct", "band_offset_mm", "band_offset_deg"})
+    EXPECT_GT(report["truth"]["person"][key].get<double>(), 0.0) << key;
   for (const char* key : {"frames", "lost_frames", "position_rms_mm", "rotation_rms_deg"}) {
     EXPECT_TRUE(report["tracking"].contains(key)) << key;
   }

@@ -13,6 +13,7 @@
 #include "explore/exploration_summary.h"
 #include "hand/human_hand.h"
 #include "hand/kinematics.h"
+#include "hand/person.h"
 #include "sim/simulated_exploration.h"
 
 namespace hx::sim {
@@ -28,8 +29,11 @@ TEST(SimulatedOperator, EachStrokesFingerPressesOnItAndTheHandGoesAroundTheObjec
   const Scenario scenario = mugFor(25.0);
   ASSERT_TRUE(scenario.around_object);
   ASSERT_EQ(scenario.fingers.size(), 5u);
-  const hand::HumanHand person = hand::makeHumanHand(scenario.hand);
-  const SimulatedOperator simulated(scenario, person.model);
+  // A person of their own bones: the inverse kinematics puts their fingertip on the stroke.
+  const hand::HumanHand model = hand::makeHumanHand(scenario.hand);
+  const hand::Person person(scenario.person, model.model, hand::defaultT_band_wrist(), scenario.seed);
+  ASSERT_GT(person.boneScaleRms_pct(), 2.0);
+  const SimulatedOperator simulated(scenario, person.hand());
   Vector3 low = Vector3::Constant(1.0), high = Vector3::Constant(-1.0);
   for (const Vector3& v : scenario.surface.vertices) {
     low = low.cwiseMin(v);
@@ -51,7 +55,7 @@ TEST(SimulatedOperator, EachStrokesFingerPressesOnItAndTheHandGoesAroundTheObjec
     EXPECT_GT(state.force_N[static_cast<int>(state.finger)], 0.0);
     const Vector3 tip =
         state.T_world_wrist *
-        hand::fingertipPoses(person.model, state.theta)[static_cast<int>(state.finger)].translation();
+        hand::fingertipPoses(person.hand(), state.theta)[static_cast<int>(state.finger)].translation();
     worst_tip_m = std::max(worst_tip_m, (tip - state.target_world).norm());
   }
   EXPECT_LT(mToMm(worst_tip_m), 1.0);
@@ -60,7 +64,10 @@ TEST(SimulatedOperator, EachStrokesFingerPressesOnItAndTheHandGoesAroundTheObjec
 
 // What the issue asks of a five-finger session: every finger contributes contacts.
 TEST(SimulatedOperator, AFiveFingerSessionOnTheMugGetsContactsFromEveryFinger) {
-  SimulatedExploration exploration(mugFor(25.0), Method::kBest);
+  // With the model's own hand, every finger's contacts are within the pipeline's own error.
+  Scenario scenario = mugFor(25.0);
+  scenario.person = hand::PersonSpec::ideal();
+  SimulatedExploration exploration(scenario, Method::kBest);
   while (exploration.step()) {
   }
   std::map<hand::Finger, int> contacts;

@@ -31,10 +31,11 @@ struct PaperFigures {
 
 class ThePapersFigures : public testing::TestWithParam<PaperFigures> {};
 
-// The paper's figures come from one session each; ours scatter from seed to seed as much as a
-// person's sessions would (circle: 3 to 10 mm), so the target holds for the mean over seeds:
-// eight for the 40 s sessions, four for the 2 minute grid.
-TEST_P(ThePapersFigures, ThePaperMethodAndProfileGiveThemWithinAQuarter) {
+// The paper's figures come from one session each; ours scatter from seed to seed (each seed a
+// person of their own, docs/scenarios.md) as much as people's sessions would (circle: 3 to
+// 8 mm), so the targets hold for the mean over seeds: eight for the 40 s sessions, four for
+// the 2 minute grid. The points within 2.5 %, the plane's sigma within 25 %.
+TEST_P(ThePapersFigures, ThePaperMethodAndProfileGiveTheirPointsAndSigma) {
   const PaperFigures& figures = GetParam();
   const int seeds = figures.seeds;
   double points = 0.0, sigma_mm = 0.0;
@@ -43,7 +44,7 @@ TEST_P(ThePapersFigures, ThePaperMethodAndProfileGiveThemWithinAQuarter) {
     points += static_cast<double>(summary.points) / seeds;
     sigma_mm += mToMm(summary.plane.sigma_m) / seeds;
   }
-  EXPECT_NEAR(points, figures.points, 0.25 * figures.points);
+  EXPECT_NEAR(points, figures.points, 0.025 * figures.points);
   EXPECT_NEAR(sigma_mm, figures.sigma_mm, 0.25 * figures.sigma_mm);
 }
 

@@ -46,6 +46,32 @@ std::string errorOf(const std::filesystem::path& file) {
   return "no error";
 }
 
+constexpr const char* kPerson =
+    "person: {segment_sd_pct: 6, band_offset_sd_mm: 8, band_offset_sd_deg: 6, band_slip_mm_per_min: 1}  # "
+    "not "
+    "the model: docs/scenarios.md";
+
+// The person: absent, realistic; `ideal`, the model; a map, its keys over the realistic ones.
+TEST(Scenario, ThePersonIsRealisticUnlessTheFileSaysOtherwise) {
+  const Scenario shipped = readScenario(modelFile("scenarios/circle.yaml"));
+  EXPECT_EQ(shipped.person.segment_sd_pct, 6.0);
+  EXPECT_EQ(shipped.person.band_offset_sd_mm, 8.0);
+  EXPECT_EQ(shipped.person.band_offset_sd_deg, 6.0);
+  EXPECT_EQ(shipped.person.band_slip_mm_per_min, 1.0);
+  const Scenario absent = parseScenario(circleWith(kPerson, ""), "absent.yaml");
+  EXPECT_FALSE(absent.person.isIdeal());
+  EXPECT_EQ(absent.person.segment_sd_pct, hand::PersonSpec{}.segment_sd_pct);
+  EXPECT_TRUE(parseScenario(circleWith(kPerson, "person: ideal"), "ideal.yaml").person.isIdeal());
+  const Scenario some = parseScenario(circleWith(kPerson, "person: {band_offset_sd_deg: 2}"), "some.yaml");
+  EXPECT_EQ(some.person.band_offset_sd_deg, 2.0);
+  EXPECT_EQ(some.person.band_offset_sd_mm, 8.0);
+  // A recording of version 0.1 replays with the only person it had, and its paper noise.
+  const Scenario old = parseScenarioOfVersion01(circleWith(kPerson, ""), "old.yaml");
+  EXPECT_TRUE(old.person.isIdeal());
+  EXPECT_EQ(old.image_noise_sd, 10.0);
+  EXPECT_EQ(absent.image_noise_sd, 12.0);
+}
+
 TEST(Scenario, AMalformedFileNamesItsLineAndWhatWasExpected) {
   const testing::TemporaryDirectory folder;
   const struct {
@@ -60,6 +86,9 @@ TEST(Scenario, AMalformedFileNamesItsLineAndWhatWasExpected) {
        "expected thumb, index, middle, ring or little"},
       {"pace_mm_s: 25", "pace_mm_s: 25\n  fingers: index", "expected a list of fingers"},
       {"format: haptic-explorer-scenario 1", "format: something-else 7", "haptic-explorer-scenario 1"},
+      {kPerson, "person: average", "expected 'ideal', or a map of segment_sd_pct"},
+      {kPerson, "person: {segment_sd_pct: 40}", "segment_sd_pct"},
+      {kPerson, "person: {band_offset_sd_mm: -1}", "band_offset_sd_mm"},
   };
   for (const auto& c : cases) {
     const std::filesystem::path file = folder / "bad.yaml";
@@ -205,6 +234,7 @@ TEST(Scenario, ASolidThatCannotBeShownOrMadeIsNamed) {
 TEST(Scenario, ASolidIsExploredToAShapeMeasuredAgainstItsSurface) {
   Scenario scenario = readScenario(modelFile("scenarios/sphere.yaml"));
   scenario.duration_s = 12.0;
+  scenario.person = hand::PersonSpec::ideal();  // the pipeline's own error, not the person's
   sim::SimulatedExploration exploration(scenario, Method::kBest);
   while (exploration.step()) {
   }
