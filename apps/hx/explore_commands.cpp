@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -20,6 +21,7 @@
 #include "io/point_cloud_io.h"
 #include "record/session_file.h"
 #include "session/sessions.h"
+#include "sim/error_budget.h"
 #include "sim/scenario.h"
 #include "sim/simulated_exploration.h"
 
@@ -42,6 +44,7 @@ struct ExploreOptions {
   std::string glove, glove_profile = "paper-23", glove_calibration, cameras, stereo;
   double frame_rate_hz = 30.0;
   double hand_length_mm = 0.0, hand_breadth_mm = 0.0;
+  bool error_budget = false;  // hx explore --error-budget
 };
 
 void printReport(const nlohmann::ordered_json& report) {
@@ -230,7 +233,51 @@ int runExploreLive(const ExploreOptions& options) {
   return 0;
 }
 
+// The scenario again with one source of error off at a time: the truth RMS of each run.
+int runErrorBudget(const ExploreOptions& options) {
+  if (options.live || !options.session.empty() || !options.out.empty()) {
+    throw std::invalid_argument(
+        "--error-budget runs the simulated scenario eight times and writes no files: leave out --live, "
+        "--session and --out");
+  }
+  const sim::Scenario scenario = sim::readScenario(sim::scenarioPath(options.scenario));
+  const std::uint64_t seed = options.seed ? static_cast<std::uint64_t>(*options.seed) : scenario.seed;
+  const Method method = methodFromName(options.method);
+  const std::vector<sim::ErrorBudgetRun> runs =
+      sim::errorBudget(scenario, method, seed, options.seconds,
+                       [](const std::string& title) { std::cerr << "error budget: " << title << " ...\n"; });
+  const double as_is_mm = mToMm(runs.front().truth_rms_m);
+  nlohmann::ordered_json json;
+  json["scenario"] = scenario.name;
+  json["method"] = methodName(method);
+  json["seed"] = seed;
+  json["truth_rms_mm"] = roundTo(as_is_mm, 0.001);
+  nlohmann::ordered_json without;
+  std::cout << std::fixed << std::setprecision(2);
+  if (!options.json) {
+    std::cout << "error budget of '" << scenario.name << "' (" << methodName(method) << " method, seed "
+              << seed << "): the truth RMS with one source of error off at a time\n"
+              << "  as it is                          " << std::setw(7) << as_is_mm << " mm\n";
+  }
+  for (const sim::ErrorBudgetRun& run : runs) {
+    if (run.off.empty()) continue;
+    const double rms_mm = mToMm(run.truth_rms_m);
+    const bool all = run.off.size() > 1;
+    without[all ? "all" : sim::errorSourceName(run.off.front())] = roundTo(rms_mm, 0.001);
+    if (!options.json) {
+      const std::string title = all ? std::string("without any of them")
+                                    : std::string("without ") + sim::errorSourceTitle(run.off.front());
+      std::cout << "  " << std::left << std::setw(34) << title << std::right << std::setw(7) << rms_mm
+                << " mm  (" << std::showpos << rms_mm - as_is_mm << std::noshowpos << ")\n";
+    }
+  }
+  json["without"] = without;
+  if (options.json) std::cout << json.dump(2) << "\n";
+  return 0;
+}
+
 int runExplore(const ExploreOptions& options) {
+  if (options.error_budget) return runErrorBudget(options);
   if (options.live) return runExploreLive(options);
   const std::filesystem::path scenario_file = sim::scenarioPath(options.scenario);
   const sim::Scenario scenario = sim::readScenario(scenario_file);
@@ -446,6 +493,9 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->add_option("--seconds", options->seconds, "Stop after this long (default: the scenario's duration)")
       ->check(CLI::PositiveNumber);
   explore->add_flag("--json", options->json, "Print the report as JSON");
+  explore->add_flag("--error-budget", options->error_budget,
+                    "Run the scenario again with one source of error off at a time (glove noise, held poses, "
+                    "bone lengths, band offset and slip, tracking, lag) and print each run's truth RMS");
   explore->add_option("--seed", options->seed, "Seed of the simulation (default: the scenario's)")
       ->check(CLI::NonNegativeNumber);
   explore->add_option("--session", options->session,

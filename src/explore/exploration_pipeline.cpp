@@ -48,7 +48,17 @@ std::size_t ExplorationPipeline::addFrame(vision::StereoFrame frame) {
   last_frame_ = std::move(frame);
   if (recorder_) recorder_->frame(last_frame_);
   const vision::FrameFault fault = frame_validator_.validate(last_frame_);
-  if (fault == vision::FrameFault::kNone) {
+  if (fault == vision::FrameFault::kNone && options_.band_pose_from_truth) {
+    last_track_ = vision::TrackResult{};
+    last_track_.time = last_frame_.time;
+    if (last_frame_.T_left_band_true && last_frame_.band_visible_true.value_or(false)) {
+      last_track_.status = vision::TrackingStatus::kTracking;
+      last_track_.T_left_band = last_frame_.T_left_band_true;
+      last_track_.quality = 1.0;
+    } else {
+      last_track_.why_lost = "the true band is out of view";
+    }
+  } else if (fault == vision::FrameFault::kNone) {
     last_track_ = tracker_.track(last_frame_);
   } else {
     last_track_ = vision::TrackResult{};

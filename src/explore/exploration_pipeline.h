@@ -26,6 +26,9 @@ struct PipelineOptions {
   Transform3 T_band_wrist = Transform3::Identity();  ///< the setup's band-to-wrist offset
   /// The tracker's random seed (its initialization samples); the tracker's default if none.
   std::optional<std::uint64_t> tracker_seed;
+  /// An error budget's switch, for simulated frames only: take each frame's true band pose
+  /// (where the band is visible) instead of tracking it, so that the tracker adds no error.
+  bool band_pose_from_truth = false;
 };
 
 class ExplorationPipeline {

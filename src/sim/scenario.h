@@ -68,6 +68,9 @@ struct Scenario {
   struct CameraFaults {
     int black_every = 0, saturated_every = 0, wrong_size_every = 0, drop_every = 0;
   } camera_faults;
+  /// No file key: an error budget (sim/error_budget.h) gives the pipeline the true band pose
+  /// instead of the tracked one.
+  bool band_pose_from_truth = false;
   /// The rig's placement: T_world_left.
   Transform3 T_world_left() const;
   double pathLength() const;

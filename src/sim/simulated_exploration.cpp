@@ -87,6 +87,7 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   options.T_world_left = T_world_left_;
   options.T_band_wrist = hand::defaultT_band_wrist();  // where the setup assumes the band
   options.tracker_seed = scenario_.seed;
+  options.band_pose_from_truth = scenario_.band_pose_from_truth;
   pipeline_ = std::make_unique<explore::ExplorationPipeline>(hand_.model, *calibration_, std::move(band),
                                                              std::move(rig), options, recorder);
 

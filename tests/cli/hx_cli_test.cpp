@@ -191,6 +191,24 @@ TEST(HxCli, ExploreWritesTheCloudThePlotAndTheReportKeys) {
             report["points"]);
 }
 
+// The error budget prints the session as it is and each source switched off, and refuses
+// the options that would write files.
+TEST(HxCli, ExploreErrorBudgetPrintsARowPerSourceOfError) {
+  const CommandResult run = runHx("explore --scenario circle --seconds 3 --error-budget");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* row :
+       {"as it is", "without glove noise", "without held-pose error", "without bone lengths",
+        "without band offset and slip", "without tracking", "without lag", "without any of them"}) {
+    EXPECT_NE(run.output.find(std::string("  ") + row), std::string::npos) << row << " in:\n" << run.output;
+  }
+  const testing::TemporaryDirectory folder;
+  const CommandResult refused =
+      runHx("explore --scenario circle --error-budget --out " + folder.path().string());
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.output.find("leave out --live, --session and --out"), std::string::npos)
+      << refused.output;
+}
+
 TEST(HxCli, ExploreOnA3DObjectFitsSuperquadricsAndMeasuresThemAgainstTheTruth) {
   const testing::TemporaryDirectory folder;
   const CommandResult run = runHx("explore --scenario box --seconds 20 --out " + folder.path().string());

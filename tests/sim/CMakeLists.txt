@@ -4,7 +4,7 @@ hx_test(sim_test
   LINKS hx::sim
   LABELS sim)
 hx_test(sim_targets_test
-  SOURCES scenario_targets_test.cpp
+  SOURCES scenario_targets_test.cpp error_budget_test.cpp
   LINKS hx::sim
   LABELS sim)
 # Full sessions over several seeds; scripts/test leaves them out of the sanitizer build.
