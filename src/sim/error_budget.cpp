@@ -8,41 +8,30 @@
 
 namespace hx::sim {
 
-const char* errorSourceName(ErrorSource source) {
-  switch (source) {
-    case ErrorSource::kGloveNoise:
-      return "glove_noise";
-    case ErrorSource::kHeldPoses:
-      return "held_poses";
-    case ErrorSource::kBoneLengths:
-      return "bone_lengths";
-    case ErrorSource::kBandOffset:
-      return "band_offset_and_slip";
-    case ErrorSource::kTracking:
-      return "tracking";
-    case ErrorSource::kLag:
-      return "lag";
-  }
-  return "?";
+namespace {
+
+struct SourceNames {
+  ErrorSource source;
+  const char* name;
+  const char* title;
+};
+constexpr SourceNames kNames[] = {{ErrorSource::kGloveNoise, "glove_noise", "glove noise"},
+                                  {ErrorSource::kHeldPoses, "held_poses", "held-pose error"},
+                                  {ErrorSource::kBoneLengths, "bone_lengths", "bone lengths"},
+                                  {ErrorSource::kBandOffset, "band_offset_and_slip", "band offset and slip"},
+                                  {ErrorSource::kTracking, "tracking", "tracking"},
+                                  {ErrorSource::kLag, "lag", "lag"}};
+
+const SourceNames& namesOf(ErrorSource source) {
+  return *std::find_if(std::begin(kNames), std::end(kNames),
+                       [source](const SourceNames& names) { return names.source == source; });
 }
 
-const char* errorSourceTitle(ErrorSource source) {
-  switch (source) {
-    case ErrorSource::kGloveNoise:
-      return "glove noise";
-    case ErrorSource::kHeldPoses:
-      return "held-pose error";
-    case ErrorSource::kBoneLengths:
-      return "bone lengths";
-    case ErrorSource::kBandOffset:
-      return "band offset and slip";
-    case ErrorSource::kTracking:
-      return "tracking";
-    case ErrorSource::kLag:
-      return "lag";
-  }
-  return "?";
-}
+}  // namespace
+
+const char* errorSourceName(ErrorSource source) { return namesOf(source).name; }
+
+const char* errorSourceTitle(ErrorSource source) { return namesOf(source).title; }
 
 Scenario withoutError(Scenario scenario, ErrorSource source) {
   switch (source) {
