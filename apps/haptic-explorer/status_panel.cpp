@@ -46,8 +46,21 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
   set("contacts", tr("%1 shown, %2 deleted").arg(cloud.keptCount()).arg(cloud.size() - cloud.keptCount()));
   const explore::Exploration* exploration = runner.exploration();
   if (exploration == nullptr) {
-    for (const char* key : {"glove", "cameras", "tracker", "rejected", "time", "recording"}) set(key, "-");
+    for (const char* key : {"glove", "cameras", "tracker", "rejected", "time", "recording", "person"})
+      set(key, "-");
     return;
+  }
+  // Who explores, in simulation: the pipeline has only the model.
+  if (const explore::ExplorationTruth* truth = exploration->truth()) {
+    const explore::ExplorationTruth::Person& person = truth->person;
+    set("person", person.spec.isIdeal()
+                      ? tr("the hand model itself (ideal)")
+                      : tr("bones %1 % RMS from the model's, band %2 mm and %3 deg from where it is assumed")
+                            .arg(person.bone_scale_rms_pct, 0, 'f', 1)
+                            .arg(person.band_offset_mm, 0, 'f', 1)
+                            .arg(person.band_offset_deg, 0, 'f', 1));
+  } else {
+    set("person", tr("- (live: the operator)"));
   }
   const explore::ExplorationSession& session = exploration->session();
   const explore::SessionCounters& counters = session.counters();

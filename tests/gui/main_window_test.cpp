@@ -399,6 +399,10 @@ TEST_F(MainWindowTest, TheCircleShowsTheHandThePointsThePlaneAndBothCameraViewsW
   EXPECT_TRUE(window.findChild<QLabel*>("status_contacts")
                   ->text()
                   .startsWith(QString::number(window.cloud().keptCount())));
+  // The simulated person, as drawn: the same figures report.json gives.
+  const QString person = window.findChild<QLabel*>("status_person")->text();
+  const explore::ExplorationTruth::Person& drawn = window.exploration()->truth()->person;
+  EXPECT_TRUE(person.contains(QString::number(drawn.band_offset_mm, 'f', 1) + " mm")) << person.toStdString();
 }
 
 TEST_F(MainWindowTest, ExportFromTheWindowIsReadByTheCommandLine) {
