@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # libFuzzer targets, one per file reader, built with clang, ASan and UBSan (scripts/fuzz).
 # Their seed corpora are in fuzz/corpus/<reader>/; every crash found becomes a file there.
-set(HX_FUZZ_READERS ply pcd scenario band-spec stereo-calibration ros-camera-info glove-profile glove-calibration
+set(HX_FUZZ_READERS ply pcd scenario band-spec calibration-sheet stereo-calibration ros-camera-info glove-profile glove-calibration
     hand-sidecar session inventor image-list)
 foreach(reader IN LISTS HX_FUZZ_READERS)
   add_executable(fuzz-${reader} readers_fuzz.cpp)

@@ -14,6 +14,7 @@
 #include "record/session_file.h"
 #include "sim/scenario.h"
 #include "vision/band_spec.h"
+#include "vision/calibration_sheet.h"
 #include "vision/image_files.h"
 #include "vision/stereo_rig.h"
 
@@ -39,6 +40,8 @@ void read(const std::uint8_t* data, std::size_t size) {
     hx::sim::readScenario(inputFile(data, size, ".yaml"));
   } else if (reader == "band-spec") {
     hx::vision::readBandSpec(inputFile(data, size, ".yaml"));
+  } else if (reader == "calibration-sheet") {
+    hx::vision::readCalibrationSheet(inputFile(data, size, ".yaml"));
   } else if (reader == "stereo-calibration") {
     hx::vision::readStereoCalibration(inputFile(data, size, ".yaml"));
   } else if (reader == "ros-camera-info") {

@@ -18,6 +18,7 @@
 #include "sim/stereo_renderer.h"
 #include "vision/band_template.h"
 #include "vision/band_tracker.h"
+#include "vision/calibration_sheet.h"
 #include "vision/frame_source.h"
 #include "vision/stereo_calibration.h"
 
@@ -28,6 +29,7 @@ namespace {
 struct VisionOptions {
   std::string stereo;
   std::string band;
+  std::string sheet = "a4";  // hx sheet template
   std::string left, right;
   std::string out;
   std::string method = "best";
@@ -125,6 +127,17 @@ int runBandTemplate(const VisionOptions& options) {
   return 0;
 }
 
+int runSheetTemplate(const VisionOptions& options) {
+  const vision::CalibrationSheet sheet =
+      vision::readCalibrationSheet(vision::calibrationSheetPath(options.sheet));
+  writeFileAtomically(options.out, vision::calibrationSheetSvg(sheet));
+  std::cout << "wrote " << options.out
+            << ": print it at 100 % (no fit to page), check the 100 mm scale bar, and "
+            << "lay it flat in front of the cameras with the bar's edge towards them (" << sheet.dots_m.size()
+            << " dots, " << sheet.markers.size() << " markers)\n";
+  return 0;
+}
+
 int runRender(const VisionOptions& options) {
   const vision::BandSpec band = vision::readBandSpec(bandFile(options.band));
   const vision::StereoRig rig =
@@ -209,7 +222,15 @@ std::vector<Command> addVisionCommands(CLI::App& app) {
   band_template->add_option("--band,--spec", options->band, "Band spec (default: the shipped band)");
   band_template->add_option("--out", options->out, "SVG file to write")->required();
 
+  CLI::App* sheet =
+      app.add_subcommand("sheet", "The touch-calibration sheet (numbered dots and ArUco markers)");
+  sheet->require_subcommand(1);
+  CLI::App* sheet_template = sheet->add_subcommand("template", "Write the printable 1:1 sheet (SVG)");
+  sheet_template->add_option("--sheet", options->sheet, "a4 or a sheet spec (YAML)")->capture_default_str();
+  sheet_template->add_option("--out", options->out, "SVG file to write")->required();
+
   return {{track, [options] { return runTrack(*options); }},
+          {sheet_template, [options] { return runSheetTemplate(*options); }},
           {render, [options] { return runRender(*options); }},
           {band_template, [options] { return runBandTemplate(*options); }},
           {calibrate, [options] { return runStereoCalibrate(*options); }}};

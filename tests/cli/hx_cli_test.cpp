@@ -191,6 +191,21 @@ TEST(HxCli, ExploreWritesTheCloudThePlotAndTheReportKeys) {
             report["points"]);
 }
 
+// The calibration sheet is written as a 1:1 SVG; a spec that is not there is named.
+TEST(HxCli, SheetTemplateWritesThePrintableSheet) {
+  const testing::TemporaryDirectory folder;
+  const std::string out = (folder / "sheet.svg").string();
+  const CommandResult run = runHx("sheet template --out " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string svg = readFile(out);
+  EXPECT_NE(svg.find("width=\"210.000mm\""), std::string::npos);
+  EXPECT_NE(svg.find("id=\"marker-3\""), std::string::npos);
+  const CommandResult missing =
+      runHx("sheet template --sheet " + (folder / "none.yaml").string() + " --out " + out);
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.output.find("none.yaml"), std::string::npos) << missing.output;
+}
+
 // The error budget prints the session as it is and each source switched off, and refuses
 // the options that would write files.
 TEST(HxCli, ExploreErrorBudgetPrintsARowPerSourceOfError) {
