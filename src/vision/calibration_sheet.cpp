@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "vision/calibration_sheet.h"
 
+#include <Eigen/Geometry>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -151,6 +153,65 @@ CalibrationSheet readCalibrationSheet(const std::filesystem::path& file) {
 std::filesystem::path calibrationSheetPath(const std::string& name_or_file) {
   if (name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".yaml")) return name_or_file;
   return modelFile("sheets/" + name_or_file + ".yaml");
+}
+
+namespace {
+
+// Each marker's id and its four corners (OpenCV's order), in one image.
+std::map<int, std::vector<cv::Point2f>> detectSheetMarkers(const CalibrationSheet& sheet,
+                                                           const cv::Mat& image) {
+  cv::Mat grey = image;
+  if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  const cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
+  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  std::vector<std::vector<cv::Point2f>> corners;
+  std::vector<int> ids;
+  cv::aruco::detectMarkers(grey, dictionaryOf(sheet.dictionary), corners, ids, parameters);
+  std::map<int, std::vector<cv::Point2f>> found;
+  for (std::size_t i = 0; i < ids.size(); ++i) found[ids[i]] = corners[i];
+  return found;
+}
+
+}  // namespace
+
+std::optional<SheetSighting> findSheet(const CalibrationSheet& sheet, const StereoRig& rig,
+                                       const cv::Mat& left, const cv::Mat& right) {
+  const std::map<int, std::vector<cv::Point2f>> in_left = detectSheetMarkers(sheet, left);
+  const std::map<int, std::vector<cv::Point2f>> in_right = detectSheetMarkers(sheet, right);
+  std::vector<Vector3> p_sheet, p_left;
+  SheetSighting sighting;
+  for (const SheetMarker& marker : sheet.markers) {
+    const auto l = in_left.find(marker.id);
+    const auto r = in_right.find(marker.id);
+    if (l == in_left.end() || r == in_right.end()) continue;
+    const std::vector<Vector3> corners = sheet.markerCorners(marker);
+    bool all = true;
+    std::vector<Vector3> triangulated;
+    for (int k = 0; k < 4; ++k) {
+      const std::optional<Vector3> p =
+          rig.triangulate(Vector2(l->second[k].x, l->second[k].y), Vector2(r->second[k].x, r->second[k].y));
+      all = all && p.has_value();
+      if (p) triangulated.push_back(*p);
+    }
+    if (!all) continue;
+    p_sheet.insert(p_sheet.end(), corners.begin(), corners.end());
+    p_left.insert(p_left.end(), triangulated.begin(), triangulated.end());
+    sighting.markers.push_back(marker.id);
+  }
+  if (sighting.markers.empty()) return std::nullopt;
+  Eigen::Matrix3Xd from(3, static_cast<Eigen::Index>(p_sheet.size())),
+      to(3, static_cast<Eigen::Index>(p_left.size()));
+  for (std::size_t i = 0; i < p_sheet.size(); ++i) {
+    from.col(static_cast<Eigen::Index>(i)) = p_sheet[i];
+    to.col(static_cast<Eigen::Index>(i)) = p_left[i];
+  }
+  sighting.T_left_sheet.matrix() = Eigen::umeyama(from, to, false);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p_sheet.size(); ++i)
+    sum += (sighting.T_left_sheet * p_sheet[i] - p_left[i]).squaredNorm();
+  sighting.rms_m = std::sqrt(sum / static_cast<double>(p_sheet.size()));
+  std::sort(sighting.markers.begin(), sighting.markers.end());
+  return sighting;
 }
 
 std::string calibrationSheetSvg(const CalibrationSheet& sheet) {

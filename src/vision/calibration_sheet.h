@@ -11,6 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,18 @@ struct CalibrationSheet {
 CalibrationSheet readCalibrationSheet(const std::filesystem::path& file);
 /// The shipped sheet of that name (a4) or a path to a spec.
 std::filesystem::path calibrationSheetPath(const std::string& name_or_file);
+
+/// The sheet as the stereo rig sees it.
+struct SheetSighting {
+  Transform3 T_left_sheet = Transform3::Identity();
+  std::vector<int> markers;  ///< the ids both cameras saw, ascending
+  double rms_m = 0.0;        ///< of the triangulated corners about the fitted page
+};
+/// Where the sheet lies in the left camera's frame: the corners of the markers both images
+/// show, triangulated and fitted with the page's (least squares, rigid). Nothing when no
+/// marker is in both images. Images: 8-bit BGR or grey.
+std::optional<SheetSighting> findSheet(const CalibrationSheet& sheet, const StereoRig& rig,
+                                       const cv::Mat& left, const cv::Mat& right);
 
 /// The page as SVG in millimetres (printers keep the size), with a 100 mm scale bar.
 std::string calibrationSheetSvg(const CalibrationSheet& sheet);

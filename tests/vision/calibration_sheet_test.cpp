@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -89,6 +90,64 @@ cv::Mat rasterizeMarkers(const std::string& svg, const CalibrationSheet& sheet, 
     }
   }
   return page;
+}
+
+// The page as a camera sees it at T_camera_sheet (no distortion): its pixels warped by the
+// homography of the page's plane, on a grey table.
+cv::Mat seenBy(const Camera& camera, const Transform3& T_camera_sheet, const CalibrationSheet& sheet,
+               const cv::Mat& page, double pixels_per_mm) {
+  std::vector<cv::Point2f> from, to;
+  const double w = sheet.width_m, h = sheet.height_m;
+  for (const Vector2& corner : {Vector2(0, h), Vector2(w, h), Vector2(w, 0), Vector2(0, 0)}) {
+    from.emplace_back(static_cast<float>(mToMm(corner.x()) * pixels_per_mm),
+                      static_cast<float>(mToMm(h - corner.y()) * pixels_per_mm));
+    const std::optional<Vector2> uv = camera.project(T_camera_sheet * Vector3(corner.x(), corner.y(), 0.0));
+    to.emplace_back(static_cast<float>(uv->x()), static_cast<float>(uv->y()));
+  }
+  cv::Mat image;
+  cv::warpPerspective(page, image, cv::getPerspectiveTransform(from, to),
+                      cv::Size(camera.width, camera.height), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                      cv::Scalar(110));
+  return image;
+}
+
+// Project, then find: the sheet's pose recovered from a stereo pair rendered at a known one.
+TEST(CalibrationSheet, ItsPoseIsFoundFromAStereoPairWhereItWasPut) {
+  const CalibrationSheet sheet = readCalibrationSheet(calibrationSheetPath("a4"));
+  const StereoRig rig = makeParallelRig(0.12, 700.0);
+  const double pixels_per_mm = 3.0;
+  const cv::Mat page = calibrationSheetImage(sheet, pixels_per_mm);
+  for (const double tilt_deg : {35.0, 50.0}) {
+    // On the table half a metre ahead and below, its bar edge towards the cameras, turned a
+    // little; the cameras look down at it `tilt_deg` from its normal.
+    Transform3 T_left_sheet = Transform3::Identity();
+    T_left_sheet.linear() = (Eigen::AngleAxisd(degToRad(180.0 - tilt_deg), Vector3::UnitX()) *
+                             Eigen::AngleAxisd(degToRad(8.0), Vector3::UnitZ()))
+                                .toRotationMatrix();
+    T_left_sheet.translation() = Vector3(-0.04, 0.10, 0.42);
+    const cv::Mat left = seenBy(rig.left, T_left_sheet, sheet, page, pixels_per_mm);
+    const cv::Mat right = seenBy(rig.right, rig.T_right_left * T_left_sheet, sheet, page, pixels_per_mm);
+    const std::optional<SheetSighting> sighting = findSheet(sheet, rig, left, right);
+    ASSERT_TRUE(sighting) << "tilt " << tilt_deg;
+    std::printf(
+        "tilt %.0f deg: %zu markers, %.2f mm RMS, %.2f mm and %.3f deg off\n", tilt_deg,
+        sighting->markers.size(), mToMm(sighting->rms_m),
+        mToMm((sighting->T_left_sheet.translation() - T_left_sheet.translation()).norm()),
+        radToDeg(
+            Eigen::AngleAxisd(sighting->T_left_sheet.linear().transpose() * T_left_sheet.linear()).angle()));
+    EXPECT_EQ(sighting->markers.size(), sheet.markers.size()) << "tilt " << tilt_deg;
+    EXPECT_LT(mToMm((sighting->T_left_sheet.translation() - T_left_sheet.translation()).norm()), 2.0);
+    EXPECT_LT(
+        radToDeg(
+            Eigen::AngleAxisd(sighting->T_left_sheet.linear().transpose() * T_left_sheet.linear()).angle()),
+        0.5);
+    EXPECT_LT(mToMm(sighting->rms_m), 3.0);  // each corner's own scatter, mostly in depth
+    // Every dot, then, where it is.
+    EXPECT_LT(mToMm((sighting->T_left_sheet * sheet.dot(9) - T_left_sheet * sheet.dot(9)).norm()), 2.0);
+  }
+  // A pair without the sheet finds nothing.
+  const cv::Mat empty(480, 640, CV_8UC1, cv::Scalar(110));
+  EXPECT_FALSE(findSheet(sheet, rig, empty, empty));
 }
 
 TEST(CalibrationSheet, TheSvgIsThePageAtOneToOne) {

@@ -6,7 +6,7 @@ name: a4
 page_mm: [210, 297]
 markers:
   dictionary: DICT_4X4_50     # OpenCV's ArUco dictionary the markers are from
-  size_mm: 30                 # the black square's edge, border included
+  size_mm: 40                 # the black square's edge, border included
   placed:                     # each marker's id and the centre of its square
     - {id: 0, at_mm: [28, 28]}
     - {id: 1, at_mm: [182, 28]}
