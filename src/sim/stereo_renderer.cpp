@@ -145,6 +145,15 @@ StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::Stere
     const vision::Camera& camera = image == 0 ? rig_.left : rig_.right;
     background_[image] = cv::Mat(camera.height, camera.width, CV_8UC3, cv::Scalar(0, 0, 0));
     drawPolygons(background_[image], background, image == 1, std::nullopt);
+    if (!options_.page_image.empty()) {
+      const Transform3 T_camera_page =
+          (image == 0 ? Transform3::Identity() : rig_.T_right_left) * options_.T_left_page;
+      const double w = options_.page_width_m, h = options_.page_height_m;
+      drawPrint(background_[image], image == 1, options_.page_image,
+                {T_camera_page * Vector3(0, h, 0), T_camera_page * Vector3(w, h, 0),
+                 T_camera_page * Vector3(w, 0, 0), T_camera_page * Vector3(0, 0, 0)},
+                T_camera_page.linear().col(2), cv::INTER_LINEAR);
+    }
     const Transform3 T_camera_left = image == 0 ? Transform3::Identity() : rig_.T_right_left;
     for (const Polygon& polygon : background_polygons_) {
       Vector3 centre = Vector3::Zero();
@@ -173,32 +182,38 @@ Transform3 platePose(const vision::BandSpec& spec) {
 }
 
 void StereoRenderer::drawPlate(cv::Mat& image, bool right, const Transform3& T_left_band) const {
-  const vision::Camera& camera = right ? rig_.right : rig_.left;
   const Transform3 T_camera_plate =
       (right ? rig_.T_right_left : Transform3::Identity()) * T_left_band * platePose(spec_);
-  const Vector3 centre = T_camera_plate.translation();
-  if ((T_camera_plate.linear().col(2)).dot(-centre) <= 0.0) return;  // facing away
   const double half = options_.plate_size_m / 2.0;
-  std::vector<cv::Point2f> target;
   // The image's rows run down, the plate's y up: its top-left corner is the plate's (-1, 1).
-  for (const auto& [u, v] : {std::pair{-1.0, 1.0}, {1.0, 1.0}, {1.0, -1.0}, {-1.0, -1.0}}) {
-    const auto uv = camera.project(T_camera_plate * Vector3(u * half, v * half, 0.0));
+  std::vector<Vector3> corners;
+  for (const auto& [u, v] : {std::pair{-1.0, 1.0}, {1.0, 1.0}, {1.0, -1.0}, {-1.0, -1.0}})
+    corners.push_back(T_camera_plate * Vector3(u * half, v * half, 0.0));
+  drawPrint(image, right, options_.plate_image, corners, T_camera_plate.linear().col(2), cv::INTER_NEAREST);
+}
+
+void StereoRenderer::drawPrint(cv::Mat& image, bool right, const cv::Mat& print,
+                               const std::vector<Vector3>& corners_camera, const Vector3& normal_camera,
+                               int interpolation) const {
+  const vision::Camera& camera = right ? rig_.right : rig_.left;
+  if (normal_camera.dot(-corners_camera.front()) <= 0.0) return;  // facing away
+  std::vector<cv::Point2f> target;
+  for (const Vector3& corner : corners_camera) {
+    const auto uv = camera.project(corner);
     if (!uv) return;
     target.emplace_back(static_cast<float>(uv->x()), static_cast<float>(uv->y()));
   }
-  const float n = static_cast<float>(options_.plate_image.cols);
-  const std::vector<cv::Point2f> source{{0, 0}, {n, 0}, {n, n}, {0, n}};
+  const auto w = static_cast<float>(print.cols), h = static_cast<float>(print.rows);
+  const std::vector<cv::Point2f> source{{0, 0}, {w, 0}, {w, h}, {0, h}};
   const cv::Mat H = cv::getPerspectiveTransform(source, target);
   cv::Mat grey, bgr, mask;
-  cv::warpPerspective(options_.plate_image, grey, H, image.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT,
-                      cv::Scalar(0));
-  cv::warpPerspective(cv::Mat(options_.plate_image.size(), CV_8U, cv::Scalar(255)), mask, H, image.size(),
+  cv::warpPerspective(print, grey, H, image.size(), interpolation, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::warpPerspective(cv::Mat(print.size(), CV_8U, cv::Scalar(255)), mask, H, image.size(),
                       cv::INTER_NEAREST);
   // Lit like the rest of the scene: a matte print under the same light.
   const Matrix3 R_camera_left = right ? Matrix3(rig_.T_right_left.linear()) : Matrix3::Identity();
   const Vector3 light = (R_camera_left * options_.light_left).normalized();
-  const double shade =
-      options_.ambient + (1.0 - options_.ambient) * std::max(0.0, -T_camera_plate.linear().col(2).dot(light));
+  const double shade = options_.ambient + (1.0 - options_.ambient) * std::max(0.0, -normal_camera.dot(light));
   cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
   bgr.convertTo(bgr, CV_8UC3, std::min(1.0, shade) * 0.9, 10.0);
   bgr.copyTo(image, mask);

@@ -35,6 +35,12 @@ struct SceneOptions {
   /// such as an AprilTag, grey levels, square), for measuring a peer in the same scene.
   cv::Mat plate_image;
   double plate_size_m = 0.050;
+  /// A printed page lying in the scene (the calibration sheet): its image (grey, row 0 at
+  /// the page's +y edge), its size, and where it lies, T_left_page (z its normal, origin at
+  /// its lower left corner). Drawn into the static background, lit as the rest.
+  cv::Mat page_image;
+  double page_width_m = 0.0, page_height_m = 0.0;
+  Transform3 T_left_page = Transform3::Identity();
 };
 
 /// Where the plate sits: T_band_plate, the plate frame's origin at its centre, z its normal.
@@ -77,6 +83,11 @@ class StereoRenderer {
   /// to = from + sensor noise, the noise taken from the bank at `noise_origin`.
   void addNoise(const cv::Mat& from, cv::Mat& to, cv::Point noise_origin) const;
   void drawPlate(cv::Mat& image, bool right, const Transform3& T_left_band) const;
+  /// A flat print (grey, square pixels) with its corners at `corners_camera` (top left, top
+  /// right, bottom right, bottom left of the image), drawn over `image`, lit by the scene's light;
+  /// `interpolation` is OpenCV's (cv::INTER_NEAREST, cv::INTER_LINEAR).
+  void drawPrint(cv::Mat& image, bool right, const cv::Mat& print, const std::vector<Vector3>& corners_camera,
+                 const Vector3& normal_camera, int interpolation) const;
 
   vision::BandSpec spec_;
   vision::StereoRig rig_;

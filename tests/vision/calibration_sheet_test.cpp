@@ -15,9 +15,13 @@
 #include <map>
 
 #include "core/atomic_file.h"
+#include "core/data_paths.h"
 #include "core/error.h"
 #include "core/units.h"
+#include "sim/scenario.h"
+#include "sim/stereo_renderer.h"
 #include "support/temporary_directory.h"
+#include "vision/band_spec.h"
 
 namespace hx::vision {
 namespace {
@@ -148,6 +152,39 @@ TEST(CalibrationSheet, ItsPoseIsFoundFromAStereoPairWhereItWasPut) {
   // A pair without the sheet finds nothing.
   const cv::Mat empty(480, 640, CV_8UC1, cv::Scalar(110));
   EXPECT_FALSE(findSheet(sheet, rig, empty, empty));
+}
+
+// The sheet on the table of the shipped scenarios, in the simulator's frames (their light,
+// noise and clutter): the rig finds it where it lies, and so the table's frame.
+TEST(CalibrationSheet, TheRigFindsItOnTheSimulatedTable) {
+  const CalibrationSheet sheet = readCalibrationSheet(calibrationSheetPath("a4"));
+  const sim::Scenario scenario = sim::readScenario(sim::scenarioPath("circle"));
+  const StereoRig rig = makeParallelRig(scenario.baseline_m, scenario.focal_px);
+  // Centred on the object, its near edge 200 mm towards the cameras, turned 10 degrees.
+  Transform3 T_world_sheet = Transform3::Identity();
+  T_world_sheet.linear() = Eigen::AngleAxisd(degToRad(10.0), Vector3::UnitZ()).toRotationMatrix();
+  T_world_sheet.translation() = Vector3(-0.09, -0.20, 0.0);
+  sim::SceneOptions scene;
+  scene.noise_sd = 10.0;  // the paper profile's camera is noisier than this
+  scene.page_image = calibrationSheetImage(sheet, 2.0);
+  scene.page_width_m = sheet.width_m;
+  scene.page_height_m = sheet.height_m;
+  scene.T_left_page = scenario.T_world_left().inverse() * T_world_sheet;
+  sim::StereoRenderer renderer(readBandSpec(modelFile("wristband/band.yaml")), rig, scene);
+  const StereoFrame frame = renderer.render(Timestamp::fromSeconds(0.0), 0, std::nullopt);
+  const std::optional<SheetSighting> sighting = findSheet(sheet, rig, frame.left, frame.right);
+  ASSERT_TRUE(sighting);
+  EXPECT_EQ(sighting->markers.size(), sheet.markers.size());
+  const Transform3 T_world_found = scenario.T_world_left() * sighting->T_left_sheet;
+  std::printf(
+      "on the table: %zu markers, %.2f mm and %.3f deg off\n", sighting->markers.size(),
+      mToMm((T_world_found.translation() - T_world_sheet.translation()).norm()),
+      radToDeg(Eigen::AngleAxisd(T_world_found.linear().transpose() * T_world_sheet.linear()).angle()));
+  EXPECT_LT(mToMm((T_world_found.translation() - T_world_sheet.translation()).norm()), 2.0);
+  EXPECT_LT(radToDeg(Eigen::AngleAxisd(T_world_found.linear().transpose() * T_world_sheet.linear()).angle()),
+            0.5);
+  // Its z is the table's up.
+  EXPECT_GT(T_world_found.linear().col(2).z(), 0.9999);
 }
 
 TEST(CalibrationSheet, TheSvgIsThePageAtOneToOne) {
