@@ -5,6 +5,7 @@
 #   shape     fitted shapes: plane, box, superquadrics and their decomposition; surface distances
 #   hand      the kinematic hand model and forward kinematics (pure Eigen)
 #   glove     data glove profiles, sample validation, calibration, glove sources
+#   calibration  calibration by touch: glove, band offset and bones from contacts (Ceres)
 #   vision    wristband, stereo rig, segmentation, initialization, tracking
 #   inventor  Coin3D: Inventor files in and out, 3D models as triangles, scene graphs
 #   explore   exploration sessions: the pipeline from glove and tracker to contact points; analysis
@@ -16,6 +17,7 @@ add_subdirectory(io)
 add_subdirectory(shape)
 add_subdirectory(hand)
 add_subdirectory(glove)
+add_subdirectory(calibration)
 add_subdirectory(vision)
 add_subdirectory(inventor)
 add_subdirectory(explore)

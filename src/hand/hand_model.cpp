@@ -132,4 +132,24 @@ JointVector HandModel::withMimics(const JointVector& theta) const {
   return resolved;
 }
 
+HandModel withBoneScales(const HandModel& model, const std::vector<double>& scales) {
+  if (scales.size() != model.frames().size()) {
+    throwInvalidArgument(
+        "hx::hand::withBoneScales()",
+        expectedGot(std::to_string(model.frames().size()) + " scales", std::to_string(scales.size())));
+  }
+  std::vector<Frame> frames = model.frames();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (!(scales[i] > 0.0)) {
+      throwInvalidArgument("hx::hand::withBoneScales()", "the scale of frame '" + frames[i].name + "' is " +
+                                                             std::to_string(scales[i]) +
+                                                             "; expected a positive number");
+    }
+    frames[i].offset.translation() *= scales[i];
+  }
+  std::array<int, kFingerCount> tips{};
+  for (Finger finger : kAllFingers) tips[static_cast<int>(finger)] = model.fingertipFrame(finger);
+  return {std::move(frames), model.joints(), tips, model.configurations()};
+}
+
 }  // namespace hx::hand

@@ -99,4 +99,9 @@ class HandModel {
   std::map<std::string, JointVector> configurations_;
 };
 
+/// The model's tree with each frame's offset from its parent scaled by `scales[frame]`: the
+/// bones' lengths change, the joints' axes and the hand's configurations do not.
+/// @throws std::invalid_argument when there is not one positive scale per frame.
+HandModel withBoneScales(const HandModel& model, const std::vector<double>& scales);
+
 }  // namespace hx::hand

@@ -9,20 +9,6 @@
 
 namespace hx::hand {
 
-namespace {
-
-// The model's tree with each frame's offset from its parent scaled: the bones' lengths
-// change, the joints' axes and the hand's configurations do not.
-HandModel withBoneScales(const HandModel& model, const std::vector<double>& scales) {
-  std::vector<Frame> frames = model.frames();
-  for (std::size_t i = 0; i < frames.size(); ++i) frames[i].offset.translation() *= scales[i];
-  std::array<int, kFingerCount> tips{};
-  for (Finger finger : kAllFingers) tips[static_cast<int>(finger)] = model.fingertipFrame(finger);
-  return {std::move(frames), model.joints(), tips, model.configurations()};
-}
-
-}  // namespace
-
 bool PersonSpec::isIdeal() const {
   return segment_sd_pct == 0.0 && band_offset_sd_mm == 0.0 && band_offset_sd_deg == 0.0 &&
          band_slip_mm_per_min == 0.0;

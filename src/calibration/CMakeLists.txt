@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: MIT
+# Calibration by touch: the glove, the band offset and the bones from fingertip contacts with
+# known geometry, by robust nonlinear least squares (Ceres).
+find_package(Ceres REQUIRED)
+hx_module(calibration
+  SOURCES touch_calibration.cpp
+  PUBLIC_LINKS hx::core hx::hand hx::glove
+  PRIVATE_LINKS Ceres::ceres)

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: MIT
+/// @file Calibration by touch: fingertip contacts with known geometry (the dots of a calibration
+/// sheet, the table around it) calibrate the glove, the band offset and the bones at once.
+///
+/// A touch is a prompt ("dot 7, ring finger") and the samples the session registered while
+/// that finger pressed: each sample's raw glove reading and the tracked band pose. The fingertip
+/// the pipeline would compute from them is
+/// `T_world_band * T_band_wrist * T_wrist_tip(bone scales, theta(raw))`, and the solver moves
+/// the parameters so that it lands on the target. Robust nonlinear least squares (Ceres) over:
+///
+/// - the glove: every gain and coupling the held-pose calibration uses, and every offset;
+/// - the band-to-wrist transform (a small turn and shift of the assumed one);
+/// - a length scale per bone (each frame's offset from its parent, as people differ);
+///
+/// with priors that pull towards the start (the model and the held-pose result), sized by how
+/// much people and held poses differ (docs/calibration-by-touch.md). Parameters no touch
+/// reaches keep their start value: a finger that was never touched is not calibrated.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/clock.h"
+#include "core/transform.h"
+#include "glove/calibration.h"
+#include "hand/hand_model.h"
+
+namespace hx::calibration {
+
+/// Where a touch was meant to land, in the world.
+struct TouchTarget {
+  enum class Kind { kPoint, kPlane };
+  Kind kind = Kind::kPoint;
+  Vector3 p_world = Vector3::Zero();   ///< the dot, or any point of the plane
+  Vector3 n_world = Vector3::UnitZ();  ///< kPlane: its unit normal
+  int dot = -1;                        ///< the sheet's dot number; -1 for a free touch
+};
+
+/// One sample of a pressed fingertip: what the pipeline had when the session registered it.
+struct TouchSample {
+  Timestamp time;
+  Eigen::VectorXd raw;  ///< the glove's raw reading, profile sensor order
+  Transform3 T_world_band = Transform3::Identity();
+};
+
+/// One prompted touch: which finger, where, and the samples registered while it pressed.
+struct Touch {
+  hand::Finger finger = hand::Finger::kIndex;
+  TouchTarget target;
+  std::vector<TouchSample> samples;
+};
+
+/// "dot 7, ring finger" or "the table, thumb".
+std::string describeTouch(const Touch& touch);
+
+struct TouchCalibrationOptions {
+  /// How closely a person puts a fingertip on a dot (and the tracker's share), sd per axis.
+  double touch_sd_mm = 1.5;
+  /// A residual beyond this many sd counts less (Huber): a slipped finger does not rule.
+  double robust_scale_sd = 2.5;
+  /// Priors: how far a person's bones, band and glove are from the start.
+  double bone_scale_sd = 0.06;
+  double band_offset_sd_mm = 8.0;
+  double band_offset_sd_deg = 6.0;
+  double glove_offset_sd_deg = 6.0;
+  /// A gain or coupling of the start calibration may be off by this much over its sensor's range.
+  double glove_gain_sd_deg = 8.0;
+  /// At most this many samples of each touch, evenly spread; each touch counts once.
+  int samples_per_touch = 5;
+  /// Held-out residual by k-fold cross-validation over the touches; 0 or 1: none.
+  int folds = 5;
+  /// A calibration whose held-out residual is above this is refused.
+  double max_heldout_residual_mm = 6.0;
+  /// A finger touched in poses whose flexion spans less than this is named as poorly observed.
+  double min_flexion_span_deg = 25.0;
+  /// Fewer touches than this are refused.
+  int min_touches = 6;
+};
+
+/// How well the calibration fits one touch: the distance from the target of the fingertip the
+/// calibration computes, averaged over the touch's samples, before and after.
+struct TouchResidual {
+  double before_mm = 0.0;
+  double after_mm = 0.0;
+  double heldout_mm = std::numeric_limits<double>::quiet_NaN();  ///< with this touch's fold left out
+};
+
+/// A parameter's estimate and its standard deviation (Ceres' covariance), when observed.
+struct Uncertainty {
+  std::string parameter;  ///< "band x", "band rotation z", "index_pip bone", ...
+  double sd = 0.0;        ///< in mm, degrees or percent, as the name's unit says
+  std::string unit;
+};
+
+/// The result: what the pipeline needs for this person and this strapping of the band.
+struct HandCalibration {
+  glove::GloveCalibration glove;
+  Transform3 T_band_wrist = Transform3::Identity();
+  /// Per frame of the model, the factor its offset from its parent is scaled by (1: unchanged).
+  std::vector<double> bone_scales;
+  std::vector<TouchResidual> residuals;  ///< per touch, in the input's order
+  double residual_mm = 0.0;              ///< RMS over the touches, after
+  double residual_before_mm = 0.0;       ///< RMS over the touches with the start calibration
+  double heldout_residual_mm = std::numeric_limits<double>::quiet_NaN();  ///< RMS, k-fold
+  std::vector<Uncertainty> uncertainties;
+  /// What the touches left poorly observed, named for the person, with what to touch.
+  std::vector<std::string> unobserved;
+  std::vector<hand::Finger> calibrated_fingers;
+  int touches = 0;
+  int iterations = 0;
+
+  /// The hand model with this person's bones.
+  hand::HandModel scaledModel(const hand::HandModel& model) const;
+};
+
+/// Calibrates from `touches`, starting from `glove_start` and `T_band_wrist_start`.
+/// @throws std::invalid_argument naming the touch and what to do: fewer than min_touches, a
+///   touch with no samples (no contact), samples of the wrong size or with no finite reading,
+///   a degenerate set (one finger in one pose), or a held-out residual above the threshold.
+HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::GloveCalibration& glove_start,
+                                 const Transform3& T_band_wrist_start, const std::vector<Touch>& touches,
+                                 const TouchCalibrationOptions& options = {});
+
+/// The fingertip of `finger` in the world for one sample, as a calibration computes it; `model`
+/// has the calibration's bones (HandCalibration::scaledModel()). Joints the finger does not
+/// depend on may be NaN.
+Vector3 fingertipInWorld(const hand::HandModel& model, const glove::GloveCalibration& glove,
+                         const Transform3& T_band_wrist, hand::Finger finger, const TouchSample& sample);
+
+/// The distance of a point from a touch's target, in metres (unsigned for a plane).
+double distanceFromTarget(const TouchTarget& target, const Vector3& p_world);
+
+}  // namespace hx::calibration

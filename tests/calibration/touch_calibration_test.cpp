@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: MIT
+#include "calibration/touch_calibration.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/units.h"
+#include "glove/glove_profile.h"
+#include "glove/simulated_glove.h"
+#include "hand/human_hand.h"
+#include "hand/kinematics.h"
+#include "hand/person.h"
+#include "sim/pose_hold.h"
+
+namespace hx::calibration {
+namespace {
+
+using hand::Finger;
+
+// A person, an exactly linear glove, and touches whose targets are exactly where their true
+// fingertips were: noiseless touches, so that what the solver recovers is what it can know.
+class TouchWorld {
+ public:
+  explicit TouchWorld(std::uint64_t seed, double hold_sd_deg = 0.0)
+      : hand_(hand::makeHumanHand()),
+        person_(personSpec(), hand_.model, hand::defaultT_band_wrist(), seed),
+        profile_(glove::readGloveProfile(glove::gloveProfilePath("paper-23"), hand_.model)),
+        glove_(profile_, hand_.model, gloveOptions(seed)),
+        rng_(seed) {
+    sim::PoseHoldOptions hold;
+    hold.hold_sd_deg = hold_sd_deg;
+    hold.tremor_sd_deg = 0.0;
+    const std::vector<glove::PoseRecording> poses = sim::simulateHeldPoses(glove_, hand_.model, hold, rng_);
+    start_ = std::make_unique<glove::GloveCalibration>(glove::calibrateGlove(profile_, hand_.model, poses));
+  }
+
+  static hand::PersonSpec personSpec() {
+    hand::PersonSpec spec;
+    spec.band_slip_mm_per_min = 0.0;
+    return spec;
+  }
+  static glove::SimulatedGloveOptions gloveOptions(std::uint64_t seed) {
+    glove::SimulatedGloveOptions options;
+    options.seed = seed;
+    options.sensors = glove::GloveSensorModel::exactlyLinear();
+    return options;
+  }
+
+  /// A natural pose that keeps the profile's rules (followers follow, fixed joints stay), so
+  /// that a linear calibration can describe it exactly.
+  hand::JointVector pose() {
+    hand::JointVector theta = sim::randomNaturalPose(hand_.model, rng_);
+    std::uniform_real_distribution<double> wrist(-25.0, 25.0);
+    theta[*hand_.model.findJoint("wrist_flexion")] = degToRad(wrist(rng_));
+    theta[*hand_.model.findJoint("wrist_deviation")] = degToRad(0.6 * wrist(rng_));
+    const auto& sources = profile_.jointSources();
+    for (std::size_t pass = 0; pass < sources.size(); ++pass) {
+      for (std::size_t j = 0; j < sources.size(); ++j) {
+        if (sources[j].kind == glove::JointSource::Kind::kFixed) theta[j] = sources[j].fixed_rad;
+        if (sources[j].kind == glove::JointSource::Kind::kFollows)
+          theta[j] = sources[j].ratio * theta[sources[j].followed_joint];
+      }
+    }
+    return theta;
+  }
+
+  /// A touch with `finger` in a fresh pose, the hand turned at random.
+  Touch touch(Finger finger) {
+    const hand::JointVector theta = pose();
+    std::normal_distribution<double> turn(0.0, 0.4);
+    const Vector3 axis(turn(rng_), turn(rng_), turn(rng_));
+    Transform3 T_world_wrist = Transform3::Identity();
+    T_world_wrist.linear() = Eigen::AngleAxisd(axis.norm(), axis.normalized()).toRotationMatrix();
+    T_world_wrist.translation() = Vector3(0.1, 0.2, 0.3);
+    const Vector3 p_world_tip =
+        T_world_wrist * hand::fingertipPoses(person_.hand(), theta)[static_cast<int>(finger)].translation();
+    Touch touch;
+    touch.finger = finger;
+    touch.target.p_world = p_world_tip;
+    touch.target.dot = 1;
+    touch.samples.push_back({Timestamp::fromSeconds(0.0), glove_.read(theta),
+                             T_world_wrist * person_.T_band_wrist(0.0).inverse()});
+    return touch;
+  }
+
+  std::vector<Touch> touches(int count, const std::vector<Finger>& fingers) {
+    std::vector<Touch> result;
+    for (int i = 0; i < count; ++i)
+      result.push_back(touch(fingers[static_cast<std::size_t>(i) % fingers.size()]));
+    return result;
+  }
+
+  const hand::HandModel& model() const { return hand_.model; }
+  const hand::Person& person() const { return person_; }
+  const glove::GloveCalibration& start() const { return *start_; }
+  glove::GloveCalibration perturbedStart(std::uint64_t seed) const {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> normal(0.0, 1.0);
+    Eigen::MatrixXd gain = start_->gain();
+    Eigen::VectorXd offset = start_->offset();
+    const int gauge = *hand_.model.findJoint("wrist_flexion");
+    for (Eigen::Index j = 0; j < gain.rows(); ++j) {
+      if (profile_.jointSources()[j].kind != glove::JointSource::Kind::kSensor) continue;
+      gain.row(j) *= 1.0 + 0.05 * normal(rng);
+      if (j != gauge) offset[j] += degToRad(3.0) * normal(rng);
+    }
+    return {profile_, start_->method(), gain, offset};
+  }
+  glove::SimulatedGlove& glove() { return glove_; }
+
+ private:
+  hand::HumanHand hand_;
+  hand::Person person_;
+  glove::GloveProfile profile_;
+  glove::SimulatedGlove glove_;
+  std::mt19937_64 rng_;
+  std::unique_ptr<glove::GloveCalibration> start_;
+};
+
+const std::vector<Finger> kFiveFingers(hand::kAllFingers.begin(), hand::kAllFingers.end());
+
+TouchCalibrationOptions noiseless() {
+  TouchCalibrationOptions options;
+  options.touch_sd_mm = 0.01;  // the touches are exact: the priors must not pull
+  options.folds = 0;
+  return options;
+}
+
+TEST(TouchCalibration, RecoversAKnownPersonFromNoiselessTouches) {
+  TouchWorld world(3);
+  const glove::GloveCalibration start = world.perturbedStart(5);
+  const std::vector<Touch> touches = world.touches(150, kFiveFingers);
+  const HandCalibration result =
+      calibrateByTouch(world.model(), start, hand::defaultT_band_wrist(), touches, noiseless());
+
+  const Transform3 T_band_wrist_true = world.person().T_band_wrist(0.0);
+  EXPECT_GT(mToMm((hand::defaultT_band_wrist().translation() - T_band_wrist_true.translation()).norm()), 3.0);
+  EXPECT_LT(mToMm((result.T_band_wrist.translation() - T_band_wrist_true.translation()).norm()), 0.5);
+  EXPECT_LT(radToDeg(rotationDistance(result.T_band_wrist, T_band_wrist_true)), 0.5);
+  // Every bone of every finger, joint to joint, from the wrist out: offsets with no joint
+  // between them (the palm's) only show as their sum.
+  const hand::HandModel estimated = result.scaledModel(world.model());
+  const hand::JointVector flat = hand::JointVector::Zero(world.model().dof());
+  const std::vector<Transform3> T_wrist_true = hand::forwardKinematics(world.person().hand(), flat);
+  const std::vector<Transform3> T_wrist_estimated = hand::forwardKinematics(estimated, flat);
+  int bones = 0;
+  for (hand::Finger finger : hand::kAllFingers) {
+    int end = world.model().fingertipFrame(finger);
+    for (int f = world.model().frames()[end].parent; f >= 0; f = world.model().frames()[f].parent) {
+      if (world.model().frames()[f].joint < 0 && f != 0) continue;
+      const Vector3 bone_true = T_wrist_true[end].translation() - T_wrist_true[f].translation();
+      const Vector3 bone_estimated =
+          T_wrist_estimated[end].translation() - T_wrist_estimated[f].translation();
+      if (bone_true.norm() > 1e-6) {
+        EXPECT_LT((bone_estimated - bone_true).norm() / bone_true.norm(), 0.01)
+            << world.model().frames()[f].name << " to " << world.model().frames()[end].name;
+        ++bones;
+      }
+      end = f;
+    }
+  }
+  EXPECT_EQ(bones, 22);  // four a finger, five where the palm cups (ring, little), four the thumb
+  EXPECT_LT(result.residual_mm, 0.05);
+  EXPECT_GT(result.residual_before_mm, 5.0);
+  EXPECT_TRUE(result.unobserved.empty()) << result.unobserved.front();
+}
+
+TEST(TouchCalibration, RecoversTheGloveItWasNotGiven) {
+  TouchWorld world(4);
+  const glove::GloveCalibration start = world.perturbedStart(6);
+  const HandCalibration result = calibrateByTouch(world.model(), start, hand::defaultT_band_wrist(),
+                                                  world.touches(150, kFiveFingers), noiseless());
+  // On poses it has not seen, the joint angles are the true ones again.
+  double before = 0.0, after = 0.0;
+  int count = 0;
+  for (int i = 0; i < 50; ++i) {
+    const hand::JointVector theta = world.pose();
+    const Eigen::VectorXd raw = world.glove().read(theta);
+    const hand::JointVector from_start = start.jointAngles(raw), from_touches = result.glove.jointAngles(raw);
+    for (int j = 0; j < theta.size(); ++j) {
+      if (world.start().profile().jointSources()[j].kind != glove::JointSource::Kind::kSensor) continue;
+      before += std::pow(from_start[j] - theta[j], 2);
+      after += std::pow(from_touches[j] - theta[j], 2);
+      ++count;
+    }
+  }
+  EXPECT_GT(radToDeg(std::sqrt(before / count)), 2.0);
+  EXPECT_LT(radToDeg(std::sqrt(after / count)), 0.5);
+}
+
+TEST(TouchCalibration, TouchesWithOneFingerDoNotClaimToCalibrateTheOthers) {
+  TouchWorld world(5);
+  const HandCalibration result = calibrateByTouch(world.model(), world.start(), hand::defaultT_band_wrist(),
+                                                  world.touches(30, {Finger::kIndex}), noiseless());
+  ASSERT_EQ(result.calibrated_fingers, std::vector<Finger>{Finger::kIndex});
+  // The other fingers' own bones are the model's still, and the note says so.
+  for (hand::Finger finger : {Finger::kThumb, Finger::kMiddle, Finger::kRing, Finger::kLittle}) {
+    const int tip = world.model().fingertipFrame(finger);
+    EXPECT_EQ(result.bone_scales[tip], 1.0) << hand::fingerName(finger);
+    bool named = false;
+    for (const std::string& note : result.unobserved)
+      named = named || note.find(std::string("the ") + hand::fingerName(finger) + " was not touched") == 0;
+    EXPECT_TRUE(named) << hand::fingerName(finger);
+  }
+  for (const Uncertainty& u : result.uncertainties)
+    EXPECT_EQ(u.parameter.find("ring"), std::string::npos) << u.parameter;
+}
+
+TEST(TouchCalibration, MoreTouchesNeverMakeTheHeldOutResidualWorse) {
+  TouchWorld world(6, 4.0);
+  // Real touches: each lands within a couple of millimetres of its dot.
+  std::vector<Touch> all = world.touches(60, kFiveFingers);
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> aim(0.0, mmToM(1.0));
+  for (Touch& touch : all) touch.target.p_world += Vector3(aim(rng), aim(rng), aim(rng));
+  double previous = std::numeric_limits<double>::infinity();
+  for (int count : {20, 40, 60}) {
+    const std::vector<Touch> some(all.begin(), all.begin() + count);
+    const HandCalibration result =
+        calibrateByTouch(world.model(), world.start(), hand::defaultT_band_wrist(), some);
+    EXPECT_LE(result.heldout_residual_mm, previous * 1.05) << count << " touches";
+    EXPECT_LT(result.heldout_residual_mm, result.residual_before_mm) << count << " touches";
+    previous = result.heldout_residual_mm;
+  }
+}
+
+TEST(TouchCalibration, ReportsUncertaintiesThatShrinkWithTouches) {
+  TouchWorld world(7, 4.0);
+  const std::vector<Touch> all = world.touches(60, kFiveFingers);
+  const auto bandSd = [&](int count) {
+    const HandCalibration result = calibrateByTouch(world.model(), world.start(), hand::defaultT_band_wrist(),
+                                                    std::vector<Touch>(all.begin(), all.begin() + count));
+    EXPECT_FALSE(result.uncertainties.empty());
+    return result.uncertainties.front().sd;  // band x, mm
+  };
+  EXPECT_LT(bandSd(60), bandSd(15));
+}
+
+TEST(TouchCalibration, RefusesTouchesItCannotUse) {
+  TouchWorld world(8);
+  const auto refused = [&](const std::vector<Touch>& touches, const std::string& expected) {
+    try {
+      calibrateByTouch(world.model(), world.start(), hand::defaultT_band_wrist(), touches);
+      ADD_FAILURE() << "accepted; expected " << expected;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  };
+  refused(world.touches(3, kFiveFingers), "at least 6 touches");
+  std::vector<Touch> no_contact = world.touches(10, kFiveFingers);
+  no_contact[6].samples.clear();
+  refused(no_contact, "touch 7 (dot 1, index) has no contact");
+  std::vector<Touch> nan = world.touches(10, kFiveFingers);
+  nan[2].samples[0].raw.setConstant(std::nan(""));
+  refused(nan, "touch 3");
+  std::vector<Touch> wrong_size = world.touches(10, kFiveFingers);
+  wrong_size[1].samples[0].raw.resize(4);
+  refused(wrong_size, "expected 23 sensor values");
+  // One finger held in one pose, the wrist turned: nothing but that fingertip is observed.
+  std::vector<Touch> one_pose = world.touches(10, {Finger::kIndex});
+  for (Touch& touch : one_pose) touch.samples[0].raw = one_pose[0].samples[0].raw;
+  refused(one_pose, "a degenerate set of touches");
+  // Touches that contradict each other: the band moved half way through.
+  std::vector<Touch> moved = world.touches(40, kFiveFingers);
+  for (std::size_t i = 0; i < moved.size(); i += 2) moved[i].target.p_world.z() += 0.03;
+  refused(moved, "the calibration is refused: its held-out residual is");
+}
+
+}  // namespace
+}  // namespace hx::calibration
