@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
 project(HapticExplorer
-  VERSION 0.2.0
+  VERSION 0.3.0
   DESCRIPTION "Visually guided haptic exploration: a data glove and a stereo-tracked wristband as a 3D touch scanner"
   LANGUAGES CXX)
 

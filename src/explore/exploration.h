@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/touch_calibration.h"
 #include "core/triangle_mesh.h"
 #include "explore/analysis.h"
 #include "explore/exploration_pipeline.h"
@@ -78,6 +79,8 @@ class Exploration {
   virtual const glove::SourceCounters* gloveStreamCounters() const { return nullptr; }
   /// The truth, in simulation only; null otherwise.
   virtual const ExplorationTruth* truth() const { return nullptr; }
+  /// The calibration by touch the session runs on; null when it runs on held poses alone.
+  virtual const calibration::HandCalibration* handCalibration() const { return nullptr; }
 
   /// Session time so far: that of the last frame.
   double elapsed_s() const { return pipeline().lastFrame().time.seconds(); }

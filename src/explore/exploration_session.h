@@ -38,6 +38,10 @@ struct ContactPoint {
   Transform3 T_world_wrist = Transform3::Identity();
   double quality = 0.0;  ///< the tracker's quality of the band pose used
   hand::JointVector theta;
+  /// What the point was computed from, so that a new calibration can compute it again: the
+  /// glove's raw reading and the band's pose.
+  Eigen::VectorXd raw;
+  Transform3 T_world_band = Transform3::Identity();
 };
 
 struct SessionOptions {

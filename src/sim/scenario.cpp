@@ -243,10 +243,21 @@ Scenario parseScenarioOfVersion01(const std::string& text, const std::filesystem
   const io::YamlNode root = io::parseYaml(text, name);
   Scenario scenario = scenarioFrom(root);
   scenario.person = hand::PersonSpec::ideal();
+  scenario.calibration.method = Scenario::Calibration::Method::kPoses;
   const auto noise = root.find("noise");
   if (scenario.noise_profile == "paper" && !(noise && noise->find("image_sd")))
     scenario.image_noise_sd = 10.0;
   return scenario;
+}
+
+Scenario parseScenarioOfVersion02(const std::string& text, const std::filesystem::path& name) {
+  Scenario scenario = parseScenario(text, name);
+  scenario.calibration.method = Scenario::Calibration::Method::kPoses;
+  return scenario;
+}
+
+const char* calibrationMethodName(Scenario::Calibration::Method method) {
+  return method == Scenario::Calibration::Method::kPoses ? "poses" : "touch";
 }
 
 namespace {
@@ -375,6 +386,17 @@ Scenario scenarioFrom(const io::YamlNode& root) {
         name.fail("expected thumb, index, middle, ring or little");
       }
     }
+  }
+  if (const auto calibration = root.find("calibration")) {
+    if (const auto method = calibration->find("method")) {
+      const std::string name = method->asString();
+      if (name != "poses" && name != "touch") method->fail("expected poses or touch");
+      scenario.calibration.method =
+          name == "poses" ? Scenario::Calibration::Method::kPoses : Scenario::Calibration::Method::kTouch;
+    }
+    if (const auto touches = calibration->find("touches"))
+      scenario.calibration.touches = static_cast<int>(touches->asInteger(6, 1000));
+    if (const auto sheet = calibration->find("sheet")) scenario.calibration.sheet = sheet->asString();
   }
   const io::YamlNode noise = root["noise"];
   NoiseProfile profile = noiseProfile("paper");

@@ -63,6 +63,16 @@ struct Scenario {
   double image_noise_sd = 2.5;
   double glove_noise_raw = 0.5;
   double hold_sd_deg = 4.0;  ///< how well the operator holds the calibration poses
+  /// How the best method calibrates (`calibration: {method, touches}`): the held poses alone,
+  /// or the held poses and then touches on the calibration sheet (sim/touch_routine.h), which
+  /// lies on the table centred at the world's origin. The paper method always calibrates from
+  /// the paper's two poses.
+  struct Calibration {
+    enum class Method { kPoses, kTouch };
+    Method method = Method::kTouch;
+    int touches = 60;
+    std::string sheet = "a4";
+  } calibration;
   /// A failing camera, for testing what the session does with bad frames: every Nth frame
   /// (0: never) comes black, saturated, at the wrong size, or not at all (dropped).
   struct CameraFaults {
@@ -100,6 +110,11 @@ Scenario parseScenario(const std::string& text, const std::filesystem::path& nam
 /// the hand model itself (`person: ideal`), and its paper profile's camera noise had sd 10,
 /// where the file does not give its own.
 Scenario parseScenarioOfVersion01(const std::string& text, const std::filesystem::path& name);
+/// "poses" or "touch".
+const char* calibrationMethodName(Scenario::Calibration::Method method);
+/// A scenario as version 0.2 ran it, to replay that version's recordings: it calibrated from
+/// the held poses alone.
+Scenario parseScenarioOfVersion02(const std::string& text, const std::filesystem::path& name);
 /// A shipped scenario by name (circle, triangle, grid, box, sphere, mug ...) or a path to a file.
 std::filesystem::path scenarioPath(const std::string& name_or_file);
 /// The names of the shipped scenarios (models/scenarios), the paper's first, then the rest

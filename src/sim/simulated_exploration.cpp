@@ -11,6 +11,7 @@
 #include "core/units.h"
 #include "explore/contact_cloud.h"
 #include "sim/pose_hold.h"
+#include "vision/calibration_sheet.h"
 
 namespace hx::sim {
 
@@ -88,8 +89,17 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   options.T_band_wrist = hand::defaultT_band_wrist();  // where the setup assumes the band
   options.tracker_seed = scenario_.seed;
   options.band_pose_from_truth = scenario_.band_pose_from_truth;
-  pipeline_ = std::make_unique<explore::ExplorationPipeline>(hand_.model, *calibration_, std::move(band),
-                                                             std::move(rig), options, recorder);
+  // The best method goes on to calibrate by touch; the paper's keeps its two poses.
+  if (method == Method::kBest && scenario_.calibration.method == Scenario::Calibration::Method::kTouch) {
+    hand_calibration_ = calibration::calibrateByTouch(hand_.model, *calibration_, options.T_band_wrist,
+                                                      touchRoutine(band, rig, scene, options));
+    calibrated_model_ = hand_calibration_->scaledModel(hand_.model);
+    *calibration_ = hand_calibration_->glove;
+    options.T_band_wrist = hand_calibration_->T_band_wrist;
+  }
+  pipeline_ = std::make_unique<explore::ExplorationPipeline>(calibrated_model_ ? *calibrated_model_ : hand_.model,
+                                                             *calibration_, std::move(band), std::move(rig), options,
+                                                             recorder);
 
   for (const Stroke& stroke : scenario_.strokes) {
     for (std::size_t i = 1; i < stroke.size(); ++i) truth_.geometry.push_back({stroke[i - 1], stroke[i]});
@@ -181,6 +191,96 @@ bool SimulatedExploration::step() {
   }
   ++frame_index_;
   return true;
+}
+
+std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision::BandSpec& band,
+                                                                   const vision::StereoRig& rig,
+                                                                   const SceneOptions& scene,
+                                                                   const explore::PipelineOptions& options) {
+  const vision::CalibrationSheet sheet =
+      vision::readCalibrationSheet(vision::calibrationSheetPath(scenario_.calibration.sheet));
+  // The sheet lies on the table, centred where the object will stand.
+  Transform3 T_world_sheet = Transform3::Identity();
+  T_world_sheet.translation() = Vector3(-0.5 * sheet.width_m, -0.5 * sheet.height_m, 0.0);
+  SceneOptions page_scene = scene;
+  page_scene.page_image = vision::calibrationSheetImage(sheet, 4.0);
+  page_scene.page_width_m = sheet.width_m;
+  page_scene.page_height_m = sheet.height_m;
+  page_scene.T_left_page = T_world_left_.inverse() * T_world_sheet;
+  StereoRenderer renderer(band, rig, page_scene);
+  // Before the hand comes in, the rig finds the sheet: the dots are where it sees them.
+  const vision::StereoFrame empty = renderer.render(Timestamp::fromSeconds(0.0), 0, std::nullopt);
+  const std::optional<vision::SheetSighting> sighting = vision::findSheet(sheet, rig, empty.left, empty.right);
+  if (!sighting) {
+    throw std::runtime_error("the cameras do not see the calibration sheet '" + sheet.name +
+                             "' on the table; expected its markers in both images (rig.position_mm, rig.look_at_mm)");
+  }
+  const Transform3 T_world_sheet_seen = T_world_left_ * sighting->T_left_sheet;
+
+  TouchRoutineOptions routine;
+  routine.touches = scenario_.calibration.touches;
+  routine.tremor_m = scenario_.tremor_m;
+  const TouchingOperator touching(person_.hand(), sheet, T_world_sheet, routine, scenario_.seed,
+                                  [&](const Transform3& T_world_wrist) {
+                                    return renderer.bandVisible(T_world_left_.inverse() * T_world_wrist *
+                                                                person_.T_band_wrist(0.0).inverse());
+                                  });
+  touch_prompts_ = touching.prompts();
+  // The same glove (its sensors are drawn from the seed), so that the exploration's own
+  // samples do not change with the routine.
+  glove::SimulatedGloveOptions glove_options;
+  glove_options.seed = scenario_.seed;
+  glove_options.sensors.noise_raw = scenario_.glove_noise_raw;
+  glove::SimulatedGlove glove(*profile_, hand_.model, glove_options);
+  explore::ExplorationPipeline pipeline(hand_.model, *calibration_, band, rig, options);
+  // The routine ends where the exploration's clock starts; the band slips on meanwhile.
+  const double duration_s = touching.duration_s();
+  const auto T_left_band_at = [&](double t_s) {
+    return T_world_left_.inverse() * touching.wristAt(Timestamp::fromSeconds(t_s)) *
+           person_.T_band_wrist(t_s - duration_s).inverse();
+  };
+  long long glove_index = 0;
+  for (long long index = 1;; ++index) {
+    const double frame_time = camera_phase_s_ + static_cast<double>(index) / scenario_.frame_rate_hz;
+    if (frame_time > duration_s) break;
+    while (static_cast<double>(glove_index) / kGloveRateHz <= frame_time + scenario_.frame_latency_s) {
+      const Timestamp t = Timestamp::fromSeconds(static_cast<double>(glove_index) / kGloveRateHz);
+      const OperatorState state = touching.at(t);
+      pipeline.addGloveSample(glove.sample(t, state.theta, state.force_N));
+      ++glove_index;
+    }
+    const Scenario::CameraFaults& faults = scenario_.camera_faults;
+    if (faults.drop_every > 0 && (index + 1) % faults.drop_every == 0) continue;
+    vision::StereoFrame frame =
+        renderer.render(Timestamp::fromSeconds(frame_time), index, T_left_band_at(frame_time),
+                        T_left_band_at(std::max(0.0, frame_time - kCameraFrameInterval_s)));
+    applyCameraFaults(faults, frame);
+    pipeline.addFrame(std::move(frame));
+  }
+
+  // Each prompt's touch: the contacts its finger registered while it pressed. A prompt the
+  // session registered nothing for (the band hidden, say) is left out, as the operator would
+  // be prompted again.
+  std::vector<calibration::Touch> touches;
+  for (const TouchPrompt& prompt : touch_prompts_) {
+    calibration::Touch touch;
+    touch.finger = prompt.finger;
+    touch.target.dot = prompt.dot;
+    if (prompt.dot > 0) {
+      touch.target.p_world = T_world_sheet_seen * sheet.dot(prompt.dot);
+    } else {
+      touch.target.kind = calibration::TouchTarget::Kind::kPlane;
+      touch.target.p_world = T_world_sheet_seen.translation();
+      touch.target.n_world = T_world_sheet_seen.linear().col(2);
+    }
+    for (const explore::ContactPoint& contact : pipeline.session().contacts()) {
+      const double t_s = contact.time.seconds();
+      if (contact.finger == prompt.finger && t_s >= prompt.press_start_s && t_s <= prompt.press_end_s + 0.05)
+        touch.samples.push_back({contact.time, contact.raw, contact.T_world_band});
+    }
+    if (!touch.samples.empty()) touches.push_back(std::move(touch));
+  }
+  return touches;
 }
 
 PointCloud SimulatedExploration::cloud() const {

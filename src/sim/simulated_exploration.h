@@ -26,6 +26,7 @@
 #include "sim/operator.h"
 #include "sim/scenario.h"
 #include "sim/stereo_renderer.h"
+#include "sim/touch_routine.h"
 #include "vision/band_tracker.h"
 #include "vision/frame_validator.h"
 
@@ -47,6 +48,11 @@ class SimulatedExploration final : public explore::Exploration {
   std::string name() const override { return scenario_.name; }
   const explore::ExplorationPipeline& pipeline() const override { return *pipeline_; }
   const explore::ExplorationTruth* truth() const override { return &truth_; }
+  const calibration::HandCalibration* handCalibration() const override {
+    return hand_calibration_ ? &*hand_calibration_ : nullptr;
+  }
+  /// The touch routine's prompts as the operator carried them out (empty without one).
+  const std::vector<TouchPrompt>& touchPrompts() const { return touch_prompts_; }
   const Scenario& scenario() const { return scenario_; }
   /// The true touched geometry.
   const std::vector<explore::Segment>& truthGeometry() const { return truth_.geometry; }
@@ -54,12 +60,20 @@ class SimulatedExploration final : public explore::Exploration {
   PointCloud cloud() const;
 
  private:
+  /// The touch routine after the held poses, through a pipeline of its own on the held-pose
+  /// calibration: the operator touches the sheet's dots and the table; the touches for the solver.
+  std::vector<calibration::Touch> touchRoutine(const vision::BandSpec& band, const vision::StereoRig& rig,
+                                               const SceneOptions& scene, const explore::PipelineOptions& options);
+
   Scenario scenario_;
   hand::HumanHand hand_;  ///< the model, what the pipeline knows
   hand::Person person_;   ///< who explores: their own bones, their band where they strapped it
   std::unique_ptr<glove::GloveProfile> profile_;
   std::unique_ptr<glove::SimulatedGlove> glove_;
   std::unique_ptr<glove::GloveCalibration> calibration_;
+  std::optional<calibration::HandCalibration> hand_calibration_;
+  std::optional<hand::HandModel> calibrated_model_;  ///< the model with the touches' bones
+  std::vector<TouchPrompt> touch_prompts_;
   std::unique_ptr<explore::ExplorationPipeline> pipeline_;
   std::unique_ptr<StereoRenderer> renderer_;
   std::unique_ptr<SimulatedOperator> operator_;
