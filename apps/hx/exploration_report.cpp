@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "exploration_report.h"
 
+#include <cmath>
+
 #include "core/units.h"
 #include "shape/shape_json.h"
 
@@ -60,6 +62,13 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                      {"flagged_samples", summary.flagged_glove_samples},
                      {"switch_transitions", counters.switch_transitions},
                      {"bounces_filtered", counters.bounces_filtered}};
+  const auto& touch = summary.touch_calibration;
+  report["calibration"] = {{"method", touch ? "touch" : "poses"},
+                           {"touches", touch ? touch->touches : 0},
+                           {"residual_mm", touch ? rounded(touch->residual_mm, 0.001) : nullptr},
+                           {"heldout_residual_mm", touch && std::isfinite(touch->heldout_residual_mm)
+                                                       ? rounded(touch->heldout_residual_mm, 0.001)
+                                                       : nullptr}};
   report["rejected_contacts"] =
       counters.rejected_lost_band + counters.rejected_stale_pose + counters.rejected_invalid_joint;
   report["rejected"] = {{"lost_band", counters.rejected_lost_band},

@@ -44,8 +44,18 @@ struct ExploreOptions {
   std::string glove, glove_profile = "paper-23", glove_calibration, cameras, stereo;
   double frame_rate_hz = 30.0;
   double hand_length_mm = 0.0, hand_breadth_mm = 0.0;
-  bool error_budget = false;  // hx explore --error-budget
+  bool error_budget = false;               // hx explore --error-budget
+  std::optional<std::string> calibration;  // hx explore: the scenario's calibration method, replaced
 };
+
+// The scenario with the calibration method --calibration gives, if it does.
+sim::Scenario withCalibration(sim::Scenario scenario, const std::optional<std::string>& calibration) {
+  if (calibration) {
+    scenario.calibration.method = *calibration == "poses" ? sim::Scenario::Calibration::Method::kPoses
+                                                          : sim::Scenario::Calibration::Method::kTouch;
+  }
+  return scenario;
+}
 
 void printReport(const nlohmann::ordered_json& report) {
   // What only a simulation knows (seed, truth, tracking and joint errors) is printed when there.
@@ -69,6 +79,13 @@ void printReport(const nlohmann::ordered_json& report) {
               << report["person"]["band_offset_sd_mm"] << ", band_offset_sd_deg "
               << report["person"]["band_offset_sd_deg"] << ", band_slip_mm_per_min "
               << report["person"]["band_slip_mm_per_min"] << ")\n";
+  }
+  if (const auto& calibration = report["calibration"]; calibration["method"] == "touch") {
+    std::cout << "  calibration: by touch, " << calibration["touches"] << " touches, residual "
+              << calibration["residual_mm"] << " mm, held out " << calibration["heldout_residual_mm"]
+              << " mm\n";
+  } else {
+    std::cout << "  calibration: from the held poses\n";
   }
   std::cout << "  rejected contacts: " << report["rejected_contacts"] << " (lost band "
             << report["rejected"]["lost_band"] << ", stale pose " << report["rejected"]["stale_pose"]
@@ -240,7 +257,8 @@ int runErrorBudget(const ExploreOptions& options) {
         "--error-budget runs the simulated scenario eight times and writes no files: leave out --live, "
         "--session and --out");
   }
-  const sim::Scenario scenario = sim::readScenario(sim::scenarioPath(options.scenario));
+  const sim::Scenario scenario =
+      withCalibration(sim::readScenario(sim::scenarioPath(options.scenario)), options.calibration);
   const std::uint64_t seed = options.seed ? static_cast<std::uint64_t>(*options.seed) : scenario.seed;
   const Method method = methodFromName(options.method);
   const std::vector<sim::ErrorBudgetRun> runs =
@@ -280,9 +298,14 @@ int runExplore(const ExploreOptions& options) {
   if (options.error_budget) return runErrorBudget(options);
   if (options.live) return runExploreLive(options);
   const std::filesystem::path scenario_file = sim::scenarioPath(options.scenario);
-  const sim::Scenario scenario = sim::readScenario(scenario_file);
+  const sim::Scenario scenario = withCalibration(sim::readScenario(scenario_file), options.calibration);
   std::unique_ptr<record::SessionWriter> writer;
   if (!options.session.empty()) {
+    if (options.calibration) {
+      throw std::invalid_argument(
+          "--calibration with --session: a session records its scenario file as it is; give the calibration "
+          "there instead (calibration: {method: poses}) and record from that file");
+    }
     const std::uint64_t seed = options.seed ? static_cast<std::uint64_t>(*options.seed) : scenario.seed;
     const double duration_s =
         options.seconds > 0.0 ? std::min(options.seconds, scenario.duration_s) : scenario.duration_s;
@@ -296,7 +319,13 @@ int runExplore(const ExploreOptions& options) {
           std::cout << "contact " << number << "\n" << std::flush;
         });
   }
-  std::cerr << "calibrating the glove (the simulated operator holds the poses) ...\n";
+  if (methodFromName(options.method) == Method::kBest &&
+      scenario.calibration.method == sim::Scenario::Calibration::Method::kTouch) {
+    std::cerr << "calibrating: the simulated operator holds the poses, then makes "
+              << scenario.calibration.touches << " touches on the calibration sheet ...\n";
+  } else {
+    std::cerr << "calibrating the glove (the simulated operator holds the poses) ...\n";
+  }
   sim::SimulatedExploration exploration(
       scenario, methodFromName(options.method),
       options.seed ? std::optional<std::uint64_t>(*options.seed) : std::nullopt, writer.get());
@@ -493,6 +522,11 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->add_option("--seconds", options->seconds, "Stop after this long (default: the scenario's duration)")
       ->check(CLI::PositiveNumber);
   explore->add_flag("--json", options->json, "Print the report as JSON");
+  explore
+      ->add_option("--calibration", options->calibration,
+                   "The best method's calibration instead of the scenario's: poses (the held poses alone, "
+                   "quicker) or touch (the held poses, then touches on the calibration sheet)")
+      ->check(CLI::IsMember({"poses", "touch"}));
   explore->add_flag("--error-budget", options->error_budget,
                     "Run the scenario again with one source of error off at a time (glove noise, held poses, "
                     "bone lengths, band offset and slip, tracking, lag) and print each run's truth RMS");

@@ -72,6 +72,8 @@ ExplorationSummary summarize(const Exploration& exploration) {
   summary.frames = exploration.frameCounters();
   summary.glove_profile = exploration.calibration().profile().name();
   summary.calibration_method = exploration.calibration().method();
+  if (const calibration::HandCalibration* touch = exploration.handCalibration())
+    summary.touch_calibration = {touch->touches, touch->residual_mm, touch->heldout_residual_mm};
   summary.flagged_glove_samples = session.gloveFaults().samples_with_faults;
   summary.sync = session.sync();
   if (const glove::SourceCounters* stream = exploration.gloveStreamCounters()) summary.glove_stream = *stream;

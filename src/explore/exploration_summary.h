@@ -54,6 +54,13 @@ struct ExplorationSummary {
   vision::FrameCounters frames;
   std::string glove_profile;
   Method calibration_method = Method::kBest;
+  /// The calibration by touch the session ran on; none when it ran on held poses alone.
+  struct TouchCalibration {
+    int touches = 0;
+    double residual_mm = 0.0;
+    double heldout_residual_mm = 0.0;  ///< NaN when too few touches to hold any out
+  };
+  std::optional<TouchCalibration> touch_calibration;
   std::int64_t flagged_glove_samples = 0;
   SyncStatistics sync;
   std::optional<glove::SourceCounters> glove_stream;  ///< a live glove's stream

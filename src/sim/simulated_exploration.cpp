@@ -20,6 +20,8 @@ constexpr double kGloveRateHz = 100.0;
 // The cameras' own frame interval, which sets the exposure (motion blur), whatever share of
 // the frames the tracker gets (Scenario::frame_rate_hz).
 constexpr double kCameraFrameInterval_s = 1.0 / 30.0;
+// How long before each press of the touch routine its frames are rendered and tracked.
+constexpr double kTouchTrackingLead_s = 0.3;
 
 // What a failing camera delivers instead of frame `frame.index` (Scenario::camera_faults).
 void applyCameraFaults(const Scenario::CameraFaults& faults, vision::StereoFrame& frame) {
@@ -97,9 +99,9 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
     *calibration_ = hand_calibration_->glove;
     options.T_band_wrist = hand_calibration_->T_band_wrist;
   }
-  pipeline_ = std::make_unique<explore::ExplorationPipeline>(calibrated_model_ ? *calibrated_model_ : hand_.model,
-                                                             *calibration_, std::move(band), std::move(rig), options,
-                                                             recorder);
+  pipeline_ = std::make_unique<explore::ExplorationPipeline>(
+      calibrated_model_ ? *calibrated_model_ : hand_.model, *calibration_, std::move(band), std::move(rig),
+      options, recorder);
 
   for (const Stroke& stroke : scenario_.strokes) {
     for (std::size_t i = 1; i < stroke.size(); ++i) truth_.geometry.push_back({stroke[i - 1], stroke[i]});
@@ -210,10 +212,12 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
   StereoRenderer renderer(band, rig, page_scene);
   // Before the hand comes in, the rig finds the sheet: the dots are where it sees them.
   const vision::StereoFrame empty = renderer.render(Timestamp::fromSeconds(0.0), 0, std::nullopt);
-  const std::optional<vision::SheetSighting> sighting = vision::findSheet(sheet, rig, empty.left, empty.right);
+  const std::optional<vision::SheetSighting> sighting =
+      vision::findSheet(sheet, rig, empty.left, empty.right);
   if (!sighting) {
-    throw std::runtime_error("the cameras do not see the calibration sheet '" + sheet.name +
-                             "' on the table; expected its markers in both images (rig.position_mm, rig.look_at_mm)");
+    throw std::runtime_error(
+        "the cameras do not see the calibration sheet '" + sheet.name +
+        "' on the table; expected its markers in both images (rig.position_mm, rig.look_at_mm)");
   }
   const Transform3 T_world_sheet_seen = T_world_left_ * sighting->T_left_sheet;
 
@@ -249,6 +253,8 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
       pipeline.addGloveSample(glove.sample(t, state.theta, state.force_N));
       ++glove_index;
     }
+    // The frames between touches carry no contact: the tracker starts again before each press.
+    if (!touching.nearPress(frame_time, kTouchTrackingLead_s)) continue;
     const Scenario::CameraFaults& faults = scenario_.camera_faults;
     if (faults.drop_every > 0 && (index + 1) % faults.drop_every == 0) continue;
     vision::StereoFrame frame =

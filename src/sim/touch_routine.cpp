@@ -21,7 +21,9 @@ double easeInOut(double u) {
 // A hand shape for touching with `finger`: that finger out and bent by a random amount, the
 // others curled out of the way as in the tracers' poses; the wrist a little flexed or turned.
 hand::JointVector touchingPose(const hand::HandModel& hand, hand::Finger finger, std::mt19937_64& rng) {
-  const auto uniform = [&](double low, double high) { return std::uniform_real_distribution<double>(low, high)(rng); };
+  const auto uniform = [&](double low, double high) {
+    return std::uniform_real_distribution<double>(low, high)(rng);
+  };
   hand::JointVector theta = hand.configuration(finger == hand::Finger::kThumb ? "fist" : "point");
   const hand::JointVector& fist = hand.configuration("fist");
   const auto set = [&](const std::string& joint, double degrees) {
@@ -59,7 +61,9 @@ TouchingOperator::TouchingOperator(const hand::HandModel& hand, const vision::Ca
                                    const std::function<bool(const Transform3& T_world_wrist)>& band_in_view)
     : hand_(hand), options_(options) {
   std::mt19937_64 rng(seed * 0x2545F4914F6CDD1DULL + 0x70C4);
-  const auto uniform = [&](double low, double high) { return std::uniform_real_distribution<double>(low, high)(rng); };
+  const auto uniform = [&](double low, double high) {
+    return std::uniform_real_distribution<double>(low, high)(rng);
+  };
   std::normal_distribution<double> aim(0.0, options.aim_sd_m);
   for (double& phase : tremor_phase_) phase = uniform(0.0, 2.0 * std::numbers::pi);
 
@@ -81,7 +85,8 @@ TouchingOperator::TouchingOperator(const hand::HandModel& hand, const vision::Ca
   }
 
   const hand::JointVector point = hand.configuration("point");
-  const Vector3 index_tip_point = hand::fingertipPoses(hand, point)[static_cast<int>(hand::Finger::kIndex)].translation();
+  const Vector3 index_tip_point =
+      hand::fingertipPoses(hand, point)[static_cast<int>(hand::Finger::kIndex)].translation();
   double t = 0.0;
   for (int i = 0; i < options.touches; ++i) {
     TouchPrompt prompt;
@@ -134,6 +139,13 @@ TouchingOperator::TouchingOperator(const hand::HandModel& hand, const vision::Ca
   }
 }
 
+bool TouchingOperator::nearPress(double t_s, double lead_s) const {
+  const auto it =
+      std::upper_bound(prompts_.begin(), prompts_.end(), t_s,
+                       [](double time, const TouchPrompt& prompt) { return time < prompt.end_s; });
+  return it != prompts_.end() && t_s >= it->press_start_s - lead_s;
+}
+
 OperatorState TouchingOperator::at(Timestamp t) const {
   const double t_s = t.seconds();
   OperatorState state;
@@ -142,9 +154,11 @@ OperatorState TouchingOperator::at(Timestamp t) const {
     state.T_world_wrist = Transform3::Identity();
     return state;
   }
-  const auto it = std::upper_bound(prompts_.begin(), prompts_.end(), t_s,
-                                   [](double time, const TouchPrompt& prompt) { return time < prompt.end_s; });
-  const std::size_t i = it == prompts_.end() ? prompts_.size() - 1 : static_cast<std::size_t>(it - prompts_.begin());
+  const auto it =
+      std::upper_bound(prompts_.begin(), prompts_.end(), t_s,
+                       [](double time, const TouchPrompt& prompt) { return time < prompt.end_s; });
+  const std::size_t i =
+      it == prompts_.end() ? prompts_.size() - 1 : static_cast<std::size_t>(it - prompts_.begin());
   const TouchPrompt& prompt = prompts_[i];
   const TouchPrompt& previous = prompts_[i == 0 ? 0 : i - 1];
   const int f = static_cast<int>(prompt.finger);
@@ -153,7 +167,8 @@ OperatorState TouchingOperator::at(Timestamp t) const {
     Transform3 T = Transform3::Identity();
     T.linear() = p.R_world_wrist;
     T.translation() =
-        p_world_tip - p.R_world_wrist * hand::fingertipPoses(hand_, p.theta)[static_cast<int>(p.finger)].translation();
+        p_world_tip -
+        p.R_world_wrist * hand::fingertipPoses(hand_, p.theta)[static_cast<int>(p.finger)].translation();
     return T;
   };
   const Vector3 up = Vector3::UnitZ() * options_.hover_m;
@@ -162,10 +177,12 @@ OperatorState TouchingOperator::at(Timestamp t) const {
   const double press_end = press_start + options_.press_s;
   if (tau < descend_start) {
     const double u = easeInOut(tau / options_.approach_s);
-    const Transform3 from = wristFor(previous, previous.p_world_aim + up), to = wristFor(prompt, prompt.p_world_aim + up);
+    const Transform3 from = wristFor(previous, previous.p_world_aim + up),
+                     to = wristFor(prompt, prompt.p_world_aim + up);
     state.theta = (1.0 - u) * previous.theta + u * prompt.theta;
     state.T_world_wrist = Transform3::Identity();
-    state.T_world_wrist.linear() = Eigen::Quaterniond(from.linear()).slerp(u, Eigen::Quaterniond(to.linear())).toRotationMatrix();
+    state.T_world_wrist.linear() =
+        Eigen::Quaterniond(from.linear()).slerp(u, Eigen::Quaterniond(to.linear())).toRotationMatrix();
     state.T_world_wrist.translation() = (1.0 - u) * from.translation() + u * to.translation();
   } else {
     double height = 0.0;
@@ -185,7 +202,8 @@ OperatorState TouchingOperator::at(Timestamp t) const {
   if (!state.in_contact) {
     const double w = 2.0 * std::numbers::pi;
     state.T_world_wrist.translation() +=
-        options_.tremor_m * Vector3(std::sin(w * 9.3 * t_s + tremor_phase_[0]), std::sin(w * 10.1 * t_s + tremor_phase_[1]),
+        options_.tremor_m * Vector3(std::sin(w * 9.3 * t_s + tremor_phase_[0]),
+                                    std::sin(w * 10.1 * t_s + tremor_phase_[1]),
                                     std::sin(w * 8.7 * t_s + tremor_phase_[2]));
   }
   return state;

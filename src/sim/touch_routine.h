@@ -17,24 +17,24 @@ namespace hx::sim {
 
 struct TouchRoutineOptions {
   int touches = 60;
-  int free_touch_every = 6;   ///< every so many touches is a free one on the table
+  int free_touch_every = 6;    ///< every so many touches is a free one on the table
   int touches_per_finger = 3;  ///< a finger's touches in a row, before the next finger's
-  double approach_s = 0.6;     ///< from the last touch to above the next one, the hand reshaping
-  double descend_s = 0.15;    ///< down onto it
-  double press_s = 0.45;      ///< held, pressing
-  double lift_s = 0.15;       ///< and up again
-  double hover_m = 0.03;      ///< above the page between touches
-  double aim_sd_m = 0.0007;   ///< how far from a dot's centre a person's fingertip lands, per axis
-  double tremor_m = 0.0002;   ///< wrist tremor amplitude (8-12 Hz)
+  double approach_s = 0.5;     ///< from the last touch to above the next one, the hand reshaping
+  double descend_s = 0.12;     ///< down onto it
+  double press_s = 0.3;        ///< held, pressing
+  double lift_s = 0.1;         ///< and up again
+  double hover_m = 0.03;       ///< above the page between touches
+  double aim_sd_m = 0.0007;    ///< how far from a dot's centre a person's fingertip lands, per axis
+  double tremor_m = 0.0002;    ///< wrist tremor amplitude (8-12 Hz)
   double press_force_N = 3.0;
 };
 
 /// One prompt as the operator carries it out (the truth of the routine).
 struct TouchPrompt {
   hand::Finger finger = hand::Finger::kIndex;
-  int dot = -1;                        ///< the sheet's dot, from 1; -1 for a free touch on the table
+  int dot = -1;                           ///< the sheet's dot, from 1; -1 for a free touch on the table
   Vector3 p_world_aim = Vector3::Zero();  ///< where the fingertip really lands
-  hand::JointVector theta;             ///< the person's joints while touching
+  hand::JointVector theta;                ///< the person's joints while touching
   Matrix3 R_world_wrist = Matrix3::Identity();
   double start_s = 0.0, press_start_s = 0.0, press_end_s = 0.0, end_s = 0.0;
 };
@@ -54,6 +54,9 @@ class TouchingOperator {
   /// The operator at time t since the start of the routine.
   OperatorState at(Timestamp t) const;
   Transform3 wristAt(Timestamp t) const { return at(t).T_world_wrist; }
+  /// Whether a camera frame at t can matter: from `lead_s` before a press to just after it.
+  /// Between touches no contact registers, so the simulator need not render those frames.
+  bool nearPress(double t_s, double lead_s) const;
 
  private:
   const hand::HandModel& hand_;

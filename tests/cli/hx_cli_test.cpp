@@ -209,7 +209,7 @@ TEST(HxCli, SheetTemplateWritesThePrintableSheet) {
 // The error budget prints the session as it is and each source switched off, and refuses
 // the options that would write files.
 TEST(HxCli, ExploreErrorBudgetPrintsARowPerSourceOfError) {
-  const CommandResult run = runHx("explore --scenario circle --seconds 3 --error-budget");
+  const CommandResult run = runHx("explore --scenario circle --seconds 3 --error-budget --calibration poses");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   for (const char* row :
        {"as it is", "without glove noise", "without held-pose error", "without bone lengths",

@@ -23,6 +23,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "record/session_file.h"
+#include "support/held_pose_scenario.h"
 #include "support/temporary_directory.h"
 
 namespace hx {
@@ -100,7 +101,8 @@ TEST(SessionCli, KilledAtRandomMomentsEveryAcknowledgedContactIsInTheRecoveredSe
   long long acknowledged_total = 0, lost = 0;
   for (int kill = 0; kill < kKills; ++kill) {
     const std::string file = (folder / ("killed" + std::to_string(kill) + ".hxs")).string();
-    const Child child = startHx({"explore", "--scenario", "grid", "--seconds", "30", "--session", file});
+    const Child child = startHx({"explore", "--scenario", testing::heldPoseScenario("grid").string(),
+                                 "--seconds", "30", "--session", file});
     ASSERT_GT(child.pid, 0);
     std::string pending;
     // Kill at a random moment after the first contact (however long the calibration takes on
@@ -152,9 +154,9 @@ TEST(SessionCli, ADiskThatFillsStopsTheAcquisitionSaysSoAndKeepsWhatWasAcknowled
   const testing::TemporaryDirectory folder;
   const std::string file = (folder / "full.hxs").string();
   // Frames kept as PNG, so that the file grows into the limit.
-  const Child child = startHx(
-      {"explore", "--scenario", "grid", "--seconds", "20", "--session", file, "--session-frames", "png"},
-      12'000'000);
+  const Child child = startHx({"explore", "--scenario", testing::heldPoseScenario("grid").string(),
+                               "--seconds", "20", "--session", file, "--session-frames", "png"},
+                              12'000'000);
   std::string pending;
   const long long acknowledged =
       readAcknowledged(child, std::chrono::steady_clock::now() + std::chrono::seconds(120), pending);
@@ -173,8 +175,9 @@ TEST(SessionCli, SessionInfoAndReplayKeepTheirContracts) {
   const std::string file = (folder / "s.hxs").string();
   const std::string hx = HX_CLI_BINARY;
   const std::string out = (folder / "recorded").string(), replayed = (folder / "replayed").string();
-  ASSERT_EQ(std::system((hx + " explore --scenario circle --seconds 2 --session " + file + " --out " + out +
-                         " > " + (folder / "stdout.txt").string() + " 2>/dev/null")
+  ASSERT_EQ(std::system((hx + " explore --scenario " + testing::heldPoseScenario("circle").string() +
+                         " --seconds 2 --session " + file + " --out " + out + " > " +
+                         (folder / "stdout.txt").string() + " 2>/dev/null")
                             .c_str()),
             0);
   const std::string printed = readFile(folder / "stdout.txt");

@@ -12,6 +12,7 @@
 #include "glove/glove_protocols.h"
 #include "sim/simulated_exploration.h"
 #include "support/device_tape.h"
+#include "support/held_pose_scenario.h"
 #include "support/temporary_directory.h"
 #include "vision/stereo_rig.h"
 
@@ -20,7 +21,7 @@ namespace {
 
 TEST(LiveExploration, DevicesGivingASimulatedSessionRegisterItsContacts) {
   const testing::TemporaryDirectory folder;
-  const sim::Scenario scenario = sim::readScenario(sim::scenarioPath("grid"));
+  const sim::Scenario scenario = sim::readScenario(testing::heldPoseScenario("grid"));
   testing::DeviceTape tape;
   sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
   while (simulated.elapsed_s() < 8.0 && simulated.step()) {
@@ -61,7 +62,7 @@ TEST(LiveExploration, DevicesGivingASimulatedSessionRegisterItsContacts) {
 
 TEST(LiveExploration, VideosOfAnotherSizeThanTheCalibrationAreRefusedBeforeTheSessionStarts) {
   const testing::TemporaryDirectory folder;
-  const sim::Scenario scenario = sim::readScenario(sim::scenarioPath("grid"));
+  const sim::Scenario scenario = sim::readScenario(testing::heldPoseScenario("grid"));
   testing::DeviceTape tape;
   sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
   while (simulated.elapsed_s() < 0.5 && simulated.step()) {

@@ -50,6 +50,7 @@
 #include "sim/simulated_exploration.h"
 #include "support/device_tape.h"
 #include "support/gui_test_support.h"
+#include "support/held_pose_scenario.h"
 #include "vision/stereo_rig.h"
 #include "window_capture.h"
 
@@ -253,7 +254,7 @@ TEST_F(MainWindowTest, TheWindowAndItsDocksFitALaptopScreen) {
   EXPECT_LE(minimum.height(), kHeight);
   window.resize(kWidth, kHeight);
   window.show();
-  window.startSimulation("circle");
+  window.startSimulation(QString::fromStdString(testing::heldPoseScenario("circle").string()));
   QElapsedTimer waited;
   waited.start();
   while (window.exploration()->session().contacts().size() < 10 && waited.elapsed() < 60000)
@@ -362,7 +363,7 @@ TEST_F(MainWindowTest, TheCircleShowsTheHandThePointsThePlaneAndBothCameraViewsW
   MainWindow window;
   window.resize(1400, 860);
   window.show();
-  window.startSimulation("circle");
+  window.startSimulation(QString::fromStdString(testing::heldPoseScenario("circle").string()));
   ASSERT_NE(window.exploration(), nullptr);
   exploreUntil(window, 300);
   ASSERT_GE(window.cloud().keptCount(), 300u);
@@ -410,7 +411,7 @@ TEST_F(MainWindowTest, ExportFromTheWindowIsReadByTheCommandLine) {
   application();
   MainWindow window;
   window.show();
-  window.startSimulation("circle");
+  window.startSimulation(QString::fromStdString(testing::heldPoseScenario("circle").string()));
   exploreUntil(window, 150);
   QTemporaryDir directory;
   for (const char* name : {"cloud.ply", "cloud.pcd", "cloud.xyz", "cloud.csv"}) {
@@ -520,7 +521,7 @@ TEST_F(MainWindowTest, PickSelectDeleteAndUndoAreRecordedInTheSession) {
   MainWindow window;
   window.resize(1200, 800);
   window.show();
-  window.startSimulation("circle");
+  window.startSimulation(QString::fromStdString(testing::heldPoseScenario("circle").string()));
   exploreUntil(window, 200);
   const std::filesystem::path session = window.runner().sessionFile();
   ASSERT_FALSE(session.empty()) << "the window records its sessions";
@@ -598,7 +599,7 @@ TEST_F(MainWindowTest, ASessionACrashLeftBehindIsOfferedAndReplaysToItsContacts)
   const std::filesystem::path file = folder / "crashed.hxsession";
   {
     // A recording that never finished: what a kill leaves.
-    const std::filesystem::path scenario_file = sim::scenarioPath("circle");
+    const std::filesystem::path scenario_file = testing::heldPoseScenario("circle");
     record::SessionConfig config;
     config.scenario_name = "circle";
     config.scenario_yaml = readFile(scenario_file);
@@ -641,7 +642,7 @@ TEST_F(MainWindowTest, SwitchingTheMethodRunsTheSessionWithIt) {
   application();
   MainWindow window;
   window.show();
-  window.startSimulation("circle");
+  window.startSimulation(QString::fromStdString(testing::heldPoseScenario("circle").string()));
   auto* method = window.findChild<QComboBox*>("method");
   ASSERT_NE(method, nullptr);
   method->setCurrentIndex(method->findData("paper"));
@@ -657,7 +658,7 @@ TEST_F(MainWindowTest, AGlovePortOrACameraThatIsNotThereShowsAMessageAndKeepsThe
   application();
   MainWindow window;
   window.show();
-  window.startSimulation("circle");
+  window.startSimulation(QString::fromStdString(testing::heldPoseScenario("circle").string()));
   exploreUntil(window, 50);
   const explore::Exploration* before = window.exploration();
   const std::size_t points = window.cloud().size();
@@ -690,7 +691,7 @@ TEST_F(MainWindowTest, LiveDevicesRunInTheWindowAndAreRecorded) {
   application();
   QTemporaryDir directory;
   const std::filesystem::path folder = directory.path().toStdString();
-  const sim::Scenario scenario = sim::readScenario(sim::scenarioPath("circle"));
+  const sim::Scenario scenario = sim::readScenario(testing::heldPoseScenario("circle"));
   testing::DeviceTape tape;
   sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
   while (simulated.elapsed_s() < 8.0 && simulated.step()) {

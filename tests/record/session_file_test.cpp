@@ -15,6 +15,7 @@
 #include "explore/exploration_summary.h"
 #include "sim/simulated_exploration.h"
 #include "support/contacts.h"
+#include "support/held_pose_scenario.h"
 #include "support/temporary_directory.h"
 
 namespace hx::record {
@@ -22,7 +23,7 @@ namespace {
 
 // The grid scenario, to be explored for `seconds` (its pace stays that of its whole duration).
 sim::Scenario shortGrid(SessionConfig& config, double seconds) {
-  const std::filesystem::path file = modelFile("scenarios/grid.yaml");
+  const std::filesystem::path file = testing::heldPoseScenario("grid");
   sim::Scenario scenario = sim::readScenario(file);
   config.scenario_name = scenario.name;
   config.scenario_yaml = readFile(file);

@@ -14,6 +14,7 @@
 #include "sim/simulated_exploration.h"
 #include "support/contacts.h"
 #include "support/device_tape.h"
+#include "support/held_pose_scenario.h"
 #include "support/temporary_directory.h"
 
 namespace hx::session {
@@ -55,7 +56,7 @@ TEST(Sessions, FilesOfEarlierVersionsReplayToTheirRecordedContacts) {
 // left camera's frame (the live world) and to the glove file's precision.
 TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
   const testing::TemporaryDirectory devices, folder;
-  const std::filesystem::path scenario_file = sim::scenarioPath("grid");
+  const std::filesystem::path scenario_file = testing::heldPoseScenario("grid");
   const sim::Scenario scenario = sim::readScenario(scenario_file);
   testing::DeviceTape tape;
   std::vector<explore::ContactPoint> simulated_contacts;
@@ -127,7 +128,7 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
 
 TEST(Sessions, NewCalibrationsAreRefusedForASimulatedSession) {
   const testing::TemporaryDirectory folder;
-  const std::filesystem::path scenario_file = sim::scenarioPath("circle");
+  const std::filesystem::path scenario_file = testing::heldPoseScenario("circle");
   const sim::Scenario scenario = sim::readScenario(scenario_file);
   {
     record::SessionWriter writer(
@@ -150,7 +151,7 @@ TEST(Sessions, NewCalibrationsAreRefusedForASimulatedSession) {
 TEST(Sessions, TheIncompleteSessionsOfAFolderAreFoundAndNothingElse) {
   const testing::TemporaryDirectory folder;
   EXPECT_TRUE(incompleteSessions(folder / "not-there").empty());
-  const std::filesystem::path scenario_file = sim::scenarioPath("circle");
+  const std::filesystem::path scenario_file = testing::heldPoseScenario("circle");
   const sim::Scenario scenario = sim::readScenario(scenario_file);
   const record::SessionConfig config =
       scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 1.0);
@@ -176,7 +177,7 @@ TEST(Sessions, TheIncompleteSessionsOfAFolderAreFoundAndNothingElse) {
 // and replays, from the file alone, to the identical contacts.
 TEST(Sessions, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
   const testing::TemporaryDirectory devices, folder;
-  const sim::Scenario scenario = sim::readScenario(modelFile("scenarios/grid.yaml"));
+  const sim::Scenario scenario = sim::readScenario(testing::heldPoseScenario("grid"));
   testing::DeviceTape tape;
   sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
   while (simulated.elapsed_s() < 4.0 && simulated.step()) {

@@ -33,8 +33,10 @@ TEST(ErrorBudget, EachSwitchTurnsOffItsSourceAndNothingElse) {
   EXPECT_EQ(withoutError(shipped, ErrorSource::kLag).frame_latency_s, 0.0);
 }
 
+// The budget before calibration by touch: the held poses alone.
 TEST(ErrorBudget, WithEverySourceOffThePipelineGivesBackTheTruth) {
-  const Scenario scenario = readScenario(modelFile("scenarios/circle.yaml"));
+  Scenario scenario = readScenario(modelFile("scenarios/circle.yaml"));
+  scenario.calibration.method = Scenario::Calibration::Method::kPoses;
   std::vector<std::string> titles;
   const std::vector<ErrorBudgetRun> runs = errorBudget(
       scenario, Method::kBest, 1, 10.0, [&](const std::string& title) { titles.push_back(title); });
