@@ -25,3 +25,10 @@ hx_program(hx-bench-shape-fit
   SOURCES shape_fit_bench.cpp
   LINKS hx::shape nlohmann_json::nlohmann_json)
 target_include_directories(hx-bench-shape-fit PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+
+# Calibration by touch: a solve of 60 touches, with and without its held-out folds, beside the
+# held-pose calibration it starts from.
+hx_program(hx-bench-touch-calibration
+  SOURCES touch_calibration_bench.cpp
+  LINKS hx::calibration hx::sim benchmark::benchmark)
+target_include_directories(hx-bench-touch-calibration PRIVATE "${PROJECT_SOURCE_DIR}/tests")
