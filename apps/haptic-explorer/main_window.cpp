@@ -238,13 +238,23 @@ std::filesystem::path MainWindow::newSessionFile(const QString& stem) const {
 }
 
 void MainWindow::startSimulation(const QString& scenario_name) {
-  statusBar()->showMessage(tr("Calibrating the glove: the simulated operator holds the poses ..."));
+  // The touch routine takes a few seconds before the session starts: say so, and show it.
+  statusBar()->showMessage(
+      choices_->method() == Method::kBest
+          ? tr("Calibrating: the simulated operator holds the poses, then touches the "
+               "calibration sheet's dots (unless the scenario says calibration: poses) ...")
+          : tr("Calibrating the glove: the simulated operator holds the poses ..."));
   QApplication::processEvents();
   const bool started =
       attempt(tr("Scenario not started"),
               tr("Choose a shipped scenario (Session > Simulated Scenario), or a scenario file "
                  "(docs/scenarios.md)."),
               [&] {
+                // Busy until the session starts, or fails (before its message shows).
+                QApplication::setOverrideCursor(Qt::WaitCursor);
+                const struct RestoreCursor {
+                  ~RestoreCursor() { QApplication::restoreOverrideCursor(); }
+                } restore_cursor;
                 runner_->startScenario(scenario_name.toStdString(), choices_->method(),
                                        newSessionFile(QFileInfo(scenario_name).baseName()));
               });
