@@ -126,8 +126,8 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
       ++counters_.rejected_invalid_joint;
       continue;
     }
-    contacts_.push_back({T_world_wrist * T_wrist_tips[f].translation(), finger, sample.time, T_world_wrist, quality,
-                         theta, sample.raw, options_.T_world_left * *T_left_band});
+    contacts_.push_back({T_world_wrist * T_wrist_tips[f].translation(), finger, sample.time, T_world_wrist,
+                         quality, theta, sample.raw, options_.T_world_left * *T_left_band});
     ++counters_.contacts;
   }
 }

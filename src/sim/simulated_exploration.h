@@ -63,7 +63,8 @@ class SimulatedExploration final : public explore::Exploration {
   /// The touch routine after the held poses, through a pipeline of its own on the held-pose
   /// calibration: the operator touches the sheet's dots and the table; the touches for the solver.
   std::vector<calibration::Touch> touchRoutine(const vision::BandSpec& band, const vision::StereoRig& rig,
-                                               const SceneOptions& scene, const explore::PipelineOptions& options);
+                                               const SceneOptions& scene,
+                                               const explore::PipelineOptions& options);
 
   Scenario scenario_;
   hand::HumanHand hand_;  ///< the model, what the pipeline knows
