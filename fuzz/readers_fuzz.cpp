@@ -2,6 +2,7 @@
 // One libFuzzer target per file reader: HX_FUZZ_READER names it (fuzz/CMakeLists.txt).
 #include <exception>
 
+#include "calibration/hand_calibration_file.h"
 #include "core/data_paths.h"
 #include "fuzz_input.h"
 #include "glove/calibration.h"
@@ -50,6 +51,8 @@ void read(const std::uint8_t* data, std::size_t size) {
     hx::glove::readGloveProfile(inputFile(data, size, ".yaml"), hand().model);
   } else if (reader == "glove-calibration") {
     hx::glove::readCalibration(inputFile(data, size, ".yaml"), profile());
+  } else if (reader == "hand-calibration") {
+    hx::calibration::readHandCalibration(inputFile(data, size, ".yaml"), profile(), hand().model);
   } else if (reader == "hand-sidecar") {
     hx::hand::readHandSidecar(inputFile(data, size, ".joints.yaml"));
   } else if (reader == "inventor") {
@@ -69,6 +72,7 @@ void read(const std::uint8_t* data, std::size_t size) {
     hx::record::readContacts(file);
     hx::record::SessionPlayback playback(file);
     playback.calibrationPoses();
+    playback.calibrationTouches();
     while (playback.next()) {
     }
   }

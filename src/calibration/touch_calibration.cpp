@@ -11,6 +11,7 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/fnv_hash.h"
 #include "core/number_text.h"
 #include "core/units.h"
 #include "hand/kinematics.h"
@@ -285,7 +286,6 @@ struct Solve {
   std::vector<std::unique_ptr<SampleModel>> samples;
   std::set<double*> used_blocks;
   int iterations = 0;
-  bool converged = false;
 };
 
 void solve(const hand::HandModel& model, const glove::GloveCalibration& glove,
@@ -343,7 +343,6 @@ void solve(const hand::HandModel& model, const glove::GloveCalibration& glove,
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   result.iterations = static_cast<int>(summary.iterations.size());
-  result.converged = summary.termination_type == ceres::CONVERGENCE;
 }
 
 // What an estimate makes of the start calibration.
@@ -475,6 +474,24 @@ std::string describeTouch(const Touch& touch) {
   return "a point, " + finger;
 }
 
+std::string hashTouches(const std::vector<Touch>& touches) {
+  Fnv1a64 hash;
+  for (const Touch& touch : touches) {
+    const int header[3] = {static_cast<int>(touch.finger), static_cast<int>(touch.target.kind),
+                           touch.target.dot};
+    hash.add(header, sizeof header);
+    hash.add(touch.target.p_world.data(), 3 * sizeof(double));
+    hash.add(touch.target.n_world.data(), 3 * sizeof(double));
+    for (const TouchSample& sample : touch.samples) {
+      const std::int64_t ns = sample.time.nanoseconds();
+      hash.add(&ns, sizeof ns);
+      hash.add(sample.raw.data(), sizeof(double) * static_cast<std::size_t>(sample.raw.size()));
+      hash.add(sample.T_world_band.matrix().data(), 16 * sizeof(double));
+    }
+  }
+  return hash.hex();
+}
+
 double distanceFromTarget(const TouchTarget& target, const Vector3& p_world) {
   const Vector3 d = p_world - target.p_world;
   return target.kind == TouchTarget::Kind::kPlane ? std::abs(d.dot(target.n_world)) : d.norm();
@@ -511,10 +528,15 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
                          {},
                          {},
                          static_cast<int>(n),
-                         all.iterations};
+                         all.iterations,
+                         {}};
+  result.provenance.date_utc = utcNow();
+  result.provenance.touches_hash = hashTouches(touches);
   const hand::HandModel scaled = result.scaledModel(model);
   std::vector<double> before, after;
   for (std::size_t i = 0; i < n; ++i) {
+    result.residuals[i].touch = describeTouch(touches[i]);
+    result.residuals[i].finger = touches[i].finger;
     result.residuals[i].before_mm =
         mToMm(touchResidual_m(model, glove_start, T_band_wrist_start, touches[i]));
     result.residuals[i].after_mm =
@@ -564,7 +586,8 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
       high = std::max(high, c);
       ++count;
     }
-    const std::string name = hand::fingerName(finger);
+    const std::string name =
+        std::string(hand::fingerName(finger)) + (finger == hand::Finger::kThumb ? "" : " finger");
     if (count == 0) {
       result.unobserved.push_back("the " + name +
                                   " was not touched: its bones and glove keep the held-pose "

@@ -84,6 +84,8 @@ struct TouchCalibrationOptions {
 /// How well the calibration fits one touch: the distance from the target of the fingertip the
 /// calibration computes, averaged over the touch's samples, before and after.
 struct TouchResidual {
+  std::string touch;  ///< describeTouch()
+  hand::Finger finger = hand::Finger::kIndex;
   double before_mm = 0.0;
   double after_mm = 0.0;
   double heldout_mm = std::numeric_limits<double>::quiet_NaN();  ///< with this touch's fold left out
@@ -112,6 +114,15 @@ struct HandCalibration {
   std::vector<hand::Finger> calibrated_fingers;
   int touches = 0;
   int iterations = 0;
+  /// Where it came from, written to and read from the hand calibration file; the solver
+  /// leaves it to the caller.
+  struct Provenance {
+    std::string date_utc;        ///< ISO 8601
+    std::string source;          ///< "simulation: grid (seed 1)", "live: glove ..., cameras ..."
+    std::string touches_hash;    ///< FNV-1a 64 of the touches, hex (hashTouches())
+    double hand_length_m = 0.0;  ///< the hand model the bone scales apply to
+    double hand_breadth_m = 0.0;
+  } provenance;
 
   /// The hand model with this person's bones.
   hand::HandModel scaledModel(const hand::HandModel& model) const;
@@ -130,6 +141,10 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
 /// depend on may be NaN.
 Vector3 fingertipInWorld(const hand::HandModel& model, const glove::GloveCalibration& glove,
                          const Transform3& T_band_wrist, hand::Finger finger, const TouchSample& sample);
+
+/// FNV-1a 64-bit hash of the touches (targets and samples), as hex: identifies the data a
+/// calibration came from.
+std::string hashTouches(const std::vector<Touch>& touches);
 
 /// The distance of a point from a touch's target, in metres (unsigned for a plane).
 double distanceFromTarget(const TouchTarget& target, const Vector3& p_world);

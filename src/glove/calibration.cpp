@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <limits>
@@ -16,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/clock.h"
 #include "core/error.h"
+#include "core/fnv_hash.h"
 #include "core/number_text.h"
 #include "core/units.h"
 #include "io/yaml_file.h"
@@ -349,28 +349,17 @@ GloveCalibration calibrateGlove(const GloveProfile& profile, const hand::HandMod
 }
 
 std::string hashRecordings(const std::vector<PoseRecording>& recordings) {
-  std::uint64_t hash = 14695981039346656037ull;
-  const auto mix = [&hash](const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-      hash ^= bytes[i];
-      hash *= 1099511628211ull;
-    }
-  };
+  Fnv1a64 hash;
   for (const PoseRecording& recording : recordings) {
-    mix(recording.pose.data(), recording.pose.size());
-    for (const Eigen::VectorXd& sample : recording.raw) mix(sample.data(), sizeof(double) * sample.size());
+    hash.add(recording.pose.data(), recording.pose.size());
+    for (const Eigen::VectorXd& sample : recording.raw)
+      hash.add(sample.data(), sizeof(double) * sample.size());
   }
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(hash));
-  return text;
+  return hash.hex();
 }
 
-void writeCalibration(const GloveCalibration& calibration, const std::filesystem::path& file) {
+void emitCalibration(YAML::Emitter& out, const GloveCalibration& calibration) {
   const GloveProfile& profile = calibration.profile();
-  YAML::Emitter out;
-  out << YAML::Comment(
-      "Glove calibration: theta_deg = offset_deg + sum(gain_deg_per_raw * raw) per sensed joint");
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << kCalibrationFormat;
   out << YAML::Key << "profile" << YAML::Value << profile.name();
@@ -400,11 +389,17 @@ void writeCalibration(const GloveCalibration& calibration, const std::filesystem
     out << YAML::EndMap;
   }
   out << YAML::EndMap << YAML::EndMap;
+}
+
+void writeCalibration(const GloveCalibration& calibration, const std::filesystem::path& file) {
+  YAML::Emitter out;
+  out << YAML::Comment(
+      "Glove calibration: theta_deg = offset_deg + sum(gain_deg_per_raw * raw) per sensed joint");
+  emitCalibration(out, calibration);
   writeFileAtomically(file, std::string(out.c_str()) + "\n");
 }
 
-GloveCalibration readCalibration(const std::filesystem::path& file, const GloveProfile& profile) {
-  const io::YamlNode root = io::loadYamlFile(file);
+GloveCalibration parseCalibration(const io::YamlNode& root, const GloveProfile& profile) {
   if (root["format"].asString() != kCalibrationFormat)
     root["format"].fail(std::string("expected '") + kCalibrationFormat + "'");
   if (root["profile"].asString() != profile.name()) {
@@ -449,6 +444,12 @@ GloveCalibration readCalibration(const std::filesystem::path& file, const GloveP
   calibration.raw_data_hash = root["raw_data_fnv1a64"].asString();
   for (const io::YamlNode& pose : root["poses"].elements()) calibration.poses.push_back(pose.asString());
   calibration.residuals = std::move(residuals);
+  return calibration;
+}
+
+GloveCalibration readCalibration(const std::filesystem::path& file, const GloveProfile& profile) {
+  const io::YamlNode root = io::loadYamlFile(file);
+  GloveCalibration calibration = parseCalibration(root, profile);
   root.rejectUnknownKeys();
   return calibration;
 }

@@ -28,6 +28,7 @@
 #include "core/method.h"
 #include "glove/glove_profile.h"
 #include "hand/hand_model.h"
+#include "io/yaml_file.h"
 
 namespace hx::glove {
 
@@ -91,6 +92,12 @@ class GloveCalibration {
 GloveCalibration calibrateGlove(const GloveProfile& profile, const hand::HandModel& model,
                                 const std::vector<PoseRecording>& recordings,
                                 const CalibrationOptions& options = {});
+
+/// Writes a calibration as one YAML map, the calibration file's content: for files that hold
+/// a glove calibration among other things (calibration::HandCalibration).
+void emitCalibration(YAML::Emitter& out, const GloveCalibration& calibration);
+/// Reads a calibration from the map emitCalibration() writes. @throws hx::FileError as below.
+GloveCalibration parseCalibration(const io::YamlNode& root, const GloveProfile& profile);
 
 /// Writes a human-readable YAML calibration file (atomically).
 void writeCalibration(const GloveCalibration& calibration, const std::filesystem::path& file);

@@ -101,9 +101,11 @@ TEST(TouchCalibration, TouchesWithOneFingerDoNotClaimToCalibrateTheOthers) {
   for (hand::Finger finger : {Finger::kThumb, Finger::kMiddle, Finger::kRing, Finger::kLittle}) {
     const int tip = world.model().fingertipFrame(finger);
     EXPECT_EQ(result.bone_scales[tip], 1.0) << hand::fingerName(finger);
+    const std::string who =
+        std::string("the ") + hand::fingerName(finger) + (finger == Finger::kThumb ? "" : " finger");
     bool named = false;
     for (const std::string& note : result.unobserved)
-      named = named || note.find(std::string("the ") + hand::fingerName(finger) + " was not touched") == 0;
+      named = named || note.find(who + " was not touched") == 0;
     EXPECT_TRUE(named) << hand::fingerName(finger);
   }
   for (const Uncertainty& u : result.uncertainties)
