@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "calibration/touch_calibration.h"
 #include "explore/exploration_session.h"
 #include "glove/calibration.h"
 #include "glove/glove_sample.h"
@@ -20,6 +21,8 @@ class ExplorationRecorder {
   virtual ~ExplorationRecorder() = default;
   /// The raw glove data of the calibration poses, before the exploration.
   virtual void calibrationPoses(const std::vector<glove::PoseRecording>& poses) = 0;
+  /// The touches of a calibration by touch, after the poses; none when the session had none.
+  virtual void calibrationTouches(const std::vector<calibration::Touch>& touches) = 0;
   virtual void gloveSample(const glove::GloveSample& sample) = 0;
   virtual void frame(const vision::StereoFrame& frame) = 0;
   /// After each frame has been fused: `contacts[first_new..]` are the contacts it added,
@@ -33,6 +36,9 @@ class ExplorationPlayback {
   using Event = std::variant<glove::GloveSample, vision::StereoFrame>;
   virtual ~ExplorationPlayback() = default;
   virtual std::vector<glove::PoseRecording> calibrationPoses() = 0;
+  /// The recorded touches; nothing when the recording predates them (its replay runs the
+  /// touch routine again).
+  virtual std::optional<std::vector<calibration::Touch>> calibrationTouches() = 0;
   /// The next glove sample or frame; nothing at the end. A frame without images was
   /// recorded as rendered: the simulator renders it again and hands it to checkRendered().
   virtual std::optional<Event> next() = 0;

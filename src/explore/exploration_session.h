@@ -97,6 +97,8 @@ class ExplorationSession {
   void addTrackResult(const vision::TrackResult& result);
 
   const std::vector<ContactPoint>& contacts() const { return contacts_; }
+  /// The hand model the contacts are computed on (with the calibration's bones, if any).
+  const hand::HandModel& model() const { return model_; }
   const SessionCounters& counters() const { return counters_; }
   const SyncStatistics& sync() const { return sync_; }
   const glove::FaultCounts& gloveFaults() const { return validator_.counts(); }

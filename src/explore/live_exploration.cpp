@@ -8,6 +8,8 @@
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
 #include "core/error.h"
+#include "core/number_text.h"
+#include "core/units.h"
 #include "glove/glove_protocols.h"
 #include "vision/image_files.h"
 
@@ -46,6 +48,22 @@ class TextAsFile {
   std::filesystem::path file_;
 };
 
+// Bone scales apply to the hand they were estimated on: refuse another.
+void checkHandOf(const calibration::HandCalibration& calibration, const hand::HandDimensions& hand) {
+  const calibration::HandCalibration::Provenance& made = calibration.provenance;
+  if (made.hand_length_m <= 0.0) return;  // a calibration that does not say
+  if (std::abs(made.hand_length_m - hand.length_m) > 0.5e-3 ||
+      std::abs(made.hand_breadth_m - hand.breadth_m) > 0.5e-3) {
+    throw std::invalid_argument("the hand calibration (" + made.source + ") is for a hand " +
+                                fixedText(mToMm(made.hand_length_m), 1) + " mm long and " +
+                                fixedText(mToMm(made.hand_breadth_m), 1) + " mm broad, the setup's is " +
+                                fixedText(mToMm(hand.length_m), 1) + " by " +
+                                fixedText(mToMm(hand.breadth_m), 1) +
+                                " mm: give the calibration's hand (--hand-length-mm, --hand-breadth-mm) or "
+                                "calibrate this hand by touch");
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, double frame_rate_hz) {
@@ -73,7 +91,15 @@ LiveExploration::LiveExploration(const LiveSetup& setup, HandAndProfile)
 
 LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* recorder)
     : LiveExploration(setup, HandAndProfile{}) {
-  startPipeline(setup_.glove_calibration, setup_.stereo_calibration, recorder);
+  if (setup_.glove_calibration.empty() == setup_.hand_calibration.empty()) {
+    throw std::invalid_argument(
+        "expected a glove calibration (from the calibration wizard or hx glove calibrate) or a hand "
+        "calibration by touch (hand-calibration.yaml), one of them");
+  }
+  std::optional<calibration::HandCalibration> hand_calibration;
+  if (!setup_.hand_calibration.empty())
+    hand_calibration = calibration::readHandCalibration(setup_.hand_calibration, *profile_, hand_.model);
+  startPipeline(std::move(hand_calibration), setup_.glove_calibration, setup_.stereo_calibration, recorder);
   cameras_ = openCameras(setup_.cameras, setup_.frame_rate_hz);
   const vision::Camera& left = pipeline_->rig().left;
   if (const std::optional<cv::Size> size = cameras_->imageSize();
@@ -91,32 +117,47 @@ LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* re
   if (recorder) recorder->calibrationPoses({});
 }
 
-LiveExploration::LiveExploration(const LiveSetup& setup, const std::string& glove_calibration_yaml,
-                                 const std::string& stereo_calibration_yaml, ExplorationPlayback& playback)
+LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations& calibrations,
+                                 ExplorationPlayback& playback)
     : LiveExploration(setup, HandAndProfile{}) {
   playback_ = &playback;
-  const TextAsFile glove_calibration(glove_calibration_yaml, "glove.yaml");
-  const TextAsFile stereo_calibration(stereo_calibration_yaml, "stereo.yaml");
-  startPipeline(glove_calibration.file(), stereo_calibration.file(), nullptr);
+  std::optional<calibration::HandCalibration> hand_calibration;
+  if (!calibrations.hand_yaml.empty()) {
+    hand_calibration = calibration::parseHandCalibration(
+        calibrations.hand_yaml, "the session's hand calibration", *profile_, hand_.model);
+  }
+  const TextAsFile glove_calibration(calibrations.glove_yaml, "glove.yaml");
+  const TextAsFile stereo_calibration(calibrations.stereo_yaml, "stereo.yaml");
+  startPipeline(std::move(hand_calibration), glove_calibration.file(), stereo_calibration.file(), nullptr);
   name_ = "replay of live: glove " + setup_.glove + ", cameras " + setup_.cameras;
   playback_->calibrationPoses();
 }
 
 LiveExploration::~LiveExploration() = default;
 
-void LiveExploration::startPipeline(const std::filesystem::path& glove_calibration,
+void LiveExploration::startPipeline(std::optional<calibration::HandCalibration> hand_calibration,
+                                    const std::filesystem::path& glove_calibration,
                                     const std::filesystem::path& stereo_calibration,
                                     ExplorationRecorder* recorder) {
   vision::BandSpec band =
       vision::readBandSpec(setup_.band.is_absolute() ? setup_.band : modelFile(setup_.band.string()));
-  calibration_ =
-      std::make_unique<glove::GloveCalibration>(glove::readCalibration(glove_calibration, *profile_));
-  vision::StereoRig rig = vision::readStereoCalibration(stereo_calibration);
   PipelineOptions options;
   options.method = setup_.method;
   options.T_band_wrist = hand::defaultT_band_wrist();
-  pipeline_ = std::make_unique<ExplorationPipeline>(hand_.model, *calibration_, std::move(band),
-                                                    std::move(rig), options, recorder);
+  if (hand_calibration) {
+    checkHandOf(*hand_calibration, setup_.hand);
+    hand_calibration_ = std::move(hand_calibration);
+    calibrated_model_ = hand_calibration_->scaledModel(hand_.model);
+    calibration_ = std::make_unique<glove::GloveCalibration>(hand_calibration_->glove);
+    options.T_band_wrist = hand_calibration_->T_band_wrist;
+  } else {
+    calibration_ =
+        std::make_unique<glove::GloveCalibration>(glove::readCalibration(glove_calibration, *profile_));
+  }
+  vision::StereoRig rig = vision::readStereoCalibration(stereo_calibration);
+  pipeline_ = std::make_unique<ExplorationPipeline>(calibrated_model_ ? *calibrated_model_ : hand_.model,
+                                                    *calibration_, std::move(band), std::move(rig), options,
+                                                    recorder);
 }
 
 bool LiveExploration::step() {

@@ -5,7 +5,8 @@
 /// as in simulation; recorded as it happens, and replayed from its recording.
 ///
 /// The world frame of a live session is the left camera's (no table calibration): the plane
-/// fit and its sigma do not depend on it.
+/// fit and its sigma do not depend on it. A hand calibration (by touch) replaces the glove
+/// calibration, the default band offset and the model's bones.
 #pragma once
 
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "calibration/hand_calibration_file.h"
 #include "explore/exploration.h"
 #include "explore/exploration_events.h"
 #include "glove/calibration.h"
@@ -29,6 +31,9 @@ struct LiveSetup {
   std::string glove;
   std::string glove_profile = "paper-23";   ///< a shipped profile or a file
   std::filesystem::path glove_calibration;  ///< from hx glove calibrate or the window's wizard
+  /// Or a calibration by touch (hx explore --out writes one): the glove calibration it holds,
+  /// its band offset and its bones in place of the defaults.
+  std::filesystem::path hand_calibration;
   /// Cameras: "LEFT,RIGHT" as device numbers (0,1), video files, or images as
   /// vision::openImageSequence() takes them (patterns L_%04d.png, globs, lists; paired by
   /// number, at `frame_rate_hz`).
@@ -38,6 +43,12 @@ struct LiveSetup {
   std::filesystem::path band = "wristband/band.yaml";  ///< relative to models/ unless absolute
   Method method = Method::kBest;
   hand::HandDimensions hand;  ///< the operator's hand (hx hand scale); the model's default otherwise
+};
+
+/// A recorded live session's calibrations, as their files' text: the glove calibration or the
+/// hand calibration (one of them empty), and the stereo calibration.
+struct LiveCalibrations {
+  std::string glove_yaml, hand_yaml, stereo_yaml;
 };
 
 /// The stereo source a camera spec names. @throws std::invalid_argument for a spec that is
@@ -51,8 +62,8 @@ class LiveExploration final : public Exploration {
   LiveExploration(const LiveSetup& setup, ExplorationRecorder* recorder = nullptr);
   /// Replays a recorded live session: `playback` gives the samples and frames in the
   /// recorded order; the calibrations come as their files' text.
-  LiveExploration(const LiveSetup& setup, const std::string& glove_calibration_yaml,
-                  const std::string& stereo_calibration_yaml, ExplorationPlayback& playback);
+  LiveExploration(const LiveSetup& setup, const LiveCalibrations& calibrations,
+                  ExplorationPlayback& playback);
   ~LiveExploration() override;
 
   bool step() override;
@@ -63,12 +74,17 @@ class LiveExploration final : public Exploration {
   const glove::SourceCounters* gloveStreamCounters() const override {
     return glove_ ? &glove_->counters() : nullptr;
   }
+  const calibration::HandCalibration* handCalibration() const override {
+    return hand_calibration_ ? &*hand_calibration_ : nullptr;
+  }
 
  private:
   // The hand and the glove profile of `setup`; the constructors above open the rest.
   struct HandAndProfile {};
   LiveExploration(const LiveSetup& setup, HandAndProfile);
-  void startPipeline(const std::filesystem::path& glove_calibration,
+  // With the hand calibration if there is one, the glove calibration file otherwise.
+  void startPipeline(std::optional<calibration::HandCalibration> hand_calibration,
+                     const std::filesystem::path& glove_calibration,
                      const std::filesystem::path& stereo_calibration, ExplorationRecorder* recorder);
 
   LiveSetup setup_;
@@ -76,6 +92,8 @@ class LiveExploration final : public Exploration {
   hand::HumanHand hand_;
   std::unique_ptr<glove::GloveProfile> profile_;
   std::unique_ptr<glove::GloveCalibration> calibration_;
+  std::optional<calibration::HandCalibration> hand_calibration_;
+  std::optional<hand::HandModel> calibrated_model_;  // the hand calibration's bones
   std::unique_ptr<ExplorationPipeline> pipeline_;
   SessionClock clock_;
   std::unique_ptr<vision::StereoSource> cameras_;

@@ -29,6 +29,11 @@ constexpr const char* kFormat = "haptic-explorer-session 1";
 constexpr const char* kSchema = R"sql(
 CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE calibration_sample(pose TEXT NOT NULL, n INTEGER NOT NULL, raw BLOB NOT NULL);
+-- The samples of each touch of a calibration by touch, with the touch's finger and target
+-- (p_world then n_world, 6 doubles) repeated on each.
+CREATE TABLE calibration_touch(touch INTEGER NOT NULL, finger INTEGER NOT NULL, target_kind INTEGER NOT NULL,
+                               dot INTEGER NOT NULL, target BLOB NOT NULL, t_ns INTEGER NOT NULL,
+                               raw BLOB NOT NULL, band BLOB NOT NULL);
 -- Glove samples (kind 0) and stereo frames (kind 1) in the order the session saw them.
 CREATE TABLE event(seq INTEGER PRIMARY KEY, kind INTEGER NOT NULL, t_ns INTEGER NOT NULL,
                    glove_raw BLOB, glove_contact BLOB,
@@ -236,6 +241,9 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
     live.band = metaValue(db, file, "live.band");
     live.glove_calibration_yaml = metaValue(db, file, "live.glove_calibration_yaml");
     live.stereo_calibration_yaml = metaValue(db, file, "live.stereo_calibration_yaml");
+    // Sessions before calibration by touch have no hand calibration.
+    Statement hand(db, file, "SELECT value FROM meta WHERE key = 'live.hand_calibration_yaml'");
+    if (hand.step()) live.hand_calibration_yaml = hand.text(0);
     live.frame_rate_hz = metaNumber(db, file, "live.frame_rate_hz");
     live.hand_length_m = metaNumber(db, file, "live.hand_length_m");
     live.hand_breadth_m = metaNumber(db, file, "live.hand_breadth_m");
@@ -379,7 +387,8 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
           {"live.hand_length_m", exact(live.hand_length_m)},
           {"live.hand_breadth_m", exact(live.hand_breadth_m)},
           {"live.glove_calibration_yaml", live.glove_calibration_yaml},
-          {"live.stereo_calibration_yaml", live.stereo_calibration_yaml}};
+          {"live.stereo_calibration_yaml", live.stereo_calibration_yaml},
+          {"live.hand_calibration_yaml", live.hand_calibration_yaml}};
       for (const auto& [key, value] : live_values) meta.bind(1, std::string(key)).bind(2, value).run();
     }
     execute(db_.get(), part, "COMMIT", "creating the session");
@@ -451,6 +460,34 @@ void SessionWriter::calibrationPoses(const std::vector<glove::PoseRecording>& po
     }
   } catch (const FileError&) {
     fail("recording the calibration poses");
+  }
+}
+
+void SessionWriter::calibrationTouches(const std::vector<calibration::Touch>& touches) {
+  try {
+    Statement insert(
+        db_.get(), file_,
+        "INSERT INTO calibration_touch(touch, finger, target_kind, dot, target, t_ns, raw, band) "
+        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+    for (std::size_t n = 0; n < touches.size(); ++n) {
+      const calibration::Touch& touch = touches[n];
+      Eigen::Matrix<double, 6, 1> target;
+      target << touch.target.p_world, touch.target.n_world;
+      for (const calibration::TouchSample& sample : touch.samples) {
+        const auto raw = bytesOf(sample.raw);
+        const Eigen::Matrix4d band = sample.T_world_band.matrix();
+        insert.bind(1, static_cast<std::int64_t>(n))
+            .bind(2, static_cast<std::int64_t>(touch.finger))
+            .bind(3, static_cast<std::int64_t>(touch.target.kind))
+            .bind(4, static_cast<std::int64_t>(touch.target.dot))
+            .bindBlob(5, target.data(), sizeof(double) * 6)
+            .bind(6, sample.time.nanoseconds())
+            .bindBlob(7, raw.data(), raw.size());
+        insert.bindBlob(8, band.data(), sizeof(double) * 16).run();
+      }
+    }
+  } catch (const FileError&) {
+    fail("recording the calibration touches");
   }
 }
 
@@ -631,6 +668,47 @@ std::vector<glove::PoseRecording> SessionPlayback::calibrationPoses() {
     poses.back().raw.push_back(doublesOf(select.blob(1), file_, "calibration pose '" + pose + "'"));
   }
   return poses;
+}
+
+std::optional<std::vector<calibration::Touch>> SessionPlayback::calibrationTouches() {
+  Statement table(db_.get(), file_,
+                  "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'calibration_touch'");
+  if (!table.step()) return std::nullopt;
+  std::vector<calibration::Touch> touches;
+  Statement select(db_.get(), file_,
+                   "SELECT touch, finger, target_kind, dot, target, t_ns, raw, band FROM calibration_touch "
+                   "ORDER BY rowid");
+  std::int64_t current = -1;
+  while (select.step()) {
+    const std::string where = "calibration touch " + std::to_string(select.integer(0) + 1);
+    if (select.integer(0) != current) {
+      current = select.integer(0);
+      calibration::Touch touch;
+      if (select.integer(1) < 0 || select.integer(1) >= hand::kFingerCount || select.integer(2) < 0 ||
+          select.integer(2) > 1) {
+        throw FileError({file_, std::nullopt, std::nullopt},
+                        where + ": expected a finger 0 to 4 and a target kind 0 or 1");
+      }
+      touch.finger = static_cast<hand::Finger>(select.integer(1));
+      touch.target.kind = static_cast<calibration::TouchTarget::Kind>(select.integer(2));
+      touch.target.dot = static_cast<int>(select.integer(3));
+      const Eigen::VectorXd target = doublesOf(select.blob(4), file_, where + " (its target)");
+      if (target.size() != 6)
+        throw FileError({file_, std::nullopt, std::nullopt}, where + ": expected a target of 6 values");
+      touch.target.p_world = target.head<3>();
+      touch.target.n_world = target.tail<3>();
+      touches.push_back(std::move(touch));
+    }
+    const Eigen::VectorXd band = doublesOf(select.blob(7), file_, where + " (the band's pose)");
+    if (band.size() != 16)
+      throw FileError({file_, std::nullopt, std::nullopt}, where + ": expected a band pose of 16 values");
+    calibration::TouchSample sample;
+    sample.time = Timestamp(std::chrono::nanoseconds(select.integer(5)));
+    sample.raw = doublesOf(select.blob(6), file_, where + " (a glove sample)");
+    sample.T_world_band.matrix() = Eigen::Map<const Eigen::Matrix4d>(band.data());
+    touches.back().samples.push_back(std::move(sample));
+  }
+  return touches;
 }
 
 std::optional<explore::ExplorationPlayback::Event> SessionPlayback::next() {

@@ -3,7 +3,7 @@
 /// safe against a crash at any moment.
 ///
 /// A session file is an SQLite database in WAL mode. The configuration (scenario text,
-/// method, seed, tool version), the raw glove data of the calibration poses, every glove
+/// method, seed, tool version), the raw glove data of the calibration poses and touches, every glove
 /// sample and every stereo frame (PNG, lossless) go in as they arrive; at every frame the
 /// transaction commits with a full sync, and only then do the frame's contacts count as
 /// acquired (the recorder's callback runs after the commit). A crash loses at most the frame
@@ -69,6 +69,9 @@ struct SessionConfig {
     double frame_rate_hz = 30.0;
     double hand_length_m = 0.0, hand_breadth_m = 0.0;
     std::string glove_calibration_yaml, stereo_calibration_yaml;
+    /// A calibration by touch the session ran on instead of the glove calibration alone; empty
+    /// when none.
+    std::string hand_calibration_yaml;
   } live;
 };
 
@@ -103,6 +106,7 @@ class SessionWriter : public explore::ExplorationRecorder {
   SessionWriter& operator=(const SessionWriter&) = delete;
 
   void calibrationPoses(const std::vector<glove::PoseRecording>& poses) override;
+  void calibrationTouches(const std::vector<calibration::Touch>& touches) override;
   void gloveSample(const glove::GloveSample& sample) override;
   void frame(const vision::StereoFrame& frame) override;
   void contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) override;
@@ -143,6 +147,7 @@ class SessionPlayback : public explore::ExplorationPlayback {
   SessionPlayback& operator=(const SessionPlayback&) = delete;
   const SessionInfo& info() const { return info_; }
   std::vector<glove::PoseRecording> calibrationPoses() override;
+  std::optional<std::vector<calibration::Touch>> calibrationTouches() override;
   std::optional<Event> next() override;
   void checkRendered(const vision::StereoFrame& frame) override;
 

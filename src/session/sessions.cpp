@@ -39,8 +39,9 @@ record::SessionConfig liveSessionConfig(const explore::LiveSetup& setup) {
                  setup.frame_rate_hz,
                  setup.hand.length_m,
                  setup.hand.breadth_m,
-                 readFile(setup.glove_calibration),
-                 readFile(setup.stereo_calibration)};
+                 setup.glove_calibration.empty() ? std::string() : readFile(setup.glove_calibration),
+                 readFile(setup.stereo_calibration),
+                 setup.hand_calibration.empty() ? std::string() : readFile(setup.hand_calibration)};
   return config;
 }
 
@@ -62,17 +63,28 @@ Replay openReplay(const std::filesystem::path& file, const ReplayOptions& option
   const record::SessionConfig& config = replay.playback->info().config;
   const Method method = options.method.value_or(config.method);
   if (config.source == record::SessionSource::kLive) {
-    // A new calibration replaces the recorded one; the recorded samples and frames stay.
-    replay.exploration = std::make_unique<explore::LiveExploration>(
-        liveSetupOf(config, method),
-        options.glove_calibration_yaml.value_or(config.live.glove_calibration_yaml),
-        options.stereo_calibration_yaml.value_or(config.live.stereo_calibration_yaml), *replay.playback);
+    // A new calibration replaces the recorded one; the recorded samples and frames stay. A
+    // glove calibration given replaces a recorded hand calibration too, and the other way round.
+    if (options.glove_calibration_yaml && options.hand_calibration_yaml) {
+      throwInvalidArgument("hx::session::openReplay()",
+                           "a glove calibration and a hand calibration: give one (a hand calibration holds "
+                           "its own glove calibration)");
+    }
+    explore::LiveCalibrations calibrations{
+        config.live.glove_calibration_yaml, config.live.hand_calibration_yaml,
+        options.stereo_calibration_yaml.value_or(config.live.stereo_calibration_yaml)};
+    if (options.glove_calibration_yaml)
+      calibrations = {*options.glove_calibration_yaml, "", calibrations.stereo_yaml};
+    if (options.hand_calibration_yaml)
+      calibrations = {"", *options.hand_calibration_yaml, calibrations.stereo_yaml};
+    replay.exploration = std::make_unique<explore::LiveExploration>(liveSetupOf(config, method), calibrations,
+                                                                    *replay.playback);
     return replay;
   }
-  if (options.glove_calibration_yaml || options.stereo_calibration_yaml) {
+  if (options.glove_calibration_yaml || options.hand_calibration_yaml || options.stereo_calibration_yaml) {
     throwInvalidArgument("hx::session::openReplay()",
-                         "new glove or stereo calibrations are for live sessions; a simulated session "
-                         "calibrates from its recorded poses with the method given");
+                         "new glove, hand or stereo calibrations are for live sessions; a simulated session "
+                         "calibrates from its recorded poses and touches with the method given");
   }
   const std::string name = file.string() + " (its scenario)";
   sim::Scenario scenario =

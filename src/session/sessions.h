@@ -42,8 +42,9 @@ explore::LiveSetup liveSetupOf(const record::SessionConfig& config, Method metho
 
 struct ReplayOptions {
   std::optional<Method> method;  ///< the recorded one when not given
-  /// Live sessions only: calibrations (their files' text) in place of the recorded ones.
-  std::optional<std::string> glove_calibration_yaml, stereo_calibration_yaml;
+  /// Live sessions only: calibrations (their files' text) in place of the recorded ones. A
+  /// glove or a hand calibration (by touch, calibration/hand_calibration_file.h), not both.
+  std::optional<std::string> glove_calibration_yaml, hand_calibration_yaml, stereo_calibration_yaml;
 };
 
 /// A recorded session opened for replay: its playback, and the exploration that plays it

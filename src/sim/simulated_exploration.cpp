@@ -10,6 +10,7 @@
 #include "core/data_paths.h"
 #include "core/units.h"
 #include "explore/contact_cloud.h"
+#include "explore/touch_collector.h"
 #include "sim/pose_hold.h"
 #include "vision/calibration_sheet.h"
 
@@ -93,8 +94,18 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   options.band_pose_from_truth = scenario_.band_pose_from_truth;
   // The best method goes on to calibrate by touch; the paper's keeps its two poses.
   if (method == Method::kBest && scenario_.calibration.method == Scenario::Calibration::Method::kTouch) {
-    hand_calibration_ = calibration::calibrateByTouch(hand_.model, *calibration_, options.T_band_wrist,
-                                                      touchRoutine(band, rig, scene, options));
+    // A replay takes the recorded touches (a recording from before they were recorded runs
+    // the routine again, which gives the same).
+    std::optional<std::vector<calibration::Touch>> touches;
+    if (playback_) touches = playback_->calibrationTouches();
+    if (!touches) touches = touchRoutine(band, rig, scene, options);
+    if (recorder) recorder->calibrationTouches(*touches);
+    hand_calibration_ =
+        calibration::calibrateByTouch(hand_.model, *calibration_, options.T_band_wrist, *touches);
+    hand_calibration_->provenance.source =
+        "simulation: " + scenario_.name + " (seed " + std::to_string(scenario_.seed) + ")";
+    hand_calibration_->provenance.hand_length_m = scenario_.hand.length_m;
+    hand_calibration_->provenance.hand_breadth_m = scenario_.hand.breadth_m;
     calibrated_model_ = hand_calibration_->scaledModel(hand_.model);
     *calibration_ = hand_calibration_->glove;
     options.T_band_wrist = hand_calibration_->T_band_wrist;
@@ -243,6 +254,16 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
     return T_world_left_.inverse() * touching.wristAt(Timestamp::fromSeconds(t_s)) *
            person_.T_band_wrist(t_s - duration_s).inverse();
   };
+  // The prompts go through the collector a live routine uses; the simulated operator gives
+  // up on a prompt whose press registered nothing (the band hidden, say), as a person would
+  // skip it.
+  std::vector<explore::TouchPromptPlan> plan;
+  std::vector<calibration::TouchTarget> targets;
+  for (const TouchPrompt& prompt : touch_prompts_) {
+    plan.push_back({prompt.finger, prompt.dot});
+    targets.push_back(explore::touchTarget(plan.back(), sheet, T_world_sheet_seen));
+  }
+  explore::TouchCollector collector(std::move(plan), std::move(targets));
   long long glove_index = 0;
   for (long long index = 1;; ++index) {
     const double frame_time = camera_phase_s_ + static_cast<double>(index) / scenario_.frame_rate_hz;
@@ -253,6 +274,9 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
       pipeline.addGloveSample(glove.sample(t, state.theta, state.force_N));
       ++glove_index;
     }
+    while (collector.current() != nullptr && !collector.pressing() &&
+           frame_time > touch_prompts_[collector.prompted()].end_s + kTouchTrackingLead_s)
+      collector.skip();
     // The frames between touches carry no contact: the tracker starts again before each press.
     if (!touching.nearPress(frame_time, kTouchTrackingLead_s)) continue;
     const Scenario::CameraFaults& faults = scenario_.camera_faults;
@@ -261,32 +285,11 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
         renderer.render(Timestamp::fromSeconds(frame_time), index, T_left_band_at(frame_time),
                         T_left_band_at(std::max(0.0, frame_time - kCameraFrameInterval_s)));
     applyCameraFaults(faults, frame);
-    pipeline.addFrame(std::move(frame));
+    const std::size_t first_new = pipeline.addFrame(std::move(frame));
+    collector.addContacts(pipeline.session().contacts(), first_new, Timestamp::fromSeconds(frame_time));
   }
-
-  // Each prompt's touch: the contacts its finger registered while it pressed. A prompt the
-  // session registered nothing for (the band hidden, say) is left out, as the operator would
-  // be prompted again.
-  std::vector<calibration::Touch> touches;
-  for (const TouchPrompt& prompt : touch_prompts_) {
-    calibration::Touch touch;
-    touch.finger = prompt.finger;
-    touch.target.dot = prompt.dot;
-    if (prompt.dot > 0) {
-      touch.target.p_world = T_world_sheet_seen * sheet.dot(prompt.dot);
-    } else {
-      touch.target.kind = calibration::TouchTarget::Kind::kPlane;
-      touch.target.p_world = T_world_sheet_seen.translation();
-      touch.target.n_world = T_world_sheet_seen.linear().col(2);
-    }
-    for (const explore::ContactPoint& contact : pipeline.session().contacts()) {
-      const double t_s = contact.time.seconds();
-      if (contact.finger == prompt.finger && t_s >= prompt.press_start_s && t_s <= prompt.press_end_s + 0.05)
-        touch.samples.push_back({contact.time, contact.raw, contact.T_world_band});
-    }
-    if (!touch.samples.empty()) touches.push_back(std::move(touch));
-  }
-  return touches;
+  collector.finish();
+  return collector.touches();
 }
 
 PointCloud SimulatedExploration::cloud() const {

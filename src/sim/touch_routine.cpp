@@ -7,6 +7,7 @@
 #include <random>
 
 #include "core/units.h"
+#include "explore/touch_collector.h"
 #include "hand/kinematics.h"
 
 namespace hx::sim {
@@ -67,22 +68,8 @@ TouchingOperator::TouchingOperator(const hand::HandModel& hand, const vision::Ca
   std::normal_distribution<double> aim(0.0, options.aim_sd_m);
   for (double& phase : tremor_phase_) phase = uniform(0.0, 2.0 * std::numbers::pi);
 
-  // Every dot in turn, in a shuffled order; the fingers in turn, shuffled each round, each for
-  // a few touches before the hand changes its grip.
-  std::vector<int> dots;
-  std::vector<hand::Finger> fingers;
-  const auto dot_count = static_cast<int>(sheet.dots_m.size());
-  while (static_cast<int>(fingers.size()) < options.touches) {
-    std::vector<hand::Finger> round(hand::kAllFingers.begin(), hand::kAllFingers.end());
-    std::shuffle(round.begin(), round.end(), rng);
-    for (hand::Finger finger : round) fingers.insert(fingers.end(), options.touches_per_finger, finger);
-  }
-  while (static_cast<int>(dots.size()) < options.touches) {
-    std::vector<int> round(static_cast<std::size_t>(dot_count));
-    for (int d = 0; d < dot_count; ++d) round[static_cast<std::size_t>(d)] = d + 1;
-    std::shuffle(round.begin(), round.end(), rng);
-    dots.insert(dots.end(), round.begin(), round.end());
-  }
+  const std::vector<explore::TouchPromptPlan> plan = explore::planTouches(
+      sheet, {options.touches, options.free_touch_every, options.touches_per_finger}, rng);
 
   const hand::JointVector point = hand.configuration("point");
   const Vector3 index_tip_point =
@@ -90,14 +77,13 @@ TouchingOperator::TouchingOperator(const hand::HandModel& hand, const vision::Ca
   double t = 0.0;
   for (int i = 0; i < options.touches; ++i) {
     TouchPrompt prompt;
-    prompt.finger = fingers[static_cast<std::size_t>(i)];
-    const bool free = options.free_touch_every > 0 && (i + 1) % options.free_touch_every == 0;
-    if (free) {
+    prompt.finger = plan[static_cast<std::size_t>(i)].finger;
+    if (plan[static_cast<std::size_t>(i)].dot < 0) {
       // Anywhere on the table around the sheet.
       prompt.p_world_aim = T_world_sheet * Vector3(uniform(-0.04, sheet.width_m + 0.04),
                                                    uniform(-0.04, sheet.height_m + 0.04), 0.0);
     } else {
-      prompt.dot = dots[static_cast<std::size_t>(i)];
+      prompt.dot = plan[static_cast<std::size_t>(i)].dot;
       prompt.p_world_aim = T_world_sheet * (sheet.dot(prompt.dot) + Vector3(aim(rng), aim(rng), 0.0));
     }
     const int f = static_cast<int>(prompt.finger);

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
 
+#include "calibration/hand_calibration_file.h"
 #include "core/data_paths.h"
+#include "core/units.h"
 #include "glove/csv_glove.h"
 #include "glove/glove_protocols.h"
 #include "sim/simulated_exploration.h"
@@ -84,6 +86,48 @@ TEST(LiveExploration, VideosOfAnotherSizeThanTheCalibrationAreRefusedBeforeTheSe
                          setup.stereo_calibration.string() + " is for 640 x 480"),
             std::string::npos)
       << message;
+}
+
+// A session calibrated by touch, its devices' data as files with its hand calibration file:
+// the live pipeline on that file registers the simulator's contacts, to the file's precision.
+TEST(LiveExploration, AHandCalibrationFileGivesTheContactsOfTheSessionItCameFrom) {
+  const testing::TemporaryDirectory folder;
+  const sim::Scenario scenario = sim::readScenario(sim::scenarioPath("grid"));
+  ASSERT_EQ(scenario.calibration.method, sim::Scenario::Calibration::Method::kTouch);
+  testing::DeviceTape tape;
+  sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
+  while (simulated.elapsed_s() < 4.0 && simulated.step()) {
+  }
+  ASSERT_NE(simulated.handCalibration(), nullptr);
+  LiveSetup setup = writeDeviceFiles(simulated, scenario, tape, folder.path());
+  setup.glove_calibration.clear();
+  setup.hand_calibration = folder / "hand-calibration.yaml";
+  calibration::writeHandCalibration(*simulated.handCalibration(), simulated.session().model(),
+                                    setup.hand_calibration);
+  LiveExploration live(setup);
+  ASSERT_NE(live.handCalibration(), nullptr);
+  EXPECT_EQ(live.handCalibration()->touches, simulated.handCalibration()->touches);
+  while (live.step()) {
+  }
+  const Transform3 T_left_world = scenario.T_world_left().inverse();
+  const std::vector<ContactPoint>& expected = simulated.session().contacts();
+  const std::vector<ContactPoint>& got = live.session().contacts();
+  ASSERT_GT(expected.size(), 50u);
+  ASSERT_EQ(got.size(), expected.size());
+  double worst_m = 0.0;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    worst_m = std::max(worst_m, (got[i].p_world - T_left_world * expected[i].p_world).norm());
+  // The file keeps micrometres and thousandths of a degree.
+  EXPECT_LT(mToMm(worst_m), 0.02);
+
+  // The bones are the hand's they were estimated on: another hand is refused, and told what to give.
+  setup.hand.length_m = 0.2;
+  try {
+    LiveExploration other(setup);
+    FAIL() << "a hand calibration for another hand was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--hand-length-mm"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LiveExploration, WhatCannotBeOpenedIsNamed) {

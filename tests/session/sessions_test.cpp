@@ -74,6 +74,10 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
         a->calibrationPoses(poses);
         b->calibrationPoses(poses);
       }
+      void calibrationTouches(const std::vector<calibration::Touch>& touches) override {
+        a->calibrationTouches(touches);
+        b->calibrationTouches(touches);
+      }
       void gloveSample(const glove::GloveSample& sample) override {
         a->gloveSample(sample);
         b->gloveSample(sample);
@@ -124,6 +128,46 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
   ASSERT_EQ(live_replayed.size(), live_contacts.size());
   for (std::size_t i = 0; i < live_replayed.size(); ++i)
     ASSERT_TRUE(samePoints(live_replayed[i], live_contacts[i])) << i;
+}
+
+// A session calibrated by touch records its touches: its replay calibrates from them, without
+// running the routine again, to the very same calibration and contacts.
+TEST(Sessions, ATouchCalibratedSessionReplaysItsCalibrationFromTheRecordedTouches) {
+  const testing::TemporaryDirectory folder;
+  const std::filesystem::path scenario_file = sim::scenarioPath("circle");
+  const sim::Scenario scenario = sim::readScenario(scenario_file);
+  ASSERT_EQ(scenario.calibration.method, sim::Scenario::Calibration::Method::kTouch);
+  std::unique_ptr<sim::SimulatedExploration> simulated;
+  {
+    record::SessionWriter writer(
+        folder / "s.hxs", scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 2.0));
+    simulated = std::make_unique<sim::SimulatedExploration>(scenario, Method::kBest, std::nullopt, &writer);
+    while (simulated->elapsed_s() < 2.0 && simulated->step()) {
+    }
+    writer.finish();
+  }
+  const calibration::HandCalibration* recorded = simulated->handCalibration();
+  ASSERT_NE(recorded, nullptr);
+  record::SessionPlayback playback(folder / "s.hxs");
+  const std::optional<std::vector<calibration::Touch>> touches = playback.calibrationTouches();
+  ASSERT_TRUE(touches.has_value());
+  EXPECT_EQ(static_cast<int>(touches->size()), recorded->touches);
+  EXPECT_EQ(calibration::hashTouches(*touches), recorded->provenance.touches_hash) << "every bit back";
+
+  Replay replay = openReplay(folder / "s.hxs");
+  const calibration::HandCalibration* replayed = replay.exploration->handCalibration();
+  ASSERT_NE(replayed, nullptr);
+  EXPECT_EQ(replayed->T_band_wrist.matrix(), recorded->T_band_wrist.matrix());
+  EXPECT_EQ(replayed->bone_scales, recorded->bone_scales);
+  EXPECT_EQ(replayed->glove.gain(), recorded->glove.gain());
+  EXPECT_EQ(replayed->glove.offset(), recorded->glove.offset());
+  EXPECT_EQ(replayed->heldout_residual_mm, recorded->heldout_residual_mm);
+  runToEnd(*replay.exploration);
+  const std::vector<explore::ContactPoint>& expected = simulated->session().contacts();
+  const std::vector<explore::ContactPoint>& got = replay.exploration->session().contacts();
+  ASSERT_GT(expected.size(), 20u);
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(samePoints(got[i], expected[i])) << i;
 }
 
 TEST(Sessions, NewCalibrationsAreRefusedForASimulatedSession) {
@@ -203,8 +247,9 @@ TEST(Sessions, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
   EXPECT_EQ(info.config.live.hand_length_m, setup.hand.length_m) << "every bit back";
   EXPECT_EQ(info.contacts, static_cast<long long>(recorded.size()));
   const explore::LiveSetup replay_setup = liveSetupOf(info.config, Method::kBest);
-  explore::LiveExploration replay(replay_setup, info.config.live.glove_calibration_yaml,
-                                  info.config.live.stereo_calibration_yaml, playback);
+  explore::LiveExploration replay(
+      replay_setup, {info.config.live.glove_calibration_yaml, "", info.config.live.stereo_calibration_yaml},
+      playback);
   while (replay.step()) {
   }
   const std::vector<explore::ContactPoint>& replayed = replay.session().contacts();

@@ -20,6 +20,7 @@ namespace hx::testing {
 class DeviceTape final : public explore::ExplorationRecorder {
  public:
   void calibrationPoses(const std::vector<glove::PoseRecording>&) override {}
+  void calibrationTouches(const std::vector<calibration::Touch>&) override {}
   void gloveSample(const glove::GloveSample& sample) override { samples.push_back(sample); }
   void frame(const vision::StereoFrame& frame) override { frames.push_back(frame); }
   void contactsAdded(const std::vector<explore::ContactPoint>&, std::size_t) override {}
