@@ -6,6 +6,7 @@
 #include <QPushButton>
 #include <QSettings>
 
+#include "calibration/hand_calibration_file.h"
 #include "core/units.h"
 #include "ui_live_dialog.h"
 
@@ -60,7 +61,13 @@ explore::LiveSetup LiveDialog::setup(Method method) const {
   explore::LiveSetup setup;
   setup.glove = ui_->live_glove->text().trimmed().toStdString();
   setup.glove_profile = ui_->live_profile->currentText().trimmed().toStdString();
-  setup.glove_calibration = ui_->live_glove_calibration->text().trimmed().toStdString();
+  // One field for either calibration: the file's format line says which.
+  const std::filesystem::path calibration = ui_->live_glove_calibration->text().trimmed().toStdString();
+  if (calibration::isHandCalibration(calibration)) {
+    setup.hand_calibration = calibration;
+  } else {
+    setup.glove_calibration = calibration;
+  }
   setup.cameras = ui_->live_cameras->text().trimmed().toStdString();
   setup.frame_rate_hz = ui_->live_frame_rate->value();
   setup.stereo_calibration = ui_->live_stereo_calibration->text().trimmed().toStdString();

@@ -179,6 +179,7 @@ void MainWindow::connectActions() {
   });
   on(ui_->action_calibrate_glove, [this] { openCalibrationWizard(false); });
   on(ui_->action_calibrate_live_glove, [this] { openCalibrationWizard(true); });
+  on(ui_->action_show_touch_calibration, &MainWindow::showTouchCalibration);
   const QString sessions_folder = QString::fromStdString(sessionsFolder().string());
   ui_->action_record_sessions->setChecked(QSettings().value("session/record", true).toBool());
   ui_->action_record_sessions->setToolTip(
@@ -217,6 +218,19 @@ void MainWindow::updateControls() {
   ui_->action_pause->setEnabled(state == ExplorationRunner::State::kRunning);
   ui_->action_stop->setEnabled(state == ExplorationRunner::State::kRunning ||
                                state == ExplorationRunner::State::kPaused);
+  ui_->action_show_touch_calibration->setEnabled(exploration() != nullptr &&
+                                                 exploration()->handCalibration() != nullptr);
+}
+
+HandCalibrationDialog* MainWindow::showTouchCalibration() {
+  if (exploration() == nullptr || exploration()->handCalibration() == nullptr) return nullptr;
+  // Modeless, and gone with the session it shows.
+  delete touch_calibration_dialog_;
+  touch_calibration_dialog_ =
+      new HandCalibrationDialog(*exploration()->handCalibration(), exploration()->session().model(), this);
+  touch_calibration_dialog_->setAttribute(Qt::WA_DeleteOnClose);
+  touch_calibration_dialog_->show();
+  return touch_calibration_dialog_;
 }
 
 bool MainWindow::attempt(const QString& title, const QString& advice, const std::function<void()>& action) {
@@ -255,6 +269,7 @@ void MainWindow::startSimulation(const QString& scenario_name) {
                 const struct RestoreCursor {
                   ~RestoreCursor() { QApplication::restoreOverrideCursor(); }
                 } restore_cursor;
+                delete touch_calibration_dialog_;  // it shows the session that goes
                 runner_->startScenario(scenario_name.toStdString(), choices_->method(),
                                        newSessionFile(QFileInfo(scenario_name).baseName()));
               });
@@ -297,7 +312,10 @@ bool MainWindow::startLive(const explore::LiveSetup& setup) {
       tr("The session shown is unchanged. Check that the glove is connected and its port is right "
          "(cyberglove:/dev/ttyUSB0, ascii:DEVICE@BAUD, udp:[ADDRESS:]PORT), that the cameras are plugged in, "
          "and that the calibration files exist."),
-      [&] { runner_->startLive(setup, newSessionFile("live")); });
+      [&] {
+        delete touch_calibration_dialog_;
+        runner_->startLive(setup, newSessionFile("live"));
+      });
   if (!started) return false;
   showNewSession(tr("live devices (%1 method)").arg(methodName(setup.method)));
   statusBar()->showMessage(
@@ -309,7 +327,10 @@ void MainWindow::openSession(const QString& file, std::optional<Method> method) 
   const bool opened = attempt(tr("Session not opened"),
                               tr("The session shown is unchanged. Open a .hxsession file recorded by Haptic "
                                  "Explorer (hx explore --session, or this window)."),
-                              [&] { runner_->startReplay(file.toStdString(), method); });
+                              [&] {
+                                delete touch_calibration_dialog_;
+                                runner_->startReplay(file.toStdString(), method);
+                              });
   if (!opened) return;
   recent_files_->add(file);
   // The method box shows what the replay runs: the recorded method unless one was chosen.

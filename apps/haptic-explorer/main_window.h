@@ -10,6 +10,7 @@
 #include <Inventor/nodes/SoSeparator.h>
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <QPointer>
 
 #include <filesystem>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "cloud_inspector.h"
 #include "explore/cloud_editor.h"
 #include "explore/live_exploration.h"
+#include "hand_calibration_dialog.h"
 #include "inventor/node_ref.h"
 
 class SoQtExaminerViewer;
@@ -85,6 +87,9 @@ class MainWindow : public QMainWindow {
   /// Where this window records its sessions.
   static std::filesystem::path sessionsFolder();
 
+  /// Session > Calibration by Touch: the session's calibration by touch; null when it has none.
+  HandCalibrationDialog* showTouchCalibration();
+
  protected:
   void closeEvent(QCloseEvent* event) override;
 
@@ -128,7 +133,8 @@ class MainWindow : public QMainWindow {
   SessionChoices* choices_ = nullptr;  // the tool bar's method, speed and colouring
   RecentFiles* recent_files_ = nullptr;
   QString last_scenario_ = "circle";
-  std::unique_ptr<explore::LiveSetup> last_live_;  // to restart it with the other method
+  std::unique_ptr<explore::LiveSetup> last_live_;             // to restart it with the other method
+  QPointer<HandCalibrationDialog> touch_calibration_dialog_;  // closed when its session goes
 };
 
 }  // namespace hx::gui

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 
+#include "calibration/hand_calibration_file.h"
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -48,8 +49,18 @@ struct ExploreOptions {
   std::optional<std::string> calibration;  // hx explore: the scenario's calibration method, replaced
 };
 
+bool isCalibrationMethod(const std::optional<std::string>& calibration) {
+  return calibration == "poses" || calibration == "touch";
+}
+
 // The scenario with the calibration method --calibration gives, if it does.
 sim::Scenario withCalibration(sim::Scenario scenario, const std::optional<std::string>& calibration) {
+  if (calibration && !isCalibrationMethod(calibration)) {
+    throw std::invalid_argument(
+        "--calibration " + *calibration +
+        ": a simulated session calibrates itself; give poses or touch (a hand calibration "
+        "file is for --live and for hx replay of a live session)");
+  }
   if (calibration) {
     scenario.calibration.method = *calibration == "poses" ? sim::Scenario::Calibration::Method::kPoses
                                                           : sim::Scenario::Calibration::Method::kTouch;
@@ -159,7 +170,7 @@ void runToEnd(explore::Exploration& exploration, const std::string& method, doub
 }
 
 // cloud.ply, .pcd, .xyz, .csv, plot.png, report.json, shape.json and shape.iv (when a shape
-// was fitted) and tracking.csv (when given) in `out`.
+// was fitted), tracking.csv (when given) and hand-calibration.yaml (a calibration by touch) in `out`.
 void writeOutputs(const std::filesystem::path& folder, const explore::Exploration& exploration,
                   const nlohmann::ordered_json& report, const std::optional<shape::ShapeFit>& shape,
                   const std::string& tracking_csv) {
@@ -180,6 +191,8 @@ void writeOutputs(const std::filesystem::path& folder, const explore::Exploratio
     io::writeMesh(shape->surface(), folder / "shape.iv");
   }
   if (!tracking_csv.empty()) writeFileAtomically(folder / "tracking.csv", tracking_csv);
+  if (const calibration::HandCalibration* hand = exploration.handCalibration())
+    calibration::writeHandCalibration(*hand, exploration.session().model(), folder / "hand-calibration.yaml");
 }
 
 nlohmann::ordered_json withTiming(nlohmann::ordered_json report,
@@ -210,6 +223,7 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
   setup.glove = options.glove;
   setup.glove_profile = options.glove_profile;
   setup.glove_calibration = options.glove_calibration;
+  if (options.calibration) setup.hand_calibration = *options.calibration;
   setup.cameras = options.cameras;
   setup.frame_rate_hz = options.frame_rate_hz;
   setup.stereo_calibration = options.stereo;
@@ -221,9 +235,20 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
 
 int runExploreLive(const ExploreOptions& options) {
   for (const auto& [value, flag] :
-       {std::pair{&options.glove, "--glove"}, std::pair{&options.glove_calibration, "--glove-calibration"},
-        std::pair{&options.cameras, "--cameras"}, std::pair{&options.stereo, "--stereo"}}) {
+       {std::pair{&options.glove, "--glove"}, std::pair{&options.cameras, "--cameras"},
+        std::pair{&options.stereo, "--stereo"}}) {
     if (value->empty()) throwInvalidArgument("hx explore --live", std::string("expected ") + flag);
+  }
+  if (isCalibrationMethod(options.calibration)) {
+    throwInvalidArgument("hx explore --live",
+                         "--calibration " + *options.calibration +
+                             ": with --live it takes a hand calibration file (hx explore --out writes "
+                             "hand-calibration.yaml); the glove's alone goes to --glove-calibration");
+  }
+  if (options.glove_calibration.empty() == !options.calibration) {
+    throwInvalidArgument("hx explore --live",
+                         "expected --glove-calibration (from hx glove calibrate) or --calibration (a hand "
+                         "calibration by touch), one of them");
   }
   const explore::LiveSetup setup = liveSetupOf(options);
   std::unique_ptr<record::SessionWriter> writer;
@@ -337,7 +362,8 @@ int runExplore(const ExploreOptions& options) {
     printReport(report);
     if (!options.out.empty()) {
       std::cout << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png, report.json, "
-                   "shape.json/.iv and tracking.csv to "
+                   "shape.json/.iv, tracking.csv"
+                << (exploration.handCalibration() ? " and hand-calibration.yaml" : "") << " to "
                 << options.out << "\n";
     }
   }
@@ -347,7 +373,7 @@ int runExplore(const ExploreOptions& options) {
 // The paper's table beside ours, as markdown.
 struct SessionOptions {
   std::string file, out, method;
-  std::string glove_calibration, stereo;  // hx replay of a live session: new calibrations
+  std::string glove_calibration, stereo, hand_calibration;  // hx replay of a live session: new calibrations
   bool json = false;
 };
 
@@ -391,6 +417,8 @@ int runReplay(const SessionOptions& options) {
   if (!options.glove_calibration.empty())
     replay_options.glove_calibration_yaml = readFile(options.glove_calibration);
   if (!options.stereo.empty()) replay_options.stereo_calibration_yaml = readFile(options.stereo);
+  if (!options.hand_calibration.empty())
+    replay_options.hand_calibration_yaml = readFile(options.hand_calibration);
   const session::Replay replay = session::openReplay(options.file, replay_options);
   if (!replay.playback->info().complete)
     std::cerr << "note: " << options.file << " is incomplete (a crash?); replaying what it holds\n";
@@ -525,8 +553,9 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
   explore
       ->add_option("--calibration", options->calibration,
                    "The best method's calibration instead of the scenario's: poses (the held poses alone, "
-                   "quicker) or touch (the held poses, then touches on the calibration sheet)")
-      ->check(CLI::IsMember({"poses", "touch"}));
+                   "quicker) or touch (the held poses, then touches on the calibration sheet); with --live, "
+                   "a hand calibration file (hand-calibration.yaml from hx explore --out)")
+      ->check(CLI::IsMember({"poses", "touch"}) | CLI::ExistingFile);
   explore->add_flag("--error-budget", options->error_budget,
                     "Run the scenario again with one source of error off at a time (glove noise, held poses, "
                     "bone lengths, band offset and slip, tracking, lag) and print each run's truth RMS");
@@ -610,6 +639,11 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
                    "A live session: replay with this glove calibration")
       ->check(CLI::ExistingFile);
   replay->add_option("--stereo", session->stereo, "A live session: replay with this stereo calibration")
+      ->check(CLI::ExistingFile);
+  replay
+      ->add_option("--calibration", session->hand_calibration,
+                   "A live session: replay with this hand calibration (by touch: hand-calibration.yaml from "
+                   "hx explore --out), in place of the recorded glove or hand calibration")
       ->check(CLI::ExistingFile);
   return {{explore, [options] { return runExplore(*options); }},
           {info, [session] { return runSessionInfo(*session); }},

@@ -328,6 +328,33 @@ TEST(HxCli, ExploreLiveRecordsAndReplays) {
                 recalibrated.output.substr(recalibrated.output.find('{')))["glove"]["calibration"],
             "paper");
 
+  // A hand calibration by touch, as a simulated session writes it, in place of the glove's: in
+  // a live session and in the replay of one.
+  ASSERT_EQ(runHx("explore --scenario circle --seconds 1 --out " + dir + "/sim").exit_code, 0);
+  const std::string hand = dir + "/sim/hand-calibration.yaml";
+  const std::string devices_by_touch = "explore --live --glove csv:" + dir + "/glove.csv --calibration " +
+                                       hand + " --cameras " + dir + "/L_%04d.png," + dir +
+                                       "/R_%04d.png --stereo " + dir + "/stereo.yaml";
+  ASSERT_EQ(runHx("glove record --source sim:flat --seconds 1.5 --out " + dir + "/glove.csv").exit_code, 0);
+  const CommandResult by_touch = runHx(devices_by_touch + " --json");
+  ASSERT_EQ(by_touch.exit_code, 0) << by_touch.output;
+  EXPECT_EQ(nlohmann::json::parse(by_touch.output.substr(by_touch.output.find('{')))["calibration"]["method"],
+            "touch");
+  const CommandResult replayed_by_touch = runHx("replay " + dir + "/live.hxs --json --calibration " + hand);
+  ASSERT_EQ(replayed_by_touch.exit_code, 0) << replayed_by_touch.output;
+  const nlohmann::json touch_report =
+      nlohmann::json::parse(replayed_by_touch.output.substr(replayed_by_touch.output.find('{')));
+  EXPECT_EQ(touch_report["calibration"]["method"], "touch");
+  EXPECT_EQ(touch_report["points"], report["points"]) << "the same contacts, computed on another calibration";
+  EXPECT_NE(
+      runHx(devices_by_touch + " --glove-calibration " + dir + "/glove.yaml").output.find("one of them"),
+      std::string::npos);
+  EXPECT_NE(runHx(devices + " --calibration touch").output.find("takes a hand calibration file"),
+            std::string::npos);
+  EXPECT_NE(
+      runHx("explore --scenario circle --seconds 1 --calibration " + hand).output.find("calibrates itself"),
+      std::string::npos);
+
   // A glove port that is not there: a clear error naming it, exit 1.
   const CommandResult missing = runHx(
       "explore --live --glove cyberglove:/dev/no-such-glove --glove-calibration " + dir +

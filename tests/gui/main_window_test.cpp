@@ -26,6 +26,7 @@
 #include <QProcess>
 #include <QScreen>
 #include <QStatusBar>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QTreeWidget>
@@ -38,6 +39,7 @@
 #include <set>
 
 #include "analysis_panel.h"
+#include "calibration/hand_calibration_file.h"
 #include "core/atomic_file.h"
 #include "exploration_runner.h"
 #include "glove/calibration.h"
@@ -236,6 +238,27 @@ TEST_F(MainWindowTest, ASimulatedExplorationGrowsThePointSetInTheView) {
     ASSERT_FALSE(label->pixmap(Qt::ReturnByValue).isNull()) << name;
     EXPECT_GT(label->pixmap(Qt::ReturnByValue).width(), 100) << name;
   }
+  // The best method calibrated by touch: Session > Calibration by Touch shows every touch
+  // and saves the hand calibration that live sessions load.
+  const calibration::HandCalibration* by_touch = window.exploration()->handCalibration();
+  ASSERT_NE(by_touch, nullptr);
+  HandCalibrationDialog* dialog = window.showTouchCalibration();
+  ASSERT_NE(dialog, nullptr);
+  auto* table = dialog->findChild<QTableWidget*>("touches");
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ(table->rowCount(), by_touch->touches);
+  auto* chart = dialog->findChild<TouchResidualChart*>("chart");
+  ASSERT_NE(chart, nullptr);
+  EXPECT_GE(chart->scale_mm(), by_touch->residual_mm);
+  EXPECT_NE(dialog->findChild<QLabel*>("summary")->text().indexOf(QString::number(by_touch->touches)), -1);
+  const QTemporaryDir folder;
+  const std::filesystem::path file = folder.filePath("hand-calibration.yaml").toStdString();
+  ASSERT_TRUE(dialog->save(QString::fromStdString(file.string())));
+  EXPECT_EQ(calibration::readHandCalibration(file, window.exploration()->calibration().profile(),
+                                             window.exploration()->session().model())
+                .touches,
+            by_touch->touches);
+  dialog->close();
 }
 
 // A 1366 x 768 laptop: the screen less a panel (32 px) and a title bar (30 px). The window
@@ -297,8 +320,12 @@ TEST_F(MainWindowTest, TheScreenshotOptionWritesTheWholeWindowWithItsGlContent) 
   QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
   environment.insert("XDG_CONFIG_HOME", directory.path());  // fresh settings, default geometry
   app.setProcessEnvironment(environment);
-  app.start(HX_GUI_BINARY, {"--screenshot", file, "--quit-after", "2"});
-  ASSERT_TRUE(app.waitForFinished(60000)) << "haptic-explorer did not exit";
+  // The held poses alone: the touch routine is not what this tests, and under the sanitizers
+  // beside another test it alone can take most of a minute.
+  app.start(HX_GUI_BINARY,
+            {"--scenario", QString::fromStdString(testing::heldPoseScenario("circle").string()),
+             "--screenshot", file, "--quit-after", "2"});
+  ASSERT_TRUE(app.waitForFinished(120000)) << "haptic-explorer did not exit";
   EXPECT_EQ(app.exitStatus(), QProcess::NormalExit);
   EXPECT_EQ(app.exitCode(), 0) << app.readAllStandardError().toStdString();
 
