@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // hx-bench-shape-fit: the superquadric fitter on EMS's own stress test, beside the classic
 // radial least-squares fit (every point trusted, as Solina's) on the same clouds, and the
-// times of the refits the window runs: one superquadric to 300 contacts, a decomposition of
-// 2,000. One core. Prints one JSON object.
+// times of the refits the window runs: one superquadric to 300 contacts (and its fit from
+// scratch), a decomposition of 2,000. One core. Prints one JSON object.
 //   hx-bench-shape-fit [--trials N] [--seed S]        (default: 100 trials)
 //
 // A trial: a random superquadric (exponents in [0.1, 2], semi-axes in [0.5, 2.5]), 2,000
@@ -51,12 +51,17 @@ int main(int argc, char** argv) {
   struct Method {
     const char* name;
     double outlier_ratio;
+    hx::shape::SuperquadricSearch search;
     int successes = 0;
     std::vector<double> chamfer_share, ms;
   };
   // EMS's outlier prior set to the stress test's share of outliers (0.4 as many again: 29 %,
-  // rounded up), as its authors tune it; least squares trusts every point.
-  std::vector<Method> methods{{"ems", 0.4, 0, {}, {}}, {"least_squares", 0.0, 0, {}, {}}};
+  // rounded up), as its authors tune it, with the thorough search (hx fit's) and the quick one
+  // (a decomposition's); least squares trusts every point.
+  using hx::shape::SuperquadricSearch;
+  std::vector<Method> methods{{"ems", 0.4, SuperquadricSearch::kThorough, 0, {}, {}},
+                              {"ems_quick_search", 0.4, SuperquadricSearch::kQuick, 0, {}, {}},
+                              {"least_squares", 0.0, SuperquadricSearch::kQuick, 0, {}, {}}};
   for (int trial = 0; trial < trials; ++trial) {
     const hx::testing::SampledCloud cloud = hx::testing::stressCloud(
         hx::testing::randomSuperquadric(random), 2000, 0.6, 0.1, 0.4, seed * 1000 + trial);
@@ -64,6 +69,7 @@ int main(int argc, char** argv) {
     for (Method& method : methods) {
       hx::shape::SuperquadricFitOptions options;
       options.outlier_ratio = method.outlier_ratio;
+      options.search = method.search;
       const auto start = Clock::now();
       const hx::shape::SuperquadricFit fit = hx::shape::fitSuperquadric(cloud.points, options);
       method.ms.push_back(millisecondsSince(start));
@@ -85,18 +91,32 @@ int main(int argc, char** argv) {
     sq.epsilon = Eigen::Vector2d(0.2, 1.0);
     return sq;
   }();
-  std::vector<double> single_ms, decomposition_ms;
+  // A refit starts from the fit before the last few contacts came, as the window's does; a fit
+  // from scratch searches quickly or thoroughly.
+  std::vector<double> refit_ms, quick_ms, thorough_ms, decomposition_ms;
   for (int repeat = 0; repeat < 10; ++repeat) {
     const auto contacts = hx::testing::stressCloud(mug_body, 300, 0.8, 0.02, 0.05, 50 + repeat).points;
+    hx::shape::SuperquadricFitOptions options;
     auto start = Clock::now();
-    hx::shape::fitSuperquadric(contacts);
-    single_ms.push_back(millisecondsSince(start));
+    hx::shape::fitSuperquadric(contacts, options);
+    thorough_ms.push_back(millisecondsSince(start));
+    options.search = SuperquadricSearch::kQuick;
+    start = Clock::now();
+    hx::shape::fitSuperquadric(contacts, options);
+    quick_ms.push_back(millisecondsSince(start));
+    options.start =
+        hx::shape::fitSuperquadric(std::vector<hx::Vector3>(contacts.begin(), contacts.end() - 10)).shape;
+    start = Clock::now();
+    hx::shape::fitSuperquadric(contacts, options);
+    refit_ms.push_back(millisecondsSince(start));
     const auto many = hx::testing::stressCloud(mug_body, 2000, 0.8, 0.02, 0.05, 80 + repeat).points;
     start = Clock::now();
     hx::shape::decompose(many);
     decomposition_ms.push_back(millisecondsSince(start));
   }
-  out["refit_300_contacts_median_ms"] = median(single_ms);
+  out["refit_300_contacts_median_ms"] = median(refit_ms);
+  out["fit_300_contacts_quick_search_median_ms"] = median(quick_ms);
+  out["fit_300_contacts_thorough_search_median_ms"] = median(thorough_ms);
   out["decomposition_2000_contacts_median_ms"] = median(decomposition_ms);
   std::cout << out.dump(2) << "\n";
   return 0;

@@ -112,6 +112,7 @@ std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
   try {
     SuperquadricFitOptions options;
     options.outlier_ratio = decomposition.outlier_ratio;
+    options.search = SuperquadricSearch::kQuick;  // many parts are tried, most of them not kept
     options.support = decomposition.support;
     if (options.support) {
       // The part that holds the object's lowest point stands on the table; the others keep above it.
@@ -166,6 +167,7 @@ double rmsRadius(const std::vector<Vector3>& points) {
 ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOptions& options) {
   SuperquadricFitOptions whole_options;
   whole_options.outlier_ratio = options.outlier_ratio;
+  whole_options.search = SuperquadricSearch::kQuick;  // within the time a window's refit has
   whole_options.support = options.support;
   std::vector<std::size_t> all(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) all[i] = i;

@@ -306,6 +306,8 @@ struct Ems {
   const SuperquadricFitOptions& options;
   double outlier_volume;
   Bounds bounds;
+  /// How many of the S-step's similar shapes are refined, most promising first.
+  std::size_t switch_candidates = 2;
 
   std::vector<double> weightsFor(const Superquadric& sq, double sigma2) const {
     return inlierProbabilities(distancesTo(sq, points), sigma2, options.outlier_ratio, outlier_volume);
@@ -355,8 +357,8 @@ struct Ems {
                   [](const auto& a, const auto& b) { return a.first < b.first; });
         const double to_beat = std::min(cost, next_cost);
         cost = next_cost;
-        // The two most promising are refined: the rest rarely win and cost as much each.
-        if (candidates.size() > 2) candidates.resize(2);
+        // A quick search refines the two most promising: the rest rarely win and cost as much each.
+        if (candidates.size() > switch_candidates) candidates.resize(switch_candidates);
         for (const auto& candidate : candidates) {
           const Superquadric refined =
               refine(candidate.second, points, weights, bounds, options.solver_iterations);
@@ -415,6 +417,7 @@ SuperquadricFit fitSuperquadric(const std::vector<Vector3>& points_in,
 
   // The starts: the previous fit, or the principal axes in each of their three orders (which
   // axis is the shape's z matters, since e1 and e2 shape it differently).
+  const bool thorough = !options.start && options.search == SuperquadricSearch::kThorough;
   std::vector<Superquadric> starts;
   if (options.start) {
     Superquadric start = *options.start;
@@ -424,24 +427,48 @@ SuperquadricFit fitSuperquadric(const std::vector<Vector3>& points_in,
   } else {
     for (int by = 0; by < 3; ++by) starts.push_back(withAxesCycled(axes, by));
   }
+  if (thorough) {
+    // A partial view is a cap whose centre lies off the points along their thinnest axis, on
+    // a side the points do not tell: half the middle spread either way.
+    const auto spread = principalAxes(points);
+    const Vector3 shift =
+        0.5 * std::sqrt(std::max(spread.eigenvalues()[1], 0.0)) * spread.eigenvectors().col(0);
+    for (int by = 0; by < 3; ++by) {
+      for (const double side : {-1.0, 1.0}) {
+        Superquadric shifted = withAxesCycled(axes, by);
+        shifted.T_cloud_sq.translation() = side * shift;
+        starts.push_back(shifted);
+      }
+    }
+  }
   // The search runs on at most a few hundred points, the polish on all of them.
-  constexpr std::size_t kSearchPoints = 400;
+  constexpr std::size_t kSearchPoints = 400, kThoroughStartPoints = 250;
   const std::vector<Vector3> search_points =
       everyNth(points, (points.size() + kSearchPoints - 1) / kSearchPoints);
-  const Ems search{search_points, options, outlier_volume, bounds};
-  // Each start gets a few EM steps; the likeliest goes on to the full run with its S-steps.
+  const std::size_t switch_candidates = thorough ? 9 : 2;
+  const Ems search{search_points, options, outlier_volume, bounds, switch_candidates};
+  const std::vector<Vector3> start_points =
+      thorough ? everyNth(points, (points.size() + kThoroughStartPoints - 1) / kThoroughStartPoints)
+               : search_points;
+  const Ems from_starts{start_points, options, outlier_volume, bounds, switch_candidates};
+  // Each start gets a few EM steps (a thorough search: a whole run with its S-steps); the
+  // likeliest goes on to the full run.
   std::optional<EmsRun> best;
   double best_likelihood = -std::numeric_limits<double>::infinity();
   for (const Superquadric& start : starts) {
-    const EmsRun run = starts.size() > 1 ? search.run(start, sigma2, 3, false) : EmsRun{start, sigma2, 0, 0};
-    const double likelihood = search.logLikelihood(run);
+    EmsRun run{start, sigma2, 0, 0};
+    if (thorough)
+      run = from_starts.run(start, sigma2, options.max_em_iterations, true);
+    else if (starts.size() > 1)
+      run = from_starts.run(start, sigma2, 3, false);
+    const double likelihood = from_starts.logLikelihood(run);
     if (!best || likelihood > best_likelihood) {
       best = run;
       best_likelihood = likelihood;
     }
   }
   best = search.run(best->shape, best->sigma2, options.max_em_iterations, true);
-  const Ems all{points, options, outlier_volume, bounds};
+  const Ems all{points, options, outlier_volume, bounds, switch_candidates};
   EmsRun final_run = *best;
   if (search_points.size() < points.size()) {
     const EmsRun polished = all.run(best->shape, best->sigma2, 3, false);

@@ -25,8 +25,21 @@ struct HalfSpace {
   double offset = 0.0;
 };
 
+/// How widely a fit without a start looks for its shape.
+enum class SuperquadricSearch {
+  /// The principal axes in each of their three orders get a few EM steps each; the likeliest
+  /// runs to the end. For the many parts a decomposition tries.
+  kQuick,
+  /// Each order also starts shifted either way along the points' thinnest axis (a partial
+  /// view's centre lies behind its points), every start runs to the end on a few hundred of
+  /// the points, and the likeliest goes on. Several times slower, and right far more often on
+  /// partial views with outliers (docs/shapes.md).
+  kThorough,
+};
+
 struct SuperquadricFitOptions {
   double outlier_ratio = 0.2;  ///< the prior share of outliers (EMS's w0); 0 trusts every point
+  SuperquadricSearch search = SuperquadricSearch::kThorough;
   int max_em_iterations = 20;
   int max_switches = 3;       ///< S-steps tried before the fit may stop
   int solver_iterations = 3;  ///< Levenberg-Marquardt steps of one M-step

@@ -167,5 +167,30 @@ TEST(SuperquadricFit, AWarmStartStaysWhereTheFitWas) {
   EXPECT_LT(testing::surfaceChamfer(refit.shape, first.shape), 0.01 * truth.size_m.maxCoeff());
 }
 
+// EMS's stress case (a 60 % partial view, noise, 40 % outliers) on eight random shapes, the
+// benchmark's trials 9 to 16, where the quick search gets three wrong: the thorough search,
+// starting also from where a cap's centre may lie, gets nearly all of them.
+TEST(SuperquadricFit, TheThoroughSearchFindsPartialViewsThatTheQuickOneMisses) {
+  std::mt19937_64 random(1);
+  int quick_right = 0, thorough_right = 0;
+  constexpr int kFirst = 9, kTrials = 8;
+  for (int trial = 0; trial < kFirst + kTrials; ++trial) {
+    const Superquadric truth = testing::randomSuperquadric(random);  // every trial draws its own
+    if (trial < kFirst) continue;
+    const testing::SampledCloud cloud = testing::stressCloud(truth, 2000, 0.6, 0.1, 0.4, 1000 + trial);
+    SuperquadricFitOptions options;
+    options.outlier_ratio = 0.4;
+    const auto right = [&](SuperquadricSearch search) {
+      options.search = search;
+      const SuperquadricFit fit = fitSuperquadric(cloud.points, options);
+      return testing::surfaceChamfer(fit.shape, cloud.truth) <= 0.05 * cloud.truth.size_m.maxCoeff();
+    };
+    quick_right += right(SuperquadricSearch::kQuick);
+    thorough_right += right(SuperquadricSearch::kThorough);
+  }
+  EXPECT_GE(thorough_right, quick_right + 2) << "quick " << quick_right << " of " << kTrials;
+  EXPECT_GE(thorough_right, kTrials - 1);
+}
+
 }  // namespace
 }  // namespace hx::shape
