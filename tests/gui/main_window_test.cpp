@@ -33,6 +33,7 @@
 #include <QWidget>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <numeric>
@@ -570,11 +571,22 @@ TEST_F(MainWindowTest, PickSelectDeleteAndUndoAreRecordedInTheSession) {
   EXPECT_NE(window.findChild<QLabel*>("analysis_picked")->text().indexOf("finger index"), -1)
       << window.findChild<QLabel*>("analysis_picked")->text().toStdString();
 
-  // The left half of the screen: some points, not all.
-  window.inspector().selectRegion(SbBox2f(0.0f, 0.0f, screen[0], 1.0f), false);
+  // The screen left of the points' median: about half of them, whatever the view (a region
+  // left of one point's projection could hold all but one, and a plane needs three).
+  std::vector<float> screen_x;
+  for (std::size_t i = 0; i < total; ++i) {
+    const Vector3& p = window.cloud().point(i).p_world;
+    SbVec3f projected;
+    view.projectToScreen(
+        SbVec3f(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())), projected);
+    screen_x.push_back(projected[0]);
+  }
+  std::nth_element(screen_x.begin(), screen_x.begin() + static_cast<std::ptrdiff_t>(total / 2),
+                   screen_x.end());
+  window.inspector().selectRegion(SbBox2f(0.0f, 0.0f, screen_x[total / 2], 1.0f), false);
   const std::size_t selected = window.editor().selection().size();
   ASSERT_GT(selected, 0u);
-  ASSERT_LT(selected, total);
+  ASSERT_GE(total - selected, 3u);
   const double sigma_before = window.plane().sigma_m;
   window.inspector().deleteSelection();
   EXPECT_EQ(window.cloud().keptCount(), total - selected);
