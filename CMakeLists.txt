@@ -51,8 +51,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)  # urdfdom's log, where it says why it refuses a file
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZF REQUIRED IMPORTED_TARGET liblzf)
+# assimp's CMake package names targets (draco, minizip) that Debian does not ship; pkg-config does not.
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 if(HX_BUILD_GUI)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets OpenGL Concurrent Test)
   find_package(SoQt REQUIRED)

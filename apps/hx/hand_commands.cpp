@@ -9,10 +9,13 @@
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
+#include "core/error.h"
+#include "core/number_text.h"
 #include "core/units.h"
 #include "hand/kinematics.h"
 #include "hand/urdf_hand.h"
 #include "inventor/hand_graph.h"
+#include "inventor/urdf_graph.h"
 
 namespace hx::cli {
 
@@ -20,6 +23,8 @@ namespace {
 
 struct HandOptions {
   std::string model_file;
+  std::string urdf_file;
+  std::string tips;
   bool json = false;
   double length_mm = 0.0;
   double breadth_mm = 0.0;
@@ -37,7 +42,86 @@ nlohmann::ordered_json tipsJson(const hand::HandModel& model, const std::string&
   return json;
 }
 
+// The fingertip links of a URDF hand: --tips, else its sidecar.
+std::array<std::string, hand::kFingerCount> urdfTips(const HandOptions& options) {
+  if (!options.tips.empty()) return hand::parseTipList(options.tips);
+  const std::filesystem::path sidecar = hand::tipsSidecarPathFor(options.urdf_file);
+  if (!std::filesystem::exists(sidecar)) {
+    throw FileError(
+        {options.urdf_file, {}, {}},
+        "names no fingertips: give its fingertip links, thumb first, as --tips LINK,LINK,LINK,LINK,LINK "
+        "or in " +
+            sidecar.string() +
+            " (fingertips: {thumb: LINK, index: LINK, middle: LINK, ring: LINK, "
+            "little: LINK})");
+  }
+  return hand::readUrdfTips(sidecar);
+}
+
+nlohmann::ordered_json mmJson(const Vector3& p_m) {
+  const Vector3 p_mm = p_m * 1e3;
+  return {std::round(p_mm.x() * 1000) / 1000, std::round(p_mm.y() * 1000) / 1000,
+          std::round(p_mm.z() * 1000) / 1000};
+}
+
+int runUrdfSummary(const HandOptions& options) {
+  const hand::UrdfHand urdf = hand::loadUrdfHand(options.urdf_file, urdfTips(options));
+  const hand::HandModel& model = urdf.model;
+  const inventor::UrdfHandGraph drawn = inventor::makeUrdfHandGraph(urdf);
+  std::vector<std::string> independent, followers;
+  for (const hand::Joint& joint : model.joints()) {
+    if (joint.mimic) {
+      followers.push_back(joint.name + " = " + exactText(joint.mimic->multiplier) + " " +
+                          model.joints()[joint.mimic->joint].name + " + " +
+                          exactText(joint.mimic->offset_rad) + " rad");
+    } else {
+      independent.push_back(joint.name);
+    }
+  }
+  // Every independent joint at zero; the mimic joints follow their rules (not the limits).
+  const auto tips = hand::fingertipPoses(model, hand::JointVector::Zero(model.dof()));
+  const std::string root = model.frames().front().name;
+  if (options.json) {
+    nlohmann::ordered_json json;
+    json["urdf"] = options.urdf_file;
+    json["dof"] = independent.size();
+    json["joints"] = independent;
+    json["zero"] = nlohmann::ordered_json::object();
+    for (hand::Finger finger : hand::kAllFingers)
+      json["zero"][hand::fingerName(finger)] = mmJson(tips[static_cast<int>(finger)].translation());
+    json["frame"] = "root link '" + root + "'; positions in mm";
+    json["links"] = model.frames().size();
+    json["mimic_joints"] = followers;
+    json["joint_limits_deg"] = nlohmann::ordered_json::object();
+    for (const hand::Joint& joint : model.joints()) {
+      json["joint_limits_deg"][joint.name] = {radToDeg(joint.lower_rad), radToDeg(joint.upper_rad)};
+    }
+    json["fingertip_links"] = nlohmann::ordered_json::object();
+    for (hand::Finger finger : hand::kAllFingers)
+      json["fingertip_links"][hand::fingerName(finger)] = model.frames()[model.fingertipFrame(finger)].name;
+    json["visuals"] = urdf.visuals.size();
+    json["warnings"] = drawn.warnings;
+    std::cout << json.dump(2) << "\n";
+    return 0;
+  }
+  for (const std::string& warning : drawn.warnings) std::cerr << "warning: " << warning << "\n";
+  std::cout << "URDF hand " << options.urdf_file << "\n"
+            << "  " << independent.size() << " independent joints, " << followers.size() << " mimic joints, "
+            << model.frames().size() << " links, " << urdf.visuals.size() << " visuals\n";
+  for (const std::string& follower : followers) std::cout << "    " << follower << "\n";
+  std::cout << "  fingertips in the root link '" << root << "' with every joint at zero (mm):\n"
+            << std::fixed << std::setprecision(1);
+  for (hand::Finger finger : hand::kAllFingers) {
+    const Vector3 p_mm = tips[static_cast<int>(finger)].translation() * 1e3;
+    std::cout << "    " << std::setw(7) << std::left << hand::fingerName(finger) << std::right << std::setw(8)
+              << p_mm.x() << std::setw(8) << p_mm.y() << std::setw(8) << p_mm.z() << "  ("
+              << model.frames()[model.fingertipFrame(finger)].name << ")\n";
+  }
+  return 0;
+}
+
 int runHandSummary(const HandOptions& options) {
+  if (!options.urdf_file.empty()) return runUrdfSummary(options);
   const std::filesystem::path file =
       options.model_file.empty() ? modelFile("hand/hand.iv") : std::filesystem::path(options.model_file);
   const inventor::LoadedHand loaded = loadHand(options.model_file);
@@ -86,11 +170,14 @@ int runHandScale(const HandOptions& options) {
 int runExportUrdf(const HandOptions& options) {
   const inventor::LoadedHand loaded = loadHand(options.model_file);
   writeFileAtomically(options.out, hand::handModelUrdf(loaded.model, "haptic_explorer_human_hand"));
+  const std::filesystem::path sidecar = hand::tipsSidecarPathFor(options.out);
+  writeFileAtomically(sidecar, hand::urdfTipsText(loaded.model));
   std::string tips;
   for (hand::Finger finger : hand::kAllFingers)
     tips += (tips.empty() ? "" : ",") + loaded.model.frames()[loaded.model.fingertipFrame(finger)].name;
   std::cout << "wrote " << options.out << ": " << loaded.model.frames().size() << " links, "
-            << loaded.model.dof() << " revolute joints; fingertip links (thumb first) " << tips << "\n";
+            << loaded.model.dof() << " revolute joints; fingertip links (thumb first) " << tips
+            << ", also in " << sidecar.string() << "\n";
   return 0;
 }
 
@@ -102,8 +189,19 @@ std::vector<Command> addHandCommands(CLI::App& app) {
   hand->add_option("--model", options->model_file,
                    "Inventor hand model (default: the shipped average adult hand)")
       ->check(CLI::ExistingFile);
-  hand->add_flag("--json", options->json,
-                 "Print the summary as JSON (dof, joints, flat and fist fingertips in mm)");
+  hand->add_option(
+          "--urdf", options->urdf_file,
+          "A URDF hand (a robot's) in place of the Inventor model: its joints, mimic joints and fingertips")
+      ->check(CLI::ExistingFile)
+      ->excludes("--model");
+  hand->add_option("--tips", options->tips,
+                   "The URDF hand's fingertip links, thumb first: LINK,LINK,LINK,LINK,LINK (default: from "
+                   "<stem>.tips.yaml beside the URDF)")
+      ->needs("--urdf");
+  hand->add_flag(
+      "--json", options->json,
+      "Print the summary as JSON (dof, joints, flat and fist fingertips in mm; for --urdf: dof, joints "
+      "and zero, the fingertips with every independent joint at zero)");
   hand->require_subcommand(0, 1);
 
   CLI::App* scale = hand->add_subcommand(
@@ -125,7 +223,9 @@ std::vector<Command> addHandCommands(CLI::App& app) {
       ->required();
 
   CLI::App* export_urdf = hand->add_subcommand(
-      "export-urdf", "Write the hand model as URDF, for ROS, MoveIt and robot simulators");
+      "export-urdf",
+      "Write the hand model as URDF, for ROS, MoveIt and robot simulators, and its fingertip links as "
+      "<stem>.tips.yaml");
   export_urdf->add_option("--out", options->out, "Output URDF file")->required();
 
   return {{scale, [options] { return runHandScale(*options); }},

@@ -3,4 +3,4 @@
 hx_module(hand
   SOURCES hand_model.cpp kinematics.cpp human_hand.cpp hand_sidecar.cpp urdf_hand.cpp person.cpp
   PUBLIC_LINKS hx::core hx::io
-  PRIVATE_LINKS urdfdom::urdfdom_model)
+  PRIVATE_LINKS urdfdom::urdfdom_model console_bridge::console_bridge)

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "hand/urdf_hand.h"
 
-#include <deque>
+#include <algorithm>
+#include <console_bridge/console.h>
+#include <regex>
 #include <urdf_parser/urdf_parser.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/number_text.h"
+#include "io/yaml_file.h"
 
 namespace hx::hand {
 
@@ -26,6 +29,78 @@ Transform3 transformOf(const urdf::Pose& pose) {
   return makeTransform(
       Quaternion(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).normalized(),
       Vector3(pose.position.x, pose.position.y, pose.position.z));
+}
+
+// Keeps what urdfdom logs while it parses (it says why it refuses a file only there), and
+// gives the console back afterwards.
+class UrdfdomLog : public console_bridge::OutputHandler {
+ public:
+  UrdfdomLog() : previous_(console_bridge::getOutputHandler()) { console_bridge::useOutputHandler(this); }
+  ~UrdfdomLog() override { console_bridge::useOutputHandler(previous_); }
+  UrdfdomLog(const UrdfdomLog&) = delete;
+  UrdfdomLog& operator=(const UrdfdomLog&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) errors_.push_back(text);
+  }
+  const std::vector<std::string>& errors() const { return errors_; }
+
+ private:
+  console_bridge::OutputHandler* previous_;
+  std::vector<std::string> errors_;
+};
+
+// The 1-based line of the first link or joint that urdfdom's message names ("[name]" or
+// "'name'"), where the text has it as name="...".
+std::optional<std::int64_t> lineOfNamedElement(const std::string& text, const std::string& message) {
+  static const std::regex kNamed(R"(\[([^\]]+)\]|'([^']+)')");
+  for (std::sregex_iterator it(message.begin(), message.end(), kNamed), end; it != end; ++it) {
+    const std::string name = (*it)[1].matched ? (*it)[1].str() : (*it)[2].str();
+    for (const char* quote : {"\"", "'"}) {
+      const std::size_t at = text.find(std::string("name=") + quote + name + quote);
+      if (at != std::string::npos)
+        return 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+    }
+  }
+  return std::nullopt;
+}
+
+Vector3 vectorOf(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+std::optional<UrdfVisual> visualOf(const urdf::Visual& visual, int frame, const std::filesystem::path& file) {
+  if (!visual.geometry) return std::nullopt;
+  UrdfVisual drawn;
+  drawn.frame = frame;
+  drawn.T_link_visual = transformOf(visual.origin);
+  switch (visual.geometry->type) {
+    case urdf::Geometry::BOX:
+      drawn.shape = UrdfVisual::Shape::kBox;
+      drawn.size_m = vectorOf(static_cast<const urdf::Box&>(*visual.geometry).dim);
+      break;
+    case urdf::Geometry::CYLINDER: {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(*visual.geometry);
+      drawn.shape = UrdfVisual::Shape::kCylinder;
+      drawn.size_m = {cylinder.radius, cylinder.radius, cylinder.length};
+      break;
+    }
+    case urdf::Geometry::SPHERE:
+      drawn.shape = UrdfVisual::Shape::kSphere;
+      drawn.size_m = Vector3::Constant(static_cast<const urdf::Sphere&>(*visual.geometry).radius);
+      break;
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(*visual.geometry);
+      drawn.shape = UrdfVisual::Shape::kMesh;
+      drawn.mesh_uri = mesh.filename;
+      drawn.mesh_file = urdfMeshPath(mesh.filename, file);
+      drawn.mesh_scale = vectorOf(mesh.scale);
+      break;
+    }
+  }
+  if (visual.material) {
+    const urdf::Color& c = visual.material->color;
+    drawn.rgb = Vector3(c.r, c.g, c.b);
+  }
+  return drawn;
 }
 
 }  // namespace
@@ -64,19 +139,34 @@ std::string handModelUrdf(const HandModel& model, const std::string& robot_name)
   return urdf + "</robot>\n";
 }
 
-HandModel readUrdfHand(const std::filesystem::path& file,
-                       const std::array<std::string, kFingerCount>& tip_links) {
-  const urdf::ModelInterfaceSharedPtr robot = urdf::parseURDF(readFile(file));
-  if (!robot)
-    throw FileError({file, {}, {}}, "is not a URDF robot that urdfdom can read (see the lines above)");
+UrdfHand loadUrdfHand(const std::filesystem::path& file,
+                      const std::array<std::string, kFingerCount>& tip_links) {
+  const std::string text = readFile(file);
+  urdf::ModelInterfaceSharedPtr robot;
+  std::vector<std::string> errors;
+  {
+    const UrdfdomLog log;
+    robot = urdf::parseURDF(text);
+    errors = log.errors();
+  }
+  if (!robot) {
+    std::string reason;
+    for (const std::string& error : errors) reason += (reason.empty() ? "" : "; ") + error;
+    if (reason.empty()) reason = "no reason given";
+    const std::optional<std::int64_t> line =
+        errors.empty() ? std::nullopt : lineOfNamedElement(text, errors.back());
+    throw FileError({file, line, {}}, "is not a URDF robot that urdfdom can read: " + reason);
+  }
   std::vector<Frame> frames;
+  std::vector<UrdfVisual> visuals;
   std::vector<Joint> joints;
   std::vector<std::pair<int, urdf::JointMimicSharedPtr>> mimics;  // each joint that follows another
-  // Breadth first from the root: every parent before its children.
-  std::deque<std::pair<urdf::LinkConstSharedPtr, int>> pending{{robot->getRoot(), -1}};
+  // Depth first from the root: every parent before its children, and each finger's joints
+  // together, from its base to its tip.
+  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> pending{{robot->getRoot(), -1}};
   while (!pending.empty()) {
-    const auto [link, parent] = pending.front();
-    pending.pop_front();
+    const auto [link, parent] = pending.back();
+    pending.pop_back();
     Frame frame;
     frame.name = link->name;
     frame.parent = parent;
@@ -108,7 +198,13 @@ HandModel readUrdfHand(const std::filesystem::path& file,
     }
     const int index = static_cast<int>(frames.size());
     frames.push_back(frame);
-    for (const urdf::LinkSharedPtr& child : link->child_links) pending.emplace_back(child, index);
+    for (const urdf::VisualSharedPtr& visual : link->visual_array) {
+      if (visual) {
+        if (auto drawn = visualOf(*visual, index, file)) visuals.push_back(std::move(*drawn));
+      }
+    }
+    for (auto child = link->child_links.rbegin(); child != link->child_links.rend(); ++child)
+      pending.emplace_back(*child, index);
   }
   for (const auto& [follower, rule] : mimics) {
     Joint& joint = joints[static_cast<std::size_t>(follower)];
@@ -138,7 +234,75 @@ HandModel readUrdfHand(const std::filesystem::path& file,
     flat[static_cast<Eigen::Index>(j)] = std::clamp(0.0, joints[j].lower_rad, joints[j].upper_rad);
     fist[static_cast<Eigen::Index>(j)] = joints[j].upper_rad;
   }
-  return HandModel(std::move(frames), std::move(joints), tips, {{"flat", flat}, {"fist", fist}});
+  return {HandModel(std::move(frames), std::move(joints), tips, {{"flat", flat}, {"fist", fist}}),
+          std::move(visuals)};
+}
+
+HandModel readUrdfHand(const std::filesystem::path& file,
+                       const std::array<std::string, kFingerCount>& tip_links) {
+  return loadUrdfHand(file, tip_links).model;
+}
+
+std::filesystem::path urdfMeshPath(const std::string& uri, const std::filesystem::path& urdf_file) {
+  const std::filesystem::path folder = urdf_file.parent_path();
+  constexpr std::string_view kFile = "file://", kPackage = "package://";
+  if (uri.starts_with(kFile)) return uri.substr(kFile.size());
+  if (!uri.starts_with(kPackage)) return folder / uri;
+  const std::string rest = uri.substr(kPackage.size());
+  const std::size_t slash = rest.find('/');
+  const std::string package = rest.substr(0, slash);
+  const std::string inside = slash == std::string::npos ? "" : rest.substr(slash + 1);
+  for (std::filesystem::path up = std::filesystem::absolute(folder); !up.empty(); up = up.parent_path()) {
+    if (up.filename() == package) return up / inside;
+    if (up == up.parent_path()) break;
+  }
+  return folder / inside;
+}
+
+std::filesystem::path tipsSidecarPathFor(const std::filesystem::path& urdf_file) {
+  std::filesystem::path sidecar = urdf_file;
+  return sidecar.replace_extension(".tips.yaml");
+}
+
+std::string urdfTipsText(const HandModel& model) {
+  std::string text = "# The fingertip links of the URDF beside this file, thumb first.\nfingertips: {";
+  for (Finger finger : kAllFingers) {
+    text += std::string(finger == Finger::kThumb ? "" : ", ") + fingerName(finger) + ": " +
+            model.frames()[model.fingertipFrame(finger)].name;
+  }
+  return text + "}\n";
+}
+
+std::array<std::string, kFingerCount> readUrdfTips(const std::filesystem::path& sidecar) {
+  const io::YamlNode root = io::loadYamlFile(sidecar);
+  const io::YamlNode tips = root["fingertips"];
+  std::array<std::string, kFingerCount> links;
+  for (Finger finger : kAllFingers) {
+    links[static_cast<int>(finger)] = tips[fingerName(finger)].asString();
+    if (links[static_cast<int>(finger)].empty()) tips[fingerName(finger)].fail("expected a link name");
+  }
+  root.rejectUnknownKeys();
+  return links;
+}
+
+std::array<std::string, kFingerCount> parseTipList(const std::string& comma_separated) {
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = comma_separated.find(',', start);
+    names.push_back(comma_separated.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (names.size() != kFingerCount ||
+      std::ranges::any_of(names, [](const std::string& n) { return n.empty(); })) {
+    throwInvalidArgument("--tips",
+                         "expected five fingertip link names, thumb first, separated by commas (got '" +
+                             comma_separated + "')");
+  }
+  std::array<std::string, kFingerCount> links;
+  std::ranges::copy(names, links.begin());
+  return links;
 }
 
 }  // namespace hx::hand

@@ -5,7 +5,9 @@
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "hand/hand_model.h"
 
@@ -16,14 +18,57 @@ namespace hx::hand {
 /// a fixed frame's joint is named after its link. The fingertip links are named in a comment.
 std::string handModelUrdf(const HandModel& model, const std::string& robot_name);
 
+/// A link's visual geometry, as a URDF `<visual>` gives it, in the link's frame.
+struct UrdfVisual {
+  enum class Shape { kBox, kCylinder, kSphere, kMesh };
+  int frame = -1;  ///< the link's frame in the model
+  Transform3 T_link_visual = Transform3::Identity();
+  Shape shape = Shape::kBox;
+  /// A box's sides; a cylinder's radius, radius and length (along z); a sphere's radius, thrice.
+  Vector3 size_m = Vector3::Zero();
+  std::string mesh_uri;             ///< a mesh as the URDF names it (package://, file:// or a path)
+  std::filesystem::path mesh_file;  ///< where that is on this machine (it may not exist)
+  Vector3 mesh_scale = Vector3::Ones();
+  std::optional<Vector3> rgb;  ///< the material's colour, 0..1, when it has one
+};
+
+/// A URDF hand: its kinematic model, and what to draw of each link.
+struct UrdfHand {
+  HandModel model;
+  std::vector<UrdfVisual> visuals;
+};
+
 /// Reads a URDF hand: its revolute, continuous and fixed joints become the model's frames,
 /// parents before children, joints in that order; a mimic joint follows its joint. `tip_links` names the
 /// fingertip links, thumb first. The configurations are "flat" (every joint at 0, clamped to its limits) and
-/// "fist" (every joint at its upper limit).
-/// @throws FileError naming the file for what urdfdom cannot parse, a prismatic, planar or
-///   floating joint, a mimic of no other revolute joint, or a fingertip link that is not there;
+/// "fist" (every joint at its upper limit). Mesh files are found as mesh_file says
+/// (urdfMeshPath()).
+/// @throws FileError naming the file for what urdfdom cannot parse (with urdfdom's reason, and
+///   the line of the link or joint it names), a prismatic, planar or floating joint, a mimic of
+///   no other revolute joint, or a fingertip link that is not there;
 ///   std::invalid_argument for a mimic of a mimic joint (HandModel).
+UrdfHand loadUrdfHand(const std::filesystem::path& file,
+                      const std::array<std::string, kFingerCount>& tip_links);
+
+/// The kinematic model alone of loadUrdfHand().
 HandModel readUrdfHand(const std::filesystem::path& file,
                        const std::array<std::string, kFingerCount>& tip_links);
+
+/// Where a URDF's mesh URI is on this machine: `file://PATH` is PATH; `package://PKG/REST` is
+/// REST below the nearest folder named PKG above the URDF (as a ROS package holds its `urdf/`
+/// and `meshes/` folders), else below the URDF's own folder; a relative path is relative to the
+/// URDF's folder.
+std::filesystem::path urdfMeshPath(const std::string& uri, const std::filesystem::path& urdf_file);
+
+/// The fingertip links of a URDF hand from its sidecar, `<stem>.tips.yaml` beside it:
+/// `fingertips: {thumb: LINK, index: LINK, middle: LINK, ring: LINK, little: LINK}`.
+std::filesystem::path tipsSidecarPathFor(const std::filesystem::path& urdf_file);
+/// The sidecar's text for `model`'s fingertip frames.
+std::string urdfTipsText(const HandModel& model);
+/// @throws FileError naming the file, the line and what was expected.
+std::array<std::string, kFingerCount> readUrdfTips(const std::filesystem::path& sidecar);
+/// The fingertip links of `--tips LINK,LINK,LINK,LINK,LINK`, thumb first.
+/// @throws std::invalid_argument naming what is wrong, when there are not five non-empty names.
+std::array<std::string, kFingerCount> parseTipList(const std::string& comma_separated);
 
 }  // namespace hx::hand

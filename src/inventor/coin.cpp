@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "inventor/coin.h"
 
+#include <Inventor/SbName.h>
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInput.h>
 #include <Inventor/SoOutput.h>
@@ -89,6 +90,15 @@ std::string toInventorText(SoNode* root) {
 
 void writeInventorFile(SoNode* root, const std::filesystem::path& file) {
   writeFileAtomically(file, toInventorText(root));
+}
+
+std::string coinName(const std::string& name) {
+  std::string kept = name.empty() ? "_" : name;
+  for (std::size_t i = 0; i < kept.size(); ++i) {
+    const bool good = i == 0 ? SbName::isBaseNameStartChar(kept[i]) : SbName::isBaseNameChar(kept[i]);
+    if (!good) kept[i] = '_';
+  }
+  return kept;
 }
 
 }  // namespace hx::inventor

@@ -27,4 +27,8 @@ void writeInventorFile(SoNode* root, const std::filesystem::path& file);
 /// The Inventor 2.1 ASCII text of `root`.
 std::string toInventorText(SoNode* root);
 
+/// `name` as a node name Coin keeps (a letter or '_' first, then letters, digits and '_'):
+/// every other character becomes '_'. URDF link names may hold '-' or '.'.
+std::string coinName(const std::string& name);
+
 }  // namespace hx::inventor

@@ -74,7 +74,9 @@ SoSeparator* makeBox(const Vector3& min_m, const Vector3& max_m) {
   return box;
 }
 
-SoSeparator* makeSensorMark(double radius_m) {
+}  // namespace
+
+SoSeparator* makeFingertipMark(double radius_m) {
   auto* mark = new SoSeparator;
   auto* material = new SoMaterial;
   material->diffuseColor.setValue(0.2f, 0.45f, 0.95f);
@@ -85,6 +87,8 @@ SoSeparator* makeSensorMark(double radius_m) {
   mark->addChild(ball);
   return mark;
 }
+
+namespace {
 
 bool isRigid(const SbMatrix& matrix) {
   Eigen::Matrix4d M;
@@ -189,7 +193,7 @@ NodeRef<SoSeparator> makeHandGraph(const hand::HumanHand& human) {
     const hand::Frame& frame = model.frames()[i];
     auto* separator = new SoSeparator;
     auto* transform = new SoTransform;
-    transform->setName(frame.name.c_str());
+    transform->setName(coinName(frame.name).c_str());
     transform->translation = toSb(Vector3(frame.offset.translation()));
     transform->rotation = toSb(Quaternion(frame.offset.linear()));
     separator->addChild(transform);
@@ -200,7 +204,7 @@ NodeRef<SoSeparator> makeHandGraph(const hand::HumanHand& human) {
     if (human.palm.frame == static_cast<int>(i))
       separator->addChild(makeBox(human.palm.min_m, human.palm.max_m));
     for (hand::Finger finger : hand::kAllFingers) {
-      if (model.fingertipFrame(finger) == static_cast<int>(i)) separator->addChild(makeSensorMark(0.002));
+      if (model.fingertipFrame(finger) == static_cast<int>(i)) separator->addChild(makeFingertipMark(0.002));
     }
     (frame.parent < 0 ? root.get() : separators[frame.parent])->addChild(separator);
     separators.push_back(separator);
@@ -301,16 +305,18 @@ hand::HumanHand openSessionHand(const std::filesystem::path& inventor_file) {
   return human;
 }
 
-HandPoser::HandPoser(SoNode* graph, const hand::HandModel& model) {
-  for (const hand::Joint& joint : model.joints()) {
+HandPoser::HandPoser(SoNode* graph, const hand::HandModel& model) : model_(model) {
+  for (int j = 0; j < model.dof(); ++j) {
+    const hand::Joint& joint = model.joints()[j];
+    const std::string node_name = coinName(model.frames()[model.frameOfJoint(j)].name);
     SoSearchAction search;
-    search.setName(joint.name.c_str());
+    search.setName(node_name.c_str());
     search.setType(SoTransform::getClassTypeId());
     search.setInterest(SoSearchAction::FIRST);
     search.apply(graph);
     if (search.getPath() == nullptr) {
       throwInvalidArgument("hx::inventor::HandPoser()",
-                           "the graph has no Transform named '" + joint.name + "'");
+                           "the graph has no Transform named '" + node_name + "'");
     }
     auto* node = static_cast<SoTransform*>(search.getPath()->getTail());
     float x = 0, y = 0, z = 0, w = 1;
@@ -327,9 +333,10 @@ void HandPoser::setJointAngles(const hand::JointVector& theta) {
         "hx::inventor::HandPoser::setJointAngles()",
         expectedGot(std::to_string(joint_nodes_.size()) + " joint angles", std::to_string(theta.size())));
   }
+  const hand::JointVector angles = model_.withMimics(theta);
   for (std::size_t j = 0; j < joint_nodes_.size(); ++j) {
     const Quaternion q =
-        rest_rotations_[j] * Quaternion(Eigen::AngleAxisd(theta[static_cast<int>(j)], axes_[j]));
+        rest_rotations_[j] * Quaternion(Eigen::AngleAxisd(angles[static_cast<int>(j)], axes_[j]));
     joint_nodes_[j]->rotation = toSb(q);
   }
 }

@@ -53,16 +53,22 @@ LoadedHand loadHandModel(const std::filesystem::path& inventor_file);
 ///         human hand of its size (naming the fingertip furthest off, and by how much).
 hand::HumanHand openSessionHand(const std::filesystem::path& inventor_file);
 
-/// Poses a hand graph: sets each joint's SoTransform rotation to rest * R(axis, theta).
+/// The fingertip sensor's mark: a small blue ball.
+SoSeparator* makeFingertipMark(double radius_m);
+
+/// Poses a hand graph: sets each joint's SoTransform rotation to rest * R(axis, theta), a
+/// mimic joint by its rule.
 class HandPoser {
  public:
-  /// Finds the joint nodes of `model` in `graph` (searched in this graph only, since Coin's
-  /// name dictionary is global). @throws std::invalid_argument when a joint node is missing.
+  /// Finds the joint frames' nodes of `model` in `graph`, the Transforms named after the
+  /// frames (coinName()), searched in this graph only, since Coin's name dictionary is global.
+  /// @throws std::invalid_argument when a joint node is missing.
   HandPoser(SoNode* graph, const hand::HandModel& model);
   /// @throws std::invalid_argument when theta has the wrong size.
   void setJointAngles(const hand::JointVector& theta);
 
  private:
+  hand::HandModel model_;
   std::vector<NodeRef<SoTransform>> joint_nodes_;
   std::vector<Quaternion> rest_rotations_;
   std::vector<Vector3> axes_;

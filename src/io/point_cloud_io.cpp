@@ -413,9 +413,20 @@ PointCloud readPcd(Reader& reader) {
       sizes = rest;
     else if (w[0] == "TYPE")
       types = rest;
-    else if (w[0] == "COUNT")
+    else if (w[0] == "COUNT") {
       counts = rest;
-    else if (w[0] == "POINTS" && w.size() == 2)
+      // PCL's widest descriptors (shape contexts) have 1980 values; more is no cloud, and an
+      // unbounded count would make a property per value before the data is reached.
+      constexpr long long kMostValuesPerField = 4096;
+      for (std::size_t f = 0; f < counts.size(); ++f) {
+        const long long count = reader.count(counts[f]);
+        if (count < 1 || count > kMostValuesPerField) {
+          reader.failLine("COUNT of '" + (f < fields.size() ? fields[f] : "field " + std::to_string(f + 1)) +
+                          "' is " + counts[f] + "; expected 1 to " + std::to_string(kMostValuesPerField) +
+                          " values per field");
+        }
+      }
+    } else if (w[0] == "POINTS" && w.size() == 2)
       points = reader.count(w[1]);
     else if (w[0] == "DATA" && w.size() == 2)
       data = w[1];
@@ -432,8 +443,8 @@ PointCloud readPcd(Reader& reader) {
   std::vector<Property> properties;
   std::size_t row_size = 0;
   for (std::size_t f = 0; f < fields.size(); ++f) {
-    const int count = counts.empty() ? 1 : static_cast<int>(reader.count(counts[f]));
-    const int size = static_cast<int>(reader.count(sizes[f]));
+    const long long count = counts.empty() ? 1 : reader.count(counts[f]);  // 1 to 4096, as read
+    const int size = static_cast<int>(std::min(reader.count(sizes[f]), 16LL));
     std::string type;
     if (types[f] == "F" && size == 4)
       type = "float";
@@ -454,7 +465,7 @@ PointCloud readPcd(Reader& reader) {
     else
       reader.failLine("unsupported field type " + types[f] + " of size " + sizes[f] + " for '" + fields[f] +
                       "'");
-    for (int c = 0; c < count; ++c) {
+    for (long long c = 0; c < count; ++c) {
       properties.push_back({count == 1 ? fields[f] : fields[f] + "_" + std::to_string(c), type, size});
       row_size += static_cast<std::size_t>(size);
     }

@@ -374,6 +374,52 @@ TEST(HxCli, HandExportUrdfWritesWhatUrdfdomAccepts) {
       std::string::npos)
       << run.output;
   EXPECT_EQ(std::system(("check_urdf " + file + " > /dev/null 2>&1").c_str()), 0);
+
+  // Its fingertips went into the sidecar beside it, so hx hand --urdf reads it as it is, and
+  // gives the wrist-frame fingertips of the Inventor model's flat hand (zero is flat there).
+  const CommandResult read = runHx("hand --urdf " + file + " --json");
+  ASSERT_EQ(read.exit_code, 0) << read.output;
+  const nlohmann::json urdf = nlohmann::json::parse(read.output);
+  const nlohmann::json inventor = nlohmann::json::parse(runHx("hand --json").output);
+  EXPECT_EQ(urdf["dof"], 26);
+  EXPECT_EQ(urdf["joints"].size(), 26u);
+  for (const char* finger : {"thumb", "index", "middle", "ring", "little"}) {
+    for (int axis = 0; axis < 3; ++axis) {
+      EXPECT_NEAR(urdf["zero"][finger][axis].get<double>(), inventor["flat"][finger][axis].get<double>(),
+                  0.006)
+          << finger;
+    }
+  }
+}
+
+// The contract of hx hand --urdf: the independent joints, and each fingertip with every one of
+// them at zero, in mm in the root link. The shipped robot's index tip sits on its knuckle
+// (33, 0, 95) plus the phalanges (45 + 25 mm) and the pad (6 mm palmwards, 20 mm along).
+TEST(HxCli, HandUrdfJsonGivesTheIndependentJointsAndTheFingertipsAtZero) {
+  const std::string robot = std::string(HX_SOURCE_DIR) + "/models/hands/five-finger-robot.urdf";
+  const CommandResult run = runHx("hand --urdf " + robot + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json json = nlohmann::json::parse(run.output);
+  EXPECT_EQ(json["dof"], 18);
+  ASSERT_EQ(json["joints"].size(), 18u);
+  for (const auto& joint : json["joints"]) EXPECT_NE(joint.get<std::string>(), "ff_j1") << "a mimic joint";
+  const std::vector<double> index = json["zero"]["index"];
+  EXPECT_EQ(index, (std::vector<double>{33.0, -6.0, 185.0}));
+  EXPECT_EQ(json["mimic_joints"].size(), 4u);
+  EXPECT_TRUE(json["warnings"].empty()) << json["warnings"];
+
+  // The tips named on the command line, here the distal links instead.
+  const CommandResult named =
+      runHx("hand --urdf " + robot + " --json --tips th_distal,ff_distal,mf_distal,rf_distal,lf_distal");
+  ASSERT_EQ(named.exit_code, 0) << named.output;
+  EXPECT_EQ(nlohmann::json::parse(named.output)["zero"]["index"], (std::vector<double>{33.0, 0.0, 165.0}));
+  const CommandResult four = runHx("hand --urdf " + robot + " --tips th_tip,ff_tip,mf_tip,rf_tip");
+  EXPECT_EQ(four.exit_code, 1);
+  EXPECT_NE(four.output.find("expected five fingertip link names"), std::string::npos) << four.output;
+  const CommandResult wrong = runHx("hand --urdf " + robot + " --tips th_tip,ff_tip,mf_tip,rf_tip,nail");
+  EXPECT_EQ(wrong.exit_code, 1);
+  EXPECT_NE(wrong.output.find("has no link 'nail' for the little fingertip"), std::string::npos)
+      << wrong.output;
 }
 
 // Images named as cameras and other tools name them: numbered from 1 without padding, one

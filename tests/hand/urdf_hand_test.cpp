@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <numbers>
 #include <random>
 
 #include "core/atomic_file.h"
+#include "core/data_paths.h"
 #include "core/error.h"
 #include "hand/human_hand.h"
 #include "hand/kinematics.h"
@@ -172,6 +174,75 @@ TEST(UrdfHand, WhatAHandCannotHaveIsNamed) {
   writeFileAtomically(folder / "broken.urdf", "<robot name=\"r\"><link name=\"palm\">");
   EXPECT_NE(fileErrorOf([&] { readUrdfHand(folder / "broken.urdf", tips); }).find("broken.urdf"),
             std::string::npos);
+}
+
+// The shipped robot hand: what check_urdf accepts, with its fingertips in its sidecar, 18
+// independent joints and a coupled distal joint on each finger.
+TEST(UrdfHand, TheShippedRobotHandPassesCheckUrdfAndCouplesItsDistalJoints) {
+  const std::filesystem::path file = modelFile("hands/five-finger-robot.urdf");
+  ASSERT_EQ(std::system(("check_urdf " + file.string() + " > /dev/null").c_str()), 0);
+  const UrdfHand robot = loadUrdfHand(file, readUrdfTips(tipsSidecarPathFor(file)));
+  EXPECT_EQ(robot.model.dof(), 22);
+  int mimics = 0;
+  for (const Joint& joint : robot.model.joints()) mimics += joint.mimic ? 1 : 0;
+  EXPECT_EQ(mimics, 4);
+  EXPECT_EQ(robot.model.frames()[robot.model.fingertipFrame(Finger::kRing)].name, "rf_tip");
+  EXPECT_GE(robot.visuals.size(), 28u) << "every link but the tips' mounts draws something";
+  // Bending the index's middle joint by 90 degrees bends its distal joint as much, so the
+  // distal phalanx points back along the finger: in closed form.
+  JointVector theta = JointVector::Zero(robot.model.dof());
+  theta[*robot.model.findJoint("ff_j2")] = std::numbers::pi / 2;
+  const Vector3 p_palm_tip = fingertipPoses(robot.model, theta)[1].translation();
+  const Vector3 middle_joint(0.033, 0.0, 0.095 + 0.045);
+  // Middle phalanx along -y (25 mm), then the distal one turned by 180 degrees: along -z.
+  const Vector3 expected = middle_joint + Vector3(0, -0.025, 0) + Vector3(0, 0.006, -0.02);
+  EXPECT_LT((p_palm_tip - expected).norm(), 1e-12) << p_palm_tip.transpose();
+}
+
+TEST(UrdfHand, UrdfdomsReasonIsNamedWithTheLine) {
+  const hx::testing::TemporaryDirectory folder;
+  const std::filesystem::path file = folder / "orphan.urdf";
+  writeFileAtomically(
+      file,
+      "<robot name=\"r\">\n<link name=\"palm\"/>\n<link name=\"tip\"/>\n"
+      "<joint name=\"lost\" type=\"revolute\">\n<parent link=\"palm\"/>\n"
+      "<child link=\"nowhere\"/>\n<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/>\n"
+      "</joint>\n</robot>\n");
+  const std::array<std::string, kFingerCount> tips{"tip", "tip", "tip", "tip", "tip"};
+  const std::string message = fileErrorOf([&] { readUrdfHand(file, tips); });
+  EXPECT_NE(message.find("orphan.urdf:"), std::string::npos) << message;
+  EXPECT_NE(message.find("nowhere"), std::string::npos) << message;
+
+  // Two roots: a link that no joint reaches.
+  writeFileAtomically(
+      file,
+      "<robot name=\"r\">\n<link name=\"palm\"/>\n<link name=\"tip\"/>\n<link name=\"stray\"/>\n"
+      "<joint name=\"a\" type=\"fixed\"><parent link=\"palm\"/><child link=\"tip\"/></joint>\n"
+      "</robot>\n");
+  const std::string two_roots = fileErrorOf([&] { readUrdfHand(file, tips); });
+  EXPECT_NE(two_roots.find("is not a URDF robot that urdfdom can read: "), std::string::npos) << two_roots;
+  EXPECT_NE(two_roots.find("root"), std::string::npos) << two_roots;
+}
+
+TEST(UrdfHand, MeshUrisAreFoundAsRosPackagesHoldThem) {
+  const std::filesystem::path urdf = "/data/robots/my_hand/urdf/hand.urdf";
+  EXPECT_EQ(urdfMeshPath("package://my_hand/meshes/palm.stl", urdf), "/data/robots/my_hand/meshes/palm.stl");
+  EXPECT_EQ(urdfMeshPath("package://other/meshes/palm.stl", urdf),
+            "/data/robots/my_hand/urdf/meshes/palm.stl");
+  EXPECT_EQ(urdfMeshPath("file:///opt/meshes/palm.dae", urdf), "/opt/meshes/palm.dae");
+  EXPECT_EQ(urdfMeshPath("../meshes/palm.obj", urdf), "/data/robots/my_hand/urdf/../meshes/palm.obj");
+}
+
+TEST(UrdfHand, FingertipListsAndSidecarsSayWhatIsWrong) {
+  EXPECT_EQ(parseTipList("a,b,c,d,e")[4], "e");
+  EXPECT_THROW(parseTipList("a,b,c,d"), std::invalid_argument);
+  EXPECT_THROW(parseTipList("a,b,,d,e"), std::invalid_argument);
+  const hx::testing::TemporaryDirectory folder;
+  const std::filesystem::path sidecar = folder / "hand.tips.yaml";
+  writeFileAtomically(sidecar, "fingertips: {thumb: a, index: b, middle: c, ring: d, litle: e}\n");
+  const std::string message = fileErrorOf([&] { readUrdfTips(sidecar); });
+  EXPECT_NE(message.find("hand.tips.yaml:1"), std::string::npos) << message;
+  EXPECT_NE(message.find("little"), std::string::npos) << message;
 }
 
 }  // namespace

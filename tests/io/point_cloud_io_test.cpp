@@ -232,6 +232,14 @@ TEST(PointCloudFiles, MalformedFilesNameTheLineOrByteAndWhatWasExpected) {
                 .find("expected FIELDS, SIZE, TYPE (and COUNT) lines of the same length"),
             std::string::npos)
       << messageOf(folder / "short-count.pcd");
+  // Found by fuzz-pcd: a COUNT of billions made a property per value, out of memory.
+  writeFileAtomically(folder / "huge-count.pcd",
+                      "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 6666666661 1 1\nWIDTH 1\n"
+                      "HEIGHT 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_NE(messageOf(folder / "huge-count.pcd")
+                .find("huge-count.pcd:5: COUNT of 'x' is 6666666661; expected 1 to 4096 values per field"),
+            std::string::npos)
+      << messageOf(folder / "huge-count.pcd");
 }
 
 TEST(PointCloudFiles, PclToolsConvertOurFiles) {
