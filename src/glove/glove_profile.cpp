@@ -19,10 +19,12 @@ constexpr const char* kWhere = "hx::glove::GloveProfile()";
 GloveProfile::GloveProfile(std::string name, std::string description, int resolution_bits,
                            std::vector<SensorSpec> sensors,
                            std::array<std::optional<std::string>, hand::kFingerCount> switch_channels,
-                           std::vector<std::string> joint_names, std::vector<JointSource> joint_sources)
+                           std::vector<std::string> joint_names, std::vector<JointSource> joint_sources,
+                           SensorKind kind)
     : name_(std::move(name)),
       description_(std::move(description)),
       resolution_bits_(resolution_bits),
+      kind_(kind),
       sensors_(std::move(sensors)),
       switch_channels_(std::move(switch_channels)),
       joint_names_(std::move(joint_names)),

@@ -34,16 +34,23 @@ struct JointSource {
   double fixed_rad = 0.0;   ///< kFixed
 };
 
+/// What the "sensors" are: a glove's bend sensors, or a robot hand's joint encoders, which
+/// read angles directly (encoders.h). A bend sensor that reads the same while the others move
+/// is stuck; an encoder that does is a joint held still.
+enum class SensorKind { kBendSensors, kEncoders };
+
 class GloveProfile {
  public:
   GloveProfile(std::string name, std::string description, int resolution_bits,
                std::vector<SensorSpec> sensors,
                std::array<std::optional<std::string>, hand::kFingerCount> switch_channels,
-               std::vector<std::string> joint_names, std::vector<JointSource> joint_sources);
+               std::vector<std::string> joint_names, std::vector<JointSource> joint_sources,
+               SensorKind kind = SensorKind::kBendSensors);
 
   const std::string& name() const { return name_; }
   const std::string& description() const { return description_; }
   int resolutionBits() const { return resolution_bits_; }
+  SensorKind kind() const { return kind_; }
   int sensorCount() const { return static_cast<int>(sensors_.size()); }
   const std::vector<SensorSpec>& sensors() const { return sensors_; }
   std::optional<int> findSensor(const std::string& name) const;
@@ -61,6 +68,7 @@ class GloveProfile {
   std::string name_;
   std::string description_;
   int resolution_bits_;
+  SensorKind kind_;
   std::vector<SensorSpec> sensors_;
   std::array<std::optional<std::string>, hand::kFingerCount> switch_channels_;
   std::vector<std::string> joint_names_;

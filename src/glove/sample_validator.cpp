@@ -100,7 +100,8 @@ ValidatedSample SampleValidator::validate(const GloveSample& sample) {
         motion_since_unchanged_[s] = 0.0;
       } else {
         motion_since_unchanged_[s] += largest_step;
-        if (toSeconds(sample.time - unchanged_since_[s]) >= options_.stuck_seconds &&
+        if (profile_.kind() == SensorKind::kBendSensors &&
+            toSeconds(sample.time - unchanged_since_[s]) >= options_.stuck_seconds &&
             motion_since_unchanged_[s] > options_.stuck_motion_raw) {
           fault = SensorFault::kStuck;
         }

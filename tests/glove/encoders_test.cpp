@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+// A robot hand's encoders as a joint source: exact to their step, mimic joints following,
+// recordings by joint name read like a glove's and validated like one, except that a joint
+// held still is no stuck sensor.
+#include "glove/encoders.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/atomic_file.h"
+#include "core/data_paths.h"
+#include "core/error.h"
+#include "core/units.h"
+#include "glove/csv_glove.h"
+#include "glove/sample_validator.h"
+#include "hand/kinematics.h"
+#include "hand/urdf_hand.h"
+#include "support/temporary_directory.h"
+
+namespace hx::glove {
+namespace {
+
+const hand::HandModel& robotHand() {
+  static const hand::HandModel model = [] {
+    const std::filesystem::path file = modelFile("hands/five-finger-robot.urdf");
+    return hand::readUrdfHand(file, hand::readUrdfTips(hand::tipsSidecarPathFor(file)));
+  }();
+  return model;
+}
+
+hand::JointVector randomTheta(const hand::HandModel& model, std::mt19937& rng) {
+  hand::JointVector theta(model.dof());
+  for (int j = 0; j < model.dof(); ++j) {
+    const hand::Joint& joint = model.joints()[j];
+    theta[j] = std::uniform_real_distribution<double>(joint.lower_rad, joint.upper_rad)(rng);
+  }
+  return model.withMimics(theta);
+}
+
+TEST(Encoders, ReadTheJointsToTheirStepAndTheMimicJointsFollow) {
+  const hand::HandModel& model = robotHand();
+  const GloveProfile profile = encoderProfile(model, "five-finger-robot");
+  EXPECT_EQ(profile.sensorCount(), 18) << "one channel per independent joint";
+  EXPECT_EQ(profile.kind(), SensorKind::kEncoders);
+  EXPECT_EQ(profile.switchChannels()[1], "index_contact");
+  const GloveCalibration calibration = encoderCalibration(profile);
+  std::mt19937 rng(3);
+  double worst_joint_deg = 0.0, worst_tip_m = 0.0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const hand::JointVector theta = randomTheta(model, rng);
+    const Eigen::VectorXd readings = encoderReadings(profile, model, theta, 0.1);
+    for (Eigen::Index s = 0; s < readings.size(); ++s) {
+      EXPECT_NEAR(readings[s] * 10.0, std::round(readings[s] * 10.0), 1e-9) << "a whole number of steps";
+    }
+    const hand::JointVector measured = calibration.jointAngles(readings);
+    worst_joint_deg = std::max(worst_joint_deg, radToDeg((measured - theta).cwiseAbs().maxCoeff()));
+    const auto true_tips = hand::fingertipPoses(model, theta);
+    const auto measured_tips = hand::fingertipPoses(model, measured);
+    for (int f = 0; f < hand::kFingerCount; ++f)
+      worst_tip_m =
+          std::max(worst_tip_m, (measured_tips[f].translation() - true_tips[f].translation()).norm());
+  }
+  // Half a step per joint, and a mimic joint copies its master's error.
+  EXPECT_LE(worst_joint_deg, 0.05 + 1e-9);
+  // Four joints of half a step over lever arms below 0.13 m: well under half a millimetre.
+  EXPECT_LT(worst_tip_m, 0.4e-3);
+  EXPECT_GT(worst_tip_m, 0.0) << "the step is felt";
+}
+
+TEST(Encoders, ARecordingByJointNameIsReadAndValidatedLikeAGlove) {
+  const hand::HandModel& model = robotHand();
+  const GloveProfile profile = encoderProfile(model, "five-finger-robot");
+  const hx::testing::TemporaryDirectory folder;
+  std::string header = "time_s";
+  for (const SensorSpec& channel : profile.sensors()) header += "," + channel.name;
+  header += ",index_contact\n";
+  // 4 s with every joint still but the index's middle joint bending; the last row sets one
+  // joint past its limit and loses another.
+  std::string rows;
+  for (int i = 0; i <= 400; ++i) {
+    rows += std::to_string(i * 0.01);
+    for (const SensorSpec& channel : profile.sensors()) {
+      double deg = 0.0;
+      if (channel.name == "ff_j2") deg = 10.0 + 0.1 * i;
+      if (i == 400 && channel.name == "ff_j3") deg = 120.0;  // the limit is 90
+      rows += "," + (i == 400 && channel.name == "mf_j3" ? std::string("nan") : std::to_string(deg));
+    }
+    rows += i > 200 ? ",1\n" : ",0\n";
+  }
+  writeFileAtomically(folder / "encoders.csv", header + rows);
+  CsvGloveSource source(folder / "encoders.csv", profile);
+  SampleValidator validator(profile, model);
+  const GloveCalibration calibration = encoderCalibration(profile);
+  int samples = 0;
+  ValidatedSample last;
+  hand::JointVector theta;
+  while (const auto sample = source.next(Duration::zero())) {
+    last = validator.validate(*sample);
+    theta = calibration.jointAngles(sample->raw);
+    ++samples;
+    if (samples == 300) {
+      EXPECT_TRUE(last.allValid()) << "joints held still for 3 s are no stuck sensors";
+      EXPECT_NEAR(radToDeg(theta[*model.findJoint("ff_j1")]), radToDeg(theta[*model.findJoint("ff_j2")]),
+                  1e-9);
+      EXPECT_EQ(sample->contact[1], true);
+    }
+  }
+  EXPECT_EQ(samples, 401);
+  EXPECT_EQ(validator.counts().stuck, 0);
+  EXPECT_EQ(validator.counts().out_of_range, 1);
+  EXPECT_EQ(validator.counts().not_a_number, 1);
+  EXPECT_EQ(validator.counts().jump, 0);
+  EXPECT_FALSE(last.fingertip_valid[1]) << "the index past its limit";
+  EXPECT_FALSE(last.fingertip_valid[2]) << "the middle finger without its reading";
+  EXPECT_TRUE(last.fingertip_valid[3]);
+
+  // A column that names no joint of this hand: the file, the line, and the name.
+  writeFileAtomically(folder / "other.csv", "time_s,ff_j9\n0,1\n");
+  try {
+    CsvGloveSource other(folder / "other.csv", profile);
+    FAIL() << "no error";
+  } catch (const FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("other.csv:1"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("ff_j9"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace hx::glove
