@@ -69,20 +69,25 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
     return elapsed_s > 0.0 ? static_cast<double>(count) / elapsed_s : 0.0;
   };
   set(
-      "glove", tr("%1 samples, %2 Hz, %3 flagged")
-                       .arg(counters.glove_samples)
-                       .arg(rate(counters.glove_samples), 0, 'f', 1)
-                       .arg(session.gloveFaults().samples_with_faults) +
-                   [&] {
-                     // A live glove's stream: records it could not read, resyncs, reconnections.
-                     const glove::SourceCounters* stream = exploration->gloveStreamCounters();
-                     return stream == nullptr ? QString()
-                                              : tr("; %1 malformed, %2 resyncs, %3 disconnects, %4 refused")
-                                                    .arg(stream->malformed)
-                                                    .arg(stream->resyncs)
-                                                    .arg(stream->disconnects)
-                                                    .arg(stream->refused);
-                   }());
+      "glove",
+      tr("%1 samples, %2 Hz, %3 flagged")
+              .arg(counters.glove_samples)
+              .arg(rate(counters.glove_samples), 0, 'f', 1)
+              .arg(session.gloveFaults().samples_with_faults) +
+          [&] {
+            // A live glove's stream: records it could not read, resyncs, reconnections.
+            const glove::SourceCounters* stream = exploration->gloveStreamCounters();
+            return stream == nullptr
+                       ? QString()
+                       : tr("; %1 malformed, %2 resyncs, %3 disconnects, %4 refused")
+                                 .arg(stream->malformed)
+                                 .arg(stream->resyncs)
+                                 .arg(stream->disconnects)
+                                 .arg(stream->refused) +
+                             (stream->last_problem.empty()
+                                  ? QString()
+                                  : tr(" (last: %1)").arg(QString::fromStdString(stream->last_problem)));
+          }());
   const vision::FrameCounters& frames = exploration->frameCounters();
   QString cameras = tr("%1 frames, %2 Hz, %3 lost the band")
                         .arg(counters.frames)

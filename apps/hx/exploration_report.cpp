@@ -87,6 +87,7 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                                  {"resyncs", stream->resyncs},
                                  {"disconnects", stream->disconnects},
                                  {"refused", stream->refused}};
+    if (!stream->last_problem.empty()) report["glove"]["stream"]["last_problem"] = stream->last_problem;
   }
   if (const auto& simulation = summary.simulation) {
     report["seed"] = simulation->seed;

@@ -121,6 +121,8 @@ void printReport(const nlohmann::ordered_json& report) {
     std::cout << "  glove stream: " << stream["malformed"] << " malformed records, " << stream["resyncs"]
               << " resyncs, " << stream["disconnects"] << " disconnects, " << stream["refused"]
               << " datagrams refused (not from the sender named)\n";
+    if (stream.contains("last_problem"))
+      std::cout << "    the last record dropped: " << stream["last_problem"].get<std::string>() << "\n";
   }
   if (report.contains("sync")) {
     const auto& sync = report["sync"];

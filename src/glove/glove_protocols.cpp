@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "glove/glove_protocols.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -67,7 +68,8 @@ class CyberGloveParser final : public RecordParser {
 
 class AsciiLineParser final : public RecordParser {
  public:
-  explicit AsciiLineParser(int sensor_count) : sensor_count_(sensor_count) {}
+  AsciiLineParser(int sensor_count, std::vector<std::string> channel_names)
+      : sensor_count_(sensor_count), channel_names_(std::move(channel_names)) {}
 
   void feed(const std::vector<std::uint8_t>& bytes, std::vector<GloveRecord>& records) override {
     for (std::uint8_t byte : bytes) {
@@ -91,6 +93,10 @@ class AsciiLineParser final : public RecordParser {
     if (overlong_) return;
     while (!line_.empty() && (line_.back() == '\r' || line_.back() == ' ')) line_.pop_back();
     if (line_.empty() || line_[0] == '#') return;
+    if (!channel_names_.empty() && line_.find('=') != std::string::npos) {
+      parseNamedLine(records);
+      return;
+    }
     GloveRecord record{Eigen::VectorXd(sensor_count_), std::nullopt};
     int count = 0;
     std::size_t at = 0;
@@ -123,10 +129,59 @@ class AsciiLineParser final : public RecordParser {
     records.push_back(record);
   }
 
+  void reject(const std::string& problem) {
+    ++malformed_;
+    last_problem_ = problem;
+  }
+
+  // `name=value` tokens in any order, then optionally `S<bits>`.
+  void parseNamedLine(std::vector<GloveRecord>& records) {
+    GloveRecord record{Eigen::VectorXd::Constant(sensor_count_, std::nan("")), std::nullopt};
+    std::size_t at = 0;
+    while (at < line_.size()) {
+      while (at < line_.size() && (line_[at] == ',' || line_[at] == ' ' || line_[at] == '\t')) ++at;
+      if (at >= line_.size()) break;
+      std::size_t end = at;
+      while (end < line_.size() && line_[end] != ',' && line_[end] != ' ' && line_[end] != '\t') ++end;
+      const std::string_view token(line_.data() + at, end - at);
+      at = end;
+      const std::size_t equals = token.find('=');
+      if (equals == std::string_view::npos) {
+        unsigned bits = 0;
+        const auto [last, error] = std::from_chars(token.data() + 1, token.data() + token.size(), bits);
+        if (token[0] != 'S' || error != std::errc() || last != token.data() + token.size() || bits > 31)
+          return reject("expected name=value or S<switch bits>, got '" + std::string(token) + "'");
+        record.switch_bits = static_cast<std::uint8_t>(bits);
+        continue;
+      }
+      const std::string_view name = token.substr(0, equals);
+      const auto channel = std::find(channel_names_.begin(), channel_names_.end(), name);
+      if (channel == channel_names_.end())
+        return reject("'" + std::string(name) +
+                      "' is no joint of this hand; expected one of its encoders' names");
+      double value = 0.0;
+      const auto [last, error] =
+          std::from_chars(token.data() + equals + 1, token.data() + token.size(), value);
+      if (error != std::errc() || last != token.data() + token.size())
+        return reject("the value of '" + std::string(name) + "' is no number");
+      record.raw[channel - channel_names_.begin()] = value;
+    }
+    records.push_back(record);
+  }
+
   int sensor_count_;
+  std::vector<std::string> channel_names_;
   std::string line_;
   bool overlong_ = false;
 };
+
+// An encoders' profile's channels may be named in a line; a glove's are given in order.
+std::vector<std::string> channelNames(const GloveProfile& profile) {
+  std::vector<std::string> names;
+  if (profile.kind() != SensorKind::kEncoders) return names;
+  for (const SensorSpec& channel : profile.sensors()) names.push_back(channel.name);
+  return names;
+}
 
 }  // namespace
 
@@ -134,8 +189,8 @@ std::unique_ptr<RecordParser> makeCyberGloveParser(int sensor_count, bool status
   return std::make_unique<CyberGloveParser>(sensor_count, status_byte);
 }
 
-std::unique_ptr<RecordParser> makeAsciiLineParser(int sensor_count) {
-  return std::make_unique<AsciiLineParser>(sensor_count);
+std::unique_ptr<RecordParser> makeAsciiLineParser(int sensor_count, std::vector<std::string> channel_names) {
+  return std::make_unique<AsciiLineParser>(sensor_count, std::move(channel_names));
 }
 
 std::string encodeCyberGloveRecord(char command, const std::vector<std::uint8_t>& values,
@@ -152,8 +207,9 @@ LiveGloveSource::LiveGloveSource(const GloveProfile& profile, std::unique_ptr<By
     : profile_(profile), stream_(std::move(stream)), protocol_(protocol), clock_(clock) {
   bool has_switches = false;
   for (const auto& channel : profile.switchChannels()) has_switches = has_switches || channel.has_value();
-  parser_ = protocol == LiveProtocol::kAscii ? makeAsciiLineParser(profile.sensorCount())
-                                             : makeCyberGloveParser(profile.sensorCount(), has_switches);
+  parser_ = protocol == LiveProtocol::kAscii
+                ? makeAsciiLineParser(profile.sensorCount(), channelNames(profile))
+                : makeCyberGloveParser(profile.sensorCount(), has_switches);
 }
 
 std::optional<GloveSample> LiveGloveSource::next(Duration timeout) {
@@ -193,6 +249,7 @@ std::string LiveGloveSource::description() const {
 const SourceCounters& LiveGloveSource::counters() const {
   counters_.malformed = parser_->malformed();
   counters_.resyncs = parser_->resyncs();
+  counters_.last_problem = parser_->lastProblem();
   counters_.disconnects = stream_->disconnects();
   counters_.refused = stream_->refused();
   return counters_;

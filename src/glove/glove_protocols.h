@@ -10,7 +10,10 @@
 /// **ASCII lines (DIY gloves).** One line per sample: the sensor values in profile order,
 /// separated by commas or spaces, then optionally `S` and the switch bits as a decimal number
 /// (bit 0 thumb ... bit 4 little), e.g. `512,498,...,301 S2`. Lines starting with `#` are
-/// comments. Over a serial device or UDP (one or more lines per datagram).
+/// comments. Over a serial device or UDP (one or more lines per datagram). A robot hand's
+/// encoders (encoders.h) may name their joints instead, in any order, in degrees:
+/// `ff_j4=-2.5 ff_j3=31.0 ... S2`; a joint the line leaves out reads NaN (the validator flags
+/// it), and a name that is no joint of the hand drops the line, and is said.
 #pragma once
 
 #include <cstdint>
@@ -38,14 +41,19 @@ class RecordParser {
   virtual void feed(const std::vector<std::uint8_t>& bytes, std::vector<GloveRecord>& records) = 0;
   long long malformed() const { return malformed_; }
   long long resyncs() const { return resyncs_; }
+  /// Why the last malformed record was dropped, in words; empty when none was or no reason is known.
+  const std::string& lastProblem() const { return last_problem_; }
 
  protected:
   long long malformed_ = 0;
   long long resyncs_ = 0;
+  std::string last_problem_;
 };
 
 std::unique_ptr<RecordParser> makeCyberGloveParser(int sensor_count, bool status_byte);
-std::unique_ptr<RecordParser> makeAsciiLineParser(int sensor_count);
+/// `channel_names`, when given, are the names a line may give its values by (`name=value`).
+std::unique_ptr<RecordParser> makeAsciiLineParser(int sensor_count,
+                                                  std::vector<std::string> channel_names = {});
 
 /// The bytes of one CyberGlove record, as a glove sends it (for tests and the simulator).
 std::string encodeCyberGloveRecord(char command, const std::vector<std::uint8_t>& values,

@@ -21,6 +21,7 @@ struct SourceCounters {
   long long resyncs = 0;      ///< times the byte stream was searched for the next record
   long long disconnects = 0;  ///< times a live device went away (and was reopened)
   long long refused = 0;      ///< datagrams from a sender that was not named, dropped
+  std::string last_problem;   ///< why the last malformed record was dropped, when known
 };
 
 class GloveSource {

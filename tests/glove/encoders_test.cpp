@@ -6,13 +6,19 @@
 
 #include <gtest/gtest.h>
 
+#include <arpa/inet.h>
+#include <cmath>
+#include <netinet/in.h>
 #include <random>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
 #include "core/error.h"
 #include "core/units.h"
 #include "glove/csv_glove.h"
+#include "glove/glove_protocols.h"
 #include "glove/sample_validator.h"
 #include "hand/kinematics.h"
 #include "hand/urdf_hand.h"
@@ -124,6 +130,35 @@ TEST(Encoders, ARecordingByJointNameIsReadAndValidatedLikeAGlove) {
     EXPECT_NE(std::string(error.what()).find("other.csv:1"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("ff_j9"), std::string::npos) << error.what();
   }
+}
+
+// Encoders streaming over UDP name their joints: in any order, a joint left out reads NaN,
+// and a line naming no joint of this hand is dropped and said.
+TEST(Encoders, AsciiLinesByJointNameOverUdp) {
+  const hand::HandModel& model = robotHand();
+  const GloveProfile profile = encoderProfile(model, "five-finger-robot");
+  const int port = 48000 + static_cast<int>(::getpid() % 1000);
+  SessionClock clock;
+  LiveGloveSource source(profile, openUdpPort(parseUdpEndpoint("udp:" + std::to_string(port))),
+                         LiveProtocol::kAscii, clock);
+  const int sender = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(static_cast<std::uint16_t>(port));
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const std::string lines = "ff_j3=31.5 ff_j9=2\nth_j1=12.5,ff_j3=31.5 S2\n";
+  ASSERT_GT(::sendto(sender, lines.data(), lines.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to), 0);
+  ::close(sender);
+  std::optional<GloveSample> sample;
+  for (int i = 0; i < 20 && !sample; ++i) sample = source.next(std::chrono::milliseconds(50));
+  ASSERT_TRUE(sample.has_value());
+  EXPECT_EQ(sample->raw[*profile.findSensor("ff_j3")], 31.5);
+  EXPECT_EQ(sample->raw[*profile.findSensor("th_j1")], 12.5);
+  EXPECT_TRUE(std::isnan(sample->raw[*profile.findSensor("mf_j3")]));
+  EXPECT_TRUE(sample->contact[static_cast<int>(hand::Finger::kIndex)].value_or(false));
+  EXPECT_EQ(source.counters().malformed, 1);
+  EXPECT_NE(source.counters().last_problem.find("'ff_j9' is no joint of this hand"), std::string::npos)
+      << source.counters().last_problem;
 }
 
 }  // namespace
