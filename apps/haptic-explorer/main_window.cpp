@@ -25,6 +25,7 @@
 #include "exploration_runner.h"
 #include "file_dialogs.h"
 #include "inventor/hand_in_world.h"
+#include "inventor/urdf_graph.h"
 #include "inventor/world_scene.h"
 #include "io/mesh_io.h"
 #include "io/point_cloud_io.h"
@@ -285,6 +286,7 @@ void MainWindow::startSimulation(const QString& scenario_name) {
 void MainWindow::showNewSession(const QString& name) {
   runner_->setSpeed(choices_->speed());
   const explore::Exploration& exploration = *runner_->exploration();
+  showHandOf(exploration);
   const explore::ExplorationTruth* truth = exploration.truth();  // known in simulation only
   inspector_->editor().open({}, explore::CloudEditor::Origin::kSession, name.toStdString(),
                             truth ? truth->geometry : std::vector<explore::Segment>{}, truth && truth->solid);
@@ -530,6 +532,27 @@ void MainWindow::chooseLiveDevices() {
   if (dialog.exec() != QDialog::Accepted) return;
   const explore::LiveSetup setup = dialog.setup(choices_->method());
   if (startLive(setup)) last_live_ = std::make_unique<explore::LiveSetup>(setup);
+}
+
+void MainWindow::showHandOf(const explore::Exploration& exploration) {
+  const hand::UrdfHand* robot = exploration.robotHand();
+  if (robot == nullptr) {
+    if (robot_drawn_) {
+      if (hand_) scene_root_->removeChild(hand_->root());
+      hand_.reset();
+      robot_drawn_ = false;
+      loadHand();
+    }
+    return;
+  }
+  if (hand_) scene_root_->removeChild(hand_->root());
+  inventor::UrdfHandGraph drawn = inventor::makeUrdfHandGraph(*robot);
+  for (const std::string& warning : drawn.warnings) statusBar()->showMessage(QString::fromStdString(warning));
+  hand_ = std::make_unique<inventor::HandInWorld>(inventor::LoadedHand{robot->model, drawn.graph, "flat"},
+                                                  exploration.band(), exploration.pipeline().T_band_wrist());
+  scene_root_->addChild(hand_->root());
+  hand_->setVisible(ui_->action_show_hand->isChecked());
+  robot_drawn_ = true;
 }
 
 void MainWindow::loadHand() {

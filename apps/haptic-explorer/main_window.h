@@ -95,6 +95,8 @@ class MainWindow : public QMainWindow {
 
  private:
   void connectActions();
+  /// The hand the exploration moves: a robot's, drawn from its URDF, or the human model.
+  void showHandOf(const explore::Exploration& exploration);
   void loadHand();
   void onAdvanced();
   void onFinished();
@@ -124,6 +126,7 @@ class MainWindow : public QMainWindow {
   SoQtExaminerViewer* viewer_ = nullptr;
   inventor::NodeRef<SoSeparator> scene_root_;
   std::unique_ptr<inventor::HandInWorld> hand_;
+  bool robot_drawn_ = false;  ///< hand_ is a robot's, not the human model
   inventor::NodeRef<SoSeparator> scenery_;  // the session's object and cameras
   CloudInspector* inspector_ = nullptr;     // owned by Qt
   QElapsedTimer since_analysis_;

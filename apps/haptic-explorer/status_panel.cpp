@@ -51,7 +51,20 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
     return;
   }
   // Who explores, in simulation: the pipeline has only the model.
-  if (const explore::ExplorationTruth* truth = exploration->truth()) {
+  const explore::ExplorationTruth* truth = exploration->truth();
+  ui_->title_person->setText(truth && truth->robot ? tr("Robot") : tr("Person"));
+  if (truth && truth->robot) {
+    const explore::ExplorationTruth::Robot& robot = *truth->robot;
+    set("person", robot.wrist == "band"
+                      ? tr("%1, encoders of %2 deg, its band's mount %3 mm and %4 deg from its drawing")
+                            .arg(QFileInfo(QString::fromStdString(robot.urdf)).fileName())
+                            .arg(robot.encoder_step_deg)
+                            .arg(robot.band_mount_offset_mm, 0, 'f', 2)
+                            .arg(robot.band_mount_offset_deg, 0, 'f', 2)
+                      : tr("%1, encoders of %2 deg, its wrist pose given by the arm")
+                            .arg(QFileInfo(QString::fromStdString(robot.urdf)).fileName())
+                            .arg(robot.encoder_step_deg));
+  } else if (truth) {
     const explore::ExplorationTruth::Person& person = truth->person;
     set("person", person.spec.isIdeal()
                       ? tr("the hand model itself (ideal)")

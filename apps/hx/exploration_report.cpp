@@ -63,7 +63,11 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                      {"switch_transitions", counters.switch_transitions},
                      {"bounces_filtered", counters.bounces_filtered}};
   const auto& touch = summary.touch_calibration;
-  report["calibration"] = {{"method", touch ? "touch" : "poses"},
+  // A robot's encoders need none.
+  const bool robot_session = summary.simulation && summary.simulation->robot;
+  report["calibration"] = {{"method", touch           ? "touch"
+                                      : robot_session ? "none"
+                                                      : "poses"},
                            {"touches", touch ? touch->touches : 0},
                            {"residual_mm", touch ? rounded(touch->residual_mm, 0.001) : nullptr},
                            {"heldout_residual_mm", touch && std::isfinite(touch->heldout_residual_mm)
@@ -95,13 +99,23 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                        {"median_mm", roundTo(mToMm(simulation->truth.median_m), 0.001)},
                        {"max_mm", roundTo(mToMm(simulation->truth.max_m), 0.001)}};
     const explore::ExplorationTruth::Person& person = simulation->person;
-    report["person"] = {{"segment_sd_pct", person.spec.segment_sd_pct},
-                        {"band_offset_sd_mm", person.spec.band_offset_sd_mm},
-                        {"band_offset_sd_deg", person.spec.band_offset_sd_deg},
-                        {"band_slip_mm_per_min", person.spec.band_slip_mm_per_min}};
-    report["truth"]["person"] = {{"bone_scale_rms_pct", roundTo(person.bone_scale_rms_pct, 0.01)},
-                                 {"band_offset_mm", roundTo(person.band_offset_mm, 0.01)},
-                                 {"band_offset_deg", roundTo(person.band_offset_deg, 0.01)}};
+    if (const auto& robot = simulation->robot) {
+      report["robot"] = {{"urdf", robot->urdf},
+                         {"wrist", robot->wrist},
+                         {"encoder_step_deg", robot->encoder_step_deg},
+                         {"band_mount_sd_mm", robot->band_mount_sd_mm},
+                         {"band_mount_sd_deg", robot->band_mount_sd_deg}};
+      report["truth"]["robot"] = {{"band_mount_offset_mm", roundTo(robot->band_mount_offset_mm, 0.01)},
+                                  {"band_mount_offset_deg", roundTo(robot->band_mount_offset_deg, 0.01)}};
+    } else {
+      report["person"] = {{"segment_sd_pct", person.spec.segment_sd_pct},
+                          {"band_offset_sd_mm", person.spec.band_offset_sd_mm},
+                          {"band_offset_sd_deg", person.spec.band_offset_sd_deg},
+                          {"band_slip_mm_per_min", person.spec.band_slip_mm_per_min}};
+      report["truth"]["person"] = {{"bone_scale_rms_pct", roundTo(person.bone_scale_rms_pct, 0.01)},
+                                   {"band_offset_mm", roundTo(person.band_offset_mm, 0.01)},
+                                   {"band_offset_deg", roundTo(person.band_offset_deg, 0.01)}};
+    }
     report["tracking"]["position_rms_mm"] = rounded(simulation->position_rms_mm, 0.001);
     report["tracking"]["rotation_rms_deg"] = rounded(simulation->rotation_rms_deg, 0.001);
     report["glove"]["joint_rms_deg"] = rounded(simulation->joint_rms_deg, 0.001);

@@ -82,19 +82,35 @@ void printReport(const nlohmann::ordered_json& report) {
   if (simulated) {
     std::cout << "  error against the true geometry: RMS " << report["truth"]["rms_mm"] << " mm, median "
               << report["truth"]["median_mm"] << " mm, max " << report["truth"]["max_mm"] << " mm\n";
-    const nlohmann::ordered_json& person = report["truth"]["person"];
-    std::cout << "  the person: bones " << person["bone_scale_rms_pct"] << " % RMS from the model's, band "
-              << person["band_offset_mm"] << " mm and " << person["band_offset_deg"]
-              << " deg from where the model assumes it (drawn from segment_sd_pct "
-              << report["person"]["segment_sd_pct"] << ", band_offset_sd_mm "
-              << report["person"]["band_offset_sd_mm"] << ", band_offset_sd_deg "
-              << report["person"]["band_offset_sd_deg"] << ", band_slip_mm_per_min "
-              << report["person"]["band_slip_mm_per_min"] << ")\n";
+    if (report.contains("robot")) {
+      const nlohmann::ordered_json& robot = report["robot"];
+      std::cout << "  the robot: " << robot["urdf"].get<std::string>() << ", encoders of "
+                << robot["encoder_step_deg"] << " deg, the wrist pose "
+                << (robot["wrist"] == "band" ? "from the band tracked on its wrist, its mount "
+                                             : "given by the arm")
+                << (robot["wrist"] == "band"
+                        ? report["truth"]["robot"]["band_mount_offset_mm"].dump() + " mm and " +
+                              report["truth"]["robot"]["band_mount_offset_deg"].dump() +
+                              " deg from its drawing"
+                        : std::string())
+                << "\n";
+    } else {
+      const nlohmann::ordered_json& person = report["truth"]["person"];
+      std::cout << "  the person: bones " << person["bone_scale_rms_pct"] << " % RMS from the model's, band "
+                << person["band_offset_mm"] << " mm and " << person["band_offset_deg"]
+                << " deg from where the model assumes it (drawn from segment_sd_pct "
+                << report["person"]["segment_sd_pct"] << ", band_offset_sd_mm "
+                << report["person"]["band_offset_sd_mm"] << ", band_offset_sd_deg "
+                << report["person"]["band_offset_sd_deg"] << ", band_slip_mm_per_min "
+                << report["person"]["band_slip_mm_per_min"] << ")\n";
+    }
   }
   if (const auto& calibration = report["calibration"]; calibration["method"] == "touch") {
     std::cout << "  calibration: by touch, " << calibration["touches"] << " touches, residual "
               << calibration["residual_mm"] << " mm, held out " << calibration["heldout_residual_mm"]
               << " mm\n";
+  } else if (report.contains("robot")) {
+    std::cout << "  calibration: none, the encoders read the joints\n";
   } else {
     std::cout << "  calibration: from the held poses\n";
   }
@@ -346,8 +362,10 @@ int runExplore(const ExploreOptions& options) {
           std::cout << "contact " << number << "\n" << std::flush;
         });
   }
-  if (methodFromName(options.method) == Method::kBest &&
-      scenario.calibration.method == sim::Scenario::Calibration::Method::kTouch) {
+  if (scenario.robot) {
+    std::cerr << "the robot's encoders read its joints: nothing to calibrate\n";
+  } else if (methodFromName(options.method) == Method::kBest &&
+             scenario.calibration.method == sim::Scenario::Calibration::Method::kTouch) {
     std::cerr << "calibrating: the simulated operator holds the poses, then makes "
               << scenario.calibration.touches << " touches on the calibration sheet ...\n";
   } else {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "glove/calibration.h"
 #include "glove/glove_source.h"
 #include "hand/person.h"
+#include "hand/urdf_hand.h"
 #include "vision/band_spec.h"
 #include "vision/band_tracker.h"
 #include "vision/frame_validator.h"
@@ -55,6 +57,18 @@ struct ExplorationTruth {
     double band_offset_mm = 0.0;
     double band_offset_deg = 0.0;
   } person;
+  /// Or a robot explored: its URDF, where its wrist pose came from ("band" or "given"), its
+  /// encoders' step, its band mount's tolerance (sd per axis) and how far the mount truly was.
+  struct Robot {
+    std::string urdf;
+    std::string wrist;
+    double encoder_step_deg = 0.0;
+    double band_mount_sd_mm = 0.0;
+    double band_mount_sd_deg = 0.0;
+    double band_mount_offset_mm = 0.0;
+    double band_mount_offset_deg = 0.0;
+  };
+  std::optional<Robot> robot;
 };
 
 /// `truth.tracked_frames` as CSV:
@@ -81,6 +95,8 @@ class Exploration {
   virtual const ExplorationTruth* truth() const { return nullptr; }
   /// The calibration by touch the session runs on; null when it runs on held poses alone.
   virtual const calibration::HandCalibration* handCalibration() const { return nullptr; }
+  /// The robot hand that explores, to draw in its place of the human hand; null for a person.
+  virtual const hand::UrdfHand* robotHand() const { return nullptr; }
 
   /// Session time so far: that of the last frame.
   double elapsed_s() const { return pipeline().lastFrame().time.seconds(); }

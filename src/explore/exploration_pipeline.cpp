@@ -70,4 +70,18 @@ std::size_t ExplorationPipeline::addFrame(vision::StereoFrame frame) {
   return contacts_before;
 }
 
+std::size_t ExplorationPipeline::addWristPose(Timestamp time, const Transform3& T_world_wrist) {
+  const std::size_t contacts_before = session_.contacts().size();
+  // No picture, but the session's time moves on with the poses.
+  last_frame_ = vision::StereoFrame{};
+  last_frame_.time = time;
+  last_track_ = vision::TrackResult{};
+  last_track_.time = time;
+  last_track_.status = vision::TrackingStatus::kTracking;
+  last_track_.T_left_band = options_.T_world_left.inverse() * T_world_wrist * options_.T_band_wrist.inverse();
+  last_track_.quality = 1.0;
+  session_.addTrackResult(last_track_);
+  return contacts_before;
+}
+
 }  // namespace hx::explore

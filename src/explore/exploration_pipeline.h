@@ -43,6 +43,10 @@ class ExplorationPipeline {
   /// no pose, so no contact uses it. @return the index of the first contact this frame added
   /// (contacts().size() when none).
   std::size_t addFrame(vision::StereoFrame frame);
+  /// A wrist pose given by a robot arm's forward kinematics, in place of a tracked band: it is
+  /// fused as a band pose (T_world_band = T_world_wrist * T_band_wrist^-1), of full quality.
+  /// Not recorded yet. @return as addFrame().
+  std::size_t addWristPose(Timestamp time, const Transform3& T_world_wrist);
 
   Method method() const { return options_.method; }
   const ExplorationSession& session() const { return session_; }
@@ -53,6 +57,7 @@ class ExplorationPipeline {
   const vision::FrameCounters& frameCounters() const { return frame_validator_.counters(); }
   const glove::GloveCalibration& calibration() const { return calibration_; }
   const Transform3& T_world_left() const { return options_.T_world_left; }
+  const Transform3& T_band_wrist() const { return options_.T_band_wrist; }
 
  private:
   PipelineOptions options_;

@@ -16,6 +16,7 @@ SimulationErrors simulationErrors(const ExplorationTruth& truth, const std::vect
   SimulationErrors errors;
   errors.seed = truth.seed;
   errors.person = truth.person;
+  errors.robot = truth.robot;
   errors.truth = truthError(points, truth.geometry);
   double position_sum = 0.0, rotation_sum = 0.0;
   long long tracked = 0;

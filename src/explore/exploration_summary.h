@@ -37,6 +37,7 @@ struct SimulationErrors {
   std::optional<BoxFit> box;            ///< the upright box fitted to a 3D object's points
   std::optional<ShapeErrors> shape;     ///< of the fitted shape, for a 3D object
   ExplorationTruth::Person person;      ///< who explored
+  std::optional<ExplorationTruth::Robot> robot;  ///< or which robot
 };
 
 struct ExplorationSummary {

@@ -51,10 +51,56 @@ Vector3 alongPath(const std::vector<Vector3>& path, double u) {
   return alongStroke(path, u * length);
 }
 
+// The independent joints between a fingertip and the root.
+std::vector<int> chainJoints(const hand::HandModel& model, hand::Finger finger) {
+  std::vector<int> joints;
+  for (int frame = model.fingertipFrame(finger); frame >= 0; frame = model.frames()[frame].parent) {
+    const int joint = model.frames()[frame].joint;
+    if (joint >= 0 && !model.joints()[joint].mimic) joints.push_back(joint);
+  }
+  std::reverse(joints.begin(), joints.end());
+  return joints;
+}
+
+// The wrist's orientation that points a robot hand's `finger` along -x and 40 degrees down
+// with its palm (the side its fingers curl to) down, as the person's hand comes in.
+Matrix3 robotApproach(const hand::HandModel& model, hand::Finger finger, const hand::JointVector& pose) {
+  const int f = static_cast<int>(finger);
+  const Vector3 tip = hand::fingertipPoses(model, pose)[f].translation();
+  const Vector3 curled = hand::fingertipPoses(model, model.configuration("fist"))[f].translation();
+  const Vector3 along = tip.normalized();
+  Vector3 palm = curled - tip;
+  palm = (palm - palm.dot(along) * along).normalized();
+  Matrix3 A;  // in the wrist frame: along the finger, sideways, the palm's normal
+  A << along, palm.cross(along), palm;
+  const double pitch = degToRad(40.0);
+  const Vector3 x_world(-std::cos(pitch), 0.0, -std::sin(pitch));
+  const Vector3 palm_world(std::sin(pitch), 0.0, -std::cos(pitch));
+  Matrix3 B;
+  B << x_world, palm_world.cross(x_world), palm_world;
+  return B * A.transpose();
+}
+
 }  // namespace
 
-SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandModel& model)
-    : scenario_(scenario), model_(model) {
+hand::JointVector robotPointingPose(const hand::HandModel& model, hand::Finger finger) {
+  hand::JointVector pose = hand::JointVector::Zero(model.dof());
+  const std::vector<int> own = chainJoints(model, finger);
+  for (hand::Finger other : hand::kAllFingers) {
+    if (other == finger) continue;
+    for (int j : chainJoints(model, other)) {
+      if (std::find(own.begin(), own.end(), j) == own.end()) pose[j] = 0.8 * model.joints()[j].upper_rad;
+    }
+  }
+  for (int j : own) {
+    const double zero = std::clamp(0.0, model.joints()[j].lower_rad, model.joints()[j].upper_rad);
+    pose[j] = zero + 0.12 * (model.joints()[j].upper_rad - zero);
+  }
+  return model.withMimics(model.clampToLimits(pose));
+}
+
+SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandModel& model, OperatorBody body)
+    : scenario_(scenario), model_(model), body_(body) {
   const double transitions = scenario.transition_s * static_cast<double>(scenario.strokes.size() - 1);
   const double fill_speed_m_s = scenario.pathLength() / (scenario.duration_s - transitions);
   // At a faster pace the operator is done early and holds the hand above the end.
@@ -71,7 +117,17 @@ SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandM
   const Vector3 z(-std::sin(pitch), 0.0, std::cos(pitch));
   Matrix3 R_world_wrist;
   R_world_wrist << x, z.cross(x), z;
+  const auto robotTracerFor = [&](hand::Finger finger) {
+    // The arm puts the fingertip where it is sent: the finger's joints only settle the rest.
+    Tracer tracer;
+    tracer.pose = robotPointingPose(model, finger);
+    tracer.p_wrist_tip = hand::fingertipPoses(model, tracer.pose)[static_cast<int>(finger)].translation();
+    tracer.R_world_wrist = robotApproach(model, finger, tracer.pose);
+    tracer.ik_joints = chainJoints(model, finger);
+    return tracer;
+  };
   const auto tracerFor = [&](hand::Finger finger) {
+    if (body_ == OperatorBody::kRobot) return robotTracerFor(finger);
     // The model's "point" pose with the tracing finger out and slightly bent, the others
     // curled as in a fist; the thumb traces from a fist.
     Tracer tracer;
@@ -243,7 +299,14 @@ SimulatedOperator::Grip SimulatedOperator::gripAt(double t_s) const {
 }
 
 Transform3 SimulatedOperator::wristAt(Timestamp t) const {
-  // The wrist follows where the fingertip was a moment ago, with physiological tremor.
+  // A person's wrist follows where the fingertip was a moment ago, with physiological tremor;
+  // a robot's arm is where it is sent.
+  if (body_ == OperatorBody::kRobot) {
+    bool ignored = false;
+    const Vector3 p_world = target(t.seconds(), ignored);
+    const Grip grip = gripAt(t.seconds());
+    return makeTransform(Quaternion(grip.R_world_wrist), p_world - grip.R_world_wrist * grip.p_wrist_tip);
+  }
   const double lagged_s = std::max(0.0, t.seconds() - 0.1);
   bool ignored = false;
   const Vector3 lagged = target(lagged_s, ignored);

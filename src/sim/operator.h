@@ -24,9 +24,20 @@ struct OperatorState {
   hand::Finger finger = hand::Finger::kIndex;  ///< the finger that traces (or will, between strokes)
 };
 
+/// Who moves the hand: a person (their wrist follows the path a moment late, with tremor, and
+/// the hand model's own "point" pose), or a robot, whose arm puts the hand exactly where it is
+/// sent, in a pointing shape made from any hand's joints (robotPointingPose()).
+enum class OperatorBody { kPerson, kRobot };
+
+/// A robot hand's pointing shape for `finger`: the finger's own joints a little way (12 %) into
+/// their range from zero, every other finger's joints at 80 % of their upper limit (curled),
+/// mimic joints following.
+hand::JointVector robotPointingPose(const hand::HandModel& model, hand::Finger finger);
+
 class SimulatedOperator {
  public:
-  SimulatedOperator(const Scenario& scenario, const hand::HandModel& model);
+  SimulatedOperator(const Scenario& scenario, const hand::HandModel& model,
+                    OperatorBody body = OperatorBody::kPerson);
   /// The operator at time t since the start of the exploration (after calibration).
   OperatorState at(Timestamp t) const;
   /// The true pose of the hand model's root at time t: at(t).T_world_wrist without the finger IK.
@@ -64,6 +75,7 @@ class SimulatedOperator {
 
   const Scenario& scenario_;
   const hand::HandModel& model_;
+  OperatorBody body_;
   double speed_m_s_ = 0.0;
   std::vector<double> stroke_start_s_;
   std::vector<std::size_t> tracer_of_stroke_;  // index into tracers_

@@ -364,16 +364,38 @@ Scenario scenarioFrom(const io::YamlNode& root) {
         "a camera farther away");
   }
   scenario.band_file = root["band"].asString();
-  scenario.hand = {mmToM(root["hand"]["length_mm"].asDouble(100, 300)),
-                   mmToM(root["hand"]["breadth_mm"].asDouble(30, 195))};
-  if (const auto person = root.find("person")) scenario.person = personSpec(*person);
-  scenario.glove_profile = root["glove"]["profile"].asString();
-  scenario.glove_noise_raw = root["glove"]["noise_raw"].asDouble(0, 50);
+  const io::YamlNode hand = root["hand"];
+  if (const auto urdf = hand.find("urdf")) {
+    // A robot: no person, no glove, no calibration of its own; encoders and an arm.
+    Scenario::Robot robot;
+    robot.urdf = urdf->asString();
+    if (const auto encoders = root.find("encoders")) robot.encoder_step_deg = (*encoders)["step_deg"].asDouble(0.001, 5);
+    if (const auto mount = root.find("band_mount")) {
+      robot.band_mount_sd_mm = (*mount)["sd_mm"].asDouble(0, 20);
+      robot.band_mount_sd_deg = (*mount)["sd_deg"].asDouble(0, 20);
+    }
+    const io::YamlNode wrist = root["wrist"];
+    const std::string source = wrist.asString();
+    if (source != "band" && source != "given") wrist.fail("expected band or given");
+    robot.wrist = source == "band" ? Scenario::Robot::Wrist::kBand : Scenario::Robot::Wrist::kGiven;
+    for (const char* human : {"person", "glove", "calibration"}) {
+      if (const auto key = root.find(human)) key->fail("a robot explores here (hand.urdf): expected no '" + std::string(human) + "'");
+    }
+    scenario.robot = robot;
+    scenario.tremor_m = 0.0;
+  } else {
+    scenario.hand = {mmToM(hand["length_mm"].asDouble(100, 300)), mmToM(hand["breadth_mm"].asDouble(30, 195))};
+    if (const auto person = root.find("person")) scenario.person = personSpec(*person);
+    scenario.glove_profile = root["glove"]["profile"].asString();
+    scenario.glove_noise_raw = root["glove"]["noise_raw"].asDouble(0, 50);
+  }
   const io::YamlNode op = root["operator"];
   scenario.hover_m = mmToM(op["hover_mm"].asDouble(2, 200));
   scenario.transition_s = op["transition_s"].asDouble(0.2, 20);
-  scenario.tremor_m = mmToM(op["tremor_mm"].asDouble(0, 5));
-  scenario.hold_sd_deg = op["calibration_hold_sd_deg"].asDouble(0, 30);
+  if (!scenario.robot) {
+    scenario.tremor_m = mmToM(op["tremor_mm"].asDouble(0, 5));
+    scenario.hold_sd_deg = op["calibration_hold_sd_deg"].asDouble(0, 30);
+  }
   if (const auto pace = op.find("pace_mm_s")) scenario.pace_m_s = mmToM(pace->asDouble(1, 1000));
   if (const auto fingers = op.find("fingers")) {
     if (!fingers->isSequence() || fingers->size() == 0)

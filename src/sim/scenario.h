@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,19 @@ struct Scenario {
   double focal_px = 700.0;
   std::filesystem::path band_file;  ///< relative to models/ unless absolute
   hand::HandDimensions hand;
+  /// A robot explores instead of a person (`hand: {urdf: FILE}`, relative to models/): its hand
+  /// read from URDF with its fingertips' sidecar, its encoders' step (`encoders: {step_deg}`),
+  /// and where the wrist pose comes from (`wrist: band | given`): the band on the robot's
+  /// wrist, tracked by the cameras, or the arm's forward kinematics; and how far the band's
+  /// mount is from where its drawing puts it (`band_mount: {sd_mm, sd_deg}`, per axis).
+  struct Robot {
+    std::filesystem::path urdf;
+    double encoder_step_deg = 0.1;
+    enum class Wrist { kBand, kGiven } wrist = Wrist::kBand;
+    double band_mount_sd_mm = 0.3;
+    double band_mount_sd_deg = 0.2;
+  };
+  std::optional<Robot> robot;
   /// How the person differs from the hand model: their bones and where their band sits
   /// (`person:`; absent, a realistic person; `person: ideal`, the model itself).
   hand::PersonSpec person;

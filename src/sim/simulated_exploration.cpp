@@ -11,6 +11,8 @@
 #include "core/units.h"
 #include "explore/contact_cloud.h"
 #include "explore/touch_collector.h"
+#include "glove/encoders.h"
+#include "hand/kinematics.h"
 #include "sim/pose_hold.h"
 #include "vision/calibration_sheet.h"
 
@@ -40,6 +42,27 @@ void applyCameraFaults(const Scenario::CameraFaults& faults, vision::StereoFrame
   }
 }
 
+// A band on a robot's wrist, mounted as a person wears theirs (hand::defaultT_band_wrist()):
+// its x along the fingers (the root to the middle fingertip, flat), 45 mm behind the root, its
+// y halfway between the back of the hand and the thumb's side.
+Transform3 robotBandMount(const hand::HandModel& model) {
+  const auto flat = hand::fingertipPoses(model, model.configuration("flat"));
+  const auto fist = hand::fingertipPoses(model, model.configuration("fist"));
+  const int middle = static_cast<int>(hand::Finger::kMiddle), thumb = static_cast<int>(hand::Finger::kThumb);
+  const Vector3 x = flat[middle].translation().normalized();
+  const auto across = [&](const Vector3& v) { return Vector3((v - v.dot(x) * x).normalized()); };
+  const Vector3 palm = across(fist[middle].translation() - flat[middle].translation());
+  Vector3 thumb_side = across(flat[thumb].translation());
+  thumb_side = (thumb_side - thumb_side.dot(palm) * palm).normalized();
+  const Vector3 y = (thumb_side - palm).normalized();
+  Matrix3 R_wrist_band;
+  R_wrist_band << x, y, x.cross(y);
+  return makeTransform(R_wrist_band, -0.045 * x).inverse();
+}
+
+// The robot's contact switches close above this force, as a threshold on a finger's effort.
+constexpr double kRobotContactForce_N = 0.5;
+
 }  // namespace
 
 SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
@@ -51,25 +74,50 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
       person_(scenario_.person, hand_.model, hand::defaultT_band_wrist(), seed.value_or(scenario_.seed)),
       playback_(playback) {
   if (seed) scenario_.seed = *seed;
-  profile_ = std::make_unique<glove::GloveProfile>(
-      glove::readGloveProfile(glove::gloveProfilePath(scenario_.glove_profile), hand_.model));
-  glove::SimulatedGloveOptions glove_options;
-  glove_options.seed = scenario_.seed;
-  glove_options.sensors.noise_raw = scenario_.glove_noise_raw;
-  glove_ = std::make_unique<glove::SimulatedGlove>(*profile_, hand_.model, glove_options);
-
-  // The operator calibrates first: every pose of the model, held for a second.
   std::mt19937_64 rng(scenario_.seed + 101);
-  PoseHoldOptions hold;
-  hold.hold_sd_deg = scenario_.hold_sd_deg;
-  // Simulated either way, so that the random sequence after it is the same in a replay.
-  std::vector<glove::PoseRecording> recordings = simulateHeldPoses(*glove_, hand_.model, hold, rng);
-  if (playback_) recordings = playback_->calibrationPoses();
-  if (recorder) recorder->calibrationPoses(recordings);
-  glove::CalibrationOptions calibration_options;
-  calibration_options.method = method;
-  calibration_ = std::make_unique<glove::GloveCalibration>(
-      glove::calibrateGlove(*profile_, hand_.model, recordings, calibration_options));
+  if (scenario_.robot) {
+    // A robot: its encoders read its joints, exactly to their step; no calibration.
+    if ((recorder || playback_) && scenario_.robot->wrist == Scenario::Robot::Wrist::kGiven) {
+      throw std::invalid_argument(
+          "a robot session whose wrist pose is given (wrist: given) is not recorded yet; "
+          "record it with wrist: band");
+    }
+    std::filesystem::path urdf = scenario_.robot->urdf;
+    if (urdf.is_relative()) urdf = modelFile(urdf.string());
+    robot_ = hand::loadUrdfHand(urdf, hand::readUrdfTips(hand::tipsSidecarPathFor(urdf)));
+    T_band_wrist_mount_ = robotBandMount(robot_->model);
+    // The robot is its URDF to well within a millimetre; its band's mount is where its drawing
+    // puts it to within the parts' tolerances, and it does not slip.
+    hand::PersonSpec mount;
+    mount.segment_sd_pct = 0.0;
+    mount.band_offset_sd_mm = scenario_.robot->band_mount_sd_mm;
+    mount.band_offset_sd_deg = scenario_.robot->band_mount_sd_deg;
+    mount.band_slip_mm_per_min = 0.0;
+    person_ = hand::Person(mount, robot_->model, T_band_wrist_mount_, scenario_.seed);
+    profile_ = std::make_unique<glove::GloveProfile>(
+        glove::encoderProfile(robot_->model, urdf.stem().string(), scenario_.robot->encoder_step_deg));
+    calibration_ = std::make_unique<glove::GloveCalibration>(glove::encoderCalibration(*profile_));
+    if (recorder) recorder->calibrationPoses({});
+  } else {
+    profile_ = std::make_unique<glove::GloveProfile>(
+        glove::readGloveProfile(glove::gloveProfilePath(scenario_.glove_profile), hand_.model));
+    glove::SimulatedGloveOptions glove_options;
+    glove_options.seed = scenario_.seed;
+    glove_options.sensors.noise_raw = scenario_.glove_noise_raw;
+    glove_ = std::make_unique<glove::SimulatedGlove>(*profile_, hand_.model, glove_options);
+
+    // The operator calibrates first: every pose of the model, held for a second.
+    PoseHoldOptions hold;
+    hold.hold_sd_deg = scenario_.hold_sd_deg;
+    // Simulated either way, so that the random sequence after it is the same in a replay.
+    std::vector<glove::PoseRecording> recordings = simulateHeldPoses(*glove_, hand_.model, hold, rng);
+    if (playback_) recordings = playback_->calibrationPoses();
+    if (recorder) recorder->calibrationPoses(recordings);
+    glove::CalibrationOptions calibration_options;
+    calibration_options.method = method;
+    calibration_ = std::make_unique<glove::GloveCalibration>(
+        glove::calibrateGlove(*profile_, hand_.model, recordings, calibration_options));
+  }
 
   vision::BandSpec band = vision::readBandSpec(
       scenario_.band_file.is_absolute() ? scenario_.band_file : modelFile(scenario_.band_file.string()));
@@ -80,7 +128,8 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   renderer_ = std::make_unique<StereoRenderer>(band, rig, scene);
   // The person moves their own hand so that its fingertip is on the object; the glove senses
   // their joints, and the pipeline puts those on the model's bones.
-  operator_ = std::make_unique<SimulatedOperator>(scenario_, person_.hand());
+  operator_ = robot_ ? std::make_unique<SimulatedOperator>(scenario_, robot_->model, OperatorBody::kRobot)
+                     : std::make_unique<SimulatedOperator>(scenario_, person_.hand());
 
   // The cameras and the glove run on their own clocks: the first frame falls anywhere within
   // a glove sample period.
@@ -89,11 +138,13 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   explore::PipelineOptions options;
   options.method = method;
   options.T_world_left = T_world_left_;
-  options.T_band_wrist = hand::defaultT_band_wrist();  // where the setup assumes the band
+  // Where the setup assumes the band: a person's where bands are worn, a robot's on its mount.
+  options.T_band_wrist = robot_ ? T_band_wrist_mount_ : hand::defaultT_band_wrist();
   options.tracker_seed = scenario_.seed;
   options.band_pose_from_truth = scenario_.band_pose_from_truth;
   // The best method goes on to calibrate by touch; the paper's keeps its two poses.
-  if (method == Method::kBest && scenario_.calibration.method == Scenario::Calibration::Method::kTouch) {
+  if (!robot_ && method == Method::kBest &&
+      scenario_.calibration.method == Scenario::Calibration::Method::kTouch) {
     // A replay takes the recorded touches (a recording from before they were recorded runs
     // the routine again, which gives the same).
     std::optional<std::vector<calibration::Touch>> touches;
@@ -110,9 +161,11 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
     *calibration_ = hand_calibration_->glove;
     options.T_band_wrist = hand_calibration_->T_band_wrist;
   }
-  pipeline_ = std::make_unique<explore::ExplorationPipeline>(
-      calibrated_model_ ? *calibrated_model_ : hand_.model, *calibration_, std::move(band), std::move(rig),
-      options, recorder);
+  const hand::HandModel& pipeline_model = robot_              ? robot_->model
+                                          : calibrated_model_ ? *calibrated_model_
+                                                              : hand_.model;
+  pipeline_ = std::make_unique<explore::ExplorationPipeline>(pipeline_model, *calibration_, std::move(band),
+                                                             std::move(rig), options, recorder);
 
   for (const Stroke& stroke : scenario_.strokes) {
     for (std::size_t i = 1; i < stroke.size(); ++i) truth_.geometry.push_back({stroke[i - 1], stroke[i]});
@@ -120,8 +173,30 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   truth_.solid = !scenario_.planar;
   truth_.surface = scenario_.surface;
   truth_.seed = scenario_.seed;
-  truth_.person = {scenario_.person, person_.boneScaleRms_pct(), person_.bandOffset_mm(),
-                   person_.bandOffset_deg()};
+  if (robot_) {
+    truth_.robot = {scenario_.robot->urdf.string(),
+                    scenario_.robot->wrist == Scenario::Robot::Wrist::kBand ? "band" : "given",
+                    scenario_.robot->encoder_step_deg,
+                    scenario_.robot->band_mount_sd_mm,
+                    scenario_.robot->band_mount_sd_deg,
+                    person_.bandOffset_mm(),
+                    person_.bandOffset_deg()};
+  } else {
+    truth_.person = {scenario_.person, person_.boneScaleRms_pct(), person_.bandOffset_mm(),
+                     person_.bandOffset_deg()};
+  }
+}
+
+glove::GloveSample SimulatedExploration::encoderSample(Timestamp t, const OperatorState& state) const {
+  glove::GloveSample sample;
+  sample.time = t;
+  sample.raw =
+      glove::encoderReadings(*profile_, robot_->model, state.theta, scenario_.robot->encoder_step_deg);
+  for (hand::Finger finger : hand::kAllFingers) {
+    const int f = static_cast<int>(finger);
+    sample.contact[f] = state.force_N[f] > kRobotContactForce_N;
+  }
+  return sample;
 }
 
 bool SimulatedExploration::step() {
@@ -159,10 +234,18 @@ bool SimulatedExploration::step() {
     while (glove_index_ / kGloveRateHz <= frame_time + scenario_.frame_latency_s) {
       const Timestamp t = Timestamp::fromSeconds(glove_index_ / kGloveRateHz);
       const OperatorState state = operator_->at(t);
-      pipeline_->addGloveSample(glove_->sample(t, state.theta, state.force_N));
+      pipeline_->addGloveSample(robot_ ? encoderSample(t, state)
+                                       : glove_->sample(t, state.theta, state.force_N));
       ++glove_index_;
     }
     const Timestamp t = Timestamp::fromSeconds(frame_time);
+    if (robot_ && scenario_.robot->wrist == Scenario::Robot::Wrist::kGiven) {
+      // The arm's forward kinematics give the wrist pose: nothing to render or track.
+      pipeline_->addWristPose(t, operator_->wristAt(t));
+      addJointErrors();
+      ++frame_index_;
+      return true;
+    }
     const Transform3 T_left_band =
         T_world_left_.inverse() * operator_->wristAt(t) * person_.T_band_wrist(t.seconds()).inverse();
     const Timestamp exposure_start =
@@ -189,6 +272,12 @@ bool SimulatedExploration::step() {
     tracked.rotation_error_deg = radToDeg(rotationDistance(*last_track.T_left_band, T_left_band));
   }
   truth_.tracked_frames.push_back(tracked);
+  addJointErrors();
+  ++frame_index_;
+  return true;
+}
+
+void SimulatedExploration::addJointErrors() {
   // The glove's joint error at each new contact, over the joints the glove senses.
   const auto& contacts = pipeline_->session().contacts();
   for (; contacts_checked_ < contacts.size(); ++contacts_checked_) {
@@ -202,8 +291,6 @@ bool SimulatedExploration::step() {
       ++truth_.joint_errors;
     }
   }
-  ++frame_index_;
-  return true;
 }
 
 std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision::BandSpec& band,

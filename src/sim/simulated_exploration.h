@@ -23,6 +23,7 @@
 #include "glove/simulated_glove.h"
 #include "hand/human_hand.h"
 #include "hand/person.h"
+#include "hand/urdf_hand.h"
 #include "sim/operator.h"
 #include "sim/scenario.h"
 #include "sim/stereo_renderer.h"
@@ -51,6 +52,7 @@ class SimulatedExploration final : public explore::Exploration {
   const calibration::HandCalibration* handCalibration() const override {
     return hand_calibration_ ? &*hand_calibration_ : nullptr;
   }
+  const hand::UrdfHand* robotHand() const override { return robot_ ? &*robot_ : nullptr; }
   /// The touch routine's prompts as the operator carried them out (empty without one).
   const std::vector<TouchPrompt>& touchPrompts() const { return touch_prompts_; }
   const Scenario& scenario() const { return scenario_; }
@@ -68,7 +70,16 @@ class SimulatedExploration final : public explore::Exploration {
 
   Scenario scenario_;
   hand::HumanHand hand_;  ///< the model, what the pipeline knows
-  hand::Person person_;   ///< who explores: their own bones, their band where they strapped it
+  /// Who explores: their own bones, their band where they strapped it; for a robot, its band's
+  /// mount where it was assembled.
+  hand::Person person_;
+  /// Or a robot's hand (Scenario::robot), and where its drawing mounts the band on its wrist.
+  std::optional<hand::UrdfHand> robot_;
+  Transform3 T_band_wrist_mount_ = Transform3::Identity();
+  /// The joint error of the contacts added since the last call, into the truth.
+  void addJointErrors();
+  /// The robot's encoder readings and contacts at time t.
+  glove::GloveSample encoderSample(Timestamp t, const OperatorState& state) const;
   std::unique_ptr<glove::GloveProfile> profile_;
   std::unique_ptr<glove::SimulatedGlove> glove_;
   std::unique_ptr<glove::GloveCalibration> calibration_;

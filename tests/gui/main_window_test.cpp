@@ -434,6 +434,33 @@ TEST_F(MainWindowTest, TheCircleShowsTheHandThePointsThePlaneAndBothCameraViewsW
   EXPECT_TRUE(person.contains(QString::number(drawn.band_offset_mm, 'f', 1) + " mm")) << person.toStdString();
 }
 
+// A robot's session draws the robot's hand from its URDF in the human model's place, says
+// which robot explores, and the next person's session brings the human model back.
+TEST_F(MainWindowTest, ARobotSessionDrawsTheRobotHandAndSaysSo) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.resize(1400, 860);
+  window.show();
+  window.startSimulation("robot-circle");
+  ASSERT_NE(window.exploration(), nullptr);
+  ASSERT_NE(window.exploration()->robotHand(), nullptr);
+  exploreUntil(window, 100);
+  const QImage all = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+  window.setLayerVisible(MainWindow::Layer::kHand, false);
+  const QImage without = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+  window.setLayerVisible(MainWindow::Layer::kHand, true);
+  EXPECT_GT(differingPixels(all, without), 500) << "the robot hand shows too little";
+  EXPECT_EQ(window.findChild<QLabel*>("title_person")->text(), "Robot");
+  EXPECT_TRUE(window.findChild<QLabel*>("status_person")->text().contains("five-finger-robot.urdf"));
+
+  window.startSimulation(QString::fromStdString(testing::heldPoseScenario("circle").string()));
+  ASSERT_NE(window.exploration(), nullptr);
+  EXPECT_EQ(window.exploration()->robotHand(), nullptr);
+  exploreUntil(window, 10);
+  EXPECT_EQ(window.findChild<QLabel*>("title_person")->text(), "Person");
+}
+
 TEST_F(MainWindowTest, ExportFromTheWindowIsReadByTheCommandLine) {
   REQUIRE_DISPLAY();
   application();

@@ -170,6 +170,32 @@ TEST(Sessions, ATouchCalibratedSessionReplaysItsCalibrationFromTheRecordedTouche
   for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(samePoints(got[i], expected[i])) << i;
 }
 
+// A robot's session records its encoders as a glove's samples and its band's frames: the
+// replay gives its contacts back, bit for bit.
+TEST(Sessions, ARobotExplorationRecordsAndReplaysToTheSameContacts) {
+  const testing::TemporaryDirectory folder;
+  const std::filesystem::path scenario_file = sim::scenarioPath("robot-circle");
+  const sim::Scenario scenario = sim::readScenario(scenario_file);
+  ASSERT_TRUE(scenario.robot);
+  std::unique_ptr<sim::SimulatedExploration> simulated;
+  {
+    record::SessionWriter writer(
+        folder / "s.hxs", scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 6.0));
+    simulated = std::make_unique<sim::SimulatedExploration>(scenario, Method::kBest, std::nullopt, &writer);
+    while (simulated->elapsed_s() < 6.0 && simulated->step()) {
+    }
+    writer.finish();
+  }
+  Replay replay = openReplay(folder / "s.hxs");
+  ASSERT_NE(replay.exploration->robotHand(), nullptr);
+  runToEnd(*replay.exploration);
+  const std::vector<explore::ContactPoint>& expected = simulated->session().contacts();
+  const std::vector<explore::ContactPoint>& got = replay.exploration->session().contacts();
+  ASSERT_GT(expected.size(), 20u);
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(samePoints(got[i], expected[i])) << i;
+}
+
 TEST(Sessions, NewCalibrationsAreRefusedForASimulatedSession) {
   const testing::TemporaryDirectory folder;
   const std::filesystem::path scenario_file = testing::heldPoseScenario("circle");

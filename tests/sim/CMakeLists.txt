@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 hx_test(sim_test
-  SOURCES scenario_test.cpp simulated_exploration_test.cpp operator_test.cpp
+  SOURCES scenario_test.cpp simulated_exploration_test.cpp operator_test.cpp robot_exploration_test.cpp
   LINKS hx::sim
   LABELS sim)
 hx_test(sim_targets_test

@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: MIT
+// A robot hand explores through the same pipeline as a person: its arm puts the pointing
+// fingertip on the strokes, its encoders read its joints to 0.1 degrees, and its wrist pose
+// comes from the band on its wrist or from the arm itself.
+#include <gtest/gtest.h>
+
+#include "core/atomic_file.h"
+#include "core/data_paths.h"
+#include "core/units.h"
+#include "explore/exploration_summary.h"
+#include "hand/kinematics.h"
+#include "hand/urdf_hand.h"
+#include "sim/operator.h"
+#include "sim/simulated_exploration.h"
+
+namespace hx::sim {
+namespace {
+
+Scenario robotCircle(const std::string& wrist, double duration_s) {
+  std::string text = readFile(modelFile("scenarios/robot-circle.yaml"));
+  const std::string band_line = "wrist: band ";
+  text.replace(text.find(band_line), band_line.size(), "wrist: " + wrist + " ");
+  Scenario scenario = parseScenario(text, "robot-circle.yaml");
+  scenario.duration_s = duration_s;
+  return scenario;
+}
+
+TEST(RobotOperator, TheArmPutsThePointingFingertipOnTheStrokeAndKeepsTheOthersCurled) {
+  const Scenario scenario = robotCircle("given", 40.0);
+  ASSERT_TRUE(scenario.robot);
+  const std::filesystem::path urdf = modelFile("hands/five-finger-robot.urdf");
+  const hand::HandModel robot = hand::readUrdfHand(urdf, hand::readUrdfTips(hand::tipsSidecarPathFor(urdf)));
+  const SimulatedOperator arm(scenario, robot, OperatorBody::kRobot);
+  int pressed = 0;
+  double worst_m = 0.0;
+  for (int step = 0; step < 4000; ++step) {
+    const OperatorState state = arm.at(Timestamp::fromSeconds(0.01 * step));
+    const auto tips = hand::fingertipPoses(robot, state.theta);
+    // The other fingers stay clear of the table: only the pointing one reaches down to it.
+    for (hand::Finger finger : hand::kAllFingers) {
+      if (finger == hand::Finger::kIndex) continue;
+      EXPECT_GT((state.T_world_wrist * tips[static_cast<int>(finger)].translation()).z(), 0.01)
+          << hand::fingerName(finger) << " at " << 0.01 * step << " s";
+    }
+    if (!state.in_contact) continue;
+    ++pressed;
+    const Vector3 tip = state.T_world_wrist * tips[static_cast<int>(hand::Finger::kIndex)].translation();
+    worst_m = std::max(worst_m, (tip - state.target_world).norm());
+  }
+  EXPECT_GT(pressed, 1500);
+  EXPECT_LT(worst_m, 1e-6) << "an arm is where it is sent";
+}
+
+TEST(RobotExploration, WithTheWristGivenTheContactsAreWithinTheEncodersStep) {
+  sim::SimulatedExploration exploration(robotCircle("given", 40.0), Method::kBest);
+  while (exploration.step()) {
+  }
+  const explore::ExplorationSummary summary = explore::summarize(exploration);
+  EXPECT_GT(summary.points, 1000u);
+  ASSERT_TRUE(summary.simulation && summary.simulation->robot);
+  EXPECT_EQ(summary.simulation->robot->wrist, "given");
+  // Half a 0.1-degree step on each joint of the chain, over its lever arm.
+  EXPECT_LT(mToMm(summary.simulation->truth.rms_m), 0.5);
+}
+
+TEST(RobotExploration, WithTheBandOnItsWristTheTrackerSetsTheError) {
+  sim::SimulatedExploration exploration(robotCircle("band", 12.0), Method::kBest);
+  while (exploration.step()) {
+  }
+  const explore::ExplorationSummary summary = explore::summarize(exploration);
+  EXPECT_GT(summary.points, 150u);
+  ASSERT_TRUE(summary.simulation && summary.simulation->position_rms_mm);
+  EXPECT_LT(mToMm(summary.simulation->truth.rms_m), 3.0);
+}
+
+}  // namespace
+}  // namespace hx::sim
