@@ -126,7 +126,7 @@ class MainWindow : public QMainWindow {
   SoQtExaminerViewer* viewer_ = nullptr;
   inventor::NodeRef<SoSeparator> scene_root_;
   std::unique_ptr<inventor::HandInWorld> hand_;
-  bool robot_drawn_ = false;  ///< hand_ is a robot's, not the human model
+  bool robot_drawn_ = false;                ///< hand_ is a robot's, not the human model
   inventor::NodeRef<SoSeparator> scenery_;  // the session's object and cameras
   CloudInspector* inspector_ = nullptr;     // owned by Qt
   QElapsedTimer since_analysis_;

@@ -33,10 +33,10 @@ struct SimulationErrors {
   TruthError truth;                       ///< of the points against the true geometry
   std::optional<double> position_rms_mm;  ///< of the tracked band poses; none when never tracked
   std::optional<double> rotation_rms_deg;
-  std::optional<double> joint_rms_deg;  ///< of the glove's sensed joints at the contacts
-  std::optional<BoxFit> box;            ///< the upright box fitted to a 3D object's points
-  std::optional<ShapeErrors> shape;     ///< of the fitted shape, for a 3D object
-  ExplorationTruth::Person person;      ///< who explored
+  std::optional<double> joint_rms_deg;           ///< of the glove's sensed joints at the contacts
+  std::optional<BoxFit> box;                     ///< the upright box fitted to a 3D object's points
+  std::optional<ShapeErrors> shape;              ///< of the fitted shape, for a 3D object
+  ExplorationTruth::Person person;               ///< who explored
   std::optional<ExplorationTruth::Robot> robot;  ///< or which robot
 };
 

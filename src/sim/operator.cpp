@@ -99,7 +99,8 @@ hand::JointVector robotPointingPose(const hand::HandModel& model, hand::Finger f
   return model.withMimics(model.clampToLimits(pose));
 }
 
-SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandModel& model, OperatorBody body)
+SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandModel& model,
+                                     OperatorBody body)
     : scenario_(scenario), model_(model), body_(body) {
   const double transitions = scenario.transition_s * static_cast<double>(scenario.strokes.size() - 1);
   const double fill_speed_m_s = scenario.pathLength() / (scenario.duration_s - transitions);

@@ -369,7 +369,8 @@ Scenario scenarioFrom(const io::YamlNode& root) {
     // A robot: no person, no glove, no calibration of its own; encoders and an arm.
     Scenario::Robot robot;
     robot.urdf = urdf->asString();
-    if (const auto encoders = root.find("encoders")) robot.encoder_step_deg = (*encoders)["step_deg"].asDouble(0.001, 5);
+    if (const auto encoders = root.find("encoders"))
+      robot.encoder_step_deg = (*encoders)["step_deg"].asDouble(0.001, 5);
     if (const auto mount = root.find("band_mount")) {
       robot.band_mount_sd_mm = (*mount)["sd_mm"].asDouble(0, 20);
       robot.band_mount_sd_deg = (*mount)["sd_deg"].asDouble(0, 20);
@@ -379,12 +380,14 @@ Scenario scenarioFrom(const io::YamlNode& root) {
     if (source != "band" && source != "given") wrist.fail("expected band or given");
     robot.wrist = source == "band" ? Scenario::Robot::Wrist::kBand : Scenario::Robot::Wrist::kGiven;
     for (const char* human : {"person", "glove", "calibration"}) {
-      if (const auto key = root.find(human)) key->fail("a robot explores here (hand.urdf): expected no '" + std::string(human) + "'");
+      if (const auto key = root.find(human))
+        key->fail("a robot explores here (hand.urdf): expected no '" + std::string(human) + "'");
     }
     scenario.robot = robot;
     scenario.tremor_m = 0.0;
   } else {
-    scenario.hand = {mmToM(hand["length_mm"].asDouble(100, 300)), mmToM(hand["breadth_mm"].asDouble(30, 195))};
+    scenario.hand = {mmToM(hand["length_mm"].asDouble(100, 300)),
+                     mmToM(hand["breadth_mm"].asDouble(30, 195))};
     if (const auto person = root.find("person")) scenario.person = personSpec(*person);
     scenario.glove_profile = root["glove"]["profile"].asString();
     scenario.glove_noise_raw = root["glove"]["noise_raw"].asDouble(0, 50);
