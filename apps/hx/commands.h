@@ -26,5 +26,7 @@ std::vector<Command> addVisionCommands(CLI::App& app);
 std::vector<Command> addExploreCommands(CLI::App& app);
 /// `hx fit`.
 std::vector<Command> addShapeCommands(CLI::App& app);
+/// `hx retarget`.
+std::vector<Command> addRetargetCommands(CLI::App& app);
 
 }  // namespace hx::cli

@@ -42,22 +42,6 @@ nlohmann::ordered_json tipsJson(const hand::HandModel& model, const std::string&
   return json;
 }
 
-// The fingertip links of a URDF hand: --tips, else its sidecar.
-std::array<std::string, hand::kFingerCount> urdfTips(const HandOptions& options) {
-  if (!options.tips.empty()) return hand::parseTipList(options.tips);
-  const std::filesystem::path sidecar = hand::tipsSidecarPathFor(options.urdf_file);
-  if (!std::filesystem::exists(sidecar)) {
-    throw FileError(
-        {options.urdf_file, {}, {}},
-        "names no fingertips: give its fingertip links, thumb first, as --tips LINK,LINK,LINK,LINK,LINK "
-        "or in " +
-            sidecar.string() +
-            " (fingertips: {thumb: LINK, index: LINK, middle: LINK, ring: LINK, "
-            "little: LINK})");
-  }
-  return hand::readUrdfTips(sidecar);
-}
-
 nlohmann::ordered_json mmJson(const Vector3& p_m) {
   const Vector3 p_mm = p_m * 1e3;
   return {std::round(p_mm.x() * 1000) / 1000, std::round(p_mm.y() * 1000) / 1000,
@@ -65,7 +49,8 @@ nlohmann::ordered_json mmJson(const Vector3& p_m) {
 }
 
 int runUrdfSummary(const HandOptions& options) {
-  const hand::UrdfHand urdf = hand::loadUrdfHand(options.urdf_file, urdfTips(options));
+  const hand::UrdfHand urdf =
+      hand::loadUrdfHand(options.urdf_file, urdfTips(options.urdf_file, options.tips));
   const hand::HandModel& model = urdf.model;
   const inventor::UrdfHandGraph drawn = inventor::makeUrdfHandGraph(urdf);
   std::vector<std::string> independent, followers;

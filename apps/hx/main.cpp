@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   for (auto& command : hx::cli::addVisionCommands(app)) commands.push_back(std::move(command));
   for (auto& command : hx::cli::addExploreCommands(app)) commands.push_back(std::move(command));
   for (auto& command : hx::cli::addShapeCommands(app)) commands.push_back(std::move(command));
+  for (auto& command : hx::cli::addRetargetCommands(app)) commands.push_back(std::move(command));
 
   try {
     app.parse(argc, argv);

@@ -115,4 +115,19 @@ std::array<Transform3, kFingerCount> fingertipPosesInWorld(const HandModel& mode
   return T_world_tips;
 }
 
+Transform3 bandMountOf(const HandModel& model) {
+  const auto flat = fingertipPoses(model, model.configuration("flat"));
+  const auto fist = fingertipPoses(model, model.configuration("fist"));
+  const int middle = static_cast<int>(Finger::kMiddle), thumb = static_cast<int>(Finger::kThumb);
+  const Vector3 x = flat[middle].translation().normalized();
+  const auto across = [&](const Vector3& v) { return Vector3((v - v.dot(x) * x).normalized()); };
+  const Vector3 palm = across(fist[middle].translation() - flat[middle].translation());
+  Vector3 thumb_side = across(flat[thumb].translation());
+  thumb_side = (thumb_side - thumb_side.dot(palm) * palm).normalized();
+  const Vector3 y = (thumb_side - palm).normalized();
+  Matrix3 R_wrist_band;
+  R_wrist_band << x, y, x.cross(y);
+  return makeTransform(R_wrist_band, -0.045 * x).inverse();
+}
+
 }  // namespace hx::hand

@@ -35,4 +35,11 @@ std::array<Transform3, kFingerCount> fingertipPosesInWorld(const HandModel& mode
                                                            const Transform3& T_world_band,
                                                            const Transform3& T_band_wrist);
 
+/// Where a band sits on any hand's wrist, as a person wears theirs (defaultT_band_wrist() for
+/// the human model): its x along the fingers (the root to the middle fingertip in the "flat"
+/// configuration), 45 mm behind the root; its y halfway between the back of the hand (away
+/// from where the fingers curl in "fist") and the thumb's side. Two hands whose bands coincide
+/// are held alike, whatever their joints.
+Transform3 bandMountOf(const HandModel& model);
+
 }  // namespace hx::hand

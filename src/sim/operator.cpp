@@ -1,14 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "sim/operator.h"
 
-#include <Eigen/Cholesky>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
 
 #include "core/units.h"
+#include "hand/inverse_kinematics.h"
 #include "hand/kinematics.h"
 
 namespace hx::sim {
@@ -51,17 +50,6 @@ Vector3 alongPath(const std::vector<Vector3>& path, double u) {
   return alongStroke(path, u * length);
 }
 
-// The independent joints between a fingertip and the root.
-std::vector<int> chainJoints(const hand::HandModel& model, hand::Finger finger) {
-  std::vector<int> joints;
-  for (int frame = model.fingertipFrame(finger); frame >= 0; frame = model.frames()[frame].parent) {
-    const int joint = model.frames()[frame].joint;
-    if (joint >= 0 && !model.joints()[joint].mimic) joints.push_back(joint);
-  }
-  std::reverse(joints.begin(), joints.end());
-  return joints;
-}
-
 // The wrist's orientation that points a robot hand's `finger` along -x and 40 degrees down
 // with its palm (the side its fingers curl to) down, as the person's hand comes in.
 Matrix3 robotApproach(const hand::HandModel& model, hand::Finger finger, const hand::JointVector& pose) {
@@ -85,10 +73,10 @@ Matrix3 robotApproach(const hand::HandModel& model, hand::Finger finger, const h
 
 hand::JointVector robotPointingPose(const hand::HandModel& model, hand::Finger finger) {
   hand::JointVector pose = hand::JointVector::Zero(model.dof());
-  const std::vector<int> own = chainJoints(model, finger);
+  const std::vector<int> own = hand::fingerChainJoints(model, finger);
   for (hand::Finger other : hand::kAllFingers) {
     if (other == finger) continue;
-    for (int j : chainJoints(model, other)) {
+    for (int j : hand::fingerChainJoints(model, other)) {
       if (std::find(own.begin(), own.end(), j) == own.end()) pose[j] = 0.8 * model.joints()[j].upper_rad;
     }
   }
@@ -124,7 +112,7 @@ SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandM
     tracer.pose = robotPointingPose(model, finger);
     tracer.p_wrist_tip = hand::fingertipPoses(model, tracer.pose)[static_cast<int>(finger)].translation();
     tracer.R_world_wrist = robotApproach(model, finger, tracer.pose);
-    tracer.ik_joints = chainJoints(model, finger);
+    tracer.ik_joints = hand::fingerChainJoints(model, finger);
     return tracer;
   };
   const auto tracerFor = [&](hand::Finger finger) {
@@ -324,37 +312,8 @@ Transform3 SimulatedOperator::wristAt(Timestamp t) const {
 hand::JointVector SimulatedOperator::solve(const Tracer& tracer, hand::Finger finger,
                                            const hand::JointVector& start,
                                            const Vector3& p_wrist_target) const {
-  // Damped least squares on the wrist and the finger's joints, pulled gently towards `start`.
-  hand::JointVector theta = start;
-  const int tip = model_.fingertipFrame(finger);
-  std::vector<Transform3> frames;
-  const auto tipOf = [&](const hand::JointVector& q) {
-    hand::forwardKinematics(model_, q, frames);
-    return Vector3(frames[tip].translation());
-  };
-  const std::vector<int>& joints = tracer.ik_joints;
-  const int k = static_cast<int>(joints.size());
-  for (int iteration = 0; iteration < 20; ++iteration) {
-    const Vector3 p = tipOf(theta);
-    const Vector3 r = p - p_wrist_target;
-    if (r.norm() < 1e-6) break;
-    // The pull settles which of the many solutions; then it lets go, so that the fingertip
-    // lands on the target, not a compromise short of it.
-    const double pull = iteration < 8 ? 0.02 : 1e-4;  // metres per radian of departure from the start
-    Eigen::MatrixXd J(3, k);
-    for (int c = 0; c < k; ++c) {
-      hand::JointVector q = theta;
-      q[joints[c]] += 1e-6;
-      J.col(c) = (tipOf(q) - p) / 1e-6;
-    }
-    Eigen::MatrixXd H = J.transpose() * J + pull * pull * Eigen::MatrixXd::Identity(k, k);
-    Eigen::VectorXd g = J.transpose() * r;
-    for (int c = 0; c < k; ++c) g[c] += pull * pull * (theta[joints[c]] - start[joints[c]]);
-    const Eigen::VectorXd step = -H.ldlt().solve(g);
-    for (int c = 0; c < k; ++c) theta[joints[c]] += step[c];
-    theta = model_.clampToLimits(theta);
-  }
-  return theta;
+  // On the tracer's joints, pulled gently towards `start`.
+  return hand::reachFingertip(model_, finger, p_wrist_target, start, tracer.ik_joints);
 }
 
 OperatorState SimulatedOperator::at(Timestamp t) const {

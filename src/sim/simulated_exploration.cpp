@@ -42,24 +42,6 @@ void applyCameraFaults(const Scenario::CameraFaults& faults, vision::StereoFrame
   }
 }
 
-// A band on a robot's wrist, mounted as a person wears theirs (hand::defaultT_band_wrist()):
-// its x along the fingers (the root to the middle fingertip, flat), 45 mm behind the root, its
-// y halfway between the back of the hand and the thumb's side.
-Transform3 robotBandMount(const hand::HandModel& model) {
-  const auto flat = hand::fingertipPoses(model, model.configuration("flat"));
-  const auto fist = hand::fingertipPoses(model, model.configuration("fist"));
-  const int middle = static_cast<int>(hand::Finger::kMiddle), thumb = static_cast<int>(hand::Finger::kThumb);
-  const Vector3 x = flat[middle].translation().normalized();
-  const auto across = [&](const Vector3& v) { return Vector3((v - v.dot(x) * x).normalized()); };
-  const Vector3 palm = across(fist[middle].translation() - flat[middle].translation());
-  Vector3 thumb_side = across(flat[thumb].translation());
-  thumb_side = (thumb_side - thumb_side.dot(palm) * palm).normalized();
-  const Vector3 y = (thumb_side - palm).normalized();
-  Matrix3 R_wrist_band;
-  R_wrist_band << x, y, x.cross(y);
-  return makeTransform(R_wrist_band, -0.045 * x).inverse();
-}
-
 // The robot's contact switches close above this force, as a threshold on a finger's effort.
 constexpr double kRobotContactForce_N = 0.5;
 
@@ -85,7 +67,7 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
     std::filesystem::path urdf = scenario_.robot->urdf;
     if (urdf.is_relative()) urdf = modelFile(urdf.string());
     robot_ = hand::loadUrdfHand(urdf, hand::readUrdfTips(hand::tipsSidecarPathFor(urdf)));
-    T_band_wrist_mount_ = robotBandMount(robot_->model);
+    T_band_wrist_mount_ = hand::bandMountOf(robot_->model);
     // The robot is its URDF to well within a millimetre; its band's mount is where its drawing
     // puts it to within the parts' tolerances, and it does not slip.
     hand::PersonSpec mount;

@@ -493,3 +493,48 @@ TEST(HxCli, ImagesNumberedFromOneWithAGapTrackExploreLiveAndReplay) {
 
 }  // namespace
 }  // namespace hx
+
+namespace hx {
+namespace {
+
+// A recorded human exploration of the circle retargeted onto the shipped robot hand: the
+// joints file reads back as the robot's encoder recording, a row per frame beside the wrist
+// poses and the errors, and the tracing fingertip lands on the person's.
+TEST(HxCli, RetargetMapsARecordedExplorationOntoTheRobotHand) {
+  const testing::TemporaryDirectory folder;
+  const std::string session = (folder / "circle.hxs").string();
+  const CommandResult explored = runHx("explore --scenario circle --seconds 8 --session " + session);
+  ASSERT_EQ(explored.exit_code, 0) << explored.output;
+  const std::string robot = std::string(HX_SOURCE_DIR) + "/models/hands/five-finger-robot.urdf";
+  const std::string out = (folder / "out" / "robot.csv").string();
+  const CommandResult run = runHx("retarget " + session + " --urdf " + robot + " --out " + out + " --json");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json json = nlohmann::json::parse(run.output);
+  const long long frames = json["frames"];
+  EXPECT_GT(frames, 80);  // the paper's cameras: 12.5 Hz
+  for (const char* finger : {"thumb", "index", "middle", "ring", "little"})
+    EXPECT_TRUE(json["error_mm"].contains(finger)) << finger;
+  EXPECT_GT(json["touching"]["frames"].get<long long>(), 20);
+  EXPECT_LT(json["touching"]["rms_mm"].get<double>(), 5.0);
+  EXPECT_LE(json["reachable"]["rms_mm"].get<double>(), json["all"]["rms_mm"].get<double>());
+
+  // One header and a row per frame in each file; the joints as hx reads an encoder recording.
+  const auto rows = [](const std::string& file) {
+    std::istringstream in(readFile(file));
+    long long count = 0;
+    for (std::string line; std::getline(in, line);) count += (!line.empty() && line[0] != '#') ? 1 : 0;
+    return count - 1;
+  };
+  EXPECT_EQ(rows(out), frames);
+  EXPECT_EQ(rows(json["outputs"]["wrist"]), frames);
+  EXPECT_EQ(rows(json["outputs"]["errors"]), frames);
+  EXPECT_EQ(readFile(json["outputs"]["wrist"]).substr(0, 34), "time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n");
+
+  const CommandResult missing =
+      runHx("retarget " + session + " --urdf " + robot + " --tips a,b,c,d,e --out " + out);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("has no link 'a'"), std::string::npos) << missing.output;
+}
+
+}  // namespace
+}  // namespace hx
