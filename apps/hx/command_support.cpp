@@ -67,19 +67,4 @@ std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec,
   return glove::openGloveDevice(spec, profile, clock);  // names the other specs when it is none
 }
 
-std::array<std::string, hand::kFingerCount> urdfTips(const std::string& urdf_file, const std::string& tips) {
-  if (!tips.empty()) return hand::parseTipList(tips);
-  const std::filesystem::path sidecar = hand::tipsSidecarPathFor(urdf_file);
-  if (!std::filesystem::exists(sidecar)) {
-    throw FileError(
-        {urdf_file, {}, {}},
-        "names no fingertips: give its fingertip links, thumb first, as --tips LINK,LINK,LINK,LINK,LINK "
-        "or in " +
-            sidecar.string() +
-            " (fingertips: {thumb: LINK, index: LINK, middle: LINK, ring: LINK, "
-            "little: LINK})");
-  }
-  return hand::readUrdfTips(sidecar);
-}
-
 }  // namespace hx::cli

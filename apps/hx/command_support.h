@@ -30,9 +30,4 @@ std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec,
                                                     const hand::HandModel& model, std::uint64_t seed,
                                                     double seconds, const SessionClock& clock);
 
-/// The fingertip links of the URDF hand `urdf_file`: from `tips` (`--tips LINK,...`, thumb
-/// first) when given, else from the sidecar beside the URDF.
-/// @throws hx::FileError naming the URDF and both ways to give them when neither does.
-std::array<std::string, hand::kFingerCount> urdfTips(const std::string& urdf_file, const std::string& tips);
-
 }  // namespace hx::cli

@@ -64,9 +64,8 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                      {"bounces_filtered", counters.bounces_filtered}};
   const auto& touch = summary.touch_calibration;
   // A robot's encoders need none.
-  const bool robot_session = summary.simulation && summary.simulation->robot;
   report["calibration"] = {{"method", touch           ? "touch"
-                                      : robot_session ? "none"
+                                      : summary.robot ? "none"
                                                       : "poses"},
                            {"touches", touch ? touch->touches : 0},
                            {"residual_mm", touch ? rounded(touch->residual_mm, 0.001) : nullptr},
@@ -92,6 +91,15 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                                  {"disconnects", stream->disconnects},
                                  {"refused", stream->refused}};
     if (!stream->last_problem.empty()) report["glove"]["stream"]["last_problem"] = stream->last_problem;
+  }
+  if (summary.robot && !summary.simulation) {
+    report["robot"] = {{"wrist", summary.wrist_stream ? "given" : "band"}};
+    if (const auto& stream = summary.wrist_stream) {
+      report["robot"]["wrist_stream"] = {
+          {"poses", stream->poses}, {"malformed", stream->malformed}, {"disconnects", stream->disconnects}};
+      if (!stream->last_problem.empty())
+        report["robot"]["wrist_stream"]["last_problem"] = stream->last_problem;
+    }
   }
   if (const auto& simulation = summary.simulation) {
     report["seed"] = simulation->seed;

@@ -45,6 +45,7 @@ struct ExploreOptions {
   std::string glove, glove_profile = "paper-23", glove_calibration, cameras, stereo;
   double frame_rate_hz = 30.0;
   double hand_length_mm = 0.0, hand_breadth_mm = 0.0;
+  std::string urdf, tips, wrist;           // hx explore --live with a robot hand
   bool error_budget = false;               // hx explore --error-budget
   std::optional<std::string> calibration;  // hx explore: the scenario's calibration method, replaced
 };
@@ -139,6 +140,13 @@ void printReport(const nlohmann::ordered_json& report) {
               << " datagrams refused (not from the sender named)\n";
     if (stream.contains("last_problem"))
       std::cout << "    the last record dropped: " << stream["last_problem"].get<std::string>() << "\n";
+  }
+  if (report.contains("robot") && report["robot"].contains("wrist_stream")) {
+    const nlohmann::ordered_json& stream = report["robot"]["wrist_stream"];
+    std::cout << "  wrist poses from the arm: " << stream["poses"] << ", " << stream["malformed"]
+              << " malformed lines dropped, " << stream["disconnects"] << " disconnects\n";
+    if (stream.contains("last_problem"))
+      std::cout << "    the last line dropped: " << stream["last_problem"].get<std::string>() << "\n";
   }
   if (report.contains("sync")) {
     const auto& sync = report["sync"];
@@ -248,10 +256,31 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
   setup.method = methodFromName(options.method);
   if (options.hand_length_mm > 0.0) setup.hand.length_m = mmToM(options.hand_length_mm);
   if (options.hand_breadth_mm > 0.0) setup.hand.breadth_m = mmToM(options.hand_breadth_mm);
+  setup.urdf = options.urdf;
+  setup.tips = options.tips;
+  setup.wrist = options.wrist;
   return setup;
 }
 
-int runExploreLive(const ExploreOptions& options) {
+// A robot's encoders need no calibration; its wrist pose comes from the band or the arm.
+void checkLiveRobotOptions(const ExploreOptions& options) {
+  if (options.glove.empty())
+    throwInvalidArgument("hx explore --live --urdf", "expected --glove (the encoders)");
+  if (!options.glove_calibration.empty() || options.calibration) {
+    throwInvalidArgument(
+        "hx explore --live --urdf",
+        "a robot's encoders read its joints: leave out --glove-calibration and --calibration");
+  }
+  if (options.wrist.empty() && (options.cameras.empty() || options.stereo.empty())) {
+    throwInvalidArgument(
+        "hx explore --live --urdf",
+        "expected --wrist (the arm's wrist pose) or --cameras and --stereo (the band on its wrist)");
+  }
+}
+
+void checkLivePersonOptions(const ExploreOptions& options) {
+  if (!options.wrist.empty())
+    throwInvalidArgument("hx explore --live", "--wrist is a robot arm's wrist pose: give its hand as --urdf");
   for (const auto& [value, flag] :
        {std::pair{&options.glove, "--glove"}, std::pair{&options.cameras, "--cameras"},
         std::pair{&options.stereo, "--stereo"}}) {
@@ -267,6 +296,14 @@ int runExploreLive(const ExploreOptions& options) {
     throwInvalidArgument("hx explore --live",
                          "expected --glove-calibration (from hx glove calibrate) or --calibration (a hand "
                          "calibration by touch), one of them");
+  }
+}
+
+int runExploreLive(const ExploreOptions& options) {
+  if (!options.urdf.empty()) {
+    checkLiveRobotOptions(options);
+  } else {
+    checkLivePersonOptions(options);
   }
   const explore::LiveSetup setup = liveSetupOf(options);
   std::unique_ptr<record::SessionWriter> writer;
@@ -616,6 +653,14 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   explore->add_option("--hand-breadth-mm", options->hand_breadth_mm, "--live: the operator's hand breadth")
       ->check(CLI::PositiveNumber);
+  explore->add_option("--urdf", options->urdf, "--live: a robot hand (URDF); --glove is then its encoders")
+      ->check(CLI::ExistingFile);
+  explore->add_option("--tips", options->tips,
+                      "--live --urdf: its fingertip links, thumb first (LINK,...); default: its .tips.yaml");
+  explore->add_option(
+      "--wrist", options->wrist,
+      "--live --urdf: the arm's wrist pose, csv:FILE (as hx retarget writes) or udp:[ADDRESS:]PORT, "
+      "instead of the band on --cameras");
   CLI::App* paper = app.add_subcommand(
       "paper", "Run the paper's four scenarios with both methods; print its table beside ours");
   paper->add_option("--out", options->out, "Folder for every run's outputs and paper-table.md");

@@ -50,7 +50,7 @@ nlohmann::ordered_json mmJson(const Vector3& p_m) {
 
 int runUrdfSummary(const HandOptions& options) {
   const hand::UrdfHand urdf =
-      hand::loadUrdfHand(options.urdf_file, urdfTips(options.urdf_file, options.tips));
+      hand::loadUrdfHand(options.urdf_file, hand::fingertipLinksOf(options.urdf_file, options.tips));
   const hand::HandModel& model = urdf.model;
   const inventor::UrdfHandGraph drawn = inventor::makeUrdfHandGraph(urdf);
   std::vector<std::string> independent, followers;

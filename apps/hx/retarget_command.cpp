@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/number_text.h"
 #include "core/units.h"
+#include "explore/wrist_pose_source.h"
 #include "glove/csv_glove.h"
 #include "glove/encoders.h"
 #include "hand/retarget.h"
@@ -59,7 +60,7 @@ std::filesystem::path besideOut(const std::filesystem::path& out, const std::str
 
 int runRetarget(const RetargetOptions& options) {
   const hand::UrdfHand robot =
-      hand::loadUrdfHand(options.urdf_file, urdfTips(options.urdf_file, options.tips));
+      hand::loadUrdfHand(options.urdf_file, hand::fingertipLinksOf(options.urdf_file, options.tips));
   const session::Replay replay = session::openReplay(options.session);
   if (!replay.playback->info().complete)
     std::cerr << "note: " << options.session << " is incomplete (a crash?); retargeting what it holds\n";
@@ -76,7 +77,7 @@ int runRetarget(const RetargetOptions& options) {
       glove::encoderProfile(robot.model, std::filesystem::path(options.urdf_file).stem().string());
   if (joints_file.has_parent_path()) std::filesystem::create_directories(joints_file.parent_path());
   glove::CsvGloveWriter joints(joints_file, profile);
-  std::string wrist = "time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n";
+  std::string wrist = std::string(explore::kWristPoseHeader) + "\n";
   std::string errors = "time_s";
   for (hand::Finger finger : hand::kAllFingers) errors += std::string(",") + hand::fingerName(finger) + "_mm";
   errors += "\n";
@@ -106,12 +107,7 @@ int runRetarget(const RetargetOptions& options) {
     sample.raw = glove::encoderReadings(profile, robot.model, pose.theta, 1e-6);
     for (int f = 0; f < hand::kFingerCount; ++f) sample.contact[f] = touched[f];
     joints.write(sample);
-    const Vector3 p_mm = pose.T_world_wrist.translation() * 1e3;
-    const Quaternion q(pose.T_world_wrist.linear());
-    wrist += fixedText(t_s, 6);
-    for (double value : {p_mm.x(), p_mm.y(), p_mm.z()}) wrist += "," + fixedText(value, 4);
-    for (double value : {q.w(), q.x(), q.y(), q.z()}) wrist += "," + fixedText(value, 8);
-    wrist += "\n";
+    wrist += explore::wristPoseRow(t_s, pose.T_world_wrist) + "\n";
     errors += fixedText(t_s, 6);
     bool all_within = true;
     for (int f = 0; f < hand::kFingerCount; ++f) {

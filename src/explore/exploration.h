@@ -15,6 +15,7 @@
 #include "explore/analysis.h"
 #include "explore/exploration_pipeline.h"
 #include "explore/exploration_session.h"
+#include "explore/wrist_pose_source.h"
 #include "glove/calibration.h"
 #include "glove/glove_source.h"
 #include "hand/person.h"
@@ -97,6 +98,8 @@ class Exploration {
   virtual const calibration::HandCalibration* handCalibration() const { return nullptr; }
   /// The robot hand that explores, to draw in its place of the human hand; null for a person.
   virtual const hand::UrdfHand* robotHand() const { return nullptr; }
+  /// A robot arm's wrist pose stream's counters, when it gives the wrist pose; null otherwise.
+  virtual const WristSourceCounters* wristStreamCounters() const { return nullptr; }
 
   /// Session time so far: that of the last frame.
   double elapsed_s() const { return pipeline().lastFrame().time.seconds(); }

@@ -78,6 +78,8 @@ ExplorationSummary summarize(const Exploration& exploration) {
   summary.flagged_glove_samples = session.gloveFaults().samples_with_faults;
   summary.sync = session.sync();
   if (const glove::SourceCounters* stream = exploration.gloveStreamCounters()) summary.glove_stream = *stream;
+  summary.robot = exploration.robotHand() != nullptr;
+  if (const WristSourceCounters* stream = exploration.wristStreamCounters()) summary.wrist_stream = *stream;
   const ExplorationTruth* truth = exploration.truth();
   try {
     // A solid stands on the table, the world's z = 0: its surface ends there.

@@ -65,7 +65,9 @@ struct ExplorationSummary {
   std::int64_t flagged_glove_samples = 0;
   SyncStatistics sync;
   std::optional<glove::SourceCounters> glove_stream;  ///< a live glove's stream
-  std::optional<SimulationErrors> simulation;         ///< in simulation only
+  bool robot = false;  ///< a robot hand explored: its encoders need no calibration
+  std::optional<WristSourceCounters> wrist_stream;  ///< a robot arm's wrist poses, when given
+  std::optional<SimulationErrors> simulation;       ///< in simulation only
 };
 
 ExplorationSummary summarize(const Exploration& exploration);

@@ -10,7 +10,9 @@
 #include "core/error.h"
 #include "core/number_text.h"
 #include "core/units.h"
+#include "glove/encoders.h"
 #include "glove/glove_protocols.h"
+#include "hand/kinematics.h"
 #include "vision/image_files.h"
 
 namespace hx::explore {
@@ -19,6 +21,8 @@ namespace {
 
 // How long step() waits for the glove when nothing has arrived: not at all, the frames pace it.
 constexpr Duration kNoWait{0};
+// How long step() waits for the arm's next wrist pose: about a frame's time.
+constexpr Duration kWristWait = std::chrono::milliseconds(30);
 
 std::optional<int> deviceNumber(const std::string& text) {
   int value = 0;
@@ -85,12 +89,25 @@ std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, doubl
 
 LiveExploration::LiveExploration(const LiveSetup& setup, HandAndProfile)
     : setup_(setup), hand_(hand::makeHumanHand(setup.hand)) {
+  if (!setup_.urdf.empty()) {
+    robot_ = hand::loadUrdfHand(setup_.urdf, hand::fingertipLinksOf(setup_.urdf, setup_.tips));
+    profile_ = std::make_unique<glove::GloveProfile>(
+        glove::encoderProfile(robot_->model, setup_.urdf.stem().string()));
+    return;
+  }
+  if (!setup_.wrist.empty())
+    throw std::invalid_argument("a wrist pose stream (" + setup_.wrist +
+                                ") is a robot arm's: give its hand's URDF too");
   profile_ = std::make_unique<glove::GloveProfile>(
       glove::readGloveProfile(glove::gloveProfilePath(setup_.glove_profile), hand_.model));
 }
 
 LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* recorder)
     : LiveExploration(setup, HandAndProfile{}) {
+  if (robot_) {
+    startRobot(recorder);
+    return;
+  }
   if (setup_.glove_calibration.empty() == setup_.hand_calibration.empty()) {
     throw std::invalid_argument(
         "expected a glove calibration (from the calibration wizard or hx glove calibrate) or a hand "
@@ -135,6 +152,55 @@ LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations&
 
 LiveExploration::~LiveExploration() = default;
 
+void LiveExploration::startRobot(ExplorationRecorder* recorder) {
+  if (recorder) {
+    throw std::invalid_argument(
+        "a live robot session is not recorded yet: its encoders' stream can be (a glove CSV), run "
+        "without a session file");
+  }
+  calibration_ = std::make_unique<glove::GloveCalibration>(glove::encoderCalibration(*profile_));
+  PipelineOptions options;
+  options.method = setup_.method;
+  options.T_band_wrist = hand::bandMountOf(robot_->model);
+  // With a given wrist pose the cameras are not used; the pipeline's rig is then a placeholder
+  // that no frame reaches.
+  vision::StereoRig rig = setup_.wrist.empty() || !setup_.stereo_calibration.empty()
+                              ? vision::readStereoCalibration(setup_.stereo_calibration)
+                              : vision::makeParallelRig();
+  vision::BandSpec band =
+      vision::readBandSpec(setup_.band.is_absolute() ? setup_.band : modelFile(setup_.band.string()));
+  pipeline_ = std::make_unique<ExplorationPipeline>(robot_->model, *calibration_, std::move(band),
+                                                    std::move(rig), options, nullptr);
+  if (setup_.wrist.empty()) {
+    cameras_ = openCameras(setup_.cameras, setup_.frame_rate_hz);
+  } else {
+    wrist_ = openWristPoseSource(setup_.wrist, clock_);
+  }
+  glove_ = glove::openGloveDevice(setup_.glove, *profile_, clock_);
+  name_ = "live robot " + setup_.urdf.stem().string() + ": encoders " + setup_.glove + ", " +
+          (wrist_ ? "wrist " + setup_.wrist : "cameras " + setup_.cameras);
+  clock_.restart();
+  if (cameras_) cameras_->restartClock();
+}
+
+// The encoder samples up to `time`: all that have arrived from a live stream; from a recording,
+// those stamped up to it (one read ahead and kept).
+void LiveExploration::addSamplesUpTo(Timestamp time) {
+  if (pending_sample_ && pending_sample_->time <= time) {
+    pipeline_->addGloveSample(*pending_sample_);
+    pending_sample_.reset();
+  }
+  while (!pending_sample_) {
+    std::optional<glove::GloveSample> sample = glove_->next(kNoWait);
+    if (!sample) break;
+    if (sample->time > time) {
+      pending_sample_ = std::move(sample);
+      break;
+    }
+    pipeline_->addGloveSample(*sample);
+  }
+}
+
 void LiveExploration::startPipeline(std::optional<calibration::HandCalibration> hand_calibration,
                                     const std::filesystem::path& glove_calibration,
                                     const std::filesystem::path& stereo_calibration,
@@ -173,26 +239,20 @@ bool LiveExploration::step() {
     }
     return false;
   }
+  if (wrist_) {
+    // The arm's poses pace a robot's session as frames pace one with cameras.
+    const std::optional<WristPose> pose = wrist_->next(kWristWait);
+    if (!pose) return !wrist_->finished();
+    addSamplesUpTo(pose->time);
+    pipeline_->addWristPose(pose->time, pose->T_world_wrist);
+    return true;
+  }
   std::optional<vision::StereoFrame> frame = cameras_->next();
   if (!frame) {
     if (!cameras_->finished()) return true;  // a live pair did not come: the session goes on
     return false;
   }
-  // The glove samples up to this frame: all that have arrived from a live glove; from a
-  // recording, those stamped before the frame (one read ahead and kept).
-  if (pending_sample_ && pending_sample_->time <= frame->time) {
-    pipeline_->addGloveSample(*pending_sample_);
-    pending_sample_.reset();
-  }
-  while (!pending_sample_) {
-    std::optional<glove::GloveSample> sample = glove_->next(kNoWait);
-    if (!sample) break;
-    if (sample->time > frame->time) {
-      pending_sample_ = std::move(sample);
-      break;
-    }
-    pipeline_->addGloveSample(*sample);
-  }
+  addSamplesUpTo(frame->time);
   pipeline_->addFrame(std::move(*frame));
   return true;
 }

@@ -17,9 +17,11 @@
 #include "calibration/hand_calibration_file.h"
 #include "explore/exploration.h"
 #include "explore/exploration_events.h"
+#include "explore/wrist_pose_source.h"
 #include "glove/calibration.h"
 #include "glove/glove_source.h"
 #include "hand/human_hand.h"
+#include "hand/urdf_hand.h"
 #include "vision/frame_source.h"
 
 namespace hx::explore {
@@ -43,6 +45,15 @@ struct LiveSetup {
   std::filesystem::path band = "wristband/band.yaml";  ///< relative to models/ unless absolute
   Method method = Method::kBest;
   hand::HandDimensions hand;  ///< the operator's hand (hx hand scale); the model's default otherwise
+  /// A robot hand instead of a person's: its URDF. The glove is then its encoders (degrees, a
+  /// column or `name=value` per joint, glove/encoders.h) and needs no calibration; the profile
+  /// and the calibrations above are not used.
+  std::filesystem::path urdf;
+  std::string tips;  ///< its fingertip links, thumb first (LINK,...); its sidecar's when empty
+  /// The robot's wrist pose from its arm, explore::openWristPoseSource(): csv:FILE (as hx
+  /// retarget writes one) or udp:[ADDRESS:]PORT. The cameras, the stereo calibration and the
+  /// band are then not used. Empty: the band on the wrist, tracked by the cameras.
+  std::string wrist;
 };
 
 /// A recorded live session's calibrations, as their files' text: the glove calibration or the
@@ -67,6 +78,7 @@ class LiveExploration final : public Exploration {
   ~LiveExploration() override;
 
   bool step() override;
+
   double duration_s() const override { return 0.0; }
   std::string name() const override { return name_; }
   const ExplorationPipeline& pipeline() const override { return *pipeline_; }
@@ -77,19 +89,28 @@ class LiveExploration final : public Exploration {
   const calibration::HandCalibration* handCalibration() const override {
     return hand_calibration_ ? &*hand_calibration_ : nullptr;
   }
+  const hand::UrdfHand* robotHand() const override { return robot_ ? &*robot_ : nullptr; }
+  const WristSourceCounters* wristStreamCounters() const override {
+    return wrist_ ? &wrist_->counters() : nullptr;
+  }
 
  private:
-  // The hand and the glove profile of `setup`; the constructors above open the rest.
+  // The hand (a person's or the robot's) and the glove profile of `setup`; the constructors
+  // above open the rest.
   struct HandAndProfile {};
   LiveExploration(const LiveSetup& setup, HandAndProfile);
   // With the hand calibration if there is one, the glove calibration file otherwise.
   void startPipeline(std::optional<calibration::HandCalibration> hand_calibration,
                      const std::filesystem::path& glove_calibration,
                      const std::filesystem::path& stereo_calibration, ExplorationRecorder* recorder);
+  // A robot hand: its exact encoder calibration, its band mount, and its wrist pose source.
+  void startRobot(ExplorationRecorder* recorder);
+  void addSamplesUpTo(Timestamp time);
 
   LiveSetup setup_;
   std::string name_;
   hand::HumanHand hand_;
+  std::optional<hand::UrdfHand> robot_;
   std::unique_ptr<glove::GloveProfile> profile_;
   std::unique_ptr<glove::GloveCalibration> calibration_;
   std::optional<calibration::HandCalibration> hand_calibration_;
@@ -98,6 +119,7 @@ class LiveExploration final : public Exploration {
   SessionClock clock_;
   std::unique_ptr<vision::StereoSource> cameras_;
   std::unique_ptr<glove::GloveSource> glove_;
+  std::unique_ptr<WristPoseSource> wrist_;
   std::optional<glove::GloveSample> pending_sample_;  // read ahead of the frame it follows
   ExplorationPlayback* playback_ = nullptr;
 };

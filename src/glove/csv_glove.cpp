@@ -43,15 +43,14 @@ std::optional<double> parseCell(const std::string& cell) {
 }  // namespace
 
 CsvGloveSource::CsvGloveSource(const std::filesystem::path& file, const GloveProfile& profile)
-    : file_(file), profile_(profile), in_(file, std::ios::binary) {
-  if (!in_) throw FileError({file, {}, {}}, "cannot open the glove recording");
+    : file_(file), profile_(profile), lines_(file, "the glove recording", kMaxLineLength) {
   std::string header;
-  while (readLine(header)) {
+  while (lines_.next(header)) {
     if (!header.empty() && header[0] != '#') break;
     header.clear();
   }
   if (header.empty())
-    throw FileError({file, line_number_, {}}, "expected a header line 'time_s,<sensor names>...'");
+    throw FileError({file, lines_.lineNumber(), {}}, "expected a header line 'time_s,<sensor names>...'");
   const std::vector<std::string> names = splitCells(header);
   std::vector<bool> sensor_seen(static_cast<std::size_t>(profile.sensorCount()), false);
   for (std::size_t c = 0; c < names.size(); ++c) {
@@ -74,74 +73,59 @@ CsvGloveSource::CsvGloveSource(const std::filesystem::path& file, const GlovePro
       }
     }
     if (!is_switch) {
-      throw FileError({file, line_number_, {}},
+      throw FileError({file, lines_.lineNumber(), {}},
                       "the column '" + names[c] + "' is no sensor or switch of the glove profile '" +
                           profile.name() + "'; is this a recording of another glove?");
     }
   }
-  if (time_column_ < 0) throw FileError({file, line_number_, {}}, "expected a column 'time_s'");
+  if (time_column_ < 0) throw FileError({file, lines_.lineNumber(), {}}, "expected a column 'time_s'");
   for (int s = 0; s < profile.sensorCount(); ++s) {
     if (!sensor_seen[s]) {
-      throw FileError({file, line_number_, {}},
+      throw FileError({file, lines_.lineNumber(), {}},
                       "missing the column of the sensor '" + profile.sensors()[s].name + "'");
     }
   }
 }
 
-bool CsvGloveSource::readLine(std::string& line) {
-  line.clear();
-  char c = 0;
-  bool any = false;
-  while (in_.get(c)) {
-    any = true;
-    if (c == '\n') break;
-    if (line.size() >= kMaxLineLength) {
-      throw FileError({file_, line_number_ + 1, {}},
-                      "a line longer than " + std::to_string(kMaxLineLength) + " bytes");
-    }
-    line.push_back(c);
-  }
-  if (any) ++line_number_;
-  return any;
-}
-
 std::optional<GloveSample> CsvGloveSource::next(Duration /*timeout*/) {
   std::string line;
   while (!finished_) {
-    if (!readLine(line)) {
+    if (!lines_.next(line)) {
       finished_ = true;
       return std::nullopt;
     }
     if (line.empty() || line[0] == '#' || line == "\r") continue;
     const std::vector<std::string> cells = splitCells(line);
     if (cells.size() != column_sensor_.size()) {
-      throw FileError({file_, line_number_, {}}, expectedGot(std::to_string(column_sensor_.size()) + " cells",
-                                                             std::to_string(cells.size())));
+      throw FileError(
+          {file_, lines_.lineNumber(), {}},
+          expectedGot(std::to_string(column_sensor_.size()) + " cells", std::to_string(cells.size())));
     }
     GloveSample sample{Timestamp(), Eigen::VectorXd::Constant(profile_.sensorCount(), std::nan("")), {}};
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const std::optional<double> value = parseCell(cells[c]);
       if (!value) {
-        throw FileError({file_, line_number_, {}},
+        throw FileError({file_, lines_.lineNumber(), {}},
                         "column " + std::to_string(c + 1) + ": expected a number, got '" + cells[c] + "'");
       }
       if (static_cast<int>(c) == time_column_) {
-        if (!std::isfinite(*value)) throw FileError({file_, line_number_, {}}, "expected a time in seconds");
+        if (!std::isfinite(*value))
+          throw FileError({file_, lines_.lineNumber(), {}}, "expected a time in seconds");
         sample.time = Timestamp::fromSeconds(*value);
       } else if (column_sensor_[c] >= 0) {
         sample.raw[column_sensor_[c]] = *value;
       } else if (column_switch_[c] >= 0) {
         if (*value != 0.0 && *value != 1.0) {
-          throw FileError({file_, line_number_, {}},
+          throw FileError({file_, lines_.lineNumber(), {}},
                           "column " + std::to_string(c + 1) + ": expected a switch state 0 or 1");
         }
         sample.contact[column_switch_[c]] = *value == 1.0;
       }
     }
     if (counters_.samples > 0 && sample.time < last_time_) {
-      throw FileError({file_, line_number_, {}}, "the time runs backwards (" +
-                                                     std::to_string(sample.time.seconds()) + " s after " +
-                                                     std::to_string(last_time_.seconds()) + " s)");
+      throw FileError({file_, lines_.lineNumber(), {}},
+                      "the time runs backwards (" + std::to_string(sample.time.seconds()) + " s after " +
+                          std::to_string(last_time_.seconds()) + " s)");
     }
     last_time_ = sample.time;
     ++counters_.samples;

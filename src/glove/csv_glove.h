@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/line_reader.h"
 #include "glove/calibration.h"
 #include "glove/glove_source.h"
 
@@ -30,12 +31,9 @@ class CsvGloveSource final : public GloveSource {
   const SourceCounters& counters() const override { return counters_; }
 
  private:
-  bool readLine(std::string& line);
-
   std::filesystem::path file_;
   const GloveProfile& profile_;
-  std::ifstream in_;
-  long long line_number_ = 0;
+  LineReader lines_;
   std::vector<int> column_sensor_;  // per column: sensor index, or -1
   std::vector<int> column_switch_;  // per column: finger index, or -1
   int time_column_ = -1;

@@ -305,4 +305,20 @@ std::array<std::string, kFingerCount> parseTipList(const std::string& comma_sepa
   return links;
 }
 
+std::array<std::string, kFingerCount> fingertipLinksOf(const std::filesystem::path& urdf_file,
+                                                       const std::string& tips) {
+  if (!tips.empty()) return parseTipList(tips);
+  const std::filesystem::path sidecar = tipsSidecarPathFor(urdf_file);
+  if (!std::filesystem::exists(sidecar)) {
+    throw FileError(
+        {urdf_file, {}, {}},
+        "names no fingertips: give its fingertip links, thumb first, as --tips LINK,LINK,LINK,LINK,LINK "
+        "or in " +
+            sidecar.string() +
+            " (fingertips: {thumb: LINK, index: LINK, middle: LINK, ring: LINK, "
+            "little: LINK})");
+  }
+  return readUrdfTips(sidecar);
+}
+
 }  // namespace hx::hand

@@ -70,5 +70,9 @@ std::array<std::string, kFingerCount> readUrdfTips(const std::filesystem::path& 
 /// The fingertip links of `--tips LINK,LINK,LINK,LINK,LINK`, thumb first.
 /// @throws std::invalid_argument naming what is wrong, when there are not five non-empty names.
 std::array<std::string, kFingerCount> parseTipList(const std::string& comma_separated);
+/// The fingertip links of `urdf_file`: from `tips` (as parseTipList() takes them) when given,
+/// else from its sidecar. @throws FileError naming the URDF when neither names them, saying how to.
+std::array<std::string, kFingerCount> fingertipLinksOf(const std::filesystem::path& urdf_file,
+                                                       const std::string& tips);
 
 }  // namespace hx::hand

@@ -2,7 +2,7 @@
 # The command-line contracts, run against the real hx binary.
 hx_test(cli_test
   SOURCES hx_cli_test.cpp
-  LINKS hx::glove nlohmann_json::nlohmann_json
+  LINKS hx::glove hx::io nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(cli_test PRIVATE HX_CLI_BINARY="$<TARGET_FILE:hx>")
 add_dependencies(cli_test hx)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "io/point_cloud_io.h"
 #include "support/hx_command.h"
 #include "support/temporary_directory.h"
 
@@ -534,6 +535,50 @@ TEST(HxCli, RetargetMapsARecordedExplorationOntoTheRobotHand) {
       runHx("retarget " + session + " --urdf " + robot + " --tips a,b,c,d,e --out " + out);
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.output.find("has no link 'a'"), std::string::npos) << missing.output;
+}
+
+// The robot plays a retargeted exploration through the same pipeline, its encoders and the arm's
+// wrist poses as live streams (recordings of them): it touches where the person touched.
+TEST(HxCli, ARobotPlayingARetargetedExplorationTouchesWhereThePersonDid) {
+  const testing::TemporaryDirectory folder;
+  const std::string session = (folder / "circle.hxs").string();
+  const CommandResult explored = runHx("explore --scenario circle --seconds 6 --session " + session +
+                                       " --out " + (folder / "person").string());
+  ASSERT_EQ(explored.exit_code, 0) << explored.output;
+  const std::string robot = std::string(HX_SOURCE_DIR) + "/models/hands/five-finger-robot.urdf";
+  const std::string joints = (folder / "robot.csv").string();
+  ASSERT_EQ(runHx("retarget " + session + " --urdf " + robot + " --out " + joints + " --json").exit_code, 0);
+  const std::string wrist = (folder / "robot.wrist.csv").string();
+  const std::string live = "explore --live --urdf " + robot + " --glove csv:" + joints;
+  const CommandResult played =
+      runHx(live + " --wrist csv:" + wrist + " --out " + (folder / "robot").string());
+  ASSERT_EQ(played.exit_code, 0) << played.output;
+  const nlohmann::json report = nlohmann::json::parse(readFile(folder / "robot" / "report.json"));
+  EXPECT_EQ(report["calibration"]["method"], "none");
+  EXPECT_EQ(report["robot"]["wrist"], "given");
+  EXPECT_GT(report["robot"]["wrist_stream"]["poses"].get<long long>(), 60);
+  EXPECT_EQ(report["robot"]["wrist_stream"]["malformed"], 0);
+
+  const PointCloud person = io::readPointCloud(folder / "person" / "cloud.ply");
+  const PointCloud touched = io::readPointCloud(folder / "robot" / "cloud.ply");
+  ASSERT_GT(touched.size(), 60u);
+  for (const Vector3& p : touched.positions) {
+    double nearest_mm = 1e9;
+    for (const Vector3& q : person.positions)
+      nearest_mm = std::min(nearest_mm, 1e3 * (p - q).norm());  // metres read
+    ASSERT_LT(nearest_mm, 0.05) << "a robot contact where the person did not touch";
+  }
+
+  // A bad wrist pose names its file and line; a wrist stream needs a robot.
+  writeFileAtomically(folder / "bad.wrist.csv",
+                      "time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n0,1,2,3,1,0,0,0\n0.1,1,2,3,1,1,0,0\n");
+  const CommandResult bad = runHx(live + " --wrist csv:" + (folder / "bad.wrist.csv").string());
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.output.find("bad.wrist.csv:3: qw,qx,qy,qz: expected a unit quaternion"), std::string::npos)
+      << bad.output;
+  const CommandResult person_wrist = runHx("explore --live --glove csv:" + joints + " --wrist csv:" + wrist);
+  EXPECT_EQ(person_wrist.exit_code, 1);
+  EXPECT_NE(person_wrist.output.find("give its hand as --urdf"), std::string::npos) << person_wrist.output;
 }
 
 }  // namespace

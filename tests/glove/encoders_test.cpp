@@ -6,11 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
 #include <cmath>
-#include <netinet/in.h>
 #include <random>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include "core/atomic_file.h"
@@ -23,6 +20,7 @@
 #include "hand/kinematics.h"
 #include "hand/urdf_hand.h"
 #include "support/temporary_directory.h"
+#include "support/udp_datagram.h"
 
 namespace hx::glove {
 namespace {
@@ -141,14 +139,7 @@ TEST(Encoders, AsciiLinesByJointNameOverUdp) {
   SessionClock clock;
   LiveGloveSource source(profile, openUdpPort(parseUdpEndpoint("udp:" + std::to_string(port))),
                          LiveProtocol::kAscii, clock);
-  const int sender = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(static_cast<std::uint16_t>(port));
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const std::string lines = "ff_j3=31.5 ff_j9=2\nth_j1=12.5,ff_j3=31.5 S2\n";
-  ASSERT_GT(::sendto(sender, lines.data(), lines.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to), 0);
-  ::close(sender);
+  ASSERT_TRUE(hx::testing::sendUdpDatagram(port, "ff_j3=31.5 ff_j9=2\nth_j1=12.5,ff_j3=31.5 S2\n"));
   std::optional<GloveSample> sample;
   for (int i = 0; i < 20 && !sample; ++i) sample = source.next(std::chrono::milliseconds(50));
   ASSERT_TRUE(sample.has_value());

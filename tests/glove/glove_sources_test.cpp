@@ -1,12 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
 #include <fcntl.h>
 #include <filesystem>
-#include <netinet/in.h>
 #include <pty.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include "core/atomic_file.h"
@@ -15,6 +12,7 @@
 #include "glove/glove_protocols.h"
 #include "glove_test_support.h"
 #include "support/temporary_directory.h"
+#include "support/udp_datagram.h"
 
 namespace hx::glove {
 namespace {
@@ -181,19 +179,9 @@ TEST(LiveGloveSource, RefusesDatagramsFromASenderThatWasNotNamed) {
       profile, openUdpPort(parseUdpEndpoint("udp:0.0.0.0:" + std::to_string(port) + ",from=127.0.0.1")),
       LiveProtocol::kAscii, clock);
   const auto send = [port](const char* from, int first) {
-    const int sender = ::socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in local{};
-    local.sin_family = AF_INET;
-    ::inet_pton(AF_INET, from, &local.sin_addr);
-    EXPECT_EQ(::bind(sender, reinterpret_cast<sockaddr*>(&local), sizeof local), 0) << from;
-    sockaddr_in to{};
-    to.sin_family = AF_INET;
-    to.sin_port = htons(static_cast<std::uint16_t>(port));
-    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     std::string line;
     for (int s = 0; s < 18; ++s) line += (s ? "," : "") + std::to_string(first + s);
-    EXPECT_GT(::sendto(sender, line.data(), line.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to), 0);
-    ::close(sender);
+    EXPECT_TRUE(hx::testing::sendUdpDatagram(port, line, from)) << from;
   };
   send("127.0.0.2", 500);  // another machine, as far as the filter knows
   send("127.0.0.1", 100);
@@ -211,16 +199,10 @@ TEST(LiveGloveSource, ReadsAsciiLinesFromUdp) {
   SessionClock clock;
   LiveGloveSource source(profile, openUdpPort(parseUdpEndpoint("udp:" + std::to_string(port))),
                          LiveProtocol::kAscii, clock);
-  const int sender = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in to{};
-  to.sin_family = AF_INET;
-  to.sin_port = htons(static_cast<std::uint16_t>(port));
-  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   std::string line;
   for (int s = 0; s < 18; ++s) line += (s ? "," : "") + std::to_string(100 + s);
   line += " S16";
-  ASSERT_GT(::sendto(sender, line.data(), line.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to), 0);
-  ::close(sender);
+  ASSERT_TRUE(hx::testing::sendUdpDatagram(port, line));
   std::optional<GloveSample> sample;
   for (int i = 0; i < 20 && !sample; ++i) sample = source.next(std::chrono::milliseconds(50));
   ASSERT_TRUE(sample.has_value());
