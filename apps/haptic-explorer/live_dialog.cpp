@@ -23,11 +23,15 @@ LiveDialog::LiveDialog(QWidget* parent) : QDialog(parent), ui_(std::make_unique<
   ui_->live_stereo_calibration->setText(settings.value("live/stereo_calibration").toString());
   ui_->live_hand_length->setValue(settings.value("live/hand_length_mm", 0.0).toDouble());
   ui_->live_hand_breadth->setValue(settings.value("live/hand_breadth_mm", 0.0).toDouble());
+  ui_->live_urdf->setText(settings.value("live/urdf").toString());
+  ui_->live_tips->setText(settings.value("live/tips").toString());
+  ui_->live_wrist->setText(settings.value("live/wrist").toString());
   for (auto [edit, browse, filter] :
        {std::tuple{ui_->live_glove_calibration, ui_->live_glove_calibration_browse,
                    tr("Calibrations (*.yaml)")},
         std::tuple{ui_->live_stereo_calibration, ui_->live_stereo_calibration_browse,
-                   tr("OpenCV YAML (*.yaml *.yml *.xml)")}}) {
+                   tr("OpenCV YAML (*.yaml *.yml *.xml)")},
+        std::tuple{ui_->live_urdf, ui_->live_urdf_browse, tr("Robot hands (*.urdf)")}}) {
     connect(browse, &QPushButton::clicked, this, [this, edit = edit, filter = filter] {
       const QString file = QFileDialog::getOpenFileName(this, tr("Choose a file"),
                                                         QFileInfo(edit->text()).absolutePath(), filter);
@@ -55,6 +59,9 @@ void LiveDialog::remember() const {
   settings.setValue("live/stereo_calibration", ui_->live_stereo_calibration->text());
   settings.setValue("live/hand_length_mm", ui_->live_hand_length->value());
   settings.setValue("live/hand_breadth_mm", ui_->live_hand_breadth->value());
+  settings.setValue("live/urdf", ui_->live_urdf->text());
+  settings.setValue("live/tips", ui_->live_tips->text());
+  settings.setValue("live/wrist", ui_->live_wrist->text());
 }
 
 explore::LiveSetup LiveDialog::setup(Method method) const {
@@ -74,6 +81,9 @@ explore::LiveSetup LiveDialog::setup(Method method) const {
   setup.method = method;
   if (ui_->live_hand_length->value() > 0.0) setup.hand.length_m = mmToM(ui_->live_hand_length->value());
   if (ui_->live_hand_breadth->value() > 0.0) setup.hand.breadth_m = mmToM(ui_->live_hand_breadth->value());
+  setup.urdf = ui_->live_urdf->text().trimmed().toStdString();
+  setup.tips = ui_->live_tips->text().trimmed().toStdString();
+  setup.wrist = ui_->live_wrist->text().trimmed().toStdString();
   return setup;
 }
 

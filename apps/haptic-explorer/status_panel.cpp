@@ -52,7 +52,8 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
   }
   // Who explores, in simulation: the pipeline has only the model.
   const explore::ExplorationTruth* truth = exploration->truth();
-  ui_->title_person->setText(truth && truth->robot ? tr("Robot") : tr("Person"));
+  const bool robot_explores = exploration->robotHand() != nullptr;
+  ui_->title_person->setText(robot_explores ? tr("Robot") : tr("Person"));
   if (truth && truth->robot) {
     const explore::ExplorationTruth::Robot& robot = *truth->robot;
     set("person", robot.wrist == "band"
@@ -72,6 +73,18 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
                             .arg(person.bone_scale_rms_pct, 0, 'f', 1)
                             .arg(person.band_offset_mm, 0, 'f', 1)
                             .arg(person.band_offset_deg, 0, 'f', 1));
+  } else if (robot_explores) {
+    const explore::WristSourceCounters* wrist = exploration->wristStreamCounters();
+    set("person", wrist == nullptr
+                      ? tr("live: %1, its encoders; the band on its wrist")
+                            .arg(QString::fromStdString(exploration->name()))
+                      : tr("live: %1; %2 wrist poses from the arm, %3 malformed lines dropped%4")
+                            .arg(QString::fromStdString(exploration->name()))
+                            .arg(wrist->poses)
+                            .arg(wrist->malformed)
+                            .arg(wrist->last_problem.empty()
+                                     ? QString()
+                                     : tr(" (last: %1)").arg(QString::fromStdString(wrist->last_problem))));
   } else {
     set("person", tr("- (live: the operator)"));
   }

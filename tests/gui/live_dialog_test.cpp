@@ -38,6 +38,9 @@ TEST_F(LiveDialogTest, TheFieldsBecomeTheSetupAndAreRememberedOnStart) {
     dialog.findChild<QLineEdit*>("live_cameras")->setText("left.avi,right.avi");
     dialog.findChild<QDoubleSpinBox*>("live_frame_rate")->setValue(25.0);
     dialog.findChild<QDoubleSpinBox*>("live_hand_length")->setValue(176.0);
+    EXPECT_TRUE(defaults.urdf.empty() && defaults.wrist.empty()) << "a person's hand and the band by default";
+    dialog.findChild<QLineEdit*>("live_urdf")->setText("/robots/hand.urdf ");
+    dialog.findChild<QLineEdit*>("live_wrist")->setText("udp:5006");
     const explore::LiveSetup setup = dialog.setup(Method::kPaper);
     EXPECT_EQ(setup.glove, "udp:5005") << "trimmed";
     EXPECT_EQ(setup.glove_profile, "cyberglove-22");
@@ -45,6 +48,8 @@ TEST_F(LiveDialogTest, TheFieldsBecomeTheSetupAndAreRememberedOnStart) {
     EXPECT_EQ(setup.frame_rate_hz, 25.0);
     EXPECT_DOUBLE_EQ(setup.hand.length_m, 0.176);
     EXPECT_EQ(setup.method, Method::kPaper);
+    EXPECT_EQ(setup.urdf, "/robots/hand.urdf");
+    EXPECT_EQ(setup.wrist, "udp:5006");
     dialog.findChild<QDialogButtonBox*>("buttons")->button(QDialogButtonBox::Ok)->click();
     EXPECT_EQ(dialog.result(), QDialog::Accepted);
   }
@@ -55,6 +60,8 @@ TEST_F(LiveDialogTest, TheFieldsBecomeTheSetupAndAreRememberedOnStart) {
   EXPECT_EQ(remembered.cameras, "left.avi,right.avi");
   EXPECT_EQ(remembered.frame_rate_hz, 25.0);
   EXPECT_DOUBLE_EQ(remembered.hand.length_m, 0.176);
+  EXPECT_EQ(remembered.urdf, "/robots/hand.urdf");
+  EXPECT_EQ(remembered.wrist, "udp:5006");
 }
 
 TEST_F(LiveDialogTest, CancelRemembersNothing) {

@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <numeric>
 #include <set>
 
@@ -54,6 +55,7 @@
 #include "support/device_tape.h"
 #include "support/gui_test_support.h"
 #include "support/held_pose_scenario.h"
+#include "support/hx_command.h"
 #include "vision/stereo_rig.h"
 #include "window_capture.h"
 
@@ -144,6 +146,9 @@ void exploreUntil(MainWindow& window, std::size_t contacts) {
   const_cast<ExplorationRunner&>(window.runner()).pause();
   processEventsFor(600);  // the analysis and the views catch up
 }
+
+// Runs the window's exploration as fast as it goes to its end.
+void exploreToTheEnd(MainWindow& window) { exploreUntil(window, std::numeric_limits<std::size_t>::max()); }
 
 // Pixels that differ between two images of the same size.
 long long differingPixels(const QImage& a, const QImage& b) {
@@ -687,13 +692,7 @@ TEST_F(MainWindowTest, ASessionACrashLeftBehindIsOfferedAndReplaysToItsContacts)
   answerMessageBoxes("Replay");
   ASSERT_TRUE(window.offerRecovery());
   ASSERT_TRUE(window.runner().replaying());
-  auto* speed = window.findChild<QComboBox*>("speed");
-  speed->setCurrentIndex(speed->findData(0.0));
-  emit speed->activated(speed->currentIndex());
-  QElapsedTimer waited;
-  waited.start();
-  while (window.runner().state() == ExplorationRunner::State::kRunning && waited.elapsed() < 120000)
-    processEventsFor(100);
+  exploreToTheEnd(window);
   ASSERT_EQ(window.cloud().size(), recorded.size()) << "the replay gives the recorded contacts";
   for (std::size_t i = 0; i < recorded.size(); ++i) {
     ASSERT_EQ(window.cloud().point(i).p_world, recorded[i].p_world) << "contact " << i + 1;
@@ -768,13 +767,7 @@ TEST_F(MainWindowTest, LiveDevicesRunInTheWindowAndAreRecorded) {
   MainWindow window;
   window.show();
   ASSERT_TRUE(window.startLive(setup));
-  auto* speed = window.findChild<QComboBox*>("speed");
-  speed->setCurrentIndex(speed->findData(0.0));
-  emit speed->activated(speed->currentIndex());
-  QElapsedTimer waited;
-  waited.start();
-  while (window.runner().state() == ExplorationRunner::State::kRunning && waited.elapsed() < 120000)
-    processEventsFor(100);
+  exploreToTheEnd(window);
   EXPECT_EQ(window.cloud().size(), simulated.session().contacts().size())
       << "the same contacts as the simulation";
   const std::filesystem::path recorded = window.runner().sessionFile();
@@ -785,6 +778,48 @@ TEST_F(MainWindowTest, LiveDevicesRunInTheWindowAndAreRecorded) {
   EXPECT_EQ(info.contacts, static_cast<long long>(window.cloud().size()));
   EXPECT_TRUE(window.findChild<QLabel*>("status_glove")->text().contains("malformed"))
       << "the glove stream's counters";
+}
+
+// A person's exploration retargeted to the robot hand, played in the window from the robot's
+// streams (recordings of its encoders and of its arm's wrist poses): the robot hand is drawn,
+// the panel says where its wrist pose comes from, and its contacts are those hx finds.
+TEST_F(MainWindowTest, TheWindowPlaysARetargetedExplorationOnTheRobotHand) {
+  REQUIRE_DISPLAY();
+  application();
+  QTemporaryDir directory;
+  const std::filesystem::path folder = directory.path().toStdString();
+  const std::string session = (folder / "circle.hxsession").string();
+  ASSERT_EQ(testing::runHx("explore --scenario circle --seconds 5 --session " + session).exit_code, 0);
+  const std::string urdf = std::string(HX_SOURCE_DIR) + "/models/hands/five-finger-robot.urdf";
+  const testing::CommandResult retargeted =
+      testing::runHx("retarget " + session + " --urdf " + urdf + " --out " + (folder / "robot.csv").string());
+  ASSERT_EQ(retargeted.exit_code, 0) << retargeted.output;
+  explore::LiveSetup setup;
+  setup.urdf = urdf;
+  setup.glove = "csv:" + (folder / "robot.csv").string();
+  setup.wrist = "csv:" + (folder / "robot.wrist.csv").string();
+  const testing::CommandResult played =
+      testing::runHx("explore --live --urdf " + urdf + " --glove " + setup.glove + " --wrist " + setup.wrist +
+                     " --out " + (folder / "hx").string());
+  ASSERT_EQ(played.exit_code, 0) << played.output;
+  const std::size_t hx_points = io::readPointCloud(folder / "hx" / "cloud.ply").size();
+
+  MainWindow window;
+  window.resize(1400, 860);
+  window.show();
+  ASSERT_TRUE(window.startLive(setup));
+  ASSERT_NE(window.exploration()->robotHand(), nullptr);
+  exploreToTheEnd(window);
+  EXPECT_GT(hx_points, 40u);
+  EXPECT_EQ(window.cloud().size(), hx_points) << "the window's contacts are hx's";
+  EXPECT_TRUE(window.runner().sessionFile().empty()) << "a robot's live session is not recorded yet";
+  EXPECT_EQ(window.findChild<QLabel*>("title_person")->text(), "Robot");
+  EXPECT_TRUE(window.findChild<QLabel*>("status_person")->text().contains("wrist poses from the arm"))
+      << window.findChild<QLabel*>("status_person")->text().toStdString();
+  const QImage all = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+  window.setLayerVisible(MainWindow::Layer::kHand, false);
+  const QImage without = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+  EXPECT_GT(differingPixels(all, without), 500) << "the robot hand shows too little";
 }
 
 }  // namespace
