@@ -26,6 +26,7 @@ LiveDialog::LiveDialog(QWidget* parent) : QDialog(parent), ui_(std::make_unique<
   ui_->live_urdf->setText(settings.value("live/urdf").toString());
   ui_->live_tips->setText(settings.value("live/tips").toString());
   ui_->live_wrist->setText(settings.value("live/wrist").toString());
+  ui_->live_contact_threshold->setValue(settings.value("live/contact_threshold", 0.0).toDouble());
   for (auto [edit, browse, filter] :
        {std::tuple{ui_->live_glove_calibration, ui_->live_glove_calibration_browse,
                    tr("Calibrations (*.yaml)")},
@@ -62,6 +63,7 @@ void LiveDialog::remember() const {
   settings.setValue("live/urdf", ui_->live_urdf->text());
   settings.setValue("live/tips", ui_->live_tips->text());
   settings.setValue("live/wrist", ui_->live_wrist->text());
+  settings.setValue("live/contact_threshold", ui_->live_contact_threshold->value());
 }
 
 explore::LiveSetup LiveDialog::setup(Method method) const {
@@ -84,6 +86,8 @@ explore::LiveSetup LiveDialog::setup(Method method) const {
   setup.urdf = ui_->live_urdf->text().trimmed().toStdString();
   setup.tips = ui_->live_tips->text().trimmed().toStdString();
   setup.wrist = ui_->live_wrist->text().trimmed().toStdString();
+  if (ui_->live_contact_threshold->value() > 0.0)
+    setup.contact_threshold = ui_->live_contact_threshold->value();
   return setup;
 }
 

@@ -45,7 +45,8 @@ struct ExploreOptions {
   std::string glove, glove_profile = "paper-23", glove_calibration, cameras, stereo;
   double frame_rate_hz = 30.0;
   double hand_length_mm = 0.0, hand_breadth_mm = 0.0;
-  std::string urdf, tips, wrist;           // hx explore --live with a robot hand
+  std::string urdf, tips, wrist;  // hx explore --live with a robot hand
+  std::optional<double> contact_threshold;
   bool error_budget = false;               // hx explore --error-budget
   std::optional<std::string> calibration;  // hx explore: the scenario's calibration method, replaced
 };
@@ -259,6 +260,7 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
   setup.urdf = options.urdf;
   setup.tips = options.tips;
   setup.wrist = options.wrist;
+  setup.contact_threshold = options.contact_threshold;
   return setup;
 }
 
@@ -279,8 +281,9 @@ void checkLiveRobotOptions(const ExploreOptions& options) {
 }
 
 void checkLivePersonOptions(const ExploreOptions& options) {
-  if (!options.wrist.empty())
-    throwInvalidArgument("hx explore --live", "--wrist is a robot arm's wrist pose: give its hand as --urdf");
+  if (!options.wrist.empty() || options.contact_threshold)
+    throwInvalidArgument("hx explore --live",
+                         "--wrist and --contact-threshold are a robot's: give its hand as --urdf");
   for (const auto& [value, flag] :
        {std::pair{&options.glove, "--glove"}, std::pair{&options.cameras, "--cameras"},
         std::pair{&options.stereo, "--stereo"}}) {
@@ -661,6 +664,12 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       "--wrist", options->wrist,
       "--live --urdf: the arm's wrist pose, csv:FILE (as hx retarget writes) or udp:[ADDRESS:]PORT, "
       "instead of the band on --cameras");
+  explore
+      ->add_option(
+          "--contact-threshold", options->contact_threshold,
+          "--live --urdf: the contacts are efforts, <finger>_effort, touching at or above this (their "
+          "unit); switches <finger>_contact (0 or 1) otherwise")
+      ->check(CLI::PositiveNumber);
   CLI::App* paper = app.add_subcommand(
       "paper", "Run the paper's four scenarios with both methods; print its table beside ours");
   paper->add_option("--out", options->out, "Folder for every run's outputs and paper-table.md");

@@ -92,9 +92,12 @@ LiveExploration::LiveExploration(const LiveSetup& setup, HandAndProfile)
   if (!setup_.urdf.empty()) {
     robot_ = hand::loadUrdfHand(setup_.urdf, hand::fingertipLinksOf(setup_.urdf, setup_.tips));
     profile_ = std::make_unique<glove::GloveProfile>(
-        glove::encoderProfile(robot_->model, setup_.urdf.stem().string()));
+        glove::encoderProfile(robot_->model, setup_.urdf.stem().string(), 0.1, setup_.contact_threshold));
     return;
   }
+  if (setup_.contact_threshold)
+    throw std::invalid_argument(
+        "a contact threshold is for a robot's effort channels: give its hand's URDF too");
   if (!setup_.wrist.empty())
     throw std::invalid_argument("a wrist pose stream (" + setup_.wrist +
                                 ") is a robot arm's: give its hand's URDF too");

@@ -54,6 +54,10 @@ struct LiveSetup {
   /// retarget writes one) or udp:[ADDRESS:]PORT. The cameras, the stereo calibration and the
   /// band are then not used. Empty: the band on the wrist, tracked by the cameras.
   std::string wrist;
+  /// The robot's contact channels as efforts (`<finger>_effort`: a fingertip force sensor or
+  /// a motor's torque), a finger touching at or above this, in their unit; switches
+  /// (`<finger>_contact`, 0 or 1) when not given.
+  std::optional<double> contact_threshold;
 };
 
 /// A recorded live session's calibrations, as their files' text: the glove calibration or the

@@ -114,6 +114,9 @@ std::optional<GloveSample> CsvGloveSource::next(Duration /*timeout*/) {
         sample.time = Timestamp::fromSeconds(*value);
       } else if (column_sensor_[c] >= 0) {
         sample.raw[column_sensor_[c]] = *value;
+      } else if (column_switch_[c] >= 0 && profile_.contactThreshold()) {
+        // An effort: NaN is a reading missing, and says nothing of the contact.
+        if (!std::isnan(*value)) sample.contact[column_switch_[c]] = *value >= *profile_.contactThreshold();
       } else if (column_switch_[c] >= 0) {
         if (*value != 0.0 && *value != 1.0) {
           throw FileError({file_, lines_.lineNumber(), {}},

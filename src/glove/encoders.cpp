@@ -8,7 +8,8 @@
 
 namespace hx::glove {
 
-GloveProfile encoderProfile(const hand::HandModel& model, const std::string& name, double resolution_deg) {
+GloveProfile encoderProfile(const hand::HandModel& model, const std::string& name, double resolution_deg,
+                            std::optional<double> contact_threshold) {
   std::vector<SensorSpec> channels;
   std::vector<std::string> joint_names;
   std::vector<JointSource> sources;
@@ -30,12 +31,13 @@ GloveProfile encoderProfile(const hand::HandModel& model, const std::string& nam
   }
   std::array<std::optional<std::string>, hand::kFingerCount> contacts;
   for (hand::Finger finger : hand::kAllFingers)
-    contacts[static_cast<int>(finger)] = std::string(hand::fingerName(finger)) + "_contact";
+    contacts[static_cast<int>(finger)] =
+        std::string(hand::fingerName(finger)) + (contact_threshold ? "_effort" : "_contact");
   // The bits an encoder of that step needs over a full turn.
   const int bits = static_cast<int>(std::ceil(std::log2(360.0 / resolution_deg)));
   return GloveProfile(name, "joint encoders of " + name + ", degrees, step " + std::to_string(resolution_deg),
                       bits, std::move(channels), contacts, std::move(joint_names), std::move(sources),
-                      SensorKind::kEncoders);
+                      SensorKind::kEncoders, contact_threshold);
 }
 
 GloveCalibration encoderCalibration(const GloveProfile& profile) {

@@ -19,9 +19,12 @@
 
 namespace hx::glove {
 
-/// `resolution_deg` is the encoders' step (the simulator quantises to it).
+/// `resolution_deg` is the encoders' step (the simulator quantises to it). With a
+/// `contact_threshold`, each finger's contact channel is `<finger>_effort`, a force or effort
+/// that touches at or above the threshold, instead of the switch `<finger>_contact`.
 GloveProfile encoderProfile(const hand::HandModel& model, const std::string& name,
-                            double resolution_deg = 0.1);
+                            double resolution_deg = 0.1,
+                            std::optional<double> contact_threshold = std::nullopt);
 
 /// Degrees to radians for every independent joint of `profile` (made by encoderProfile()).
 /// `profile` must outlive the calibration.

@@ -20,13 +20,14 @@ GloveProfile::GloveProfile(std::string name, std::string description, int resolu
                            std::vector<SensorSpec> sensors,
                            std::array<std::optional<std::string>, hand::kFingerCount> switch_channels,
                            std::vector<std::string> joint_names, std::vector<JointSource> joint_sources,
-                           SensorKind kind)
+                           SensorKind kind, std::optional<double> contact_threshold)
     : name_(std::move(name)),
       description_(std::move(description)),
       resolution_bits_(resolution_bits),
       kind_(kind),
       sensors_(std::move(sensors)),
       switch_channels_(std::move(switch_channels)),
+      contact_threshold_(contact_threshold),
       joint_names_(std::move(joint_names)),
       joint_sources_(std::move(joint_sources)) {
   if (joint_names_.size() != joint_sources_.size()) {

@@ -45,7 +45,8 @@ class GloveProfile {
                std::vector<SensorSpec> sensors,
                std::array<std::optional<std::string>, hand::kFingerCount> switch_channels,
                std::vector<std::string> joint_names, std::vector<JointSource> joint_sources,
-               SensorKind kind = SensorKind::kBendSensors);
+               SensorKind kind = SensorKind::kBendSensors,
+               std::optional<double> contact_threshold = std::nullopt);
 
   const std::string& name() const { return name_; }
   const std::string& description() const { return description_; }
@@ -58,6 +59,9 @@ class GloveProfile {
   const std::array<std::optional<std::string>, hand::kFingerCount>& switchChannels() const {
     return switch_channels_;
   }
+  /// When set, the contact channels read a force or an effort (a robot's fingertip sensor or
+  /// its motors' torque), and a finger touches at or above this; a switch, 0 or 1, otherwise.
+  const std::optional<double>& contactThreshold() const { return contact_threshold_; }
   /// Per joint of the hand model (in the model's order).
   const std::vector<JointSource>& jointSources() const { return joint_sources_; }
   const std::vector<std::string>& jointNames() const { return joint_names_; }
@@ -71,6 +75,7 @@ class GloveProfile {
   SensorKind kind_;
   std::vector<SensorSpec> sensors_;
   std::array<std::optional<std::string>, hand::kFingerCount> switch_channels_;
+  std::optional<double> contact_threshold_;
   std::vector<std::string> joint_names_;
   std::vector<JointSource> joint_sources_;
 };

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/number_text.h"
 #include "glove/csv_glove.h"
 
 namespace hx::glove {
@@ -68,8 +69,13 @@ class CyberGloveParser final : public RecordParser {
 
 class AsciiLineParser final : public RecordParser {
  public:
-  AsciiLineParser(int sensor_count, std::vector<std::string> channel_names)
-      : sensor_count_(sensor_count), channel_names_(std::move(channel_names)) {}
+  AsciiLineParser(int sensor_count, std::vector<std::string> channel_names,
+                  std::array<std::optional<std::string>, hand::kFingerCount> contact_names,
+                  std::optional<double> contact_threshold)
+      : sensor_count_(sensor_count),
+        channel_names_(std::move(channel_names)),
+        contact_names_(std::move(contact_names)),
+        contact_threshold_(contact_threshold) {}
 
   void feed(const std::vector<std::uint8_t>& bytes, std::vector<GloveRecord>& records) override {
     for (std::uint8_t byte : bytes) {
@@ -155,6 +161,17 @@ class AsciiLineParser final : public RecordParser {
         continue;
       }
       const std::string_view name = token.substr(0, equals);
+      if (const auto contact = std::find(contact_names_.begin(), contact_names_.end(), name);
+          contact != contact_names_.end()) {
+        const std::optional<double> value = parseNumber(token.substr(equals + 1));
+        if (!value || std::isnan(*value) || (!contact_threshold_ && *value != 0.0 && *value != 1.0)) {
+          return reject("the value of '" + std::string(name) + "' is no " +
+                        (contact_threshold_ ? "number" : "switch state 0 or 1"));
+        }
+        record.contacts[contact - contact_names_.begin()] =
+            contact_threshold_ ? *value >= *contact_threshold_ : *value == 1.0;
+        continue;
+      }
       const auto channel = std::find(channel_names_.begin(), channel_names_.end(), name);
       if (channel == channel_names_.end())
         return reject("'" + std::string(name) +
@@ -171,6 +188,8 @@ class AsciiLineParser final : public RecordParser {
 
   int sensor_count_;
   std::vector<std::string> channel_names_;
+  std::array<std::optional<std::string>, hand::kFingerCount> contact_names_;
+  std::optional<double> contact_threshold_;
   std::string line_;
   bool overlong_ = false;
 };
@@ -189,8 +208,12 @@ std::unique_ptr<RecordParser> makeCyberGloveParser(int sensor_count, bool status
   return std::make_unique<CyberGloveParser>(sensor_count, status_byte);
 }
 
-std::unique_ptr<RecordParser> makeAsciiLineParser(int sensor_count, std::vector<std::string> channel_names) {
-  return std::make_unique<AsciiLineParser>(sensor_count, std::move(channel_names));
+std::unique_ptr<RecordParser> makeAsciiLineParser(
+    int sensor_count, std::vector<std::string> channel_names,
+    std::array<std::optional<std::string>, hand::kFingerCount> contact_names,
+    std::optional<double> contact_threshold) {
+  return std::make_unique<AsciiLineParser>(sensor_count, std::move(channel_names), std::move(contact_names),
+                                           contact_threshold);
 }
 
 std::string encodeCyberGloveRecord(char command, const std::vector<std::uint8_t>& values,
@@ -208,7 +231,11 @@ LiveGloveSource::LiveGloveSource(const GloveProfile& profile, std::unique_ptr<By
   bool has_switches = false;
   for (const auto& channel : profile.switchChannels()) has_switches = has_switches || channel.has_value();
   parser_ = protocol == LiveProtocol::kAscii
-                ? makeAsciiLineParser(profile.sensorCount(), channelNames(profile))
+                ? makeAsciiLineParser(profile.sensorCount(), channelNames(profile),
+                                      profile.kind() == SensorKind::kEncoders
+                                          ? profile.switchChannels()
+                                          : decltype(profile.switchChannels()){},
+                                      profile.contactThreshold())
                 : makeCyberGloveParser(profile.sensorCount(), has_switches);
 }
 
@@ -237,6 +264,7 @@ GloveSample LiveGloveSource::toSample(const GloveRecord& record) const {
   for (int f = 0; f < hand::kFingerCount; ++f) {
     if (profile_.switchChannels()[f] && record.switch_bits)
       sample.contact[f] = ((*record.switch_bits >> f) & 1) != 0;
+    if (record.contacts[f]) sample.contact[f] = *record.contacts[f];
   }
   return sample;
 }

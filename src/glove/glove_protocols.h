@@ -12,8 +12,9 @@
 /// (bit 0 thumb ... bit 4 little), e.g. `512,498,...,301 S2`. Lines starting with `#` are
 /// comments. Over a serial device or UDP (one or more lines per datagram). A robot hand's
 /// encoders (encoders.h) may name their joints instead, in any order, in degrees:
-/// `ff_j4=-2.5 ff_j3=31.0 ... S2`; a joint the line leaves out reads NaN (the validator flags
-/// it), and a name that is no joint of the hand drops the line, and is said.
+/// `ff_j4=-2.5 ff_j3=31.0 ... S2`, and their contacts too, `index_contact=1` or, read as efforts
+/// against a threshold, `index_effort=0.8`; a joint the line leaves out reads NaN (the validator
+/// flags it), and a name that is no joint of the hand drops the line, and is said.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +33,8 @@ namespace hx::glove {
 struct GloveRecord {
   Eigen::VectorXd raw;
   std::optional<std::uint8_t> switch_bits;
+  /// Contacts a line gave by name (`index_contact=1`, `index_effort=0.8`); they override the bits.
+  std::array<std::optional<bool>, hand::kFingerCount> contacts{};
 };
 
 class RecordParser {
@@ -51,9 +54,13 @@ class RecordParser {
 };
 
 std::unique_ptr<RecordParser> makeCyberGloveParser(int sensor_count, bool status_byte);
-/// `channel_names`, when given, are the names a line may give its values by (`name=value`).
-std::unique_ptr<RecordParser> makeAsciiLineParser(int sensor_count,
-                                                  std::vector<std::string> channel_names = {});
+/// `channel_names`, when given, are the names a line may give its values by (`name=value`);
+/// `contact_names`, those of the fingers' contact channels, switches (0 or 1) or, with a
+/// `contact_threshold`, efforts that touch at or above it.
+std::unique_ptr<RecordParser> makeAsciiLineParser(
+    int sensor_count, std::vector<std::string> channel_names = {},
+    std::array<std::optional<std::string>, hand::kFingerCount> contact_names = {},
+    std::optional<double> contact_threshold = std::nullopt);
 
 /// The bytes of one CyberGlove record, as a glove sends it (for tests and the simulator).
 std::string encodeCyberGloveRecord(char command, const std::vector<std::uint8_t>& values,

@@ -569,6 +569,21 @@ TEST(HxCli, ARobotPlayingARetargetedExplorationTouchesWhereThePersonDid) {
     ASSERT_LT(nearest_mm, 0.05) << "a robot contact where the person did not touch";
   }
 
+  // The same contacts read as efforts against a threshold: 1 touches at 0.5, not at 2.
+  std::string efforts = readFile(joints);
+  for (std::size_t at = 0; (at = efforts.find("_contact", at)) != std::string::npos;)
+    efforts.replace(at, 8, "_effort");
+  writeFileAtomically(folder / "efforts.csv", efforts);
+  std::string command = "explore --live --urdf " + robot;
+  command += " --glove csv:" + (folder / "efforts.csv").string() + " --wrist csv:" + wrist;
+  const std::string out = (folder / "efforts").string();
+  ASSERT_EQ(runHx(command + " --contact-threshold 0.5 --out " + out).exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(readFile(out + "/report.json"))["points"].get<std::size_t>(),
+            touched.size());
+  const CommandResult untouched = runHx(command + " --contact-threshold 2 --out " + out + "-2");
+  EXPECT_EQ(untouched.exit_code, 1);
+  EXPECT_NE(untouched.output.find("registered no contact point"), std::string::npos) << untouched.output;
+
   // A bad wrist pose names its file and line; a wrist stream needs a robot.
   writeFileAtomically(folder / "bad.wrist.csv",
                       "time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n0,1,2,3,1,0,0,0\n0.1,1,2,3,1,1,0,0\n");

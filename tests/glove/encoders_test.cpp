@@ -152,5 +152,46 @@ TEST(Encoders, AsciiLinesByJointNameOverUdp) {
       << source.counters().last_problem;
 }
 
+// A robot's contacts as efforts against a threshold: in a recording's `<finger>_effort` column
+// and by name in a line; a missing effort says nothing, and a switch channel takes 0 or 1 only.
+TEST(Encoders, EffortsAtOrAboveTheThresholdAreContacts) {
+  const hand::HandModel& model = robotHand();
+  const GloveProfile efforts = encoderProfile(model, "five-finger-robot", 0.1, 0.5);
+  EXPECT_EQ(efforts.switchChannels()[1], "index_effort");
+  const hx::testing::TemporaryDirectory folder;
+  std::string header = "time_s", zeros;
+  for (const SensorSpec& channel : efforts.sensors()) {
+    header += "," + channel.name;
+    zeros += ",0";
+  }
+  writeFileAtomically(folder / "efforts.csv", header + ",index_effort\n0" + zeros + ",0.2\n0.01" + zeros +
+                                                  ",0.5\n0.02" + zeros + ",\n");
+  CsvGloveSource source(folder / "efforts.csv", efforts);
+  EXPECT_EQ(source.next(Duration::zero())->contact[1], false);
+  EXPECT_EQ(source.next(Duration::zero())->contact[1], true);
+  EXPECT_FALSE(source.next(Duration::zero())->contact[1].has_value()) << "no effort read, no contact known";
+
+  const auto parse = [](const GloveProfile& profile, const std::string& line) {
+    const std::unique_ptr<RecordParser> parser =
+        makeAsciiLineParser(profile.sensorCount(), {profile.sensors()[0].name}, profile.switchChannels(),
+                            profile.contactThreshold());
+    std::vector<GloveRecord> records;
+    parser->feed(std::vector<std::uint8_t>(line.begin(), line.end()), records);
+    return std::pair{records, parser->lastProblem()};
+  };
+  const std::string joint = efforts.sensors()[0].name;
+  const auto [touching, none] = parse(efforts, joint + "=10 index_effort=0.9 thumb_effort=0.1\n");
+  ASSERT_EQ(touching.size(), 1u) << none;
+  EXPECT_EQ(touching[0].contacts[1], true);
+  EXPECT_EQ(touching[0].contacts[0], false);
+  EXPECT_FALSE(touching[0].contacts[2].has_value());
+  EXPECT_NE(parse(efforts, joint + "=10 index_effort=high\n").second.find("'index_effort' is no number"),
+            std::string::npos);
+  const GloveProfile switches = encoderProfile(model, "five-finger-robot");
+  EXPECT_EQ(parse(switches, joint + "=10 index_contact=1\n").first.at(0).contacts[1], true);
+  EXPECT_NE(parse(switches, joint + "=10 index_contact=0.7\n").second.find("no switch state 0 or 1"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace hx::glove

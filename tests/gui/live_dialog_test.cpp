@@ -41,6 +41,8 @@ TEST_F(LiveDialogTest, TheFieldsBecomeTheSetupAndAreRememberedOnStart) {
     EXPECT_TRUE(defaults.urdf.empty() && defaults.wrist.empty()) << "a person's hand and the band by default";
     dialog.findChild<QLineEdit*>("live_urdf")->setText("/robots/hand.urdf ");
     dialog.findChild<QLineEdit*>("live_wrist")->setText("udp:5006");
+    EXPECT_FALSE(defaults.contact_threshold.has_value()) << "switches by default";
+    dialog.findChild<QDoubleSpinBox*>("live_contact_threshold")->setValue(0.8);
     const explore::LiveSetup setup = dialog.setup(Method::kPaper);
     EXPECT_EQ(setup.glove, "udp:5005") << "trimmed";
     EXPECT_EQ(setup.glove_profile, "cyberglove-22");
@@ -50,6 +52,7 @@ TEST_F(LiveDialogTest, TheFieldsBecomeTheSetupAndAreRememberedOnStart) {
     EXPECT_EQ(setup.method, Method::kPaper);
     EXPECT_EQ(setup.urdf, "/robots/hand.urdf");
     EXPECT_EQ(setup.wrist, "udp:5006");
+    EXPECT_EQ(setup.contact_threshold, 0.8);
     dialog.findChild<QDialogButtonBox*>("buttons")->button(QDialogButtonBox::Ok)->click();
     EXPECT_EQ(dialog.result(), QDialog::Accepted);
   }
@@ -62,6 +65,7 @@ TEST_F(LiveDialogTest, TheFieldsBecomeTheSetupAndAreRememberedOnStart) {
   EXPECT_DOUBLE_EQ(remembered.hand.length_m, 0.176);
   EXPECT_EQ(remembered.urdf, "/robots/hand.urdf");
   EXPECT_EQ(remembered.wrist, "udp:5006");
+  EXPECT_EQ(remembered.contact_threshold, 0.8);
 }
 
 TEST_F(LiveDialogTest, CancelRemembersNothing) {
