@@ -658,8 +658,10 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   explore->add_option("--urdf", options->urdf, "--live: a robot hand (URDF); --glove is then its encoders")
       ->check(CLI::ExistingFile);
-  explore->add_option("--tips", options->tips,
-                      "--live --urdf: its fingertip links, thumb first (LINK,...); default: its .tips.yaml");
+  explore->add_option(
+      "--tips", options->tips,
+      "--live --urdf: its fingertip links, thumb first (LINK,...; a finger it lacks left empty); "
+      "default: its .tips.yaml");
   explore->add_option(
       "--wrist", options->wrist,
       "--live --urdf: the arm's wrist pose, csv:FILE (as hx retarget writes) or udp:[ADDRESS:]PORT, "

@@ -72,8 +72,11 @@ int runUrdfSummary(const HandOptions& options) {
     json["dof"] = independent.size();
     json["joints"] = independent;
     json["zero"] = nlohmann::ordered_json::object();
-    for (hand::Finger finger : hand::kAllFingers)
+    for (hand::Finger finger : model.fingers())
       json["zero"][hand::fingerName(finger)] = mmJson(tips[static_cast<int>(finger)].translation());
+    json["missing_fingers"] = nlohmann::ordered_json::array();
+    for (hand::Finger finger : hand::kAllFingers)
+      if (!model.hasFinger(finger)) json["missing_fingers"].push_back(hand::fingerName(finger));
     json["frame"] = "root link '" + root + "'; positions in mm";
     json["links"] = model.frames().size();
     json["mimic_joints"] = followers;
@@ -82,7 +85,7 @@ int runUrdfSummary(const HandOptions& options) {
       json["joint_limits_deg"][joint.name] = {radToDeg(joint.lower_rad), radToDeg(joint.upper_rad)};
     }
     json["fingertip_links"] = nlohmann::ordered_json::object();
-    for (hand::Finger finger : hand::kAllFingers)
+    for (hand::Finger finger : model.fingers())
       json["fingertip_links"][hand::fingerName(finger)] = model.frames()[model.fingertipFrame(finger)].name;
     json["visuals"] = urdf.visuals.size();
     json["warnings"] = drawn.warnings;
@@ -96,12 +99,14 @@ int runUrdfSummary(const HandOptions& options) {
   for (const std::string& follower : followers) std::cout << "    " << follower << "\n";
   std::cout << "  fingertips in the root link '" << root << "' with every joint at zero (mm):\n"
             << std::fixed << std::setprecision(1);
-  for (hand::Finger finger : hand::kAllFingers) {
+  for (hand::Finger finger : model.fingers()) {
     const Vector3 p_mm = tips[static_cast<int>(finger)].translation() * 1e3;
     std::cout << "    " << std::setw(7) << std::left << hand::fingerName(finger) << std::right << std::setw(8)
               << p_mm.x() << std::setw(8) << p_mm.y() << std::setw(8) << p_mm.z() << "  ("
               << model.frames()[model.fingertipFrame(finger)].name << ")\n";
   }
+  if (const std::string missing = hand::missingFingersText(model); !missing.empty())
+    std::cout << "  without a fingertip for: " << missing << "\n";
   return 0;
 }
 
@@ -180,8 +185,8 @@ std::vector<Command> addHandCommands(CLI::App& app) {
       ->check(CLI::ExistingFile)
       ->excludes("--model");
   hand->add_option("--tips", options->tips,
-                   "The URDF hand's fingertip links, thumb first: LINK,LINK,LINK,LINK,LINK (default: from "
-                   "<stem>.tips.yaml beside the URDF)")
+                   "The URDF hand's fingertip links, thumb first: LINK,LINK,LINK,LINK,LINK, a finger it "
+                   "lacks left empty (default: from <stem>.tips.yaml beside the URDF)")
       ->needs("--urdf");
   hand->add_flag(
       "--json", options->json,

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "command_support.h"
 #include "commands.h"
@@ -19,6 +20,7 @@
 #include "glove/encoders.h"
 #include "hand/retarget.h"
 #include "hand/urdf_hand.h"
+#include "record/session_file.h"
 #include "session/sessions.h"
 
 namespace hx::cli {
@@ -30,6 +32,7 @@ struct RetargetOptions {
   std::string urdf_file;
   std::string tips;
   std::string out;
+  std::string lead = "touching";
   bool json = false;
 };
 
@@ -68,6 +71,18 @@ int runRetarget(const RetargetOptions& options) {
   if (exploration.robotHand() != nullptr)
     std::cerr << "note: " << options.session << " is a robot's session; its hand is mapped like a person's\n";
   hand::Retargeter retargeter(exploration.session().model(), robot.model);
+  // The finger the wrist follows: the one that touched last (before the first contact, the one
+  // that makes it), a named one, or none.
+  std::optional<hand::Finger> lead;
+  const bool lead_touching = options.lead == "touching";
+  if (lead_touching) {
+    const std::vector<explore::ContactPoint> contacts = record::readContacts(options.session);
+    if (!contacts.empty()) lead = contacts.front().finger;
+  } else if (options.lead != "none") {
+    lead = hand::fingerFromName(options.lead);
+    if (!robot.model.hasFinger(*lead))
+      throwInvalidArgument("--lead", "the robot has no " + options.lead + " finger to lead with");
+  }
 
   // The joints as the robot's encoders would record them: a recording hx reads back.
   const std::filesystem::path joints_file = options.out;
@@ -79,7 +94,8 @@ int runRetarget(const RetargetOptions& options) {
   glove::CsvGloveWriter joints(joints_file, profile);
   std::string wrist = std::string(explore::kWristPoseHeader) + "\n";
   std::string errors = "time_s";
-  for (hand::Finger finger : hand::kAllFingers) errors += std::string(",") + hand::fingerName(finger) + "_mm";
+  const std::vector<hand::Finger>& fingers = robot.model.fingers();
+  for (hand::Finger finger : fingers) errors += std::string(",") + hand::fingerName(finger) + "_mm";
   errors += "\n";
 
   std::array<ErrorStats, hand::kFingerCount> per_finger;
@@ -87,6 +103,7 @@ int runRetarget(const RetargetOptions& options) {
   ErrorStats reachable;  // every fingertip the robot could reach: not held off by a limit
   ErrorStats all;
   long long within_5mm = 0, frames = 0;
+  long long unmapped_contacts = 0;  // by fingers the robot does not have
   std::size_t contacts_seen = 0;
   const double duration_s = replay.playback->info().duration_s;
   int last_percent = -1;
@@ -94,23 +111,29 @@ int runRetarget(const RetargetOptions& options) {
     const explore::ExplorationSession& session = exploration.session();
     // The fingers that touched since the last frame.
     std::array<bool, hand::kFingerCount> touched{};
-    for (; contacts_seen < session.contacts().size(); ++contacts_seen)
-      touched[static_cast<int>(session.contacts()[contacts_seen].finger)] = true;
+    for (; contacts_seen < session.contacts().size(); ++contacts_seen) {
+      const hand::Finger finger = session.contacts()[contacts_seen].finger;
+      touched[static_cast<int>(finger)] = true;
+      if (!robot.model.hasFinger(finger)) ++unmapped_contacts;
+      if (lead_touching && robot.model.hasFinger(finger)) lead = finger;
+    }
     const std::optional<Transform3>& T_world_wrist = session.lastWristPose();
     const hand::JointVector& theta = session.lastJointAngles();
     if (!T_world_wrist || theta.size() != session.model().dof() || !theta.allFinite()) continue;
 
-    const hand::RetargetedPose pose = retargeter.map(*T_world_wrist, theta);
+    const hand::RetargetedPose pose = retargeter.map(*T_world_wrist, theta, lead);
     const double t_s = exploration.elapsed_s();
     glove::GloveSample sample;
     sample.time = Timestamp::fromSeconds(t_s);
     sample.raw = glove::encoderReadings(profile, robot.model, pose.theta, 1e-6);
-    for (int f = 0; f < hand::kFingerCount; ++f) sample.contact[f] = touched[f];
+    for (hand::Finger finger : fingers)
+      sample.contact[static_cast<int>(finger)] = touched[static_cast<int>(finger)];
     joints.write(sample);
     wrist += explore::wristPoseRow(t_s, pose.T_world_wrist) + "\n";
     errors += fixedText(t_s, 6);
     bool all_within = true;
-    for (int f = 0; f < hand::kFingerCount; ++f) {
+    for (hand::Finger finger : fingers) {
+      const int f = static_cast<int>(finger);
       errors += "," + fixedText(mToMm(pose.error_m[f]), 3);
       per_finger[f].add(pose.error_m[f]);
       all.add(pose.error_m[f]);
@@ -139,12 +162,17 @@ int runRetarget(const RetargetOptions& options) {
   nlohmann::ordered_json report;
   report["session"] = options.session;
   report["urdf"] = options.urdf_file;
+  report["lead"] = options.lead;
   report["frames"] = frames;
   report["outputs"] = {
       {"joints", joints_file.string()}, {"wrist", wrist_file.string()}, {"errors", errors_file.string()}};
   report["error_mm"] = nlohmann::ordered_json::object();
-  for (hand::Finger finger : hand::kAllFingers)
+  for (hand::Finger finger : fingers)
     report["error_mm"][hand::fingerName(finger)] = per_finger[static_cast<int>(finger)].json();
+  report["missing_fingers"] = nlohmann::ordered_json::array();
+  for (hand::Finger finger : hand::kAllFingers)
+    if (!robot.model.hasFinger(finger)) report["missing_fingers"].push_back(hand::fingerName(finger));
+  report["unmapped_contacts"] = unmapped_contacts;
   report["all"] = all.json();
   report["touching"] = touching.json();
   report["reachable"] = reachable.json();
@@ -159,7 +187,7 @@ int runRetarget(const RetargetOptions& options) {
   std::cout << "retargeted " << frames << " frames of " << options.session << " onto " << options.urdf_file
             << "\n"
             << "  fingertip error, RMS and max (mm):\n";
-  for (hand::Finger finger : hand::kAllFingers) {
+  for (hand::Finger finger : fingers) {
     const nlohmann::ordered_json& e = report["error_mm"][hand::fingerName(finger)];
     std::cout << "    " << std::setw(7) << std::left << hand::fingerName(finger) << std::right << " "
               << e["rms_mm"] << "  " << e["max_mm"] << "\n";
@@ -170,8 +198,13 @@ int runRetarget(const RetargetOptions& options) {
             << "  every fingertip: RMS " << report["all"]["rms_mm"] << " mm; the "
             << report["reachable"]["fraction"].get<double>() * 100
             << " % of them the robot's limits let it reach: RMS " << report["reachable"]["rms_mm"] << " mm\n"
-            << "  frames with every fingertip within 5 mm: " << report["all_within_5mm_fraction"] << "\n"
-            << "  wrote " << joints_file.string() << " (joints, degrees), " << wrist_file.string()
+            << "  frames with every fingertip within 5 mm: " << report["all_within_5mm_fraction"] << "\n";
+  if (const std::string missing = hand::missingFingersText(robot.model); !missing.empty()) {
+    std::cout << "  the robot has no " << missing << " finger: " << unmapped_contacts
+              << " of the person's contacts were made with them and are not in " << joints_file.string()
+              << "\n";
+  }
+  std::cout << "  wrote " << joints_file.string() << " (joints, degrees), " << wrist_file.string()
             << " (T_world_wrist), " << errors_file.string() << " (per fingertip, mm)\n";
   return 0;
 }
@@ -191,8 +224,15 @@ std::vector<Command> addRetargetCommands(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   retarget->add_option("--tips", options->tips,
-                       "Its fingertip links, thumb first: LINK,LINK,LINK,LINK,LINK (default: from "
-                       "<stem>.tips.yaml beside the URDF)");
+                       "Its fingertip links, thumb first: LINK,LINK,LINK,LINK,LINK, a finger it lacks left "
+                       "empty (default: from <stem>.tips.yaml beside the URDF)");
+  retarget
+      ->add_option("--lead", options->lead,
+                   "The finger whose fingertip the robot's wrist follows, so that it lands on the person's: "
+                   "touching (the finger that touched last), thumb, index, middle, ring, little, or none "
+                   "(the palm held where the person's is)")
+      ->check(CLI::IsMember({"touching", "thumb", "index", "middle", "ring", "little", "none"}))
+      ->capture_default_str();
   retarget
       ->add_option("--out", options->out,
                    "The robot's joint trajectory as CSV (time_s, a column per independent joint in degrees, "

@@ -30,7 +30,7 @@ GloveProfile encoderProfile(const hand::HandModel& model, const std::string& nam
     sources.push_back(source);
   }
   std::array<std::optional<std::string>, hand::kFingerCount> contacts;
-  for (hand::Finger finger : hand::kAllFingers)
+  for (hand::Finger finger : model.fingers())
     contacts[static_cast<int>(finger)] =
         std::string(hand::fingerName(finger)) + (contact_threshold ? "_effort" : "_contact");
   // The bits an encoder of that step needs over a full turn.

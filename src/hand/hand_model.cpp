@@ -79,10 +79,12 @@ HandModel::HandModel(std::vector<Frame> frames, std::vector<Joint> joints,
   }
   for (Finger finger : kAllFingers) {
     const int frame = fingertip_frames_[static_cast<int>(finger)];
-    if (frame < 0 || frame >= static_cast<int>(frames_.size())) {
+    if (frame < -1 || frame >= static_cast<int>(frames_.size())) {
       throwInvalidArgument(kWhere, std::string("the ") + fingerName(finger) + " fingertip names no frame");
     }
+    if (frame >= 0) fingers_.push_back(finger);
   }
+  if (fingers_.empty()) throwInvalidArgument(kWhere, "the hand has no fingertip");
   for (const auto& [name, theta] : configurations_) {
     if (theta.size() != dof()) {
       throwInvalidArgument(
@@ -130,6 +132,14 @@ JointVector HandModel::withMimics(const JointVector& theta) const {
       resolved[j] = mimic->multiplier * theta[mimic->joint] + mimic->offset_rad;
   }
   return resolved;
+}
+
+std::string missingFingersText(const HandModel& model) {
+  std::string text;
+  for (Finger finger : kAllFingers) {
+    if (!model.hasFinger(finger)) text += (text.empty() ? "" : ", ") + std::string(fingerName(finger));
+  }
+  return text;
 }
 
 HandModel withBoneScales(const HandModel& model, const std::vector<double>& scales) {

@@ -64,7 +64,9 @@ class HandModel {
   /// @throws std::invalid_argument when the tree is malformed: a parent after its child,
   ///   a joint used by two frames or by none, a non-unit axis, lower > upper, a mimic of no
   ///   joint, of itself or of another mimic joint, a fingertip
-  ///   or configuration that names no frame or has the wrong length, duplicate names.
+  ///   or configuration that names no frame or has the wrong length, duplicate names, no
+  ///   fingertip at all. A fingertip frame of -1 is a finger the hand does not have (a robot
+  ///   hand with three or four fingers).
   HandModel(std::vector<Frame> frames, std::vector<Joint> joints,
             std::array<int, kFingerCount> fingertip_frames,
             std::map<std::string, JointVector> configurations);
@@ -72,8 +74,11 @@ class HandModel {
   int dof() const { return static_cast<int>(joints_.size()); }
   const std::vector<Frame>& frames() const { return frames_; }
   const std::vector<Joint>& joints() const { return joints_; }
-  /// The frame index of each fingertip sensor frame, by Finger.
+  /// The frame index of each fingertip sensor frame, by Finger; -1 for a finger the hand lacks.
   int fingertipFrame(Finger finger) const { return fingertip_frames_[static_cast<int>(finger)]; }
+  bool hasFinger(Finger finger) const { return fingertipFrame(finger) >= 0; }
+  /// The fingers the hand has, thumb first.
+  const std::vector<Finger>& fingers() const { return fingers_; }
 
   std::optional<int> findFrame(const std::string& name) const;
   std::optional<int> findJoint(const std::string& name) const;
@@ -96,8 +101,12 @@ class HandModel {
   std::vector<Joint> joints_;
   std::vector<int> frame_of_joint_;
   std::array<int, kFingerCount> fingertip_frames_;
+  std::vector<Finger> fingers_;
   std::map<std::string, JointVector> configurations_;
 };
+
+/// The fingers `model` lacks, as "ring, little"; empty when it has all five.
+std::string missingFingersText(const HandModel& model);
 
 /// The model's tree with each frame's offset from its parent scaled by `scales[frame]`: the
 /// bones' lengths change, the joints' axes and the hand's configurations do not.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "hand/kinematics.h"
 
 namespace hx::hand {
@@ -24,6 +25,7 @@ JointVector reachFingertip(const HandModel& model, Finger finger, const Vector3&
                            const JointVector& start, const std::vector<int>& joints) {
   JointVector theta = start;
   const int tip = model.fingertipFrame(finger);
+  HX_ASSERT(tip >= 0, "reachFingertip(): the hand has no such finger");
   std::vector<Transform3> frames;
   const auto tipOf = [&](const JointVector& q) {
     forwardKinematics(model, q, frames);

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "hand/kinematics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -101,7 +103,11 @@ std::array<Transform3, kFingerCount> fingertipPoses(const HandModel& model, cons
   const std::vector<Transform3> T_wrist_frames = forwardKinematics(model, theta);
   std::array<Transform3, kFingerCount> T_wrist_tips;
   for (Finger finger : kAllFingers) {
-    T_wrist_tips[static_cast<int>(finger)] = T_wrist_frames[model.fingertipFrame(finger)];
+    Transform3& T_wrist_tip = T_wrist_tips[static_cast<int>(finger)];
+    if (model.hasFinger(finger))
+      T_wrist_tip = T_wrist_frames[model.fingertipFrame(finger)];
+    else
+      T_wrist_tip.matrix().setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return T_wrist_tips;
 }
@@ -118,12 +124,22 @@ std::array<Transform3, kFingerCount> fingertipPosesInWorld(const HandModel& mode
 Transform3 bandMountOf(const HandModel& model) {
   const auto flat = fingertipPoses(model, model.configuration("flat"));
   const auto fist = fingertipPoses(model, model.configuration("fist"));
-  const int middle = static_cast<int>(Finger::kMiddle), thumb = static_cast<int>(Finger::kThumb);
-  const Vector3 x = flat[middle].translation().normalized();
+  const std::vector<Finger>& fingers = model.fingers();
+  constexpr std::array kPointingOrder{Finger::kMiddle, Finger::kIndex, Finger::kRing, Finger::kLittle,
+                                      Finger::kThumb};
+  const auto pointing =
+      std::ranges::find_if(kPointingOrder, [&](Finger finger) { return model.hasFinger(finger); });
+  const int along = static_cast<int>(*pointing);
+  const Vector3 x = flat[along].translation().normalized();
   const auto across = [&](const Vector3& v) { return Vector3((v - v.dot(x) * x).normalized()); };
-  const Vector3 palm = across(fist[middle].translation() - flat[middle].translation());
-  Vector3 thumb_side = across(flat[thumb].translation());
+  const Vector3 palm = across(fist[along].translation() - flat[along].translation());
+  Vector3 thumb_side = model.hasFinger(Finger::kThumb)
+                           ? across(flat[static_cast<int>(Finger::kThumb)].translation())
+                           : across(flat[static_cast<int>(fingers.front())].translation() -
+                                    flat[static_cast<int>(fingers.back())].translation());
   thumb_side = (thumb_side - thumb_side.dot(palm) * palm).normalized();
+  // One finger alone has no sides: its band's y is then the back of the hand's.
+  if (!thumb_side.allFinite()) thumb_side = palm.cross(x);
   const Vector3 y = (thumb_side - palm).normalized();
   Matrix3 R_wrist_band;
   R_wrist_band << x, y, x.cross(y);

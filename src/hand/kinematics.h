@@ -26,7 +26,8 @@ void forwardKinematics(const HandModel& model, const JointVector& theta,
 /// As above, returning the poses.
 std::vector<Transform3> forwardKinematics(const HandModel& model, const JointVector& theta);
 
-/// The five fingertip sensor poses `T_wrist_tip` in the wrist frame, by Finger.
+/// The five fingertip sensor poses `T_wrist_tip` in the wrist frame, by Finger. A finger the hand
+/// lacks has a pose of NaN: nothing may be taken from it.
 std::array<Transform3, kFingerCount> fingertipPoses(const HandModel& model, const JointVector& theta);
 
 /// The five fingertip sensor poses in the world:
@@ -39,7 +40,9 @@ std::array<Transform3, kFingerCount> fingertipPosesInWorld(const HandModel& mode
 /// the human model): its x along the fingers (the root to the middle fingertip in the "flat"
 /// configuration), 45 mm behind the root; its y halfway between the back of the hand (away
 /// from where the fingers curl in "fist") and the thumb's side. Two hands whose bands coincide
-/// are held alike, whatever their joints.
+/// are held alike, whatever their joints. A hand without a middle finger points along its
+/// first other finger; one without a thumb has its thumb's side where its index finger is
+/// (its first finger, seen from its last).
 Transform3 bandMountOf(const HandModel& model);
 
 }  // namespace hx::hand

@@ -108,7 +108,7 @@ std::optional<UrdfVisual> visualOf(const urdf::Visual& visual, int frame, const 
 std::string handModelUrdf(const HandModel& model, const std::string& robot_name) {
   std::string urdf = "<?xml version=\"1.0\"?>\n<robot name=\"" + robot_name + "\">\n";
   urdf += "  <!-- Written by Haptic Explorer. Metres and radians. Fingertip links:";
-  for (Finger finger : kAllFingers)
+  for (Finger finger : model.fingers())
     urdf += std::string(" ") + fingerName(finger) + "=" + model.frames()[model.fingertipFrame(finger)].name;
   urdf +=
       ". URDF requires an effort and a velocity limit on every revolute joint; this model has "
@@ -220,6 +220,8 @@ UrdfHand loadUrdfHand(const std::filesystem::path& file,
   std::array<int, kFingerCount> tips{};
   for (Finger finger : kAllFingers) {
     const std::string& name = tip_links[static_cast<int>(finger)];
+    tips[static_cast<int>(finger)] = -1;
+    if (name.empty()) continue;  // a finger the hand does not have
     const auto at =
         std::find_if(frames.begin(), frames.end(), [&](const Frame& f) { return f.name == name; });
     if (at == frames.end()) {
@@ -265,9 +267,12 @@ std::filesystem::path tipsSidecarPathFor(const std::filesystem::path& urdf_file)
 }
 
 std::string urdfTipsText(const HandModel& model) {
-  std::string text = "# The fingertip links of the URDF beside this file, thumb first.\nfingertips: {";
-  for (Finger finger : kAllFingers) {
-    text += std::string(finger == Finger::kThumb ? "" : ", ") + fingerName(finger) + ": " +
+  std::string text = "# The fingertip links of the URDF beside this file, thumb first";
+  const std::string missing = missingFingersText(model);
+  text += missing.empty() ? "." : "; it has no " + missing + ".";
+  text += "\nfingertips: {";
+  for (Finger finger : model.fingers()) {
+    text += std::string(finger == model.fingers().front() ? "" : ", ") + fingerName(finger) + ": " +
             model.frames()[model.fingertipFrame(finger)].name;
   }
   return text + "}\n";
@@ -278,9 +283,14 @@ std::array<std::string, kFingerCount> readUrdfTips(const std::filesystem::path& 
   const io::YamlNode tips = root["fingertips"];
   std::array<std::string, kFingerCount> links;
   for (Finger finger : kAllFingers) {
-    links[static_cast<int>(finger)] = tips[fingerName(finger)].asString();
-    if (links[static_cast<int>(finger)].empty()) tips[fingerName(finger)].fail("expected a link name");
+    // A finger the hand does not have is left out.
+    const std::optional<io::YamlNode> link = tips.find(fingerName(finger));
+    if (!link) continue;
+    links[static_cast<int>(finger)] = link->asString();
+    if (links[static_cast<int>(finger)].empty()) link->fail("expected a link name");
   }
+  if (std::ranges::all_of(links, [](const std::string& link) { return link.empty(); }))
+    tips.fail("expected at least one of thumb, index, middle, ring, little");
   root.rejectUnknownKeys();
   return links;
 }
@@ -295,10 +305,12 @@ std::array<std::string, kFingerCount> parseTipList(const std::string& comma_sepa
     start = comma + 1;
   }
   if (names.size() != kFingerCount ||
-      std::ranges::any_of(names, [](const std::string& n) { return n.empty(); })) {
+      std::ranges::all_of(names, [](const std::string& n) { return n.empty(); })) {
     throwInvalidArgument("--tips",
-                         "expected five fingertip link names, thumb first, separated by commas (got '" +
-                             comma_separated + "')");
+                         "expected five fingertip link names, thumb first, separated by commas, with a "
+                         "finger the hand does not have left empty (as LINK,LINK,LINK,LINK, for a hand "
+                         "without a little finger); got '" +
+                             comma_separated + "'");
   }
   std::array<std::string, kFingerCount> links;
   std::ranges::copy(names, links.begin());
@@ -316,7 +328,7 @@ std::array<std::string, kFingerCount> fingertipLinksOf(const std::filesystem::pa
         "or in " +
             sidecar.string() +
             " (fingertips: {thumb: LINK, index: LINK, middle: LINK, ring: LINK, "
-            "little: LINK})");
+            "little: LINK}); leave out a finger the hand does not have");
   }
   return readUrdfTips(sidecar);
 }

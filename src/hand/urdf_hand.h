@@ -40,9 +40,9 @@ struct UrdfHand {
 
 /// Reads a URDF hand: its revolute, continuous and fixed joints become the model's frames,
 /// parents before children, joints in that order; a mimic joint follows its joint. `tip_links` names the
-/// fingertip links, thumb first. The configurations are "flat" (every joint at 0, clamped to its limits) and
-/// "fist" (every joint at its upper limit). Mesh files are found as mesh_file says
-/// (urdfMeshPath()).
+/// fingertip links, thumb first; an empty name is a finger the hand does not have. The configurations are
+/// "flat" (every joint at 0, clamped to its limits) and "fist" (every joint at its upper limit). Mesh files
+/// are found as mesh_file says (urdfMeshPath()).
 /// @throws FileError naming the file for what urdfdom cannot parse (with urdfdom's reason, and
 ///   the line of the link or joint it names), a prismatic, planar or floating joint, a mimic of
 ///   no other revolute joint, or a fingertip link that is not there;
@@ -61,14 +61,17 @@ HandModel readUrdfHand(const std::filesystem::path& file,
 std::filesystem::path urdfMeshPath(const std::string& uri, const std::filesystem::path& urdf_file);
 
 /// The fingertip links of a URDF hand from its sidecar, `<stem>.tips.yaml` beside it:
-/// `fingertips: {thumb: LINK, index: LINK, middle: LINK, ring: LINK, little: LINK}`.
+/// `fingertips: {thumb: LINK, index: LINK, middle: LINK, ring: LINK, little: LINK}`, without
+/// the fingers the hand does not have.
 std::filesystem::path tipsSidecarPathFor(const std::filesystem::path& urdf_file);
 /// The sidecar's text for `model`'s fingertip frames.
 std::string urdfTipsText(const HandModel& model);
+/// The links by Finger, empty for a finger left out.
 /// @throws FileError naming the file, the line and what was expected.
 std::array<std::string, kFingerCount> readUrdfTips(const std::filesystem::path& sidecar);
-/// The fingertip links of `--tips LINK,LINK,LINK,LINK,LINK`, thumb first.
-/// @throws std::invalid_argument naming what is wrong, when there are not five non-empty names.
+/// The fingertip links of `--tips LINK,LINK,LINK,LINK,LINK`, thumb first; a finger the hand does
+/// not have is left empty (`LINK,LINK,LINK,LINK,` has no little finger).
+/// @throws std::invalid_argument naming what is wrong, when there are not five fields or all are empty.
 std::array<std::string, kFingerCount> parseTipList(const std::string& comma_separated);
 /// The fingertip links of `urdf_file`: from `tips` (as parseTipList() takes them) when given,
 /// else from its sidecar. @throws FileError naming the URDF when neither names them, saying how to.

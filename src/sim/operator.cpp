@@ -6,6 +6,7 @@
 #include <numbers>
 #include <random>
 
+#include "core/error.h"
 #include "core/units.h"
 #include "hand/inverse_kinematics.h"
 #include "hand/kinematics.h"
@@ -74,7 +75,7 @@ Matrix3 robotApproach(const hand::HandModel& model, hand::Finger finger, const h
 hand::JointVector robotPointingPose(const hand::HandModel& model, hand::Finger finger) {
   hand::JointVector pose = hand::JointVector::Zero(model.dof());
   const std::vector<int> own = hand::fingerChainJoints(model, finger);
-  for (hand::Finger other : hand::kAllFingers) {
+  for (hand::Finger other : model.fingers()) {
     if (other == finger) continue;
     for (int j : hand::fingerChainJoints(model, other)) {
       if (std::find(own.begin(), own.end(), j) == own.end()) pose[j] = 0.8 * model.joints()[j].upper_rad;
@@ -170,6 +171,14 @@ SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandM
     }
     return tracer;
   };
+  for (hand::Finger finger : scenario.fingers) {
+    if (!model.hasFinger(finger)) {
+      throwInvalidArgument("hx::sim::SimulatedOperator()",
+                           std::string("the scenario traces with the ") + hand::fingerName(finger) +
+                               " finger, which the hand has not (it has no " +
+                               hand::missingFingersText(model) + "): name others in operator.fingers");
+    }
+  }
   for (std::size_t i = 0; i < scenario.strokes.size(); ++i) {
     const hand::Finger finger = scenario.fingers[i % scenario.fingers.size()];
     const auto known = std::find(tracer_finger_.begin(), tracer_finger_.end(), finger);

@@ -174,7 +174,7 @@ glove::GloveSample SimulatedExploration::encoderSample(Timestamp t, const Operat
   sample.time = t;
   sample.raw =
       glove::encoderReadings(*profile_, robot_->model, state.theta, scenario_.robot->encoder_step_deg);
-  for (hand::Finger finger : hand::kAllFingers) {
+  for (hand::Finger finger : robot_->model.fingers()) {
     const int f = static_cast<int>(finger);
     sample.contact[f] = state.force_N[f] > kRobotContactForce_N;
   }

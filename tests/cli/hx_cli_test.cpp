@@ -414,9 +414,19 @@ TEST(HxCli, HandUrdfJsonGivesTheIndependentJointsAndTheFingertipsAtZero) {
       runHx("hand --urdf " + robot + " --json --tips th_distal,ff_distal,mf_distal,rf_distal,lf_distal");
   ASSERT_EQ(named.exit_code, 0) << named.output;
   EXPECT_EQ(nlohmann::json::parse(named.output)["zero"]["index"], (std::vector<double>{33.0, 0.0, 165.0}));
-  const CommandResult four = runHx("hand --urdf " + robot + " --tips th_tip,ff_tip,mf_tip,rf_tip");
-  EXPECT_EQ(four.exit_code, 1);
-  EXPECT_NE(four.output.find("expected five fingertip link names"), std::string::npos) << four.output;
+  const CommandResult four_names = runHx("hand --urdf " + robot + " --tips th_tip,ff_tip,mf_tip,rf_tip");
+  EXPECT_EQ(four_names.exit_code, 1);
+  EXPECT_NE(four_names.output.find("expected five fingertip link names"), std::string::npos)
+      << four_names.output;
+  // A hand without a little finger: its field left empty. It says which finger it lacks.
+  const CommandResult four = runHx("hand --urdf " + robot + " --json --tips th_tip,ff_tip,mf_tip,rf_tip,");
+  ASSERT_EQ(four.exit_code, 0) << four.output;
+  const nlohmann::json four_json = nlohmann::json::parse(four.output);
+  EXPECT_EQ(four_json["zero"].size(), 4u);
+  EXPECT_FALSE(four_json["zero"].contains("little"));
+  EXPECT_EQ(four_json["missing_fingers"], nlohmann::json::array({"little"}));
+  const CommandResult four_text = runHx("hand --urdf " + robot + " --tips th_tip,ff_tip,mf_tip,rf_tip,");
+  EXPECT_NE(four_text.output.find("without a fingertip for: little"), std::string::npos) << four_text.output;
   const CommandResult wrong = runHx("hand --urdf " + robot + " --tips th_tip,ff_tip,mf_tip,rf_tip,nail");
   EXPECT_EQ(wrong.exit_code, 1);
   EXPECT_NE(wrong.output.find("has no link 'nail' for the little fingertip"), std::string::npos)
@@ -530,6 +540,19 @@ TEST(HxCli, RetargetMapsARecordedExplorationOntoTheRobotHand) {
   EXPECT_EQ(rows(json["outputs"]["wrist"]), frames);
   EXPECT_EQ(rows(json["outputs"]["errors"]), frames);
   EXPECT_EQ(readFile(json["outputs"]["wrist"]).substr(0, 34), "time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz\n");
+
+  // Onto the same hand told it has no ring or little finger: their columns and errors are not
+  // there, and the person's contacts with them are counted, not lost without a word.
+  const std::string three_out = (folder / "out" / "three.csv").string();
+  const CommandResult three = runHx("retarget " + session + " --urdf " + robot +
+                                    " --tips th_tip,ff_tip,mf_tip,, --out " + three_out + " --json");
+  ASSERT_EQ(three.exit_code, 0) << three.output;
+  const nlohmann::json three_json = nlohmann::json::parse(three.output);
+  EXPECT_EQ(three_json["missing_fingers"], nlohmann::json::array({"ring", "little"}));
+  EXPECT_FALSE(three_json["error_mm"].contains("ring"));
+  EXPECT_EQ(three_json["unmapped_contacts"], 0) << "the circle is touched with the index";
+  EXPECT_LT(three_json["touching"]["rms_mm"].get<double>(), 5.0);
+  EXPECT_EQ(readFile(three_json["outputs"]["errors"]).substr(0, 35), "time_s,thumb_mm,index_mm,middle_mm\n");
 
   const CommandResult missing =
       runHx("retarget " + session + " --urdf " + robot + " --tips a,b,c,d,e --out " + out);

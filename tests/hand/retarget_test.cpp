@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "core/data_paths.h"
@@ -112,6 +113,52 @@ TEST(Retarget, TheHumansPointingIndexLandsOnTheRobots) {
     EXPECT_GE(pose.theta[j], robot.joints()[j].lower_rad - 1e-12) << robot.joints()[j].name;
     EXPECT_LE(pose.theta[j], robot.joints()[j].upper_rad + 1e-12) << robot.joints()[j].name;
   }
+}
+
+// The same robot told it has no little finger (a four-finger hand, as Allegro's): its palm is
+// fitted to the four fingers it has, the index still lands, and the little finger has no error.
+TEST(Retarget, AHandWithoutALittleFingerIsMappedOnTheFingersItHas) {
+  const HumanHand human = makeHumanHand();
+  const std::filesystem::path file = modelFile("hands/five-finger-robot.urdf");
+  std::array<std::string, kFingerCount> tips = readUrdfTips(tipsSidecarPathFor(file));
+  tips[static_cast<int>(Finger::kLittle)].clear();
+  const HandModel four = readUrdfHand(file, tips);
+  Retargeter retargeter(human.model, four);
+  const Retargeter five(human.model, shippedRobot());
+  EXPECT_GT((retargeter.T_human_robot().matrix() - five.T_human_robot().matrix()).norm(), 1e-4)
+      << "the palm is fitted to the four fingers alone";
+  const JointVector point = human.model.configuration("point");
+  RetargetedPose pose;
+  for (int i = 0; i < 5; ++i) pose = retargeter.map(Transform3::Identity(), point);
+  EXPECT_LT(pose.error_m[static_cast<int>(Finger::kIndex)], 1e-4);
+  EXPECT_TRUE(std::isnan(pose.error_m[static_cast<int>(Finger::kLittle)]));
+  EXPECT_FALSE(pose.at_limit[static_cast<int>(Finger::kLittle)]);
+  for (Finger finger : four.fingers()) EXPECT_TRUE(std::isfinite(pose.error_m[static_cast<int>(finger)]));
+}
+
+// A robot hand two thirds the size of the human's cannot reach their pointing fingertip with
+// its palm where theirs is; led by its index, its wrist moves until it does, and the others
+// keep their place relative to it.
+TEST(Retarget, ALeadFingerBringsTheWristToWhereItsFingertipLands) {
+  const HumanHand human = makeHumanHand();
+  const HandModel full = shippedRobot();
+  const HandModel small = withBoneScales(full, std::vector<double>(full.frames().size(), 0.66));
+  const JointVector point = human.model.configuration("point");
+  Retargeter held(human.model, small), led(human.model, small);
+  RetargetedPose palm, index;
+  for (int i = 0; i < 5; ++i) {
+    palm = held.map(Transform3::Identity(), point);
+    index = led.map(Transform3::Identity(), point, Finger::kIndex);
+  }
+  const int f = static_cast<int>(Finger::kIndex);
+  EXPECT_GT(palm.error_m[f], 0.01) << "out of reach with the palm held";
+  EXPECT_LT(index.error_m[f], 1e-9);
+  const Vector3 human_tip = fingertipPoses(human.model, point)[f].translation();
+  const Vector3 robot_tip = index.T_world_wrist * fingertipPoses(small, index.theta)[f].translation();
+  EXPECT_LT((human_tip - robot_tip).norm(), 1e-9);
+  EXPECT_TRUE(isRotation(index.T_world_wrist.linear(), 1e-9));
+  EXPECT_LT((index.T_world_wrist.linear() - palm.T_world_wrist.linear()).norm(), 1e-12)
+      << "the wrist moves, it does not turn";
 }
 
 }  // namespace

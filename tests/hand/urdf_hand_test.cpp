@@ -236,13 +236,81 @@ TEST(UrdfHand, MeshUrisAreFoundAsRosPackagesHoldThem) {
 TEST(UrdfHand, FingertipListsAndSidecarsSayWhatIsWrong) {
   EXPECT_EQ(parseTipList("a,b,c,d,e")[4], "e");
   EXPECT_THROW(parseTipList("a,b,c,d"), std::invalid_argument);
-  EXPECT_THROW(parseTipList("a,b,,d,e"), std::invalid_argument);
+  EXPECT_EQ(parseTipList("a,b,,d,e")[2], "") << "a hand without a middle finger";
+  EXPECT_THROW(parseTipList(",,,,"), std::invalid_argument);
   const hx::testing::TemporaryDirectory folder;
   const std::filesystem::path sidecar = folder / "hand.tips.yaml";
   writeFileAtomically(sidecar, "fingertips: {thumb: a, index: b, middle: c, ring: d, litle: e}\n");
   const std::string message = fileErrorOf([&] { readUrdfTips(sidecar); });
   EXPECT_NE(message.find("hand.tips.yaml:1"), std::string::npos) << message;
   EXPECT_NE(message.find("little"), std::string::npos) << message;
+}
+
+// A gripper with a thumb and two fingers, each a flexing base and a distal joint coupled to it.
+std::string threeFingerUrdf() {
+  std::string urdf = "<robot name=\"gripper\"><link name=\"palm\"/>";
+  const auto finger = [&](const std::string& name, const std::string& xyz, const std::string& rpy) {
+    urdf += "<link name=\"" + name + "_proximal\"/><link name=\"" + name + "_distal\"/><link name=\"" + name +
+            "_tip\"/>";
+    urdf += "<joint name=\"" + name + "_base\" type=\"revolute\"><parent link=\"palm\"/><child link=\"" +
+            name + "_proximal\"/><origin xyz=\"" + xyz + "\" rpy=\"" + rpy +
+            "\"/><axis xyz=\"0 1 0\"/><limit lower=\"0\" upper=\"1.4\" effort=\"1\" velocity=\"1\"/></joint>";
+    urdf +=
+        "<joint name=\"" + name + "_distal\" type=\"revolute\"><parent link=\"" + name +
+        "_proximal\"/><child link=\"" + name +
+        "_distal\"/><origin xyz=\"0.05 0 0\"/><axis xyz=\"0 1 0\"/><mimic joint=\"" + name +
+        "_base\" multiplier=\"0.8\"/><limit lower=\"0\" upper=\"1.2\" effort=\"1\" velocity=\"1\"/></joint>";
+    urdf += "<joint name=\"" + name + "_tip_mount\" type=\"fixed\"><parent link=\"" + name +
+            "_distal\"/><child link=\"" + name + "_tip\"/><origin xyz=\"0.03 0 0\"/></joint>";
+  };
+  finger("thumb", "0.02 0.04 0", "0 0 1.2");
+  finger("first", "0.09 0.02 0", "0 0 0");
+  finger("second", "0.09 -0.02 0", "0 0 0");
+  return urdf + "</robot>";
+}
+
+TEST(UrdfHand, AHandWithFewerFingersSaysWhichItLacksAndWorksWithTheOthers) {
+  const hx::testing::TemporaryDirectory folder;
+  const std::filesystem::path file = folder / "gripper.urdf";
+  writeFileAtomically(file, threeFingerUrdf());
+  const UrdfHand gripper = loadUrdfHand(file, parseTipList("thumb_tip,first_tip,second_tip,,"));
+  const HandModel& model = gripper.model;
+  EXPECT_EQ(model.dof(), 6);
+  ASSERT_EQ(model.fingers().size(), 3u);
+  EXPECT_EQ(model.fingers()[2], Finger::kMiddle);
+  EXPECT_FALSE(model.hasFinger(Finger::kRing));
+  EXPECT_EQ(missingFingersText(model), "ring, little");
+
+  // The fingers it has move as their joints say; the ones it lacks have no pose to use.
+  JointVector theta = JointVector::Zero(model.dof());
+  const auto flat = fingertipPoses(model, theta);
+  EXPECT_LT((flat[static_cast<int>(Finger::kIndex)].translation() - Vector3(0.17, 0.02, 0)).norm(), 1e-12);
+  EXPECT_FALSE(flat[static_cast<int>(Finger::kRing)].matrix().allFinite());
+  theta[*model.findJoint("first_base")] = 0.5;
+  const Vector3 bent = fingertipPoses(model, theta)[static_cast<int>(Finger::kIndex)].translation();
+  // The distal joint follows at 0.8 of the base's angle: 0.05 m at 0.5 rad, 0.03 m at 0.9 rad.
+  const Vector3 expected = Vector3(0.09, 0.02, 0) + 0.05 * Vector3(std::cos(0.5), 0, -std::sin(0.5)) +
+                           0.03 * Vector3(std::cos(0.9), 0, -std::sin(0.9));
+  EXPECT_LT((bent - expected).norm(), 1e-12) << bent.transpose();
+
+  // The band's mount is a rigid transform, along the middle finger it has.
+  const Transform3 T_band_wrist = bandMountOf(model);
+  EXPECT_TRUE(T_band_wrist.matrix().allFinite());
+  EXPECT_TRUE(isRotation(T_band_wrist.linear(), 1e-9));
+
+  // Its sidecar leaves the missing fingers out, says so, and reads back.
+  const std::filesystem::path sidecar = tipsSidecarPathFor(file);
+  writeFileAtomically(sidecar, urdfTipsText(model));
+  EXPECT_NE(urdfTipsText(model).find("it has no ring, little"), std::string::npos) << urdfTipsText(model);
+  const std::array<std::string, kFingerCount> read = readUrdfTips(sidecar);
+  EXPECT_EQ(read[0], "thumb_tip");
+  EXPECT_EQ(read[3], "");
+  EXPECT_EQ(read[4], "");
+  writeFileAtomically(sidecar, "fingertips: {}\n");
+  EXPECT_NE(fileErrorOf([&] { readUrdfTips(sidecar); }).find("expected at least one of thumb"),
+            std::string::npos);
+  EXPECT_THROW(HandModel(model.frames(), model.joints(), {-1, -1, -1, -1, -1}, model.configurations()),
+               std::invalid_argument);
 }
 
 }  // namespace
