@@ -316,17 +316,12 @@ bool MainWindow::startLive(const explore::LiveSetup& setup) {
          "and that the calibration files exist."),
       [&] {
         delete touch_calibration_dialog_;
-        // A robot's live session is not recorded yet; its streams are files or can be.
-        runner_->startLive(setup, setup.urdf.empty() ? newSessionFile("live") : std::filesystem::path());
+        runner_->startLive(setup, newSessionFile("live"));
       });
   if (!started) return false;
   showNewSession(tr("live devices (%1 method)").arg(methodName(setup.method)));
-  const QString name = QString::fromStdString(runner_->exploration()->name());
-  statusBar()->showMessage(setup.urdf.empty() || !ui_->action_record_sessions->isChecked()
-                               ? tr("Exploring from %1").arg(name)
-                               : tr("Exploring from %1, not recorded: a robot's live session is not recorded "
-                                    "yet (record its encoder and wrist streams as CSV)")
-                                     .arg(name));
+  statusBar()->showMessage(
+      tr("Exploring from %1").arg(QString::fromStdString(runner_->exploration()->name())));
   return true;
 }
 

@@ -446,6 +446,7 @@ int runSessionInfo(const SessionOptions& options) {
   json["duration_s"] = std::round(info.duration_s * 1000.0) / 1000.0;
   json["frames"] = info.frames;
   json["glove_samples"] = info.glove_samples;
+  json["wrist_poses"] = info.wrist_poses;
   json["deleted_contacts"] = info.deleted;
   json["scenario"] = info.config.scenario_name;
   json["method"] = methodName(info.config.method);
@@ -454,8 +455,11 @@ int runSessionInfo(const SessionOptions& options) {
   json["frames_stored_as"] = record::frameStorageName(info.config.frames);
   json["file_bytes"] = info.file_bytes;
   json["source"] = record::sessionSourceName(info.config.source);
-  if (info.config.source == record::SessionSource::kLive)
-    json["devices"] = {{"glove", info.config.live.glove}, {"cameras", info.config.live.cameras}};
+  if (info.config.source == record::SessionSource::kLive) {
+    const record::SessionConfig::Live& live = info.config.live;
+    json["devices"] = {{"glove", live.glove}, {"cameras", live.cameras}};
+    if (!live.urdf.empty()) json["devices"].update({{"urdf", live.urdf}, {"wrist", live.wrist}});
+  }
   if (options.json) {
     std::cout << json.dump(2) << "\n";
   } else {
@@ -466,6 +470,7 @@ int runSessionInfo(const SessionOptions& options) {
               << " method, seed " << info.config.seed << ", recorded by " << kProjectName << " "
               << info.config.tool_version << "\n  " << info.contacts << " contacts (" << info.deleted
               << " deleted), " << info.frames << " frames, " << info.glove_samples << " glove samples, "
+              << (info.wrist_poses > 0 ? std::to_string(info.wrist_poses) + " wrist poses, " : "")
               << json["duration_s"] << " s, " << info.file_bytes / 1000000.0 << " MB\n";
   }
   return 0;

@@ -8,12 +8,20 @@
 #include <vector>
 
 #include "calibration/touch_calibration.h"
+#include "core/clock.h"
+#include "core/transform.h"
 #include "explore/exploration_session.h"
 #include "glove/calibration.h"
 #include "glove/glove_sample.h"
 #include "vision/stereo_frame.h"
 
 namespace hx::explore {
+
+/// A robot's wrist pose from its arm's forward kinematics, in place of a tracked band.
+struct WristPose {
+  Timestamp time;
+  Transform3 T_world_wrist = Transform3::Identity();
+};
 
 /// Sees a session's raw input and its contacts as they happen.
 class ExplorationRecorder {
@@ -25,7 +33,9 @@ class ExplorationRecorder {
   virtual void calibrationTouches(const std::vector<calibration::Touch>& touches) = 0;
   virtual void gloveSample(const glove::GloveSample& sample) = 0;
   virtual void frame(const vision::StereoFrame& frame) = 0;
-  /// After each frame has been fused: `contacts[first_new..]` are the contacts it added,
+  /// A wrist pose given in place of a frame (a robot's arm).
+  virtual void wristPose(const WristPose& pose) = 0;
+  /// After each frame or wrist pose has been fused: `contacts[first_new..]` are the contacts it added,
   /// possibly none. A contact counts as acquired once this returns.
   virtual void contactsAdded(const std::vector<ContactPoint>& contacts, std::size_t first_new) = 0;
 };
@@ -33,13 +43,13 @@ class ExplorationRecorder {
 /// A recorded session's input, played back in the recorded order.
 class ExplorationPlayback {
  public:
-  using Event = std::variant<glove::GloveSample, vision::StereoFrame>;
+  using Event = std::variant<glove::GloveSample, vision::StereoFrame, WristPose>;
   virtual ~ExplorationPlayback() = default;
   virtual std::vector<glove::PoseRecording> calibrationPoses() = 0;
   /// The recorded touches; nothing when the recording predates them (its replay runs the
   /// touch routine again).
   virtual std::optional<std::vector<calibration::Touch>> calibrationTouches() = 0;
-  /// The next glove sample or frame; nothing at the end. A frame without images was
+  /// The next glove sample, frame or wrist pose; nothing at the end. A frame without images was
   /// recorded as rendered: the simulator renders it again and hands it to checkRendered().
   virtual std::optional<Event> next() = 0;
   /// @throws when `frame` is not the frame recorded under its index.

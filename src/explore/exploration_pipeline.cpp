@@ -80,7 +80,9 @@ std::size_t ExplorationPipeline::addWristPose(Timestamp time, const Transform3& 
   last_track_.status = vision::TrackingStatus::kTracking;
   last_track_.T_left_band = options_.T_world_left.inverse() * T_world_wrist * options_.T_band_wrist.inverse();
   last_track_.quality = 1.0;
+  if (recorder_) recorder_->wristPose({time, T_world_wrist});
   session_.addTrackResult(last_track_);
+  if (recorder_) recorder_->contactsAdded(session_.contacts(), contacts_before);
   return contacts_before;
 }
 

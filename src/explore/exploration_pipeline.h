@@ -45,7 +45,7 @@ class ExplorationPipeline {
   std::size_t addFrame(vision::StereoFrame frame);
   /// A wrist pose given by a robot arm's forward kinematics, in place of a tracked band: it is
   /// fused as a band pose (T_world_band = T_world_wrist * T_band_wrist^-1), of full quality.
-  /// Not recorded yet. @return as addFrame().
+  /// Recorded as a frame is. @return as addFrame().
   std::size_t addWristPose(Timestamp time, const Transform3& T_world_wrist);
 
   Method method() const { return options_.method; }

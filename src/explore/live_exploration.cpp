@@ -31,6 +31,11 @@ std::optional<int> deviceNumber(const std::string& text) {
   return value;
 }
 
+// The band the setup names, relative to models/ unless absolute.
+vision::BandSpec bandOf(const LiveSetup& setup) {
+  return vision::readBandSpec(setup.band.is_absolute() ? setup.band : modelFile(setup.band.string()));
+}
+
 // A calibration recorded as text, back in a file for the readers, removed afterwards.
 class TextAsFile {
  public:
@@ -87,10 +92,18 @@ std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, doubl
   return vision::openVideoPair(left, right);
 }
 
-LiveExploration::LiveExploration(const LiveSetup& setup, HandAndProfile)
+LiveExploration::LiveExploration(const LiveSetup& setup, HandAndProfile, const std::string& urdf_text)
     : setup_(setup), hand_(hand::makeHumanHand(setup.hand)) {
   if (!setup_.urdf.empty()) {
-    robot_ = hand::loadUrdfHand(setup_.urdf, hand::fingertipLinksOf(setup_.urdf, setup_.tips));
+    std::error_code missing;
+    if (urdf_text.empty() ||
+        (std::filesystem::exists(setup_.urdf, missing) && readFile(setup_.urdf) == urdf_text)) {
+      robot_ = hand::loadUrdfHand(setup_.urdf, hand::fingertipLinksOf(setup_.urdf, setup_.tips));
+    } else {
+      // The recorded URDF, its file gone or changed: the same kinematics, its meshes not found.
+      const TextAsFile recorded(urdf_text, setup_.urdf.filename().string());
+      robot_ = hand::loadUrdfHand(recorded.file(), hand::parseTipList(setup_.tips));
+    }
     profile_ = std::make_unique<glove::GloveProfile>(
         glove::encoderProfile(robot_->model, setup_.urdf.stem().string(), 0.1, setup_.contact_threshold));
     return;
@@ -139,12 +152,21 @@ LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* re
 
 LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations& calibrations,
                                  ExplorationPlayback& playback)
-    : LiveExploration(setup, HandAndProfile{}) {
+    : LiveExploration(setup, HandAndProfile{}, calibrations.urdf_text) {
   playback_ = &playback;
   std::optional<calibration::HandCalibration> hand_calibration;
   if (!calibrations.hand_yaml.empty()) {
     hand_calibration = calibration::parseHandCalibration(
         calibrations.hand_yaml, "the session's hand calibration", *profile_, hand_.model);
+  }
+  if (robot_) {
+    std::optional<TextAsFile> stereo_calibration;
+    if (!calibrations.stereo_yaml.empty())
+      stereo_calibration.emplace(calibrations.stereo_yaml, "stereo.yaml");
+    startRobotPipeline(stereo_calibration ? stereo_calibration->file() : std::filesystem::path(), nullptr);
+    name_ = "replay of live robot " + setup_.urdf.stem().string();
+    playback_->calibrationPoses();
+    return;
   }
   const TextAsFile glove_calibration(calibrations.glove_yaml, "glove.yaml");
   const TextAsFile stereo_calibration(calibrations.stereo_yaml, "stereo.yaml");
@@ -155,25 +177,23 @@ LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations&
 
 LiveExploration::~LiveExploration() = default;
 
-void LiveExploration::startRobot(ExplorationRecorder* recorder) {
-  if (recorder) {
-    throw std::invalid_argument(
-        "a live robot session is not recorded yet: its encoders' stream can be (a glove CSV), run "
-        "without a session file");
-  }
+void LiveExploration::startRobotPipeline(const std::filesystem::path& stereo_calibration,
+                                         ExplorationRecorder* recorder) {
   calibration_ = std::make_unique<glove::GloveCalibration>(glove::encoderCalibration(*profile_));
   PipelineOptions options;
   options.method = setup_.method;
   options.T_band_wrist = hand::bandMountOf(robot_->model);
   // With a given wrist pose the cameras are not used; the pipeline's rig is then a placeholder
   // that no frame reaches.
-  vision::StereoRig rig = setup_.wrist.empty() || !setup_.stereo_calibration.empty()
-                              ? vision::readStereoCalibration(setup_.stereo_calibration)
+  vision::StereoRig rig = setup_.wrist.empty() || !stereo_calibration.empty()
+                              ? vision::readStereoCalibration(stereo_calibration)
                               : vision::makeParallelRig();
-  vision::BandSpec band =
-      vision::readBandSpec(setup_.band.is_absolute() ? setup_.band : modelFile(setup_.band.string()));
-  pipeline_ = std::make_unique<ExplorationPipeline>(robot_->model, *calibration_, std::move(band),
-                                                    std::move(rig), options, nullptr);
+  pipeline_ = std::make_unique<ExplorationPipeline>(robot_->model, *calibration_, bandOf(setup_),
+                                                    std::move(rig), options, recorder);
+}
+
+void LiveExploration::startRobot(ExplorationRecorder* recorder) {
+  startRobotPipeline(setup_.stereo_calibration, recorder);
   if (setup_.wrist.empty()) {
     cameras_ = openCameras(setup_.cameras, setup_.frame_rate_hz);
   } else {
@@ -184,6 +204,7 @@ void LiveExploration::startRobot(ExplorationRecorder* recorder) {
           (wrist_ ? "wrist " + setup_.wrist : "cameras " + setup_.cameras);
   clock_.restart();
   if (cameras_) cameras_->restartClock();
+  if (recorder) recorder->calibrationPoses({});
 }
 
 // The encoder samples up to `time`: all that have arrived from a live stream; from a recording,
@@ -208,8 +229,6 @@ void LiveExploration::startPipeline(std::optional<calibration::HandCalibration> 
                                     const std::filesystem::path& glove_calibration,
                                     const std::filesystem::path& stereo_calibration,
                                     ExplorationRecorder* recorder) {
-  vision::BandSpec band =
-      vision::readBandSpec(setup_.band.is_absolute() ? setup_.band : modelFile(setup_.band.string()));
   PipelineOptions options;
   options.method = setup_.method;
   options.T_band_wrist = hand::defaultT_band_wrist();
@@ -224,18 +243,22 @@ void LiveExploration::startPipeline(std::optional<calibration::HandCalibration> 
         std::make_unique<glove::GloveCalibration>(glove::readCalibration(glove_calibration, *profile_));
   }
   vision::StereoRig rig = vision::readStereoCalibration(stereo_calibration);
-  pipeline_ = std::make_unique<ExplorationPipeline>(calibrated_model_ ? *calibrated_model_ : hand_.model,
-                                                    *calibration_, std::move(band), std::move(rig), options,
-                                                    recorder);
+  pipeline_ =
+      std::make_unique<ExplorationPipeline>(calibrated_model_ ? *calibrated_model_ : hand_.model,
+                                            *calibration_, bandOf(setup_), std::move(rig), options, recorder);
 }
 
 bool LiveExploration::step() {
   if (playback_) {
-    // The recorded order: glove samples, then the frame they came before.
+    // The recorded order: glove samples, then the frame or wrist pose they came before.
     while (auto event = playback_->next()) {
       if (const auto* sample = std::get_if<glove::GloveSample>(&*event)) {
         pipeline_->addGloveSample(*sample);
         continue;
+      }
+      if (const auto* wrist = std::get_if<WristPose>(&*event)) {
+        pipeline_->addWristPose(wrist->time, wrist->T_world_wrist);
+        return true;
       }
       pipeline_->addFrame(std::move(std::get<vision::StereoFrame>(*event)));
       return true;

@@ -61,9 +61,12 @@ struct LiveSetup {
 };
 
 /// A recorded live session's calibrations, as their files' text: the glove calibration or the
-/// hand calibration (one of them empty), and the stereo calibration.
+/// hand calibration (one of them empty), and the stereo calibration (empty for a robot whose
+/// wrist pose was given). A robot's URDF as recorded, too: its file is read when it still holds
+/// that text (its meshes are then found), the recorded text otherwise.
 struct LiveCalibrations {
   std::string glove_yaml, hand_yaml, stereo_yaml;
+  std::string urdf_text;
 };
 
 /// The stereo source a camera spec names. @throws std::invalid_argument for a spec that is
@@ -102,13 +105,16 @@ class LiveExploration final : public Exploration {
   // The hand (a person's or the robot's) and the glove profile of `setup`; the constructors
   // above open the rest.
   struct HandAndProfile {};
-  LiveExploration(const LiveSetup& setup, HandAndProfile);
+  LiveExploration(const LiveSetup& setup, HandAndProfile, const std::string& urdf_text = {});
   // With the hand calibration if there is one, the glove calibration file otherwise.
   void startPipeline(std::optional<calibration::HandCalibration> hand_calibration,
                      const std::filesystem::path& glove_calibration,
                      const std::filesystem::path& stereo_calibration, ExplorationRecorder* recorder);
   // A robot hand: its exact encoder calibration, its band mount, and its wrist pose source.
   void startRobot(ExplorationRecorder* recorder);
+  // A robot hand's pipeline: its exact encoder calibration and its band mount; the rig is
+  // `stereo_calibration`'s, or a placeholder when the wrist pose is given without one.
+  void startRobotPipeline(const std::filesystem::path& stereo_calibration, ExplorationRecorder* recorder);
   void addSamplesUpTo(Timestamp time);
 
   LiveSetup setup_;

@@ -18,14 +18,10 @@
 #include "core/clock.h"
 #include "core/line_reader.h"
 #include "core/transform.h"
+#include "explore/exploration_events.h"
 #include "glove/byte_stream.h"
 
 namespace hx::explore {
-
-struct WristPose {
-  Timestamp time;
-  Transform3 T_world_wrist = Transform3::Identity();
-};
 
 /// The header of a wrist pose recording.
 inline constexpr std::string_view kWristPoseHeader = "time_s,x_mm,y_mm,z_mm,qw,qx,qy,qz";

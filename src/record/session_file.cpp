@@ -34,11 +34,14 @@ CREATE TABLE calibration_sample(pose TEXT NOT NULL, n INTEGER NOT NULL, raw BLOB
 CREATE TABLE calibration_touch(touch INTEGER NOT NULL, finger INTEGER NOT NULL, target_kind INTEGER NOT NULL,
                                dot INTEGER NOT NULL, target BLOB NOT NULL, t_ns INTEGER NOT NULL,
                                raw BLOB NOT NULL, band BLOB NOT NULL);
--- Glove samples (kind 0) and stereo frames (kind 1) in the order the session saw them.
+-- Glove samples (kind 0), stereo frames (kind 1) and a robot arm's wrist poses (kind 2) in
+-- the order the session saw them.
 CREATE TABLE event(seq INTEGER PRIMARY KEY, kind INTEGER NOT NULL, t_ns INTEGER NOT NULL,
                    glove_raw BLOB, glove_contact BLOB,
                    frame_index INTEGER, left_png BLOB, right_png BLOB, truth BLOB, visible INTEGER,
                    pixels_hash INTEGER);
+-- The wrist pose of each kind-2 event, by its seq: T_world_wrist as 16 doubles, column-major.
+CREATE TABLE wrist_pose(seq INTEGER PRIMARY KEY, pose BLOB NOT NULL);
 CREATE TABLE contact(n INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL, finger INTEGER NOT NULL,
                      x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL, quality REAL NOT NULL,
                      wrist BLOB NOT NULL, theta BLOB NOT NULL);
@@ -244,6 +247,16 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
     // Sessions before calibration by touch have no hand calibration.
     Statement hand(db, file, "SELECT value FROM meta WHERE key = 'live.hand_calibration_yaml'");
     if (hand.step()) live.hand_calibration_yaml = hand.text(0);
+    // Sessions before live robot recording have no robot.
+    Statement urdf(db, file, "SELECT value FROM meta WHERE key = 'live.urdf'");
+    if (urdf.step()) {
+      live.urdf = urdf.text(0);
+      live.urdf_text = metaValue(db, file, "live.urdf_text");
+      live.tips = metaValue(db, file, "live.tips");
+      live.wrist = metaValue(db, file, "live.wrist");
+      const std::string threshold = metaValue(db, file, "live.contact_threshold");
+      if (!threshold.empty()) live.contact_threshold = metaNumber(db, file, "live.contact_threshold");
+    }
     live.frame_rate_hz = metaNumber(db, file, "live.frame_rate_hz");
     live.hand_length_m = metaNumber(db, file, "live.hand_length_m");
     live.hand_breadth_m = metaNumber(db, file, "live.hand_breadth_m");
@@ -256,7 +269,7 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
       (std::string("SELECT (SELECT count(*) FROM contact), (SELECT count(*) FROM (") + kDeletedContacts +
        ")),"
        " (SELECT count(*) FROM event WHERE kind = 1), (SELECT count(*) FROM event WHERE kind = 0),"
-       " (SELECT max(t_ns) FROM event WHERE kind = 1)")
+       " (SELECT max(t_ns) FROM event WHERE kind IN (1, 2)), (SELECT count(*) FROM event WHERE kind = 2)")
           .c_str());
   counts.step();
   info.deleted = counts.integer(1);
@@ -264,6 +277,7 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   info.frames = counts.integer(2);
   info.glove_samples = counts.integer(3);
   info.duration_s = counts.isNull(4) ? 0.0 : static_cast<double>(counts.integer(4)) * 1e-9;
+  info.wrist_poses = counts.integer(5);
   std::error_code error;
   for (const char* suffix : {"", "-wal"}) {
     const auto bytes = std::filesystem::file_size(file.string() + suffix, error);
@@ -390,6 +404,15 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
           {"live.stereo_calibration_yaml", live.stereo_calibration_yaml},
           {"live.hand_calibration_yaml", live.hand_calibration_yaml}};
       for (const auto& [key, value] : live_values) meta.bind(1, std::string(key)).bind(2, value).run();
+      if (!live.urdf.empty()) {
+        const std::pair<const char*, std::string> robot_values[] = {
+            {"live.urdf", live.urdf},
+            {"live.urdf_text", live.urdf_text},
+            {"live.tips", live.tips},
+            {"live.wrist", live.wrist},
+            {"live.contact_threshold", live.contact_threshold ? exact(*live.contact_threshold) : ""}};
+        for (const auto& [key, value] : robot_values) meta.bind(1, std::string(key)).bind(2, value).run();
+      }
     }
     execute(db_.get(), part, "COMMIT", "creating the session");
   } catch (...) {
@@ -547,6 +570,20 @@ void SessionWriter::frame(const vision::StereoFrame& frame) {
     insert.run();
   } catch (const FileError&) {
     fail("recording a frame");
+  }
+}
+
+void SessionWriter::wristPose(const explore::WristPose& pose) {
+  if (failed_) return;
+  try {
+    const std::int64_t seq = sequence_++;
+    Statement event(db_.get(), file_, "INSERT INTO event(seq, kind, t_ns) VALUES (?1, 2, ?2)");
+    event.bind(1, seq).bind(2, pose.time.nanoseconds()).run();
+    Statement insert(db_.get(), file_, "INSERT INTO wrist_pose(seq, pose) VALUES (?1, ?2)");
+    const Eigen::Matrix4d matrix = pose.T_world_wrist.matrix();
+    insert.bind(1, seq).bindBlob(2, matrix.data(), sizeof(double) * 16).run();
+  } catch (const FileError&) {
+    fail("recording a wrist pose");
   }
 }
 
@@ -721,6 +758,22 @@ std::optional<explore::ExplorationPlayback::Event> SessionPlayback::next() {
   next_sequence_ = select.integer(0) + 1;
   const Timestamp time(std::chrono::nanoseconds(select.integer(2)));
   const std::string where = "event " + std::to_string(select.integer(0));
+  if (select.integer(1) == 2) {
+    Statement pose(db_.get(), file_, "SELECT pose FROM wrist_pose WHERE seq = ?1");
+    pose.bind(1, select.integer(0));
+    const Eigen::VectorXd values =
+        pose.step() ? doublesOf(pose.blob(0), file_, where + " (a wrist pose)") : Eigen::VectorXd();
+    if (values.size() != 16 || !values.allFinite())
+      throw FileError({file_, std::nullopt, std::nullopt},
+                      where + ": expected a wrist pose of 16 finite values");
+    explore::WristPose wrist;
+    wrist.time = time;
+    wrist.T_world_wrist.matrix() = Eigen::Map<const Eigen::Matrix4d>(values.data());
+    if (!isRotation(wrist.T_world_wrist.linear()))
+      throw FileError({file_, std::nullopt, std::nullopt},
+                      where + ": the wrist pose is not a rigid transform");
+    return wrist;
+  }
   if (select.integer(1) == 0) {
     glove::GloveSample sample;
     sample.time = time;

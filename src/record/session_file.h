@@ -72,6 +72,11 @@ struct SessionConfig {
     /// A calibration by touch the session ran on instead of the glove calibration alone; empty
     /// when none.
     std::string hand_calibration_yaml;
+    /// A robot's session: its URDF as given and as its text, its fingertip links (thumb
+    /// first, a missing finger empty), its wrist pose stream and its contact threshold. The
+    /// URDF is empty for a person's.
+    std::string urdf, urdf_text, tips, wrist;
+    std::optional<double> contact_threshold;
   } live;
 };
 
@@ -81,7 +86,8 @@ struct SessionInfo {
   long long contacts = 0;  ///< acquired, minus deleted
   long long deleted = 0;
   long long frames = 0, glove_samples = 0;
-  double duration_s = 0.0;      ///< of what was recorded: the last frame's time
+  long long wrist_poses = 0;    ///< given by a robot's arm in place of frames
+  double duration_s = 0.0;      ///< of what was recorded: the last frame's or wrist pose's time
   std::int64_t file_bytes = 0;  ///< the database and its journal
 };
 
@@ -109,6 +115,7 @@ class SessionWriter : public explore::ExplorationRecorder {
   void calibrationTouches(const std::vector<calibration::Touch>& touches) override;
   void gloveSample(const glove::GloveSample& sample) override;
   void frame(const vision::StereoFrame& frame) override;
+  void wristPose(const explore::WristPose& pose) override;
   void contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) override;
   /// Deletes contacts (1-based numbers) or undoes their deletion, durably at once.
   /// @throws std::invalid_argument for a number not acquired; FileError as above.
@@ -136,8 +143,8 @@ std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& fil
 void editContacts(const std::filesystem::path& file, const std::vector<long long>& numbers, ContactEdit edit);
 void deleteContact(const std::filesystem::path& file, long long number);
 
-/// Plays a session file back: its calibration poses, then glove samples and frames in the
-/// recorded order.
+/// Plays a session file back: its calibration poses, then glove samples, frames and wrist
+/// poses in the recorded order.
 class SessionPlayback : public explore::ExplorationPlayback {
  public:
   /// @throws FileError naming the file.

@@ -6,6 +6,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/version.h"
+#include "hand/urdf_hand.h"
 #include "sim/pose_hold.h"
 #include "sim/simulated_exploration.h"
 
@@ -32,16 +33,29 @@ record::SessionConfig liveSessionConfig(const explore::LiveSetup& setup) {
   config.method = setup.method;
   config.tool_version = kVersion;
   config.frames = record::FrameStorage::kPng;
-  config.live = {setup.glove,
-                 setup.glove_profile,
-                 setup.cameras,
-                 setup.band.string(),
-                 setup.frame_rate_hz,
-                 setup.hand.length_m,
-                 setup.hand.breadth_m,
-                 setup.glove_calibration.empty() ? std::string() : readFile(setup.glove_calibration),
-                 readFile(setup.stereo_calibration),
-                 setup.hand_calibration.empty() ? std::string() : readFile(setup.hand_calibration)};
+  record::SessionConfig::Live& live = config.live;
+  live.glove = setup.glove;
+  live.glove_profile = setup.glove_profile;
+  live.cameras = setup.cameras;
+  live.band = setup.band.string();
+  live.frame_rate_hz = setup.frame_rate_hz;
+  live.hand_length_m = setup.hand.length_m;
+  live.hand_breadth_m = setup.hand.breadth_m;
+  const auto text = [](const std::filesystem::path& file) {
+    return file.empty() ? std::string() : readFile(file);
+  };
+  live.glove_calibration_yaml = text(setup.glove_calibration);
+  live.stereo_calibration_yaml = text(setup.stereo_calibration);
+  live.hand_calibration_yaml = text(setup.hand_calibration);
+  if (!setup.urdf.empty()) {
+    live.urdf = setup.urdf.string();
+    live.urdf_text = readFile(setup.urdf);
+    // Its fingertips as links, so that the recorded text alone rebuilds the hand.
+    const std::array<std::string, hand::kFingerCount> tips = hand::fingertipLinksOf(setup.urdf, setup.tips);
+    for (std::size_t f = 0; f < tips.size(); ++f) live.tips += (f == 0 ? "" : ",") + tips[f];
+    live.wrist = setup.wrist;
+    live.contact_threshold = setup.contact_threshold;
+  }
   return config;
 }
 
@@ -54,6 +68,10 @@ explore::LiveSetup liveSetupOf(const record::SessionConfig& config, Method metho
   setup.frame_rate_hz = config.live.frame_rate_hz;
   setup.hand = {config.live.hand_length_m, config.live.hand_breadth_m};
   setup.method = method;
+  setup.urdf = config.live.urdf;
+  setup.tips = config.live.tips;
+  setup.wrist = config.live.wrist;
+  setup.contact_threshold = config.live.contact_threshold;
   return setup;
 }
 
@@ -72,11 +90,16 @@ Replay openReplay(const std::filesystem::path& file, const ReplayOptions& option
     }
     explore::LiveCalibrations calibrations{
         config.live.glove_calibration_yaml, config.live.hand_calibration_yaml,
-        options.stereo_calibration_yaml.value_or(config.live.stereo_calibration_yaml)};
+        options.stereo_calibration_yaml.value_or(config.live.stereo_calibration_yaml), config.live.urdf_text};
+    if (!config.live.urdf.empty() && (options.glove_calibration_yaml || options.hand_calibration_yaml)) {
+      throwInvalidArgument(
+          "hx::session::openReplay()",
+          "a robot's session needs no glove or hand calibration: its encoders read its joints");
+    }
     if (options.glove_calibration_yaml)
-      calibrations = {*options.glove_calibration_yaml, "", calibrations.stereo_yaml};
+      calibrations = {*options.glove_calibration_yaml, "", calibrations.stereo_yaml, ""};
     if (options.hand_calibration_yaml)
-      calibrations = {"", *options.hand_calibration_yaml, calibrations.stereo_yaml};
+      calibrations = {"", *options.hand_calibration_yaml, calibrations.stereo_yaml, ""};
     replay.exploration = std::make_unique<explore::LiveExploration>(liveSetupOf(config, method), calibrations,
                                                                     *replay.playback);
     return replay;

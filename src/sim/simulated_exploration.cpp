@@ -59,11 +59,6 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   std::mt19937_64 rng(scenario_.seed + 101);
   if (scenario_.robot) {
     // A robot: its encoders read its joints, exactly to their step; no calibration.
-    if ((recorder || playback_) && scenario_.robot->wrist == Scenario::Robot::Wrist::kGiven) {
-      throw std::invalid_argument(
-          "a robot session whose wrist pose is given (wrist: given) is not recorded yet; "
-          "record it with wrist: band");
-    }
     std::filesystem::path urdf = scenario_.robot->urdf;
     if (urdf.is_relative()) urdf = modelFile(urdf.string());
     robot_ = hand::loadUrdfHand(urdf, hand::readUrdfTips(hand::tipsSidecarPathFor(urdf)));
@@ -191,6 +186,12 @@ bool SimulatedExploration::step() {
       if (auto* sample = std::get_if<glove::GloveSample>(&*event)) {
         pipeline_->addGloveSample(*sample);
         continue;
+      }
+      if (auto* wrist = std::get_if<explore::WristPose>(&*event)) {
+        pipeline_->addWristPose(wrist->time, wrist->T_world_wrist);
+        addJointErrors();
+        ++frame_index_;
+        return true;
       }
       frame = std::move(std::get<vision::StereoFrame>(*event));
       if (frame.left.empty()) {

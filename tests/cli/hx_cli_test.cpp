@@ -573,14 +573,34 @@ TEST(HxCli, ARobotPlayingARetargetedExplorationTouchesWhereThePersonDid) {
   ASSERT_EQ(runHx("retarget " + session + " --urdf " + robot + " --out " + joints + " --json").exit_code, 0);
   const std::string wrist = (folder / "robot.wrist.csv").string();
   const std::string live = "explore --live --urdf " + robot + " --glove csv:" + joints;
+  // Played from a copy of the hand, recorded into a session.
+  const std::filesystem::path hand = folder / "hand.urdf";
+  std::filesystem::copy_file(robot, hand);
+  std::filesystem::copy_file(std::filesystem::path(robot).replace_extension(".tips.yaml"),
+                             folder / "hand.tips.yaml");
+  const std::string session_file = (folder / "robot.hxs").string();
   const CommandResult played =
-      runHx(live + " --wrist csv:" + wrist + " --out " + (folder / "robot").string());
+      runHx("explore --live --urdf " + hand.string() + " --glove csv:" + joints + " --wrist csv:" + wrist +
+            " --session " + session_file + " --out " + (folder / "robot").string());
   ASSERT_EQ(played.exit_code, 0) << played.output;
   const nlohmann::json report = nlohmann::json::parse(readFile(folder / "robot" / "report.json"));
   EXPECT_EQ(report["calibration"]["method"], "none");
   EXPECT_EQ(report["robot"]["wrist"], "given");
   EXPECT_GT(report["robot"]["wrist_stream"]["poses"].get<long long>(), 60);
   EXPECT_EQ(report["robot"]["wrist_stream"]["malformed"], 0);
+
+  // The session holds the arm's poses in place of frames, and the hand's URDF: its replay needs
+  // neither the streams nor the hand's file, and touches where the robot did.
+  const nlohmann::json info = nlohmann::json::parse(runHx("session info --json " + session_file).output);
+  EXPECT_EQ(info["wrist_poses"], report["robot"]["wrist_stream"]["poses"]);
+  EXPECT_EQ(info["frames"], 0);
+  EXPECT_EQ(info["devices"]["urdf"], hand.string());
+  std::filesystem::remove(hand);
+  const CommandResult replay = runHx("replay " + session_file + " --json");
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  const nlohmann::json replayed = nlohmann::json::parse(replay.output.substr(replay.output.find('{')));
+  EXPECT_EQ(replayed["points"], report["points"]);
+  EXPECT_EQ(replayed["calibration"]["method"], "none");
 
   const PointCloud person = io::readPointCloud(folder / "person" / "cloud.ply");
   const PointCloud touched = io::readPointCloud(folder / "robot" / "cloud.ply");

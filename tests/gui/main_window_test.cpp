@@ -812,7 +812,13 @@ TEST_F(MainWindowTest, TheWindowPlaysARetargetedExplorationOnTheRobotHand) {
   exploreToTheEnd(window);
   EXPECT_GT(hx_points, 40u);
   EXPECT_EQ(window.cloud().size(), hx_points) << "the window's contacts are hx's";
-  EXPECT_TRUE(window.runner().sessionFile().empty()) << "a robot's live session is not recorded yet";
+  const std::filesystem::path recorded = window.runner().sessionFile();
+  ASSERT_FALSE(recorded.empty()) << "a robot's live session is recorded as a person's is";
+  const record::SessionInfo info = record::readSessionInfo(recorded);
+  EXPECT_TRUE(info.complete);
+  EXPECT_EQ(info.contacts, static_cast<long long>(hx_points));
+  EXPECT_GT(info.wrist_poses, 40);
+  EXPECT_EQ(info.config.live.urdf, urdf);
   EXPECT_EQ(window.findChild<QLabel*>("title_person")->text(), "Robot");
   EXPECT_TRUE(window.findChild<QLabel*>("status_person")->text().contains("wrist poses from the arm"))
       << window.findChild<QLabel*>("status_person")->text().toStdString();

@@ -27,6 +27,28 @@ void runToEnd(explore::Exploration& exploration) {
   }
 }
 
+// The scenario simulated for `seconds`, recorded into `file`: the exploration, with its contacts.
+std::unique_ptr<sim::SimulatedExploration> simulateRecorded(const std::filesystem::path& scenario_file,
+                                                            const std::filesystem::path& file,
+                                                            double seconds) {
+  const sim::Scenario scenario = sim::readScenario(scenario_file);
+  record::SessionWriter writer(
+      file, scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, seconds));
+  auto simulated =
+      std::make_unique<sim::SimulatedExploration>(scenario, Method::kBest, std::nullopt, &writer);
+  while (simulated->elapsed_s() < seconds && simulated->step()) {
+  }
+  writer.finish();
+  return simulated;
+}
+
+void expectSameContacts(const std::vector<explore::ContactPoint>& got,
+                        const std::vector<explore::ContactPoint>& expected) {
+  ASSERT_GT(expected.size(), 20u);
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(samePoints(got[i], expected[i])) << i;
+}
+
 // Files recorded by version 0.1.0, before the exploration pipeline was one object: replayed
 // with their recorded method, they give the contacts they recorded, bit for bit.
 TEST(Sessions, FilesOfEarlierVersionsReplayToTheirRecordedContacts) {
@@ -86,6 +108,10 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
         a->frame(frame);
         b->frame(frame);
       }
+      void wristPose(const explore::WristPose& pose) override {
+        a->wristPose(pose);
+        b->wristPose(pose);
+      }
       void contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) override {
         a->contactsAdded(contacts, first_new);
         b->contactsAdded(contacts, first_new);
@@ -137,15 +163,8 @@ TEST(Sessions, ATouchCalibratedSessionReplaysItsCalibrationFromTheRecordedTouche
   const std::filesystem::path scenario_file = sim::scenarioPath("circle");
   const sim::Scenario scenario = sim::readScenario(scenario_file);
   ASSERT_EQ(scenario.calibration.method, sim::Scenario::Calibration::Method::kTouch);
-  std::unique_ptr<sim::SimulatedExploration> simulated;
-  {
-    record::SessionWriter writer(
-        folder / "s.hxs", scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 2.0));
-    simulated = std::make_unique<sim::SimulatedExploration>(scenario, Method::kBest, std::nullopt, &writer);
-    while (simulated->elapsed_s() < 2.0 && simulated->step()) {
-    }
-    writer.finish();
-  }
+  const std::unique_ptr<sim::SimulatedExploration> simulated =
+      simulateRecorded(scenario_file, folder / "s.hxs", 2.0);
   const calibration::HandCalibration* recorded = simulated->handCalibration();
   ASSERT_NE(recorded, nullptr);
   record::SessionPlayback playback(folder / "s.hxs");
@@ -163,37 +182,35 @@ TEST(Sessions, ATouchCalibratedSessionReplaysItsCalibrationFromTheRecordedTouche
   EXPECT_EQ(replayed->glove.offset(), recorded->glove.offset());
   EXPECT_EQ(replayed->heldout_residual_mm, recorded->heldout_residual_mm);
   runToEnd(*replay.exploration);
-  const std::vector<explore::ContactPoint>& expected = simulated->session().contacts();
-  const std::vector<explore::ContactPoint>& got = replay.exploration->session().contacts();
-  ASSERT_GT(expected.size(), 20u);
-  ASSERT_EQ(got.size(), expected.size());
-  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(samePoints(got[i], expected[i])) << i;
+  expectSameContacts(replay.exploration->session().contacts(), simulated->session().contacts());
 }
 
-// A robot's session records its encoders as a glove's samples and its band's frames: the
-// replay gives its contacts back, bit for bit.
+// A robot's session records its encoders as a glove's samples, and its band's frames or its
+// arm's wrist poses: the replay gives its contacts back, bit for bit.
 TEST(Sessions, ARobotExplorationRecordsAndReplaysToTheSameContacts) {
   const testing::TemporaryDirectory folder;
-  const std::filesystem::path scenario_file = sim::scenarioPath("robot-circle");
-  const sim::Scenario scenario = sim::readScenario(scenario_file);
-  ASSERT_TRUE(scenario.robot);
-  std::unique_ptr<sim::SimulatedExploration> simulated;
-  {
-    record::SessionWriter writer(
-        folder / "s.hxs", scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, 6.0));
-    simulated = std::make_unique<sim::SimulatedExploration>(scenario, Method::kBest, std::nullopt, &writer);
-    while (simulated->elapsed_s() < 6.0 && simulated->step()) {
-    }
-    writer.finish();
+  const std::filesystem::path band_scenario = sim::scenarioPath("robot-circle");
+  ASSERT_TRUE(sim::readScenario(band_scenario).robot);
+  std::string given = readFile(band_scenario);
+  const std::size_t wrist = given.find("\nwrist: band");
+  ASSERT_NE(wrist, std::string::npos);
+  given.replace(wrist, 12, "\nwrist: given");
+  writeFileAtomically(folder / "robot-circle-given.yaml", given);
+  for (const std::filesystem::path& scenario_file :
+       {band_scenario, folder.path() / "robot-circle-given.yaml"}) {
+    SCOPED_TRACE(scenario_file.filename().string());
+    const std::filesystem::path file = folder / (scenario_file.stem().string() + ".hxs");
+    const std::unique_ptr<sim::SimulatedExploration> simulated = simulateRecorded(scenario_file, file, 6.0);
+    const record::SessionInfo info = record::readSessionInfo(file);
+    const bool is_given = scenario_file.stem() == "robot-circle-given";
+    EXPECT_EQ(info.wrist_poses > 0, is_given);
+    EXPECT_EQ(info.frames > 0, !is_given);
+    EXPECT_GT(info.duration_s, 5.5);
+    Replay replay = openReplay(file);
+    ASSERT_NE(replay.exploration->robotHand(), nullptr);
+    runToEnd(*replay.exploration);
+    expectSameContacts(replay.exploration->session().contacts(), simulated->session().contacts());
   }
-  Replay replay = openReplay(folder / "s.hxs");
-  ASSERT_NE(replay.exploration->robotHand(), nullptr);
-  runToEnd(*replay.exploration);
-  const std::vector<explore::ContactPoint>& expected = simulated->session().contacts();
-  const std::vector<explore::ContactPoint>& got = replay.exploration->session().contacts();
-  ASSERT_GT(expected.size(), 20u);
-  ASSERT_EQ(got.size(), expected.size());
-  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(samePoints(got[i], expected[i])) << i;
 }
 
 TEST(Sessions, NewCalibrationsAreRefusedForASimulatedSession) {
@@ -274,8 +291,8 @@ TEST(Sessions, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
   EXPECT_EQ(info.contacts, static_cast<long long>(recorded.size()));
   const explore::LiveSetup replay_setup = liveSetupOf(info.config, Method::kBest);
   explore::LiveExploration replay(
-      replay_setup, {info.config.live.glove_calibration_yaml, "", info.config.live.stereo_calibration_yaml},
-      playback);
+      replay_setup,
+      {info.config.live.glove_calibration_yaml, "", info.config.live.stereo_calibration_yaml, ""}, playback);
   while (replay.step()) {
   }
   const std::vector<explore::ContactPoint>& replayed = replay.session().contacts();

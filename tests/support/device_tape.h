@@ -23,9 +23,11 @@ class DeviceTape final : public explore::ExplorationRecorder {
   void calibrationTouches(const std::vector<calibration::Touch>&) override {}
   void gloveSample(const glove::GloveSample& sample) override { samples.push_back(sample); }
   void frame(const vision::StereoFrame& frame) override { frames.push_back(frame); }
+  void wristPose(const explore::WristPose& pose) override { wrist_poses.push_back(pose); }
   void contactsAdded(const std::vector<explore::ContactPoint>&, std::size_t) override {}
   std::vector<glove::GloveSample> samples;
   std::vector<vision::StereoFrame> frames;
+  std::vector<explore::WristPose> wrist_poses;
 };
 
 /// Writes the tape into `folder` and returns the live setup that reads it back.
