@@ -181,26 +181,34 @@ void runToEnd(explore::Exploration& exploration, const std::string& method, doub
   double duration_s = exploration.duration_s();
   if (stop_after_s > 0.0) duration_s = duration_s > 0.0 ? std::min(stop_after_s, duration_s) : stop_after_s;
   int last_step = -1;
-  while ((duration_s <= 0.0 || exploration.elapsed_s() <= duration_s) && exploration.step()) {
-    // Percent of a known length, else every whole second.
-    const int step = duration_s > 0.0
-                         ? static_cast<int>(std::min(1.0, exploration.elapsed_s() / duration_s) * 100.0)
-                         : static_cast<int>(exploration.elapsed_s());
-    if (step != last_step && (duration_s <= 0.0 || step % 5 == 0)) {
-      std::cerr << "\rexploring " << exploration.name() << " (" << method
-                << "): " << (duration_s > 0.0 ? std::to_string(step) + " %" : std::to_string(step) + " s")
-                << ", " << exploration.session().contacts().size() << " points" << std::flush;
-      last_step = step;
+  try {
+    while ((duration_s <= 0.0 || exploration.elapsed_s() <= duration_s) && exploration.step()) {
+      // Percent of a known length, else every whole second.
+      const int step = duration_s > 0.0
+                           ? static_cast<int>(std::min(1.0, exploration.elapsed_s() / duration_s) * 100.0)
+                           : static_cast<int>(exploration.elapsed_s());
+      if (step != last_step && (duration_s <= 0.0 || step % 5 == 0)) {
+        std::cerr << "\rexploring " << exploration.name() << " (" << method
+                  << "): " << (duration_s > 0.0 ? std::to_string(step) + " %" : std::to_string(step) + " s")
+                  << ", " << exploration.session().contacts().size() << " points" << std::flush;
+        last_step = step;
+      }
     }
+  } catch (...) {
+    std::cerr << "\n";  // the error that follows starts a line of its own
+    throw;
   }
   std::cerr << "\n";
 }
 
 // cloud.ply, .pcd, .xyz, .csv, plot.png, report.json, shape.json and shape.iv (when a shape
 // was fitted), tracking.csv (when given) and hand-calibration.yaml (a calibration by touch) in `out`.
-void writeOutputs(const std::filesystem::path& folder, const explore::Exploration& exploration,
-                  const nlohmann::ordered_json& report, const std::optional<shape::ShapeFit>& shape,
-                  const std::string& tracking_csv) {
+// Returns the names of the files written, in that order.
+std::vector<std::string> writeOutputs(const std::filesystem::path& folder,
+                                      const explore::Exploration& exploration,
+                                      const nlohmann::ordered_json& report,
+                                      const std::optional<shape::ShapeFit>& shape,
+                                      const std::string& tracking_csv) {
   std::filesystem::create_directories(folder);
   explore::ContactCloud contacts;
   contacts.appendContacts(exploration.session().contacts());
@@ -209,17 +217,25 @@ void writeOutputs(const std::filesystem::path& folder, const explore::Exploratio
   const PointCloud cloud = contacts.exportCloud(truth);
   if (cloud.size() == 0)
     throw std::runtime_error("the session registered no contact point: nothing to export");
-  for (const char* name : {"cloud.ply", "cloud.pcd", "cloud.xyz", "cloud.csv"})
-    io::writePointCloud(cloud, folder / name);
+  std::vector<std::string> written{"cloud.ply", "cloud.pcd", "cloud.xyz", "cloud.csv"};
+  for (const std::string& name : written) io::writePointCloud(cloud, folder / name);
   explore::writeCloudPlot(cloud.positions, truth, folder / "plot.png");
   writeFileAtomically(folder / "report.json", report.dump(2) + "\n");
+  written.insert(written.end(), {"plot.png", "report.json"});
   if (shape) {
     writeFileAtomically(folder / "shape.json", report["shape"].dump(2) + "\n");
     io::writeMesh(shape->surface(), folder / "shape.iv");
+    written.insert(written.end(), {"shape.json", "shape.iv"});
   }
-  if (!tracking_csv.empty()) writeFileAtomically(folder / "tracking.csv", tracking_csv);
-  if (const calibration::HandCalibration* hand = exploration.handCalibration())
+  if (!tracking_csv.empty()) {
+    writeFileAtomically(folder / "tracking.csv", tracking_csv);
+    written.emplace_back("tracking.csv");
+  }
+  if (const calibration::HandCalibration* hand = exploration.handCalibration()) {
     calibration::writeHandCalibration(*hand, exploration.session().model(), folder / "hand-calibration.yaml");
+    written.emplace_back("hand-calibration.yaml");
+  }
+  return written;
 }
 
 nlohmann::ordered_json withTiming(nlohmann::ordered_json report,
@@ -231,18 +247,40 @@ nlohmann::ordered_json withTiming(nlohmann::ordered_json report,
   return report;
 }
 
+// An exploration's report, and the files written to `out` (none when not given).
+struct Explored {
+  nlohmann::ordered_json report;
+  std::string out;
+  std::vector<std::string> written;
+};
+
 // Any exploration to its end (or `stop_after_s`), progress on stderr; its report, and its
 // outputs in `out` when given.
-nlohmann::ordered_json exploreToEnd(explore::Exploration& exploration, const std::string& out,
-                                    double stop_after_s) {
+Explored exploreToEnd(explore::Exploration& exploration, const std::string& out, double stop_after_s) {
   const auto start = std::chrono::steady_clock::now();
   runToEnd(exploration, methodName(exploration.method()), stop_after_s);
   const explore::ExplorationSummary summary = explore::summarize(exploration);
-  nlohmann::ordered_json report = withTiming(reportJson(summary), start);
+  Explored explored{withTiming(reportJson(summary), start), out, {}};
   const explore::ExplorationTruth* truth = exploration.truth();
-  if (!out.empty())
-    writeOutputs(out, exploration, report, summary.shape, truth ? explore::trackingCsv(*truth) : "");
-  return report;
+  if (!out.empty()) {
+    explored.written = writeOutputs(out, exploration, explored.report, summary.shape,
+                                    truth ? explore::trackingCsv(*truth) : "");
+  }
+  return explored;
+}
+
+// The report as JSON, or as text followed by the files written.
+void printExplored(const Explored& explored, bool json) {
+  if (json) {
+    std::cout << explored.report.dump(2) << "\n";
+    return;
+  }
+  printReport(explored.report);
+  if (explored.written.empty()) return;
+  std::cout << "  wrote ";
+  for (std::size_t i = 0; i < explored.written.size(); ++i)
+    std::cout << (i == 0 ? "" : i + 1 == explored.written.size() ? " and " : ", ") << explored.written[i];
+  std::cout << " to " << explored.out << "\n";
 }
 
 explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
@@ -319,17 +357,9 @@ int runExploreLive(const ExploreOptions& options) {
         });
   }
   explore::LiveExploration exploration(setup, writer.get());
-  const nlohmann::ordered_json report = exploreToEnd(exploration, options.out, options.seconds);
+  const Explored explored = exploreToEnd(exploration, options.out, options.seconds);
   if (writer) writer->finish();
-  if (options.json) {
-    std::cout << report.dump(2) << "\n";
-  } else {
-    printReport(report);
-    if (!options.out.empty())
-      std::cout << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png, report.json and "
-                   "shape.json/.iv to "
-                << options.out << "\n";
-  }
+  printExplored(explored, options.json);
   return 0;
 }
 
@@ -414,19 +444,9 @@ int runExplore(const ExploreOptions& options) {
   sim::SimulatedExploration exploration(
       scenario, methodFromName(options.method),
       options.seed ? std::optional<std::uint64_t>(*options.seed) : std::nullopt, writer.get());
-  const nlohmann::ordered_json report = exploreToEnd(exploration, options.out, options.seconds);
+  const Explored explored = exploreToEnd(exploration, options.out, options.seconds);
   if (writer) writer->finish();
-  if (options.json) {
-    std::cout << report.dump(2) << "\n";
-  } else {
-    printReport(report);
-    if (!options.out.empty()) {
-      std::cout << "  wrote cloud.ply, cloud.pcd, cloud.xyz, cloud.csv, plot.png, report.json, "
-                   "shape.json/.iv, tracking.csv"
-                << (exploration.handCalibration() ? " and hand-calibration.yaml" : "") << " to "
-                << options.out << "\n";
-    }
-  }
+  printExplored(explored, options.json);
   return 0;
 }
 
@@ -487,14 +507,7 @@ int runReplay(const SessionOptions& options) {
   const session::Replay replay = session::openReplay(options.file, replay_options);
   if (!replay.playback->info().complete)
     std::cerr << "note: " << options.file << " is incomplete (a crash?); replaying what it holds\n";
-  const nlohmann::ordered_json report = exploreToEnd(*replay.exploration, options.out, 0.0);
-  if (options.json) {
-    std::cout << report.dump(2) << "\n";
-  } else {
-    printReport(report);
-    if (!options.out.empty())
-      std::cout << "  wrote the same outputs as hx explore to " << options.out << "\n";
-  }
+  printExplored(exploreToEnd(*replay.exploration, options.out, 0.0), options.json);
   return 0;
 }
 
@@ -527,7 +540,7 @@ int runPaper(const ExploreOptions& options) {
           out = (std::filesystem::path(options.out) / name).string();
         }
         sim::SimulatedExploration exploration(scenario, methodFromName(method), seed);
-        const nlohmann::ordered_json report = exploreToEnd(exploration, out, options.seconds);
+        const nlohmann::ordered_json report = exploreToEnd(exploration, out, options.seconds).report;
         points += report["points"].get<double>() / options.seeds;
         sigma_mm += report["plane"]["sigma_mm"].get<double>() / options.seeds;
         truth_rms_mm += report["truth"]["rms_mm"].get<double>() / options.seeds;

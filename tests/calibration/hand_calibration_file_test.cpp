@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/units.h"
 #include "hand/human_hand.h"
+#include "support/replaced_text.h"
 #include "support/temporary_directory.h"
 #include "support/touch_world.h"
 
@@ -85,11 +86,7 @@ TEST(HandCalibrationFile, AMalformedFileNamesTheLineAndTheProblem) {
   const hx::testing::TemporaryDirectory folder;
   const std::string good = handCalibrationYaml(calibration, world.model());
   const auto expectError = [&](const std::string& from, const std::string& to, const std::string& message) {
-    std::string text = good;
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    writeFileAtomically(folder / "bad.yaml", text);
+    writeFileAtomically(folder / "bad.yaml", hx::testing::replacedText(good, from, to));
     try {
       readHandCalibration(folder / "bad.yaml", world.start().profile(), world.model());
       FAIL() << "accepted: " << to;

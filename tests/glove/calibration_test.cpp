@@ -10,6 +10,7 @@
 #include "glove_test_support.h"
 #include "hand/kinematics.h"
 #include "sim/pose_hold.h"
+#include "support/replaced_text.h"
 #include "support/temporary_directory.h"
 
 namespace hx::glove {
@@ -212,11 +213,7 @@ TEST(Calibration, AMalformedFileNamesTheLineAndTheProblem) {
   writeCalibration(calibration, folder / "c.yaml");
   const std::string good = readFile(folder / "c.yaml");
   const auto expectError = [&](const std::string& from, const std::string& to, const std::string& message) {
-    std::string text = good;
-    const auto at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    writeFileAtomically(folder / "bad.yaml", text);
+    writeFileAtomically(folder / "bad.yaml", hx::testing::replacedText(good, from, to));
     try {
       readCalibration(folder / "bad.yaml", profile);
       FAIL() << "accepted: " << to;

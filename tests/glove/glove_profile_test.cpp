@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "glove_test_support.h"
+#include "support/replaced_text.h"
 #include "support/temporary_directory.h"
 
 namespace hx::glove {
@@ -59,11 +60,7 @@ class ProfileFile : public ::testing::Test {
   }
   std::string shipped_ = readFile(testing::shippedProfile("cyberglove-22"));
   std::string replaced(const std::string& from, const std::string& to) {
-    std::string text = shipped_;
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return text;
+    return hx::testing::replacedText(shipped_, from, to);
   }
 };
 

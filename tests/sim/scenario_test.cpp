@@ -15,6 +15,7 @@
 #include "core/units.h"
 #include "explore/exploration_summary.h"
 #include "sim/simulated_exploration.h"
+#include "support/replaced_text.h"
 #include "support/temporary_directory.h"
 
 namespace hx::sim {
@@ -22,10 +23,7 @@ namespace {
 
 // The shipped circle with one line replaced.
 std::string circleWith(const std::string& from, const std::string& to) {
-  std::string text = readFile(modelFile("scenarios/circle.yaml"));
-  const std::size_t at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  return text.replace(at, from.size(), to);
+  return hx::testing::replacedText(readFile(modelFile("scenarios/circle.yaml")), from, to);
 }
 
 // The shipped sphere with its object replaced.

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "support/replaced_text.h"
 #include "support/temporary_directory.h"
 #include "vision_test_support.h"
 
@@ -38,11 +39,8 @@ TEST(BandSpec, TheGreensClosestRedIsOnRingBAndTheNextTwoAreItsRingANeighbours) {
 class BadBand : public ::testing::Test {
  protected:
   std::string messageFor(const std::string& from, const std::string& to) {
-    std::string text = readFile(std::filesystem::path(HX_SOURCE_DIR) / "models/wristband/band.yaml");
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-    writeFileAtomically(folder_ / "band.yaml", text);
+    const std::string good = readFile(std::filesystem::path(HX_SOURCE_DIR) / "models/wristband/band.yaml");
+    writeFileAtomically(folder_ / "band.yaml", hx::testing::replacedText(good, from, to));
     try {
       readBandSpec(folder_ / "band.yaml");
     } catch (const FileError& e) {

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "sim/chessboard.h"
+#include "support/replaced_text.h"
 #include "support/temporary_directory.h"
 #include "vision/frame_source.h"
 #include "vision/stereo_calibration.h"
@@ -91,11 +92,8 @@ class BadCalibration : public ::testing::Test {
  protected:
   std::string messageFor(const std::string& from, const std::string& to) {
     writeStereoCalibration(makeParallelRig(0.12, 700.0), folder_ / "good.yaml");
-    std::string text = readFile(folder_ / "good.yaml");
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from << " in\n" << text;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    writeFileAtomically(folder_ / "bad.yaml", text);
+    writeFileAtomically(folder_ / "bad.yaml",
+                        hx::testing::replacedText(readFile(folder_ / "good.yaml"), from, to));
     try {
       readStereoCalibration(folder_ / "bad.yaml");
     } catch (const FileError& e) {
