@@ -54,6 +54,7 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
   const explore::ExplorationTruth* truth = exploration->truth();
   const bool robot_explores = exploration->robotHand() != nullptr;
   ui_->title_person->setText(robot_explores ? tr("Robot") : tr("Person"));
+  ui_->title_glove->setText(robot_explores ? tr("Encoders") : tr("Glove"));
   if (truth && truth->robot) {
     const explore::ExplorationTruth::Robot& robot = *truth->robot;
     set("person", robot.wrist == "band"

@@ -457,6 +457,7 @@ TEST_F(MainWindowTest, ARobotSessionDrawsTheRobotHandAndSaysSo) {
   window.setLayerVisible(MainWindow::Layer::kHand, true);
   EXPECT_GT(differingPixels(all, without), 500) << "the robot hand shows too little";
   EXPECT_EQ(window.findChild<QLabel*>("title_person")->text(), "Robot");
+  EXPECT_EQ(window.findChild<QLabel*>("title_glove")->text(), "Encoders");
   EXPECT_TRUE(window.findChild<QLabel*>("status_person")->text().contains("five-finger-robot.urdf"));
 
   window.startSimulation(QString::fromStdString(testing::heldPoseScenario("circle").string()));
@@ -820,6 +821,7 @@ TEST_F(MainWindowTest, TheWindowPlaysARetargetedExplorationOnTheRobotHand) {
   EXPECT_GT(info.wrist_poses, 40);
   EXPECT_EQ(info.config.live.urdf, urdf);
   EXPECT_EQ(window.findChild<QLabel*>("title_person")->text(), "Robot");
+  EXPECT_EQ(window.findChild<QLabel*>("title_glove")->text(), "Encoders");
   EXPECT_TRUE(window.findChild<QLabel*>("status_person")->text().contains("wrist poses from the arm"))
       << window.findChild<QLabel*>("status_person")->text().toStdString();
   const QImage all = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);

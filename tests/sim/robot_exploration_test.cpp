@@ -12,6 +12,7 @@
 #include "hand/urdf_hand.h"
 #include "sim/operator.h"
 #include "sim/simulated_exploration.h"
+#include "support/temporary_directory.h"
 
 namespace hx::sim {
 namespace {
@@ -71,6 +72,40 @@ TEST(RobotExploration, WithTheBandOnItsWristTheTrackerSetsTheError) {
   EXPECT_GT(summary.points, 150u);
   ASSERT_TRUE(summary.simulation && summary.simulation->position_rms_mm);
   EXPECT_LT(mToMm(summary.simulation->truth.rms_m), 3.0);
+}
+
+// The shipped hand told it has only a thumb, an index and a middle finger, its sidecar beside a
+// copy of it: it explores the circle as the five-finger hand does, its encoders have no
+// contact channel for the fingers it lacks, and a scenario that traces with one is refused.
+TEST(RobotExploration, AHandOfThreeFingersExploresWithTheFingersItHas) {
+  const hx::testing::TemporaryDirectory folder;
+  const std::filesystem::path urdf = folder / "three-finger-robot.urdf";
+  std::filesystem::copy_file(modelFile("hands/five-finger-robot.urdf"), urdf);
+  writeFileAtomically(hand::tipsSidecarPathFor(urdf),
+                      "fingertips: {thumb: th_tip, index: ff_tip, middle: mf_tip}\n");
+  Scenario scenario = robotCircle("given", 12.0);
+  scenario.robot->urdf = urdf;
+  sim::SimulatedExploration exploration(scenario, Method::kBest);
+  ASSERT_NE(exploration.robotHand(), nullptr);
+  EXPECT_EQ(hand::missingFingersText(exploration.robotHand()->model), "ring, little");
+  const auto& switches = exploration.calibration().profile().switchChannels();
+  EXPECT_TRUE(switches[static_cast<int>(hand::Finger::kIndex)].has_value());
+  EXPECT_FALSE(switches[static_cast<int>(hand::Finger::kRing)].has_value());
+  while (exploration.step()) {
+  }
+  const explore::ExplorationSummary summary = explore::summarize(exploration);
+  EXPECT_GT(summary.points, 250u);
+  ASSERT_TRUE(summary.simulation);
+  EXPECT_LT(mToMm(summary.simulation->truth.rms_m), 0.5);
+
+  scenario.fingers = {hand::Finger::kRing};
+  try {
+    sim::SimulatedExploration refused(scenario, Method::kBest);
+    FAIL() << "a hand without a ring finger traced with it";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the ring finger, which the hand has not"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
