@@ -18,6 +18,7 @@ band: wristband/band.yaml     # relative to models/
 hand: {urdf: hands/five-finger-robot.urdf}  # relative to models/; its fingertips in the .tips.yaml beside it
 wrist: band                 # the band on the robot's wrist, tracked; or given: the arm's forward kinematics
 encoders: {step_deg: 0.1}
+calibration: {method: touch, touches: 30}  # the arm touches the sheet's dots first: its band's mount from them (best method)
 operator:
   hover_mm: 15                # fingertip height between strokes
   transition_s: 1.2           # lift, move to the next stroke, lower

@@ -14,9 +14,10 @@ std::vector<TouchPromptPlan> planTouches(const vision::CalibrationSheet& sheet,
 
 std::vector<TouchPromptPlan> planTouches(const vision::CalibrationSheet& sheet,
                                          const TouchPlanOptions& options, std::mt19937_64& rng) {
+  if (options.fingers.empty()) throw std::invalid_argument("hx::explore::planTouches(): no finger to prompt");
   std::vector<hand::Finger> fingers;
   while (static_cast<int>(fingers.size()) < options.touches) {
-    std::vector<hand::Finger> round(hand::kAllFingers.begin(), hand::kAllFingers.end());
+    std::vector<hand::Finger> round = options.fingers;
     std::shuffle(round.begin(), round.end(), rng);
     for (hand::Finger finger : round) fingers.insert(fingers.end(), options.touches_per_finger, finger);
   }

@@ -26,6 +26,8 @@ struct TouchPlanOptions {
   int touches = 60;
   int free_touch_every = 6;    ///< every so many touches is a free one on the table
   int touches_per_finger = 3;  ///< a finger's touches in a row, before the next finger's
+  /// The fingers prompted: the hand's (a robot's may have fewer than five).
+  std::vector<hand::Finger> fingers{hand::kAllFingers.begin(), hand::kAllFingers.end()};
 };
 
 /// Every dot in turn in a shuffled order, the fingers in turn (shuffled each round) a few

@@ -379,7 +379,7 @@ Scenario scenarioFrom(const io::YamlNode& root) {
     const std::string source = wrist.asString();
     if (source != "band" && source != "given") wrist.fail("expected band or given");
     robot.wrist = source == "band" ? Scenario::Robot::Wrist::kBand : Scenario::Robot::Wrist::kGiven;
-    for (const char* human : {"person", "glove", "calibration"}) {
+    for (const char* human : {"person", "glove"}) {
       if (const auto key = root.find(human))
         key->fail("a robot explores here (hand.urdf): expected no '" + std::string(human) + "'");
     }
@@ -415,9 +415,16 @@ Scenario scenarioFrom(const io::YamlNode& root) {
   if (const auto calibration = root.find("calibration")) {
     if (const auto method = calibration->find("method")) {
       const std::string name = method->asString();
-      if (name != "poses" && name != "touch") method->fail("expected poses or touch");
-      scenario.calibration.method =
-          name == "poses" ? Scenario::Calibration::Method::kPoses : Scenario::Calibration::Method::kTouch;
+      if (scenario.robot) {
+        // A robot has no glove or bones to calibrate: its band's mount, from touches, or nothing.
+        if (name != "touch" && name != "none")
+          method->fail("a robot (hand.urdf): expected touch (its band's mount from touches) or none");
+        scenario.robot->mount_by_touch = name == "touch";
+      } else {
+        if (name != "poses" && name != "touch") method->fail("expected poses or touch");
+        scenario.calibration.method =
+            name == "poses" ? Scenario::Calibration::Method::kPoses : Scenario::Calibration::Method::kTouch;
+      }
     }
     if (const auto touches = calibration->find("touches"))
       scenario.calibration.touches = static_cast<int>(touches->asInteger(6, 1000));

@@ -49,6 +49,10 @@ struct Scenario {
     enum class Wrist { kBand, kGiven } wrist = Wrist::kBand;
     double band_mount_sd_mm = 0.3;
     double band_mount_sd_deg = 0.2;
+    /// `calibration: {method: touch}`: before exploring, the arm touches the calibration
+    /// sheet's dots and the band's mount is calibrated from those touches (with the band on
+    /// its wrist and the best method). `none`, or no `calibration`: the mount as drawn.
+    bool mount_by_touch = false;
   };
   std::optional<Robot> robot;
   /// How the person differs from the hand model: their bones and where their band sits

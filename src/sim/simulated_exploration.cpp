@@ -45,6 +45,20 @@ void applyCameraFaults(const Scenario::CameraFaults& faults, vision::StereoFrame
 // The robot's contact switches close above this force, as a threshold on a finger's effort.
 constexpr double kRobotContactForce_N = 0.5;
 
+// A robot's calibration by touch: its links are its URDF and its encoders read its joints, so
+// only its band's mount moves. The arm puts the fingertip where it is sent; what scatters a
+// touch is the tracker's band pose.
+calibration::TouchCalibrationOptions robotTouchCalibration(const Scenario::Robot& robot) {
+  calibration::TouchCalibrationOptions options;
+  options.touch_sd_mm = 0.5;
+  options.bone_scale_sd = 1e-6;
+  options.glove_offset_sd_deg = 1e-4;
+  options.glove_gain_sd_deg = 1e-4;
+  options.band_offset_sd_mm = std::max(robot.band_mount_sd_mm, 0.05);
+  options.band_offset_sd_deg = std::max(robot.band_mount_sd_deg, 0.05);
+  return options;
+}
+
 }  // namespace
 
 SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
@@ -119,22 +133,26 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   options.T_band_wrist = robot_ ? T_band_wrist_mount_ : hand::defaultT_band_wrist();
   options.tracker_seed = scenario_.seed;
   options.band_pose_from_truth = scenario_.band_pose_from_truth;
-  // The best method goes on to calibrate by touch; the paper's keeps its two poses.
-  if (!robot_ && method == Method::kBest &&
-      scenario_.calibration.method == Scenario::Calibration::Method::kTouch) {
+  // The best method goes on to calibrate by touch; the paper's keeps its two poses. A robot
+  // whose band is tracked may calibrate its band's mount by touch.
+  const bool by_touch =
+      robot_ ? scenario_.robot->mount_by_touch && scenario_.robot->wrist == Scenario::Robot::Wrist::kBand
+             : scenario_.calibration.method == Scenario::Calibration::Method::kTouch;
+  if (method == Method::kBest && by_touch) {
     // A replay takes the recorded touches (a recording from before they were recorded runs
     // the routine again, which gives the same).
     std::optional<std::vector<calibration::Touch>> touches;
     if (playback_) touches = playback_->calibrationTouches();
     if (!touches) touches = touchRoutine(band, rig, scene, options);
     if (recorder) recorder->calibrationTouches(*touches);
-    hand_calibration_ =
-        calibration::calibrateByTouch(hand_.model, *calibration_, options.T_band_wrist, *touches);
+    hand_calibration_ = calibration::calibrateByTouch(
+        robot_ ? robot_->model : hand_.model, *calibration_, options.T_band_wrist, *touches,
+        robot_ ? robotTouchCalibration(*scenario_.robot) : calibration::TouchCalibrationOptions{});
     hand_calibration_->provenance.source =
         "simulation: " + scenario_.name + " (seed " + std::to_string(scenario_.seed) + ")";
     hand_calibration_->provenance.hand_length_m = scenario_.hand.length_m;
     hand_calibration_->provenance.hand_breadth_m = scenario_.hand.breadth_m;
-    calibrated_model_ = hand_calibration_->scaledModel(hand_.model);
+    if (!robot_) calibrated_model_ = hand_calibration_->scaledModel(hand_.model);
     *calibration_ = hand_calibration_->glove;
     options.T_band_wrist = hand_calibration_->T_band_wrist;
   }
@@ -305,6 +323,10 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
   TouchRoutineOptions routine;
   routine.touches = scenario_.calibration.touches;
   routine.tremor_m = scenario_.tremor_m;
+  if (robot_) {
+    routine.body = OperatorBody::kRobot;
+    routine.aim_sd_m = 0.0;  // an arm is where it is sent
+  }
   const TouchingOperator touching(person_.hand(), sheet, T_world_sheet, routine, scenario_.seed,
                                   [&](const Transform3& T_world_wrist) {
                                     return renderer.bandVisible(T_world_left_.inverse() * T_world_wrist *
@@ -312,12 +334,16 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
                                   });
   touch_prompts_ = touching.prompts();
   // The same glove (its sensors are drawn from the seed), so that the exploration's own
-  // samples do not change with the routine.
-  glove::SimulatedGloveOptions glove_options;
-  glove_options.seed = scenario_.seed;
-  glove_options.sensors.noise_raw = scenario_.glove_noise_raw;
-  glove::SimulatedGlove glove(*profile_, hand_.model, glove_options);
-  explore::ExplorationPipeline pipeline(hand_.model, *calibration_, band, rig, options);
+  // samples do not change with the routine; a robot's encoders.
+  std::optional<glove::SimulatedGlove> glove;
+  if (!robot_) {
+    glove::SimulatedGloveOptions glove_options;
+    glove_options.seed = scenario_.seed;
+    glove_options.sensors.noise_raw = scenario_.glove_noise_raw;
+    glove.emplace(*profile_, hand_.model, glove_options);
+  }
+  explore::ExplorationPipeline pipeline(robot_ ? robot_->model : hand_.model, *calibration_, band, rig,
+                                        options);
   // The routine ends where the exploration's clock starts; the band slips on meanwhile.
   const double duration_s = touching.duration_s();
   const auto T_left_band_at = [&](double t_s) {
@@ -341,7 +367,7 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
     while (static_cast<double>(glove_index) / kGloveRateHz <= frame_time + scenario_.frame_latency_s) {
       const Timestamp t = Timestamp::fromSeconds(static_cast<double>(glove_index) / kGloveRateHz);
       const OperatorState state = touching.at(t);
-      pipeline.addGloveSample(glove.sample(t, state.theta, state.force_N));
+      pipeline.addGloveSample(glove ? glove->sample(t, state.theta, state.force_N) : encoderSample(t, state));
       ++glove_index;
     }
     while (collector.current() != nullptr && !collector.pressing() &&

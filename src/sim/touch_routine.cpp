@@ -8,6 +8,7 @@
 
 #include "core/units.h"
 #include "explore/touch_collector.h"
+#include "hand/inverse_kinematics.h"
 #include "hand/kinematics.h"
 
 namespace hx::sim {
@@ -54,6 +55,26 @@ hand::JointVector touchingPose(const hand::HandModel& hand, hand::Finger finger,
   return hand.clampToLimits(theta);
 }
 
+// A robot's shape for touching with `finger`: its pointing shape with that finger's own joints
+// bent a random share (5 to 45 %) of their range from zero.
+hand::JointVector robotTouchingPose(const hand::HandModel& hand, hand::Finger finger, std::mt19937_64& rng) {
+  hand::JointVector theta = robotPointingPose(hand, finger);
+  for (int j : hand::fingerChainJoints(hand, finger)) {
+    const hand::Joint& joint = hand.joints()[j];
+    const double zero = std::clamp(0.0, joint.lower_rad, joint.upper_rad);
+    theta[j] = zero + std::uniform_real_distribution<double>(0.05, 0.45)(rng) * (joint.upper_rad - zero);
+  }
+  return hand.withMimics(theta);
+}
+
+// The index fingertip of the reference pose the others lead as: a person's "point", a robot's
+// pointing shape.
+Vector3 indexTipOfPointing(const hand::HandModel& hand, OperatorBody body) {
+  const hand::JointVector pose = body == OperatorBody::kRobot ? robotPointingPose(hand, hand::Finger::kIndex)
+                                                              : hand.configuration("point");
+  return hand::fingertipPoses(hand, pose)[static_cast<int>(hand::Finger::kIndex)].translation();
+}
+
 }  // namespace
 
 TouchingOperator::TouchingOperator(const hand::HandModel& hand, const vision::CalibrationSheet& sheet,
@@ -69,11 +90,9 @@ TouchingOperator::TouchingOperator(const hand::HandModel& hand, const vision::Ca
   for (double& phase : tremor_phase_) phase = uniform(0.0, 2.0 * std::numbers::pi);
 
   const std::vector<explore::TouchPromptPlan> plan = explore::planTouches(
-      sheet, {options.touches, options.free_touch_every, options.touches_per_finger}, rng);
+      sheet, {options.touches, options.free_touch_every, options.touches_per_finger, hand.fingers()}, rng);
 
-  const hand::JointVector point = hand.configuration("point");
-  const Vector3 index_tip_point =
-      hand::fingertipPoses(hand, point)[static_cast<int>(hand::Finger::kIndex)].translation();
+  const Vector3 index_tip_point = indexTipOfPointing(hand, options.body);
   double t = 0.0;
   for (int i = 0; i < options.touches; ++i) {
     TouchPrompt prompt;
@@ -90,7 +109,8 @@ TouchingOperator::TouchingOperator(const hand::HandModel& hand, const vision::Ca
     // A pose and a turn of the hand that put this fingertip lowest, its pad down, the wrist
     // well above the table; the hand comes from the +x side, pitched down, as when tracing.
     for (int attempt = 0; attempt < 200; ++attempt) {
-      prompt.theta = touchingPose(hand, prompt.finger, rng);
+      prompt.theta = options.body == OperatorBody::kRobot ? robotTouchingPose(hand, prompt.finger, rng)
+                                                          : touchingPose(hand, prompt.finger, rng);
       const std::array<Transform3, hand::kFingerCount> tips = hand::fingertipPoses(hand, prompt.theta);
       const double pitch = degToRad(uniform(30, 55));
       const Vector3 x(-std::cos(pitch), 0.0, -std::sin(pitch));
@@ -104,8 +124,9 @@ TouchingOperator::TouchingOperator(const hand::HandModel& hand, const vision::Ca
           Eigen::AngleAxisd(-lead, Vector3::UnitZ()).toRotationMatrix() *
           Eigen::AngleAxisd(degToRad(uniform(-15, 15)), Vector3::UnitX()).toRotationMatrix();
       bool clear = (R * tips[f].linear()).col(2).z() > 0.2 && (R * -tip).z() > 0.04;
-      for (int other = 0; other < hand::kFingerCount; ++other) {
-        if (other != f) clear = clear && (R * (tips[other].translation() - tip)).z() > 0.012;
+      for (hand::Finger other : hand.fingers()) {
+        const int o = static_cast<int>(other);
+        if (o != f) clear = clear && (R * (tips[o].translation() - tip)).z() > 0.012;
       }
       prompt.R_world_wrist = R;
       if (clear && band_in_view) {
@@ -136,7 +157,7 @@ OperatorState TouchingOperator::at(Timestamp t) const {
   const double t_s = t.seconds();
   OperatorState state;
   if (prompts_.empty()) {
-    state.theta = hand_.configuration("point");
+    state.theta = hand_.configuration(options_.body == OperatorBody::kRobot ? "flat" : "point");
     state.T_world_wrist = Transform3::Identity();
     return state;
   }

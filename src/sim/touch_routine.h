@@ -27,6 +27,9 @@ struct TouchRoutineOptions {
   double aim_sd_m = 0.0007;    ///< how far from a dot's centre a person's fingertip lands, per axis
   double tremor_m = 0.0002;    ///< wrist tremor amplitude (8-12 Hz)
   double press_force_N = 3.0;
+  /// A person touches in a person's poses; a robot's arm in its pointing shape, its finger bent
+  /// by a random amount (robotPointingPose()).
+  OperatorBody body = OperatorBody::kPerson;
 };
 
 /// One prompt as the operator carries it out (the truth of the routine).

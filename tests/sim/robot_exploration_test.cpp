@@ -74,6 +74,25 @@ TEST(RobotExploration, WithTheBandOnItsWristTheTrackerSetsTheError) {
   EXPECT_LT(mToMm(summary.simulation->truth.rms_m), 3.0);
 }
 
+// Seed 3 draws a band mount 0.7 mm and 0.42 degrees from where the robot's drawing puts it:
+// the mount as drawn leaves 2 mm, the mount calibrated from the arm's touches of the sheet's
+// dots well under the 1.5 mm target.
+TEST(RobotExploration, TheBandsMountCalibratedByTouchTakesOutTheMountsError) {
+  const auto truthRms_mm = [](bool by_touch) {
+    Scenario scenario = robotCircle("band", 12.0);
+    scenario.robot->mount_by_touch = by_touch;
+    sim::SimulatedExploration exploration(scenario, Method::kBest, 3);
+    while (exploration.step()) {
+    }
+    const explore::ExplorationSummary summary = explore::summarize(exploration);
+    EXPECT_EQ(summary.touch_calibration.has_value(), by_touch);
+    return mToMm(summary.simulation->truth.rms_m);
+  };
+  const double drawn_mm = truthRms_mm(false), touched_mm = truthRms_mm(true);
+  EXPECT_GT(drawn_mm, 1.5);
+  EXPECT_LT(touched_mm, 1.0);
+}
+
 // The shipped hand told it has only a thumb, an index and a middle finger, its sidecar beside a
 // copy of it: it explores the circle as the five-finger hand does, its encoders have no
 // contact channel for the fingers it lacks, and a scenario that traces with one is refused.
