@@ -26,8 +26,9 @@ CloudInspector::CloudInspector(SoQtExaminerViewer* viewer, AnalysisPanel* panel,
   });
 }
 
-void CloudInspector::startOver(const TriangleMesh& truth_surface) {
+void CloudInspector::startOver(const TriangleMesh& truth_surface, shape::ShapeKind automatic) {
   truth_surface_ = truth_surface;
+  automatic_kind_ = automatic;
   fitter_->reset();
   shape_graph_.show({});
   panel_->showShape(nullptr, false);
@@ -38,7 +39,8 @@ void CloudInspector::refitShape() {
   std::optional<shape::ShapeKind> kind;
   switch (panel_->shapeChoice()) {
     case Choice::kAutomatic:
-      if (editor_.solid()) kind = shape::ShapeKind::kSuperquadrics;
+      // A plane is the cloud graph's own, drawn without a fit.
+      if (automatic_kind_ != shape::ShapeKind::kPlane) kind = automatic_kind_;
       break;
     case Choice::kSuperquadrics:
       kind = shape::ShapeKind::kSuperquadrics;

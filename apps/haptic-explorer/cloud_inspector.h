@@ -47,8 +47,10 @@ class CloudInspector : public QObject {
   inventor::ShapeGraph& shapeGraph() { return shape_graph_; }
 
   /// A new cloud in the editor: the fitted shape is forgotten. `truth_surface` is a solid's
-  /// true surface, known in simulation, that fits are measured against.
-  void startOver(const TriangleMesh& truth_surface = {});
+  /// true surface, known in simulation, that fits are measured against; `automatic` is the
+  /// shape the analysis dock's automatic choice fits (a session's own, none for a plane).
+  void startOver(const TriangleMesh& truth_surface = {},
+                 shape::ShapeKind automatic = shape::ShapeKind::kPlane);
   /// The newest fitted shape, if any.
   const std::optional<FittedShape>& shape() const { return fitter_->latest(); }
   /// Whether a shape fit runs on the worker thread.
@@ -95,6 +97,7 @@ class CloudInspector : public QObject {
   inventor::NodeRef<SoSeparator> root_;  // the cloud's graph and the shape's
   ShapeFitter* fitter_;
   TriangleMesh truth_surface_;
+  shape::ShapeKind automatic_kind_ = shape::ShapeKind::kPlane;
   std::vector<std::size_t> shown_;  // cloud indices in the order the graph holds them
 };
 

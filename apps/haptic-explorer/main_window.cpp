@@ -290,7 +290,7 @@ void MainWindow::showNewSession(const QString& name) {
   const explore::ExplorationTruth* truth = exploration.truth();  // known in simulation only
   inspector_->editor().open({}, explore::CloudEditor::Origin::kSession, name.toStdString(),
                             truth ? truth->geometry : std::vector<explore::Segment>{}, truth && truth->solid);
-  inspector_->startOver(truth ? truth->surface : TriangleMesh{});
+  inspector_->startOver(truth ? truth->surface : TriangleMesh{}, exploration.shapeKind());
   if (runner_->recording()) {
     inspector_->editor().setEditRecorder(
         [this](const std::vector<std::size_t>& indices, explore::CloudEdit edit) {

@@ -23,4 +23,5 @@ operator:
   transition_s: 1.2           # lift, move to the next stroke, lower
   tremor_mm: 0.2
   calibration_hold_sd_deg: 4  # how closely the flat hand, fist ... match the model's
+analysis: {shape: box}      # its edges alone are touched: an upright box (docs/scenarios.md)
 noise: {profile: paper}      # the paper's system: 12.5 stereo frames a second, image noise sd 12 (docs/scenarios.md)

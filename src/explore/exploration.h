@@ -20,6 +20,7 @@
 #include "glove/glove_source.h"
 #include "hand/person.h"
 #include "hand/urdf_hand.h"
+#include "shape/shape_fit.h"
 #include "vision/band_spec.h"
 #include "vision/band_tracker.h"
 #include "vision/frame_validator.h"
@@ -94,6 +95,9 @@ class Exploration {
   virtual const glove::SourceCounters* gloveStreamCounters() const { return nullptr; }
   /// The truth, in simulation only; null otherwise.
   virtual const ExplorationTruth* truth() const { return nullptr; }
+  /// What the session's points are fitted with: a scenario's choice (a solid's
+  /// superquadrics, a box traced along its edges as an upright box); a plane by default.
+  virtual shape::ShapeKind shapeKind() const { return shape::ShapeKind::kPlane; }
   /// The calibration by touch the session runs on; null when it runs on held poses alone.
   virtual const calibration::HandCalibration* handCalibration() const { return nullptr; }
   /// The robot hand that explores, to draw in its place of the human hand; null for a person.

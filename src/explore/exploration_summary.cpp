@@ -37,12 +37,6 @@ SimulationErrors simulationErrors(const ExplorationTruth& truth, const std::vect
   return errors;
 }
 
-/// The kind of shape a session's points get: a 3D object is taken apart into superquadrics;
-/// a printout (and a live session, which does not say) is a plane.
-shape::ShapeKind sessionShapeKind(const ExplorationTruth* truth) {
-  return truth != nullptr && truth->solid ? shape::ShapeKind::kSuperquadrics : shape::ShapeKind::kPlane;
-}
-
 }  // namespace
 
 ShapeErrors shapeErrors(const shape::ShapeFit& fit, const TriangleMesh& surface,
@@ -85,7 +79,7 @@ ExplorationSummary summarize(const Exploration& exploration) {
     // A solid stands on the table, the world's z = 0: its surface ends there.
     shape::ShapeFitOptions options;
     options.support = shape::HalfSpace{Vector3::UnitZ(), 0.0};
-    summary.shape = shape::fitShape(points, sessionShapeKind(truth), options);
+    summary.shape = shape::fitShape(points, exploration.shapeKind(), options);
   } catch (const std::invalid_argument& e) {
     summary.shape_error = e.what();
   }

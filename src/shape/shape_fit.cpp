@@ -65,11 +65,7 @@ ShapeFit boxFit(const std::vector<Vector3>& points) {
     throwInvalidArgument("hx::shape::fitShape()", "an upright box needs at least 8 points, the cloud has " +
                                                       std::to_string(points.size()));
   }
-  Primitive primitive;
-  primitive.kind = Primitive::Kind::kBox;
-  primitive.size_m = 0.5 * box.edges_m;
-  primitive.T_cloud_primitive.linear() = Eigen::AngleAxisd(box.yaw_rad, Vector3::UnitZ()).toRotationMatrix();
-  primitive.T_cloud_primitive.translation() = box.centre + Vector3(0.0, 0.0, 0.5 * box.edges_m.z());
+  const Primitive primitive = Primitive::of(box);
   ShapeFit fit;
   fit.kind = ShapeKind::kBox;
   fit.primitives.push_back(primitive);
@@ -132,6 +128,15 @@ std::optional<ShapeKind> parseShapeKind(std::string_view name) {
 
 Primitive Primitive::of(const Superquadric& sq) {
   return Primitive{Kind::kSuperquadric, sq.size_m, sq.epsilon, sq.T_cloud_sq};
+}
+
+Primitive Primitive::of(const BoxFit& box) {
+  Primitive primitive;
+  primitive.kind = Kind::kBox;
+  primitive.size_m = 0.5 * box.edges_m;
+  primitive.T_cloud_primitive.linear() = Eigen::AngleAxisd(box.yaw_rad, Vector3::UnitZ()).toRotationMatrix();
+  primitive.T_cloud_primitive.translation() = box.centre + Vector3(0.0, 0.0, 0.5 * box.edges_m.z());
+  return primitive;
 }
 
 Superquadric Primitive::superquadric() const {

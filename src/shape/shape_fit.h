@@ -13,6 +13,7 @@
 
 #include "core/transform.h"
 #include "core/triangle_mesh.h"
+#include "shape/plane_and_box.h"
 #include "shape/superquadric.h"
 #include "shape/superquadric_fit.h"
 
@@ -35,6 +36,8 @@ struct Primitive {
   Transform3 T_cloud_primitive = Transform3::Identity();
 
   static Primitive of(const Superquadric& sq);
+  /// An upright box standing on the table (z = 0) of the cloud's frame.
+  static Primitive of(const BoxFit& box);
   /// The superquadric it is; for a box, the squarest one the fit allows (e = 0.1).
   Superquadric superquadric() const;
   /// Its surface as triangles in the cloud's frame (a plane: its rectangle).

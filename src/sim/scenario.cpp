@@ -335,8 +335,17 @@ Scenario scenarioFrom(const io::YamlNode& root) {
       const double size = mmToM(object["size_mm"].asDouble(20, 400));
       std::filesystem::path file = object["file"].asString();
       if (file.is_relative()) file = modelFile(file.string());
+      // The file's axis that points up on the table: y, as Inventor and VRML models are drawn.
+      Vector3 up_in_file = Vector3::UnitY();
+      if (const auto up = object.find("up")) {
+        const std::string axis = up->asString();
+        const bool negative = !axis.empty() && axis.front() == '-';
+        const std::string letter = negative ? axis.substr(1) : axis;
+        if (letter != "x" && letter != "y" && letter != "z") up->fail("expected x, y, z, -x, -y or -z");
+        up_in_file = Vector3::Unit(letter == "x" ? 0 : letter == "y" ? 1 : 2) * (negative ? -1.0 : 1.0);
+      }
       try {
-        scenario.surface = modelOnTable(file, size, on_table);
+        scenario.surface = modelOnTable(file, size, on_table, up_in_file);
       } catch (const FileError& error) {
         object["file"].fail(error.what());
       }
@@ -411,6 +420,13 @@ Scenario scenarioFrom(const io::YamlNode& root) {
         name.fail("expected thumb, index, middle, ring or little");
       }
     }
+  }
+  scenario.shape = scenario.planar ? shape::ShapeKind::kPlane : shape::ShapeKind::kSuperquadrics;
+  if (const auto analysis = root.find("analysis")) {
+    const io::YamlNode shape_name = (*analysis)["shape"];
+    const auto parsed = shape::parseShapeKind(shape_name.asString());
+    if (!parsed) shape_name.fail("expected plane, box, superquadric or superquadrics");
+    scenario.shape = *parsed;
   }
   if (const auto calibration = root.find("calibration")) {
     if (const auto method = calibration->find("method")) {

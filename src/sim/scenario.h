@@ -13,6 +13,7 @@
 #include "core/triangle_mesh.h"
 #include "hand/human_hand.h"
 #include "hand/person.h"
+#include "shape/shape_fit.h"
 
 namespace hx::sim {
 
@@ -28,6 +29,9 @@ struct Scenario {
   std::vector<Stroke> strokes;
   /// The true touched geometry for the ground-truth error: the strokes' segments.
   bool planar = true;  ///< a printout on the table (plane fit meaningful), else a 3D object
+  /// What the session's points are fitted with (`analysis: {shape: KIND}`): by default a
+  /// printout's plane, or a solid's superquadrics.
+  shape::ShapeKind shape = shape::ShapeKind::kPlane;
   /// A 3D object's true surface, world frame: what its fitted shape is measured against
   /// (empty for a printout).
   TriangleMesh surface;

@@ -49,6 +49,7 @@ class SimulatedExploration final : public explore::Exploration {
   std::string name() const override { return scenario_.name; }
   const explore::ExplorationPipeline& pipeline() const override { return *pipeline_; }
   const explore::ExplorationTruth* truth() const override { return &truth_; }
+  shape::ShapeKind shapeKind() const override { return scenario_.shape; }
   const calibration::HandCalibration* handCalibration() const override {
     return hand_calibration_ ? &*hand_calibration_ : nullptr;
   }

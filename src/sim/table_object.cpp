@@ -1,16 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "sim/table_object.h"
 
-#include <numbers>
-
 #include "inventor/model_mesh.h"
 
 namespace hx::sim {
 
-TriangleMesh placeOnTable(TriangleMesh mesh, double size_m, const TablePose& pose, bool y_up) {
-  Matrix3 up_to_z = Matrix3::Identity();
-  if (y_up)
-    up_to_z = Eigen::AngleAxisd(std::numbers::pi / 2.0, Vector3::UnitX()).toRotationMatrix();  // y -> z
+TriangleMesh placeOnTable(TriangleMesh mesh, double size_m, const TablePose& pose,
+                          const Vector3& up_in_file) {
+  const Matrix3 up_to_z = Eigen::Quaterniond::FromTwoVectors(up_in_file, Vector3::UnitZ()).toRotationMatrix();
   Vector3 low = Vector3::Constant(1e300), high = Vector3::Constant(-1e300);
   for (Vector3& v : mesh.vertices) {
     v = up_to_z * v;
@@ -25,8 +22,9 @@ TriangleMesh placeOnTable(TriangleMesh mesh, double size_m, const TablePose& pos
   return mesh;
 }
 
-TriangleMesh modelOnTable(const std::filesystem::path& file, double size_m, const TablePose& pose) {
-  return placeOnTable(inventor::readModelMesh(file), size_m, pose, true);
+TriangleMesh modelOnTable(const std::filesystem::path& file, double size_m, const TablePose& pose,
+                          const Vector3& up_in_file) {
+  return placeOnTable(inventor::readModelMesh(file), size_m, pose, up_in_file);
 }
 
 shape::Superquadric superquadricOnTable(const Vector3& size_m, const Eigen::Vector2d& epsilon,

@@ -18,14 +18,16 @@ struct TablePose {
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
 };
 
-/// A mesh scaled so that the largest extent of its bounding box is `size_m`, turned from its
-/// file's up axis (y for Inventor and VRML models, z otherwise) to the world's z, and stood on
-/// the table with its bounding box centred over the pose.
-TriangleMesh placeOnTable(TriangleMesh mesh, double size_m, const TablePose& pose, bool y_up = true);
+/// A mesh scaled so that the largest extent of its bounding box is `size_m`, turned so that
+/// its file's `up_in_file` axis is the world's z (Inventor and VRML models are drawn y up), and
+/// stood on the table with its bounding box centred over the pose.
+TriangleMesh placeOnTable(TriangleMesh mesh, double size_m, const TablePose& pose,
+                          const Vector3& up_in_file = Vector3::UnitY());
 
 /// A model file (anything Coin reads) placed on the table.
 /// @throws hx::FileError when the model cannot be read or has no triangles.
-TriangleMesh modelOnTable(const std::filesystem::path& file, double size_m, const TablePose& pose);
+TriangleMesh modelOnTable(const std::filesystem::path& file, double size_m, const TablePose& pose,
+                          const Vector3& up_in_file = Vector3::UnitY());
 
 /// A superquadric standing on the table: its z axis up, its lowest point on z = 0.
 shape::Superquadric superquadricOnTable(const Vector3& size_m, const Eigen::Vector2d& epsilon,

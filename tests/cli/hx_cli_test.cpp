@@ -225,14 +225,16 @@ TEST(HxCli, ExploreErrorBudgetPrintsARowPerSourceOfError) {
       << refused.output;
 }
 
-TEST(HxCli, ExploreOnA3DObjectFitsSuperquadricsAndMeasuresThemAgainstTheTruth) {
+// The box scenario says its points are fitted as an upright box (`analysis: {shape: box}`);
+// the shape is written as every fitted shape is.
+TEST(HxCli, ExploreOnA3DObjectFitsItsShapeAndMeasuresItAgainstTheTruth) {
   const testing::TemporaryDirectory folder;
   const CommandResult run = runHx("explore --scenario box --seconds 20 --out " + folder.path().string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_NE(run.output.find("fitted shape: superquadrics"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("fitted shape: box"), std::string::npos) << run.output;
   const nlohmann::json report = nlohmann::json::parse(readFile(folder / "report.json"));
   const nlohmann::json& shape = report["shape"];
-  EXPECT_EQ(shape["kind"], "superquadrics");
+  EXPECT_EQ(shape["kind"], "box");
   ASSERT_GE(shape["primitives"].size(), 1u);
   for (const char* key : {"size_mm", "epsilon", "t_mm", "q_wxyz"})
     EXPECT_TRUE(shape["primitives"][0].contains(key)) << key;

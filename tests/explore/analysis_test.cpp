@@ -56,26 +56,74 @@ TEST(TruthError, MeasuresTheDistanceToTheNearestSegment) {
   EXPECT_NEAR(error.median_m, 0.2, 1e-12);
 }
 
-TEST(BoxFit, RecoversTheEdgesOfAnUprightBoxFromPointsOnItsEdges) {
-  const Matrix3 R = Eigen::AngleAxisd(0.3, Vector3::UnitZ()).toRotationMatrix();
-  const Vector3 centre(0.02, -0.01, 0.0);
+/// Points along the edges a person traces on a 150 x 50 x 120 mm box: its top rim and its four
+/// vertical edges (or, `without_far_rim`, the rim's side away from the operator left out, as a
+/// band lost behind the box leaves it), turned by `yaw` about `centre`, each moved by a
+/// Gaussian error of `sd_m` per axis.
+std::vector<Vector3> boxEdgePoints(double yaw, const Vector3& centre, double sd_m,
+                                   bool without_far_rim = false) {
+  const Matrix3 R = Eigen::AngleAxisd(yaw, Vector3::UnitZ()).toRotationMatrix();
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> error(0.0, sd_m);
   std::vector<Vector3> points;
   const double x = 0.075, y = 0.025, z = 0.12;
   for (int i = 0; i <= 100; ++i) {
     const double s = i / 100.0;
     for (const Vector3& p :
          {Vector3(-x + 2 * x * s, -y, z), Vector3(-x + 2 * x * s, y, z), Vector3(-x, -y + 2 * y * s, z),
-          Vector3(x, -y + 2 * y * s, z), Vector3(x, y, z * s), Vector3(-x, -y, z * s)}) {
-      points.push_back(centre + R * p);
+          Vector3(x, -y + 2 * y * s, z), Vector3(x, y, z * s), Vector3(-x, -y, z * s), Vector3(x, -y, z * s),
+          Vector3(-x, y, z * s)}) {
+      if (without_far_rim && p.y() == y && p.z() == z) continue;
+      points.push_back(centre + R * p + Vector3(error(rng), error(rng), error(rng)));
     }
   }
-  const BoxFit box = fitUprightBox(points);
+  return points;
+}
+
+TEST(BoxFit, RecoversTheEdgesOfAnUprightBoxFromPointsOnItsEdges) {
+  const Vector3 centre(0.02, -0.01, 0.0);
+  const BoxFit box = fitUprightBox(boxEdgePoints(0.3, centre, 0.0));
   ASSERT_TRUE(box.valid);
   EXPECT_NEAR(box.edges_m.x(), 0.150, 1e-4);
   EXPECT_NEAR(box.edges_m.y(), 0.050, 1e-4);
   EXPECT_NEAR(box.edges_m.z(), 0.120, 1e-9);
   EXPECT_NEAR(std::remainder(box.yaw_rad - 0.3, 3.14159265358979), 0.0, 5e-4);
   EXPECT_LT((box.centre - centre).norm(), 1e-4);
+}
+
+// Contacts scatter by millimetres and a few stray by centimetres: the box is where its faces'
+// points are, not where the farthest of them lie (the rectangle around them is 2 cm wider).
+TEST(BoxFit, FacesSitAtTheirPointsNotAtTheOutermostOnes) {
+  const Vector3 centre(-0.01, 0.03, 0.0);
+  for (bool without_far_rim : {false, true}) {
+    std::vector<Vector3> points = boxEdgePoints(-0.4, centre, 0.002, without_far_rim);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> stray(-0.02, 0.02);
+    for (std::size_t i = 0; i < points.size(); i += 97)
+      points[i] += Vector3(stray(rng), stray(rng), stray(rng));
+    const BoxFit box = fitUprightBox(points);
+    ASSERT_TRUE(box.valid);
+    EXPECT_NEAR(box.edges_m.x(), 0.150, 0.001) << without_far_rim;
+    EXPECT_NEAR(box.edges_m.y(), 0.050, 0.001) << without_far_rim;
+    EXPECT_NEAR(box.edges_m.z(), 0.120, 0.001) << without_far_rim;
+    EXPECT_NEAR(std::remainder(box.yaw_rad + 0.4, 3.14159265358979), 0.0, 0.01) << without_far_rim;
+    EXPECT_LT((box.centre - centre).norm(), 0.001) << without_far_rim;
+  }
+}
+
+// Points that are not on a box's faces draw its faces into their middle: a ball's box is the
+// one around it (less the outermost 2 % of its points each way), not a sliver.
+TEST(BoxFit, ACloudThatIsNoBoxGetsTheBoxAroundIt) {
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> direction(0.0, 1.0);
+  std::vector<Vector3> points;
+  for (int i = 0; i < 3000; ++i) {
+    const Vector3 d = Vector3(direction(rng), direction(rng), direction(rng)).normalized();
+    points.push_back(Vector3(0.01, 0.0, 0.04) + 0.04 * d);
+  }
+  const BoxFit box = fitUprightBox(points);
+  ASSERT_TRUE(box.valid);
+  for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(box.edges_m[axis], 0.08, 0.006) << axis;
 }
 
 }  // namespace

@@ -129,9 +129,9 @@ TEST(CloudEditor, ColoursBySideOfThePlaneByFingerAndSelection) {
 }
 
 TEST(CloudEditor, FitsABoxToASolidObjectAndMeasuresAgainstTheTruth) {
-  // The four side faces of a 60 x 40 x 30 mm box centred at the origin.
+  // The four side faces of a 60 x 40 x 30 mm box centred at the origin, up to its rim.
   ContactCloud cloud;
-  for (double z = 0.005; z < 0.03; z += 0.005) {
+  for (double z = 0.005; z < 0.0301; z += 0.005) {
     for (double s = -1.0; s <= 1.0; s += 0.25) {
       cloud.append({Vector3(0.03 * s, -0.02, z), 1});
       cloud.append({Vector3(0.03 * s, 0.02, z), 1});

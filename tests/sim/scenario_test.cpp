@@ -87,6 +87,8 @@ TEST(Scenario, AMalformedFileNamesItsLineAndWhatWasExpected) {
       {kPerson, "person: average", "expected 'ideal', or a map of segment_sd_pct"},
       {kPerson, "person: {segment_sd_pct: 40}", "segment_sd_pct"},
       {kPerson, "person: {band_offset_sd_mm: -1}", "band_offset_sd_mm"},
+      {kPerson, std::string(kPerson) + "\nanalysis: {shape: cone}",
+       "expected plane, box, superquadric or superquadrics"},
   };
   for (const auto& c : cases) {
     const std::filesystem::path file = folder / "bad.yaml";
@@ -154,6 +156,12 @@ TEST(Scenario, EveryShippedScenarioReadsThePapersFirst) {
     const Scenario scenario = readScenario(scenarioPath(name));
     EXPECT_EQ(scenario.name, name);
     EXPECT_FALSE(scenario.strokes.empty()) << name;
+    // A printout is fitted with its plane, a solid with superquadrics, and the box, touched
+    // along its edges alone, as an upright box.
+    const shape::ShapeKind expected = name == "box"     ? shape::ShapeKind::kBox
+                                      : scenario.planar ? shape::ShapeKind::kPlane
+                                                        : shape::ShapeKind::kSuperquadrics;
+    EXPECT_EQ(scenario.shape, expected) << name;
   }
   EXPECT_THROW(scenarioPath("teapot"), std::invalid_argument);
 }
@@ -204,6 +212,21 @@ TEST(Scenario, SolidObjectsStandOnTheTableAndAreTracedOverTheirSurface) {
   }
   EXPECT_NEAR((high - low).maxCoeff(), 0.095, 1e-6);
   EXPECT_GE(mug.strokes.size(), 5u);
+
+  // A model lies on the table with the file's axis `up` pointing up: SGI's banana, drawn
+  // standing along y, lies down with its z up.
+  const Scenario banana = parseScenario(
+      solidWith("  kind: model\n  file: /usr/share/inventor/data/models/food/banana.iv\n  size_mm: 180\n"
+                "  up: z\n"),
+      "banana.yaml");
+  low = Vector3::Constant(1.0), high = Vector3::Constant(-1.0);
+  for (const Vector3& v : banana.surface.vertices) {
+    low = low.cwiseMin(v);
+    high = high.cwiseMax(v);
+  }
+  EXPECT_NEAR(std::max(high.x() - low.x(), high.y() - low.y()), 0.180, 1e-6);
+  EXPECT_LT(high.z() - low.z(), 0.06);
+  EXPECT_NEAR(low.z(), 0.0, 1e-9);
 }
 
 TEST(Scenario, ASolidThatCannotBeShownOrMadeIsNamed) {
@@ -217,6 +240,8 @@ TEST(Scenario, ASolidThatCannotBeShownOrMadeIsNamed) {
       {"  kind: model\n  file: " + (folder / "missing.iv").string() + "\n  size_mm: 95\n", "missing.iv"},
       {"  kind: model\n  file: " + (folder / "empty.iv").string() + "\n  size_mm: 95\n", "no triangles"},
       {"  kind: teapot\n", "expected contour, box, superquadric, sphere, cylinder or model"},
+      {"  kind: model\n  file: /usr/share/inventor/data/models/food/banana.iv\n  size_mm: 180\n  up: w\n",
+       "expected x, y, z, -x, -y or -z"},
   };
   writeFileAtomically(folder / "empty.iv", "#Inventor V2.1 ascii\n\nSeparator { PerspectiveCamera {} }\n");
   for (const auto& c : cases) {
