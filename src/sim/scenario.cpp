@@ -463,6 +463,10 @@ Scenario scenarioFrom(const io::YamlNode& root) {
                                  : profile.frame_latency_s;
   scenario.image_noise_sd =
       noise.find("image_sd") ? noise["image_sd"].asDouble(0, 50) : profile.image_noise_sd;
+  if (const auto light = noise.find("light_k")) scenario.light_k = light->asDouble(2700, 6500);
+  scenario.white_balance_k =
+      noise.find("white_balance_k") ? noise["white_balance_k"].asDouble(2700, 6500) : scenario.light_k;
+  if (const auto stops = noise.find("exposure_stops")) scenario.exposure_stops = stops->asDouble(-1, 1);
   if (const auto faults = root.find("camera_faults")) {
     for (auto [key, value] : {std::pair{"black_every", &scenario.camera_faults.black_every},
                               std::pair{"saturated_every", &scenario.camera_faults.saturated_every},

@@ -83,6 +83,12 @@ struct Scenario {
   /// this far behind the glove.
   double frame_latency_s = 0.08;
   double image_noise_sd = 2.5;
+  /// The room's light and the cameras' white balance, colour temperatures (`noise: {light_k,
+  /// white_balance_k}`, 2700 to 6500 K; the balance defaults to the light), and the exposure
+  /// against the scene as drawn (`exposure_stops`, -1 to 1).
+  double light_k = 6500.0;
+  double white_balance_k = 6500.0;
+  double exposure_stops = 0.0;
   double glove_noise_raw = 0.5;
   double hold_sd_deg = 4.0;  ///< how well the operator holds the calibration poses
   /// How the best method calibrates (`calibration: {method, touches}`): the held poses alone,

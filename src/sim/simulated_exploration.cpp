@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "core/data_paths.h"
 #include "core/units.h"
@@ -116,6 +118,9 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   SceneOptions scene;
   scene.seed = scenario_.seed;
   scene.noise_sd = scenario_.image_noise_sd;
+  scene.light_k = scenario_.light_k;
+  scene.white_balance_k = scenario_.white_balance_k;
+  scene.exposure_stops = scenario_.exposure_stops;
   renderer_ = std::make_unique<StereoRenderer>(band, rig, scene);
   // The person moves their own hand so that its fingertip is on the object; the glove senses
   // their joints, and the pipeline puts those on the model's bones.
@@ -145,9 +150,19 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
     if (playback_) touches = playback_->calibrationTouches();
     if (!touches) touches = touchRoutine(band, rig, scene, options);
     if (recorder) recorder->calibrationTouches(*touches);
-    hand_calibration_ = calibration::calibrateByTouch(
-        robot_ ? robot_->model : hand_.model, *calibration_, options.T_band_wrist, *touches,
-        robot_ ? robotTouchCalibration(*scenario_.robot) : calibration::TouchCalibrationOptions{});
+    try {
+      hand_calibration_ = calibration::calibrateByTouch(
+          robot_ ? robot_->model : hand_.model, *calibration_, options.T_band_wrist, *touches,
+          robot_ ? robotTouchCalibration(*scenario_.robot) : calibration::TouchCalibrationOptions{});
+    } catch (const std::invalid_argument& error) {
+      // Touches go missing where the band is lost: say so, since that is what to mend.
+      if (routine_frames_ == 0 || 2 * routine_frames_tracked_ >= routine_frames_) throw;
+      throw std::invalid_argument(std::string(error.what()) + "; the band was tracked in only " +
+                                  std::to_string(routine_frames_tracked_) + " of the " +
+                                  std::to_string(routine_frames_) +
+                                  " frames around the presses: check the band's light and colours "
+                                  "(the scenario's noise: light_k, white_balance_k, exposure_stops)");
+    }
     hand_calibration_->provenance.source =
         "simulation: " + scenario_.name + " (seed " + std::to_string(scenario_.seed) + ")";
     hand_calibration_->provenance.hand_length_m = scenario_.hand.length_m;
@@ -382,6 +397,8 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
                         T_left_band_at(std::max(0.0, frame_time - kCameraFrameInterval_s)));
     applyCameraFaults(faults, frame);
     const std::size_t first_new = pipeline.addFrame(std::move(frame));
+    ++routine_frames_;
+    if (pipeline.lastTrack().status != vision::TrackingStatus::kLost) ++routine_frames_tracked_;
     collector.addContacts(pipeline.session().contacts(), first_new, Timestamp::fromSeconds(frame_time));
   }
   collector.finish();

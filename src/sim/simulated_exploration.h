@@ -87,6 +87,9 @@ class SimulatedExploration final : public explore::Exploration {
   std::optional<calibration::HandCalibration> hand_calibration_;
   std::optional<hand::HandModel> calibrated_model_;  ///< the model with the touches' bones
   std::vector<TouchPrompt> touch_prompts_;
+  // The routine's frames near a press, and how many of them the tracker found the band in:
+  // when too few touches register, what the message says about why.
+  long long routine_frames_ = 0, routine_frames_tracked_ = 0;
   std::unique_ptr<explore::ExplorationPipeline> pipeline_;
   std::unique_ptr<StereoRenderer> renderer_;
   std::unique_ptr<SimulatedOperator> operator_;

@@ -161,6 +161,11 @@ StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::Stere
       background_depth_m_[image].push_back(centre.z() / static_cast<double>(polygon.points.size()));
     }
   }
+  const cv::Vec3d gains = cameraGains(options_);
+  for (int c = 0; c < 3; ++c) {
+    for (int v = 0; v < 256; ++v)
+      gain_table_[c][v] = static_cast<std::uint8_t>(std::clamp(std::lround(gains[c] * v), 0L, 255L));
+  }
   if (options_.noise_sd > 0.0) {
     const int rows = 2 * std::max(rig_.left.height, rig_.right.height);
     const int cols = 2 * std::max(rig_.left.width, rig_.right.width);
@@ -169,6 +174,27 @@ StereoRenderer::StereoRenderer(const vision::BandSpec& spec, const vision::Stere
         .fill(noise, cv::RNG::NORMAL, cv::Scalar::all(0), cv::Scalar::all(options_.noise_sd));
     noise.convertTo(noise_bank_, CV_8SC3);  // saturates at +-127, far beyond any noise we use
   }
+}
+
+cv::Vec3d blackBodyBgr(double kelvin) {
+  // The usual piecewise fit to the black-body locus in sRGB, in hundreds of kelvin.
+  const double t = std::clamp(kelvin, 1000.0, 40000.0) / 100.0;
+  const double red = t <= 66.0 ? 255.0 : 329.698727446 * std::pow(t - 60.0, -0.1332047592);
+  const double green = t <= 66.0 ? 99.4708025861 * std::log(t) - 161.1195681661
+                                 : 288.1221695283 * std::pow(t - 60.0, -0.0755148492);
+  const double blue = t >= 66.0   ? 255.0
+                      : t <= 19.0 ? 0.0
+                                  : 138.5177312231 * std::log(t - 10.0) - 305.0447927307;
+  cv::Vec3d bgr(std::clamp(blue, 0.0, 255.0), std::clamp(green, 0.0, 255.0), std::clamp(red, 0.0, 255.0));
+  return bgr / std::max({bgr[0], bgr[1], bgr[2]});
+}
+
+cv::Vec3d cameraGains(const SceneOptions& options) {
+  // The white balance makes white under its own light as the scene is drawn (gains of 1).
+  const cv::Vec3d light = blackBodyBgr(options.light_k), balanced_for = blackBodyBgr(options.white_balance_k);
+  const double exposure = std::exp2(options.exposure_stops);
+  return {exposure * light[0] / balanced_for[0], exposure * light[1] / balanced_for[1],
+          exposure * light[2] / balanced_for[2]};
 }
 
 Transform3 platePose(const vision::BandSpec& spec) {
@@ -336,16 +362,24 @@ double StereoRenderer::blurLength(const Transform3& T_left_band_start,
 }
 
 void StereoRenderer::addNoise(const cv::Mat& from, cv::Mat& to, cv::Point noise_origin) const {
-  if (noise_bank_.empty()) {
-    from.copyTo(to);
-    return;
-  }
-  const int values = 3 * from.cols;
+  const auto& [blue, green, red] = gain_table_;
   for (int y = 0; y < from.rows; ++y) {
     const std::uint8_t* __restrict in = from.ptr<std::uint8_t>(y);
-    const std::int8_t* __restrict add = noise_bank_.ptr<std::int8_t>(noise_origin.y + y) + 3 * noise_origin.x;
     std::uint8_t* __restrict pixel = to.ptr<std::uint8_t>(y);
-    for (int x = 0; x < values; ++x) pixel[x] = static_cast<std::uint8_t>(std::clamp(in[x] + add[x], 0, 255));
+    if (noise_bank_.empty()) {
+      for (int x = 0; x < 3 * from.cols; x += 3) {
+        pixel[x] = blue[in[x]];
+        pixel[x + 1] = green[in[x + 1]];
+        pixel[x + 2] = red[in[x + 2]];
+      }
+      continue;
+    }
+    const std::int8_t* __restrict add = noise_bank_.ptr<std::int8_t>(noise_origin.y + y) + 3 * noise_origin.x;
+    for (int x = 0; x < 3 * from.cols; x += 3) {
+      pixel[x] = static_cast<std::uint8_t>(std::clamp(blue[in[x]] + add[x], 0, 255));
+      pixel[x + 1] = static_cast<std::uint8_t>(std::clamp(green[in[x + 1]] + add[x + 1], 0, 255));
+      pixel[x + 2] = static_cast<std::uint8_t>(std::clamp(red[in[x + 2]] + add[x + 2], 0, 255));
+    }
   }
 }
 

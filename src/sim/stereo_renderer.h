@@ -8,6 +8,7 @@
 /// projecting them with the rig's own camera model, distortion included.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <random>
@@ -25,12 +26,17 @@ struct SceneOptions {
   double ambient = 0.45;                          ///< share of light that is not directional
   Vector3 light_left = Vector3(0.3, -0.6, -1.0);  ///< direction the light travels, left camera frame
   double noise_sd = 2.5;                          ///< sensor noise per channel, 8-bit units
-  int motion_blur_samples = 3;                    ///< sub-frames averaged over the exposure (1: none)
-  double exposure_fraction = 0.5;                 ///< of the frame interval
-  int clutter = 24;                               ///< background boxes of random colours
-  int red_distractors = 3;                        ///< red patches in the background
-  int yellow_distractors = 3;                     ///< yellow patches, one with red squares on it
-  bool hand_and_arm = true;                       ///< draw the hand and forearm through the band
+  /// The room's light, as a colour temperature, and the one the cameras' white balance is set
+  /// for: a tungsten room (2700 K) seen by cameras balanced for daylight (6500 K) is orange.
+  double light_k = 6500.0;
+  double white_balance_k = 6500.0;
+  double exposure_stops = 0.0;     ///< brighter (+) or darker (-) than the scene is drawn, in stops
+  int motion_blur_samples = 3;     ///< sub-frames averaged over the exposure (1: none)
+  double exposure_fraction = 0.5;  ///< of the frame interval
+  int clutter = 24;                ///< background boxes of random colours
+  int red_distractors = 3;         ///< red patches in the background
+  int yellow_distractors = 3;      ///< yellow patches, one with red squares on it
+  bool hand_and_arm = true;        ///< draw the hand and forearm through the band
   /// A flat plate on the back of the hand beside the band carrying this image (a fiducial
   /// such as an AprilTag, grey levels, square), for measuring a peer in the same scene.
   cv::Mat plate_image;
@@ -42,6 +48,15 @@ struct SceneOptions {
   double page_width_m = 0.0, page_height_m = 0.0;
   Transform3 T_left_page = Transform3::Identity();
 };
+
+/// The colour of a black body at `kelvin` (1000 to 40000 K) in the renderer's BGR values,
+/// relative to its largest channel (the usual fit to the black-body locus in sRGB): what a
+/// white surface reflects under such a light.
+cv::Vec3d blackBodyBgr(double kelvin);
+
+/// The gain per channel (BGR) a camera applies to the scene under `options`' light, white
+/// balance and exposure: 1 for each under daylight in a camera balanced for it.
+cv::Vec3d cameraGains(const SceneOptions& options);
 
 /// Where the plate sits: T_band_plate, the plate frame's origin at its centre, z its normal.
 Transform3 platePose(const vision::BandSpec& spec);
@@ -80,7 +95,8 @@ class StereoRenderer {
   cv::Rect bandRegion(bool right, const std::vector<Transform3>& T_left_band) const;
   /// How far, in pixels, any point of the band moves in either image between the two poses.
   double blurLength(const Transform3& T_left_band_start, const Transform3& T_left_band_end) const;
-  /// to = from + sensor noise, the noise taken from the bank at `noise_origin`.
+  /// to = from under the camera's gains (light, white balance, exposure; saturating) + sensor
+  /// noise, the noise taken from the bank at `noise_origin`.
   void addNoise(const cv::Mat& from, cv::Mat& to, cv::Point noise_origin) const;
   void drawPlate(cv::Mat& image, bool right, const Transform3& T_left_band) const;
   /// A flat print (grey, square pixels) with its corners at `corners_camera` (top left, top
@@ -100,6 +116,8 @@ class StereoRenderer {
   // Sensor noise, drawn once and taken at a random offset for every image: Gaussian noise
   // costs more to draw than everything else in a frame.
   cv::Mat noise_bank_;
+  // The camera's gains as a table per channel: value in, value out (saturated).
+  std::array<std::array<std::uint8_t, 256>, 3> gain_table_{};
 };
 
 /// A seeded trajectory of the band like a hand exploring an object 0.5 to 1.0 m from the

@@ -79,6 +79,8 @@ TEST(Scenario, AMalformedFileNamesItsLineAndWhatWasExpected) {
       {"duration_s: 40", "duration_s: forty", "duration_s"},
       {"focal_px: 700", "focal_px: -3", "focal_px"},
       {"noise: {profile: paper}", "noise: {profile: noisy}", "'paper' or 'lab'"},
+      {"noise: {profile: paper}", "noise: {profile: paper, light_k: 1500}", "light_k"},
+      {"noise: {profile: paper}", "noise: {profile: paper, exposure_stops: 3}", "exposure_stops"},
       {"pace_mm_s: 25", "pace_mm_s: 2", "too slow"},
       {"pace_mm_s: 25", "pace_mm_s: 25\n  fingers: [index, pinky]",
        "expected thumb, index, middle, ring or little"},

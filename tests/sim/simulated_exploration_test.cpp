@@ -35,5 +35,24 @@ TEST(SimulatedExploration, TracesTheCircleThroughTheWholePipeline) {
   EXPECT_EQ(cloud.scalars.at("truth_error_mm").size(), cloud.size());
 }
 
+// A tungsten room seen by cameras balanced for daylight: the band's fixed colours no longer
+// match, no touch registers, and the calibration by touch says that the band was lost, which
+// is what to mend, not only that touches were too few.
+TEST(SimulatedExploration, ATouchCalibrationThatLosesTheBandSaysSo) {
+  Scenario scenario = readScenario(modelFile("scenarios/circle.yaml"));
+  scenario.light_k = 2700.0;
+  scenario.white_balance_k = 6500.0;
+  scenario.calibration.touches = 12;
+  try {
+    SimulatedExploration exploration(scenario, Method::kBest);
+    ADD_FAILURE() << "calibrated by touch with the band lost";
+  } catch (const std::invalid_argument& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("touches"), std::string::npos) << message;
+    EXPECT_NE(message.find("the band was tracked in only"), std::string::npos) << message;
+    EXPECT_NE(message.find("light_k"), std::string::npos) << message;
+  }
+}
+
 }  // namespace
 }  // namespace hx::sim

@@ -192,5 +192,35 @@ TEST(StereoRenderer, IsReproducibleForASeedAndWritesViewableImages) {
   }
 }
 
+// A room's light is not the daylight the cameras are balanced for: under tungsten (2700 K)
+// white turns orange, and one stop down halves every value. Light and balance alike, and no
+// change of exposure, leave the image as it was drawn.
+TEST(StereoRenderer, TheRoomsLightTintsAndDimsTheImages) {
+  const cv::Vec3d daylight = sim::blackBodyBgr(6500.0), tungsten = sim::blackBodyBgr(2700.0);
+  EXPECT_GT(std::min({daylight[0], daylight[1], daylight[2]}), 0.95);
+  EXPECT_EQ(tungsten[2], 1.0);
+  EXPECT_LT(tungsten[0], 0.4 * tungsten[2]);  // blue, then green, fall away under a warm light
+  EXPECT_LT(tungsten[0], tungsten[1]);
+  EXPECT_LT(tungsten[1], 0.8 * tungsten[2]);
+  const auto meanOf = [](const sim::SceneOptions& scene) {
+    sim::StereoRenderer renderer(shippedBand(), testRig(), scene);
+    return cv::mean(renderer.render(Timestamp(), 0, facingPose()).left);
+  };
+  const sim::SceneOptions drawn = cleanScene();
+  const cv::Scalar as_drawn = meanOf(drawn);
+  sim::SceneOptions balanced = drawn;
+  balanced.light_k = balanced.white_balance_k = 3000.0;
+  EXPECT_EQ(meanOf(balanced), as_drawn);
+  sim::SceneOptions warm = drawn;
+  warm.light_k = 2700.0;
+  const cv::Scalar orange = meanOf(warm);
+  EXPECT_NEAR(orange[2], as_drawn[2], 0.5);  // red is the balance's reference channel
+  EXPECT_LT(orange[0], 0.5 * as_drawn[0]);
+  sim::SceneOptions dim = drawn;
+  dim.exposure_stops = -1.0;
+  const cv::Scalar dark = meanOf(dim);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(dark[c], 0.5 * as_drawn[c], 0.5) << c;
+}
+
 }  // namespace
 }  // namespace hx::vision
