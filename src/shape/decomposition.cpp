@@ -103,10 +103,12 @@ std::pair<std::vector<std::size_t>, std::vector<std::size_t>> explainedAndNot(
   return {explained, not_explained};
 }
 
-/// A superquadric for these points, or nothing when they cannot carry one (too few, flat).
+/// A superquadric for these points, or nothing when they cannot carry one: too few, flat, or
+/// a fit thinner than `thinnest_m` somewhere (a sliver within the contacts' own scatter is no
+/// solid part that was touched around).
 std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
                                     const std::vector<std::size_t>& members,
-                                    const DecompositionOptions& decomposition,
+                                    const DecompositionOptions& decomposition, double thinnest_m,
                                     const std::optional<Superquadric>& start = std::nullopt) {
   if (members.size() < kMinSuperquadricPoints) return std::nullopt;
   try {
@@ -123,7 +125,9 @@ std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
       options.rests_on_support = lowest_member <= lowest;
     }
     options.start = start;
-    return fitSuperquadric(pointsOf(points, members), options).shape;
+    Superquadric shape = fitSuperquadric(pointsOf(points, members), options).shape;
+    if (shape.size_m.minCoeff() < thinnest_m) return std::nullopt;
+    return shape;
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // a cut that leaves a flat or tiny piece is not a split
   }
@@ -132,7 +136,7 @@ std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
 /// Each point to the part whose surface is nearest it, then each part refitted from where it
 /// was; nothing when a part is left with too few points or a flat piece.
 std::optional<std::vector<Part>> settle(const std::vector<Vector3>& points, const std::vector<Part>& parts,
-                                        const DecompositionOptions& options) {
+                                        const DecompositionOptions& options, double thinnest_m) {
   std::vector<Part> settled = parts;
   for (Part& part : settled) part.members.clear();
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -146,7 +150,7 @@ std::optional<std::vector<Part>> settle(const std::vector<Vector3>& points, cons
     settled[nearest].members.push_back(i);
   }
   for (Part& part : settled) {
-    const auto shape = fitPart(points, part.members, options, part.shape);
+    const auto shape = fitPart(points, part.members, options, thinnest_m, part.shape);
     if (!shape) return std::nullopt;
     part.shape = *shape;
   }
@@ -176,6 +180,8 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
   // Distances are judged against the cloud's own size, so the scheme is free of units.
   const double radius = rmsRadius(points);
   const double clip_m = 0.1 * radius, explained_m = 0.03 * radius;
+  // A part is no thinner than what counts as explained: the contacts' scatter, not a surface.
+  const double thinnest_m = explained_m;
   const NearestPoints cloud(points);
   // The cloud's spacing: the median distance from a point to its nearest neighbour.
   std::vector<double> neighbour_m;
@@ -193,8 +199,8 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
       if (parts[j].members.size() < 2 * kMinSuperquadricPoints) continue;
       for (const auto& [first, second] :
            {twoClusters(points, parts[j].members), explainedAndNot(points, parts[j], explained_m)}) {
-        const auto first_shape = fitPart(points, first, options);
-        const auto second_shape = fitPart(points, second, options);
+        const auto first_shape = fitPart(points, first, options, thinnest_m);
+        const auto second_shape = fitPart(points, second, options, thinnest_m);
         if (!first_shape || !second_shape) continue;
         std::vector<Part> candidate = parts;
         candidate[j] = Part{first, *first_shape};
@@ -216,7 +222,7 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
   // Each point to the part nearest it, each part refitted from where it was: a cut's border
   // settles where the shapes meet. Kept while it helps.
   for (int round = 0; round < 2 && parts.size() > 1; ++round) {
-    const auto settled = settle(points, parts, options);
+    const auto settled = settle(points, parts, options, thinnest_m);
     if (!settled) break;
     const double settled_score = clippedChamfer(points, cloud, spacing_m, *settled, clip_m);
     if (settled_score >= score) break;
@@ -229,7 +235,7 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
   if (!options.previous.empty()) {
     std::vector<Part> previous;
     for (const Superquadric& shape : options.previous) previous.push_back(Part{{}, shape});
-    if (const auto carried = settle(points, previous, options)) {
+    if (const auto carried = settle(points, previous, options, thinnest_m)) {
       const double carried_score = clippedChamfer(points, cloud, spacing_m, *carried, clip_m);
       if (score > (1.0 - options.min_gain) * carried_score) parts = *carried;
     }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "shape/superquadric_fit.h"
 #include "support/superquadric_clouds.h"
 
@@ -86,6 +88,28 @@ TEST(ShapeFit, TwoSeparateShapesDecomposeIntoTwoParts) {
   for (std::size_t i = 0; i < points.size(); ++i) wrong += (fit.parts[i] == body_part) != (i < on_body);
   EXPECT_LT(wrong, 10);
   EXPECT_LT(fit.rms_m, 0.002);
+}
+
+// A stroke of contacts off the object (a glitch, or a ring's first few centimetres) is
+// explained by a sliver, a part as thin as the contacts' scatter, better than by anything
+// solid. No part is thinner than what counts as explained (3 % of the cloud's RMS radius).
+TEST(ShapeFit, NoPartIsASliverWithinTheContactsScatter) {
+  const auto [body, block] = bodyAndBlock();
+  std::vector<Vector3> points = testing::surfacePoints(body, 500, 1);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> scatter(0.0, 0.0002);
+  for (int i = 0; i < 80; ++i) {
+    points.push_back(Vector3(0.045 + 0.0004 * i, 0.0, 0.01) +
+                     Vector3(scatter(rng), scatter(rng), scatter(rng)));
+  }
+  Vector3 centroid = Vector3::Zero();
+  for (const Vector3& p : points) centroid += p / static_cast<double>(points.size());
+  double sum_squares = 0.0;
+  for (const Vector3& p : points) sum_squares += (p - centroid).squaredNorm();
+  const double rms_radius = std::sqrt(sum_squares / static_cast<double>(points.size()));
+  const ShapeFit fit = fitShape(points, ShapeKind::kSuperquadrics);
+  for (const Primitive& part : fit.primitives)
+    EXPECT_GE(part.size_m.minCoeff(), 0.03 * rms_radius) << part.size_m.transpose();
 }
 
 // A session's refit after a few more contacts starts from the fit before: its parts stay

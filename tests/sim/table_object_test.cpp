@@ -5,10 +5,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 #include "core/atomic_file.h"
+#include "core/data_paths.h"
 #include "core/error.h"
 #include "shape/decomposition.h"
 #include "shape/surface_metrics.h"
+#include "sim/scenario.h"
 #include "support/temporary_directory.h"
 
 namespace hx::sim {
