@@ -44,7 +44,7 @@ struct TrackedFrame {
 struct ExplorationTruth {
   std::uint64_t seed = 0;
   std::vector<Segment> geometry;             ///< the true touched lines, world frame (m)
-  bool solid = false;                        ///< a 3D object (fitted as a box), not a flat printout
+  bool solid = false;                        ///< a 3D object, not a flat printout
   TriangleMesh surface;                      ///< a 3D object's true surface (empty for a printout)
   std::vector<TrackedFrame> tracked_frames;  ///< every frame so far, in order
   /// The glove's squared joint errors (rad^2) over the joints it senses, at every contact, and

@@ -59,9 +59,8 @@ double quantile(std::vector<double>& values, double share) {
   return *at;
 }
 
-/// The smallest-area rectangle around all but the outermost 2 % of the points on each side,
-/// seen from above: the yaw of its first side and its extent along that side (u) and across
-/// it (v).
+/// A rectangle on the table: the yaw of its first side and its extent along that side (u) and
+/// across it (v).
 struct Footprint {
   double yaw = 0.0, u0 = 0.0, u1 = 0.0, v0 = 0.0, v1 = 0.0;
   Eigen::Vector2d u() const { return {std::cos(yaw), std::sin(yaw)}; }
@@ -70,6 +69,8 @@ struct Footprint {
 
 constexpr double kStray = 0.02;
 
+/// The smallest-area rectangle around all but the outermost 2 % of the points on each side,
+/// seen from above.
 Footprint trimmedFootprint(const std::vector<Vector3>& points) {
   std::vector<double> us(points.size()), vs(points.size());
   const auto around = [&](double yaw) {
@@ -123,8 +124,11 @@ BoxFit fitUprightBox(const std::vector<Vector3>& points) {
     distances.reserve(points.size());
     std::vector<double> nearest;
     nearest.reserve(points.size());
+    std::vector<Eigen::Vector2d> uv;
+    uv.reserve(points.size());
     for (const Vector3& p : points) {
       const double u = p.head<2>().dot(f.u()), v = p.head<2>().dot(f.v());
+      uv.emplace_back(u, v);
       distances.push_back({std::abs(u - f.u0), std::abs(u - f.u1), std::abs(v - f.v0), std::abs(v - f.v1),
                            std::abs(p.z() - top)});
       nearest.push_back(*std::min_element(distances.back().begin(), distances.back().end()));
@@ -140,13 +144,12 @@ BoxFit fitUprightBox(const std::vector<Vector3>& points) {
     };
     std::array<Sums, 5> sums;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      const Vector3& p = points[i];
-      const double u = p.head<2>().dot(f.u()), v = p.head<2>().dot(f.v());
+      const double u = uv[i].x(), v = uv[i].y(), z = points[i].z();
       for (std::size_t face = 0; face < 5; ++face) {
         const double d = distances[i][face] / sd;
         if (d > 3.0) continue;
         const double w = std::exp(-0.5 * d * d);
-        const double across = face < 2 ? u : face < 4 ? v : p.z(), along = face < 2 ? v : u;
+        const double across = face < 2 ? u : face < 4 ? v : z, along = face < 2 ? v : u;
         Sums& sum = sums[face];
         sum.w += w;
         sum.c += w * across;

@@ -23,8 +23,8 @@ struct PlaneFit {
 /// PCA: the plane through the centroid normal to the direction of least spread.
 PlaneFit fitPlane(const std::vector<Vector3>& points_world);
 
-/// An upright box fitted to points on its edges: standing on the table (z = 0, world z up),
-/// its yaw from the principal axes of the points seen from above.
+/// An upright box fitted to points on its faces or edges: standing on the table (z = 0, world
+/// z up), each face where the points near it are (docs/shapes.md, "The upright box").
 struct BoxFit {
   bool valid = false;
   Vector3 centre = Vector3::Zero();   ///< of the footprint, on the table
