@@ -149,7 +149,7 @@ void AnalysisPanel::showShape(const FittedShape* shape, bool fitting) {
     QPixmap swatch(12, 12);
     swatch.fill(QColor::fromRgbF(colour.x(), colour.y(), colour.z()));
     row->setIcon(0, swatch);
-    row->setText(0, QString::number(k + 1));
+    row->setText(0, primitive.cavity ? tr("%1 (cavity)").arg(k + 1) : QString::number(k + 1));
     row->setText(1, millimetres(primitive.size_m));
     row->setText(
         2, primitive.kind == shape::Primitive::Kind::kSuperquadric

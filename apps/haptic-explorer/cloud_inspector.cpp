@@ -72,8 +72,8 @@ void CloudInspector::refitShape() {
 void CloudInspector::showShape(const FittedShape& shape) {
   std::vector<TriangleMesh> parts_world;  // the cloud's frame is the world's
   if (shape.fit) {
-    for (const shape::Primitive& primitive : shape.fit->primitives)
-      parts_world.push_back(primitive.surface());
+    for (std::size_t k = 0; k < shape.fit->primitives.size(); ++k)
+      parts_world.push_back(shape.fit->surfaceOf(k));
   }
   shape_graph_.show(parts_world);
   showFit();

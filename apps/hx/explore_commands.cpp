@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -164,8 +165,11 @@ void printReport(const nlohmann::ordered_json& report) {
   const auto& shape = report["shape"];
   if (!shape["kind"].is_null()) {
     std::cout << "  fitted shape: " << shape["kind"].get<std::string>() << ", " << shape["primitives"].size()
-              << " primitive" << (shape["primitives"].size() == 1 ? "" : "s") << ", RMS " << shape["rms_mm"]
-              << " mm";
+              << " primitive" << (shape["primitives"].size() == 1 ? "" : "s");
+    const auto cavities = std::count_if(shape["primitives"].begin(), shape["primitives"].end(),
+                                        [](const auto& primitive) { return primitive.contains("cavity"); });
+    if (cavities > 0) std::cout << " (" << cavities << " a cavity)";
+    std::cout << ", RMS " << shape["rms_mm"] << " mm";
     if (!shape["chamfer_mm"].is_null()) {
       std::cout << "; against the true surface: Chamfer " << shape["chamfer_mm"] << " mm, F-score at 5 mm "
                 << shape["f_score_5mm"] << ", coverage " << shape["coverage"];

@@ -40,9 +40,10 @@ int runFit(const FitOptions& options) {
             << (fit.primitives.size() == 1 ? "" : "s") << ", RMS " << fixedText(1000.0 * fit.rms_m, 3)
             << " mm, " << fit.inlierCount() << " inliers\n";
   for (const auto& primitive : json["primitives"]) {
-    std::cout << "  " << primitive["kind"].get<std::string>() << ": size_mm " << primitive["size_mm"].dump()
-              << ", epsilon " << primitive["epsilon"].dump() << ", t_mm " << primitive["t_mm"].dump() << ", "
-              << primitive["points"].get<int>() << " points\n";
+    std::cout << "  " << primitive["kind"].get<std::string>()
+              << (primitive.contains("cavity") ? " (cavity)" : "") << ": size_mm "
+              << primitive["size_mm"].dump() << ", epsilon " << primitive["epsilon"].dump() << ", t_mm "
+              << primitive["t_mm"].dump() << ", " << primitive["points"].get<int>() << " points\n";
   }
   if (!options.out.empty()) std::cout << "  surface written to " << options.out << "\n";
   return 0;

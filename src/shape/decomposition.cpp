@@ -166,9 +166,9 @@ double rmsRadius(const std::vector<Vector3>& points) {
   return std::sqrt(sum_squares / static_cast<double>(points.size()));
 }
 
-}  // namespace
-
-ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOptions& options) {
+/// The solid parts of the points: the hierarchy of splits, settled, and the previous parts
+/// where they stand.
+std::vector<Part> solidParts(const std::vector<Vector3>& points, const DecompositionOptions& options) {
   SuperquadricFitOptions whole_options;
   whole_options.outlier_ratio = options.outlier_ratio;
   whole_options.search = SuperquadricSearch::kQuick;  // within the time a window's refit has
@@ -241,15 +241,128 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
     }
   }
 
+  return parts;
+}
+
+/// The points that line a hollow inside the solid parts: deeper than `depth_m` below a part's
+/// surface, and farther than half that from every point that is not (a wall's thickness away
+/// from the outer surface). A fit that bulges past its points encloses some, but they lie
+/// among the others.
+std::vector<std::size_t> enclosedPoints(const std::vector<Vector3>& points, const std::vector<Part>& parts,
+                                        double depth_m) {
+  std::vector<bool> deep(points.size(), false);
+  std::vector<Vector3> others;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    deep[i] = std::any_of(parts.begin(), parts.end(),
+                          [&](const Part& part) { return radialDistance(part.shape, points[i]) < -depth_m; });
+    if (!deep[i]) others.push_back(points[i]);
+  }
+  std::vector<std::size_t> enclosed;
+  if (others.empty()) return enclosed;
+  const NearestPoints outer(others);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (deep[i] && outer.distance(points[i]) > 0.5 * depth_m) enclosed.push_back(i);
+  return enclosed;
+}
+
+/// The hollow a shape's enclosed points line (a mug's inside), or nothing when they line no
+/// superquadric. A hollow whose points reach up to near the top of the solid around it opens
+/// through that top: a finger reached in, so it is open there.
+std::optional<Superquadric> fitCavity(const std::vector<Vector3>& points,
+                                      const std::vector<std::size_t>& members,
+                                      const std::vector<Part>& solids, const DecompositionOptions& options,
+                                      double explained_m) {
+  if (members.size() < kMinSuperquadricPoints) return std::nullopt;
+  Superquadric cavity;
+  try {
+    SuperquadricFitOptions fit_options;
+    fit_options.outlier_ratio = options.outlier_ratio;
+    fit_options.search = SuperquadricSearch::kQuick;
+    cavity = fitSuperquadric(pointsOf(points, members), fit_options).shape;
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  }
+  std::size_t lining = 0;
+  for (std::size_t i : members) lining += std::abs(radialDistance(cavity, points[i])) <= 3.0 * explained_m;
+  if (lining < members.size() / 2) return std::nullopt;
+  const Vector3 up = options.support ? options.support->normal : Vector3::UnitZ();
+  double highest_member = -std::numeric_limits<double>::infinity();
+  for (std::size_t i : members) highest_member = std::max(highest_member, up.dot(points[i]));
+  // A hollow lies within the solids, up to where its points reach (it may open above them).
+  std::size_t below = 0, within = 0;
+  for (const Vector3& facet_point : sampleSurface(surfaceMesh(cavity, 16), 400, 7)) {
+    const Vector3 p = projectRadially(cavity, facet_point);
+    if (up.dot(p) > highest_member) continue;
+    ++below;
+    within += std::any_of(solids.begin(), solids.end(),
+                          [&](const Part& part) { return insideOutside(part.shape, p) < 1.0; });
+  }
+  if (below == 0 || within < 0.9 * static_cast<double>(below)) return std::nullopt;
+  // The cavity's axis nearest the vertical, and how high it and its points reach.
+  const Matrix3 R = cavity.T_cloud_sq.linear();
+  int k = 0;
+  for (int axis = 1; axis < 3; ++axis)
+    k = std::abs(R.col(axis).dot(up)) > std::abs(R.col(k).dot(up)) ? axis : k;
+  const Vector3 along = R.col(k).dot(up) >= 0.0 ? Vector3(R.col(k)) : Vector3(-R.col(k));
+  const Vector3 centre = cavity.T_cloud_sq.translation();
+  const double bottom = up.dot(centre - cavity.size_m[k] * along);
+  double solid_top = -std::numeric_limits<double>::infinity();
+  for (const Part& part : solids) {
+    if (part.shape.size_m.minCoeff() <= 0.0) continue;
+    for (const Vector3& v : surfaceMesh(part.shape, 16).vertices) solid_top = std::max(solid_top, up.dot(v));
+  }
+  const double height = highest_member - bottom;
+  if (height <= 0.0 || solid_top - highest_member > 0.35 * height) return cavity;
+  // Open through the top: the cavity's top raised above the solid's, its bottom kept.
+  const double top = solid_top + 0.1 * height;
+  const double half = 0.5 * (top - bottom) / std::max(along.dot(up), 1e-6);
+  cavity.T_cloud_sq.translation() = centre + (half - cavity.size_m[k]) * along;
+  cavity.size_m[k] = half;
+  return cavity;
+}
+
+}  // namespace
+
+ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOptions& options) {
+  std::vector<Part> parts = solidParts(points, options);
+  const double radius = rmsRadius(points);
+  const double clip_m = 0.1 * radius, explained_m = 0.03 * radius;
+
+  // Points well inside the solids line a hollow (a mug's inner wall): the solids are fitted
+  // again without them, and the hollow to them, taken out of the solids.
+  std::optional<Superquadric> cavity;
+  std::vector<std::size_t> enclosed = enclosedPoints(points, parts, 2.0 * explained_m);
+  if (enclosed.size() >= kMinSuperquadricPoints && enclosed.size() >= points.size() / 20) {
+    std::vector<bool> is_enclosed(points.size(), false);
+    for (std::size_t i : enclosed) is_enclosed[i] = true;
+    std::vector<Vector3> outer;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!is_enclosed[i]) outer.push_back(points[i]);
+    if (outer.size() >= kMinSuperquadricPoints) {
+      try {
+        std::vector<Part> solids = solidParts(outer, options);
+        const std::vector<std::size_t> lining = enclosedPoints(points, solids, 2.0 * explained_m);
+        cavity = fitCavity(points, lining, solids, options, explained_m);
+        if (cavity) parts = std::move(solids);
+      } catch (const std::invalid_argument&) {
+        // The outer points alone carry no solid: the first fit stands.
+      }
+    }
+  }
+
   ShapeFit fit;
   fit.kind = ShapeKind::kSuperquadrics;
   for (const Part& part : parts) fit.primitives.push_back(Primitive::of(part.shape));
+  if (cavity) {
+    fit.primitives.push_back(Primitive::of(*cavity));
+    fit.primitives.back().cavity = true;
+  }
   std::vector<bool> inlier;
   for (const Vector3& p : points) {
     double nearest = std::numeric_limits<double>::infinity();
     int nearest_part = -1;
-    for (std::size_t k = 0; k < parts.size(); ++k) {
-      const double d = std::abs(radialDistance(parts[k].shape, p));
+    for (std::size_t k = 0; k < fit.primitives.size(); ++k) {
+      const double d = fit.primitives[k].distance(p);
       if (d < nearest) {
         nearest = d;
         nearest_part = static_cast<int>(k);

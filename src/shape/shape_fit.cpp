@@ -102,6 +102,17 @@ double distanceToBox(const Vector3& local, const Vector3& half) {
   return -beyond.maxCoeff();
 }
 
+/// Whether a point of primitive `own`'s surface is on the shape's: a solid's outside the other
+/// solids and every cavity, a cavity's inside a solid and outside the other cavities.
+bool onShapesSurface(const std::vector<Primitive>& primitives, std::size_t own, const Vector3& p) {
+  bool in_solid = false, in_cavity = false;
+  for (std::size_t k = 0; k < primitives.size(); ++k) {
+    if (k == own || !primitives[k].contains(p)) continue;
+    (primitives[k].cavity ? in_cavity : in_solid) = true;
+  }
+  return primitives[own].cavity ? in_solid && !in_cavity : !in_solid && !in_cavity;
+}
+
 }  // namespace
 
 std::string_view shapeKindName(ShapeKind kind) {
@@ -206,10 +217,7 @@ std::vector<Vector3> ShapeFit::outerSurfaceSamples(std::size_t count, std::uint6
     const Vector3 p = primitives[own].kind == Primitive::Kind::kSuperquadric
                           ? projectRadially(primitives[own].superquadric(), facet_point)
                           : facet_point;
-    bool inside_another = false;
-    for (std::size_t k = 0; k < primitives.size() && !inside_another; ++k)
-      inside_another = k != own && primitives[k].contains(p);
-    if (!inside_another) samples.push_back(p);
+    if (onShapesSurface(primitives, own, p)) samples.push_back(p);
   }
   return samples;
 }
@@ -239,9 +247,22 @@ void ShapeFit::summarize(const std::vector<bool>* inlier) {
       residuals_m.empty() ? 0.0 : static_cast<double>(inlier_count) / static_cast<double>(residuals_m.size());
 }
 
+TriangleMesh ShapeFit::surfaceOf(std::size_t k) const {
+  const TriangleMesh whole = primitives[k].surface();
+  TriangleMesh shown;
+  shown.vertices = whole.vertices;
+  for (const auto& t : whole.triangles) {
+    const Vector3 centre = (whole.vertices[t[0]] + whole.vertices[t[1]] + whole.vertices[t[2]]) / 3.0;
+    if (!onShapesSurface(primitives, k, centre)) continue;
+    // A cavity's faces look into it, from the solid around.
+    shown.triangles.push_back(primitives[k].cavity ? std::array{t[0], t[2], t[1]} : t);
+  }
+  return shown;
+}
+
 TriangleMesh ShapeFit::surface() const {
   TriangleMesh mesh;
-  for (const Primitive& primitive : primitives) mesh.append(primitive.surface());
+  for (std::size_t k = 0; k < primitives.size(); ++k) mesh.append(surfaceOf(k));
   return mesh;
 }
 
@@ -259,7 +280,7 @@ ShapeFit fitShape(const std::vector<Vector3>& points, ShapeKind kind, const Shap
       decomposition.support = options.support;
       if (options.previous && options.previous->kind == ShapeKind::kSuperquadrics) {
         for (const Primitive& primitive : options.previous->primitives)
-          decomposition.previous.push_back(primitive.superquadric());
+          if (!primitive.cavity) decomposition.previous.push_back(primitive.superquadric());
       }
       return decompose(points, decomposition);
     }

@@ -34,6 +34,8 @@ struct Primitive {
   Vector3 size_m = Vector3::Zero();
   Eigen::Vector2d epsilon = Eigen::Vector2d::Zero();
   Transform3 T_cloud_primitive = Transform3::Identity();
+  /// A hollow taken out of the shape's other primitives (a mug's inside), not a solid part.
+  bool cavity = false;
 
   static Primitive of(const Superquadric& sq);
   /// An upright box standing on the table (z = 0) of the cloud's frame.
@@ -63,10 +65,14 @@ struct ShapeFit {
   /// `inlier` says so or, without it, beyond three robust standard deviations of the
   /// residuals. Outliers get part -1.
   void summarize(const std::vector<bool>* inlier = nullptr);
-  /// Every primitive's surface in one mesh.
+  /// Primitive k's part of the shape's surface, as triangles: where it is outside the other
+  /// solids and the cavities, or for a cavity, inside a solid (its faces turned to look in).
+  TriangleMesh surfaceOf(std::size_t k) const;
+  /// The shape's surface in one mesh: every primitive's part of it.
   TriangleMesh surface() const;
-  /// About `count` points spread uniformly over the shape's outer surface: where parts
-  /// overlap, the surface of one inside another is left out. What the shape's distances to
+  /// About `count` points spread uniformly over the shape's surface: where parts overlap, the
+  /// surface of one inside another is left out, and so is a solid's surface inside a cavity;
+  /// a cavity's surface counts where it runs inside a solid. What the shape's distances to
   /// the truth (Chamfer, F-score) are measured on.
   std::vector<Vector3> outerSurfaceSamples(std::size_t count, std::uint64_t seed = 1) const;
 };

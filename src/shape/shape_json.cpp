@@ -27,6 +27,8 @@ nlohmann::ordered_json primitiveJson(const Primitive& primitive) {
   json["epsilon"] = {roundTo(primitive.epsilon[0], 1e-6), roundTo(primitive.epsilon[1], 1e-6)};
   json["t_mm"] = {millimetres(t.x()), millimetres(t.y()), millimetres(t.z())};
   json["q_wxyz"] = {roundTo(q.w(), 1e-9), roundTo(q.x(), 1e-9), roundTo(q.y(), 1e-9), roundTo(q.z(), 1e-9)};
+  // A hollow taken out of the other primitives; solids say nothing, as before there were cavities.
+  if (primitive.cavity) json["cavity"] = true;
   return json;
 }
 

@@ -204,6 +204,9 @@ SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandM
   } else {
     ring_.assign(scenario.strokes.size(), false);
   }
+  inside_.assign(scenario.strokes.size(), false);
+  std::fill(inside_.end() - static_cast<std::ptrdiff_t>(std::min(scenario.inside_strokes, inside_.size())),
+            inside_.end(), true);
 
   std::mt19937_64 rng(scenario.seed * 31 + 7);
   std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
@@ -226,12 +229,15 @@ Vector3 SimulatedOperator::transition(std::size_t stroke, double u) const {
   }
   // Off the surface, outwards and up; then beside the object from ring to ring on the same
   // side, or else over its top; then in to the next stroke.
+  // Inside an opening, off the wall is inwards, and the way to any other stroke is up over the rim.
   const double hover = scenario_.hover_m;
-  const Vector3 from_off = from + hover * (outwards(from, axis_) + Vector3::UnitZ());
-  const Vector3 to_off = to + hover * (outwards(to, axis_) + Vector3::UnitZ());
+  const auto off = [&](const Vector3& p, std::size_t of_stroke) {
+    return Vector3(p + hover * ((inside_[of_stroke] ? -1.0 : 1.0) * outwards(p, axis_) + Vector3::UnitZ()));
+  };
+  const Vector3 from_off = off(from, stroke), to_off = off(to, stroke + 1);
   std::vector<Vector3> path{from, from_off};
-  const bool beside =
-      ring_[stroke] && ring_[stroke + 1] && outwards(from, axis_).dot(outwards(to, axis_)) > 0.85;
+  const bool beside = ring_[stroke] && ring_[stroke + 1] && !inside_[stroke] && !inside_[stroke + 1] &&
+                      outwards(from, axis_).dot(outwards(to, axis_)) > 0.85;
   if (!beside) {
     const double over_z = std::max({top_z_ + hover, from_off.z(), to_off.z()});
     path.emplace_back(from_off.x(), from_off.y(), over_z);
@@ -262,10 +268,16 @@ Vector3 SimulatedOperator::target(double t_s, bool& contact) const {
 
 Matrix3 SimulatedOperator::orientation(const Tracer& tracer, std::size_t stroke,
                                        const Vector3& p_world) const {
-  if (!ring_[stroke]) return tracer.R_world_wrist;
   const Vector3 out = outwards(p_world, axis_);
-  return Eigen::AngleAxisd(std::atan2(out.y(), out.x()), Vector3::UnitZ()).toRotationMatrix() *
-         tracer.R_world_wrist;
+  const double heading = std::atan2(out.y(), out.x());
+  if (inside_[stroke]) {
+    // Reaching into an opening from above: the finger points out at the wall and steeply down
+    // (70 degrees, not the 40 of a hand coming from beside), the wrist over the far rim.
+    return Eigen::AngleAxisd(heading + std::numbers::pi, Vector3::UnitZ()).toRotationMatrix() *
+           Eigen::AngleAxisd(-degToRad(30.0), Vector3::UnitY()).toRotationMatrix() * tracer.R_world_wrist;
+  }
+  if (!ring_[stroke]) return tracer.R_world_wrist;
+  return Eigen::AngleAxisd(heading, Vector3::UnitZ()).toRotationMatrix() * tracer.R_world_wrist;
 }
 
 SimulatedOperator::Grip SimulatedOperator::gripAt(double t_s) const {

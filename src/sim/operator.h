@@ -3,7 +3,8 @@
 /// the scenario's fingers in turn, stroke by stroke), pressing while in contact and lifting
 /// between strokes. The wrist follows the path smoothly and a little late, with tremor; the
 /// finger joints are solved from the hand model so that the fingertip is exactly on the path.
-/// Around a solid the hand turns to meet each ring from outside and crosses over the top.
+/// Around a solid the hand turns to meet each ring from outside and crosses over the top; inside
+/// an opening it reaches in from above.
 #pragma once
 
 #include <array>
@@ -82,6 +83,7 @@ class SimulatedOperator {
   std::vector<hand::Finger> tracer_finger_;
   std::vector<Tracer> tracers_;
   std::vector<bool> ring_;          // per stroke: it goes around the object's axis
+  std::vector<bool> inside_;        // per stroke: it runs inside the object's opening
   Vector3 axis_ = Vector3::Zero();  // a point on the solid's vertical axis
   double top_z_ = 0.0;              // the solid's highest point
   double tremor_phase_[3]{};

@@ -22,6 +22,11 @@ namespace hx::sim {
 namespace {
 
 constexpr const char* kFormat = "haptic-explorer-scenario 1";
+/// How far below an opening's rim a fingertip reaches, the hand above it: about a finger's
+/// length, bent a little.
+constexpr double kFingerReachIntoOpening_m = 0.065;
+constexpr int kInnerRings = 3;
+constexpr int kRingSteps = 72;
 
 // A printout with a bounding box of `size` (metres) centred at `centre` on the table.
 std::vector<Stroke> contourStrokes(const std::string& shape, double size, const Vector3& centre, double yaw,
@@ -88,11 +93,10 @@ std::vector<Stroke> boxStrokes(const Vector3& size, const Vector3& centre, doubl
   return strokes;
 }
 
-/// Where a horizontal ray from (x, y, z) in direction (cos a, sin a, 0) leaves the surface for
-/// the last time (Moller and Trumbore's ray-triangle test), if it meets it at all.
-std::optional<Vector3> outermostHit(const TriangleMesh& surface, const Vector3& origin,
-                                    const Vector3& direction) {
-  std::optional<double> farthest;
+/// Where a ray from `origin` along `direction` meets the surface, nearest first (Moller and
+/// Trumbore's ray-triangle test): the distances along the ray.
+std::vector<double> rayHits(const TriangleMesh& surface, const Vector3& origin, const Vector3& direction) {
+  std::vector<double> hits;
   for (const auto& t : surface.triangles) {
     const Vector3 &a = surface.vertices[t[0]], &b = surface.vertices[t[1]], &c = surface.vertices[t[2]];
     const Vector3 ab = b - a, ac = c - a;
@@ -106,36 +110,55 @@ std::optional<Vector3> outermostHit(const TriangleMesh& surface, const Vector3& 
     const double v = direction.dot(q) / det;
     if (v < 0.0 || u + v > 1.0) continue;
     const double distance = ac.dot(q) / det;
-    if (distance > 0.0 && (!farthest || distance > *farthest)) farthest = distance;
+    if (distance > 0.0) hits.push_back(distance);
   }
-  if (!farthest) return std::nullopt;
-  return origin + *farthest * direction;
+  std::sort(hits.begin(), hits.end());
+  return hits;
+}
+
+/// Where a ray leaves the surface for the last time, if it meets it at all.
+std::optional<Vector3> outermostHit(const TriangleMesh& surface, const Vector3& origin,
+                                    const Vector3& direction) {
+  const std::vector<double> hits = rayHits(surface, origin, direction);
+  if (hits.empty()) return std::nullopt;
+  return origin + hits.back() * direction;
+}
+
+/// A ring at height z around the axis: where each ray out from the axis meets the surface,
+/// the outermost hit or the innermost, a stroke broken where a ray misses.
+void addRing(const TriangleMesh& surface, const Vector3& axis, double z, bool innermost,
+             std::vector<Stroke>& strokes) {
+  Stroke stroke;
+  for (int step = 0; step <= kRingSteps; ++step) {
+    const double angle = 2.0 * std::numbers::pi * step / kRingSteps;
+    const Vector3 origin(axis.x(), axis.y(), z), direction(std::cos(angle), std::sin(angle), 0.0);
+    const std::vector<double> hits = rayHits(surface, origin, direction);
+    if (!hits.empty()) {
+      stroke.push_back(origin + (innermost ? hits.front() : hits.back()) * direction);
+    } else {
+      if (stroke.size() > 1) strokes.push_back(stroke);
+      stroke.clear();
+    }
+  }
+  if (stroke.size() > 1) strokes.push_back(stroke);
 }
 
 /// A 3D object explored as a person runs a fingertip over it: rings at five heights around
 /// its outer surface, then two lines across its top, each a stroke (broken where the surface
-/// turns away, or, on top, drops below the upper third: a mug's opening is not dipped into).
-std::vector<Stroke> explorationStrokes(const TriangleMesh& surface) {
+/// turns away, or, on top, drops below the upper third), then rings inside its opening.
+struct ExplorationPlan {
+  std::vector<Stroke> strokes;
+  std::size_t inside = 0;  ///< the last this many strokes run inside an opening
+};
+
+ExplorationPlan explorationStrokes(const TriangleMesh& surface) {
   const auto [low, high] = surface.bounds();
   const Vector3 axis = 0.5 * (low + high);
-  constexpr int kRings = 5, kSteps = 72;
-  std::vector<Stroke> strokes;
-  for (int ring = 0; ring < kRings; ++ring) {
-    const double z = low.z() + (high.z() - low.z()) * (0.12 + 0.76 * ring / (kRings - 1));
-    Stroke stroke;
-    for (int step = 0; step <= kSteps; ++step) {
-      const double angle = 2.0 * std::numbers::pi * step / kSteps;
-      const auto hit = outermostHit(surface, Vector3(axis.x(), axis.y(), z),
-                                    Vector3(std::cos(angle), std::sin(angle), 0.0));
-      if (hit) {
-        stroke.push_back(*hit);
-      } else {
-        if (stroke.size() > 1) strokes.push_back(stroke);
-        stroke.clear();
-      }
-    }
-    if (stroke.size() > 1) strokes.push_back(stroke);
-  }
+  const double height = high.z() - low.z();
+  constexpr int kRings = 5;
+  ExplorationPlan plan;
+  for (int ring = 0; ring < kRings; ++ring)
+    addRing(surface, axis, low.z() + height * (0.12 + 0.76 * ring / (kRings - 1)), false, plan.strokes);
   constexpr int kAcross = 40;
   for (int direction = 0; direction < 2; ++direction) {
     const Vector3 along = direction == 0 ? Vector3::UnitX() : Vector3::UnitY();
@@ -148,13 +171,28 @@ std::vector<Stroke> explorationStrokes(const TriangleMesh& surface) {
       if (hit && hit->z() > low.z() + 2.0 / 3.0 * (high.z() - low.z())) {
         stroke.push_back(*hit);
       } else {
-        if (stroke.size() > 1) strokes.push_back(stroke);
+        if (stroke.size() > 1) plan.strokes.push_back(stroke);
         stroke.clear();
       }
     }
-    if (stroke.size() > 1) strokes.push_back(stroke);
+    if (stroke.size() > 1) plan.strokes.push_back(stroke);
   }
-  return strokes;
+  // An opening at the top (a mug's): seen from above, the axis meets the surface deep down, and
+  // a wall closes all around it. Its inner wall is traced in rings too, reaching in over the
+  // rim as far as a finger goes.
+  const auto inner_floor =
+      outermostHit(surface, Vector3(axis.x(), axis.y(), low.z() - 0.01), Vector3::UnitZ());
+  if (!inner_floor || inner_floor->z() > low.z() + 0.5 * height) return plan;
+  const double depth = std::min(high.z() - inner_floor->z(), kFingerReachIntoOpening_m);
+  std::vector<Stroke> inner;
+  for (int ring = 0; ring < kInnerRings; ++ring) {
+    const std::size_t before = inner.size();
+    addRing(surface, axis, high.z() - depth * (0.2 + 0.75 * ring / (kInnerRings - 1)), true, inner);
+    if (inner.size() != before + 1 || inner.back().size() != kRingSteps + 1) return plan;  // not enclosed
+  }
+  plan.inside = inner.size();
+  plan.strokes.insert(plan.strokes.end(), inner.begin(), inner.end());
+  return plan;
 }
 
 /// How much of the surface (the share of its vertices) either camera of the rig misses.
@@ -350,7 +388,9 @@ Scenario scenarioFrom(const io::YamlNode& root) {
         object["file"].fail(error.what());
       }
     }
-    scenario.strokes = explorationStrokes(scenario.surface);
+    ExplorationPlan plan = explorationStrokes(scenario.surface);
+    scenario.strokes = std::move(plan.strokes);
+    scenario.inside_strokes = plan.inside;
     scenario.around_object = true;
     if (scenario.strokes.empty()) object["kind"].fail("no ring around the object meets its surface");
     scenario.planar = false;

@@ -76,6 +76,9 @@ struct Scenario {
   /// The strokes go around a solid (its rings and lines across the top): the hand turns to
   /// meet each ring from outside, and moves between strokes over the object's top.
   bool around_object = false;
+  /// The last this many strokes run inside the object's opening (a mug's inner wall): the hand
+  /// reaches in from above, over the rim, the fingertip pressing outwards.
+  std::size_t inside_strokes = 0;
   // Noise and rates: a named profile (noiseProfile()), then the file's own values.
   std::string noise_profile = "paper";
   double frame_rate_hz = 12.5;  ///< stereo frames the tracker gets per second

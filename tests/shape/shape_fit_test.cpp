@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "shape/superquadric_fit.h"
+#include "shape/surface_metrics.h"
 #include "support/superquadric_clouds.h"
 
 namespace hx::shape {
@@ -142,6 +144,83 @@ TEST(ShapeFit, OneShapeIsNotCutInPieces) {
   truth.epsilon = Eigen::Vector2d(0.6, 1.2);
   const ShapeFit fit = fitShape(testing::surfacePoints(truth, 400, 1), ShapeKind::kSuperquadrics);
   EXPECT_EQ(fit.primitives.size(), 1u);
+  EXPECT_FALSE(fit.primitives.front().cavity);
+}
+
+// A cup standing on the table: a cylinder 80 mm across and 100 mm high, hollowed by one 64 mm
+// across from 15 mm up and open at the top, its walls 8 mm thick.
+struct Cup {
+  Superquadric body, hollow;
+  Cup() {
+    body.size_m = Vector3(0.04, 0.04, 0.05);
+    body.epsilon = Eigen::Vector2d(0.1, 1.0);
+    body.T_cloud_sq.translation() = Vector3(0.0, 0.0, 0.05);
+    hollow.size_m = Vector3(0.032, 0.032, 0.05);
+    hollow.epsilon = Eigen::Vector2d(0.1, 1.0);
+    hollow.T_cloud_sq.translation() = Vector3(0.0, 0.0, 0.065);
+  }
+  /// Its surface, sampled: the body's outside the hollow, the hollow's inside the body.
+  std::vector<Vector3> surface(std::size_t count, std::uint64_t seed) const {
+    std::vector<Vector3> points;
+    for (const Vector3& p : testing::surfacePoints(body, count, seed))
+      if (insideOutside(hollow, p) >= 1.0) points.push_back(p);
+    for (const Vector3& p : testing::surfacePoints(hollow, count, seed + 1))
+      if (insideOutside(body, p) < 1.0) points.push_back(p);
+    return points;
+  }
+};
+
+// What the shape's figures are measured on: a solid's surface outside the cavity, and the
+// cavity's inside the solid.
+TEST(ShapeFit, ACavitysSurfaceCountsInsideTheSolidAndTheSolidsOutsideIt) {
+  const Cup cup;
+  ShapeFit fit;
+  fit.primitives = {Primitive::of(cup.body), Primitive::of(cup.hollow)};
+  fit.primitives.back().cavity = true;
+  const std::vector<Vector3> samples = fit.outerSurfaceSamples(4000);
+  ASSERT_GT(samples.size(), 2000u);
+  std::size_t on_hollow = 0;
+  for (const Vector3& p : samples) {
+    const bool hollow_wall = std::abs(radialDistance(cup.hollow, p)) < 1e-6;
+    on_hollow += hollow_wall;
+    if (hollow_wall) {
+      EXPECT_LT(insideOutside(cup.body, p), 1.0) << p.transpose();
+    } else {
+      EXPECT_GE(insideOutside(cup.hollow, p), 1.0) << p.transpose();
+    }
+  }
+  EXPECT_GT(on_hollow, samples.size() / 4);
+  // No sample on the open top: the body's lid inside the hollow is gone.
+  for (const Vector3& p : samples)
+    EXPECT_FALSE(p.z() > 0.0999 && p.head<2>().norm() < 0.031) << p.transpose();
+}
+
+// Contacts inside a cup's opening lie within any solid that fits its outside: the fit takes
+// them as a cavity, which opens through the top where the contacts reach up near the rim.
+TEST(ShapeFit, ACupsInsideIsACavityOpenAtTheTop) {
+  const Cup cup;
+  std::vector<Vector3> points;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> scatter(0.0, 0.0005);
+  for (const Vector3& p : cup.surface(1500, 3)) {
+    // Touched from around and above: not the underside, nor the hollow's top 5 mm.
+    if (p.z() < 0.002 || (p.head<2>().norm() < 0.0325 && p.z() > 0.095)) continue;
+    points.push_back(p + Vector3(scatter(rng), scatter(rng), scatter(rng)));
+  }
+  ShapeFitOptions options;
+  options.support = HalfSpace{Vector3::UnitZ(), 0.0};
+  const ShapeFit fit = fitShape(points, ShapeKind::kSuperquadrics, options);
+  const auto hollow = std::find_if(fit.primitives.begin(), fit.primitives.end(),
+                                   [](const Primitive& primitive) { return primitive.cavity; });
+  ASSERT_NE(hollow, fit.primitives.end()) << fit.primitives.size() << " parts, none a cavity";
+  EXPECT_EQ(std::count_if(fit.primitives.begin(), fit.primitives.end(),
+                          [](const Primitive& primitive) { return primitive.cavity; }),
+            1);
+  // Open: no surface of the fit spans the opening.
+  for (const Vector3& p : fit.outerSurfaceSamples(20000))
+    EXPECT_FALSE(p.z() > 0.09 && p.head<2>().norm() < 0.025) << p.transpose();
+  const std::vector<Vector3> truth = cup.surface(10000, 9);
+  EXPECT_GT(fScore(fit.outerSurfaceSamples(20000), truth, 0.003), 0.9);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <map>
 
 #include "core/data_paths.h"
@@ -65,14 +66,19 @@ TEST(SimulatedOperator, EachStrokesFingerPressesOnItAndTheHandGoesAroundTheObjec
 // What the issue asks of a five-finger session: every finger contributes contacts.
 TEST(SimulatedOperator, AFiveFingerSessionOnTheMugGetsContactsFromEveryFinger) {
   // With the model's own hand, every finger's contacts are within the pipeline's own error.
-  Scenario scenario = mugFor(25.0);
+  // (35 s of the shipped 60: rings outside, lines across the top and rings inside, each finger
+  // tracing a share.)
+  Scenario scenario = mugFor(35.0);
   scenario.person = hand::PersonSpec::ideal();
   SimulatedExploration exploration(scenario, Method::kBest);
   while (exploration.step()) {
   }
   std::map<hand::Finger, int> contacts;
   for (const explore::ContactPoint& contact : exploration.session().contacts()) ++contacts[contact.finger];
-  for (hand::Finger finger : hand::kAllFingers) EXPECT_GT(contacts[finger], 50) << hand::fingerName(finger);
+  for (hand::Finger finger : hand::kAllFingers) {
+    EXPECT_GT(contacts[finger], 50) << hand::fingerName(finger);
+    std::cout << hand::fingerName(finger) << ": " << contacts[finger] << " contacts\n";
+  }
   const explore::ExplorationSummary summary = explore::summarize(exploration);
   ASSERT_TRUE(summary.simulation);
   EXPECT_LT(mToMm(summary.simulation->truth.rms_m), 12.0);

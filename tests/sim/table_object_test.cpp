@@ -60,9 +60,10 @@ TEST(TableObject, UnreadableModelsAndModelsWithoutSurfacesAreNamed) {
 
 // The shape figures' premise: points on a real object's surface, as touches give them,
 // decompose into at most five superquadrics with an F-score of 0.8 at 5 mm, measured on the
-// fit's outer surface. (The mug, whose cavity no solid part follows, reaches 0.65 so far.)
+// fit's surface. The mug's inside is a cavity taken out of its body.
 TEST(TableObject, RealObjectsDecomposeIntoFewSuperquadrics) {
-  for (const auto& [model, size_m] : {std::pair{"food/pear.iv", 0.09}, {"food/banana.iv", 0.18}}) {
+  for (const auto& [model, size_m] :
+       {std::pair{"food/pear.iv", 0.09}, {"food/banana.iv", 0.18}, {"household/mug.iv", 0.095}}) {
     const TriangleMesh truth = modelOnTable(kModels / model, size_m, {});
     // The contacts: the surface a fingertip reaches, not the underside on the table.
     std::vector<Vector3> contacts;
@@ -74,6 +75,9 @@ TEST(TableObject, RealObjectsDecomposeIntoFewSuperquadrics) {
         shape::fScore(fit.outerSurfaceSamples(20000, 6), shape::sampleSurface(truth, 20000, 7), 0.005);
     EXPECT_LE(fit.primitives.size(), 5u) << model;
     EXPECT_GE(f, 0.8) << model << ": " << fit.primitives.size() << " parts, RMS " << fit.rms_m;
+    const bool hollow = std::any_of(fit.primitives.begin(), fit.primitives.end(),
+                                    [](const shape::Primitive& primitive) { return primitive.cavity; });
+    EXPECT_EQ(hollow, std::string(model) == "household/mug.iv") << model;
     std::cout << model << ": F-score " << f << ", " << fit.primitives.size() << " superquadrics, RMS "
               << 1000 * fit.rms_m << " mm\n";
   }
