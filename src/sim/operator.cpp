@@ -258,9 +258,12 @@ Vector3 SimulatedOperator::target(double t_s, bool& contact) const {
   if (within <= tracing_s || i + 1 == n) {
     contact = within <= tracing_s;
     if (contact) return alongStroke(stroke, within * speed_m_s_);
-    // After the last stroke: lifting, then hovering.
+    // After the last stroke: lifting, then hovering; out of an opening, above its rim.
+    const double lift = smoothstep((within - tracing_s) / half_transition_s);
+    if (!inside_[i]) return stroke.back() + scenario_.hover_m * lift * Vector3::UnitZ();
+    const Vector3 off_wall = -scenario_.hover_m * outwards(stroke.back(), axis_);
     return stroke.back() +
-           scenario_.hover_m * smoothstep((within - tracing_s) / half_transition_s) * Vector3::UnitZ();
+           lift * (off_wall + (top_z_ + scenario_.hover_m - stroke.back().z()) * Vector3::UnitZ());
   }
   contact = false;
   return transition(i, (within - tracing_s) / scenario_.transition_s);

@@ -214,6 +214,29 @@ TEST(Scenario, SolidObjectsStandOnTheTableAndAreTracedOverTheirSurface) {
   }
   EXPECT_NEAR((high - low).maxCoeff(), 0.095, 1e-6);
   EXPECT_GE(mug.strokes.size(), 5u);
+  // Its opening is traced inside too: the last three strokes are rings on the inner wall, each
+  // point where a ray out from the axis first meets the surface, with more surface beyond it,
+  // from below the rim down to at most a finger's reach.
+  ASSERT_EQ(mug.inside_strokes, 3u);
+  const Vector3 axis = 0.5 * (low + high);
+  for (std::size_t k = mug.strokes.size() - 3; k < mug.strokes.size(); ++k) {
+    for (const Vector3& p : mug.strokes[k]) {
+      EXPECT_LT(p.z(), high.z() - 0.005);
+      EXPECT_GT(p.z(), high.z() - 0.066);
+      const Vector3 out = Vector3(p.x() - axis.x(), p.y() - axis.y(), 0.0).normalized();
+      // The outer strokes pass at least 3 mm farther out in the same direction.
+      bool beyond = false;
+      for (std::size_t outer = 0; outer + 3 < mug.strokes.size(); ++outer) {
+        for (const Vector3& q : mug.strokes[outer]) {
+          const Eigen::Vector2d from_axis = (q - axis).head<2>();
+          beyond = beyond || (from_axis.normalized().dot(out.head<2>()) > 0.995 &&
+                              from_axis.norm() > (p - axis).head<2>().norm() + 0.003);
+        }
+      }
+      EXPECT_TRUE(beyond) << p.transpose();
+    }
+  }
+  EXPECT_EQ(box.inside_strokes, 0u);
 
   // A model lies on the table with the file's axis `up` pointing up: SGI's banana, drawn
   // standing along y, lies down with its z up.
@@ -229,6 +252,7 @@ TEST(Scenario, SolidObjectsStandOnTheTableAndAreTracedOverTheirSurface) {
   EXPECT_NEAR(std::max(high.x() - low.x(), high.y() - low.y()), 0.180, 1e-6);
   EXPECT_LT(high.z() - low.z(), 0.06);
   EXPECT_NEAR(low.z(), 0.0, 1e-9);
+  EXPECT_EQ(banana.inside_strokes, 0u);  // no opening, though its curve leaves its middle empty
 }
 
 TEST(Scenario, ASolidThatCannotBeShownOrMadeIsNamed) {
