@@ -93,7 +93,8 @@ int main(int argc, char** argv) {
   }();
   // A refit starts from the fit before the last few contacts came, as the window's does; a fit
   // from scratch searches quickly or thoroughly.
-  std::vector<double> refit_ms, quick_ms, thorough_ms, decomposition_ms;
+  std::vector<double> refit_ms, quick_ms, thorough_ms, decomposition_ms, cup_ms;
+  std::size_t cup_points = 0;
   for (int repeat = 0; repeat < 10; ++repeat) {
     const auto contacts = hx::testing::stressCloud(mug_body, 300, 0.8, 0.02, 0.05, 50 + repeat).points;
     hx::shape::SuperquadricFitOptions options;
@@ -113,11 +114,20 @@ int main(int argc, char** argv) {
     start = Clock::now();
     hx::shape::decompose(many);
     decomposition_ms.push_back(millisecondsSince(start));
+    // The same number of contacts on a cup, touched inside too: its body and a cavity.
+    const auto cup = hx::testing::Cup().contacts(1150, 0.001, 90 + repeat);
+    hx::shape::DecompositionOptions on_table;
+    on_table.support = hx::shape::HalfSpace{hx::Vector3::UnitZ(), 0.0};
+    start = Clock::now();
+    hx::shape::decompose(cup, on_table);
+    cup_ms.push_back(millisecondsSince(start));
+    cup_points = cup.size();
   }
   out["refit_300_contacts_median_ms"] = median(refit_ms);
   out["fit_300_contacts_quick_search_median_ms"] = median(quick_ms);
   out["fit_300_contacts_thorough_search_median_ms"] = median(thorough_ms);
   out["decomposition_2000_contacts_median_ms"] = median(decomposition_ms);
+  out["decomposition_of_a_cup_with_its_cavity"] = {{"contacts", cup_points}, {"median_ms", median(cup_ms)}};
   std::cout << out.dump(2) << "\n";
   return 0;
 }

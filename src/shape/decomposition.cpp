@@ -340,7 +340,11 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
       if (!is_enclosed[i]) outer.push_back(points[i]);
     if (outer.size() >= kMinSuperquadricPoints) {
       try {
-        std::vector<Part> solids = solidParts(outer, options);
+        // One solid is refitted from where it was; several are decomposed afresh, since the
+        // enclosed points may have asked for their splits.
+        std::optional<std::vector<Part>> settled;
+        if (parts.size() == 1) settled = settle(outer, parts, options, 0.03 * rmsRadius(outer));
+        const std::vector<Part> solids = settled ? *settled : solidParts(outer, options);
         const std::vector<std::size_t> lining = enclosedPoints(points, solids, 2.0 * explained_m);
         cavity = fitCavity(points, lining, solids, options, explained_m);
         if (cavity) parts = std::move(solids);

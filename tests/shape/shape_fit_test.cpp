@@ -147,33 +147,10 @@ TEST(ShapeFit, OneShapeIsNotCutInPieces) {
   EXPECT_FALSE(fit.primitives.front().cavity);
 }
 
-// A cup standing on the table: a cylinder 80 mm across and 100 mm high, hollowed by one 64 mm
-// across from 15 mm up and open at the top, its walls 8 mm thick.
-struct Cup {
-  Superquadric body, hollow;
-  Cup() {
-    body.size_m = Vector3(0.04, 0.04, 0.05);
-    body.epsilon = Eigen::Vector2d(0.1, 1.0);
-    body.T_cloud_sq.translation() = Vector3(0.0, 0.0, 0.05);
-    hollow.size_m = Vector3(0.032, 0.032, 0.05);
-    hollow.epsilon = Eigen::Vector2d(0.1, 1.0);
-    hollow.T_cloud_sq.translation() = Vector3(0.0, 0.0, 0.065);
-  }
-  /// Its surface, sampled: the body's outside the hollow, the hollow's inside the body.
-  std::vector<Vector3> surface(std::size_t count, std::uint64_t seed) const {
-    std::vector<Vector3> points;
-    for (const Vector3& p : testing::surfacePoints(body, count, seed))
-      if (insideOutside(hollow, p) >= 1.0) points.push_back(p);
-    for (const Vector3& p : testing::surfacePoints(hollow, count, seed + 1))
-      if (insideOutside(body, p) < 1.0) points.push_back(p);
-    return points;
-  }
-};
-
 // What the shape's figures are measured on: a solid's surface outside the cavity, and the
 // cavity's inside the solid.
 TEST(ShapeFit, ACavitysSurfaceCountsInsideTheSolidAndTheSolidsOutsideIt) {
-  const Cup cup;
+  const testing::Cup cup;
   ShapeFit fit;
   fit.primitives = {Primitive::of(cup.body), Primitive::of(cup.hollow)};
   fit.primitives.back().cavity = true;
@@ -198,15 +175,8 @@ TEST(ShapeFit, ACavitysSurfaceCountsInsideTheSolidAndTheSolidsOutsideIt) {
 // Contacts inside a cup's opening lie within any solid that fits its outside: the fit takes
 // them as a cavity, which opens through the top where the contacts reach up near the rim.
 TEST(ShapeFit, ACupsInsideIsACavityOpenAtTheTop) {
-  const Cup cup;
-  std::vector<Vector3> points;
-  std::mt19937_64 rng(5);
-  std::normal_distribution<double> scatter(0.0, 0.0005);
-  for (const Vector3& p : cup.surface(1500, 3)) {
-    // Touched from around and above: not the underside, nor the hollow's top 5 mm.
-    if (p.z() < 0.002 || (p.head<2>().norm() < 0.0325 && p.z() > 0.095)) continue;
-    points.push_back(p + Vector3(scatter(rng), scatter(rng), scatter(rng)));
-  }
+  const testing::Cup cup;
+  const std::vector<Vector3> points = cup.contacts(1500, 0.0005, 3);
   ShapeFitOptions options;
   options.support = HalfSpace{Vector3::UnitZ(), 0.0};
   const ShapeFit fit = fitShape(points, ShapeKind::kSuperquadrics, options);

@@ -75,4 +75,39 @@ inline double surfaceChamfer(const shape::Superquadric& a, const shape::Superqua
   return shape::chamferDistance(shape::surfaceMesh(a, 64), shape::surfaceMesh(b, 64), 3000);
 }
 
+/// A cup standing on the table: a cylinder 80 mm across and 100 mm high, hollowed by one 64 mm
+/// across from 15 mm up and open at the top, its walls 8 mm thick.
+struct Cup {
+  shape::Superquadric body, hollow;
+  Cup() {
+    body.size_m = Vector3(0.04, 0.04, 0.05);
+    body.epsilon = Eigen::Vector2d(0.1, 1.0);
+    body.T_cloud_sq.translation() = Vector3(0.0, 0.0, 0.05);
+    hollow.size_m = Vector3(0.032, 0.032, 0.05);
+    hollow.epsilon = Eigen::Vector2d(0.1, 1.0);
+    hollow.T_cloud_sq.translation() = Vector3(0.0, 0.0, 0.065);
+  }
+  /// Its surface, sampled: the body's outside the hollow, the hollow's inside the body.
+  std::vector<Vector3> surface(std::size_t count, std::uint64_t seed) const {
+    std::vector<Vector3> points;
+    for (const Vector3& p : surfacePoints(body, count, seed))
+      if (shape::insideOutside(hollow, p) >= 1.0) points.push_back(p);
+    for (const Vector3& p : surfacePoints(hollow, count, seed + 1))
+      if (shape::insideOutside(body, p) < 1.0) points.push_back(p);
+    return points;
+  }
+  /// Contacts on it, as touches from around and above give them: not its underside, nor the
+  /// hollow's top 5 mm, each moved by Gaussian scatter of `sd_m` per coordinate.
+  std::vector<Vector3> contacts(std::size_t count, double sd_m, std::uint64_t seed) const {
+    std::vector<Vector3> points;
+    std::mt19937_64 random(seed);
+    std::normal_distribution<double> scatter(0.0, sd_m);
+    for (const Vector3& p : surface(count, seed)) {
+      if (p.z() < 0.002 || (p.head<2>().norm() < 0.0325 && p.z() > 0.095)) continue;
+      points.push_back(p + Vector3(scatter(random), scatter(random), scatter(random)));
+    }
+    return points;
+  }
+};
+
 }  // namespace hx::testing
