@@ -344,7 +344,7 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
         // enclosed points may have asked for their splits.
         std::optional<std::vector<Part>> settled;
         if (parts.size() == 1) settled = settle(outer, parts, options, 0.03 * rmsRadius(outer));
-        const std::vector<Part> solids = settled ? *settled : solidParts(outer, options);
+        std::vector<Part> solids = settled ? *settled : solidParts(outer, options);
         const std::vector<std::size_t> lining = enclosedPoints(points, solids, 2.0 * explained_m);
         cavity = fitCavity(points, lining, solids, options, explained_m);
         if (cavity) parts = std::move(solids);
