@@ -2,7 +2,8 @@
 /// @file An object taken apart into superquadrics (a mug's body and handle): a hierarchy of
 /// splits, each the better of two cuts of one part's points (two clusters, or the points its
 /// superquadric explains against those it does not), kept while it makes the whole fit
-/// markedly closer, up to a number of parts.
+/// markedly closer, up to a number of parts. Points that lie a wall's thickness inside the
+/// solids (a mug's inner wall) become a cavity, one more superquadric taken out of them.
 #pragma once
 
 #include <optional>
@@ -29,8 +30,9 @@ struct DecompositionOptions {
   std::optional<HalfSpace> support;
 };
 
-/// The decomposition as a fit of kind kSuperquadrics: one primitive a part, each point's part
-/// in `parts` (-1 for a point no part explains, counted as an outlier).
+/// The decomposition as a fit of kind kSuperquadrics: one primitive a part, the cavity (if
+/// any) last with `cavity` set, each point's part in `parts` (-1 for a point no part
+/// explains, counted as an outlier).
 /// @throws std::invalid_argument as fitSuperquadric() does for the whole cloud.
 ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOptions& options = {});
 

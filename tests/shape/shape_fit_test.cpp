@@ -191,6 +191,19 @@ TEST(ShapeFit, ACupsInsideIsACavityOpenAtTheTop) {
     EXPECT_FALSE(p.z() > 0.09 && p.head<2>().norm() < 0.025) << p.transpose();
   const std::vector<Vector3> truth = cup.surface(10000, 9);
   EXPECT_GT(fScore(fit.outerSurfaceSamples(20000), truth, 0.003), 0.9);
+
+  // A refit after a few more contacts, as the window's, keeps the cavity where it was.
+  options.previous = fit;
+  std::vector<Vector3> more = points;
+  for (const Vector3& p : cup.contacts(40, 0.0005, 4)) more.push_back(p);
+  const ShapeFit refit = fitShape(more, ShapeKind::kSuperquadrics, options);
+  const auto rehollow = std::find_if(refit.primitives.begin(), refit.primitives.end(),
+                                     [](const Primitive& primitive) { return primitive.cavity; });
+  ASSERT_NE(rehollow, refit.primitives.end());
+  EXPECT_LT((rehollow->T_cloud_primitive.translation() - hollow->T_cloud_primitive.translation()).norm(),
+            0.001);
+  EXPECT_LT((rehollow->size_m - hollow->size_m).cwiseAbs().maxCoeff(), 0.001)
+      << rehollow->size_m.transpose() << " after " << hollow->size_m.transpose();
 }
 
 }  // namespace
