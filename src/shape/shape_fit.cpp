@@ -250,12 +250,21 @@ void ShapeFit::summarize(const std::vector<bool>* inlier) {
 TriangleMesh ShapeFit::surfaceOf(std::size_t k) const {
   const TriangleMesh whole = primitives[k].surface();
   TriangleMesh shown;
-  shown.vertices = whole.vertices;
+  // Only the vertices of the triangles kept, renumbered in the order they are first used.
+  std::vector<std::uint32_t> renumbered(whole.vertices.size(), std::numeric_limits<std::uint32_t>::max());
+  const auto vertex = [&](std::uint32_t v) {
+    if (renumbered[v] == std::numeric_limits<std::uint32_t>::max()) {
+      renumbered[v] = static_cast<std::uint32_t>(shown.vertices.size());
+      shown.vertices.push_back(whole.vertices[v]);
+    }
+    return renumbered[v];
+  };
   for (const auto& t : whole.triangles) {
     const Vector3 centre = (whole.vertices[t[0]] + whole.vertices[t[1]] + whole.vertices[t[2]]) / 3.0;
     if (!onShapesSurface(primitives, k, centre)) continue;
     // A cavity's faces look into it, from the solid around.
-    shown.triangles.push_back(primitives[k].cavity ? std::array{t[0], t[2], t[1]} : t);
+    const std::array corners = primitives[k].cavity ? std::array{t[0], t[2], t[1]} : t;
+    shown.triangles.push_back({vertex(corners[0]), vertex(corners[1]), vertex(corners[2])});
   }
   return shown;
 }

@@ -143,14 +143,15 @@ void addRing(const TriangleMesh& surface, const Vector3& axis, double z, bool in
   if (stroke.size() > 1) strokes.push_back(stroke);
 }
 
-/// A 3D object explored as a person runs a fingertip over it: rings at five heights around
-/// its outer surface, then two lines across its top, each a stroke (broken where the surface
-/// turns away, or, on top, drops below the upper third), then rings inside its opening.
+/// The strokes of a 3D object's exploration (explorationStrokes()).
 struct ExplorationPlan {
   std::vector<Stroke> strokes;
   std::size_t inside = 0;  ///< the last this many strokes run inside an opening
 };
 
+/// A 3D object explored as a person runs a fingertip over it: rings at five heights around
+/// its outer surface, then two lines across its top, each a stroke (broken where the surface
+/// turns away, or, on top, drops below the upper third), then rings inside its opening.
 ExplorationPlan explorationStrokes(const TriangleMesh& surface) {
   const auto [low, high] = surface.bounds();
   const Vector3 axis = 0.5 * (low + high);
