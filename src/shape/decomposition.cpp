@@ -4,6 +4,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -14,6 +15,10 @@
 
 namespace hx::shape {
 namespace {
+
+/// At most this many points carry the search for a decomposition's splits; the parts found
+/// are then settled on all of them.
+constexpr std::size_t kSearchPoints = 300;
 
 struct Part {
   std::vector<std::size_t> members;
@@ -103,12 +108,17 @@ std::pair<std::vector<std::size_t>, std::vector<std::size_t>> explainedAndNot(
   return {explained, not_explained};
 }
 
+/// How hard a part's fit tries: a search tries many cuts, most of them not kept, and judges
+/// them against each other, so its fits stop early; the parts kept are fitted in full.
+enum class Effort { kSearch, kFinal };
+
 /// A superquadric for these points, or nothing when they cannot carry one: too few, flat, or
 /// a fit thinner than `thinnest_m` somewhere (a sliver within the contacts' own scatter is no
 /// solid part that was touched around).
 std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
                                     const std::vector<std::size_t>& members,
-                                    const DecompositionOptions& decomposition, double thinnest_m,
+                                    const DecompositionOptions& decomposition, Effort effort,
+                                    double thinnest_m,
                                     const std::optional<Superquadric>& start = std::nullopt) {
   if (members.size() < kMinSuperquadricPoints) return std::nullopt;
   try {
@@ -125,6 +135,11 @@ std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
       options.rests_on_support = lowest_member <= lowest;
     }
     options.start = start;
+    if (effort == Effort::kSearch) {
+      options.max_em_iterations = 8;
+      options.max_switches = 1;
+      options.solver_iterations = 2;
+    }
     Superquadric shape = fitSuperquadric(pointsOf(points, members), options).shape;
     if (shape.size_m.minCoeff() < thinnest_m) return std::nullopt;
     return shape;
@@ -133,12 +148,10 @@ std::optional<Superquadric> fitPart(const std::vector<Vector3>& points,
   }
 }
 
-/// Each point to the part whose surface is nearest it, then each part refitted from where it
-/// was; nothing when a part is left with too few points or a flat piece.
-std::optional<std::vector<Part>> settle(const std::vector<Vector3>& points, const std::vector<Part>& parts,
-                                        const DecompositionOptions& options, double thinnest_m) {
-  std::vector<Part> settled = parts;
-  for (Part& part : settled) part.members.clear();
+/// The parts with each point their member whose surface is nearest it.
+std::vector<Part> assignNearest(const std::vector<Vector3>& points, const std::vector<Part>& parts) {
+  std::vector<Part> assigned = parts;
+  for (Part& part : assigned) part.members.clear();
   for (std::size_t i = 0; i < points.size(); ++i) {
     std::size_t nearest = 0;
     for (std::size_t k = 1; k < parts.size(); ++k) {
@@ -147,14 +160,34 @@ std::optional<std::vector<Part>> settle(const std::vector<Vector3>& points, cons
         nearest = k;
       }
     }
-    settled[nearest].members.push_back(i);
+    assigned[nearest].members.push_back(i);
   }
+  return assigned;
+}
+
+/// Each point to the part whose surface is nearest it, then each part refitted from where it
+/// was; nothing when a part is left with too few points or a flat piece.
+std::optional<std::vector<Part>> settle(const std::vector<Vector3>& points, const std::vector<Part>& parts,
+                                        const DecompositionOptions& options, Effort effort,
+                                        double thinnest_m) {
+  std::vector<Part> settled = assignNearest(points, parts);
   for (Part& part : settled) {
-    const auto shape = fitPart(points, part.members, options, thinnest_m, part.shape);
+    const auto shape = fitPart(points, part.members, options, effort, thinnest_m, part.shape);
     if (!shape) return std::nullopt;
     part.shape = *shape;
   }
   return settled;
+}
+
+/// The cloud's spacing: the median distance from a point to its nearest neighbour.
+double cloudSpacing(const std::vector<Vector3>& points, const NearestPoints& cloud) {
+  std::vector<double> neighbour_m;
+  neighbour_m.reserve(points.size());
+  for (const Vector3& p : points) neighbour_m.push_back(cloud.distance(p, 2));
+  std::nth_element(neighbour_m.begin(),
+                   neighbour_m.begin() + static_cast<std::ptrdiff_t>(neighbour_m.size() / 2),
+                   neighbour_m.end());
+  return neighbour_m[neighbour_m.size() / 2];
 }
 
 double rmsRadius(const std::vector<Vector3>& points) {
@@ -166,82 +199,275 @@ double rmsRadius(const std::vector<Vector3>& points) {
   return std::sqrt(sum_squares / static_cast<double>(points.size()));
 }
 
-/// The solid parts of the points: the hierarchy of splits, settled, and the previous parts
-/// where they stand.
-std::vector<Part> solidParts(const std::vector<Vector3>& points, const DecompositionOptions& options) {
-  SuperquadricFitOptions whole_options;
-  whole_options.outlier_ratio = options.outlier_ratio;
-  whole_options.search = SuperquadricSearch::kQuick;  // within the time a window's refit has
-  whole_options.support = options.support;
-  std::vector<std::size_t> all(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) all[i] = i;
-  std::vector<Part> parts{{all, fitSuperquadric(points, whole_options).shape}};  // throws for bad input
+/// Every k-th point, at most `most` of them: contacts come along strokes, so these spread
+/// over all of them.
+std::vector<Vector3> spreadSample(const std::vector<Vector3>& points, std::size_t most) {
+  if (points.size() <= most) return points;
+  std::vector<Vector3> sample;
+  sample.reserve(most);
+  for (std::size_t k = 0; k < most; ++k) sample.push_back(points[k * points.size() / most]);
+  return sample;
+}
 
-  // Distances are judged against the cloud's own size, so the scheme is free of units.
-  const double radius = rmsRadius(points);
-  const double clip_m = 0.1 * radius, explained_m = 0.03 * radius;
-  // A part is no thinner than what counts as explained: the contacts' scatter, not a surface.
-  const double thinnest_m = explained_m;
-  const NearestPoints cloud(points);
-  // The cloud's spacing: the median distance from a point to its nearest neighbour.
-  std::vector<double> neighbour_m;
-  neighbour_m.reserve(points.size());
-  for (const Vector3& p : points) neighbour_m.push_back(cloud.distance(p, 2));
-  std::nth_element(neighbour_m.begin(),
-                   neighbour_m.begin() + static_cast<std::ptrdiff_t>(neighbour_m.size() / 2),
-                   neighbour_m.end());
-  const double spacing_m = neighbour_m[neighbour_m.size() / 2];
-  double score = clippedChamfer(points, cloud, spacing_m, parts, clip_m);
-  while (static_cast<int>(parts.size()) < options.max_parts) {
-    std::optional<std::vector<Part>> best;
-    double best_score = score;
-    for (std::size_t j = 0; j < parts.size(); ++j) {
-      if (parts[j].members.size() < 2 * kMinSuperquadricPoints) continue;
-      for (const auto& [first, second] :
-           {twoClusters(points, parts[j].members), explainedAndNot(points, parts[j], explained_m)}) {
-        const auto first_shape = fitPart(points, first, options, thinnest_m);
-        const auto second_shape = fitPart(points, second, options, thinnest_m);
-        if (!first_shape || !second_shape) continue;
-        std::vector<Part> candidate = parts;
-        candidate[j] = Part{first, *first_shape};
-        candidate.push_back(Part{second, *second_shape});
-        const double candidate_score = clippedChamfer(points, cloud, spacing_m, candidate, clip_m);
-        if (candidate_score < best_score) {
-          best_score = candidate_score;
-          best = std::move(candidate);
+/// A part's core and what sticks out of it (a mug's body and its handle). Each of its two
+/// clusters' fits is grown over all the part's points expecting many outliers, so that what
+/// sticks out stays outside it; the one that explains more points is the core, and the points
+/// farther than `beyond_m` outside it, in one piece, are what sticks out. Nothing when there is
+/// no such core.
+/// The box around the points in their principal frame, as a superquadric between a box and
+/// an ellipsoid: where a fit of a piece that sticks out starts. A handle's points seen from
+/// outside look like part of a larger round thing, and a start at their centroid often finds
+/// that; their box does not.
+Superquadric envelopeOf(const std::vector<Vector3>& points, const std::vector<std::size_t>& members) {
+  Vector3 centroid = Vector3::Zero();
+  for (std::size_t i : members) centroid += points[i];
+  centroid /= static_cast<double>(members.size());
+  Matrix3 scatter = Matrix3::Zero();
+  for (std::size_t i : members) scatter += (points[i] - centroid) * (points[i] - centroid).transpose();
+  const Matrix3 axes = Eigen::SelfAdjointEigenSolver<Matrix3>(scatter).eigenvectors();
+  Matrix3 R;
+  R << axes.col(2), axes.col(1), axes.col(2).cross(axes.col(1));
+  Vector3 low = Vector3::Constant(std::numeric_limits<double>::infinity()), high = -low;
+  for (std::size_t i : members) {
+    const Vector3 local = R.transpose() * (points[i] - centroid);
+    low = low.cwiseMin(local);
+    high = high.cwiseMax(local);
+  }
+  Superquadric envelope;
+  envelope.T_cloud_sq.linear() = R;
+  envelope.T_cloud_sq.translation() = centroid + R * (0.5 * (low + high));
+  envelope.size_m = (0.5 * (high - low)).cwiseMax(1e-6 * (high - low).maxCoeff());
+  return envelope;
+}
+
+struct CoreAndBeyond {
+  std::vector<std::size_t> core, beyond;
+  Superquadric core_shape;  ///< the grown fit, where the core's own fit starts
+};
+
+std::optional<CoreAndBeyond> coreAndBeyond(const std::vector<Vector3>& points, const Part& part,
+                                           const std::array<std::optional<Superquadric>, 2>& clusters,
+                                           const DecompositionOptions& options, double thinnest_m,
+                                           double explained_m, double beyond_m, double link_m) {
+  DecompositionOptions expecting_outliers = options;
+  expecting_outliers.outlier_ratio = std::max(options.outlier_ratio, 0.4);
+  std::optional<Superquadric> core;
+  std::size_t most_explained = 0;
+  for (const auto& cluster : clusters) {
+    if (!cluster) continue;
+    const auto grown =
+        fitPart(points, part.members, expecting_outliers, Effort::kSearch, thinnest_m, *cluster);
+    if (!grown) continue;
+    std::size_t explained = 0;
+    for (std::size_t i : part.members)
+      explained += std::abs(radialDistance(*grown, points[i])) <= explained_m;
+    if (explained > most_explained) {
+      most_explained = explained;
+      core = grown;
+    }
+  }
+  if (!core) return std::nullopt;
+  std::vector<std::size_t> within, outside;
+  for (std::size_t i : part.members)
+    (radialDistance(*core, points[i]) > beyond_m ? outside : within).push_back(i);
+  // What sticks out is one piece: the largest set of the outside points linked by steps of at
+  // most `link_m`. Stray points elsewhere stay with the core.
+  std::vector<std::size_t> beyond;
+  std::vector<bool> reached(outside.size(), false);
+  for (std::size_t seed = 0; seed < outside.size(); ++seed) {
+    if (reached[seed]) continue;
+    std::vector<std::size_t> piece{seed};
+    reached[seed] = true;
+    for (std::size_t next = 0; next < piece.size(); ++next) {
+      for (std::size_t k = 0; k < outside.size(); ++k) {
+        if (!reached[k] && (points[outside[k]] - points[outside[piece[next]]]).norm() <= link_m) {
+          reached[k] = true;
+          piece.push_back(k);
         }
       }
     }
-    // A gain must be a share of the score and more than a sliver of the cloud's size: a fit
-    // already as close as the points' own spacing gains nothing real from a cut.
-    if (!best || best_score > (1.0 - options.min_gain) * score || score - best_score < 0.003 * radius) break;
-    parts = std::move(*best);
-    score = best_score;
+    if (piece.size() > beyond.size()) {
+      beyond.clear();
+      for (std::size_t k : piece) beyond.push_back(outside[k]);
+    }
+  }
+  std::vector<bool> in_beyond(points.size(), false);
+  for (std::size_t i : beyond) in_beyond[i] = true;
+  for (std::size_t i : outside)
+    if (!in_beyond[i]) within.push_back(i);
+  return CoreAndBeyond{within, beyond, *core};
+}
+
+/// A part's points in two, each with its fit.
+struct Cut {
+  std::vector<std::size_t> first, second;
+  Superquadric first_shape, second_shape;
+};
+
+/// The cuts of a part worth judging: its two clusters, the points its fit explains and the
+/// rest, and its core and what sticks out of it; those whose pieces both carry a fit.
+std::vector<Cut> cutsOf(const std::vector<Vector3>& points, const Part& part,
+                        const DecompositionOptions& options, double thinnest_m, double explained_m,
+                        double beyond_m, double link_m) {
+  std::vector<Cut> cuts;
+  if (part.members.size() < 2 * kMinSuperquadricPoints) return cuts;
+  const auto add = [&](const std::vector<std::size_t>& first, const std::vector<std::size_t>& second,
+                       const std::optional<Superquadric>& first_shape,
+                       const std::optional<Superquadric>& second_shape) {
+    if (first_shape && second_shape) cuts.push_back({first, second, *first_shape, *second_shape});
+  };
+  const auto [a, b] = twoClusters(points, part.members);
+  const auto a_shape = fitPart(points, a, options, Effort::kSearch, thinnest_m),
+             b_shape = fitPart(points, b, options, Effort::kSearch, thinnest_m);
+  add(a, b, a_shape, b_shape);
+  const auto [explained, not_explained] = explainedAndNot(points, part, explained_m);
+  add(explained, not_explained, fitPart(points, explained, options, Effort::kSearch, thinnest_m),
+      fitPart(points, not_explained, options, Effort::kSearch, thinnest_m));
+  if (const auto core_and_beyond = coreAndBeyond(points, part, {a_shape, b_shape}, options, thinnest_m,
+                                                 explained_m, beyond_m, link_m)) {
+    const auto& [core, beyond, core_shape] = *core_and_beyond;
+    add(core, beyond, fitPart(points, core, options, Effort::kSearch, thinnest_m, core_shape),
+        fitPart(points, beyond, options, Effort::kSearch, thinnest_m, envelopeOf(points, beyond)));
+  }
+  return cuts;
+}
+
+/// The hierarchy of splits of a cloud, searched on a sample of it: each part is fitted to its
+/// members among the sample, and each set of parts judged against the whole cloud, which a
+/// sample's sparseness would flatter. It can stop at a few parts and go on later.
+class SplitSearch {
+ public:
+  /// @throws std::invalid_argument as fitSuperquadric() does for the whole cloud.
+  SplitSearch(const std::vector<Vector3>& cloud, const DecompositionOptions& options)
+      : options_(options),
+        judged_(cloud),
+        sample_(spreadSample(cloud, kSearchPoints)),
+        // Distances are judged against the cloud's own size, so the scheme is free of units.
+        radius_(rmsRadius(cloud)),
+        clip_m_(0.1 * radius_),
+        explained_m_(0.03 * radius_),
+        cloud_(cloud),
+        spacing_m_(cloudSpacing(cloud, cloud_)),
+        sample_spacing_m_(cloudSpacing(sample_, NearestPoints(sample_))) {
+    SuperquadricFitOptions whole_options;
+    whole_options.outlier_ratio = options.outlier_ratio;
+    whole_options.search = SuperquadricSearch::kQuick;  // within the time a window's refit has
+    whole_options.support = options.support;
+    std::vector<std::size_t> all(sample_.size());
+    for (std::size_t i = 0; i < sample_.size(); ++i) all[i] = i;
+    parts_.push_back(Part{all, fitSuperquadric(sample_, whole_options).shape});
+    cuts_of_.emplace_back();
+    score_ = judge(parts_);
   }
 
-  // Each point to the part nearest it, each part refitted from where it was: a cut's border
-  // settles where the shapes meet. Kept while it helps.
-  for (int round = 0; round < 2 && parts.size() > 1; ++round) {
-    const auto settled = settle(points, parts, options, thinnest_m);
-    if (!settled) break;
-    const double settled_score = clippedChamfer(points, cloud, spacing_m, *settled, clip_m);
-    if (settled_score >= score) break;
-    parts = *settled;
-    score = settled_score;
-  }
-
-  // The previous parts, carried over to the new points, stand unless the fresh ones are
-  // markedly closer.
-  if (!options.previous.empty()) {
-    std::vector<Part> previous;
-    for (const Superquadric& shape : options.previous) previous.push_back(Part{{}, shape});
-    if (const auto carried = settle(points, previous, options, thinnest_m)) {
-      const double carried_score = clippedChamfer(points, cloud, spacing_m, *carried, clip_m);
-      if (score > (1.0 - options.min_gain) * carried_score) parts = *carried;
+  /// Splits while a split gains, up to `most` parts.
+  void splitUpTo(int most) {
+    while (static_cast<int>(parts_.size()) < most) {
+      std::optional<std::vector<Part>> best;
+      std::size_t best_part = 0;
+      double best_score = score_;
+      for (std::size_t j = 0; j < parts_.size(); ++j) {
+        if (!cuts_of_[j]) {
+          cuts_of_[j] = cutsOf(sample_, parts_[j], options_, thinnest(), explained_m_, clip_m_,
+                               3.0 * sample_spacing_m_);
+        }
+        for (const Cut& cut : *cuts_of_[j]) {
+          std::vector<Part> candidate = parts_;
+          candidate[j] = Part{cut.first, cut.first_shape};
+          candidate.push_back(Part{cut.second, cut.second_shape});
+          const double candidate_score = judge(candidate);
+          if (candidate_score < best_score) {
+            best_score = candidate_score;
+            best = std::move(candidate);
+            best_part = j;
+          }
+        }
+      }
+      // A gain must be a share of the score and more than a sliver of the cloud's size: a fit
+      // already as close as the points' own spacing gains nothing real from a cut.
+      if (!best || best_score > (1.0 - options_.min_gain) * score_ || score_ - best_score < 0.003 * radius_)
+        return;
+      parts_ = std::move(*best);
+      score_ = best_score;
+      cuts_of_[best_part].reset();  // a split leaves the other parts, and their cuts, as they were
+      cuts_of_.emplace_back();
     }
   }
 
-  return parts;
+  /// The parts as split, their members among the sample.
+  const std::vector<Part>& parts() const { return parts_; }
+
+  /// The parts, each sample point to the part nearest it and each part refitted from where it
+  /// was (a cut's border settles where the shapes meet), while that helps.
+  std::vector<Part> settled() const {
+    std::vector<Part> parts = parts_;
+    double score = score_;
+    for (int round = 0; round < 2 && parts.size() > 1; ++round) {
+      const auto settled = settle(sample_, parts, options_, Effort::kSearch, thinnest());
+      if (!settled) break;
+      const double settled_score = judge(*settled);
+      if (settled_score >= score) break;
+      parts = *settled;
+      score = settled_score;
+    }
+    return parts;
+  }
+
+ private:
+  // A part is no thinner than what counts as explained: the contacts' scatter, not a surface.
+  double thinnest() const { return explained_m_; }
+  double judge(const std::vector<Part>& parts) const {
+    return clippedChamfer(judged_, cloud_, spacing_m_, parts, clip_m_);
+  }
+
+  const DecompositionOptions& options_;
+  const std::vector<Vector3>& judged_;
+  std::vector<Vector3> sample_;
+  double radius_, clip_m_, explained_m_;
+  NearestPoints cloud_;
+  double spacing_m_, sample_spacing_m_;
+  std::vector<Part> parts_;
+  std::vector<std::optional<std::vector<Cut>>> cuts_of_;  ///< each part's, fitted once
+  double score_ = 0.0;
+};
+
+/// The parts found on a sample of the points settled on all of them, and the previous parts
+/// where they stand; nothing when a part keeps too few points to be fitted again.
+std::optional<std::vector<Part>> finishParts(const std::vector<Vector3>& points,
+                                             const std::vector<Part>& parts,
+                                             const DecompositionOptions& options) {
+  const double radius = rmsRadius(points);
+  const double clip_m = 0.1 * radius, thinnest_m = 0.03 * radius;
+  auto settled = settle(points, parts, options, Effort::kFinal, thinnest_m);
+  if (!settled || options.previous.empty()) return settled;
+
+  // The previous parts, carried over to the new points, stand unless the fresh ones are
+  // markedly closer.
+  const NearestPoints cloud(points);
+  const double spacing_m = cloudSpacing(points, cloud);
+  const double score = clippedChamfer(points, cloud, spacing_m, *settled, clip_m);
+  std::vector<Part> previous;
+  for (const Superquadric& shape : options.previous) previous.push_back(Part{{}, shape});
+  if (auto carried = settle(points, previous, options, Effort::kFinal, thinnest_m)) {
+    const double carried_score = clippedChamfer(points, cloud, spacing_m, *carried, clip_m);
+    if (score > (1.0 - options.min_gain) * carried_score) return carried;
+  }
+  return settled;
+}
+
+/// How far the points scatter about their nearest part, robustly (the median distance, as a
+/// Gaussian's standard deviation): the points lining a hollow, fewer than half, do not count.
+double robustSpread(const std::vector<Vector3>& points, const std::vector<Part>& parts) {
+  std::vector<double> distance_m;
+  distance_m.reserve(points.size());
+  for (const Vector3& p : points) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Part& part : parts) nearest = std::min(nearest, std::abs(radialDistance(part.shape, p)));
+    distance_m.push_back(nearest);
+  }
+  std::nth_element(distance_m.begin(),
+                   distance_m.begin() + static_cast<std::ptrdiff_t>(distance_m.size() / 2), distance_m.end());
+  return 1.4826 * distance_m[distance_m.size() / 2];
 }
 
 /// The points that line a hollow inside the solid parts: deeper than `depth_m` below a part's
@@ -321,44 +547,74 @@ std::optional<Superquadric> fitCavity(const std::vector<Vector3>& points,
   return cavity;
 }
 
+/// Solids with a hollow taken out of them.
+struct Hollowed {
+  std::vector<Part> solids;
+  Superquadric cavity;
+};
+
+/// The solids and the hollow, when points well inside the first parts found line one (a mug's
+/// inner wall): the solids fitted again without those points, and the hollow to them.
+std::optional<Hollowed> hollowOut(const std::vector<Vector3>& points, const std::vector<Part>& first,
+                                  const DecompositionOptions& options, double explained_m) {
+  const std::vector<std::size_t> enclosed = enclosedPoints(points, first, 2.0 * explained_m);
+  if (enclosed.size() < kMinSuperquadricPoints || enclosed.size() < points.size() / 20) return std::nullopt;
+  std::vector<bool> is_enclosed(points.size(), false);
+  for (std::size_t i : enclosed) is_enclosed[i] = true;
+  std::vector<Vector3> outer;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (!is_enclosed[i]) outer.push_back(points[i]);
+  if (outer.size() < kMinSuperquadricPoints) return std::nullopt;
+  // One solid is refitted from where it was. Several are decomposed afresh: the enclosed
+  // points may have asked for their splits (a cup cut in two to hold its inner wall as well).
+  std::optional<std::vector<Part>> solids;
+  if (first.size() == 1) solids = finishParts(outer, first, options);
+  try {
+    if (!solids) {
+      SplitSearch search(outer, options);
+      search.splitUpTo(options.max_parts);
+      solids = finishParts(outer, search.settled(), options);
+    }
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // the outer points alone carry no solid
+  }
+  if (!solids) return std::nullopt;
+  // The lining lies deeper inside the solids than the outer points scatter about them: a
+  // finger whose bones are longer than the model's presses a whole stroke a few millimetres
+  // in, and that is no hollow.
+  const double wall_m = std::max(2.0 * explained_m, 2.0 * robustSpread(outer, *solids));
+  const std::vector<std::size_t> lining = enclosedPoints(points, *solids, wall_m);
+  if (lining.size() < points.size() / 20) return std::nullopt;
+  const auto cavity = fitCavity(points, lining, *solids, options, explained_m);
+  if (!cavity) return std::nullopt;
+  return Hollowed{std::move(*solids), *cavity};
+}
+
 }  // namespace
 
 ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOptions& options) {
-  std::vector<Part> parts = solidParts(points, options);
+  checkSuperquadricPoints(points);  // the search sees a sample; bad input anywhere is refused
+  SplitSearch search(points, options);
   const double radius = rmsRadius(points);
   const double clip_m = 0.1 * radius, explained_m = 0.03 * radius;
-
-  // Points well inside the solids line a hollow (a mug's inner wall): the solids are fitted
-  // again without them, and the hollow to them, taken out of the solids.
-  std::optional<Superquadric> cavity;
-  std::vector<std::size_t> enclosed = enclosedPoints(points, parts, 2.0 * explained_m);
-  if (enclosed.size() >= kMinSuperquadricPoints && enclosed.size() >= points.size() / 20) {
-    std::vector<bool> is_enclosed(points.size(), false);
-    for (std::size_t i : enclosed) is_enclosed[i] = true;
-    std::vector<Vector3> outer;
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (!is_enclosed[i]) outer.push_back(points[i]);
-    if (outer.size() >= kMinSuperquadricPoints) {
-      try {
-        // One solid is refitted from where it was; several are decomposed afresh, since the
-        // enclosed points may have asked for their splits.
-        std::optional<std::vector<Part>> settled;
-        if (parts.size() == 1) settled = settle(outer, parts, options, 0.03 * rmsRadius(outer));
-        std::vector<Part> solids = settled ? *settled : solidParts(outer, options);
-        const std::vector<std::size_t> lining = enclosedPoints(points, solids, 2.0 * explained_m);
-        cavity = fitCavity(points, lining, solids, options, explained_m);
-        if (cavity) parts = std::move(solids);
-      } catch (const std::invalid_argument&) {
-        // The outer points alone carry no solid: the first fit stands.
-      }
-    }
+  // A hollow shows among the first two parts (a mug's body and handle). Without one the
+  // search goes on.
+  search.splitUpTo(std::min(2, options.max_parts));
+  const std::optional<Hollowed> hollowed = hollowOut(points, search.parts(), options, explained_m);
+  std::vector<Part> parts;
+  if (hollowed) {
+    parts = hollowed->solids;
+  } else {
+    search.splitUpTo(options.max_parts);
+    const std::vector<Part> found = search.settled();
+    parts = finishParts(points, found, options).value_or(assignNearest(points, found));
   }
 
   ShapeFit fit;
   fit.kind = ShapeKind::kSuperquadrics;
   for (const Part& part : parts) fit.primitives.push_back(Primitive::of(part.shape));
-  if (cavity) {
-    fit.primitives.push_back(Primitive::of(*cavity));
+  if (hollowed) {
+    fit.primitives.push_back(Primitive::of(hollowed->cavity));
     fit.primitives.back().cavity = true;
   }
   std::vector<bool> inlier;

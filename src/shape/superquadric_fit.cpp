@@ -42,19 +42,6 @@ NormalizedCloud normalize(const std::vector<Vector3>& points) {
   return cloud;
 }
 
-void checkPoints(const std::vector<Vector3>& points) {
-  if (points.size() < kMinSuperquadricPoints) {
-    throwInvalidArgument(kWhere, "a superquadric needs at least " + std::to_string(kMinSuperquadricPoints) +
-                                     " points, the cloud has " + std::to_string(points.size()) +
-                                     ": touch more of the object");
-  }
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    if (!points[i].allFinite()) {
-      throwInvalidArgument(kWhere, "point " + std::to_string(i + 1) + " of " + std::to_string(points.size()) +
-                                       " has a coordinate that is not a finite number");
-    }
-  }
-}
 
 /// The principal axes, largest spread first, after checking the points span a volume.
 Eigen::SelfAdjointEigenSolver<Matrix3> principalAxes(const std::vector<Vector3>& points) {
@@ -387,9 +374,23 @@ std::vector<Vector3> everyNth(const std::vector<Vector3>& points, std::size_t st
 
 }  // namespace
 
+void checkSuperquadricPoints(const std::vector<Vector3>& points) {
+  if (points.size() < kMinSuperquadricPoints) {
+    throwInvalidArgument(kWhere, "a superquadric needs at least " + std::to_string(kMinSuperquadricPoints) +
+                                     " points, the cloud has " + std::to_string(points.size()) +
+                                     ": touch more of the object");
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) {
+      throwInvalidArgument(kWhere, "point " + std::to_string(i + 1) + " of " + std::to_string(points.size()) +
+                                       " has a coordinate that is not a finite number");
+    }
+  }
+}
+
 SuperquadricFit fitSuperquadric(const std::vector<Vector3>& points_in,
                                 const SuperquadricFitOptions& options) {
-  checkPoints(points_in);
+  checkSuperquadricPoints(points_in);
   const NormalizedCloud cloud = normalize(points_in);
   const std::vector<Vector3>& points = cloud.points;
   const Superquadric axes = startFromAxes(points);
@@ -413,7 +414,7 @@ SuperquadricFit fitSuperquadric(const std::vector<Vector3>& points_in,
   }
   // EMS's start for the variance, in its frame where the farthest coordinate is 10.
   const double ems_scale = reach / 10.0;
-  const double sigma2 = std::cbrt(outlier_volume / std::pow(ems_scale, 3)) / 10.0 * ems_scale * ems_scale;
+  double sigma2 = std::cbrt(outlier_volume / std::pow(ems_scale, 3)) / 10.0 * ems_scale * ems_scale;
 
   // The starts: the previous fit, or the principal axes in each of their three orders (which
   // axis is the shape's z matters, since e1 and e2 shape it differently).
@@ -424,6 +425,15 @@ SuperquadricFit fitSuperquadric(const std::vector<Vector3>& points_in,
     start.size_m /= cloud.scale;
     start.T_cloud_sq.translation() = (start.T_cloud_sq.translation() - cloud.centroid) / cloud.scale;
     starts.push_back(start);
+    // A start is trusted: the spread begins at what its own points say (the median squared
+    // distance, as a Gaussian's), not at EMS's wide guess, which lets every point pull at first
+    // and walks a refit away from where it was, towards a part that sticks out of it.
+    std::vector<double> squared = distancesTo(start, points);
+    for (double& d : squared) d *= d;
+    std::nth_element(squared.begin(), squared.begin() + static_cast<std::ptrdiff_t>(squared.size() / 2),
+                     squared.end());
+    if (std::isfinite(squared[squared.size() / 2]))
+      sigma2 = std::clamp(squared[squared.size() / 2] / (3.0 * 0.455), 1e-8, sigma2);
   } else {
     for (int by = 0; by < 3; ++by) starts.push_back(withAxesCycled(axes, by));
   }

@@ -44,6 +44,8 @@ struct SuperquadricFitOptions {
   int max_switches = 3;       ///< S-steps tried before the fit may stop
   int solver_iterations = 3;  ///< Levenberg-Marquardt steps of one M-step
   /// Where to start: a previous fit, so that a refit after a few new points stays near it.
+  /// The spread starts at the start's own (its points' median squared distance), so that
+  /// points far off it (a part that sticks out of it) are outliers from the first step.
   /// Without it the start is the points' principal axes.
   std::optional<Superquadric> start;
   /// What the object stands on: contacts from above and around an object on a table leave
@@ -61,6 +63,11 @@ struct SuperquadricFit {
   double sigma_m = 0.0;                    ///< the fitted spread of the inliers
   int em_iterations = 0, switches = 0;
 };
+
+/// Refuses points no superquadric can be fitted to: fewer than kMinSuperquadricPoints, or one
+/// that is not finite, saying which.
+/// @throws std::invalid_argument
+void checkSuperquadricPoints(const std::vector<Vector3>& points);
 
 /// Fits one superquadric. It sees the points only through their centroid and spread, so
 /// moving, turning or scaling the cloud (metres or 1e5 mm) moves, turns or scales the fit.

@@ -201,6 +201,9 @@ SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandM
       for (const Vector3& p : stroke) nearest = std::min(nearest, (p - axis_).head<2>().norm());
       ring_.push_back(nearest > 0.25 * half_width);
     }
+    // A stroke on a flank (a handle's) is met from beside, as a ring is.
+    for (std::size_t i = 0; i < std::min(ring_.size(), scenario.stroke_facing.size()); ++i)
+      if (!scenario.stroke_facing[i].isZero()) ring_[i] = true;
   } else {
     ring_.assign(scenario.strokes.size(), false);
   }
@@ -219,6 +222,12 @@ std::size_t SimulatedOperator::strokeAt(double t_s) const {
   return i;
 }
 
+Vector3 SimulatedOperator::facing(std::size_t stroke, const Vector3& p_world) const {
+  if (stroke < scenario_.stroke_facing.size() && !scenario_.stroke_facing[stroke].isZero())
+    return scenario_.stroke_facing[stroke];
+  return outwards(p_world, axis_);
+}
+
 Vector3 SimulatedOperator::transition(std::size_t stroke, double u) const {
   const Vector3 from = scenario_.strokes[stroke].back();
   const Vector3 to = scenario_.strokes[stroke + 1].front();
@@ -232,12 +241,12 @@ Vector3 SimulatedOperator::transition(std::size_t stroke, double u) const {
   // Inside an opening, off the wall is inwards, and the way to any other stroke is up over the rim.
   const double hover = scenario_.hover_m;
   const auto off = [&](const Vector3& p, std::size_t of_stroke) {
-    return Vector3(p + hover * ((inside_[of_stroke] ? -1.0 : 1.0) * outwards(p, axis_) + Vector3::UnitZ()));
+    return Vector3(p + hover * ((inside_[of_stroke] ? -1.0 : 1.0) * facing(of_stroke, p) + Vector3::UnitZ()));
   };
   const Vector3 from_off = off(from, stroke), to_off = off(to, stroke + 1);
   std::vector<Vector3> path{from, from_off};
   const bool beside = ring_[stroke] && ring_[stroke + 1] && !inside_[stroke] && !inside_[stroke + 1] &&
-                      outwards(from, axis_).dot(outwards(to, axis_)) > 0.85;
+                      facing(stroke, from).dot(facing(stroke + 1, to)) > 0.85;
   if (!beside) {
     const double over_z = std::max({top_z_ + hover, from_off.z(), to_off.z()});
     path.emplace_back(from_off.x(), from_off.y(), over_z);
@@ -271,7 +280,7 @@ Vector3 SimulatedOperator::target(double t_s, bool& contact) const {
 
 Matrix3 SimulatedOperator::orientation(const Tracer& tracer, std::size_t stroke,
                                        const Vector3& p_world) const {
-  const Vector3 out = outwards(p_world, axis_);
+  const Vector3 out = facing(stroke, p_world);
   const double heading = std::atan2(out.y(), out.x());
   if (inside_[stroke]) {
     // Reaching into an opening from above: the finger points out at the wall and steeply down

@@ -69,6 +69,9 @@ class SimulatedOperator {
   Grip gripAt(double t_s) const;
   /// The wrist's orientation for `tracer` with the fingertip at p_world on stroke `stroke`.
   Matrix3 orientation(const Tracer& tracer, std::size_t stroke, const Vector3& p_world) const;
+  /// The horizontal way the surface faces at p_world on stroke `stroke`: its given facing, or
+  /// away from the axis.
+  Vector3 facing(std::size_t stroke, const Vector3& p_world) const;
   /// Between strokes, a fraction u of the way from one stroke's end to the next one's start.
   Vector3 transition(std::size_t stroke, double u) const;
   hand::JointVector solve(const Tracer& tracer, hand::Finger finger, const hand::JointVector& start,
@@ -82,7 +85,7 @@ class SimulatedOperator {
   std::vector<std::size_t> tracer_of_stroke_;  // index into tracers_
   std::vector<hand::Finger> tracer_finger_;
   std::vector<Tracer> tracers_;
-  std::vector<bool> ring_;          // per stroke: it goes around the object's axis
+  std::vector<bool> ring_;          // per stroke: it goes around the object's axis, or beside it
   std::vector<bool> inside_;        // per stroke: it runs inside the object's opening
   Vector3 axis_ = Vector3::Zero();  // a point on the solid's vertical axis
   double top_z_ = 0.0;              // the solid's highest point

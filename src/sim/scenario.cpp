@@ -27,6 +27,10 @@ constexpr const char* kFormat = "haptic-explorer-scenario 1";
 constexpr double kFingerReachIntoOpening_m = 0.065;
 constexpr int kInnerRings = 3;
 constexpr int kRingSteps = 72;
+/// A protrusion (a mug's handle) shows on a ring as a run of rays that meet the surface this
+/// share of the ring's median radius farther out than the rays beside it: more than a smooth
+/// body's radius changes from one ray to the next (a box's corner: 10 %).
+constexpr double kProtrusionStep = 0.25;
 
 // A printout with a bounding box of `size` (metres) centred at `centre` on the table.
 std::vector<Stroke> contourStrokes(const std::string& shape, double size, const Vector3& centre, double yaw,
@@ -146,8 +150,124 @@ void addRing(const TriangleMesh& surface, const Vector3& axis, double z, bool in
 /// The strokes of a 3D object's exploration (explorationStrokes()).
 struct ExplorationPlan {
   std::vector<Stroke> strokes;
+  /// Per stroke, the way the touched surface faces when that is not away from the axis.
+  std::vector<Vector3> facing;
   std::size_t inside = 0;  ///< the last this many strokes run inside an opening
 };
+
+/// Where a part sticks out of a body (a handle, a spout), seen around the axis.
+struct Protrusion {
+  double heading = 0.0;       ///< its direction from the axis
+  double body_radius = 0.0;   ///< how far out the body is beside it
+  double outer_radius = 0.0;  ///< how far out it reaches
+};
+
+/// The protrusions the outer rings cross: runs of at most a sixth of a ring whose rays reach
+/// markedly farther out than those on either side, grouped over the rings by direction.
+std::vector<Protrusion> protrusions(const TriangleMesh& surface, const Vector3& axis,
+                                    const std::vector<double>& ring_z) {
+  struct Run {
+    double heading, body_radius, outer_radius;
+  };
+  std::vector<Run> runs;
+  for (const double z : ring_z) {
+    std::array<double, kRingSteps> radius{};
+    for (int step = 0; step < kRingSteps; ++step) {
+      const double angle = 2.0 * std::numbers::pi * step / kRingSteps;
+      const std::vector<double> hits =
+          rayHits(surface, Vector3(axis.x(), axis.y(), z), Vector3(std::cos(angle), std::sin(angle), 0.0));
+      radius[static_cast<std::size_t>(step)] = hits.empty() ? 0.0 : hits.back();
+    }
+    std::array<double, kRingSteps> sorted = radius;
+    std::nth_element(sorted.begin(), sorted.begin() + kRingSteps / 2, sorted.end());
+    const double jump = kProtrusionStep * sorted[kRingSteps / 2];
+    if (std::find(radius.begin(), radius.end(), 0.0) != radius.end() || jump <= 0.0) continue;  // broken
+    const auto at = [&](int step) {
+      return radius[static_cast<std::size_t>((step + kRingSteps) % kRingSteps)];
+    };
+    for (int start = 0; start < kRingSteps; ++start) {
+      if (at(start) - at(start - 1) <= jump) continue;  // a run starts with a step out
+      for (int length = 1; length <= kRingSteps / 6; ++length) {
+        const int end = start + length - 1;
+        if (at(end) - at(end + 1) <= jump) continue;  // and ends with a step back in
+        double outer = 0.0;
+        for (int step = start; step <= end; ++step) outer = std::max(outer, at(step));
+        const double middle = 2.0 * std::numbers::pi * (start + 0.5 * (length - 1)) / kRingSteps;
+        runs.push_back({middle, 0.5 * (at(start - 1) + at(end + 1)), outer});
+        break;
+      }
+    }
+  }
+  // Runs within 20 degrees of each other are one protrusion.
+  std::vector<Protrusion> found;
+  std::vector<int> seen;
+  for (const Run& run : runs) {
+    auto same = std::find_if(found.begin(), found.end(), [&](const Protrusion& p) {
+      return std::abs(std::remainder(p.heading - run.heading, 2.0 * std::numbers::pi)) < degToRad(20.0);
+    });
+    if (same == found.end()) {
+      found.push_back({run.heading, run.body_radius, run.outer_radius});
+      seen.push_back(1);
+      continue;
+    }
+    const auto k = static_cast<std::size_t>(same - found.begin());
+    same->body_radius = std::min(same->body_radius, run.body_radius);
+    same->outer_radius = std::max(same->outer_radius, run.outer_radius);
+    ++seen[k];
+  }
+  // One ring's run is a ridge or a seam; a protrusion shows on two rings at least.
+  std::vector<Protrusion> kept;
+  for (std::size_t k = 0; k < found.size(); ++k)
+    if (seen[k] >= 2) kept.push_back(found[k]);
+  return kept;
+}
+
+/// Strokes over a protrusion: down its outer side, then up and down each flank at three
+/// distances out from the body, the finger pressing on the flank from beside. Each stroke is
+/// where rays across the protrusion first meet it, broken where they pass through a gap (a
+/// handle's eye) or step to another surface, and kept when it is at least 5 mm long.
+void addProtrusionStrokes(const TriangleMesh& surface, const Vector3& axis, const Protrusion& protrusion,
+                          ExplorationPlan& plan) {
+  const auto bounds = surface.bounds();
+  const Vector3 &low = bounds[0], &high = bounds[1];  // (clang 14: a lambda cannot take a binding)
+  const double reach = (high - low).norm();
+  const Vector3 out(std::cos(protrusion.heading), std::sin(protrusion.heading), 0.0);
+  const Vector3 side = Vector3::UnitZ().cross(out);
+  const double step_z = 0.0015, gap = 0.005;
+  const auto trace = [&](const Vector3& origin_at_z0, const Vector3& direction, const Vector3& facing) {
+    Stroke stroke;
+    const auto keep = [&] {
+      double length = 0.0;
+      for (std::size_t i = 1; i < stroke.size(); ++i) length += (stroke[i] - stroke[i - 1]).norm();
+      if (length >= 0.005) {
+        plan.strokes.push_back(stroke);
+        plan.facing.push_back(facing);
+      }
+      stroke.clear();
+    };
+    for (double z = high.z() - 0.5 * step_z; z > low.z(); z -= step_z) {
+      const Vector3 origin = origin_at_z0 + z * Vector3::UnitZ();
+      const std::vector<double> hits = rayHits(surface, origin, direction);
+      if (hits.empty()) {
+        keep();
+        continue;
+      }
+      const Vector3 hit = origin + hits.front() * direction;
+      if (!stroke.empty() && (hit - stroke.back()).norm() > gap) keep();
+      stroke.push_back(hit);
+    }
+    keep();
+  };
+  const Vector3 base(axis.x(), axis.y(), 0.0);
+  trace(base + (protrusion.outer_radius + 0.01) * out, -out, out);
+  for (const double sign : {1.0, -1.0}) {
+    for (const double share : {0.35, 0.65, 0.9}) {
+      const double from_axis =
+          protrusion.body_radius + share * (protrusion.outer_radius - protrusion.body_radius);
+      trace(base + from_axis * out + sign * reach * side, -sign * side, sign * side);
+    }
+  }
+}
 
 /// A 3D object explored as a person runs a fingertip over it: rings at five heights around
 /// its outer surface, then two lines across its top, each a stroke (broken where the surface
@@ -158,8 +278,11 @@ ExplorationPlan explorationStrokes(const TriangleMesh& surface) {
   const double height = high.z() - low.z();
   constexpr int kRings = 5;
   ExplorationPlan plan;
-  for (int ring = 0; ring < kRings; ++ring)
-    addRing(surface, axis, low.z() + height * (0.12 + 0.76 * ring / (kRings - 1)), false, plan.strokes);
+  std::vector<double> ring_z;
+  for (int ring = 0; ring < kRings; ++ring) {
+    ring_z.push_back(low.z() + height * (0.12 + 0.76 * ring / (kRings - 1)));
+    addRing(surface, axis, ring_z.back(), false, plan.strokes);
+  }
   constexpr int kAcross = 40;
   for (int direction = 0; direction < 2; ++direction) {
     const Vector3 along = direction == 0 ? Vector3::UnitX() : Vector3::UnitY();
@@ -178,6 +301,9 @@ ExplorationPlan explorationStrokes(const TriangleMesh& surface) {
     }
     if (stroke.size() > 1) plan.strokes.push_back(stroke);
   }
+  plan.facing.assign(plan.strokes.size(), Vector3::Zero());
+  for (const Protrusion& protrusion : protrusions(surface, axis, ring_z))
+    addProtrusionStrokes(surface, axis, protrusion, plan);
   // An opening at the top (a mug's): seen from above, the axis meets the surface deep down, and
   // a wall closes all around it. Its inner wall is traced in rings too, reaching in over the
   // rim as far as a finger goes.
@@ -193,6 +319,7 @@ ExplorationPlan explorationStrokes(const TriangleMesh& surface) {
   }
   plan.inside = inner.size();
   plan.strokes.insert(plan.strokes.end(), inner.begin(), inner.end());
+  plan.facing.resize(plan.strokes.size(), Vector3::Zero());
   return plan;
 }
 
@@ -392,6 +519,7 @@ Scenario scenarioFrom(const io::YamlNode& root) {
     ExplorationPlan plan = explorationStrokes(scenario.surface);
     scenario.strokes = std::move(plan.strokes);
     scenario.inside_strokes = plan.inside;
+    scenario.stroke_facing = std::move(plan.facing);
     scenario.around_object = true;
     if (scenario.strokes.empty()) object["kind"].fail("no ring around the object meets its surface");
     scenario.planar = false;

@@ -79,6 +79,9 @@ struct Scenario {
   /// The last this many strokes run inside the object's opening (a mug's inner wall): the hand
   /// reaches in from above, over the rim, the fingertip pressing outwards.
   std::size_t inside_strokes = 0;
+  /// Per stroke (or none), the horizontal way the touched surface faces where that is not away
+  /// from the object's axis: a handle's flanks, pressed from beside. Zero: away from the axis.
+  std::vector<Vector3> stroke_facing;
   // Noise and rates: a named profile (noiseProfile()), then the file's own values.
   std::string noise_profile = "paper";
   double frame_rate_hz = 12.5;  ///< stereo frames the tracker gets per second

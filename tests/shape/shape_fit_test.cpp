@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 
 #include "shape/superquadric_fit.h"
@@ -172,6 +173,29 @@ TEST(ShapeFit, ACavitysSurfaceCountsInsideTheSolidAndTheSolidsOutsideIt) {
     EXPECT_FALSE(p.z() > 0.0999 && p.head<2>().norm() < 0.031) << p.transpose();
 }
 
+// The decomposition searches on a sample of the points; bad input anywhere is still refused,
+// named as a single fit names it: a NaN the sample would skip, too few points, none.
+TEST(ShapeFit, ADecompositionRefusesBadPointsItsSampleWouldSkip) {
+  std::vector<Vector3> points = testing::Cup().contacts(2000, 0.0005, 5);
+  ASSERT_GT(points.size(), 1000u);
+  points[1].x() = std::numeric_limits<double>::quiet_NaN();
+  const auto error = [](const std::vector<Vector3>& cloud) -> std::string {
+    try {
+      fitShape(cloud, ShapeKind::kSuperquadrics);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error(points).find("point 2 of " + std::to_string(points.size()) +
+                               " has a coordinate that is not a finite number"),
+            std::string::npos)
+      << error(points);
+  EXPECT_NE(error({points.begin() + 2, points.begin() + 12}).find("at least 11 points, the cloud has 10"),
+            std::string::npos);
+  EXPECT_NE(error({}).find("the cloud has 0"), std::string::npos);
+}
+
 // Contacts inside a cup's opening lie within any solid that fits its outside: the fit takes
 // them as a cavity, which opens through the top where the contacts reach up near the rim.
 TEST(ShapeFit, ACupsInsideIsACavityOpenAtTheTop) {
@@ -192,7 +216,9 @@ TEST(ShapeFit, ACupsInsideIsACavityOpenAtTheTop) {
   const std::vector<Vector3> truth = cup.surface(10000, 9);
   EXPECT_GT(fScore(fit.outerSurfaceSamples(20000), truth, 0.003), 0.9);
 
-  // A refit after a few more contacts, as the window's, keeps the cavity where it was.
+  // A refit after a few more contacts, as the window's, keeps the cavity where it was: within
+  // 1.5 mm of a 100 mm cup (its top follows the solid's, which a markedly closer fresh fit may
+  // move by that much).
   options.previous = fit;
   std::vector<Vector3> more = points;
   for (const Vector3& p : cup.contacts(40, 0.0005, 4)) more.push_back(p);
@@ -201,8 +227,8 @@ TEST(ShapeFit, ACupsInsideIsACavityOpenAtTheTop) {
                                      [](const Primitive& primitive) { return primitive.cavity; });
   ASSERT_NE(rehollow, refit.primitives.end());
   EXPECT_LT((rehollow->T_cloud_primitive.translation() - hollow->T_cloud_primitive.translation()).norm(),
-            0.001);
-  EXPECT_LT((rehollow->size_m - hollow->size_m).cwiseAbs().maxCoeff(), 0.001)
+            0.0015);
+  EXPECT_LT((rehollow->size_m - hollow->size_m).cwiseAbs().maxCoeff(), 0.0015)
       << rehollow->size_m.transpose() << " after " << hollow->size_m.transpose();
 }
 

@@ -27,7 +27,9 @@ Scenario mugFor(double duration_s) {
 }
 
 TEST(SimulatedOperator, EachStrokesFingerPressesOnItAndTheHandGoesAroundTheObject) {
-  const Scenario scenario = mugFor(25.0);
+  // 50 s of the shipped 60: at a faster pace the wrist, a moment behind the fingertip, falls
+  // too far behind it on the handle's short strokes.
+  const Scenario scenario = mugFor(50.0);
   ASSERT_TRUE(scenario.around_object);
   ASSERT_EQ(scenario.fingers.size(), 5u);
   // A person of their own bones: the inverse kinematics puts their fingertip on the stroke.
@@ -42,7 +44,7 @@ TEST(SimulatedOperator, EachStrokesFingerPressesOnItAndTheHandGoesAroundTheObjec
   }
   std::map<hand::Finger, int> pressed;
   double worst_tip_m = 0.0;
-  for (int step = 0; step < 2500; ++step) {
+  for (int step = 0; step < 5000; ++step) {
     const OperatorState state = simulated.at(Timestamp::fromSeconds(0.01 * step));
     int pressing = 0;
     for (double force : state.force_N) pressing += force > 0.0 ? 1 : 0;
@@ -66,9 +68,9 @@ TEST(SimulatedOperator, EachStrokesFingerPressesOnItAndTheHandGoesAroundTheObjec
 // What the issue asks of a five-finger session: every finger contributes contacts.
 TEST(SimulatedOperator, AFiveFingerSessionOnTheMugGetsContactsFromEveryFinger) {
   // With the model's own hand, every finger's contacts are within the pipeline's own error.
-  // (35 s of the shipped 60: rings outside, lines across the top and rings inside, each finger
-  // tracing a share.)
-  Scenario scenario = mugFor(35.0);
+  // (50 s of the shipped 60: rings outside, lines across the top, strokes over the handle and
+  // rings inside, each finger tracing a share.)
+  Scenario scenario = mugFor(50.0);
   scenario.person = hand::PersonSpec::ideal();
   SimulatedExploration exploration(scenario, Method::kBest);
   while (exploration.step()) {
