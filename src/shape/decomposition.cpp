@@ -567,13 +567,16 @@ std::optional<Hollowed> hollowOut(const std::vector<Vector3>& points, const std:
   if (outer.size() < kMinSuperquadricPoints) return std::nullopt;
   // One solid is refitted from where it was. Several are decomposed afresh: the enclosed
   // points may have asked for their splits (a cup cut in two to hold its inner wall as well).
+  // The previous solids stand in only if they were fitted without a lining too.
+  DecompositionOptions solid_options = options;
+  if (!options.previous_hollow) solid_options.previous.clear();
   std::optional<std::vector<Part>> solids;
-  if (first.size() == 1) solids = finishParts(outer, first, options);
+  if (first.size() == 1) solids = finishParts(outer, first, solid_options);
   try {
     if (!solids) {
-      SplitSearch search(outer, options);
+      SplitSearch search(outer, solid_options);
       search.splitUpTo(options.max_parts);
-      solids = finishParts(outer, search.settled(), options);
+      solids = finishParts(outer, search.settled(), solid_options);
     }
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // the outer points alone carry no solid

@@ -26,6 +26,10 @@ struct DecompositionOptions {
   /// refitted from where it was), and a fresh decomposition replaces them only when it is
   /// closer by `min_gain`, so that successive fits do not jump.
   std::vector<Superquadric> previous;
+  /// Whether the previous decomposition had a cavity. Its solids were then fitted without the
+  /// cavity's lining and are carried over to a hollow found again; solids fitted to the lining
+  /// as well (before it was found) sit between the walls and are not.
+  bool previous_hollow = false;
   /// The side of a plane every part stays on (the table).
   std::optional<HalfSpace> support;
 };

@@ -288,8 +288,10 @@ ShapeFit fitShape(const std::vector<Vector3>& points, ShapeKind kind, const Shap
       decomposition.outlier_ratio = options.outlier_ratio;
       decomposition.support = options.support;
       if (options.previous && options.previous->kind == ShapeKind::kSuperquadrics) {
-        for (const Primitive& primitive : options.previous->primitives)
+        for (const Primitive& primitive : options.previous->primitives) {
           if (!primitive.cavity) decomposition.previous.push_back(primitive.superquadric());
+          decomposition.previous_hollow = decomposition.previous_hollow || primitive.cavity;
+        }
       }
       return decompose(points, decomposition);
     }

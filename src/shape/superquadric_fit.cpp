@@ -42,7 +42,6 @@ NormalizedCloud normalize(const std::vector<Vector3>& points) {
   return cloud;
 }
 
-
 /// The principal axes, largest spread first, after checking the points span a volume.
 Eigen::SelfAdjointEigenSolver<Matrix3> principalAxes(const std::vector<Vector3>& points) {
   Matrix3 scatter = Matrix3::Zero();
