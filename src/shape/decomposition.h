@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 /// @file An object taken apart into superquadrics (a mug's body and handle): a hierarchy of
-/// splits, each the better of two cuts of one part's points (two clusters, or the points its
-/// superquadric explains against those it does not), kept while it makes the whole fit
-/// markedly closer, up to a number of parts. Points that lie a wall's thickness inside the
-/// solids (a mug's inner wall) become a cavity, one more superquadric taken out of them.
+/// splits, each the best of three cuts of one part's points (two clusters; the points its
+/// superquadric explains against those it does not; its core against what sticks out of it),
+/// kept while it makes the whole fit markedly closer, up to a number of parts. The search runs
+/// on a sample of the points and is judged on all of them. Points that lie a wall's thickness
+/// inside the solids (a mug's inner wall) become a cavity, one more superquadric taken out of
+/// them (docs/shapes.md).
 #pragma once
 
 #include <optional>
