@@ -199,6 +199,14 @@ double rmsRadius(const std::vector<Vector3>& points) {
   return std::sqrt(sum_squares / static_cast<double>(points.size()));
 }
 
+/// Distances the decomposition judges by, against the cloud's own size, so that the scheme is
+/// free of units: what counts as explained (and the thinnest a part may be: the contacts'
+/// scatter, not a surface), and where a point's distance is clipped.
+struct Scale {
+  double explained_m, clip_m;
+};
+Scale scaleOf(double rms_radius_m) { return {0.03 * rms_radius_m, 0.1 * rms_radius_m}; }
+
 /// Every k-th point, at most `most` of them: contacts come along strokes, so these spread
 /// over all of them.
 std::vector<Vector3> spreadSample(const std::vector<Vector3>& points, std::size_t most) {
@@ -342,10 +350,9 @@ class SplitSearch {
       : options_(options),
         judged_(cloud),
         sample_(spreadSample(cloud, kSearchPoints)),
-        // Distances are judged against the cloud's own size, so the scheme is free of units.
         radius_(rmsRadius(cloud)),
-        clip_m_(0.1 * radius_),
-        explained_m_(0.03 * radius_),
+        clip_m_(scaleOf(radius_).clip_m),
+        explained_m_(scaleOf(radius_).explained_m),
         cloud_(cloud),
         spacing_m_(cloudSpacing(cloud, cloud_)),
         sample_spacing_m_(cloudSpacing(sample_, NearestPoints(sample_))) {
@@ -436,8 +443,7 @@ class SplitSearch {
 std::optional<std::vector<Part>> finishParts(const std::vector<Vector3>& points,
                                              const std::vector<Part>& parts,
                                              const DecompositionOptions& options) {
-  const double radius = rmsRadius(points);
-  const double clip_m = 0.1 * radius, thinnest_m = 0.03 * radius;
+  const auto [thinnest_m, clip_m] = scaleOf(rmsRadius(points));
   auto settled = settle(points, parts, options, Effort::kFinal, thinnest_m);
   if (!settled || options.previous.empty()) return settled;
 
@@ -598,8 +604,7 @@ std::optional<Hollowed> hollowOut(const std::vector<Vector3>& points, const std:
 ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOptions& options) {
   checkSuperquadricPoints(points);  // the search sees a sample; bad input anywhere is refused
   SplitSearch search(points, options);
-  const double radius = rmsRadius(points);
-  const double clip_m = 0.1 * radius, explained_m = 0.03 * radius;
+  const auto [explained_m, clip_m] = scaleOf(rmsRadius(points));
   // A hollow shows among the first two parts (a mug's body and handle). Without one the
   // search goes on.
   search.splitUpTo(std::min(2, options.max_parts));
