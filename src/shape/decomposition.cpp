@@ -390,16 +390,39 @@ class SplitSearch {
           }
         }
       }
-      // A gain must be a share of the score and more than a sliver of the cloud's size: a fit
-      // already as close as the points' own spacing gains nothing real from a cut.
-      if (!best || best_score > (1.0 - options_.min_gain) * score_ || score_ - best_score < 0.003 * radius_)
+      if (!best || !gains(best_score)) {
+        if (best) rejected_ = std::move(*best);
         return;
+      }
       parts_ = std::move(*best);
       score_ = best_score;
       cuts_of_[best_part].reset();  // a split leaves the other parts, and their cuts, as they were
       cuts_of_.emplace_back();
     }
   }
+
+  /// Parts found elsewhere (on other points of the same object), settled on this search's
+  /// sample; kept when they gain as a split would.
+  void consider(const std::vector<Part>& parts) {
+    if (parts.size() <= parts_.size()) return;
+    auto settled = settle(sample_, parts, options_, Effort::kSearch, thinnest());
+    if (!settled) return;
+    // A part found among other points may have bent to them (a mug's body to its lining):
+    // fitted afresh on its points here, it may be closer.
+    for (Part& part : *settled) {
+      const auto fresh = fitPart(sample_, part.members, options_, Effort::kSearch, thinnest());
+      if (fresh && meanClippedDistance(*fresh, part.members) < meanClippedDistance(part.shape, part.members))
+        part.shape = *fresh;
+    }
+    const double settled_score = judge(*settled);
+    if (!gains(settled_score)) return;
+    parts_ = *settled;
+    score_ = settled_score;
+    cuts_of_.assign(parts_.size(), std::nullopt);
+  }
+
+  /// The best split the search tried and did not keep, if any.
+  const std::optional<std::vector<Part>>& rejected() const { return rejected_; }
 
   /// The parts as split, their members among the sample.
   const std::vector<Part>& parts() const { return parts_; }
@@ -423,6 +446,17 @@ class SplitSearch {
  private:
   // A part is no thinner than what counts as explained: the contacts' scatter, not a surface.
   double thinnest() const { return explained_m_; }
+  // A gain must be a share of the score and more than a sliver of the cloud's size: a fit
+  // already as close as the points' own spacing gains nothing real from a cut.
+  bool gains(double candidate_score) const {
+    return candidate_score <= (1.0 - options_.min_gain) * score_ &&
+           score_ - candidate_score >= 0.003 * radius_;
+  }
+  double meanClippedDistance(const Superquadric& shape, const std::vector<std::size_t>& members) const {
+    double sum = 0.0;
+    for (std::size_t i : members) sum += std::min(clip_m_, std::abs(radialDistance(shape, sample_[i])));
+    return sum / static_cast<double>(std::max<std::size_t>(members.size(), 1));
+  }
   double judge(const std::vector<Part>& parts) const {
     return clippedChamfer(judged_, cloud_, spacing_m_, parts, clip_m_);
   }
@@ -436,6 +470,7 @@ class SplitSearch {
   std::vector<Part> parts_;
   std::vector<std::optional<std::vector<Cut>>> cuts_of_;  ///< each part's, fitted once
   double score_ = 0.0;
+  std::optional<std::vector<Part>> rejected_;
 };
 
 /// The parts found on a sample of the points settled on all of them, and the previous parts
@@ -562,6 +597,7 @@ struct Hollowed {
 /// The solids and the hollow, when points well inside the first parts found line one (a mug's
 /// inner wall): the solids fitted again without those points, and the hollow to them.
 std::optional<Hollowed> hollowOut(const std::vector<Vector3>& points, const std::vector<Part>& first,
+                                  const std::optional<std::vector<Part>>& hint,
                                   const DecompositionOptions& options, double explained_m) {
   const std::vector<std::size_t> enclosed = enclosedPoints(points, first, 2.0 * explained_m);
   if (enclosed.size() < kMinSuperquadricPoints || enclosed.size() < points.size() / 20) return std::nullopt;
@@ -573,16 +609,22 @@ std::optional<Hollowed> hollowOut(const std::vector<Vector3>& points, const std:
   if (outer.size() < kMinSuperquadricPoints) return std::nullopt;
   // One solid is refitted from where it was. Several are decomposed afresh: the enclosed
   // points may have asked for their splits (a cup cut in two to hold its inner wall as well).
+  // So is one solid with a split that fell short only because the lining's points weighed in
+  // (a mug's body stretched over its handle): that split is tried on the outer points first.
   // The previous solids stand in only if they were fitted without a lining too.
   DecompositionOptions solid_options = options;
   if (!options.previous_hollow) solid_options.previous.clear();
   std::optional<std::vector<Part>> solids;
-  if (first.size() == 1) solids = finishParts(outer, first, solid_options);
   try {
+    if (first.size() == 1 && !hint) solids = finishParts(outer, first, solid_options);
     if (!solids) {
       SplitSearch search(outer, solid_options);
-      search.splitUpTo(options.max_parts);
-      solids = finishParts(outer, search.settled(), solid_options);
+      if (hint) search.consider(*hint);
+      if (first.size() == 1 && search.parts().size() == 1) solids = finishParts(outer, first, solid_options);
+      if (!solids) {
+        search.splitUpTo(options.max_parts);
+        solids = finishParts(outer, search.settled(), solid_options);
+      }
     }
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // the outer points alone carry no solid
@@ -608,7 +650,8 @@ ShapeFit decompose(const std::vector<Vector3>& points, const DecompositionOption
   // A hollow shows among the first two parts (a mug's body and handle). Without one the
   // search goes on.
   search.splitUpTo(std::min(2, options.max_parts));
-  const std::optional<Hollowed> hollowed = hollowOut(points, search.parts(), options, explained_m);
+  const std::optional<Hollowed> hollowed =
+      hollowOut(points, search.parts(), search.rejected(), options, explained_m);
   std::vector<Part> parts;
   if (hollowed) {
     parts = hollowed->solids;
