@@ -34,7 +34,7 @@ void CloudInspector::startOver(const TriangleMesh& truth_surface, shape::ShapeKi
   panel_->showShape(nullptr, false);
 }
 
-void CloudInspector::refitShape() {
+void CloudInspector::refitShape(bool afresh) {
   using Choice = AnalysisPanel::ShapeChoice;
   std::optional<shape::ShapeKind> kind;
   switch (panel_->shapeChoice()) {
@@ -65,7 +65,7 @@ void CloudInspector::refitShape() {
   std::optional<shape::HalfSpace> table;
   if (editor_.origin() == explore::CloudEditor::Origin::kSession)
     table = shape::HalfSpace{Vector3::UnitZ(), 0.0};
-  fitter_->request(editor_.cloud().keptPositions(), *kind, truth_surface_, table);
+  fitter_->request(editor_.cloud().keptPositions(), *kind, truth_surface_, table, afresh);
   panel_->showShape(fitter_->latest() ? &*fitter_->latest() : nullptr, true);
 }
 

@@ -59,6 +59,8 @@ class CloudInspector : public QObject {
   /// Draws the editor's kept points: every one when `rebuild`, else the new ones. `refit`
   /// refits the plane (or box), recolours every point and refreshes the analysis panel.
   void refresh(bool rebuild, bool refit);
+  /// Fits the shape again from scratch, not from the fit before (ShapeFitter::request()).
+  void refitShapeAfresh() { refitShape(true); }
   void setColouring(explore::Colouring colouring);
   explore::Colouring colouring() const { return colouring_; }
 
@@ -84,7 +86,7 @@ class CloudInspector : public QObject {
   SbViewVolume viewVolume(float* aspect) const;
   void showFit();
   /// Asks the worker for the shape the panel's Fit box chooses, or clears it.
-  void refitShape();
+  void refitShape(bool afresh = false);
   void showShape(const FittedShape& shape);
 
   SoQtExaminerViewer* viewer_;

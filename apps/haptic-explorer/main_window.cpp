@@ -478,6 +478,9 @@ void MainWindow::onFinished() {
   updateControls();
   refreshCloud(true);
   if (runner_->exploration() == nullptr) return;
+  // The cloud is complete: its shape from scratch, as the session's report has it. The refits
+  // while it grew each started from the one before, and may have kept a worse one.
+  inspector_->refitShapeAfresh();
   showStatus();
   QString message =
       tr("%1: %2 points").arg(QString::fromStdString(editor().name())).arg(editor().cloud().keptCount());

@@ -14,9 +14,10 @@ ShapeFitter::ShapeFitter(QObject* parent) : QObject(parent) {
 ShapeFitter::~ShapeFitter() { watcher_.waitForFinished(); }
 
 void ShapeFitter::request(std::vector<Vector3> points_world, shape::ShapeKind kind,
-                          const TriangleMesh& truth_surface, const std::optional<shape::HalfSpace>& support) {
-  Job job{generation_, std::move(points_world), kind, truth_surface, std::nullopt, support};
-  if (latest_ && latest_->fit && latest_->fit->kind == kind) job.previous = latest_->fit;
+                          const TriangleMesh& truth_surface, const std::optional<shape::HalfSpace>& support,
+                          bool afresh) {
+  Job job{generation_, std::move(points_world), kind, truth_surface, std::nullopt, support, afresh};
+  if (!afresh && latest_ && latest_->fit && latest_->fit->kind == kind) job.previous = latest_->fit;
   if (busy()) {
     waiting_ = std::move(job);  // the newest points replace any that wait
     return;
@@ -69,7 +70,7 @@ void ShapeFitter::delivered() {
     // A later request waits: it starts from this fit, unless the cloud has been replaced since.
     Job job = std::move(*waiting_);
     waiting_.reset();
-    if (result.generation == job.generation && result.fit && result.fit->kind == job.kind)
+    if (!job.afresh && result.generation == job.generation && result.fit && result.fit->kind == job.kind)
       job.previous = result.fit;
     start(std::move(job));
   }

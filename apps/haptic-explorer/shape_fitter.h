@@ -40,9 +40,12 @@ class ShapeFitter : public QObject {
   /// Fits `kind` to the points (world frame), measured against `truth_surface` when it is
   /// not empty; the result comes as fitted().
   /// `support`: the plane the shape stays above (a session's table).
+  /// A fit starts from the one before, so that successive fits do not jump as points come;
+  /// one `afresh` starts from scratch: the cloud is complete (a session has ended), and the
+  /// window then shows the fit that the session's report and `hx fit` give.
   void request(std::vector<Vector3> points_world, shape::ShapeKind kind,
                const TriangleMesh& truth_surface = {},
-               const std::optional<shape::HalfSpace>& support = std::nullopt);
+               const std::optional<shape::HalfSpace>& support = std::nullopt, bool afresh = false);
   /// Forgets the fit and any waiting request (a new cloud): what still runs is dropped.
   void reset();
   /// A fit runs, or its result is not delivered yet: the worker may be done before its
@@ -62,6 +65,7 @@ class ShapeFitter : public QObject {
     TriangleMesh truth_surface;
     std::optional<shape::ShapeFit> previous;
     std::optional<shape::HalfSpace> support;
+    bool afresh = false;
   };
   static FittedShape run(const Job& job);
   void start(Job job);

@@ -54,5 +54,32 @@ TEST(ShapeFitter, StaysBusyUntilItsResultIsDeliveredAndFitsTheNewestPointsLast) 
   EXPECT_NEAR(fitter.latest()->fit->primitives.at(0).size_m.x(), 0.04, 1e-3);
 }
 
+// The fit of a complete cloud, afresh, is the fit from scratch that a session's report and
+// `hx fit` give, while a refit starts from the fit before.
+TEST(ShapeFitter, AFitAfreshIsTheFitFromScratch) {
+  testing::application();
+  ShapeFitter fitter;
+  const auto fitted = [&] {
+    QElapsedTimer waited;
+    waited.start();
+    while (fitter.busy() && waited.elapsed() < 60000)
+      QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    EXPECT_TRUE(fitter.latest() && fitter.latest()->fit);
+    return fitter.latest()->fit->primitives.at(0);
+  };
+  const auto same = [](const shape::Primitive& a, const shape::Primitive& b) {
+    return a.size_m == b.size_m && a.epsilon == b.epsilon &&
+           a.T_cloud_primitive.matrix() == b.T_cloud_primitive.matrix();
+  };
+  const shape::Primitive scratch =
+      shape::fitShape(ballPoints(300), shape::ShapeKind::kSuperquadric).primitives.at(0);
+  fitter.request(ballPoints(120), shape::ShapeKind::kSuperquadric);
+  fitted();
+  fitter.request(ballPoints(300), shape::ShapeKind::kSuperquadric);
+  EXPECT_FALSE(same(fitted(), scratch)) << "a refit from the fit before is not the fit from scratch";
+  fitter.request(ballPoints(300), shape::ShapeKind::kSuperquadric, {}, std::nullopt, true);
+  EXPECT_TRUE(same(fitted(), scratch));
+}
+
 }  // namespace
 }  // namespace hx::gui
