@@ -20,10 +20,11 @@ hx_program(hx-bench-cloud-graph
   SOURCES cloud_graph_bench.cpp
   LINKS hx::inventor benchmark::benchmark)
 
-# The superquadric fitter on EMS's stress test beside plain least squares, and its refit times.
+# The superquadric fitter on EMS's stress test beside plain least squares, its refit times,
+# and decompositions (a traced mug's strokes come from its scenario).
 hx_program(hx-bench-shape-fit
   SOURCES shape_fit_bench.cpp
-  LINKS hx::shape nlohmann_json::nlohmann_json)
+  LINKS hx::shape hx::sim nlohmann_json::nlohmann_json)
 target_include_directories(hx-bench-shape-fit PRIVATE "${PROJECT_SOURCE_DIR}/tests")
 
 # Calibration by touch: a solve of 60 touches, with and without its held-out folds, beside the

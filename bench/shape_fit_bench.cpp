@@ -2,7 +2,8 @@
 // hx-bench-shape-fit: the superquadric fitter on EMS's own stress test, beside the classic
 // radial least-squares fit (every point trusted, as Solina's) on the same clouds, and the
 // times of the refits the window runs: one superquadric to 300 contacts (and its fit from
-// scratch), a decomposition of 2,000. One core. Prints one JSON object.
+// scratch), a decomposition of 2,000, a cup's and a traced mug's. One core. Prints one JSON
+// object.
 //   hx-bench-shape-fit [--trials N] [--seed S]        (default: 100 trials)
 //
 // A trial: a random superquadric (exponents in [0.1, 2], semi-axes in [0.5, 2.5]), 2,000
@@ -19,9 +20,13 @@
 #include <iostream>
 #include <string>
 
+#include "core/data_paths.h"
 #include "shape/decomposition.h"
 #include "shape/superquadric_fit.h"
+#include "shape/surface_metrics.h"
+#include "sim/scenario.h"
 #include "support/superquadric_clouds.h"
+#include "support/traced_mug.h"
 
 namespace {
 
@@ -128,6 +133,35 @@ int main(int argc, char** argv) {
   out["fit_300_contacts_thorough_search_median_ms"] = median(thorough_ms);
   out["decomposition_2000_contacts_median_ms"] = median(decomposition_ms);
   out["decomposition_of_a_cup_with_its_cavity"] = {{"contacts", cup_points}, {"median_ms", median(cup_ms)}};
+
+  // The shipped mug as the simulated operator traces it (its rings, its handle's flanks, its
+  // inside): points along its strokes 0.8 mm apart, each moved by 0.8 mm of noise per
+  // coordinate, a fresh draw each time. How often its handle gets a part and its inside a
+  // cavity, how close the fit is to the true surface, and how long it takes.
+  const hx::sim::Scenario mug = hx::sim::readScenario(hx::modelFile("scenarios/mug.yaml"));
+  const std::vector<hx::Vector3> mug_truth = hx::shape::sampleSurface(mug.surface, 20000, 7);
+  std::vector<double> mug_ms, mug_f;
+  std::size_t mug_points = 0;
+  int with_handle = 0, with_cavity = 0;
+  for (int repeat = 0; repeat < 10; ++repeat) {
+    const auto contacts = hx::testing::pointsAlong(mug.strokes, 0.0008, 0.0008, 100 + repeat);
+    hx::shape::DecompositionOptions on_table;
+    on_table.support = hx::shape::HalfSpace{hx::Vector3::UnitZ(), 0.0};
+    const auto start = Clock::now();
+    const hx::shape::ShapeFit fit = hx::shape::decompose(contacts, on_table);
+    mug_ms.push_back(millisecondsSince(start));
+    with_handle += hx::testing::hasHandlePart(fit, contacts);
+    with_cavity += hx::testing::hasCavity(fit);
+    mug_f.push_back(hx::shape::fScore(fit.outerSurfaceSamples(20000, 6), mug_truth, 0.005));
+    mug_points = contacts.size();
+  }
+  out["decomposition_of_a_traced_mug"] = {{"contacts", mug_points},
+                                          {"noise_mm", 0.8},
+                                          {"repeats", mug_ms.size()},
+                                          {"median_ms", median(mug_ms)},
+                                          {"with_a_handle_part", with_handle},
+                                          {"with_a_cavity", with_cavity},
+                                          {"median_f_score_5mm", median(mug_f)}};
   std::cout << out.dump(2) << "\n";
   return 0;
 }

@@ -16,6 +16,7 @@
 #include "shape/surface_metrics.h"
 #include "sim/scenario.h"
 #include "support/temporary_directory.h"
+#include "support/traced_mug.h"
 
 namespace hx::sim {
 namespace {
@@ -87,45 +88,19 @@ TEST(TableObject, RealObjectsDecomposeIntoFewSuperquadrics) {
 // each stroke's true points 1 mm apart: its body, its handle and its hollow.
 TEST(TableObject, AMugTracedAsTheOperatorDoesIsItsBodyHandleAndHollow) {
   const Scenario mug = readScenario(modelFile("scenarios/mug.yaml"));
-  std::vector<Vector3> contacts;
-  for (const Stroke& stroke : mug.strokes) {
-    for (std::size_t i = 1; i < stroke.size(); ++i) {
-      const Vector3 step = stroke[i] - stroke[i - 1];
-      const int count = std::max(1, static_cast<int>(step.norm() / 0.001));
-      for (int k = 0; k < count; ++k)
-        contacts.push_back(stroke[i - 1] + step * (static_cast<double>(k) / count));
-    }
-  }
+  const std::vector<Vector3> contacts = testing::pointsAlong(mug.strokes, 0.001);
   shape::DecompositionOptions on_table;
   on_table.support = shape::HalfSpace{Vector3::UnitZ(), 0.0};
   const shape::ShapeFit fit = shape::decompose(contacts, on_table);
   EXPECT_LE(fit.primitives.size(), 5u);
-  EXPECT_TRUE(std::any_of(fit.primitives.begin(), fit.primitives.end(),
-                          [](const shape::Primitive& primitive) { return primitive.cavity; }));
-  // Its handle, on the +x side beyond the body's 27.5 mm, is a part of its own: one solid
-  // holds most of the handle's contacts, and little else.
-  const auto on_handle = [](const Vector3& p) { return p.x() > 0.029; };
-  std::size_t handle_contacts = 0;
-  for (const Vector3& p : contacts) handle_contacts += on_handle(p);
-  bool handle_part = false;
-  for (std::size_t k = 0; k < fit.primitives.size(); ++k) {
-    if (fit.primitives[k].cavity) continue;
-    std::size_t members = 0, on_it = 0;
-    for (std::size_t i = 0; i < contacts.size(); ++i) {
-      if (fit.parts[i] != static_cast<int>(k)) continue;
-      ++members;
-      on_it += on_handle(contacts[i]);
-    }
-    handle_part = handle_part || (on_it >= 0.7 * static_cast<double>(handle_contacts) &&
-                                  on_it >= 0.8 * static_cast<double>(members));
-  }
-  EXPECT_TRUE(handle_part) << handle_contacts << " of " << contacts.size() << " contacts on the handle, "
-                           << fit.primitives.size() << " parts";
+  EXPECT_TRUE(testing::hasCavity(fit));
+  // Its handle is a part of its own: one solid holds most of the handle's contacts, and little else.
+  std::string counts;
+  EXPECT_TRUE(testing::hasHandlePart(fit, contacts, &counts)) << counts;
   const double f =
       shape::fScore(fit.outerSurfaceSamples(20000, 6), shape::sampleSurface(mug.surface, 20000, 7), 0.005);
   EXPECT_GE(f, 0.8);
-  std::cout << "mug traced: " << contacts.size() << " contacts, " << handle_contacts << " on the handle, "
-            << fit.primitives.size() << " superquadrics, F-score " << f << "\n";
+  std::cout << "mug traced: " << counts << ", F-score " << f << "\n";
 }
 
 }  // namespace
