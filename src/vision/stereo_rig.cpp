@@ -96,6 +96,7 @@ constexpr const char* kOpenCvHeader = "%YAML:1.0";
 
 // A matrix as OpenCV writes it: {rows, cols, dt, data}.
 Eigen::MatrixXd readOpenCvMatrix(const io::YamlNode& node, int rows, int cols) {
+  node.find("dt");  // OpenCV's element type; the numbers are read as doubles whatever it says
   const long long r = node["rows"].asInteger(1, 16);
   const long long c = node["cols"].asInteger(1, 16);
   const std::vector<double> data = node["data"].asDoubles();
@@ -181,6 +182,14 @@ StereoRig readStereoCalibration(const std::filesystem::path& file) {
   rig.T_right_left.translation() = Vector3(T.data()[0], T.data()[1], T.data()[2]) * kMetresPerMillimetre;
   if (rig.T_right_left.translation().norm() < 1e-4)
     root["T"].fail("expected a baseline of more than 0.1 mm (T is in millimetres)");
+  // What OpenCV's own stereo tools write beside these (its stereo_calib sample's rectification,
+  // the essential and fundamental matrices, the RMS) must be well formed and is not used; any
+  // other key is a typo, named with the nearest one known.
+  for (const char* key : {"R1", "R2", "P1", "P2", "Q", "E", "F"}) {
+    if (const auto node = root.find(key)) readOpenCvMatrix(*node, -1, -1);
+  }
+  if (const auto rms = root.find("rms")) rms->asDouble();
+  root.rejectUnknownKeys();
   return rig;
 }
 
@@ -204,7 +213,14 @@ Camera readRosCameraInfo(const std::filesystem::path& file) {
   if (model != "plumb_bob" && model != "rational_polynomial") {
     root["distortion_model"].fail("expected plumb_bob (k1, k2, p1, p2, k3)");
   }
-  return cameraFrom(root["camera_matrix"], root["distortion_coefficients"], width, height);
+  const Camera camera = cameraFrom(root["camera_matrix"], root["distortion_coefficients"], width, height);
+  // The rest of what ROS's calibration writes: its name, and the rectification and projection
+  // of a stereo pair, well formed and not used. Any other key is a typo.
+  root.find("camera_name");
+  if (const auto node = root.find("rectification_matrix")) readOpenCvMatrix(*node, 3, 3);
+  if (const auto node = root.find("projection_matrix")) readOpenCvMatrix(*node, 3, 4);
+  root.rejectUnknownKeys();
+  return camera;
 }
 
 void writeRosCameraInfo(const Camera& camera, const std::string& camera_name,

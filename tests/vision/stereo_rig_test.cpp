@@ -88,6 +88,23 @@ TEST(StereoCalibrationFile, RosCameraInfoRoundTrips) {
   EXPECT_TRUE(back.distortion.isApprox(rig.right.distortion, 1e-12));
 }
 
+TEST(StereoCalibrationFile, AMisspeltKeyInRosCameraInfoIsNamed) {
+  const hx::testing::TemporaryDirectory folder;
+  writeRosCameraInfo(testing::testRig().left, "left", folder / "left.yaml");
+  writeFileAtomically(
+      folder / "typo.yaml",
+      hx::testing::replacedText(readFile(folder / "left.yaml"), "projection_matrix", "projection_matirx"));
+  try {
+    readRosCameraInfo(folder / "typo.yaml");
+    FAIL() << "no error";
+  } catch (const FileError& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("unknown key 'projection_matirx' (did you mean 'projection_matrix'?)"),
+        std::string::npos)
+        << e.what();
+  }
+}
+
 class BadCalibration : public ::testing::Test {
  protected:
   std::string messageFor(const std::string& from, const std::string& to) {
@@ -117,6 +134,31 @@ TEST_F(BadCalibration, ANonFiniteValueNamesItsLine) {
 TEST_F(BadCalibration, AWrongMatrixSizeIsNamed) {
   const std::string message = messageFor("   rows: 3\n   cols: 1", "   rows: 1\n   cols: 1");
   EXPECT_NE(message.find("T.data: expected rows x cols numbers"), std::string::npos) << message;
+}
+
+TEST_F(BadCalibration, AMisspeltKeyIsNamedWithTheKeyMeant) {
+  const std::string message = messageFor("image_size:", "image_size: [ 640, 480 ]\nimage_sise:");
+  EXPECT_NE(message.find("bad.yaml:"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown key 'image_sise' (did you mean 'image_size'?)"), std::string::npos)
+      << message;
+}
+
+// OpenCV's stereo_calib sample writes the rectification beside the calibration, and other
+// tools the essential and fundamental matrices and the RMS: all read, and checked.
+TEST_F(BadCalibration, WhatOpenCvWritesBesideTheCalibrationIsAccepted) {
+  const std::string identity =
+      " !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]\n";
+  std::string extra;
+  for (const char* key : {"R1", "R2", "E", "F", "Q"}) extra += std::string(key) + ":" + identity;
+  extra +=
+      "P1: !!opencv-matrix\n   rows: 3\n   cols: 4\n   dt: d\n   data: [ 1., 0., 0., 0., 0., 1., 0., 0., 0., "
+      "0., 1., 0. ]\n";
+  extra += "rms: 0.21\n";
+  writeStereoCalibration(makeParallelRig(0.12, 700.0), folder_ / "good.yaml");
+  writeFileAtomically(folder_ / "extra.yaml", readFile(folder_ / "good.yaml") + extra);
+  EXPECT_NO_THROW(readStereoCalibration(folder_ / "extra.yaml"));
+  writeFileAtomically(folder_ / "bad-extra.yaml", readFile(folder_ / "good.yaml") + "rms: [ 1, 2 ]\n");
+  EXPECT_THROW(readStereoCalibration(folder_ / "bad-extra.yaml"), FileError);
 }
 
 TEST_F(BadCalibration, RThatIsNotARotationIsRejected) {
