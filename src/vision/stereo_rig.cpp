@@ -213,7 +213,7 @@ Camera readRosCameraInfo(const std::filesystem::path& file) {
   if (model != "plumb_bob" && model != "rational_polynomial") {
     root["distortion_model"].fail("expected plumb_bob (k1, k2, p1, p2, k3)");
   }
-  const Camera camera = cameraFrom(root["camera_matrix"], root["distortion_coefficients"], width, height);
+  Camera camera = cameraFrom(root["camera_matrix"], root["distortion_coefficients"], width, height);
   // The rest of what ROS's calibration writes: its name, and the rectification and projection
   // of a stereo pair, well formed and not used. Any other key is a typo.
   root.find("camera_name");
