@@ -17,7 +17,7 @@ QString chooseFileToOpen(QWidget* parent, const QString& title, const QString& f
 }
 
 QString chooseFileToSave(QWidget* parent, const QString& title, const QString& folder_key,
-                         const QString& filters) {
+                         const QString& filters, QString* chosen_filter) {
   QSettings settings;
   const QString filter_key = folder_key + "_filter";
   QString filter = settings.value(filter_key, filters.section(";;", 0, 0)).toString();
@@ -26,6 +26,7 @@ QString chooseFileToSave(QWidget* parent, const QString& title, const QString& f
   if (file.isEmpty()) return file;
   settings.setValue(folder_key, QFileInfo(file).absolutePath());
   settings.setValue(filter_key, filter);
+  if (chosen_filter != nullptr) *chosen_filter = filter;
   // "PLY (*.ply)" -> ".ply"
   if (QFileInfo(file).suffix().isEmpty()) file += "." + filter.section('.', 1).section(')', 0, 0);
   return file;

@@ -13,8 +13,9 @@ namespace hx::gui {
 QString chooseFileToOpen(QWidget* parent, const QString& title, const QString& folder_key,
                          const QString& filter, const QString& default_folder = {});
 /// Asks for a file to write, as chooseFileToOpen(). The filter chosen is remembered too, and
-/// a name without an extension gets the filter's.
+/// a name without an extension gets the filter's. `chosen_filter`, when given, receives the filter
+/// chosen, for filters that differ in more than the extension ("PCD, compressed (*.pcd)").
 QString chooseFileToSave(QWidget* parent, const QString& title, const QString& folder_key,
-                         const QString& filters);
+                         const QString& filters, QString* chosen_filter = nullptr);
 
 }  // namespace hx::gui

@@ -381,12 +381,14 @@ void MainWindow::openRecent(const QString& file) {
   }
 }
 
-bool MainWindow::exportCloud(const QString& file) {
+bool MainWindow::exportCloud(const QString& file, const io::CloudWriteOptions& options) {
   const bool written = attempt(
       tr("Cloud not exported"),
       tr("Any file that was there is unchanged. Choose a .ply, .pcd, .xyz or .csv name in a writable "
          "folder."),
-      [&] { io::writePointCloud(editor().cloud().exportCloud(editor().truth()), file.toStdString()); });
+      [&] {
+        io::writePointCloud(editor().cloud().exportCloud(editor().truth()), file.toStdString(), options);
+      });
   if (!written) return false;
   statusBar()->showMessage(tr("Exported %1 points to %2").arg(editor().cloud().keptCount()).arg(file), 5000);
   return true;
@@ -397,9 +399,17 @@ void MainWindow::chooseExportFile() {
     QMessageBox::information(this, tr("Nothing to export"), tr("The cloud has no points yet."));
     return;
   }
+  // PLY and PCD come binary (the default of PCL, MeshLab and CloudCompare), as text, and PCD also
+  // LZF-compressed as PCL's own tools and many datasets write it: one filter for each form.
+  QString filter;
   const QString file = chooseFileToSave(this, tr("Export the cloud"), "paths/exports",
-                                        "PLY (*.ply);;PCD (*.pcd);;XYZ (*.xyz);;CSV (*.csv)");
-  if (!file.isEmpty()) exportCloud(file);
+                                        tr("PLY (*.ply);;PLY, text (*.ply);;PCD (*.pcd);;PCD, compressed "
+                                           "(*.pcd);;PCD, text (*.pcd);;XYZ (*.xyz);;CSV (*.csv)"),
+                                        &filter);
+  if (file.isEmpty()) return;
+  const bool is_pcd = QFileInfo(file).suffix().compare("pcd", Qt::CaseInsensitive) == 0;
+  exportCloud(file, {.ascii = filter.contains(tr("text")),
+                     .compressed = is_pcd && filter.contains(tr("compressed"))});
 }
 
 bool MainWindow::exportShape(const QString& file) {

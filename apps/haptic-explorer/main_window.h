@@ -21,6 +21,7 @@
 #include "explore/live_exploration.h"
 #include "hand_calibration_dialog.h"
 #include "inventor/node_ref.h"
+#include "io/point_cloud_io.h"
 
 class SoQtExaminerViewer;
 class QProgressBar;
@@ -64,8 +65,9 @@ class MainWindow : public QMainWindow {
   void openSession(const QString& file, std::optional<Method> method = std::nullopt);
   /// Shows a PLY, PCD, XYZ or CSV cloud made elsewhere, for analysis and export.
   void openCloud(const QString& file);
-  /// Writes the kept points with the CLI's writers (the format of the extension).
-  bool exportCloud(const QString& file);
+  /// Writes the kept points with the CLI's writers (the format of the extension; `options` choose
+  /// PLY or PCD as text, and PCD's LZF compression, as `hx convert --ascii|--compressed` do).
+  bool exportCloud(const QString& file, const io::CloudWriteOptions& options = {});
   /// Writes the fitted shape: .json as `hx fit --json` writes it, .ply or .iv its surface.
   bool exportShape(const QString& file);
   /// Offers to replay the sessions a crash left incomplete in the sessions folder; true

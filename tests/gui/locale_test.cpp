@@ -9,6 +9,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "calibration_wizard.h"
 #include "core/data_paths.h"
@@ -58,8 +61,13 @@ TEST_F(CommaLocale, TheWindowsTextExportsReadBackWithTheCommandLinesReaders) {
   MainWindow window;
   window.openCloud(QString::fromStdString((folder / "source.ply").string()));
   ASSERT_EQ(window.cloud().size(), 50u);
-  for (const char* name : {"export.xyz", "export.csv"}) {
-    ASSERT_TRUE(window.exportCloud(QString::fromStdString((folder / name).string()))) << name;
+  const std::vector<std::pair<std::string, io::CloudWriteOptions>> text_exports = {
+      {"export.xyz", {}},
+      {"export.csv", {}},
+      {"export.ply", {.ascii = true}},
+      {"export.pcd", {.ascii = true}}};
+  for (const auto& [name, options] : text_exports) {
+    ASSERT_TRUE(window.exportCloud(QString::fromStdString((folder / name).string()), options)) << name;
     const PointCloud back = io::readPointCloud(folder / name);
     ASSERT_EQ(back.size(), cloud.size()) << name;
     for (std::size_t i = 0; i < back.size(); ++i) {

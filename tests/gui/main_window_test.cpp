@@ -11,16 +11,19 @@
 #include <Inventor/nodes/SoGroup.h>
 #include <Inventor/nodes/SoPointSet.h>
 #include <QAbstractButton>
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileDialog>
 #include <QGuiApplication>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QPixmap>
 #include <QProcess>
@@ -39,6 +42,8 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "analysis_panel.h"
 #include "calibration/hand_calibration_file.h"
@@ -499,6 +504,65 @@ TEST_F(MainWindowTest, ExportFromTheWindowIsReadByTheCommandLine) {
   QFile after(existing);
   ASSERT_TRUE(after.open(QIODevice::ReadOnly));
   EXPECT_EQ(after.readAll(), before);
+}
+
+// The export dialog's filters choose the form as well as the format: PLY and PCD binary or as
+// text, PCD also LZF-compressed as PCL writes it. Each file reads back whole, and the dialog
+// opens on the filter chosen last.
+TEST_F(MainWindowTest, TheExportDialogsFiltersChooseBinaryTextOrCompressed) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.show();
+  window.startSimulation(QString::fromStdString(testing::heldPoseScenario("circle").string()));
+  exploreUntil(window, 60);
+  QTemporaryDir directory;
+  struct Export {
+    QString filter, name;
+    std::string header;
+  };
+  const std::vector<Export> exports = {
+      {"PLY (*.ply)", "binary.ply", "format binary_little_endian"},
+      {"PLY, text (*.ply)", "text.ply", "format ascii"},
+      {"PCD (*.pcd)", "binary.pcd", "DATA binary\n"},
+      {"PCD, compressed (*.pcd)", "compressed.pcd", "DATA binary_compressed\n"},
+      {"PCD, text (*.pcd)", "text.pcd", "DATA ascii\n"},
+  };
+  auto* action = window.findChild<QAction*>("action_export_cloud");
+  ASSERT_NE(action, nullptr);
+  QString previous_filter;
+  for (const Export& e : exports) {
+    const QString file = directory.filePath(e.name);
+    QString opened_on;
+    // The dialog takes a moment to build its first time: look for it until it is there.
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+      for (QWidget* widget : QApplication::topLevelWidgets()) {
+        auto* dialog = qobject_cast<QFileDialog*>(widget);
+        if (dialog == nullptr || !dialog->isVisible()) continue;
+        poll.stop();
+        opened_on = dialog->selectedNameFilter();
+        dialog->selectNameFilter(e.filter);
+        dialog->setDirectory(directory.path());
+        // Typed, as a person does; selectFile() leaves a file that does not exist yet unnamed.
+        dialog->findChild<QLineEdit*>("fileNameEdit")->setText(e.name);
+        QMetaObject::invokeMethod(dialog, "accept");  // Save, with the dialog's own checks
+      }
+    });
+    poll.start(100);
+    action->trigger();
+    if (!previous_filter.isEmpty()) {
+      EXPECT_EQ(opened_on.toStdString(), previous_filter.toStdString())
+          << "the dialog opens on the filter last chosen";
+    }
+    previous_filter = e.filter;
+    QFile written(file);
+    ASSERT_TRUE(written.open(QIODevice::ReadOnly)) << e.name.toStdString() << ": the dialog did not export";
+    const std::string head = written.read(400).toStdString();
+    EXPECT_NE(head.find(e.header), std::string::npos) << e.name.toStdString() << " begins:\n" << head;
+    EXPECT_EQ(io::readPointCloud(file.toStdString()).size(), window.cloud().keptCount())
+        << e.name.toStdString();
+  }
 }
 
 // A solid's superquadrics are refitted on a worker thread as the contacts arrive, drawn over
