@@ -4,7 +4,7 @@
 find_package(Ceres REQUIRED)
 find_package(nanoflann REQUIRED)
 hx_module(shape
-  SOURCES superquadric.cpp superquadric_fit.cpp decomposition.cpp shape_fit.cpp plane_and_box.cpp
+  SOURCES superquadric.cpp radial_jacobian.cpp superquadric_fit.cpp decomposition.cpp shape_fit.cpp plane_and_box.cpp
           nearest_points.cpp surface_metrics.cpp shape_json.cpp
   PUBLIC_LINKS hx::core nlohmann_json::nlohmann_json
   PRIVATE_LINKS Ceres::ceres nanoflann::nanoflann)

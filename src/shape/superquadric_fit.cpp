@@ -13,9 +13,12 @@
 #include <numeric>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/error.h"
 #include "core/number_text.h"
+#include "shape/radial_jacobian.h"
 
 namespace hx::shape {
 namespace {
@@ -61,21 +64,32 @@ Eigen::SelfAdjointEigenSolver<Matrix3> principalAxes(const std::vector<Vector3>&
   return solver;
 }
 
-/// The weighted radial residual of one point, for Ceres: the shape block is (a1, a2, a3, e1,
-/// e2), the pose block a small turn (angle-axis) and shift of the shape from where it was.
-struct RadialResidual {
-  Vector3 point;  ///< in the shape's frame before this M-step
-  double weight;  ///< the square root of its inlier probability
+/// The weighted radial distances of the points, for Ceres, as one block with their Jacobian
+/// written out (radial_jacobian.h): the shape block is (a1, a2, a3, e1, e2), the pose block a
+/// small turn (angle-axis) and shift of the shape from where it was.
+class RadialDistances final : public ceres::CostFunction {
+ public:
+  RadialDistances(std::vector<Vector3> points, std::vector<double> weights)
+      : points_(std::move(points)), weights_(std::move(weights)) {
+    set_num_residuals(static_cast<int>(points_.size()));
+    *mutable_parameter_block_sizes() = {5, 6};
+  }
 
-  template <typename T>
-  bool operator()(const T* shape, const T* pose, T* residual) const {
-    const T shifted[3] = {T(point.x()) - pose[3], T(point.y()) - pose[4], T(point.z()) - pose[5]};
-    const T unturn[3] = {-pose[0], -pose[1], -pose[2]};
-    T local[3];
-    ceres::AngleAxisRotatePoint(unturn, shifted, local);
-    residual[0] = T(weight) * radialDistanceInFrame(local[0], local[1], local[2], shape, shape + 3);
+  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      double* d_shape = jacobians != nullptr && jacobians[0] != nullptr ? jacobians[0] + 5 * i : nullptr;
+      double* d_pose = jacobians != nullptr && jacobians[1] != nullptr ? jacobians[1] + 6 * i : nullptr;
+      residuals[i] =
+          weights_[i] * radialDistanceAndJacobian(points_[i], parameters[0], parameters[1], d_shape, d_pose);
+      for (int k = 0; d_shape != nullptr && k < 5; ++k) d_shape[k] *= weights_[i];
+      for (int k = 0; d_pose != nullptr && k < 6; ++k) d_pose[k] *= weights_[i];
+    }
     return true;
   }
+
+ private:
+  std::vector<Vector3> points_;  ///< in the shape's frame before this M-step
+  std::vector<double> weights_;  ///< the square roots of their inlier probabilities
 };
 
 /// How far the shape's lowest point is off the plane it stands on, for Ceres: the lowest of
@@ -165,15 +179,18 @@ Superquadric refine(const Superquadric& sq, const std::vector<Vector3>& points,
   for (int i = 3; i < 5; ++i) shape[i] = std::clamp(shape[i], kMinEpsilon, kMaxEpsilon);
   double pose[6] = {0, 0, 0, 0, 0, 0};
   const Transform3 T_sq_cloud = sq.T_cloud_sq.inverse();
-  ceres::Problem problem;
+  std::vector<Vector3> counted;
+  std::vector<double> root_weights;
   for (std::size_t i = 0; i < points.size(); ++i) {
     // A point that is surely an outlier adds nothing but work.
     if (weights[i] < 1e-6) continue;
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<RadialResidual, 1, 5, 6>(
-                                 new RadialResidual{T_sq_cloud * points[i], std::sqrt(weights[i])}),
-                             nullptr, shape, pose);
+    counted.push_back(T_sq_cloud * points[i]);
+    root_weights.push_back(std::sqrt(weights[i]));
   }
-  if (problem.NumResidualBlocks() == 0) return sq;
+  if (counted.empty()) return sq;
+  ceres::Problem problem;
+  problem.AddResidualBlock(new RadialDistances(std::move(counted), std::move(root_weights)), nullptr, shape,
+                           pose);
   if (bounds.support) {
     // As heavy as the data, so that the shape rests on the plane rather than near it.
     const Vector3 normal = sq.T_cloud_sq.linear().transpose() * bounds.support->normal;
