@@ -32,19 +32,25 @@ std::vector<Vector3> pointsOf(const std::vector<Vector3>& points, const std::vec
   return selected;
 }
 
-/// How far the parts and the cloud are from each other, both ways, each distance clipped at
-/// `clip_m` (so a point no part explains counts once, not by how far away it is): from each
-/// point to its nearest part, and from the parts' outer surface to the nearest point beyond
-/// the cloud's own spacing. The second half keeps a part fitted to a small patch from bulging
-/// where nothing was touched.
-double clippedChamfer(const std::vector<Vector3>& points, const NearestPoints& cloud, double spacing_m,
-                      const std::vector<Part>& parts, double clip_m) {
-  double to_parts = 0.0;
+/// The mean distance from the points to their nearest part, each clipped at `clip_m`: a point
+/// no part explains counts once, not by how far away it is.
+double meanClippedDistance(const std::vector<Vector3>& points, const std::vector<Part>& parts,
+                           double clip_m) {
+  double sum = 0.0;
   for (const Vector3& p : points) {
     double nearest = clip_m;
     for (const Part& part : parts) nearest = std::min(nearest, std::abs(radialDistance(part.shape, p)));
-    to_parts += nearest;
+    sum += nearest;
   }
+  return sum / static_cast<double>(std::max<std::size_t>(points.size(), 1));
+}
+
+/// How far the parts and the cloud are from each other, both ways, each distance clipped at
+/// `clip_m`: from each point to its nearest part, and from the parts' outer surface to the
+/// nearest point beyond the cloud's own spacing. The second half keeps a part fitted to a small
+/// patch from bulging where nothing was touched.
+double clippedChamfer(const std::vector<Vector3>& points, const NearestPoints& cloud, double spacing_m,
+                      const std::vector<Part>& parts, double clip_m) {
   double to_points = 0.0;
   std::size_t outer_samples = 0;
   for (std::size_t k = 0; k < parts.size(); ++k) {
@@ -60,7 +66,7 @@ double clippedChamfer(const std::vector<Vector3>& points, const NearestPoints& c
       ++outer_samples;
     }
   }
-  const double from_points = to_parts / static_cast<double>(points.size());
+  const double from_points = meanClippedDistance(points, parts, clip_m);
   return outer_samples > 0 ? 0.5 * (from_points + to_points / static_cast<double>(outer_samples))
                            : from_points;
 }
@@ -453,9 +459,7 @@ class SplitSearch {
            score_ - candidate_score >= 0.003 * radius_;
   }
   double meanClippedDistance(const Superquadric& shape, const std::vector<std::size_t>& members) const {
-    double sum = 0.0;
-    for (std::size_t i : members) sum += std::min(clip_m_, std::abs(radialDistance(shape, sample_[i])));
-    return sum / static_cast<double>(std::max<std::size_t>(members.size(), 1));
+    return shape::meanClippedDistance(pointsOf(sample_, members), {Part{{}, shape}}, clip_m_);
   }
   double judge(const std::vector<Part>& parts) const {
     return clippedChamfer(judged_, cloud_, spacing_m_, parts, clip_m_);
@@ -620,7 +624,9 @@ std::optional<Hollowed> hollowOut(const std::vector<Vector3>& points, const std:
     if (!solids) {
       SplitSearch search(outer, solid_options);
       if (hint) search.consider(*hint);
-      if (first.size() == 1 && search.parts().size() == 1) solids = finishParts(outer, first, solid_options);
+      // The hint not kept: one solid, as without a hint (where it has already been tried).
+      if (first.size() == 1 && hint && search.parts().size() == 1)
+        solids = finishParts(outer, first, solid_options);
       if (!solids) {
         search.splitUpTo(options.max_parts);
         solids = finishParts(outer, search.settled(), solid_options);
