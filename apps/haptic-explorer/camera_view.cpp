@@ -43,6 +43,8 @@ CameraView::CameraView(QWidget* parent) : QWidget(parent) {
   state_ = new QLabel(tr("tracker: no frame yet"));
   state_->setObjectName("tracker_state");
   state_->setTextFormat(Qt::RichText);
+  // Why the band was lost can be a long sentence: it wraps, rather than widen the dock for good.
+  state_->setWordWrap(true);
   layout->addWidget(state_);
 }
 

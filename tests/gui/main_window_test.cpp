@@ -14,6 +14,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
@@ -310,6 +311,18 @@ TEST_F(MainWindowTest, TheWindowAndItsDocksFitALaptopScreen) {
     EXPECT_LE(picture.width(), label->width()) << name << ": the image does not scale with its dock";
     EXPECT_LE(picture.height(), label->height()) << name;
   }
+  // The 3D view is the widest part of the window, and stays so when the tracker says at length
+  // why it lost the band.
+  auto* cameras = window.findChild<QDockWidget*>("cameras");
+  ASSERT_NE(cameras, nullptr);
+  EXPECT_GT(gl->width(), cameras->width());
+  const int cameras_width = cameras->width();
+  window.findChild<QLabel*>("tracker_state")
+      ->setText(
+          "tracker: <b>lost</b> (fewer than 3 markers are seen in both images, and the band's last pose "
+          "is too old to predict it from: bring the wristband back into both cameras' view)");
+  processEventsFor(300);
+  EXPECT_EQ(cameras->width(), cameras_width) << "a long tracker message widened the cameras' dock";
 }
 
 TEST_F(MainWindowTest, AnUnknownScenarioLeavesTheWindowUsable) {
