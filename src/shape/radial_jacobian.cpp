@@ -30,13 +30,16 @@ Matrix3 rightJacobian(const Vector3& w) {
 
 }  // namespace
 
-double radialDistanceAndJacobian(const Vector3& p_old, const double* shape, const double* pose,
-                                 double* d_shape, double* d_pose) {
+ShapeMove::ShapeMove(const double* pose) : shift(pose[3], pose[4], pose[5]) {
   const Vector3 turn(pose[0], pose[1], pose[2]);
   const double angle = turn.norm();
-  const Matrix3 R =
-      angle > 0.0 ? Eigen::AngleAxisd(angle, turn / angle).toRotationMatrix() : Matrix3::Identity();
-  const Vector3 q = R.transpose() * (p_old - Vector3(pose[3], pose[4], pose[5]));
+  R = angle > 0.0 ? Eigen::AngleAxisd(angle, turn / angle).toRotationMatrix() : Matrix3::Identity();
+  J_right_transposed = rightJacobian(turn).transpose();
+}
+
+double radialDistanceAndJacobian(const Vector3& p_old, const double* shape, const ShapeMove& move,
+                                 double* d_shape, double* d_pose) {
+  const Vector3 q = move.R.transpose() * (p_old - move.shift);
 
   // radialDistanceInFrame() step by step, keeping what its derivatives need.
   const double floor_squared = 1e-24;
@@ -73,8 +76,8 @@ double radialDistanceAndJacobian(const Vector3& p_old, const double* shape, cons
                                2.0 * v * q.z() / (e1 * q2_floored.z()));
     const Vector3 by_q = q / radius * (1.0 - g) + by_log_f * d_log_f_by_q;
     // q = R^T (p - shift): dq/dturn = [q]x J_r(turn), dq/dshift = -R^T.
-    const Vector3 by_turn = rightJacobian(turn).transpose() * by_q.cross(q);
-    const Vector3 by_shift = -(R * by_q);
+    const Vector3 by_turn = move.J_right_transposed * by_q.cross(q);
+    const Vector3 by_shift = -(move.R * by_q);
     for (int i = 0; i < 3; ++i) {
       d_pose[i] = by_turn[i];
       d_pose[3 + i] = by_shift[i];

@@ -76,11 +76,12 @@ class RadialDistances final : public ceres::CostFunction {
   }
 
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
+    const ShapeMove move(parameters[1]);
     for (std::size_t i = 0; i < points_.size(); ++i) {
       double* d_shape = jacobians != nullptr && jacobians[0] != nullptr ? jacobians[0] + 5 * i : nullptr;
       double* d_pose = jacobians != nullptr && jacobians[1] != nullptr ? jacobians[1] + 6 * i : nullptr;
       residuals[i] =
-          weights_[i] * radialDistanceAndJacobian(points_[i], parameters[0], parameters[1], d_shape, d_pose);
+          weights_[i] * radialDistanceAndJacobian(points_[i], parameters[0], move, d_shape, d_pose);
       for (int k = 0; d_shape != nullptr && k < 5; ++k) d_shape[k] *= weights_[i];
       for (int k = 0; d_pose != nullptr && k < 6; ++k) d_pose[k] *= weights_[i];
     }

@@ -68,9 +68,9 @@ TEST(Superquadric, TheFitsWrittenOutJacobianIsTheDistancesDerivative) {
     const Vector3 p_old =
         reach(random) * Vector3(direction(random), direction(random), direction(random)).normalized() * 1.5;
     double d_shape[5], d_pose[6];
-    const double distance = radialDistanceAndJacobian(p_old, shape, pose, d_shape, d_pose);
+    const double distance = radialDistanceAndJacobian(p_old, shape, ShapeMove(pose), d_shape, d_pose);
     ASSERT_NEAR(distance, distanceAt(p_old, shape, pose), 1e-12) << "trial " << trial;
-    EXPECT_EQ(radialDistanceAndJacobian(p_old, shape, pose, nullptr, nullptr), distance);
+    EXPECT_EQ(radialDistanceAndJacobian(p_old, shape, ShapeMove(pose), nullptr, nullptr), distance);
     const auto central = [&](double* parameter) {
       const double h = 1e-6, kept = *parameter;
       *parameter = kept + h;
