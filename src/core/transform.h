@@ -17,6 +17,9 @@ using Transform3 = Eigen::Isometry3d;
 using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
 using Quaternion = Eigen::Quaterniond;
+/// A small twist (rotation vector, then translation) and its covariance.
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 /// The transform with rotation `q_A_B` and translation `p_A_B` (metres).
 Transform3 makeTransform(const Quaternion& q_A_B, const Vector3& p_A_B);

@@ -14,7 +14,7 @@ namespace hx::vision {
 namespace {
 
 // The pose moved by a small twist in the band frame: rotation vector w, translation v.
-Transform3 perturb(const Transform3& T, const Eigen::Matrix<double, 6, 1>& delta) {
+Transform3 perturb(const Transform3& T, const Vector6& delta) {
   Transform3 step = Transform3::Identity();
   const Vector3 w = delta.head<3>();
   if (w.norm() > 1e-12) step.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
@@ -333,9 +333,10 @@ std::vector<BandTracker::Association> BandTracker::associate(const Transform3& T
   return associations;
 }
 
-Transform3 BandTracker::refine(const Transform3& T_start, const std::vector<Association>& associations,
-                               double& rms_px) const {
-  Transform3 T = T_start;
+BandTracker::Refined BandTracker::refine(const Transform3& T_start,
+                                         const std::vector<Association>& associations) const {
+  Refined refined{T_start};
+  Transform3& T = refined.T_left_band;
   const auto residuals = [&](const Transform3& T_left_band, Eigen::VectorXd& r) {
     r.resize(static_cast<Eigen::Index>(2 * associations.size()));
     for (std::size_t i = 0; i < associations.size(); ++i) {
@@ -347,33 +348,45 @@ Transform3 BandTracker::refine(const Transform3& T_start, const std::vector<Asso
       r.segment<2>(static_cast<Eigen::Index>(2 * i)) = error;
     }
   };
-  Eigen::VectorXd r, r_plus, r_minus;
+  Eigen::VectorXd r, r_plus, r_minus, w;
+  Matrix6 information = Matrix6::Zero();
   for (int iteration = 0; iteration < 8; ++iteration) {
     residuals(T, r);
     Eigen::MatrixXd J(r.size(), 6);
     for (int k = 0; k < 6; ++k) {
-      Eigen::Matrix<double, 6, 1> step = Eigen::Matrix<double, 6, 1>::Zero();
+      Vector6 step = Vector6::Zero();
       step[k] = k < 3 ? 1e-5 : 1e-6;
       residuals(perturb(T, step), r_plus);
       residuals(perturb(T, -step), r_minus);
       J.col(k) = (r_plus - r_minus) / (2.0 * step[k]);
     }
     // Huber weights: a wrong association pulls with bounded force.
-    Eigen::VectorXd w(r.size());
+    w.resize(r.size());
     for (Eigen::Index i = 0; i < r.size(); i += 2) {
       const double e = r.segment<2>(i).norm();
       const double weight = e <= 2.0 ? 1.0 : 2.0 / e;
       w[i] = w[i + 1] = weight;
     }
-    Eigen::Matrix<double, 6, 6> H = J.transpose() * w.asDiagonal() * J;
+    information = J.transpose() * w.asDiagonal() * J;
+    Matrix6 H = information;
     H.diagonal().array() += 1e-6 * (H.diagonal().array() + 1.0);
-    const Eigen::Matrix<double, 6, 1> delta = -H.ldlt().solve(J.transpose() * w.asDiagonal() * r);
+    const Vector6 delta = -H.ldlt().solve(J.transpose() * w.asDiagonal() * r);
     T = perturb(T, delta);
     if (delta.head<3>().norm() < 1e-7 && delta.tail<3>().norm() < 1e-7) break;
   }
   residuals(T, r);
-  rms_px = r.size() > 0 ? std::sqrt(r.squaredNorm() / (static_cast<double>(r.size()) / 2.0)) : 0.0;
-  return T;
+  const auto n = static_cast<double>(r.size());
+  refined.rms_px = r.size() > 0 ? std::sqrt(r.squaredNorm() / (n / 2.0)) : 0.0;
+  // The pixel noise: what the residuals show beyond the six they fit, pooled with a prior
+  // of a few degrees of freedom so that a fit of few markers does not claim to be exact.
+  const double prior_dof = 4.0, prior_sd_px = options_.pose_noise_prior_px;
+  const double weighted_squares = w.size() == r.size() ? r.cwiseProduct(w).dot(r) : r.squaredNorm();
+  const double noise_px2 =
+      (weighted_squares + prior_dof * prior_sd_px * prior_sd_px) / std::max(1.0, n - 6.0 + prior_dof);
+  Matrix6 H = information;
+  H.diagonal().array() += 1e-9 * (H.diagonal().array() + 1.0);
+  refined.covariance = noise_px2 * H.ldlt().solve(Matrix6::Identity());
+  return refined;
 }
 
 TrackResult BandTracker::trackBest(const StereoFrame& frame) {
@@ -394,17 +407,19 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
     int visible = 0;
     Transform3 T = start;
     std::vector<Association> associations = associate(T, left, right, visible);
-    double rms = 0.0;
+    Refined refined{T};
     for (int round = 0; round < 2 && static_cast<int>(associations.size()) >= options_.min_associations;
          ++round) {
-      T = refine(T, associations, rms);
+      refined = refine(T, associations);
+      T = refined.T_left_band;
       associations = associate(T, left, right, visible);
     }
     if (static_cast<int>(associations.size()) < options_.min_associations) {
       result.why_lost = "too few markers associated";
       return false;
     }
-    T = refine(T, associations, rms);
+    refined = refine(T, associations);
+    T = refined.T_left_band;
     // Drop associations that the refined pose does not explain, then fit once more.
     std::vector<Association> inliers;
     for (const Association& a : associations) {
@@ -419,16 +434,18 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
     }
     if (inliers.size() < associations.size()) {
       associations = std::move(inliers);
-      T = refine(T, associations, rms);
+      refined = refine(T, associations);
+      T = refined.T_left_band;
     }
-    if (rms > options_.max_rms_px) {
+    if (refined.rms_px > options_.max_rms_px) {
       result.why_lost = "the markers do not fit the band model";
       return false;
     }
     result.T_left_band = T;
     result.why_lost.clear();
     result.markers_used = static_cast<int>(associations.size());
-    result.rms_px = rms;
+    result.rms_px = refined.rms_px;
+    result.covariance = refined.covariance;
     result.quality = visible > 0 ? std::min(1.0, static_cast<double>(associations.size()) / visible) : 0.0;
     return true;
   };

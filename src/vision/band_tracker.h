@@ -66,6 +66,9 @@ struct TrackerOptions {
   double association_gate_px = 14.0;
   int min_associations = 5;
   double max_rms_px = 1.0;
+  /// What a marker's centre is believed to be off by in an image before its residuals say
+  /// (sd per axis): blob centres of a blurred, partly covered marker (docs/vision.md).
+  double pose_noise_prior_px = 0.25;
   /// A tracked pose that associates fewer of its visible markers competes with a fresh
   /// initialization.
   double min_tracking_quality = 0.75;
@@ -84,6 +87,10 @@ struct TrackResult {
   double quality = 0.0;
   int markers_used = 0;
   double rms_px = 0.0;  ///< best: reprojection RMS of the markers used
+  /// best: the pose's covariance from the refinement's Gauss-Newton information, scaled by the
+  /// pixel noise the residuals show: of a small twist (rotation vector in rad, then translation
+  /// in m) in the band's frame, T_true = T_left_band * exp(twist).
+  std::optional<Matrix6> covariance;
   std::string why_lost;
 };
 
@@ -110,8 +117,12 @@ class BandTracker {
                                        std::string& why) const;
   std::vector<Association> associate(const Transform3& T_left_band, const std::vector<MarkerBlob>& left,
                                      const std::vector<MarkerBlob>& right, int& visible) const;
-  Transform3 refine(const Transform3& T_left_band, const std::vector<Association>& associations,
-                    double& rms_px) const;
+  struct Refined {
+    Transform3 T_left_band;
+    double rms_px = 0.0;
+    Matrix6 covariance = Matrix6::Zero();
+  };
+  Refined refine(const Transform3& T_left_band, const std::vector<Association>& associations) const;
   cv::Rect regionAround(const Transform3& T_left_band, bool right) const;
   void remember(const TrackResult& result);
 

@@ -121,6 +121,43 @@ TEST(BandTracker, BestFollowsARealisticSequenceWithinTheTargets) {
   EXPECT_EQ(errors.poses_while_invisible, 0);
 }
 
+TEST(BandTracker, BestsPoseCovarianceContainsItsTrueErrorsAsOftenAsItClaims) {
+  // Over realistic sequences (noise, blur, clutter), the true pose error as a twist in the
+  // band's frame, against the covariance the tracker gives: its 95 % ellipsoid (chi-square
+  // with 6 degrees of freedom) should hold about 95 % of them, neither far fewer (it claims
+  // too much) nor all (it says nothing).
+  constexpr double kChiSquare6At95 = 12.592;
+  sim::StereoRenderer renderer(shippedBand(), testRig(), {});
+  int inside = 0, measured = 0;
+  double sum_d2 = 0.0;
+  for (int seed : {3, 5, 8}) {
+    BandTracker tracker(shippedBand(), testRig());
+    const std::vector<Transform3> poses = sim::explorationTrajectory(150, 30.0, seed);
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const StereoFrame frame = renderer.render(Timestamp::fromSeconds(i / 30.0), static_cast<long long>(i),
+                                                poses[i], i > 0 ? poses[i - 1] : poses[i]);
+      const TrackResult result = tracker.track(frame);
+      if (!result.T_left_band) continue;
+      ASSERT_TRUE(result.covariance) << "frame " << i;
+      const Transform3 T_estimate_true = result.T_left_band->inverse() * poses[i];
+      const Eigen::AngleAxisd turn(T_estimate_true.rotation());
+      Vector6 error;
+      error << turn.angle() * turn.axis(), T_estimate_true.translation();
+      const double d2 = error.dot(result.covariance->ldlt().solve(error));
+      sum_d2 += d2;
+      inside += d2 <= kChiSquare6At95 ? 1 : 0;
+      ++measured;
+    }
+  }
+  ASSERT_GT(measured, 400);
+  const double share = static_cast<double>(inside) / measured;
+  std::printf(
+      "best: %.1f %% of %d poses inside their 95 %% ellipsoid, mean squared distance %.2f (6 if exact)\n",
+      100.0 * share, measured, sum_d2 / measured);
+  EXPECT_GE(share, 0.88);
+  EXPECT_LE(share, 0.99);
+}
+
 TEST(BandTracker, ThePapersFilterFollowsTheSameSequence) {
   std::vector<std::optional<Transform3>> poses;
   for (const Transform3& pose : sim::explorationTrajectory(150, 30.0, 3)) poses.emplace_back(pose);
