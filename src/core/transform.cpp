@@ -34,6 +34,12 @@ bool isRotation(const Matrix3& R, double tolerance) {
   return orthogonality <= tolerance && std::abs(R.determinant() - 1.0) <= tolerance;
 }
 
+Matrix3 skew(const Vector3& v) {
+  Matrix3 m;
+  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return m;
+}
+
 Transform3 interpolate(const Transform3& T_A_B0, const Transform3& T_A_B1, double s) {
   const Quaternion q0(T_A_B0.rotation());
   Quaternion q1(T_A_B1.rotation());

@@ -21,6 +21,9 @@ using Quaternion = Eigen::Quaterniond;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
+/// The matrix of the cross product with `v`: skew(v) * u = v x u.
+Matrix3 skew(const Vector3& v);
+
 /// The transform with rotation `q_A_B` and translation `p_A_B` (metres).
 Transform3 makeTransform(const Quaternion& q_A_B, const Vector3& p_A_B);
 /// The transform with rotation matrix `R_A_B` and translation `p_A_B` (metres).

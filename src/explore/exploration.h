@@ -51,6 +51,9 @@ struct ExplorationTruth {
   /// their count.
   double joint_error_sum_rad2 = 0.0;
   long long joint_errors = 0;
+  /// Per contact, in the session's order: where its fingertip truly was (world frame, m), at
+  /// the contact's time, from the operator's own hand and wrist.
+  std::vector<Vector3> contact_fingertips;
   /// Who explored: the spread the person was drawn from, and how far they were drawn from
   /// the model (bones' RMS difference, the band's offset at the start).
   struct Person {

@@ -31,7 +31,7 @@ void ExplorationSession::addTrackResult(const vision::TrackResult& result) {
   ++counters_.frames;
   if (!result.T_left_band) ++counters_.frames_lost;
   if (newest_glove_time_) sync_.frame_behind_glove.add(1000.0 * toSeconds(*newest_glove_time_ - result.time));
-  const Frame frame{result.time, result.T_left_band, result.quality};
+  const Frame frame{result.time, result.T_left_band, result.quality, result.covariance};
   // Ours: samples up to this frame's time can be placed now; later ones wait for the next
   // frame. The paper's mode takes every sample there is and fuses the latest with this frame,
   // however much newer it is: the camera stream's lag goes into its points.
@@ -74,11 +74,15 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
 
   std::optional<Transform3> T_left_band;
   double quality = 0.0;
+  PoseUncertainty uncertainty;
   bool stale = false;
   const double sample_to_frame_ms = 1000.0 * toSeconds(after->time - sample.time);
   if (options_.method == Method::kPaper) {
     T_left_band = after->T_left_band;
     quality = after->quality;
+    if (after->covariance) uncertainty.covariance = *after->covariance;
+    // The pose is the frame's, the sample is from another time: the band moved in between.
+    uncertainty.timing_sd_s = std::hypot(toSeconds(after->time - sample.time), options_.frame_time_sd_s);
     sync_.pose_offset.add(std::abs(sample_to_frame_ms));
   } else if (before == nullptr || toSeconds(after->time - before->time) > options_.max_frame_gap_s) {
     stale = true;
@@ -87,8 +91,20 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
     const double s = span > 0 ? toSeconds(sample.time - before->time) / span : 1.0;
     T_left_band = interpolate(*before->T_left_band, *after->T_left_band, s);
     quality = std::min(before->quality, after->quality);
+    // The blend of the two poses' covariances, as if their errors were the same error: the
+    // tracker's errors change slowly from frame to frame, so averaging does not shrink them.
+    if (before->covariance && after->covariance)
+      uncertainty.covariance = (1.0 - s) * *before->covariance + s * *after->covariance;
+    uncertainty.timing_sd_s = options_.frame_time_sd_s;
     sync_.pose_offset.add(0.0);
     sync_.sample_wait.add(sample_to_frame_ms);
+  }
+  // The band's velocity, from the frames on either side, for what an error in time costs.
+  if (before != nullptr && before->T_left_band && after->T_left_band && after->time > before->time) {
+    const double span = toSeconds(after->time - before->time);
+    const Transform3 T_before_after = before->T_left_band->inverse() * *after->T_left_band;
+    const Eigen::AngleAxisd turn(T_before_after.rotation());
+    uncertainty.velocity << turn.angle() * turn.axis() / span, T_before_after.translation() / span;
   }
   bool any_contact = false;
   for (hand::Finger finger : hand::kAllFingers)
@@ -101,12 +117,13 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
     if (any_contact) ++counters_.rejected_lost_band;
     return;
   }
-  fuse(sample, validated, T_left_band, quality, closed);
+  fuse(sample, validated, T_left_band, quality, closed, uncertainty);
 }
 
 void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::ValidatedSample& validated,
                               const std::optional<Transform3>& T_left_band, double quality,
-                              const std::array<bool, hand::kFingerCount>& closed) {
+                              const std::array<bool, hand::kFingerCount>& closed,
+                              const PoseUncertainty& uncertainty) {
   ++counters_.fused_updates;
   const hand::JointVector theta = calibration_.jointAngles(sample.raw);
   const Transform3 T_world_wrist = options_.T_world_left * *T_left_band * options_.T_band_wrist;
@@ -126,8 +143,16 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
       ++counters_.rejected_invalid_joint;
       continue;
     }
+    const Transform3 T_world_band = options_.T_world_left * *T_left_band;
+    const Vector3 p_band_tip = options_.T_band_wrist * T_wrist_tips[f].translation();
+    // The band's twist moves the fingertip by R_world_band (w x p + v).
+    Eigen::Matrix<double, 3, 6> by_twist;
+    by_twist << -T_world_band.linear() * skew(p_band_tip), T_world_band.linear();
+    const Vector3 velocity = by_twist * uncertainty.velocity;
+    const Matrix3 covariance = by_twist * uncertainty.covariance * by_twist.transpose() +
+                               std::pow(uncertainty.timing_sd_s, 2) * velocity * velocity.transpose();
     contacts_.push_back({T_world_wrist * T_wrist_tips[f].translation(), finger, sample.time, T_world_wrist,
-                         quality, theta, sample.raw, options_.T_world_left * *T_left_band});
+                         quality, theta, sample.raw, T_world_band, covariance});
     ++counters_.contacts;
   }
 }

@@ -42,6 +42,11 @@ struct ContactPoint {
   /// glove's raw reading and the band's pose.
   Eigen::VectorXd raw;
   Transform3 T_world_band = Transform3::Identity();
+  /// How uncertain `p_world` is (m^2, world frame), from what the session knows at the time:
+  /// the band pose's covariance (the tracker's, blended between the two frames that bracket the
+  /// sample) through the lever arm from the band to the fingertip, and the band's motion over
+  /// the time a frame's exposure leaves open. The calibration's share is not in it yet.
+  Matrix3 covariance = Matrix3::Zero();
 };
 
 struct SessionOptions {
@@ -52,6 +57,9 @@ struct SessionOptions {
   double max_frame_gap_s = 0.1;
   Transform3 T_world_left = Transform3::Identity();  ///< the rig's placement
   Transform3 T_band_wrist = Transform3::Identity();  ///< the setup's band-to-wrist offset
+  /// How far a frame's time may be from the middle of its exposure (sd): a camera driver's
+  /// timestamps jitter by a few milliseconds (docs/exploration.md).
+  double frame_time_sd_s = 0.002;
 };
 
 /// Why updates registered no point although a switch was closed.
@@ -111,11 +119,20 @@ class ExplorationSession {
     Timestamp time;
     std::optional<Transform3> T_left_band;
     double quality = 0.0;
+    std::optional<Matrix6> covariance;  ///< the tracker's, of the pose's twist in the band frame
+  };
+  /// What the fused band pose knows of its own error: its covariance (zero when the tracker
+  /// gave none), and the band's velocity as a twist in its frame (per second) with how long the
+  /// pose's time is uncertain by.
+  struct PoseUncertainty {
+    Matrix6 covariance = Matrix6::Zero();
+    Vector6 velocity = Vector6::Zero();
+    double timing_sd_s = 0.0;
   };
   void consume(const glove::GloveSample& sample, const Frame* before, const Frame* after, bool fuse);
   void fuse(const glove::GloveSample& sample, const glove::ValidatedSample& validated,
             const std::optional<Transform3>& T_left_band, double quality,
-            const std::array<bool, hand::kFingerCount>& closed);
+            const std::array<bool, hand::kFingerCount>& closed, const PoseUncertainty& uncertainty);
   bool fingerCounts(hand::Finger finger) const;
 
   const hand::HandModel& model_;

@@ -6,16 +6,10 @@
 namespace hx::shape {
 namespace {
 
-Matrix3 cross(const Vector3& v) {
-  Matrix3 m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
-
 /// SO(3)'s right Jacobian: R(w + dw) = R(w) Exp(J_r(w) dw) to first order.
 Matrix3 rightJacobian(const Vector3& w) {
   const double theta2 = w.squaredNorm();
-  const Matrix3 W = cross(w);
+  const Matrix3 W = skew(w);
   double a, b;  // (1 - cos t) / t^2 and (t - sin t) / t^3, by their series near 0
   if (theta2 < 1e-8) {
     a = 0.5 - theta2 / 24.0;

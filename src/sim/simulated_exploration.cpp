@@ -222,7 +222,7 @@ bool SimulatedExploration::step() {
       }
       if (auto* wrist = std::get_if<explore::WristPose>(&*event)) {
         pipeline_->addWristPose(wrist->time, wrist->T_world_wrist);
-        addJointErrors();
+        addContactTruth();
         ++frame_index_;
         return true;
       }
@@ -258,7 +258,7 @@ bool SimulatedExploration::step() {
     if (robot_ && scenario_.robot->wrist == Scenario::Robot::Wrist::kGiven) {
       // The arm's forward kinematics give the wrist pose: nothing to render or track.
       pipeline_->addWristPose(t, operator_->wristAt(t));
-      addJointErrors();
+      addContactTruth();
       ++frame_index_;
       return true;
     }
@@ -288,17 +288,22 @@ bool SimulatedExploration::step() {
     tracked.rotation_error_deg = radToDeg(rotationDistance(*last_track.T_left_band, T_left_band));
   }
   truth_.tracked_frames.push_back(tracked);
-  addJointErrors();
+  addContactTruth();
   ++frame_index_;
   return true;
 }
 
-void SimulatedExploration::addJointErrors() {
-  // The glove's joint error at each new contact, over the joints the glove senses.
+void SimulatedExploration::addContactTruth() {
+  // At each new contact: where its fingertip truly was, and the glove's joint error over the
+  // joints it senses.
   const auto& contacts = pipeline_->session().contacts();
   for (; contacts_checked_ < contacts.size(); ++contacts_checked_) {
     const explore::ContactPoint& contact = contacts[contacts_checked_];
     const hand::JointVector truth = operator_->at(contact.time).theta;
+    const hand::HandModel& true_hand = robot_ ? robot_->model : person_.hand();
+    truth_.contact_fingertips.push_back(
+        operator_->wristAt(contact.time) *
+        hand::fingertipPoses(true_hand, truth)[static_cast<std::size_t>(contact.finger)].translation());
     for (int j = 0; j < truth.size(); ++j) {
       if (profile_->jointSources()[j].kind != glove::JointSource::Kind::kSensor ||
           !std::isfinite(contact.theta[j]))

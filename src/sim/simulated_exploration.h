@@ -77,8 +77,8 @@ class SimulatedExploration final : public explore::Exploration {
   /// Or a robot's hand (Scenario::robot), and where its drawing mounts the band on its wrist.
   std::optional<hand::UrdfHand> robot_;
   Transform3 T_band_wrist_mount_ = Transform3::Identity();
-  /// The joint error of the contacts added since the last call, into the truth.
-  void addJointErrors();
+  /// The joint errors and true fingertips of the contacts added since the last call, into the truth.
+  void addContactTruth();
   /// The robot's encoder readings and contacts at time t.
   glove::GloveSample encoderSample(Timestamp t, const OperatorState& state) const;
   std::unique_ptr<glove::GloveProfile> profile_;
