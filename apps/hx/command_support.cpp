@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <random>
+#include <unistd.h>
 
 #include "core/data_paths.h"
 #include "core/error.h"
@@ -65,6 +67,27 @@ std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec,
                                                          poseScript(model, rest, seed + 1), 100.0, duration);
   }
   return glove::openGloveDevice(spec, profile, clock);  // names the other specs when it is none
+}
+
+ProgressLine::ProgressLine() : terminal_(isatty(STDERR_FILENO) == 1) {}
+
+void ProgressLine::show(const std::string& text, double fraction) {
+  if (terminal_) {
+    std::cerr << "\r" << text << "\033[K" << std::flush;  // and clear what a longer line left
+    shown_ = true;
+    return;
+  }
+  const int quarter = fraction < 0.0 ? -1 : static_cast<int>(std::floor(std::min(1.0, fraction) * 4.0));
+  const bool due = fraction < 0.0 ? updates_ % 10 == 0 : quarter != last_quarter_;
+  ++updates_;
+  if (!due) return;
+  last_quarter_ = quarter;
+  std::cerr << text << "\n" << std::flush;
+}
+
+void ProgressLine::finish() {
+  if (terminal_ && shown_) std::cerr << "\n";
+  shown_ = false;
 }
 
 }  // namespace hx::cli

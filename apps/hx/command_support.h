@@ -30,4 +30,23 @@ std::unique_ptr<glove::GloveSource> openGloveSource(const std::string& spec,
                                                     const hand::HandModel& model, std::uint64_t seed,
                                                     double seconds, const SessionClock& clock);
 
+/// A progress line on stderr. On a terminal it is redrawn in place. Where stderr is a file or a
+/// pipe (a log, a CI job), a carriage return would glue every update into one line, so each
+/// update that crosses a quarter of the work gets a line of its own (every tenth update
+/// when the length is unknown).
+class ProgressLine {
+ public:
+  ProgressLine();
+  /// Shows `text`, `fraction` (0 to 1) of the way through; a negative fraction: length unknown.
+  void show(const std::string& text, double fraction);
+  /// Ends the line on a terminal, so that what follows starts a line of its own.
+  void finish();
+
+ private:
+  bool terminal_;
+  bool shown_ = false;
+  int last_quarter_ = -1;
+  long long updates_ = 0;
+};
+
 }  // namespace hx::cli

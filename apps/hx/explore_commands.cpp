@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "calibration/hand_calibration_file.h"
+#include "command_support.h"
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -185,24 +186,26 @@ void runToEnd(explore::Exploration& exploration, const std::string& method, doub
   double duration_s = exploration.duration_s();
   if (stop_after_s > 0.0) duration_s = duration_s > 0.0 ? std::min(stop_after_s, duration_s) : stop_after_s;
   int last_step = -1;
+  ProgressLine progress;
   try {
     while ((duration_s <= 0.0 || exploration.elapsed_s() <= duration_s) && exploration.step()) {
       // Percent of a known length, else every whole second.
-      const int step = duration_s > 0.0
-                           ? static_cast<int>(std::min(1.0, exploration.elapsed_s() / duration_s) * 100.0)
-                           : static_cast<int>(exploration.elapsed_s());
+      const double fraction = duration_s > 0.0 ? std::min(1.0, exploration.elapsed_s() / duration_s) : -1.0;
+      const int step =
+          duration_s > 0.0 ? static_cast<int>(fraction * 100.0) : static_cast<int>(exploration.elapsed_s());
       if (step != last_step && (duration_s <= 0.0 || step % 5 == 0)) {
-        std::cerr << "\rexploring " << exploration.name() << " (" << method
-                  << "): " << (duration_s > 0.0 ? std::to_string(step) + " %" : std::to_string(step) + " s")
-                  << ", " << exploration.session().contacts().size() << " points" << std::flush;
+        progress.show("exploring " + exploration.name() + " (" + method + "): " +
+                          (duration_s > 0.0 ? std::to_string(step) + " %" : std::to_string(step) + " s") +
+                          ", " + std::to_string(exploration.session().contacts().size()) + " points",
+                      fraction);
         last_step = step;
       }
     }
   } catch (...) {
-    std::cerr << "\n";  // the error that follows starts a line of its own
+    progress.finish();  // the error that follows starts a line of its own
     throw;
   }
-  std::cerr << "\n";
+  progress.finish();
 }
 
 // cloud.ply, .pcd, .xyz, .csv, plot.png, report.json, shape.json and shape.iv (when a shape

@@ -107,6 +107,7 @@ int runRetarget(const RetargetOptions& options) {
   std::size_t contacts_seen = 0;
   const double duration_s = replay.playback->info().duration_s;
   int last_percent = -1;
+  ProgressLine progress;
   while (exploration.step()) {
     const explore::ExplorationSession& session = exploration.session();
     // The fingers that touched since the last frame.
@@ -146,11 +147,12 @@ int runRetarget(const RetargetOptions& options) {
     ++frames;
     const int percent = duration_s > 0.0 ? static_cast<int>(std::min(1.0, t_s / duration_s) * 100.0) : 0;
     if (!options.json && percent != last_percent && percent % 5 == 0) {
-      std::cerr << "\rretargeting " << options.session << ": " << percent << " %" << std::flush;
+      progress.show("retargeting " + options.session + ": " + std::to_string(percent) + " %",
+                    percent / 100.0);
       last_percent = percent;
     }
   }
-  if (!options.json) std::cerr << "\n";
+  progress.finish();
   joints.close();
   writeFileAtomically(wrist_file, wrist);
   writeFileAtomically(errors_file, errors);

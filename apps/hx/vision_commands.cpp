@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "command_support.h"
 #include "commands.h"
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
@@ -75,6 +76,7 @@ int runTrack(const VisionOptions& options) {
   long long counts[3] = {0, 0, 0};
   const long long total = *source->size();
   long long pairs_read = 0;
+  ProgressLine progress;
   while (auto frame = source->next()) {
     if (frame->left.size() != cv::Size(rig.left.width, rig.left.height)) {
       throw std::runtime_error("frame " + std::to_string(frame->index) + " is " +
@@ -87,11 +89,12 @@ int runTrack(const VisionOptions& options) {
     out << poseRow(frame->index, vision::statusName(result.status), result.T_left_band);
     if (!out) throw FileError({options.out, {}, {}}, "cannot write the pose file (is the disk full?)");
     if (++pairs_read % 10 == 0 || source->finished()) {
-      std::cerr << "\rtracking pair " << pairs_read << " / " << total << " (image " << frame->index << ")"
-                << std::flush;
+      progress.show("tracking pair " + std::to_string(pairs_read) + " / " + std::to_string(total) +
+                        " (image " + std::to_string(frame->index) + ")",
+                    total > 0 ? static_cast<double>(pairs_read) / static_cast<double>(total) : -1.0);
     }
   }
-  std::cerr << "\n";
+  progress.finish();
   std::cout << "wrote " << options.out << ": " << counts[0] << " initialized, " << counts[1] << " tracking, "
             << counts[2] << " lost; " << source->counters().dropped << " pairs dropped\n";
   return 0;
@@ -151,6 +154,7 @@ int runRender(const VisionOptions& options) {
   const auto poses = sim::explorationTrajectory(options.frames, 30.0, options.seed);
   std::ofstream truth(folder / "truth.csv", std::ios::trunc);
   truth << kPoseHeader;
+  ProgressLine progress;
   for (int i = 0; i < options.frames; ++i) {
     const vision::StereoFrame frame =
         renderer.render(Timestamp::fromSeconds(i / 30.0), i, poses[i],
@@ -162,9 +166,10 @@ int runRender(const VisionOptions& options) {
     cv::imwrite((folder / name).string(), frame.right);
     truth << poseRow(i, frame.band_visible_true.value_or(false) ? "visible" : "hidden", poses[i]);
     if (i % 10 == 0 || i + 1 == options.frames)
-      std::cerr << "\rrendering frame " << i + 1 << " / " << options.frames << std::flush;
+      progress.show("rendering frame " + std::to_string(i + 1) + " / " + std::to_string(options.frames),
+                    static_cast<double>(i + 1) / options.frames);
   }
-  std::cerr << "\n";
+  progress.finish();
   std::cout << "wrote " << options.frames << " stereo pairs, stereo.yaml and truth.csv to " << options.out
             << "\n";
   return 0;
