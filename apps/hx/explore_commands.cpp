@@ -622,10 +622,9 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
   auto options = std::make_shared<ExploreOptions>();
   CLI::App* explore = app.add_subcommand(
       "explore", "Run an exploration session (a simulated scenario, or --live devices) and print its report");
-  explore
-      ->add_option("--scenario", options->scenario,
-                   "circle, triangle, grid, box, sphere, cylinder, ellipsoid, mug, pear, or a scenario file")
-      ->capture_default_str();
+  std::string shipped;  // from the folder, so that a new scenario is named here too
+  for (const std::string& name : sim::shippedScenarios()) shipped += name + ", ";
+  explore->add_option("--scenario", options->scenario, shipped + "or a scenario file")->capture_default_str();
   explore->add_option("--method", options->method, "paper (as the paper) or best")
       ->capture_default_str()
       ->check(CLI::IsMember({"paper", "best"}));
