@@ -165,6 +165,7 @@ HandCalibration parseRoot(const io::YamlNode& root, const glove::GloveProfile& p
                               {},
                               static_cast<int>(root["touches"].asInteger(0, 1000000)),
                               static_cast<int>(root["iterations"].asInteger(0, 1000000)),
+                              {},
                               {}};
   for (const io::YamlNode& r : root["residuals"].elements()) {
     calibration.residuals.push_back({r["touch"].asString(), fingerOf(r["finger"]),

@@ -465,6 +465,82 @@ void checkTouches(const hand::HandModel& model, const glove::GloveCalibration& g
   }
 }
 
+// Every parameter block the solver can have, in the order of ParameterCovariance: the band,
+// the bones, the glove blocks; and each one's prior sd, for the blocks no touch reached.
+struct Layout {
+  std::vector<int> bone_frames, glove_joints;
+  std::vector<std::pair<const double*, int>> blocks;  // start, size
+  std::vector<double> prior_sd;                        // per parameter
+};
+
+Layout layoutOf(const hand::HandModel& model, const glove::GloveCalibration& glove,
+                const TouchCalibrationOptions& options, const Estimate& estimate) {
+  Layout layout;
+  layout.blocks.emplace_back(estimate.band.data(), 6);
+  const double band_sd_rad = degToRad(options.band_offset_sd_deg), band_sd_m = mmToM(options.band_offset_sd_mm);
+  layout.prior_sd = {band_sd_rad, band_sd_rad, band_sd_rad, band_sd_m, band_sd_m, band_sd_m};
+  for (std::size_t f = 0; f < model.frames().size(); ++f) {
+    if (model.frames()[f].offset.translation().norm() <= kMinBone_m) continue;
+    layout.bone_frames.push_back(static_cast<int>(f));
+    layout.blocks.emplace_back(&estimate.bone[f], 1);
+    layout.prior_sd.push_back(options.bone_scale_sd);
+  }
+  for (std::size_t j = 0; j < estimate.glove.size(); ++j) {
+    if (estimate.glove[j].empty()) continue;
+    layout.glove_joints.push_back(static_cast<int>(j));
+    layout.blocks.emplace_back(estimate.glove[j].data(), static_cast<int>(estimate.glove[j].size()));
+    // The gauge joint's offset is held where the held poses put it; the band's turn carries it.
+    layout.prior_sd.push_back(static_cast<int>(j) == estimate.gauge_joint ? 0.0
+                                                                         : degToRad(options.glove_offset_sd_deg));
+    for (int s : estimate.glove_sensors[j]) {
+      const glove::SensorSpec& sensor = glove.profile().sensors()[static_cast<std::size_t>(s)];
+      layout.prior_sd.push_back(degToRad(options.glove_gain_sd_deg) / (sensor.raw_max - sensor.raw_min));
+    }
+  }
+  return layout;
+}
+
+HandCalibration::ParameterCovariance parameterCovariance(const hand::HandModel& model,
+                                                         const glove::GloveCalibration& glove,
+                                                         const TouchCalibrationOptions& options,
+                                                         const Solve& all, ceres::Problem& problem) {
+  const Layout layout = layoutOf(model, glove, options, all.estimate);
+  HandCalibration::ParameterCovariance result{layout.bone_frames, layout.glove_joints, {}};
+  // The blocks the touches reached, jointly from Ceres; the others keep their priors.
+  std::vector<const double*> used;
+  std::vector<Eigen::Index> used_at;
+  Eigen::Index size = 0;
+  for (const auto& [block, block_size] : layout.blocks) {
+    if (block == all.estimate.band.data() || all.used_blocks.count(const_cast<double*>(block))) {
+      used.push_back(block);
+      used_at.push_back(size);
+    }
+    size += block_size;
+  }
+  ceres::Covariance::Options covariance_options;
+  covariance_options.algorithm_type = ceres::DENSE_SVD;
+  covariance_options.null_space_rank = -1;
+  ceres::Covariance covariance(covariance_options);
+  if (!covariance.Compute(used, &problem)) return result;
+  Eigen::Index used_size = 0;
+  for (const double* block : used) used_size += problem.ParameterBlockSize(block);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> joint(used_size, used_size);
+  if (!covariance.GetCovarianceMatrix(used, joint.data())) return result;
+  result.matrix = Eigen::MatrixXd::Zero(size, size);
+  for (Eigen::Index i = 0; i < size; ++i) result.matrix(i, i) = std::pow(layout.prior_sd[static_cast<std::size_t>(i)], 2);
+  // Scatter the joint matrix to where its blocks sit.
+  std::vector<Eigen::Index> at_of_used_parameter;
+  for (std::size_t b = 0; b < used.size(); ++b) {
+    for (int k = 0; k < problem.ParameterBlockSize(used[b]); ++k) at_of_used_parameter.push_back(used_at[b] + k);
+  }
+  for (Eigen::Index r = 0; r < used_size; ++r) {
+    for (Eigen::Index q = 0; q < used_size; ++q)
+      result.matrix(at_of_used_parameter[static_cast<std::size_t>(r)], at_of_used_parameter[static_cast<std::size_t>(q)]) =
+          joint(r, q);
+  }
+  return result;
+}
+
 }  // namespace
 
 std::string describeTouch(const Touch& touch) {
@@ -504,6 +580,57 @@ Vector3 fingertipInWorld(const hand::HandModel& model, const glove::GloveCalibra
   return predictFingertip<double>(m, origin.glove_sensors, m.blocks.data());
 }
 
+Matrix3 fingertipCovariance(const HandCalibration& calibration, const hand::HandModel& scaled_model,
+                            hand::Finger finger, const TouchSample& sample) {
+  const HandCalibration::ParameterCovariance& parameters = calibration.parameter_covariance;
+  if (parameters.matrix.size() == 0) return Matrix3::Zero();
+  // The Jacobian of the fingertip by the parameters at the calibration itself: the solver's
+  // model taken around its result (which moves the glove's, the band's and the bones' origin,
+  // not how the fingertip depends on their changes, but for the bones' scale).
+  Estimate origin = startEstimate(scaled_model, calibration.glove);
+  const SampleModel m = sampleModel(scaled_model, calibration.glove, calibration.T_band_wrist, finger, sample, origin);
+  ceres::DynamicAutoDiffCostFunction<TouchCost, kStride> cost(
+      new TouchCost{&m, &origin.glove_sensors, TouchTarget{}, 1.0});
+  for (int size : m.block_sizes) cost.AddParameterBlock(size);
+  cost.SetNumResiduals(3);
+  std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>> by_block;
+  std::vector<double*> jacobians;
+  for (int size : m.block_sizes) {
+    by_block.emplace_back(3, size);
+    jacobians.push_back(by_block.back().data());
+  }
+  Vector3 tip;
+  if (!cost.Evaluate(m.blocks.data(), tip.data(), jacobians.data())) return Matrix3::Zero();
+
+  // Each block's columns in the parameters' order.
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, parameters.matrix.cols());
+  const auto bone_column = [&](int frame) -> Eigen::Index {
+    const auto it = std::find(parameters.bone_frames.begin(), parameters.bone_frames.end(), frame);
+    return it == parameters.bone_frames.end() ? -1 : 6 + (it - parameters.bone_frames.begin());
+  };
+  Eigen::Index glove_start = 6 + static_cast<Eigen::Index>(parameters.bone_frames.size());
+  std::vector<Eigen::Index> glove_column(origin.glove.size(), -1);
+  for (int j : parameters.glove_joints) {
+    glove_column[static_cast<std::size_t>(j)] = glove_start;
+    glove_start += static_cast<Eigen::Index>(origin.glove[static_cast<std::size_t>(j)].size());
+  }
+  for (std::size_t b = 0; b < m.blocks.size(); ++b) {
+    const double* block = m.blocks[b];
+    if (block == origin.band.data()) {
+      J.leftCols<6>() += by_block[b];
+    } else if (m.glove_joint_of_block[b] >= 0) {
+      const Eigen::Index at = glove_column[static_cast<std::size_t>(m.glove_joint_of_block[b])];
+      if (at >= 0) J.middleCols(at, m.block_sizes[b]) += by_block[b];
+    } else {
+      // A bone: the solver scales the model's own length, here already scaled by the result.
+      const auto frame = static_cast<int>(block - origin.bone.data());
+      const Eigen::Index at = bone_column(frame);
+      if (at >= 0) J.col(at) += by_block[b].col(0) / calibration.bone_scales[static_cast<std::size_t>(frame)];
+    }
+  }
+  return J * parameters.matrix * J.transpose();
+}
+
 hand::HandModel HandCalibration::scaledModel(const hand::HandModel& model) const {
   return hand::withBoneScales(model, bone_scales);
 }
@@ -529,6 +656,7 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
                          {},
                          static_cast<int>(n),
                          all.iterations,
+                         {},
                          {}};
   result.provenance.date_utc = utcNow();
   result.provenance.touches_hash = hashTouches(touches);
@@ -602,33 +730,24 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
     }
   }
 
-  // Uncertainties of the band and the bones, from the full solve's covariance.
-  ceres::Covariance::Options covariance_options;
-  covariance_options.algorithm_type = ceres::DENSE_SVD;
-  covariance_options.null_space_rank = -1;
-  ceres::Covariance covariance(covariance_options);
-  std::vector<std::pair<const double*, const double*>> pairs{
-      {all.estimate.band.data(), all.estimate.band.data()}};
-  std::vector<std::size_t> bones;
-  for (std::size_t f = 0; f < all.estimate.bone.size(); ++f) {
-    if (!all.used_blocks.count(&all.estimate.bone[f])) continue;
-    pairs.emplace_back(&all.estimate.bone[f], &all.estimate.bone[f]);
-    bones.push_back(f);
-  }
-  if (covariance.Compute(pairs, &problem)) {
-    double band[36];
-    covariance.GetCovarianceBlock(all.estimate.band.data(), all.estimate.band.data(), band);
+  // The parameters' covariance, from the full solve: the band's and the bones' uncertainties
+  // named for the person, and all of it for carrying to contacts.
+  result.parameter_covariance = parameterCovariance(model, glove_start, options, all, problem);
+  const Eigen::MatrixXd& covariance = result.parameter_covariance.matrix;
+  if (covariance.size() > 0) {
     const char* axes = "xyz";
     for (int k = 0; k < 3; ++k)
       result.uncertainties.push_back(
-          {std::string("band ") + axes[k], mToMm(std::sqrt(band[(3 + k) * 6 + 3 + k])), "mm"});
+          {std::string("band ") + axes[k], mToMm(std::sqrt(covariance(3 + k, 3 + k))), "mm"});
     for (int k = 0; k < 3; ++k)
       result.uncertainties.push_back(
-          {std::string("band rotation ") + axes[k], radToDeg(std::sqrt(band[k * 6 + k])), "deg"});
-    for (std::size_t f : bones) {
-      double variance = 0.0;
-      covariance.GetCovarianceBlock(&all.estimate.bone[f], &all.estimate.bone[f], &variance);
-      result.uncertainties.push_back({model.frames()[f].name + " bone", 100.0 * std::sqrt(variance), "%"});
+          {std::string("band rotation ") + axes[k], radToDeg(std::sqrt(covariance(k, k))), "deg"});
+    const std::vector<int>& frames = result.parameter_covariance.bone_frames;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (!all.used_blocks.count(&all.estimate.bone[static_cast<std::size_t>(frames[i])])) continue;
+      const auto at = static_cast<Eigen::Index>(6 + i);
+      result.uncertainties.push_back(
+          {model.frames()[static_cast<std::size_t>(frames[i])].name + " bone", 100.0 * std::sqrt(covariance(at, at)), "%"});
     }
   }
 

@@ -124,6 +124,17 @@ struct HandCalibration {
     double hand_breadth_m = 0.0;
   } provenance;
 
+  /// The joint covariance of the solver's parameters, to carry what the calibration leaves
+  /// uncertain to any contact (fingertipCovariance()). Parameters no touch reached have their
+  /// prior's variance; empty when Ceres could not compute it.
+  struct ParameterCovariance {
+    std::vector<int> bone_frames;   ///< the frames whose length scale is a parameter, in order
+    std::vector<int> glove_joints;  ///< the joints with a glove block (offset, then a gain per sensor)
+    /// Over the band's turn and shift (6, rad and m, turning the band-to-wrist transform from
+    /// the left), then each bone's scale change, then each glove block, in the orders above.
+    Eigen::MatrixXd matrix;
+  } parameter_covariance;
+
   /// The hand model with this person's bones.
   hand::HandModel scaledModel(const hand::HandModel& model) const;
 };
@@ -141,6 +152,13 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
 /// depend on may be NaN.
 Vector3 fingertipInWorld(const hand::HandModel& model, const glove::GloveCalibration& glove,
                          const Transform3& T_band_wrist, hand::Finger finger, const TouchSample& sample);
+
+/// What the calibration's own uncertainty makes of the fingertip of `finger` for one sample:
+/// its covariance in the world (m^2), the parameters' covariance carried through the
+/// kinematics' Jacobian. `scaled_model` is HandCalibration::scaledModel(). Zero when the
+/// calibration has no parameter covariance.
+Matrix3 fingertipCovariance(const HandCalibration& calibration, const hand::HandModel& scaled_model,
+                            hand::Finger finger, const TouchSample& sample);
 
 /// FNV-1a 64-bit hash of the touches (targets and samples), as hex: identifies the data a
 /// calibration came from.

@@ -20,6 +20,7 @@ SessionOptions sessionOptions(const PipelineOptions& options) {
   session.method = options.method;
   session.T_world_left = options.T_world_left;
   session.T_band_wrist = options.T_band_wrist;
+  session.hand_calibration = options.hand_calibration;
   return session;
 }
 

@@ -29,6 +29,8 @@ struct PipelineOptions {
   /// An error budget's switch, for simulated frames only: take each frame's true band pose
   /// (where the band is visible) instead of tracking it, so that the tracker adds no error.
   bool band_pose_from_truth = false;
+  /// The calibration by touch, for the contacts' covariance (SessionOptions); may be null.
+  const calibration::HandCalibration* hand_calibration = nullptr;
 };
 
 class ExplorationPipeline {

@@ -149,8 +149,11 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
     Eigen::Matrix<double, 3, 6> by_twist;
     by_twist << -T_world_band.linear() * skew(p_band_tip), T_world_band.linear();
     const Vector3 velocity = by_twist * uncertainty.velocity;
-    const Matrix3 covariance = by_twist * uncertainty.covariance * by_twist.transpose() +
-                               std::pow(uncertainty.timing_sd_s, 2) * velocity * velocity.transpose();
+    Matrix3 covariance = by_twist * uncertainty.covariance * by_twist.transpose() +
+                         std::pow(uncertainty.timing_sd_s, 2) * velocity * velocity.transpose();
+    if (options_.hand_calibration != nullptr)
+      covariance += calibration::fingertipCovariance(*options_.hand_calibration, model_, finger,
+                                                     {sample.time, sample.raw, T_world_band});
     contacts_.push_back({T_world_wrist * T_wrist_tips[f].translation(), finger, sample.time, T_world_wrist,
                          quality, theta, sample.raw, T_world_band, covariance});
     ++counters_.contacts;

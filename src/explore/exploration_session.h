@@ -20,6 +20,7 @@
 #include <optional>
 #include <vector>
 
+#include "calibration/touch_calibration.h"
 #include "core/method.h"
 #include "core/transform.h"
 #include "glove/calibration.h"
@@ -60,6 +61,9 @@ struct SessionOptions {
   /// How far a frame's time may be from the middle of its exposure (sd): a camera driver's
   /// timestamps jitter by a few milliseconds (docs/exploration.md).
   double frame_time_sd_s = 0.002;
+  /// The calibration by touch the session runs on, when there is one: its parameters'
+  /// uncertainty goes into each contact's covariance. Must outlive the session.
+  const calibration::HandCalibration* hand_calibration = nullptr;
 };
 
 /// Why updates registered no point although a switch was closed.

@@ -238,6 +238,7 @@ void LiveExploration::startPipeline(std::optional<calibration::HandCalibration> 
     calibrated_model_ = hand_calibration_->scaledModel(hand_.model);
     calibration_ = std::make_unique<glove::GloveCalibration>(hand_calibration_->glove);
     options.T_band_wrist = hand_calibration_->T_band_wrist;
+    options.hand_calibration = &*hand_calibration_;
   } else {
     calibration_ =
         std::make_unique<glove::GloveCalibration>(glove::readCalibration(glove_calibration, *profile_));

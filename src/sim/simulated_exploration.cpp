@@ -170,6 +170,7 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
     if (!robot_) calibrated_model_ = hand_calibration_->scaledModel(hand_.model);
     *calibration_ = hand_calibration_->glove;
     options.T_band_wrist = hand_calibration_->T_band_wrist;
+    options.hand_calibration = &*hand_calibration_;
   }
   const hand::HandModel& pipeline_model = robot_              ? robot_->model
                                           : calibrated_model_ ? *calibrated_model_
