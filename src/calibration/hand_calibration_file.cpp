@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "core/atomic_file.h"
+#include "core/number_text.h"
 #include "core/units.h"
 #include "io/yaml_file.h"
 
@@ -115,6 +116,30 @@ std::string handCalibrationYaml(const HandCalibration& calibration, const hand::
   }
   out << YAML::EndSeq;
 
+  const HandCalibration::ParameterCovariance& parameters = calibration.parameter_covariance;
+  if (parameters.matrix.size() > 0) {
+    out << YAML::Key << "parameter_covariance"
+        << YAML::Comment(
+               "of the solver's parameters: the band's turn (rad) and shift (m), each bone's "
+               "scale change, each glove joint's offset (rad) and gains (rad per raw unit)")
+        << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "bone_frames" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int f : parameters.bone_frames) out << model.frames()[static_cast<std::size_t>(f)].name;
+    out << YAML::EndSeq;
+    out << YAML::Key << "glove_joints" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int j : parameters.glove_joints) out << model.joints()[static_cast<std::size_t>(j)].name;
+    out << YAML::EndSeq;
+    // Every digit: a variance of a gain is some 1e-9, which rounding to a thousandth would zero.
+    out << YAML::Key << "matrix" << YAML::Value << YAML::BeginSeq;
+    for (Eigen::Index r = 0; r < parameters.matrix.rows(); ++r) {
+      out << YAML::Flow << YAML::BeginSeq;
+      for (Eigen::Index q = 0; q < parameters.matrix.cols(); ++q)
+        out << YAML::Node(exactText(parameters.matrix(r, q)));
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndSeq << YAML::EndMap;
+  }
+
   out << YAML::Key << "glove" << YAML::Value;
   glove::emitCalibration(out, calibration.glove);
   out << YAML::EndMap;
@@ -127,6 +152,43 @@ void writeHandCalibration(const HandCalibration& calibration, const hand::HandMo
 }
 
 namespace {
+
+HandCalibration::ParameterCovariance parseParameterCovariance(const io::YamlNode& node,
+                                                              const glove::GloveCalibration& glove,
+                                                              const hand::HandModel& model) {
+  HandCalibration::ParameterCovariance parameters;
+  Eigen::Index size = 6;
+  for (const io::YamlNode& name : node["bone_frames"].elements()) {
+    const std::optional<int> frame = model.findFrame(name.asString());
+    if (!frame) name.fail("names no frame of the hand model");
+    parameters.bone_frames.push_back(*frame);
+    ++size;
+  }
+  for (const io::YamlNode& name : node["glove_joints"].elements()) {
+    const std::optional<int> joint = model.findJoint(name.asString());
+    if (!joint) name.fail("names no joint of the hand model");
+    parameters.glove_joints.push_back(*joint);
+    // An offset, and a gain for each sensor the joint's row of the calibration uses.
+    size += 1 + (glove.gain().row(*joint).array() != 0.0).count();
+  }
+  const io::YamlNode rows = node["matrix"];
+  if (static_cast<Eigen::Index>(rows.size()) != size) {
+    rows.fail("expected " + std::to_string(size) +
+              " rows (6 for the band, one per bone frame, and an offset "
+              "and a gain per sensor for each glove joint), got " +
+              std::to_string(rows.size()));
+  }
+  parameters.matrix.resize(size, size);
+  for (Eigen::Index r = 0; r < size; ++r) {
+    const io::YamlNode row = rows.at(static_cast<std::size_t>(r));
+    const std::vector<double> values = row.asDoubles(static_cast<std::size_t>(size));
+    for (Eigen::Index q = 0; q < size; ++q) parameters.matrix(r, q) = values[static_cast<std::size_t>(q)];
+    if (parameters.matrix(r, r) < 0.0) row.fail("expected a variance of at least 0 on the diagonal");
+  }
+  if (!parameters.matrix.isApprox(parameters.matrix.transpose(), 1e-9))
+    rows.fail("expected a symmetric matrix (a covariance)");
+  return parameters;
+}
 
 HandCalibration parseRoot(const io::YamlNode& root, const glove::GloveProfile& profile,
                           const hand::HandModel& model) {
@@ -179,6 +241,8 @@ HandCalibration parseRoot(const io::YamlNode& root, const glove::GloveProfile& p
     calibration.unobserved.push_back(what.asString());
   for (const io::YamlNode& finger : root["calibrated_fingers"].elements())
     calibration.calibrated_fingers.push_back(fingerOf(finger));
+  if (const std::optional<io::YamlNode> parameters = root.find("parameter_covariance"))
+    calibration.parameter_covariance = parseParameterCovariance(*parameters, calibration.glove, model);
   HandCalibration::Provenance& provenance = calibration.provenance;
   provenance.date_utc = root["date_utc"].asString();
   provenance.source = root["source"].asString();

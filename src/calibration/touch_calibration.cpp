@@ -470,14 +470,15 @@ void checkTouches(const hand::HandModel& model, const glove::GloveCalibration& g
 struct Layout {
   std::vector<int> bone_frames, glove_joints;
   std::vector<std::pair<const double*, int>> blocks;  // start, size
-  std::vector<double> prior_sd;                        // per parameter
+  std::vector<double> prior_sd;                       // per parameter
 };
 
 Layout layoutOf(const hand::HandModel& model, const glove::GloveCalibration& glove,
                 const TouchCalibrationOptions& options, const Estimate& estimate) {
   Layout layout;
   layout.blocks.emplace_back(estimate.band.data(), 6);
-  const double band_sd_rad = degToRad(options.band_offset_sd_deg), band_sd_m = mmToM(options.band_offset_sd_mm);
+  const double band_sd_rad = degToRad(options.band_offset_sd_deg),
+               band_sd_m = mmToM(options.band_offset_sd_mm);
   layout.prior_sd = {band_sd_rad, band_sd_rad, band_sd_rad, band_sd_m, band_sd_m, band_sd_m};
   for (std::size_t f = 0; f < model.frames().size(); ++f) {
     if (model.frames()[f].offset.translation().norm() <= kMinBone_m) continue;
@@ -490,8 +491,8 @@ Layout layoutOf(const hand::HandModel& model, const glove::GloveCalibration& glo
     layout.glove_joints.push_back(static_cast<int>(j));
     layout.blocks.emplace_back(estimate.glove[j].data(), static_cast<int>(estimate.glove[j].size()));
     // The gauge joint's offset is held where the held poses put it; the band's turn carries it.
-    layout.prior_sd.push_back(static_cast<int>(j) == estimate.gauge_joint ? 0.0
-                                                                         : degToRad(options.glove_offset_sd_deg));
+    layout.prior_sd.push_back(
+        static_cast<int>(j) == estimate.gauge_joint ? 0.0 : degToRad(options.glove_offset_sd_deg));
     for (int s : estimate.glove_sensors[j]) {
       const glove::SensorSpec& sensor = glove.profile().sensors()[static_cast<std::size_t>(s)];
       layout.prior_sd.push_back(degToRad(options.glove_gain_sd_deg) / (sensor.raw_max - sensor.raw_min));
@@ -527,16 +528,18 @@ HandCalibration::ParameterCovariance parameterCovariance(const hand::HandModel& 
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> joint(used_size, used_size);
   if (!covariance.GetCovarianceMatrix(used, joint.data())) return result;
   result.matrix = Eigen::MatrixXd::Zero(size, size);
-  for (Eigen::Index i = 0; i < size; ++i) result.matrix(i, i) = std::pow(layout.prior_sd[static_cast<std::size_t>(i)], 2);
+  for (Eigen::Index i = 0; i < size; ++i)
+    result.matrix(i, i) = std::pow(layout.prior_sd[static_cast<std::size_t>(i)], 2);
   // Scatter the joint matrix to where its blocks sit.
   std::vector<Eigen::Index> at_of_used_parameter;
   for (std::size_t b = 0; b < used.size(); ++b) {
-    for (int k = 0; k < problem.ParameterBlockSize(used[b]); ++k) at_of_used_parameter.push_back(used_at[b] + k);
+    for (int k = 0; k < problem.ParameterBlockSize(used[b]); ++k)
+      at_of_used_parameter.push_back(used_at[b] + k);
   }
   for (Eigen::Index r = 0; r < used_size; ++r) {
     for (Eigen::Index q = 0; q < used_size; ++q)
-      result.matrix(at_of_used_parameter[static_cast<std::size_t>(r)], at_of_used_parameter[static_cast<std::size_t>(q)]) =
-          joint(r, q);
+      result.matrix(at_of_used_parameter[static_cast<std::size_t>(r)],
+                    at_of_used_parameter[static_cast<std::size_t>(q)]) = joint(r, q);
   }
   return result;
 }
@@ -588,7 +591,8 @@ Matrix3 fingertipCovariance(const HandCalibration& calibration, const hand::Hand
   // model taken around its result (which moves the glove's, the band's and the bones' origin,
   // not how the fingertip depends on their changes, but for the bones' scale).
   Estimate origin = startEstimate(scaled_model, calibration.glove);
-  const SampleModel m = sampleModel(scaled_model, calibration.glove, calibration.T_band_wrist, finger, sample, origin);
+  const SampleModel m =
+      sampleModel(scaled_model, calibration.glove, calibration.T_band_wrist, finger, sample, origin);
   ceres::DynamicAutoDiffCostFunction<TouchCost, kStride> cost(
       new TouchCost{&m, &origin.glove_sensors, TouchTarget{}, 1.0});
   for (int size : m.block_sizes) cost.AddParameterBlock(size);
@@ -603,7 +607,8 @@ Matrix3 fingertipCovariance(const HandCalibration& calibration, const hand::Hand
   if (!cost.Evaluate(m.blocks.data(), tip.data(), jacobians.data())) return Matrix3::Zero();
 
   // Each block's columns in the parameters' order.
-  Eigen::Matrix<double, 3, Eigen::Dynamic> J = Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, parameters.matrix.cols());
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J =
+      Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, parameters.matrix.cols());
   const auto bone_column = [&](int frame) -> Eigen::Index {
     const auto it = std::find(parameters.bone_frames.begin(), parameters.bone_frames.end(), frame);
     return it == parameters.bone_frames.end() ? -1 : 6 + (it - parameters.bone_frames.begin());
@@ -746,8 +751,8 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
     for (std::size_t i = 0; i < frames.size(); ++i) {
       if (!all.used_blocks.count(&all.estimate.bone[static_cast<std::size_t>(frames[i])])) continue;
       const auto at = static_cast<Eigen::Index>(6 + i);
-      result.uncertainties.push_back(
-          {model.frames()[static_cast<std::size_t>(frames[i])].name + " bone", 100.0 * std::sqrt(covariance(at, at)), "%"});
+      result.uncertainties.push_back({model.frames()[static_cast<std::size_t>(frames[i])].name + " bone",
+                                      100.0 * std::sqrt(covariance(at, at)), "%"});
     }
   }
 

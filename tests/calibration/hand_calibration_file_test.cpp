@@ -59,7 +59,17 @@ TEST(HandCalibrationFile, RoundTripsToTheSameFingertips) {
     const Vector3 p_read =
         fingertipInWorld(model_read, read.glove, read.T_band_wrist, touch.finger, touch.samples.front());
     EXPECT_LT(mToMm((p_read - p_written).norm()), 0.01);
+    // And so is how sure they are: the parameters' covariance comes back digit for digit.
+    const Matrix3 covariance_written =
+        fingertipCovariance(written, model_written, touch.finger, touch.samples.front());
+    const Matrix3 covariance_read =
+        fingertipCovariance(read, model_read, touch.finger, touch.samples.front());
+    EXPECT_GT(covariance_written.trace(), 0.0);
+    EXPECT_LT((covariance_read - covariance_written).norm(), 1e-3 * covariance_written.norm());
   }
+  EXPECT_EQ(read.parameter_covariance.bone_frames, written.parameter_covariance.bone_frames);
+  EXPECT_EQ(read.parameter_covariance.glove_joints, written.parameter_covariance.glove_joints);
+  EXPECT_EQ(read.parameter_covariance.matrix, written.parameter_covariance.matrix);
 }
 
 TEST(HandCalibrationFile, TellsAHandCalibrationFromAGloveCalibration) {
@@ -103,6 +113,13 @@ TEST(HandCalibrationFile, AMalformedFileNamesTheLineAndTheProblem) {
   expectError("translation_mm: [45, ", "translation_mm: [45, 1, ", "expected a list of 3 numbers");
   expectError("\nresidual_mm:", "\nresidual_nm: 1\nresidual_mm:", "unknown key 'residual_nm'");
   expectError("profile: paper-23", "profile: cyberglove-22", "for the glove profile 'cyberglove-22'");
+  expectError("bone_frames: [", "bone_frames: [index_pipe, ", "names no frame of the hand model");
+  // One bone frame more than the matrix has rows for.
+  const std::string first_bone =
+      world.model()
+          .frames()[static_cast<std::size_t>(calibration.parameter_covariance.bone_frames.front())]
+          .name;
+  expectError("bone_frames: [", "bone_frames: [" + first_bone + ", ", "rows (6 for the band");
 }
 
 }  // namespace
