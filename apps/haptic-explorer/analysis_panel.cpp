@@ -77,6 +77,8 @@ void AnalysisPanel::showPicked(const std::optional<explore::CloudPoint>& point, 
           .arg(point->finger >= 0 ? hand::fingerName(static_cast<hand::Finger>(point->finger)) : "unknown");
   if (std::isfinite(point->time_s)) text += tr(", t = %1 s").arg(point->time_s, 0, 'f', 3);
   if (std::isfinite(point->quality)) text += tr(", quality %1").arg(point->quality, 0, 'f', 2);
+  if (point->covariance)
+    text += tr(", sd up to %1 mm").arg(mToMm(explore::longestAxisSd(*point->covariance)), 0, 'f', 2);
   ui_->analysis_picked->setText(text);
 }
 

@@ -19,6 +19,7 @@ CloudInspector::CloudInspector(SoQtExaminerViewer* viewer, AnalysisPanel* panel,
       fitter_(new ShapeFitter(this)) {
   root_->addChild(graph_.root());
   root_->addChild(shape_graph_.root());
+  root_->addChild(ellipsoids_.root());
   connect(fitter_, &ShapeFitter::fitted, this, &CloudInspector::showShape);
   connect(panel_, &AnalysisPanel::shapeChoiceChanged, this, [this] {
     fitter_->reset();
@@ -137,8 +138,33 @@ void CloudInspector::refresh(bool rebuild, bool refit) {
     graph_.append(positions(added), editor_.colours(added, colouring_));
     shown_.insert(shown_.end(), added.begin(), added.end());
   }
-  if (rebuild || refit) showFit();
+  if (rebuild || refit) {
+    showFit();
+    showUncertainty();
+  }
   if (refit) refitShape();
+}
+
+void CloudInspector::setUncertaintyVisible(bool visible) {
+  ellipsoids_.setVisible(visible);
+  showUncertainty();
+}
+
+void CloudInspector::showUncertainty() {
+  // Only while shown: a long session's ellipsoids are a large mesh.
+  if (!ellipsoids_.visible()) return;
+  std::vector<Vector3> centres;
+  std::vector<Matrix3> covariances;
+  const explore::ContactCloud& cloud = editor_.cloud();
+  for (std::size_t i : cloud.keptIndices()) {
+    if (!cloud.point(i).covariance) continue;
+    centres.push_back(cloud.point(i).p_world);
+    covariances.push_back(*cloud.point(i).covariance);
+  }
+  ellipsoids_.show(centres, covariances);
+  if (centres.empty() && cloud.keptCount() > 0)
+    emit message(
+        tr("These points carry no covariance: a calibration by touch and the best tracker give one"));
 }
 
 void CloudInspector::showFit() {

@@ -17,6 +17,7 @@
 
 #include "explore/cloud_editor.h"
 #include "inventor/cloud_graph.h"
+#include "inventor/ellipsoid_graph.h"
 #include "inventor/shape_graph.h"
 #include "shape_fitter.h"
 
@@ -61,6 +62,8 @@ class CloudInspector : public QObject {
   void refresh(bool rebuild, bool refit);
   /// Fits the shape again from scratch, not from the fit before (ShapeFitter::request()).
   void refitShapeAfresh() { refitShape(true); }
+  /// Draws each kept point's 95 % uncertainty ellipsoid, where the point has a covariance.
+  void setUncertaintyVisible(bool visible);
   void setColouring(explore::Colouring colouring);
   explore::Colouring colouring() const { return colouring_; }
 
@@ -85,6 +88,7 @@ class CloudInspector : public QObject {
   std::vector<Vector3> positions(const std::vector<std::size_t>& indices) const;
   SbViewVolume viewVolume(float* aspect) const;
   void showFit();
+  void showUncertainty();
   /// Asks the worker for the shape the panel's Fit box chooses, or clears it.
   void refitShape(bool afresh = false);
   void showShape(const FittedShape& shape);
@@ -96,7 +100,8 @@ class CloudInspector : public QObject {
   explore::Colouring colouring_ = explore::Colouring::kBySignedDistance;
   inventor::CloudGraph graph_;
   inventor::ShapeGraph shape_graph_;
-  inventor::NodeRef<SoSeparator> root_;  // the cloud's graph and the shape's
+  inventor::EllipsoidGraph ellipsoids_;
+  inventor::NodeRef<SoSeparator> root_;  // the cloud's graph, the shape's and the ellipsoids'
   ShapeFitter* fitter_;
   TriangleMesh truth_surface_;
   shape::ShapeKind automatic_kind_ = shape::ShapeKind::kPlane;

@@ -197,9 +197,11 @@ void MainWindow::connectActions() {
   on(ui_->action_view_all, [this] { viewer_->viewAll(); });
   for (const auto& [layer, toggle] :
        {std::pair{Layer::kHand, ui_->action_show_hand}, std::pair{Layer::kPoints, ui_->action_show_points},
-        std::pair{Layer::kPlane, ui_->action_show_plane}, std::pair{Layer::kShape, ui_->action_show_shape}}) {
+        std::pair{Layer::kPlane, ui_->action_show_plane}, std::pair{Layer::kShape, ui_->action_show_shape},
+        std::pair{Layer::kUncertainty, ui_->action_show_uncertainty}}) {
     const QString key = QString("view/layer%1").arg(static_cast<int>(layer));
-    toggle->setChecked(QSettings().value(key, true).toBool());
+    // The ellipsoids are shown on request: over a dense cloud they hide the points.
+    toggle->setChecked(QSettings().value(key, layer != Layer::kUncertainty).toBool());
     connect(toggle, &QAction::toggled, this, [this, layer = layer, key](bool visible) {
       QSettings().setValue(key, visible);
       setLayerVisible(layer, visible);
@@ -521,6 +523,9 @@ void MainWindow::setLayerVisible(Layer layer, bool visible) {
       break;
     case Layer::kShape:
       inspector_->shapeGraph().setVisible(visible);
+      break;
+    case Layer::kUncertainty:
+      inspector_->setUncertaintyVisible(visible);
       break;
   }
 }

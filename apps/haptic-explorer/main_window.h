@@ -84,7 +84,7 @@ class MainWindow : public QMainWindow {
   const explore::ContactCloud& cloud() const { return editor().cloud(); }
   const explore::PlaneFit& plane() const { return editor().plane(); }
   /// What the 3D view shows; each can be hidden (View menu), and tests see what each adds.
-  enum class Layer { kHand, kPoints, kPlane, kShape };
+  enum class Layer { kHand, kPoints, kPlane, kShape, kUncertainty };
   void setLayerVisible(Layer layer, bool visible);
   /// Where this window records its sessions.
   static std::filesystem::path sessionsFolder();

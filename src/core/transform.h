@@ -21,6 +21,9 @@ using Quaternion = Eigen::Quaterniond;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
+/// A 3-D normal's 95 % region is the ellipsoid x' C^-1 x <= this (chi-square, 3 degrees of freedom).
+inline constexpr double kChiSquare3Dof95 = 7.8147;
+
 /// The matrix of the cross product with `v`: skew(v) * u = v x u.
 Matrix3 skew(const Vector3& v);
 

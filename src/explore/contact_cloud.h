@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/point_cloud.h"
@@ -19,11 +20,17 @@ struct CloudPoint {
   int finger = -1;  ///< hand::Finger, or -1 when unknown
   double time_s = std::numeric_limits<double>::quiet_NaN();
   double quality = std::numeric_limits<double>::quiet_NaN();
+  /// How uncertain `p_world` is (m^2, world frame), when the session or the file says.
+  std::optional<Matrix3> covariance = std::nullopt;
 };
+
+/// The standard deviation (m) along the longest axis of a covariance (m^2).
+double longestAxisSd(const Matrix3& covariance);
 
 class ContactCloud {
  public:
-  /// Points of a file: the scalars `finger`, `time_s` and `quality` when it has them.
+  /// Points of a file: the scalars `finger`, `time_s` and `quality` when it has them, and the
+  /// covariance from `cov_xx_mm2` ... `cov_zz_mm2`.
   static ContactCloud fromPointCloud(const PointCloud& cloud);
 
   void append(const CloudPoint& point);
@@ -46,9 +53,11 @@ class ContactCloud {
   std::vector<std::size_t> keptIndices() const;
   std::vector<Vector3> keptPositions() const;
 
-  /// The kept points for the writers: finger, time_s and quality where known, the signed
-  /// distance to their fitted plane (signed_distance_mm) and, given the true geometry, the
-  /// distance to it (truth_error_mm).
+  /// The kept points for the writers: finger, time_s and quality where known; where every
+  /// kept point has a covariance, its six entries in mm^2 (cov_xx_mm2, cov_xy_mm2, cov_xz_mm2,
+  /// cov_yy_mm2, cov_yz_mm2, cov_zz_mm2) and the standard deviation along its longest axis
+  /// (sd_max_mm); the signed distance to their fitted plane (signed_distance_mm) and, given the
+  /// true geometry, the distance to it (truth_error_mm).
   PointCloud exportCloud(const std::vector<Segment>& truth = {}) const;
 
  private:

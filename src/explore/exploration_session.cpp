@@ -80,7 +80,10 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
   if (options_.method == Method::kPaper) {
     T_left_band = after->T_left_band;
     quality = after->quality;
-    if (after->covariance) uncertainty.covariance = *after->covariance;
+    if (after->covariance) {
+      uncertainty.covariance = *after->covariance;
+      uncertainty.covariance_known = true;
+    }
     // The pose is the frame's, the sample is from another time: the band moved in between.
     uncertainty.timing_sd_s = std::hypot(toSeconds(after->time - sample.time), options_.frame_time_sd_s);
     sync_.pose_offset.add(std::abs(sample_to_frame_ms));
@@ -93,8 +96,10 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
     quality = std::min(before->quality, after->quality);
     // The blend of the two poses' covariances, as if their errors were the same error: the
     // tracker's errors change slowly from frame to frame, so averaging does not shrink them.
-    if (before->covariance && after->covariance)
+    if (before->covariance && after->covariance) {
       uncertainty.covariance = (1.0 - s) * *before->covariance + s * *after->covariance;
+      uncertainty.covariance_known = true;
+    }
     uncertainty.timing_sd_s = options_.frame_time_sd_s;
     sync_.pose_offset.add(0.0);
     sync_.sample_wait.add(sample_to_frame_ms);
@@ -136,6 +141,8 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
   last_theta_ = theta_for_display;
   last_T_world_wrist_ = T_world_wrist;
   const auto T_wrist_tips = hand::fingertipPoses(model_, theta_for_display);
+  const bool calibration_known = options_.hand_calibration != nullptr &&
+                                 options_.hand_calibration->parameter_covariance.matrix.size() > 0;
   for (hand::Finger finger : hand::kAllFingers) {
     const int f = static_cast<int>(finger);
     if (!closed[f] || !fingerCounts(finger)) continue;
@@ -151,11 +158,13 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
     const Vector3 velocity = by_twist * uncertainty.velocity;
     Matrix3 covariance = by_twist * uncertainty.covariance * by_twist.transpose() +
                          std::pow(uncertainty.timing_sd_s, 2) * velocity * velocity.transpose();
-    if (options_.hand_calibration != nullptr)
+    if (calibration_known)
       covariance += calibration::fingertipCovariance(*options_.hand_calibration, model_, finger,
                                                      {sample.time, sample.raw, T_world_band});
+    covariance = 0.5 * (covariance + covariance.transpose()).eval();  // symmetric, whatever the rounding
     contacts_.push_back({T_world_wrist * T_wrist_tips[f].translation(), finger, sample.time, T_world_wrist,
-                         quality, theta, sample.raw, T_world_band, covariance});
+                         quality, theta, sample.raw, T_world_band, covariance,
+                         uncertainty.covariance_known && calibration_known});
     ++counters_.contacts;
   }
 }

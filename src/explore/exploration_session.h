@@ -45,9 +45,14 @@ struct ContactPoint {
   Transform3 T_world_band = Transform3::Identity();
   /// How uncertain `p_world` is (m^2, world frame), from what the session knows at the time:
   /// the band pose's covariance (the tracker's, blended between the two frames that bracket the
-  /// sample) through the lever arm from the band to the fingertip, and the band's motion over
-  /// the time a frame's exposure leaves open. The calibration's share is not in it yet.
+  /// sample) through the lever arm from the band to the fingertip; the band's motion over the
+  /// time a frame's exposure leaves open; and, on a calibration by touch, its parameters'
+  /// covariance through the kinematics' Jacobian.
   Matrix3 covariance = Matrix3::Zero();
+  /// Whether every source of error gave its share to `covariance`. When one did not (a pose
+  /// without the tracker's covariance, a calibration from held poses) the covariance is only
+  /// what is left, too small to be trusted, and nothing exports it.
+  bool covariance_complete = false;
 };
 
 struct SessionOptions {
@@ -130,6 +135,7 @@ class ExplorationSession {
   /// pose's time is uncertain by.
   struct PoseUncertainty {
     Matrix6 covariance = Matrix6::Zero();
+    bool covariance_known = false;
     Vector6 velocity = Vector6::Zero();
     double timing_sd_s = 0.0;
   };

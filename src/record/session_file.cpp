@@ -45,6 +45,9 @@ CREATE TABLE wrist_pose(seq INTEGER PRIMARY KEY, pose BLOB NOT NULL);
 CREATE TABLE contact(n INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL, finger INTEGER NOT NULL,
                      x REAL NOT NULL, y REAL NOT NULL, z REAL NOT NULL, quality REAL NOT NULL,
                      wrist BLOB NOT NULL, theta BLOB NOT NULL);
+-- The covariance of each contact to which every source of error gave its share (m^2, world
+-- frame, 9 doubles column-major), by the contact's n. Older files have no such table.
+CREATE TABLE contact_covariance(n INTEGER PRIMARY KEY, covariance BLOB NOT NULL);
 -- Edits never rewrite a contact: a deletion is a row naming it, and undoing it another
 -- ('restore'); a contact's latest edit says whether it is deleted.
 CREATE TABLE edit(id INTEGER PRIMARY KEY, kind TEXT NOT NULL, contact INTEGER NOT NULL, made_utc TEXT NOT NULL);
@@ -610,6 +613,13 @@ void SessionWriter::contactsAdded(const std::vector<explore::ContactPoint>& cont
           .bindBlob(8, wrist.data(), sizeof(double) * 16)
           .bindBlob(9, theta.data(), theta.size())
           .run();
+      if (contact.covariance_complete) {
+        Statement covariance(db_.get(), file_,
+                             "INSERT INTO contact_covariance(n, covariance) VALUES (?1, ?2)");
+        covariance.bind(1, static_cast<std::int64_t>(contacts_ + 1 + static_cast<long long>(i - first_new)))
+            .bindBlob(2, contact.covariance.data(), sizeof(double) * 9)
+            .run();
+      }
     }
     // The commit is the acquisition: only after it do the contacts count.
     execute(db_.get(), file_, "COMMIT", "committing the contacts");
@@ -642,11 +652,18 @@ SessionInfo readSessionInfo(const std::filesystem::path& file) {
 std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& file) {
   const Database db = openExisting(file);
   std::vector<explore::ContactPoint> contacts;
+  bool with_covariances = false;
+  {
+    Statement table(db.get(), file,
+                    "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'contact_covariance'");
+    with_covariances = table.step();
+  }
   {
     Statement select(
         db.get(), file,
-        (std::string("SELECT t_ns, finger, x, y, z, quality, wrist, theta FROM contact WHERE n NOT IN (") +
-         kDeletedContacts + ") ORDER BY n")
+        (std::string("SELECT t_ns, finger, x, y, z, quality, wrist, theta, ") +
+         (with_covariances ? "(SELECT covariance FROM contact_covariance AS v WHERE v.n = c.n)" : "NULL") +
+         ", n FROM contact AS c WHERE n NOT IN (" + kDeletedContacts + ") ORDER BY n")
             .c_str());
     while (select.step()) {
       explore::ContactPoint contact;
@@ -662,6 +679,16 @@ std::vector<explore::ContactPoint> readContacts(const std::filesystem::path& fil
         throw FileError({file, std::nullopt, std::nullopt}, "a contact's wrist pose: expected 16 values");
       contact.T_world_wrist.matrix() = Eigen::Map<const Eigen::Matrix4d>(wrist.data());
       contact.theta = doublesOf(select.blob(7), file, "a contact's joint angles");
+      const std::vector<unsigned char> covariance_bytes = select.blob(8);
+      if (!covariance_bytes.empty()) {
+        const std::string what = "contact " + std::to_string(select.integer(9)) + "'s covariance";
+        const Eigen::VectorXd covariance = doublesOf(covariance_bytes, file, what);
+        if (covariance.size() != 9)
+          throw FileError({file, std::nullopt, std::nullopt},
+                          what + ": expected 9 values, got " + std::to_string(covariance.size()));
+        contact.covariance = Eigen::Map<const Matrix3>(covariance.data());
+        contact.covariance_complete = true;
+      }
       contacts.push_back(contact);
     }
   }

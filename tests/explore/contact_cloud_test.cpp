@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "explore/contact_cloud.h"
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+
+#include "core/units.h"
+#include "io/point_cloud_io.h"
+#include "support/temporary_directory.h"
 
 namespace hx::explore {
 namespace {
@@ -79,6 +84,44 @@ TEST(ContactCloud, AFileWithoutAttributesKeepsOnlyWhatItSays) {
   EXPECT_TRUE(exported.scalars.count("finger"));
   EXPECT_FALSE(exported.scalars.count("time_s")) << "no time is invented";
   EXPECT_FALSE(exported.scalars.count("quality"));
+}
+
+TEST(ContactCloud, CovariancesGoIntoTheFilesAndComeBackAsTheyWere) {
+  ContactCloud cloud;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal(0.0, 0.002);
+  for (int i = 0; i < 20; ++i) {
+    Eigen::Matrix3d root;
+    for (int k = 0; k < 9; ++k) root(k / 3, k % 3) = normal(rng);
+    cloud.append({Vector3(0.01 * i, 0.02, 0.03), i % 5, 0.1 * i, 0.9, root * root.transpose()});
+  }
+  const PointCloud exported = cloud.exportCloud();
+  for (const char* name :
+       {"cov_xx_mm2", "cov_xy_mm2", "cov_xz_mm2", "cov_yy_mm2", "cov_yz_mm2", "cov_zz_mm2", "sd_max_mm"})
+    ASSERT_TRUE(exported.scalars.count(name)) << name;
+  // The largest axis's sd, in mm, is what the covariance says along its longest direction.
+  const Eigen::SelfAdjointEigenSolver<Matrix3> first(*cloud.point(0).covariance);
+  EXPECT_NEAR(exported.scalars.at("sd_max_mm")[0], mToMm(std::sqrt(first.eigenvalues()[2])), 1e-9);
+
+  const testing::TemporaryDirectory folder;
+  for (const char* name : {"c.ply", "c.pcd", "c.csv"}) {
+    for (bool ascii : {false, true}) {
+      io::writePointCloud(exported, folder / name, {.ascii = ascii});
+      const ContactCloud read = ContactCloud::fromPointCloud(io::readPointCloud(folder / name));
+      ASSERT_EQ(read.size(), cloud.size()) << name;
+      for (std::size_t i = 0; i < read.size(); ++i) {
+        ASSERT_TRUE(read.point(i).covariance) << name << " point " << i;
+        const Matrix3& expected = *cloud.point(i).covariance;
+        EXPECT_LT((*read.point(i).covariance - expected).norm(), 1e-8 * expected.norm())
+            << name << " point " << i;
+      }
+    }
+  }
+  // One point without: no file gets a covariance it would have to invent for it.
+  cloud.append({Vector3(0.5, 0.0, 0.0), 1});
+  EXPECT_FALSE(cloud.exportCloud().scalars.count("cov_xx_mm2"));
+  cloud.remove({20});
+  EXPECT_TRUE(cloud.exportCloud().scalars.count("cov_xx_mm2")) << "once it is deleted, the rest have theirs";
 }
 
 }  // namespace

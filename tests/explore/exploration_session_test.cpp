@@ -177,6 +177,7 @@ TEST(ExplorationSession, AContactsCovarianceIsTheBandPosesCarriedToTheFingertip)
   Matrix3 expected = Matrix3::Zero();
   for (const Vector3& p : drawn) expected += (p - mean) * (p - mean).transpose() / (kDraws - 1);
   // Some parts in a hundred: the draws' own spread, and the first-order carrying.
+  EXPECT_FALSE(contact.covariance_complete) << "the calibration (held poses) gave no share";
   EXPECT_LT((contact.covariance - expected).norm(), 0.03 * expected.norm())
       << "claimed\n"
       << contact.covariance << "\ndrawn\n"

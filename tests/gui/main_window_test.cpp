@@ -713,6 +713,40 @@ TEST_F(MainWindowTest, PickSelectDeleteAndUndoAreRecordedInTheSession) {
   window.inspector().edit(&explore::CloudEditor::undo);
 }
 
+// A cloud whose points carry covariances, opened from a file: on request, each point's 95 %
+// ellipsoid is drawn around it.
+TEST_F(MainWindowTest, EachPointsUncertaintyIsDrawnOnRequest) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.resize(1200, 800);
+  window.show();
+  processEventsFor(1500);
+  explore::ContactCloud cloud;
+  for (int i = 0; i < 40; ++i) {
+    Matrix3 covariance = Vector3(36e-6, 16e-6, 64e-6).asDiagonal();  // sd 6, 4 and 8 mm
+    const int row = i / 8, column = i % 8;
+    cloud.append({Vector3(0.04 * column, 0.04 * row, 0.0), 1, 0.1 * i, 0.9, covariance});
+  }
+  QTemporaryDir directory;
+  io::writePointCloud(cloud.exportCloud(), directory.filePath("uncertain.ply").toStdString());
+  window.openCloud(directory.filePath("uncertain.ply"));
+  ASSERT_EQ(window.cloud().size(), 40u);
+  ASSERT_TRUE(window.cloud().point(0).covariance);
+  window.setLayerVisible(MainWindow::Layer::kUncertainty, false);
+  window.viewer()->viewAll();
+  processEventsFor(300);
+  const QImage without = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+  window.setLayerVisible(MainWindow::Layer::kUncertainty, true);
+  const QImage with = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+  const long long drawn = differingPixels(without, with);
+  EXPECT_GT(drawn, 1000) << "no ellipsoids drawn";
+  window.setLayerVisible(MainWindow::Layer::kUncertainty, false);
+  // Hiding them gives the view back (but for a pixel or two of the renderer's own).
+  EXPECT_LT(differingPixels(without, captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32)),
+            drawn / 100);
+}
+
 TEST_F(MainWindowTest, OpeningABadFileShowsAMessageAndKeepsTheCloud) {
   REQUIRE_DISPLAY();
   application();

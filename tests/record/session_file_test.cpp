@@ -204,6 +204,31 @@ TEST(SessionFile, ADeletionIsANewRecordAndTheContactStaysInTheFile) {
   EXPECT_EQ(readSessionInfo(folder / "s.hxs").deleted, 0);
 }
 
+TEST(SessionFile, AContactsCovarianceIsKeptWhenItIsComplete) {
+  const testing::TemporaryDirectory folder;
+  SessionConfig config;
+  shortGrid(config, 1.0);
+  std::vector<explore::ContactPoint> contacts(3);
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    contacts[i].p_world = Vector3(0.01 * static_cast<double>(i), 0.02, 0.0);
+    contacts[i].theta = hand::JointVector::Zero(26);
+    contacts[i].covariance << 4e-6, 1e-7, -2e-7, 1e-7, 9e-6, 3e-7, -2e-7, 3e-7, 1e-6;
+    contacts[i].covariance *= static_cast<double>(i + 1);
+  }
+  contacts[1].covariance_complete = true;
+  {
+    SessionWriter writer(folder / "s.hxs", config);
+    writer.contactsAdded(contacts, 0);
+    writer.finish();
+  }
+  const std::vector<explore::ContactPoint> read = readContacts(folder / "s.hxs");
+  ASSERT_EQ(read.size(), 3u);
+  EXPECT_FALSE(read[0].covariance_complete) << "a partial covariance is not kept";
+  EXPECT_TRUE(read[1].covariance_complete);
+  EXPECT_EQ(read[1].covariance, contacts[1].covariance) << "bit for bit";
+  EXPECT_FALSE(read[2].covariance_complete);
+}
+
 TEST(SessionFile, EditsWhileRecordingAreDurableAtOnce) {
   const testing::TemporaryDirectory folder;
   SessionConfig config;

@@ -2,6 +2,7 @@
 // A simulated exploration through the whole pipeline, against the simulator's truth.
 #include "sim/simulated_exploration.h"
 
+#include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include "core/data_paths.h"
@@ -33,6 +34,32 @@ TEST(SimulatedExploration, TracesTheCircleThroughTheWholePipeline) {
   const PointCloud cloud = exploration.cloud();
   EXPECT_EQ(cloud.size(), summary.points);
   EXPECT_EQ(cloud.scalars.at("truth_error_mm").size(), cloud.size());
+}
+
+// What each contact claims of its own error holds: over a session on a calibration by touch,
+// the 95 % ellipsoid of a contact's covariance holds its true fingertip (kept by the simulator
+// from the operator's own hand and band) for 90 to 98 % of the contacts.
+TEST(SimulatedExploration, EachContactsCovarianceHoldsItsTrueErrorAsOftenAsItClaims) {
+  for (const char* name : {"circle", "grid"}) {
+    Scenario scenario = readScenario(modelFile(std::string("scenarios/") + name + ".yaml"));
+    scenario.duration_s = 20.0;
+    SimulatedExploration exploration(scenario, Method::kBest, 1);
+    while (exploration.step()) {
+    }
+    const std::vector<explore::ContactPoint>& contacts = exploration.session().contacts();
+    const std::vector<Vector3>& truth = exploration.truth()->contact_fingertips;
+    ASSERT_EQ(truth.size(), contacts.size()) << name;
+    ASSERT_GT(contacts.size(), 1000u) << name;
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < contacts.size(); ++i) {
+      ASSERT_TRUE(contacts[i].covariance_complete) << name << " contact " << i;
+      const Vector3 error = contacts[i].p_world - truth[i];
+      if (error.dot(contacts[i].covariance.ldlt().solve(error)) <= kChiSquare3Dof95) ++inside;
+    }
+    const double share = static_cast<double>(inside) / static_cast<double>(contacts.size());
+    EXPECT_GE(share, 0.90) << name << ": the covariances claim too little";
+    EXPECT_LE(share, 0.98) << name << ": the covariances claim too much";
+  }
 }
 
 // A tungsten room seen by cameras balanced for daylight: the band's fixed colours no longer
