@@ -3,6 +3,7 @@
 #   core      shared vocabulary: transforms, clock, units, errors
 #   io        file formats and their readers (YAML helpers, point clouds)
 #   shape     fitted shapes: plane, box, superquadrics and their decomposition; surface distances
+#   surface   what is known of a touched surface: implicit surface and its uncertainty, free space, meshes
 #   hand      the kinematic hand model and forward kinematics (pure Eigen)
 #   glove     data glove profiles, sample validation, calibration, glove sources
 #   calibration  calibration by touch: glove, band offset and bones from contacts (Ceres)
@@ -15,6 +16,7 @@
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(shape)
+add_subdirectory(surface)
 add_subdirectory(hand)
 add_subdirectory(glove)
 add_subdirectory(calibration)
