@@ -33,3 +33,9 @@ hx_program(hx-bench-touch-calibration
   SOURCES touch_calibration_bench.cpp
   LINKS hx::calibration hx::sim benchmark::benchmark)
 target_include_directories(hx-bench-touch-calibration PRIVATE "${PROJECT_SOURCE_DIR}/tests")
+
+# The touched surface: one contact added at 100 to 500, local processes beside one global
+# process; its mean meshed at 32^3 and 64^3.
+hx_program(hx-bench-surface
+  SOURCES surface_bench.cpp
+  LINKS hx::surface benchmark::benchmark)
