@@ -21,8 +21,8 @@
 
 #include <array>
 #include <cstddef>
-#include <map>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "core/transform.h"
@@ -31,13 +31,13 @@
 namespace hx::surface {
 
 struct GpSurfaceOptions {
-  double length_scale_m = 0.02;  ///< the kernel's reach
+  double length_scale_m = 0.01;  ///< the kernel's reach
   double prior_sd_m = 0.02;      ///< how far f may be from its prior mean before any contact
   double prior_mean_m = 0.02;    ///< f where nothing is known: outside
   double normal_offset_m = 0.006;
   double normal_sd_rad = 0.3;  ///< the pad's axis against the surface's true normal
   double free_space_m = 0.01;  ///< f observed at free space, with as much sd
-  double cell_m = 0.06;
+  double cell_m = 0.04;
   double merge_m = 0.003;
 };
 
@@ -46,6 +46,7 @@ struct SurfaceObservation {
   Vector3 p_world = Vector3::Zero();
   double value_m = 0.0;
   double sd_m = 0.0;
+  bool on_surface = false;  ///< a contact itself, not a point off the surface or in free space
 };
 
 struct SurfacePrediction {
@@ -69,7 +70,8 @@ class GpSurface {
 
   /// f at `x`: its mean and variance.
   SurfacePrediction predict(const Vector3& x_world) const;
-  /// The mean of f at every corner of `grid` (values replaced); for isoSurface().
+  /// The mean of f at every corner of `grid` (values replaced), for isoSurface(): NaN further
+  /// than 1.2 length scales from every contact, so that what is unknown has no surface.
   void sampleMean(ScalarGrid& grid) const;
 
   std::size_t contactsKept() const { return contacts_kept_; }
@@ -79,20 +81,34 @@ class GpSurface {
 
  private:
   using CellKey = std::array<int, 3>;
+  struct CellKeyHash {
+    std::size_t operator()(const CellKey& key) const noexcept {
+      // The three large primes of Teschner et al.'s spatial hash.
+      return static_cast<std::size_t>(key[0]) * 73856093u ^ static_cast<std::size_t>(key[1]) * 19349663u ^
+             static_cast<std::size_t>(key[2]) * 83492791u;
+    }
+  };
+  template <typename Value>
+  using CellMap = std::unordered_map<CellKey, Value, CellKeyHash>;
   struct Cell {
     std::vector<std::size_t> members;  ///< observations, in the order of the factor's rows
     Eigen::MatrixXd factor;            ///< lower Cholesky factor of K + noise, grown by rows
     Eigen::VectorXd weights;           ///< (K + noise)^-1 (y - prior mean)
+    /// Rows by where their observation lies, in cubes of the mean's reach.
+    CellMap<std::vector<Eigen::Index>> near;
   };
   CellKey cellOf(const Vector3& x) const;
+  CellKey reachOf(const Vector3& x) const;
+  double meanIn(const Cell& cell, const Vector3& x) const;
+  double knownMean(const Vector3& x) const;
   double kernel(const Vector3& a, const Vector3& b) const;
   void addToCell(Cell& cell, std::size_t observation);
-  SurfacePrediction predictIn(const Cell& cell, const Vector3& x, bool with_variance) const;
+  SurfacePrediction predictIn(const Cell& cell, const Vector3& x) const;
 
   GpSurfaceOptions options_;
   std::vector<SurfaceObservation> observations_;
-  std::map<CellKey, Cell> cells_;
-  std::map<CellKey, std::vector<Vector3>> kept_contacts_;  // by merge_m cells, for merging
+  CellMap<Cell> cells_;
+  CellMap<std::vector<Vector3>> kept_contacts_;  // by merge_m cells, for merging
   std::size_t contacts_kept_ = 0, contacts_merged_ = 0;
 };
 

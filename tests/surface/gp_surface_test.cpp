@@ -89,6 +89,27 @@ TEST(GpSurface, TheMeansZeroLevelIsTheSurfaceTouched) {
   }
   ScalarGrid grid = ScalarGrid::over(Vector3::Constant(-0.06), 0.12 / 47, {48, 48, 48});
   surface.sampleMean(grid);
+  // The grid is refined only near the level and the mean reads only near observations: each
+  // known corner still has the side of the level that the whole process gives it.
+  int known = 0;
+  double worst_near_level = 0.0;
+  for (int k = 0; k < grid.size[2]; ++k) {
+    for (int j = 0; j < grid.size[1]; ++j) {
+      for (int i = 0; i < grid.size[0]; ++i) {
+        const double sampled = grid.values[grid.index(i, j, k)];
+        if (std::isnan(sampled)) continue;
+        ++known;
+        const double whole = surface.predict(grid.point(i, j, k)).mean_m;
+        ASSERT_EQ(sampled > 0.0, whole > 0.0)
+            << i << " " << j << " " << k << ": " << sampled << " vs " << whole;
+        if (std::abs(whole) < 0.002) worst_near_level = std::max(worst_near_level, std::abs(sampled - whole));
+      }
+    }
+  }
+  EXPECT_GT(known, 5000);
+  EXPECT_LT(worst_near_level, 2e-4) << "within 2 mm of the level, the mean as the whole process gives it";
+  EXPECT_TRUE(std::isnan(grid.values[grid.index(24, 24, 24)]))
+      << "the sphere's centre, far from every contact, is unknown";
   const TriangleMesh mesh = isoSurface(grid);
   ASSERT_GT(mesh.triangles.size(), 500u);
   double sum_squares = 0.0;
