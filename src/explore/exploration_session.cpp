@@ -145,6 +145,13 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
                                  options_.hand_calibration->parameter_covariance.matrix.size() > 0;
   for (hand::Finger finger : hand::kAllFingers) {
     const int f = static_cast<int>(finger);
+    if (!closed[f] && validated.fingertip_valid[f] && model_.hasFinger(finger)) {
+      const Vector3 p_world = T_world_wrist * T_wrist_tips[f].translation();
+      if (!last_free_[f] || (p_world - *last_free_[f]).norm() >= options_.free_space_step_m) {
+        free_space_.push_back({p_world, finger, sample.time});
+        last_free_[f] = p_world;
+      }
+    }
     if (!closed[f] || !fingerCounts(finger)) continue;
     if (!validated.fingertip_valid[f]) {
       ++counters_.rejected_invalid_joint;

@@ -55,6 +55,13 @@ struct ContactPoint {
   bool covariance_complete = false;
 };
 
+/// A fingertip where it passed without touching anything: free space, outside every object.
+struct FreeSpacePoint {
+  Vector3 p_world = Vector3::Zero();
+  hand::Finger finger = hand::Finger::kIndex;
+  Timestamp time;
+};
+
 struct SessionOptions {
   Method method = Method::kBest;
   /// A switch state counts once it has held this long.
@@ -66,6 +73,8 @@ struct SessionOptions {
   /// How far a frame's time may be from the middle of its exposure (sd): a camera driver's
   /// timestamps jitter by a few milliseconds (docs/exploration.md).
   double frame_time_sd_s = 0.002;
+  /// How far a fingertip moves between two of the free-space points it leaves.
+  double free_space_step_m = 0.005;
   /// The calibration by touch the session runs on, when there is one: its parameters'
   /// uncertainty goes into each contact's covariance. Must outlive the session.
   const calibration::HandCalibration* hand_calibration = nullptr;
@@ -114,6 +123,9 @@ class ExplorationSession {
   void addTrackResult(const vision::TrackResult& result);
 
   const std::vector<ContactPoint>& contacts() const { return contacts_; }
+  /// Where the fingertips passed with their switches open, a point each time one has moved
+  /// `SessionOptions::free_space_step_m` since its last.
+  const std::vector<FreeSpacePoint>& freeSpace() const { return free_space_; }
   /// The hand model the contacts are computed on (with the calibration's bones, if any).
   const hand::HandModel& model() const { return model_; }
   const SessionCounters& counters() const { return counters_; }
@@ -152,6 +164,8 @@ class ExplorationSession {
   std::deque<glove::GloveSample> waiting_;
   std::optional<Frame> previous_frame_;
   std::vector<ContactPoint> contacts_;
+  std::vector<FreeSpacePoint> free_space_;
+  std::array<std::optional<Vector3>, hand::kFingerCount> last_free_;
   SessionCounters counters_;
   SyncStatistics sync_;
   std::optional<Timestamp> newest_glove_time_;

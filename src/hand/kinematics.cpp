@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "hand/inverse_kinematics.h"
 
 namespace hx::hand {
 
@@ -110,6 +111,36 @@ std::array<Transform3, kFingerCount> fingertipPoses(const HandModel& model, cons
       T_wrist_tip.matrix().setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return T_wrist_tips;
+}
+
+Vector3 padDirection(const HandModel& model, const JointVector& theta, Finger finger) {
+  if (!model.hasFinger(finger)) return Vector3::Constant(std::numeric_limits<double>::quiet_NaN());
+  const std::vector<int> chain = fingerChainJoints(model, finger);
+  const int f = static_cast<int>(finger);
+  if (chain.empty()) return Vector3::Constant(std::numeric_limits<double>::quiet_NaN());
+  // A small turn of the last joint, in both directions: the tip's velocity, to second order.
+  constexpr double kStep_rad = 1e-5;
+  JointVector bent = theta, straightened = theta;
+  bent[chain.back()] += kStep_rad;
+  straightened[chain.back()] -= kStep_rad;
+  const Vector3 moved =
+      fingertipPoses(model, bent)[f].translation() - fingertipPoses(model, straightened)[f].translation();
+  return moved.normalized();
+}
+
+Vector3 fingertipDirection(const HandModel& model, const JointVector& theta, Finger finger) {
+  Vector3 unknown = Vector3::Constant(std::numeric_limits<double>::quiet_NaN());
+  if (!model.hasFinger(finger)) return unknown;
+  const std::vector<int> chain = fingerChainJoints(model, finger);
+  if (chain.empty()) return unknown;
+  const std::vector<Transform3> T_wrist_frames = forwardKinematics(model, theta);
+  for (std::size_t frame = 0; frame < model.frames().size(); ++frame) {
+    if (model.frames()[frame].joint != chain.back()) continue;
+    return (T_wrist_frames[static_cast<std::size_t>(model.fingertipFrame(finger))].translation() -
+            T_wrist_frames[frame].translation())
+        .normalized();
+  }
+  return unknown;
 }
 
 std::array<Transform3, kFingerCount> fingertipPosesInWorld(const HandModel& model, const JointVector& theta,

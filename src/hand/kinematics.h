@@ -30,6 +30,16 @@ std::vector<Transform3> forwardKinematics(const HandModel& model, const JointVec
 /// lacks has a pose of NaN: nothing may be taken from it.
 std::array<Transform3, kFingerCount> fingertipPoses(const HandModel& model, const JointVector& theta);
 
+/// The unit direction `finger`'s pad faces (wrist frame): the way its fingertip moves as the
+/// finger's outermost joint flexes (turns positively, as every joint of the human model and of
+/// the shipped URDF hands does towards a fist). A touched surface's outward normal at the
+/// contact is its opposite. NaN for a finger the hand lacks.
+Vector3 padDirection(const HandModel& model, const JointVector& theta, Finger finger);
+
+/// The unit direction of `finger`'s last segment (wrist frame): from the frame its outermost
+/// joint turns to the fingertip, the way the fingertip's end points. NaN for a finger the hand lacks.
+Vector3 fingertipDirection(const HandModel& model, const JointVector& theta, Finger finger);
+
 /// The five fingertip sensor poses in the world:
 /// `T_world_tip = T_world_band * T_band_wrist * T_wrist_tip(theta)`.
 std::array<Transform3, kFingerCount> fingertipPosesInWorld(const HandModel& model, const JointVector& theta,

@@ -7,6 +7,7 @@
 
 #include "core/units.h"
 #include "hand/human_hand.h"
+#include "hand/inverse_kinematics.h"
 
 namespace hx::hand {
 namespace {
@@ -94,6 +95,50 @@ TEST(ForwardKinematics, RejectsAWrongLengthOrANonFiniteAngle) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'ring_pip'"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hx::hand
+
+namespace hx::hand {
+namespace {
+
+// A pad faces across its last segment, square to that joint's axis, and to the palm's side:
+// curling the finger moves its tip the way its pad faces.
+TEST(Kinematics, AFingersPadFacesAcrossItsLastSegmentToThePalmsSide) {
+  const HumanHand hand = makeHumanHand();
+  const HandModel& model = hand.model;
+  for (const char* configuration : {"flat", "point", "fist"}) {
+    const JointVector theta = model.configuration(configuration);
+    const std::vector<Transform3> T_wrist_frames = forwardKinematics(model, theta);
+    for (Finger finger : kAllFingers) {
+      const Vector3 pad = padDirection(model, theta, finger);
+      ASSERT_NEAR(pad.norm(), 1.0, 1e-9) << configuration << " " << fingerName(finger);
+      // The frame that turns with the finger's last joint: its axis and its origin.
+      const int last_joint = fingerChainJoints(model, finger).back();
+      int frame = -1;
+      for (int i = 0; i < static_cast<int>(model.frames().size()); ++i)
+        if (model.frames()[static_cast<std::size_t>(i)].joint == last_joint) frame = i;
+      ASSERT_GE(frame, 0);
+      const Vector3 axis =
+          T_wrist_frames[static_cast<std::size_t>(frame)].linear() * model.joints()[last_joint].axis;
+      const Vector3 lever = fingertipPoses(model, theta)[static_cast<int>(finger)].translation() -
+                            T_wrist_frames[static_cast<std::size_t>(frame)].translation();
+      EXPECT_LT(std::abs(pad.dot(axis)), 1e-6) << configuration << " " << fingerName(finger);
+      EXPECT_LT(std::abs(pad.dot(lever.normalized())), 1e-6) << configuration << " " << fingerName(finger);
+    }
+    if (std::string(configuration) == "flat") {
+      const auto flat = fingertipPoses(model, theta);
+      const auto fist = fingertipPoses(model, model.configuration("fist"));
+      for (Finger finger : {Finger::kIndex, Finger::kMiddle, Finger::kRing, Finger::kLittle}) {
+        const int f = static_cast<int>(finger);
+        EXPECT_GT(padDirection(model, theta, finger)
+                      .dot((fist[f].translation() - flat[f].translation()).normalized()),
+                  0.3)
+            << fingerName(finger);
+      }
+    }
   }
 }
 
