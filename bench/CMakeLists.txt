@@ -39,3 +39,9 @@ target_include_directories(hx-bench-touch-calibration PRIVATE "${PROJECT_SOURCE_
 hx_program(hx-bench-surface
   SOURCES surface_bench.cpp
   LINKS hx::surface benchmark::benchmark)
+
+# Where to touch next: touches to a 5 mm Chamfer distance and to an F-score of 0.9, the guided
+# person beside the sweep's fixed pattern (prints JSON).
+hx_program(hx-bench-guidance
+  SOURCES guidance_bench.cpp
+  LINKS hx::sim nlohmann_json::nlohmann_json)

@@ -44,6 +44,18 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
   } else {
     report["shape"] = {{"kind", nullptr}, {"error", summary.shape_error}};
   }
+  // The touched surface against the truth (a 3D object in simulation): how many touches it
+  // took to come within 5 mm, and where it ended.
+  const explore::SurfaceProgress* surface =
+      summary.simulation && summary.simulation->surface ? &*summary.simulation->surface : nullptr;
+  const auto touches = [](const std::optional<long long>& count) {
+    return count ? nlohmann::ordered_json(*count) : nlohmann::ordered_json();
+  };
+  report["touches"] = summary.counters.touches;
+  report["touches_to_chamfer_5mm"] = surface ? touches(surface->touches_to_chamfer_5mm) : nullptr;
+  report["touches_to_f90_5mm"] = surface ? touches(surface->touches_to_f90_5mm) : nullptr;
+  report["chamfer_mm"] = surface && surface->chamfer_m ? rounded(mToMm(*surface->chamfer_m), 0.001) : nullptr;
+  report["f_score_5mm"] = surface && surface->chamfer_m ? rounded(surface->f_score_5mm, 1e-4) : nullptr;
   report["tracking"] = {{"method", methodName(summary.method)},
                         {"frames", counters.frames},
                         {"lost_frames", counters.frames_lost}};

@@ -179,6 +179,15 @@ void printReport(const nlohmann::ordered_json& report) {
   } else {
     std::cout << "  no shape fitted: " << shape["error"].get<std::string>() << "\n";
   }
+  if (!report["chamfer_mm"].is_null()) {
+    const auto after = [&](const char* key) {
+      return report[key].is_null() ? std::string("never") : "after " + report[key].dump() + " touches";
+    };
+    std::cout << "  touched surface: " << report["touches"] << " touches; within 5 mm (Chamfer) "
+              << after("touches_to_chamfer_5mm") << ", F-score 0.9 at 5 mm " << after("touches_to_f90_5mm")
+              << "; at the end Chamfer " << report["chamfer_mm"] << " mm, F-score " << report["f_score_5mm"]
+              << "\n";
+  }
 }
 
 // Runs an exploration until its end or `stop_after_s` (0: none), with progress on stderr.

@@ -67,6 +67,8 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
       switch_state_[f] = *candidate_[f];
       candidate_[f].reset();
       ++counters_.switch_transitions;
+      if (switch_state_[f] && fingerCounts(static_cast<hand::Finger>(f)))
+        touch_of_finger_[f] = ++counters_.touches;
     }
     closed[f] = switch_state_[f];
   }
@@ -171,7 +173,7 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
     covariance = 0.5 * (covariance + covariance.transpose()).eval();  // symmetric, whatever the rounding
     contacts_.push_back({T_world_wrist * T_wrist_tips[f].translation(), finger, sample.time, T_world_wrist,
                          quality, theta, sample.raw, T_world_band, covariance,
-                         uncertainty.covariance_known && calibration_known});
+                         uncertainty.covariance_known && calibration_known, touch_of_finger_[f]});
     ++counters_.contacts;
   }
 }

@@ -53,6 +53,9 @@ struct ContactPoint {
   /// without the tracker's covariance, a calibration from held poses) the covariance is only
   /// what is left, too small to be trusted, and nothing exports it.
   bool covariance_complete = false;
+  /// The touch it belongs to, counted from 1 over the session: a touch is one closing of one
+  /// finger's switch (0: not known, as in a session file written before touches were counted).
+  long long touch = 0;
 };
 
 /// A fingertip where it passed without touching anything: free space, outside every object.
@@ -85,7 +88,9 @@ struct SessionCounters {
   long long glove_samples = 0, frames = 0, frames_lost = 0, fused_updates = 0, contacts = 0;
   long long rejected_lost_band = 0, rejected_stale_pose = 0, rejected_invalid_joint = 0;
   long long switch_transitions = 0;  ///< debounced
-  long long bounces_filtered = 0;    ///< raw switch flips that did not hold
+  /// Closings of the switch of a finger that counts (debounced): each starts a touch.
+  long long touches = 0;
+  long long bounces_filtered = 0;  ///< raw switch flips that did not hold
 };
 
 /// A running mean and maximum of a time difference, in milliseconds.
@@ -173,6 +178,7 @@ class ExplorationSession {
   std::array<bool, hand::kFingerCount> switch_state_{};
   std::array<std::optional<bool>, hand::kFingerCount> candidate_{};
   std::array<Timestamp, hand::kFingerCount> candidate_since_{};
+  std::array<long long, hand::kFingerCount> touch_of_finger_{};  // the touch its switch is in
   std::optional<Transform3> last_T_world_wrist_;
   hand::JointVector last_theta_;
 };

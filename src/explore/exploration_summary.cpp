@@ -88,6 +88,8 @@ ExplorationSummary summarize(const Exploration& exploration) {
     if (summary.shape && !truth->surface.triangles.empty()) {
       summary.simulation->shape = shapeErrors(*summary.shape, truth->surface, points);
     }
+    if (!truth->surface.triangles.empty())
+      summary.simulation->surface = surfaceProgress(session, truth->surface);
   }
   return summary;
 }

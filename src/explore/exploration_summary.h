@@ -13,6 +13,7 @@
 #include "explore/analysis.h"
 #include "explore/exploration.h"
 #include "explore/exploration_session.h"
+#include "explore/surface_progress.h"
 #include "glove/glove_source.h"
 #include "shape/shape_fit.h"
 #include "vision/frame_validator.h"
@@ -36,6 +37,7 @@ struct SimulationErrors {
   std::optional<double> joint_rms_deg;           ///< of the glove's sensed joints at the contacts
   std::optional<BoxFit> box;                     ///< the upright box fitted to a 3D object's points
   std::optional<ShapeErrors> shape;              ///< of the fitted shape, for a 3D object
+  std::optional<SurfaceProgress> surface;        ///< of the touched surface, for a 3D object
   ExplorationTruth::Person person;               ///< who explored
   std::optional<ExplorationTruth::Robot> robot;  ///< or which robot
 };

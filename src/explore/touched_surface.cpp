@@ -3,6 +3,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 
 #include "hand/kinematics.h"
@@ -55,8 +56,13 @@ std::optional<Vector3> TouchedSurface::normalFromNeighbours(const ContactPoint& 
 }
 
 void TouchedSurface::update(const ExplorationSession& session) {
+  update(session, session.contacts().size(), session.freeSpace().size());
+}
+
+void TouchedSurface::update(const ExplorationSession& session, std::size_t contacts_end,
+                            std::size_t free_space_end) {
   const std::vector<ContactPoint>& contacts = session.contacts();
-  for (; contacts_taken_ < contacts.size(); ++contacts_taken_) {
+  for (; contacts_taken_ < std::min(contacts_end, contacts.size()); ++contacts_taken_) {
     const ContactPoint& contact = contacts[contacts_taken_];
     // The ellipsoid's mean axis: a contact is as uncertain along the surface's normal as
     // anywhere, and the process takes one sd per point.
@@ -67,7 +73,7 @@ void TouchedSurface::update(const ExplorationSession& session) {
     surface_.addContact(contact.p_world, sd, normalFromNeighbours(contact));
   }
   const std::vector<FreeSpacePoint>& free_space = session.freeSpace();
-  for (; free_space_seen_ < free_space.size(); ++free_space_seen_) {
+  for (; free_space_seen_ < std::min(free_space_end, free_space.size()); ++free_space_seen_) {
     const Vector3& p = free_space[free_space_seen_].p_world;
     bool near = false;
     // Only the last few: a fingertip's path comes back near itself seldom within a session's

@@ -35,6 +35,9 @@ class TouchedSurface {
 
   /// Takes the session's contacts and free space after those taken before.
   void update(const ExplorationSession& session);
+  /// The same, up to the first `contacts_end` contacts and `free_space_end` free-space points:
+  /// the surface as it stood earlier in the session.
+  void update(const ExplorationSession& session, std::size_t contacts_end, std::size_t free_space_end);
   const surface::GpSurface& surface() const { return surface_; }
   std::size_t contactsTaken() const { return contacts_taken_; }
   std::size_t freeSpaceTaken() const { return free_points_kept_; }

@@ -90,13 +90,22 @@ hand::JointVector robotPointingPose(const hand::HandModel& model, hand::Finger f
 
 SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandModel& model,
                                      OperatorBody body)
-    : scenario_(scenario), model_(model), body_(body) {
+    : scenario_(scenario),
+      model_(model),
+      body_(body),
+      strokes_(scenario.strokes),
+      stroke_facing_(scenario.stroke_facing) {
   const double transitions = scenario.transition_s * static_cast<double>(scenario.strokes.size() - 1);
   const double fill_speed_m_s = scenario.pathLength() / (scenario.duration_s - transitions);
   // At a faster pace the operator is done early and holds the hand above the end.
   speed_m_s_ = scenario.pace_m_s > 0.0 ? std::max(scenario.pace_m_s, fill_speed_m_s) : fill_speed_m_s;
+  // Guided, the person starts where the sweep would, and goes on where the guide asks.
+  if (scenario.strategy == Scenario::Strategy::kGuided) {
+    strokes_.resize(1);
+    stroke_facing_.resize(std::min<std::size_t>(stroke_facing_.size(), 1));
+  }
   double t = 0.0;
-  for (const Stroke& stroke : scenario.strokes) {
+  for (const Stroke& stroke : strokes_) {
     stroke_start_s_.push_back(t);
     t += strokeLength(stroke) / speed_m_s_ + scenario.transition_s;
   }
@@ -179,58 +188,89 @@ SimulatedOperator::SimulatedOperator(const Scenario& scenario, const hand::HandM
                                hand::missingFingersText(model) + "): name others in operator.fingers");
     }
   }
-  for (std::size_t i = 0; i < scenario.strokes.size(); ++i) {
-    const hand::Finger finger = scenario.fingers[i % scenario.fingers.size()];
-    const auto known = std::find(tracer_finger_.begin(), tracer_finger_.end(), finger);
-    if (known == tracer_finger_.end()) {
-      tracers_.push_back(tracerFor(finger));
-      tracer_finger_.push_back(finger);
-    }
-    tracer_of_stroke_.push_back(static_cast<std::size_t>(
-        std::find(tracer_finger_.begin(), tracer_finger_.end(), finger) - tracer_finger_.begin()));
+  // Every finger's tracer, so that a guided stroke added later finds its finger's.
+  for (hand::Finger finger : scenario.fingers) {
+    if (std::find(tracer_finger_.begin(), tracer_finger_.end(), finger) != tracer_finger_.end()) continue;
+    tracers_.push_back(tracerFor(finger));
+    tracer_finger_.push_back(finger);
   }
+  for (std::size_t i = 0; i < strokes_.size(); ++i) tracer_of_stroke_.push_back(tracerOfStroke(i));
 
   if (scenario.around_object && !scenario.surface.vertices.empty()) {
     const auto [low, high] = scenario.surface.bounds();
     axis_ = 0.5 * (low + high);
     top_z_ = high.z();
-    const double half_width = 0.5 * (high - low).head<2>().minCoeff();
-    // A ring keeps away from the axis; a line across the top passes over it.
-    for (const Stroke& stroke : scenario.strokes) {
-      double nearest = 1e300;
-      for (const Vector3& p : stroke) nearest = std::min(nearest, (p - axis_).head<2>().norm());
-      ring_.push_back(nearest > 0.25 * half_width);
-    }
+    half_width_ = 0.5 * (high - low).head<2>().minCoeff();
+    for (const Stroke& stroke : strokes_) ring_.push_back(passesBeside(stroke));
     // A stroke on a flank (a handle's) is met from beside, as a ring is.
-    for (std::size_t i = 0; i < std::min(ring_.size(), scenario.stroke_facing.size()); ++i)
-      if (!scenario.stroke_facing[i].isZero()) ring_[i] = true;
+    for (std::size_t i = 0; i < std::min(ring_.size(), stroke_facing_.size()); ++i)
+      if (!stroke_facing_[i].isZero()) ring_[i] = true;
   } else {
-    ring_.assign(scenario.strokes.size(), false);
+    ring_.assign(strokes_.size(), false);
   }
-  inside_.assign(scenario.strokes.size(), false);
-  std::fill(inside_.end() - static_cast<std::ptrdiff_t>(std::min(scenario.inside_strokes, inside_.size())),
-            inside_.end(), true);
+  inside_.assign(strokes_.size(), false);
+  const std::size_t inside = scenario.strategy == Scenario::Strategy::kGuided ? 0 : scenario.inside_strokes;
+  std::fill(inside_.end() - static_cast<std::ptrdiff_t>(std::min(inside, inside_.size())), inside_.end(),
+            true);
 
   std::mt19937_64 rng(scenario.seed * 31 + 7);
   std::uniform_real_distribution<double> phase(0.0, 2.0 * std::numbers::pi);
   for (double& p : tremor_phase_) p = phase(rng);
 }
 
+std::size_t SimulatedOperator::tracerOfStroke(std::size_t stroke) const {
+  const hand::Finger finger = scenario_.fingers[stroke % scenario_.fingers.size()];
+  return static_cast<std::size_t>(std::find(tracer_finger_.begin(), tracer_finger_.end(), finger) -
+                                  tracer_finger_.begin());
+}
+
+double SimulatedOperator::tracingEnd_s() const {
+  return stroke_start_s_.back() + strokeLength(strokes_.back()) / speed_m_s_;
+}
+
+bool SimulatedOperator::passesBeside(const Stroke& stroke) const {
+  if (!scenario_.around_object || scenario_.surface.vertices.empty()) return false;
+  double nearest = 1e300;
+  for (const Vector3& p : stroke) nearest = std::min(nearest, (p - axis_).head<2>().norm());
+  return nearest > 0.25 * half_width_;
+}
+
+void SimulatedOperator::addStroke(const Stroke& stroke, std::vector<Vector3> facing) {
+  if (stroke.size() < 2)
+    throwInvalidArgument("hx::sim::SimulatedOperator::addStroke()", "a stroke needs two points");
+  if (!facing.empty() && facing.size() != stroke.size())
+    throwInvalidArgument("hx::sim::SimulatedOperator::addStroke()", "expected a facing for every point");
+  point_facing_.resize(strokes_.size());
+  const bool faced = !facing.empty();
+  point_facing_.push_back(std::move(facing));
+  stroke_start_s_.push_back(tracingEnd_s() + scenario_.transition_s);
+  strokes_.push_back(stroke);
+  tracer_of_stroke_.push_back(tracerOfStroke(strokes_.size() - 1));
+  ring_.push_back(faced || passesBeside(stroke));
+  inside_.push_back(false);
+}
+
 std::size_t SimulatedOperator::strokeAt(double t_s) const {
   std::size_t i = 0;
-  while (i + 1 < scenario_.strokes.size() && t_s >= stroke_start_s_[i + 1]) ++i;
+  while (i + 1 < strokes_.size() && t_s >= stroke_start_s_[i + 1]) ++i;
   return i;
 }
 
 Vector3 SimulatedOperator::facing(std::size_t stroke, const Vector3& p_world) const {
-  if (stroke < scenario_.stroke_facing.size() && !scenario_.stroke_facing[stroke].isZero())
-    return scenario_.stroke_facing[stroke];
+  if (stroke < point_facing_.size() && !point_facing_[stroke].empty()) {
+    const Stroke& points = strokes_[stroke];
+    std::size_t nearest = 0;
+    for (std::size_t i = 1; i < points.size(); ++i)
+      if ((points[i] - p_world).squaredNorm() < (points[nearest] - p_world).squaredNorm()) nearest = i;
+    return point_facing_[stroke][nearest];
+  }
+  if (stroke < stroke_facing_.size() && !stroke_facing_[stroke].isZero()) return stroke_facing_[stroke];
   return outwards(p_world, axis_);
 }
 
 Vector3 SimulatedOperator::transition(std::size_t stroke, double u) const {
-  const Vector3 from = scenario_.strokes[stroke].back();
-  const Vector3 to = scenario_.strokes[stroke + 1].front();
+  const Vector3 from = strokes_[stroke].back();
+  const Vector3 to = strokes_[stroke + 1].front();
   if (!scenario_.around_object) {
     // Lift, move over, lower.
     const double lift = smoothstep(u / 0.25) * (1.0 - smoothstep((u - 0.75) / 0.25));
@@ -258,9 +298,9 @@ Vector3 SimulatedOperator::transition(std::size_t stroke, double u) const {
 }
 
 Vector3 SimulatedOperator::target(double t_s, bool& contact) const {
-  const std::size_t n = scenario_.strokes.size();
+  const std::size_t n = strokes_.size();
   const std::size_t i = strokeAt(t_s);
-  const Stroke& stroke = scenario_.strokes[i];
+  const Stroke& stroke = strokes_[i];
   const double tracing_s = strokeLength(stroke) / speed_m_s_;
   const double within = std::max(0.0, t_s - stroke_start_s_[i]);
   const double half_transition_s = 0.5 * scenario_.transition_s;
@@ -294,13 +334,13 @@ Matrix3 SimulatedOperator::orientation(const Tracer& tracer, std::size_t stroke,
 
 SimulatedOperator::Grip SimulatedOperator::gripAt(double t_s) const {
   const std::size_t i = strokeAt(t_s);
-  const Stroke& stroke = scenario_.strokes[i];
+  const Stroke& stroke = strokes_[i];
   const double within = std::max(0.0, t_s - stroke_start_s_[i]);
   const double tracing_s = strokeLength(stroke) / speed_m_s_;
   Grip grip;
   grip.from_tracer = grip.to_tracer = tracer_of_stroke_[i];
   const Tracer& tracer = tracers_[grip.from_tracer];
-  if (within <= tracing_s || i + 1 == scenario_.strokes.size()) {
+  if (within <= tracing_s || i + 1 == strokes_.size()) {
     bool contact = false;
     grip.pose = tracer.pose;
     grip.R_world_wrist = orientation(tracer, i, target(t_s, contact));
@@ -315,7 +355,7 @@ SimulatedOperator::Grip SimulatedOperator::gripAt(double t_s) const {
   grip.pose = (1.0 - w) * tracer.pose + w * next.pose;
   grip.p_wrist_tip = (1.0 - w) * tracer.p_wrist_tip + w * next.p_wrist_tip;
   const Quaternion from(orientation(tracer, i, stroke.back()));
-  const Quaternion to(orientation(next, i + 1, scenario_.strokes[i + 1].front()));
+  const Quaternion to(orientation(next, i + 1, strokes_[i + 1].front()));
   grip.R_world_wrist = from.slerp(w, to).toRotationMatrix();
   return grip;
 }

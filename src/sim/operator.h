@@ -45,6 +45,16 @@ class SimulatedOperator {
   Transform3 wristAt(Timestamp t) const;
   /// The fingertip target at time t and whether it touches the object then.
   Vector3 target(double t_s, bool& contact) const;
+  /// When the last stroke's tracing ends; after it, the hand lifts and hovers.
+  double tracingEnd_s() const;
+  /// One more stroke, after the last one and a transition (the finger next in turn traces it),
+  /// met from beside as a ring is or, across the top, from above; with `facing` (per point,
+  /// horizontal), the hand comes from there instead. Called before tracingEnd_s(), it changes
+  /// nothing the operator did up to then.
+  /// @throws std::invalid_argument for a stroke of fewer than two points, or a `facing` of
+  ///   another length.
+  void addStroke(const Stroke& stroke, std::vector<Vector3> facing = {});
+  const std::vector<Stroke>& strokes() const { return strokes_; }
 
  private:
   /// How one finger traces: the hand's shape, the wrist's orientation with the hand coming
@@ -66,6 +76,10 @@ class SimulatedOperator {
     double blend = 0.0;  ///< 0: from_tracer's, 1: to_tracer's
   };
   std::size_t strokeAt(double t_s) const;
+  std::size_t tracerOfStroke(std::size_t stroke) const;
+  /// Whether a stroke around a solid keeps away from its axis (a ring, met from beside) or
+  /// passes over it (a line across the top, met from above).
+  bool passesBeside(const Stroke& stroke) const;
   Grip gripAt(double t_s) const;
   /// The wrist's orientation for `tracer` with the fingertip at p_world on stroke `stroke`.
   Matrix3 orientation(const Tracer& tracer, std::size_t stroke, const Vector3& p_world) const;
@@ -80,6 +94,9 @@ class SimulatedOperator {
   const Scenario& scenario_;
   const hand::HandModel& model_;
   OperatorBody body_;
+  std::vector<Stroke> strokes_;                     // the scenario's, or those the guide asked for
+  std::vector<Vector3> stroke_facing_;              // the scenario's
+  std::vector<std::vector<Vector3>> point_facing_;  // per stroke, per point, or empty
   double speed_m_s_ = 0.0;
   std::vector<double> stroke_start_s_;
   std::vector<std::size_t> tracer_of_stroke_;  // index into tracers_
@@ -88,6 +105,7 @@ class SimulatedOperator {
   std::vector<bool> ring_;          // per stroke: it goes around the object's axis, or beside it
   std::vector<bool> inside_;        // per stroke: it runs inside the object's opening
   Vector3 axis_ = Vector3::Zero();  // a point on the solid's vertical axis
+  double half_width_ = 0.0;         // the solid's, its narrower horizontal half extent
   double top_z_ = 0.0;              // the solid's highest point
   double tremor_phase_[3]{};
 };

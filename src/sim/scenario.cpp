@@ -14,6 +14,7 @@
 #include "io/yaml_file.h"
 #include "shape/shape_fit.h"
 #include "shape/superquadric_fit.h"
+#include "sim/surface_walk.h"
 #include "sim/table_object.h"
 #include "vision/stereo_rig.h"
 
@@ -95,29 +96,6 @@ std::vector<Stroke> boxStrokes(const Vector3& size, const Vector3& centre, doubl
   for (const auto& [px, py] : {std::pair{-x, -y}, {x, -y}, {x, y}, {-x, y}})
     strokes.push_back({at(px, py, z), at(px, py, 0.005)});
   return strokes;
-}
-
-/// Where a ray from `origin` along `direction` meets the surface, nearest first (Moller and
-/// Trumbore's ray-triangle test): the distances along the ray.
-std::vector<double> rayHits(const TriangleMesh& surface, const Vector3& origin, const Vector3& direction) {
-  std::vector<double> hits;
-  for (const auto& t : surface.triangles) {
-    const Vector3 &a = surface.vertices[t[0]], &b = surface.vertices[t[1]], &c = surface.vertices[t[2]];
-    const Vector3 ab = b - a, ac = c - a;
-    const Vector3 h = direction.cross(ac);
-    const double det = ab.dot(h);
-    if (std::abs(det) < 1e-15) continue;
-    const Vector3 s = origin - a;
-    const double u = s.dot(h) / det;
-    if (u < 0.0 || u > 1.0) continue;
-    const Vector3 q = s.cross(ab);
-    const double v = direction.dot(q) / det;
-    if (v < 0.0 || u + v > 1.0) continue;
-    const double distance = ac.dot(q) / det;
-    if (distance > 0.0) hits.push_back(distance);
-  }
-  std::sort(hits.begin(), hits.end());
-  return hits;
 }
 
 /// Where a ray leaves the surface for the last time, if it meets it at all.
@@ -578,6 +556,13 @@ Scenario scenarioFrom(const io::YamlNode& root) {
     scenario.hold_sd_deg = op["calibration_hold_sd_deg"].asDouble(0, 30);
   }
   if (const auto pace = op.find("pace_mm_s")) scenario.pace_m_s = mmToM(pace->asDouble(1, 1000));
+  if (const auto strategy = op.find("strategy")) {
+    const std::string name = strategy->asString();
+    if (name != "sweep" && name != "guided") strategy->fail("expected sweep or guided");
+    scenario.strategy = name == "guided" ? Scenario::Strategy::kGuided : Scenario::Strategy::kSweep;
+    if (scenario.strategy == Scenario::Strategy::kGuided && scenario.planar)
+      strategy->fail("guided needs a 3D object (object kind model or solid): a printout has its strokes");
+  }
   if (const auto fingers = op.find("fingers")) {
     if (!fingers->isSequence() || fingers->size() == 0)
       fingers->fail("expected a list of fingers, e.g. [index, middle, ring, little, thumb]");

@@ -70,6 +70,10 @@ struct Scenario {
   /// Tracing speed; 0: whatever fills the duration. At a faster pace the operator is done
   /// early and holds the hand above the end of the last stroke.
   double pace_m_s = 0.0;
+  /// How the operator explores a 3D object (`operator: {strategy: sweep | guided}`): the
+  /// fixed pattern of `strokes` (sweep), or, after the first of them, where the session's
+  /// guide (explore/touch_guide.h) asks, stroke by stroke, until it says the object is known.
+  enum class Strategy { kSweep, kGuided } strategy = Strategy::kSweep;
   /// The fingers that trace, stroke by stroke in turn (`operator.fingers`); the paper's
   /// operator used the index alone.
   std::vector<hand::Finger> fingers{hand::Finger::kIndex};

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,7 @@
 #include "glove/encoders.h"
 #include "hand/kinematics.h"
 #include "sim/pose_hold.h"
+#include "sim/surface_walk.h"
 #include "vision/calibration_sheet.h"
 
 namespace hx::sim {
@@ -46,6 +48,13 @@ void applyCameraFaults(const Scenario::CameraFaults& faults, vision::StereoFrame
 
 // The robot's contact switches close above this force, as a threshold on a finger's effort.
 constexpr double kRobotContactForce_N = 0.5;
+/// Guided, the person comes in from this far off the marker, and traces a stroke of at least
+/// the shorter length (then on until what is ahead is known) and at most the longer.
+constexpr double kGuidedApproach_m = 0.04;
+constexpr double kGuidedStrokeMin_m = 0.03;
+constexpr double kGuidedStrokeMax_m = 0.5;
+/// How far ahead along the surface the person looks for what is unknown.
+constexpr double kGuidedLookAhead_m = 0.02;
 
 // A robot's calibration by touch: its links are its URDF and its encoders read its joints, so
 // only its band's mount moves. The arm puts the fingertip where it is sent; what scatters a
@@ -178,9 +187,10 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   pipeline_ = std::make_unique<explore::ExplorationPipeline>(pipeline_model, *calibration_, std::move(band),
                                                              std::move(rig), options, recorder);
 
-  for (const Stroke& stroke : scenario_.strokes) {
-    for (std::size_t i = 1; i < stroke.size(); ++i) truth_.geometry.push_back({stroke[i - 1], stroke[i]});
-  }
+  for (const Stroke& stroke : operator_->strokes()) addStrokeTruth(stroke);
+  if (scenario_.strategy == Scenario::Strategy::kGuided)
+    guide_.emplace(pipeline_->session().model(),
+                   explore::HandReach{pipeline_->rig(), pipeline_->T_world_left()});
   truth_.solid = !scenario_.planar;
   truth_.surface = scenario_.surface;
   truth_.seed = scenario_.seed;
@@ -210,8 +220,114 @@ glove::GloveSample SimulatedExploration::encoderSample(Timestamp t, const Operat
   return sample;
 }
 
+void SimulatedExploration::addStrokeTruth(const Stroke& stroke) {
+  for (std::size_t i = 1; i < stroke.size(); ++i) truth_.geometry.push_back({stroke[i - 1], stroke[i]});
+}
+
+Stroke SimulatedExploration::nextSweepStroke() const {
+  Stroke sweep = scenario_.strokes[operator_->strokes().size() % scenario_.strokes.size()];
+  double length = 0.0;
+  for (std::size_t i = 1; i < sweep.size(); ++i) {
+    length += (sweep[i] - sweep[i - 1]).norm();
+    if (length > kGuidedStrokeMax_m) {
+      sweep.resize(i + 1);
+      break;
+    }
+  }
+  return sweep;
+}
+
+std::optional<SimulatedExploration::GuidedStroke> SimulatedExploration::guidedStroke(
+    const explore::TouchAdvice& advice) const {
+  const TriangleMesh& surface = scenario_.surface;
+  std::optional<SurfaceHit> hit;
+  if (advice.kind == explore::TouchAdvice::Kind::kHere) {
+    // The person comes in against the marker's normal until the fingertip meets the object;
+    // where it meets nothing there, towards where the earlier touches were.
+    const Vector3 from = advice.p_world + kGuidedApproach_m * advice.normal_world;
+    hit = firstHit(surface, from, -advice.normal_world, 2.5 * kGuidedApproach_m);
+    const std::vector<explore::ContactPoint>& contacts = pipeline_->session().contacts();
+    if (!hit && !contacts.empty()) {
+      Vector3 centre = Vector3::Zero();
+      for (const explore::ContactPoint& contact : contacts)
+        centre += contact.p_world / static_cast<double>(contacts.size());
+      hit = firstHit(surface, from, centre - from, 1.0);
+    }
+  }
+  const double lowest_z = guide_->reach().table_clearance_m;
+  if (hit && hit->p_world.z() < lowest_z) hit.reset();
+  if (!hit) return std::nullopt;
+  // The person traces on where the screen shows the surface unknown, turning towards what is
+  // least known ahead (the trace they leave counts as known at once, as the screen shows it),
+  // and lifts once all ahead is known.
+  const surface::GpSurface& gp = guide_->surface().surface();
+  const double tolerance = guide_->options().tolerance_m;
+  std::vector<Vector3> trail;
+  const auto unknown = [&](const Vector3& p) {
+    if (p.z() < lowest_z + 0.005) return 0.0;
+    for (std::size_t i = 0; i + 7 < trail.size(); ++i)  // not the last 2 cm
+      if ((trail[i] - p).norm() < 0.012) return 0.0;
+    return gp.predict(p).sd_m();
+  };
+  const explore::HandReach& reach = guide_->reach();
+  GuidedStroke guided;
+  const auto steer = [&](const SurfaceHit& here, const Vector3& heading,
+                         double walked) -> std::optional<Vector3> {
+    // The hand keeps to where the guide says it reaches, coming in the way its arrow shows.
+    const std::optional<Vector3> from = reach.approachFrom(here.p_world, here.normal_world);
+    if (!from || !reach.whyNot(here.p_world, here.normal_world, std::nullopt).empty()) return std::nullopt;
+    guided.facing.push_back(*from);
+    trail.push_back(here.p_world);
+    Vector3 best = heading;
+    double most = -1.0;
+    for (const double turn_deg : {0.0, -30.0, 30.0, -60.0, 60.0, -90.0, 90.0}) {
+      const Vector3 turned = Eigen::AngleAxisd(degToRad(turn_deg), here.normal_world) * heading;
+      const double sd = unknown(here.p_world + kGuidedLookAhead_m * turned);
+      if (sd > most + 1e-4) most = sd, best = turned;
+    }
+    if (walked > kGuidedStrokeMin_m && most <= tolerance) return std::nullopt;
+    return best;
+  };
+  Vector3 along = Vector3::Zero();
+  double most = -1.0;
+  const Vector3 n = hit->normal_world;
+  const Vector3 u = (std::abs(n.z()) < 0.9 ? Vector3::UnitZ() : Vector3::UnitX()).cross(n).normalized();
+  for (int k = 0; k < 8; ++k) {
+    const Vector3 heading = Eigen::AngleAxisd(std::numbers::pi * k / 4.0, n) * u;
+    const double sd = unknown(hit->p_world + kGuidedLookAhead_m * heading);
+    if (sd > most) most = sd, along = heading;
+  }
+  guided.points = walkSurface(surface, *hit, along, kGuidedStrokeMax_m, 0.003, lowest_z, steer);
+  // The last point is where the walk stopped, before its steer was asked.
+  guided.points.resize(std::min(guided.points.size(), guided.facing.size()));
+  if (guided.points.size() < 2) return std::nullopt;
+  return guided;
+}
+
+void SimulatedExploration::followGuide(double frame_time) {
+  if (!guide_ || guide_done_) return;
+  // The glove samples of the next frame run to frame_time + latency: before the last stroke
+  // ends there, the person looks at the screen and takes the next one from the guide.
+  if (frame_time + scenario_.frame_latency_s + 1.0 / scenario_.frame_rate_hz < operator_->tracingEnd_s())
+    return;
+  const explore::TouchAdvice& advice = guide_->update(pipeline_->session());
+  advice_given_.push_back(advice);
+  if (advice.kind == explore::TouchAdvice::Kind::kKnown) {
+    guide_done_ = true;
+    return;
+  }
+  // Told to touch anywhere, or where the marker led to no surface: the sweep's next stroke.
+  const GuidedStroke stroke = guidedStroke(advice).value_or(GuidedStroke{nextSweepStroke(), {}});
+  operator_->addStroke(stroke.points, stroke.facing);
+  addStrokeTruth(stroke.points);
+}
+
 bool SimulatedExploration::step() {
   vision::StereoFrame frame;
+  followGuide(camera_phase_s_ + static_cast<double>(frame_index_) / scenario_.frame_rate_hz);
+  if (guide_done_ && camera_phase_s_ + static_cast<double>(frame_index_) / scenario_.frame_rate_hz >
+                         operator_->tracingEnd_s() + scenario_.transition_s)
+    return false;
   if (playback_) {
     // The recorded glove samples up to the next frame, then the frame.
     for (;;) {

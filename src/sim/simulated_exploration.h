@@ -19,6 +19,7 @@
 #include "explore/exploration.h"
 #include "explore/exploration_events.h"
 #include "explore/exploration_session.h"
+#include "explore/touch_guide.h"
 #include "glove/calibration.h"
 #include "glove/simulated_glove.h"
 #include "hand/human_hand.h"
@@ -61,6 +62,8 @@ class SimulatedExploration final : public explore::Exploration {
   const std::vector<explore::Segment>& truthGeometry() const { return truth_.geometry; }
   /// The contact points with their attributes, for export.
   PointCloud cloud() const;
+  /// Guided (Scenario::Strategy::kGuided): what the guide said before each stroke after the first.
+  const std::vector<explore::TouchAdvice>& adviceGiven() const { return advice_given_; }
 
  private:
   /// The touch routine after the held poses, through a pipeline of its own on the held-pose
@@ -77,6 +80,22 @@ class SimulatedExploration final : public explore::Exploration {
   /// Or a robot's hand (Scenario::robot), and where its drawing mounts the band on its wrist.
   std::optional<hand::UrdfHand> robot_;
   Transform3 T_band_wrist_mount_ = Transform3::Identity();
+  /// Guided: before the operator's last stroke ends, the guide's advice for the next one, and
+  /// the stroke the person traces for it; done once the guide says the object is known.
+  void followGuide(double frame_time);
+  /// The stroke the person traces for the advice, and per point the way the hand comes from:
+  /// none where it leads to no surface the hand reaches.
+  struct GuidedStroke {
+    Stroke points;
+    std::vector<Vector3> facing;
+  };
+  std::optional<GuidedStroke> guidedStroke(const explore::TouchAdvice& advice) const;
+  /// The sweep's stroke next in turn, cut to a guided stroke's length.
+  Stroke nextSweepStroke() const;
+  void addStrokeTruth(const Stroke& stroke);
+  std::optional<explore::TouchGuide> guide_;
+  std::vector<explore::TouchAdvice> advice_given_;
+  bool guide_done_ = false;
   /// The joint errors and true fingertips of the contacts added since the last call, into the truth.
   void addContactTruth();
   /// The robot's encoder readings and contacts at time t.

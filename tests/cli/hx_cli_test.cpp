@@ -245,6 +245,14 @@ TEST(HxCli, ExploreOnA3DObjectFitsItsShapeAndMeasuresItAgainstTheTruth) {
   }
   // Twenty seconds trace only the top rim: most of the box is not reached.
   EXPECT_LT(shape["coverage"].get<double>(), 0.5);
+  // The touched surface against the truth: a rim is not the box, and the counts say it never
+  // came within 5 mm.
+  EXPECT_GE(report["touches"].get<int>(), 1);
+  EXPECT_TRUE(report["touches_to_chamfer_5mm"].is_null()) << report["touches_to_chamfer_5mm"];
+  EXPECT_TRUE(report["touches_to_f90_5mm"].is_null()) << report["touches_to_f90_5mm"];
+  EXPECT_GT(report["chamfer_mm"].get<double>(), 5.0);
+  EXPECT_GT(report["f_score_5mm"].get<double>(), 0.0);
+  EXPECT_LT(report["f_score_5mm"].get<double>(), 0.9);
   EXPECT_EQ(nlohmann::json::parse(readFile(folder / "shape.json")), shape);
   EXPECT_NE(readFile(folder / "shape.iv").find("#Inventor V2.1 ascii"), std::string::npos);
 }

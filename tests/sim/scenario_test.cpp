@@ -85,6 +85,8 @@ TEST(Scenario, AMalformedFileNamesItsLineAndWhatWasExpected) {
       {"pace_mm_s: 25", "pace_mm_s: 25\n  fingers: [index, pinky]",
        "expected thumb, index, middle, ring or little"},
       {"pace_mm_s: 25", "pace_mm_s: 25\n  fingers: index", "expected a list of fingers"},
+      {"pace_mm_s: 25", "pace_mm_s: 25\n  strategy: zigzag", "expected sweep or guided"},
+      {"pace_mm_s: 25", "pace_mm_s: 25\n  strategy: guided", "guided needs a 3D object"},
       {"format: haptic-explorer-scenario 1", "format: something-else 7", "haptic-explorer-scenario 1"},
       {kPerson, "person: average", "expected 'ideal', or a map of segment_sd_pct"},
       {kPerson, "person: {segment_sd_pct: 40}", "segment_sd_pct"},

@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: MIT
+// Where to touch next: with nothing touched the guide says so; with one patch touched it says
+// the rest is unknown; a guided person is never sent where the hand cannot reach; and the
+// touched surface comes closer to the true one touch by touch.
+#include "explore/touch_guide.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "core/data_paths.h"
+#include "core/units.h"
+#include "explore/surface_progress.h"
+#include "sim/simulated_exploration.h"
+
+namespace hx::explore {
+namespace {
+
+sim::Scenario guided(const std::string& name) {
+  sim::Scenario scenario = sim::readScenario(modelFile("scenarios/" + name + ".yaml"));
+  scenario.strategy = sim::Scenario::Strategy::kGuided;
+  return scenario;
+}
+
+HandReach reachOf(const sim::SimulatedExploration& exploration) {
+  return {exploration.pipeline().rig(), exploration.pipeline().T_world_left()};
+}
+
+TEST(TouchGuide, WithNoContactsItSaysTouchAnywhere) {
+  sim::Scenario scenario = sim::readScenario(modelFile("scenarios/mug.yaml"));
+  scenario.calibration.method = sim::Scenario::Calibration::Method::kPoses;  // quicker; no touch needed
+  sim::SimulatedExploration exploration(scenario, Method::kBest, 1);
+  TouchGuide guide(exploration.session().model(), reachOf(exploration));
+  const TouchAdvice& advice = guide.update(exploration.session());
+  EXPECT_EQ(advice.kind, TouchAdvice::Kind::kAnywhere);
+  EXPECT_EQ(advice.text, "Touch the object anywhere");
+  EXPECT_TRUE(advice.p_world.allFinite());
+  EXPECT_EQ(advice.known_share, 0.0);
+}
+
+TEST(TouchGuide, ContactsInOnePlaceLeaveTheRestUnknownAndItSaysSo) {
+  sim::SimulatedExploration exploration(sim::readScenario(modelFile("scenarios/mug.yaml")), Method::kBest, 1);
+  // The first ring's first part only.
+  while (exploration.session().contacts().size() < 60 && exploration.step()) {
+  }
+  ASSERT_GE(exploration.session().contacts().size(), 60u);
+  TouchGuide guide(exploration.session().model(), reachOf(exploration));
+  const TouchAdvice& advice = guide.update(exploration.session());
+  EXPECT_TRUE(advice.patch_only);
+  EXPECT_EQ(advice.kind, TouchAdvice::Kind::kHere);
+  EXPECT_NE(advice.text.find("Known only near the touched patch"), std::string::npos) << advice.text;
+  // What lies 3 cm beyond the patch is as unknown as before any touch.
+  Vector3 centre = Vector3::Zero();
+  for (const ContactPoint& contact : exploration.session().contacts())
+    centre += contact.p_world / static_cast<double>(exploration.session().contacts().size());
+  const double prior_sd = guide.surface().surface().options().prior_sd_m;
+  double farthest = 0.0;
+  for (const ContactPoint& contact : exploration.session().contacts())
+    farthest = std::max(farthest, (contact.p_world - centre).norm());
+  for (const Vector3& away :
+       std::vector<Vector3>{Vector3::UnitX(), Vector3::UnitY(), -Vector3::UnitY(), Vector3::UnitZ()}) {
+    const Vector3 p = centre + (farthest + 0.03) * away;
+    EXPECT_GT(guide.surface().surface().predict(p).sd_m(), 0.9 * prior_sd) << p.transpose();
+  }
+  // And the marker is beside the patch, where its surface goes on.
+  double nearest = 1e300;
+  for (const ContactPoint& contact : exploration.session().contacts())
+    nearest = std::min(nearest, (contact.p_world - advice.p_world).norm());
+  EXPECT_LT(nearest, 0.03);
+}
+
+// The wrist for a touch, checked against the true cameras: in both images and not behind the
+// forearm as either camera sees it.
+bool bandSeenByTrueCameras(const sim::Scenario& scenario, const HandReach& reach, const TouchAdvice& advice) {
+  const std::optional<Vector3> from = reach.approachFrom(advice.p_world, advice.normal_world);
+  if (!from) return false;
+  const Vector3 p_wrist = reach.wristFor(advice.p_world, *from);
+  const vision::StereoRig rig = vision::makeParallelRig(scenario.baseline_m, scenario.focal_px);
+  const Transform3 T_world_left = scenario.T_world_left();
+  const Vector3 p_left = T_world_left.inverse() * p_wrist;
+  const auto uv_left = rig.left.project(p_left), uv_right = rig.right.project(rig.T_right_left * p_left);
+  if (!uv_left || !uv_right || !rig.left.contains(*uv_left) || !rig.right.contains(*uv_right)) return false;
+  const Vector3 forearm = (p_wrist - advice.p_world).normalized();
+  for (const Vector3& camera : std::vector<Vector3>{
+           T_world_left.translation(), T_world_left * rig.T_right_left.inverse().translation()}) {
+    if ((camera - p_wrist).normalized().dot(forearm) > std::cos(degToRad(reach.forearm_hides_deg)))
+      return false;
+  }
+  return true;
+}
+
+TEST(TouchGuide, GuidedNeverAsksForAPointOutsideTheHandsReach) {
+  const sim::Scenario scenario = guided("mug");
+  sim::SimulatedExploration exploration(scenario, Method::kBest, 1);
+  while (exploration.elapsed_s() < 30.0 && exploration.step()) {
+  }
+  const std::vector<TouchAdvice>& advice = exploration.adviceGiven();
+  ASSERT_GE(advice.size(), 5u) << "a guided half minute asks again and again";
+  const HandReach reach = reachOf(exploration);
+  int asked = 0;
+  for (const TouchAdvice& a : advice) {
+    if (a.kind != TouchAdvice::Kind::kHere) continue;
+    ++asked;
+    EXPECT_GE(a.p_world.z(), reach.table_clearance_m) << "under the table's clearance";
+    EXPECT_GE(a.normal_world.z(), reach.lowest_normal_z) << "a surface facing down";
+    EXPECT_TRUE(bandSeenByTrueCameras(scenario, reach, a)) << a.p_world.transpose();
+    EXPECT_TRUE(std::isfinite(a.sd_m) && a.sd_m > 0.0);
+  }
+  EXPECT_GE(asked, 5);
+  // A guided session's strokes are more than the sweep's first.
+  EXPECT_GT(exploration.session().counters().touches, 3);
+}
+
+TEST(SurfaceProgress, TheTouchedSurfaceComesCloserToTheTruthTouchByTouch) {
+  sim::SimulatedExploration exploration(sim::readScenario(modelFile("scenarios/mug.yaml")), Method::kBest, 1);
+  while (exploration.elapsed_s() < 30.0 && exploration.step()) {
+  }
+  const ExplorationSession& session = exploration.session();
+  // Every contact belongs to a touch, in order per finger.
+  std::array<long long, hand::kFingerCount> last{};
+  for (const ContactPoint& contact : session.contacts()) {
+    ASSERT_GE(contact.touch, 1);
+    ASSERT_LE(contact.touch, session.counters().touches);
+    EXPECT_GE(contact.touch, last[static_cast<int>(contact.finger)]);
+    last[static_cast<int>(contact.finger)] = contact.touch;
+  }
+  const SurfaceProgress progress = surfaceProgress(session, exploration.truth()->surface);
+  ASSERT_GE(progress.steps.size(), 3u);
+  EXPECT_EQ(progress.touches, session.counters().touches);
+  EXPECT_LT(progress.steps.back().chamfer_m, 0.5 * progress.steps.front().chamfer_m);
+  EXPECT_GT(progress.steps.back().f_score_5mm, progress.steps.front().f_score_5mm);
+  // The counts are the first steps past their thresholds.
+  for (const SurfaceProgress::Step& step : progress.steps) {
+    if (step.chamfer_m <= 0.005) {
+      ASSERT_TRUE(progress.touches_to_chamfer_5mm);
+      EXPECT_LE(*progress.touches_to_chamfer_5mm, step.touch);
+    } else if (progress.touches_to_chamfer_5mm) {
+      EXPECT_GT(step.touch, 0);
+    }
+  }
+  if (progress.touches_to_chamfer_5mm) {
+    const auto first = std::find_if(progress.steps.begin(), progress.steps.end(),
+                                    [](const SurfaceProgress::Step& s) { return s.chamfer_m <= 0.005; });
+    ASSERT_NE(first, progress.steps.end());
+    EXPECT_EQ(first->touch, *progress.touches_to_chamfer_5mm);
+  }
+  ASSERT_TRUE(progress.chamfer_m);
+  EXPECT_EQ(*progress.chamfer_m, progress.steps.back().chamfer_m);
+}
+
+}  // namespace
+}  // namespace hx::explore
