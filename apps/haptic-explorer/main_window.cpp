@@ -8,6 +8,7 @@
 #include <QDateTime>
 #include <QFileInfo>
 #include <QGuiApplication>
+#include <QLabel>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QScreen>
@@ -23,6 +24,7 @@
 #include "core/units.h"
 #include "core/version.h"
 #include "exploration_runner.h"
+#include "explore/surface_progress.h"
 #include "file_dialogs.h"
 #include "inventor/hand_in_world.h"
 #include "inventor/urdf_graph.h"
@@ -70,6 +72,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   inspector_->takeActions({ui_->action_inspect, ui_->action_undo, ui_->action_redo,
                            ui_->action_delete_selected, ui_->action_select_none, ui_->action_clear_cloud});
   scene_root_->addChild(inspector_->root());
+  guidance_ = std::make_unique<inventor::GuidanceGraph>();
+  scene_root_->addChild(guidance_->root());
   connect(inspector_, &CloudInspector::message, this,
           [this](const QString& text) { statusBar()->showMessage(text, 5000); });
   connect(inspector_, &CloudInspector::edited, this, [this] {
@@ -105,6 +109,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   progress_->setMaximumWidth(220);
   progress_->setRange(0, 1000);
   progress_->setFormat("%p %");
+  guidance_label_ = new QLabel;
+  guidance_label_->setObjectName("guidance");
+  statusBar()->addPermanentWidget(guidance_label_);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->showMessage(tr("Ready"));
   restoreSettings();
@@ -198,7 +205,8 @@ void MainWindow::connectActions() {
   for (const auto& [layer, toggle] :
        {std::pair{Layer::kHand, ui_->action_show_hand}, std::pair{Layer::kPoints, ui_->action_show_points},
         std::pair{Layer::kPlane, ui_->action_show_plane}, std::pair{Layer::kShape, ui_->action_show_shape},
-        std::pair{Layer::kUncertainty, ui_->action_show_uncertainty}}) {
+        std::pair{Layer::kUncertainty, ui_->action_show_uncertainty},
+        std::pair{Layer::kGuidance, ui_->action_show_guidance}}) {
     const QString key = QString("view/layer%1").arg(static_cast<int>(layer));
     // The ellipsoids are shown on request: over a dense cloud they hide the points.
     toggle->setChecked(QSettings().value(key, layer != Layer::kUncertainty).toBool());
@@ -306,9 +314,44 @@ void MainWindow::showNewSession(const QString& name) {
   // A solid is small on the table: the view comes close to it.
   if (truth && !truth->surface.triangles.empty())
     inventor::lookAtTheObject(*viewer_->getCamera(), truth->surface);
+  // Where to touch next, for a 3D object: a printout's strokes are given.
+  guide_.reset();
+  if (exploration.shapeKind() != shape::ShapeKind::kPlane)
+    guide_ = std::make_unique<explore::TouchGuide>(
+        exploration.session().model(), explore::HandReach{exploration.rig(), exploration.T_world_left()});
+  since_guidance_.start();
+  updateGuidance();
   refreshCloud(true);
   updateControls();
 }
+
+void MainWindow::updateGuidance() {
+  guidance_label_->setVisible(guide_ != nullptr);
+  if (!guide_ || runner_->exploration() == nullptr) {
+    guidance_->showSurface({}, {}, 0.0);
+    guidance_->showMarker(std::nullopt);
+    return;
+  }
+  since_guidance_.restart();
+  const explore::ExplorationSession& session = runner_->exploration()->session();
+  const explore::TouchAdvice& advice = guide_->update(session);
+  std::vector<Vector3> points;
+  points.reserve(session.contacts().size());
+  for (const explore::ContactPoint& contact : session.contacts()) points.push_back(contact.p_world);
+  const surface::GpSurface& surface = guide_->surface().surface();
+  const TriangleMesh mesh = explore::touchedSurfaceMesh(surface, points);
+  std::vector<double> sd;
+  sd.reserve(mesh.vertices.size());
+  for (const Vector3& v : mesh.vertices) sd.push_back(surface.predict(v).sd_m());
+  guidance_->showSurface(mesh, sd, guide_->options().tolerance_m);
+  guidance_->showMarker(advice.kind == explore::TouchAdvice::Kind::kHere
+                            ? std::optional<Vector3>(advice.p_world)
+                            : std::nullopt,
+                        advice.normal_world);
+  guidance_label_->setText(QString::fromStdString(advice.text));
+}
+
+const explore::TouchAdvice* MainWindow::guidance() const { return guide_ ? &guide_->advice() : nullptr; }
 
 bool MainWindow::startLive(const explore::LiveSetup& setup) {
   const bool started = attempt(
@@ -476,6 +519,7 @@ void MainWindow::onAdvanced() {
     inspector_->editor().appendContacts(session.contacts());
   }
   refreshCloud(false);
+  if (guide_ && since_guidance_.elapsed() >= kGuidanceInterval_ms) updateGuidance();
   const double duration_s = runner_->duration_s();
   progress_->setValue(
       duration_s > 0.0 ? static_cast<int>(std::min(1.0, exploration->elapsed_s() / duration_s) * 1000) : 0);
@@ -493,6 +537,7 @@ void MainWindow::onFinished() {
   // The cloud is complete: its shape from scratch, as the session's report has it. The refits
   // while it grew each started from the one before, and may have kept a worse one.
   inspector_->refitShapeAfresh();
+  updateGuidance();
   showStatus();
   QString message =
       tr("%1: %2 points").arg(QString::fromStdString(editor().name())).arg(editor().cloud().keptCount());
@@ -526,6 +571,9 @@ void MainWindow::setLayerVisible(Layer layer, bool visible) {
       break;
     case Layer::kUncertainty:
       inspector_->setUncertaintyVisible(visible);
+      break;
+    case Layer::kGuidance:
+      guidance_->setVisible(visible);
       break;
   }
 }

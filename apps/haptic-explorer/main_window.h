@@ -19,11 +19,14 @@
 #include "cloud_inspector.h"
 #include "explore/cloud_editor.h"
 #include "explore/live_exploration.h"
+#include "explore/touch_guide.h"
 #include "hand_calibration_dialog.h"
+#include "inventor/guidance_graph.h"
 #include "inventor/node_ref.h"
 #include "io/point_cloud_io.h"
 
 class SoQtExaminerViewer;
+class QLabel;
 class QProgressBar;
 
 namespace Ui {
@@ -84,10 +87,14 @@ class MainWindow : public QMainWindow {
   const explore::ContactCloud& cloud() const { return editor().cloud(); }
   const explore::PlaneFit& plane() const { return editor().plane(); }
   /// What the 3D view shows; each can be hidden (View menu), and tests see what each adds.
-  enum class Layer { kHand, kPoints, kPlane, kShape, kUncertainty };
+  enum class Layer { kHand, kPoints, kPlane, kShape, kUncertainty, kGuidance };
   void setLayerVisible(Layer layer, bool visible);
   /// Where this window records its sessions.
   static std::filesystem::path sessionsFolder();
+
+  /// Where to touch next, for a 3D object's session (null otherwise): what the guide said last.
+  const explore::TouchAdvice* guidance() const;
+  const inventor::GuidanceGraph& guidanceGraph() const { return *guidance_; }
 
   /// Session > Calibration by Touch: the session's calibration by touch; null when it has none.
   HandCalibrationDialog* showTouchCalibration();
@@ -122,6 +129,8 @@ class MainWindow : public QMainWindow {
   /// Replaces the session's object and cameras in the 3D view (none: a file's cloud).
   void showScenery(inventor::NodeRef<SoSeparator> scenery);
   void showStatus();
+  /// Asks the guide again, and redraws the touched surface and the marker.
+  void updateGuidance();
   std::filesystem::path newSessionFile(const QString& stem) const;
 
   std::unique_ptr<Ui::MainWindow> ui_;  // menus, actions, tool bar and docks: ui/main_window.ui
@@ -133,6 +142,13 @@ class MainWindow : public QMainWindow {
   CloudInspector* inspector_ = nullptr;     // owned by Qt
   QElapsedTimer since_analysis_;
   ExplorationRunner* runner_ = nullptr;  // owned by Qt
+
+  std::unique_ptr<explore::TouchGuide> guide_;
+  std::unique_ptr<inventor::GuidanceGraph> guidance_;  // made once Coin is up
+  QElapsedTimer since_guidance_;
+  QLabel* guidance_label_ = nullptr;  // owned by Qt
+  /// The guide is asked at most this often while a session runs: it meshes the surface.
+  static constexpr int kGuidanceInterval_ms = 1000;
 
   QProgressBar* progress_ = nullptr;
   SessionChoices* choices_ = nullptr;  // the tool bar's method, speed and colouring

@@ -747,6 +747,49 @@ TEST_F(MainWindowTest, EachPointsUncertaintyIsDrawnOnRequest) {
             drawn / 100);
 }
 
+// A solid's session says where to touch next: anywhere at first, then at a marker beside
+// what is known, over the touched surface coloured by how sure it is. A printout's has no guide.
+TEST_F(MainWindowTest, WhereToTouchNextIsShownForASolid) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.resize(1400, 860);
+  window.show();
+  window.startSimulation("mug");
+  ASSERT_NE(window.exploration(), nullptr);
+  ASSERT_NE(window.guidance(), nullptr);
+  EXPECT_EQ(window.guidance()->kind, explore::TouchAdvice::Kind::kAnywhere);
+  auto* label = window.findChild<QLabel*>("guidance");
+  ASSERT_NE(label, nullptr);
+  EXPECT_EQ(label->text(), "Touch the object anywhere");
+  EXPECT_FALSE(window.guidanceGraph().markerShown());
+  exploreUntil(window, 300);
+  // Paused, the guide is asked once more when the session finishes; here the last advance did.
+  const_cast<ExplorationRunner&>(window.runner()).resume();
+  processEventsFor(1200);
+  const_cast<ExplorationRunner&>(window.runner()).pause();
+  processEventsFor(300);
+  ASSERT_EQ(window.guidance()->kind, explore::TouchAdvice::Kind::kHere) << window.guidance()->text;
+  EXPECT_TRUE(window.guidanceGraph().markerShown());
+  EXPECT_GT(window.guidanceGraph().knownTriangles(), 0u);
+  EXPECT_GT(window.guidanceGraph().unknownTriangles(), 0u);
+  EXPECT_TRUE(label->text().contains("marker")) << label->text().toStdString();
+  EXPECT_TRUE(label->isVisible());
+
+  window.setLayerVisible(MainWindow::Layer::kGuidance, false);
+  processEventsFor(200);
+  const QImage without = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
+  window.setLayerVisible(MainWindow::Layer::kGuidance, true);
+  processEventsFor(200);
+  EXPECT_GT(differingPixels(without, captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32)),
+            200)
+      << "no surface nor marker drawn";
+
+  window.startSimulation("circle");
+  EXPECT_EQ(window.guidance(), nullptr);
+  EXPECT_FALSE(label->isVisible());
+}
+
 TEST_F(MainWindowTest, OpeningABadFileShowsAMessageAndKeepsTheCloud) {
   REQUIRE_DISPLAY();
   application();
