@@ -154,13 +154,16 @@ void TouchGuide::placeCandidates(const ExplorationSession& session) {
 }
 
 bool TouchGuide::askedBefore(const Vector3& p_world) const {
-  return std::any_of(asked_.begin(), asked_.end(), [&](const Vector3& asked) {
-    return (asked - p_world).norm() < options_.ask_once_within_m;
+  // Asked for, and touched at least once since: the person had their chance there. Asked again
+  // before any touch (a window asks every second), the advice stands.
+  return std::any_of(asked_.begin(), asked_.end(), [&](const AskedPlace& asked) {
+    return touches_ > asked.touches && (asked.p_world - p_world).norm() < options_.ask_once_within_m;
   });
 }
 
 const TouchAdvice& TouchGuide::update(const ExplorationSession& session) {
   surface_.update(session);
+  touches_ = session.counters().touches;
   advice_ = {};
   const std::vector<ContactPoint>& contacts = session.contacts();
   if (contacts.empty()) {
@@ -210,7 +213,7 @@ const TouchAdvice& TouchGuide::update(const ExplorationSession& session) {
     return advice_;
   }
   advice_.kind = TouchAdvice::Kind::kHere;
-  asked_.push_back(chosen->p_world);
+  asked_.push_back({chosen->p_world, touches_});
   advice_.p_world = chosen->p_world;
   advice_.normal_world = chosen->normal_world;
   advice_.sd_m = chosen->sd_m;

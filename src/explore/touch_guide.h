@@ -59,7 +59,8 @@ struct TouchGuideOptions {
   /// The edge of the known surface: this far beside each of up to `edge_contacts` contacts.
   double edge_offset_m = 0.015;
   std::size_t edge_contacts = 300;
-  /// A place is asked for once: where a touch found nothing, the guide asks elsewhere.
+  /// A place is asked for until a touch follows: where that touch found nothing, the guide
+  /// asks elsewhere.
   double ask_once_within_m = 0.015;
   /// Whether the fitted superquadric's surface gives candidates too (else the edge alone).
   bool extent_candidates = false;
@@ -118,7 +119,12 @@ class TouchGuide {
   std::size_t contacts_at_fit_ = 0;
   std::vector<GuideCandidate> candidates_;
   TouchAdvice advice_;
-  std::vector<Vector3> asked_;  ///< every point asked for so far
+  struct AskedPlace {
+    Vector3 p_world = Vector3::Zero();
+    long long touches = 0;  ///< the session's touches when it was asked for
+  };
+  std::vector<AskedPlace> asked_;
+  long long touches_ = 0;  ///< the session's, at the last update
 };
 
 }  // namespace hx::explore
