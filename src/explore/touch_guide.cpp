@@ -97,7 +97,7 @@ TouchGuide::TouchGuide(const hand::HandModel& model, HandReach reach, const Touc
 void TouchGuide::fitExtent(const ExplorationSession& session) {
   const std::vector<ContactPoint>& contacts = session.contacts();
   if (contacts.size() < options_.min_contacts_for_extent) return;
-  if (extent_ && static_cast<double>(contacts.size()) <
+  if (spread_ && static_cast<double>(contacts.size()) <
                      (1.0 + options_.refit_growth) * static_cast<double>(contacts_at_fit_))
     return;
   std::vector<Vector3> points;
@@ -111,17 +111,17 @@ void TouchGuide::fitExtent(const ExplorationSession& session) {
   Matrix3 scatter = Matrix3::Zero();
   for (const Vector3& p : points)
     scatter += (p - mean) * (p - mean).transpose() / static_cast<double>(points.size());
-  if (std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Matrix3>(scatter).eigenvalues()[0])) <
-      options_.min_extent_spread_m)
-    return;
+  spread_ = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Matrix3>(scatter).eigenvalues()[0])) >=
+            options_.min_extent_spread_m;
+  contacts_at_fit_ = contacts.size();
+  if (!spread_ || !options_.extent_candidates) return;
   shape::ShapeFitOptions fit_options;
   fit_options.support = shape::HalfSpace{Vector3::UnitZ(), 0.0};
   fit_options.previous = extent_;
   try {
     extent_ = shape::fitShape(points, shape::ShapeKind::kSuperquadric, fit_options);
-    contacts_at_fit_ = contacts.size();
   } catch (const std::invalid_argument&) {
-    // Coplanar contacts (one face touched): the ball round them stands in until they are not.
+    // Coplanar contacts (one face touched): the edge's candidates stand in until they are not.
   }
 }
 
@@ -130,7 +130,7 @@ void TouchGuide::placeCandidates(const ExplorationSession& session) {
   const std::vector<ContactPoint>& contacts = session.contacts();
   if (extent_ && options_.extent_candidates) {
     for (const Vector3& p : extent_->outerSurfaceSamples(options_.extent_samples, 1))
-      candidates_.push_back({p, extentNormal(*extent_, p)});
+      candidates_.push_back({p, extentNormal(*extent_, p), std::nullopt});
   }
   // The edge of what is known: beside the contacts, along their surface (square to the mean's
   // gradient), where the surface surely goes on, known or not.
@@ -149,7 +149,8 @@ void TouchGuide::placeCandidates(const ExplorationSession& session) {
         (std::abs(normal.z()) < 0.9 ? Vector3::UnitZ() : Vector3::UnitX()).cross(normal).normalized();
     const Vector3 v = normal.cross(u);
     for (const Vector3& side : {u, Vector3(-u), v, Vector3(-v)})
-      candidates_.push_back({p + options_.edge_offset_m * side, normal});
+      candidates_.push_back({p + options_.edge_offset_m * side, normal,
+                             p + (options_.edge_offset_m + options_.beyond_offset_m) * side});
   }
 }
 
@@ -177,23 +178,27 @@ const TouchAdvice& TouchGuide::update(const ExplorationSession& session) {
   std::size_t reachable = 0, known = 0;
   for (GuideCandidate& candidate : candidates_) {
     candidate.sd_m = surface_.surface().predict(candidate.p_world).sd_m();
+    const std::optional<Vector3>& beyond = candidate.beyond_world;
+    candidate.beyond_sd_m =
+        beyond && beyond->z() >= reach_.table_clearance_m ? surface_.surface().predict(*beyond).sd_m() : 0.0;
     candidate.reachable = reach_.whyNot(candidate.p_world, candidate.normal_world, T_world_wrist).empty();
     candidate.known = candidate.sd_m <= options_.tolerance_m;
     reachable += candidate.reachable;
     known += candidate.reachable && candidate.known;
   }
-  advice_.patch_only = !extent_;
+  advice_.patch_only = !spread_;
   advice_.known_share = reachable > 0 ? static_cast<double>(known) / static_cast<double>(reachable) : 0.0;
-  // The least sure reachable candidate; among those about as unsure (within 5 % of its sd),
-  // the one farthest from every contact: the widest gap first.
+  // The least sure reachable candidate, with what lies beyond it; among those about as unsure
+  // (within 5 %), the one farthest from every contact: the widest gap first.
+  const auto unsure = [](const GuideCandidate& candidate) { return candidate.sd_m + candidate.beyond_sd_m; };
   double most_unsure = 0.0;
   for (const GuideCandidate& candidate : candidates_)
     if (candidate.reachable && !candidate.known && !askedBefore(candidate.p_world))
-      most_unsure = std::max(most_unsure, candidate.sd_m);
+      most_unsure = std::max(most_unsure, unsure(candidate));
   const GuideCandidate* chosen = nullptr;
   double widest_gap = -1.0;
   for (const GuideCandidate& candidate : candidates_) {
-    if (!candidate.reachable || candidate.known || candidate.sd_m < 0.95 * most_unsure) continue;
+    if (!candidate.reachable || candidate.known || unsure(candidate) < 0.95 * most_unsure) continue;
     if (askedBefore(candidate.p_world)) continue;
     double gap = 1e300;
     for (const ContactPoint& contact : contacts)

@@ -57,7 +57,10 @@ struct TouchGuideOptions {
   std::size_t min_contacts_for_extent = 40;
   double min_extent_spread_m = 0.01;
   /// The edge of the known surface: this far beside each of up to `edge_contacts` contacts.
+  /// The guide ranks them by their sd and the sd `beyond_offset_m` further out the same way:
+  /// the edge with the most unknown surface beyond it first (not one along the table).
   double edge_offset_m = 0.015;
+  double beyond_offset_m = 0.03;
   std::size_t edge_contacts = 300;
   /// A place is asked for until a touch follows: where that touch found nothing, the guide
   /// asks elsewhere.
@@ -80,7 +83,7 @@ struct TouchAdvice {
   Vector3 normal_world = Vector3::UnitZ();  ///< the likely surface's outward normal there
   double sd_m = 0.0;                        ///< f's sd at p_world
   double known_share = 0.0;                 ///< of the reachable candidates
-  /// All that is known lies in one small patch (no superquadric yet): the rest is unknown.
+  /// All that is known lies in one small patch (one ring, one face): the rest is unknown.
   bool patch_only = false;
   std::string text;  ///< one line for the operator
 };
@@ -89,7 +92,11 @@ struct TouchAdvice {
 struct GuideCandidate {
   Vector3 p_world = Vector3::Zero();
   Vector3 normal_world = Vector3::UnitZ();
+  /// Further out the same way from the contact it stands beside (none for the extent's).
+  std::optional<Vector3> beyond_world;
   double sd_m = 0.0;
+  /// f's sd at beyond_world; nought below the table, where no surface is to be found.
+  double beyond_sd_m = 0.0;
   bool reachable = false;
   bool known = false;
 };
@@ -115,7 +122,9 @@ class TouchGuide {
   HandReach reach_;
   TouchGuideOptions options_;
   TouchedSurface surface_;
-  std::optional<shape::ShapeFit> extent_;
+  /// Whether the contacts spread beyond one patch (see min_extent_spread_m), as last measured.
+  bool spread_ = false;
+  std::optional<shape::ShapeFit> extent_;  ///< fitted only for extent_candidates
   std::size_t contacts_at_fit_ = 0;
   std::vector<GuideCandidate> candidates_;
   TouchAdvice advice_;

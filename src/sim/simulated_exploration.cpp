@@ -16,6 +16,7 @@
 #include "explore/touch_collector.h"
 #include "glove/encoders.h"
 #include "hand/kinematics.h"
+#include "shape/nearest_points.h"
 #include "sim/pose_hold.h"
 #include "sim/surface_walk.h"
 #include "vision/calibration_sheet.h"
@@ -52,9 +53,14 @@ constexpr double kRobotContactForce_N = 0.5;
 /// the shorter length (then on until what is ahead is known) and at most the longer.
 constexpr double kGuidedApproach_m = 0.04;
 constexpr double kGuidedStrokeMin_m = 0.03;
-constexpr double kGuidedStrokeMax_m = 0.5;
+constexpr double kGuidedStrokeMax_m = 1.0;
 /// How far ahead along the surface the person looks for what is unknown.
 constexpr double kGuidedLookAhead_m = 0.02;
+/// A new trace goes this far beside the nearest known contact, as rings 2 cm apart cover a
+/// mug to within 5 mm.
+constexpr double kGuidedSpacing_m = 0.02;
+/// The trace's last points (3 mm apart) do not count as known beside it: the last 3 cm.
+constexpr std::size_t kGuidedTrailLag = 10;
 
 // A robot's calibration by touch: its links are its URDF and its encoders read its joints, so
 // only its band's mount moves. The arm puts the fingertip where it is sent; what scatters a
@@ -257,17 +263,30 @@ std::optional<SimulatedExploration::GuidedStroke> SimulatedExploration::guidedSt
   const double lowest_z = guide_->reach().table_clearance_m;
   if (hit && hit->p_world.z() < lowest_z) hit.reset();
   if (!hit) return std::nullopt;
-  // The person traces on where the screen shows the surface unknown, turning towards what is
-  // least known ahead (the trace they leave counts as known at once, as the screen shows it),
-  // and lifts once all ahead is known.
+  // The person traces on beside what the screen shows known, as one lays a trace beside the
+  // last: kGuidedSpacing_m from the nearest known contact, where the surface is still unknown
+  // (the trace they leave counts as known at once, as the screen shows it). They lift once
+  // nothing ahead is unknown.
   const surface::GpSurface& gp = guide_->surface().surface();
   const double tolerance = guide_->options().tolerance_m;
+  std::vector<Vector3> known;
+  for (const explore::ContactPoint& contact : pipeline_->session().contacts())
+    known.push_back(contact.p_world);
+  const shape::NearestPoints known_nearest(known);
   std::vector<Vector3> trail;
+  const auto known_within = [&](const Vector3& p) {
+    double nearest = known_nearest.distance(p);
+    for (std::size_t i = 0; i + kGuidedTrailLag < trail.size(); ++i)
+      nearest = std::min(nearest, (trail[i] - p).norm());
+    return nearest;
+  };
   const auto unknown = [&](const Vector3& p) {
-    if (p.z() < lowest_z + 0.005) return 0.0;
-    for (std::size_t i = 0; i + 7 < trail.size(); ++i)  // not the last 2 cm
-      if ((trail[i] - p).norm() < 0.012) return 0.0;
-    return gp.predict(p).sd_m();
+    return p.z() > lowest_z + 0.005 && known_within(p) > 0.6 * kGuidedSpacing_m &&
+           gp.predict(p).sd_m() > tolerance;
+  };
+  // How far a heading strays from the trace beside the known, and how sharply it turns.
+  const auto cost = [&](const Vector3& ahead, double turn_deg) {
+    return std::abs(known_within(ahead) - kGuidedSpacing_m) + 0.002 * std::abs(turn_deg) / 90.0;
   };
   const explore::HandReach& reach = guide_->reach();
   GuidedStroke guided;
@@ -278,24 +297,27 @@ std::optional<SimulatedExploration::GuidedStroke> SimulatedExploration::guidedSt
     if (!from || !reach.whyNot(here.p_world, here.normal_world, std::nullopt).empty()) return std::nullopt;
     guided.facing.push_back(*from);
     trail.push_back(here.p_world);
-    Vector3 best = heading;
-    double most = -1.0;
-    for (const double turn_deg : {0.0, -30.0, 30.0, -60.0, 60.0, -90.0, 90.0}) {
+    std::optional<Vector3> best;
+    double least = 1e300;
+    for (const double turn_deg : {0.0, -20.0, 20.0, -40.0, 40.0, -60.0, 60.0, -90.0, 90.0}) {
       const Vector3 turned = Eigen::AngleAxisd(degToRad(turn_deg), here.normal_world) * heading;
-      const double sd = unknown(here.p_world + kGuidedLookAhead_m * turned);
-      if (sd > most + 1e-4) most = sd, best = turned;
+      const Vector3 ahead = here.p_world + kGuidedLookAhead_m * turned;
+      if (!unknown(ahead)) continue;
+      const double c = cost(ahead, turn_deg);
+      if (c < least) least = c, best = turned;
     }
-    if (walked > kGuidedStrokeMin_m && most <= tolerance) return std::nullopt;
-    return best;
+    if (!best && walked > kGuidedStrokeMin_m) return std::nullopt;
+    return best.value_or(heading);
   };
   Vector3 along = Vector3::Zero();
-  double most = -1.0;
+  double least = 1e300;
   const Vector3 n = hit->normal_world;
   const Vector3 u = (std::abs(n.z()) < 0.9 ? Vector3::UnitZ() : Vector3::UnitX()).cross(n).normalized();
   for (int k = 0; k < 8; ++k) {
     const Vector3 heading = Eigen::AngleAxisd(std::numbers::pi * k / 4.0, n) * u;
-    const double sd = unknown(hit->p_world + kGuidedLookAhead_m * heading);
-    if (sd > most) most = sd, along = heading;
+    const Vector3 ahead = hit->p_world + kGuidedLookAhead_m * heading;
+    const double c = unknown(ahead) ? cost(ahead, 0.0) : 1e3;
+    if (c < least) least = c, along = heading;
   }
   guided.points = walkSurface(surface, *hit, along, kGuidedStrokeMax_m, 0.003, lowest_z, steer);
   // The last point is where the walk stopped, before its steer was asked.
