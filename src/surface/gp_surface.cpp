@@ -118,37 +118,6 @@ void GpSurface::addToCell(Cell& cell, std::size_t observation) {
   cell.weights = L.transpose().solve(L.solve(residual));
 }
 
-double GpSurface::meanIn(const Cell& cell, const Vector3& x) const {
-  const double l2 = options_.length_scale_m * options_.length_scale_m;
-  const double reach2 = kReachInLengthScales * kReachInLengthScales * l2;
-  // Further than this from every contact the surface is unknown, whatever the mean says: a
-  // large object's inside, where the mean goes back to its prior, is not outside it.
-  const double known2 = kKnownInLengthScales * kKnownInLengthScales * l2;
-  const CellKey home = reachOf(x);
-  bool known = false;
-  thread_local std::vector<std::pair<double, double>> in_reach;  // (squared distance, weight)
-  in_reach.clear();
-  for (int dx = -1; dx <= 1; ++dx) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dz = -1; dz <= 1; ++dz) {
-        const auto rows = cell.near.find({home[0] + dx, home[1] + dy, home[2] + dz});
-        if (rows == cell.near.end()) continue;
-        for (Eigen::Index i : rows->second) {
-          const SurfaceObservation& observation = observations_[cell.members[static_cast<std::size_t>(i)]];
-          const double d2 = (observation.p_world - x).squaredNorm();
-          if (d2 >= reach2) continue;
-          in_reach.emplace_back(d2, cell.weights[i]);
-          known = known || (observation.on_surface && d2 < known2);
-        }
-      }
-    }
-  }
-  if (!known) return std::numeric_limits<double>::quiet_NaN();
-  double sum = 0.0;
-  for (const auto& [d2, weight] : in_reach) sum += weight * std::exp(-0.5 * d2 / l2);
-  return options_.prior_mean_m + options_.prior_sd_m * options_.prior_sd_m * sum;
-}
-
 SurfacePrediction GpSurface::predictIn(const Cell& cell, const Vector3& x) const {
   const auto n = static_cast<Eigen::Index>(cell.members.size());
   Eigen::VectorXd k(n);
@@ -168,9 +137,49 @@ SurfacePrediction GpSurface::predict(const Vector3& x_world) const {
   return predictIn(cell->second, x_world);
 }
 
-double GpSurface::knownMean(const Vector3& x) const {
+void GpSurface::gatherNear(const Cell& cell, const CellKey& home, NearRows& near) const {
+  near.cell = &cell;
+  near.home = home;
+  near.p.clear();
+  near.weight.clear();
+  near.on_surface.clear();
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dz = -1; dz <= 1; ++dz) {
+        const auto rows = cell.near.find({home[0] + dx, home[1] + dy, home[2] + dz});
+        if (rows == cell.near.end()) continue;
+        for (Eigen::Index i : rows->second) {
+          const SurfaceObservation& observation = observations_[cell.members[static_cast<std::size_t>(i)]];
+          near.p.push_back(observation.p_world);
+          near.weight.push_back(cell.weights[i]);
+          near.on_surface.push_back(observation.on_surface ? 1 : 0);
+        }
+      }
+    }
+  }
+}
+
+double GpSurface::knownMean(const Vector3& x, NearRows& near) const {
   const auto cell = cells_.find(cellOf(x));
-  return cell == cells_.end() ? std::numeric_limits<double>::quiet_NaN() : meanIn(cell->second, x);
+  if (cell == cells_.end()) return std::numeric_limits<double>::quiet_NaN();
+  const CellKey home = reachOf(x);
+  if (near.cell != &cell->second || near.home != home) gatherNear(cell->second, home, near);
+  const double l2 = options_.length_scale_m * options_.length_scale_m;
+  const double reach2 = kReachInLengthScales * kReachInLengthScales * l2;
+  // Further than this from every contact the surface is unknown, whatever the mean says: a
+  // large object's inside, where the mean goes back to its prior, is not outside it.
+  const double known2 = kKnownInLengthScales * kKnownInLengthScales * l2;
+  // Whether it is known first: that costs no exponential, and many corners are not.
+  bool known = false;
+  for (std::size_t i = 0; i < near.p.size() && !known; ++i)
+    known = near.on_surface[i] != 0 && (near.p[i] - x).squaredNorm() < known2;
+  if (!known) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < near.p.size(); ++i) {
+    const double d2 = (near.p[i] - x).squaredNorm();
+    if (d2 < reach2) sum += near.weight[i] * std::exp(-0.5 * d2 / l2);
+  }
+  return options_.prior_mean_m + options_.prior_sd_m * options_.prior_sd_m * sum;
 }
 
 void GpSurface::sampleMean(ScalarGrid& grid) const {
@@ -178,10 +187,11 @@ void GpSurface::sampleMean(ScalarGrid& grid) const {
   grid.values.assign(corners, std::numeric_limits<double>::quiet_NaN());
   if (corners == 0) return;
   std::vector<bool> done(corners, false);
+  NearRows near;
   const auto value = [&](int i, int j, int k) {
     const std::size_t at = grid.index(i, j, k);
     if (!done[at]) {
-      grid.values[at] = knownMean(grid.point(i, j, k));
+      grid.values[at] = knownMean(grid.point(i, j, k), near);
       done[at] = true;
     }
     return grid.values[at];

@@ -97,10 +97,21 @@ class GpSurface {
     /// Rows by where their observation lies, in cubes of the mean's reach.
     CellMap<std::vector<Eigen::Index>> near;
   };
+  /// A cell's observations in one cube of the mean's reach and its neighbours (all that can
+  /// reach a point in it), laid out in a row for the mean's sum.
+  struct NearRows {
+    const Cell* cell = nullptr;
+    CellKey home{};
+    std::vector<Vector3> p;
+    std::vector<double> weight;
+    std::vector<char> on_surface;
+  };
   CellKey cellOf(const Vector3& x) const;
   CellKey reachOf(const Vector3& x) const;
-  double meanIn(const Cell& cell, const Vector3& x) const;
-  double knownMean(const Vector3& x) const;
+  void gatherNear(const Cell& cell, const CellKey& home, NearRows& near) const;
+  /// The mean at x, NaN where unknown; `near` is gathered again only when x lies in another
+  /// cube than the last, as neighbouring grid corners mostly do not.
+  double knownMean(const Vector3& x, NearRows& near) const;
   double kernel(const Vector3& a, const Vector3& b) const;
   void addToCell(Cell& cell, std::size_t observation);
   SurfacePrediction predictIn(const Cell& cell, const Vector3& x) const;
