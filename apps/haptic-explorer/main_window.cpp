@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QLabel>
@@ -111,7 +112,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   progress_->setFormat("%p %");
   guidance_label_ = new QLabel;
   guidance_label_->setObjectName("guidance");
+  // How sure the surface must be to count as known: the guide's line, the colours and when it
+  // says the object is known all follow it.
+  tolerance_ = new QDoubleSpinBox;
+  tolerance_->setObjectName("guidance_tolerance");
+  tolerance_->setRange(0.5, 20.0);
+  tolerance_->setSingleStep(0.5);
+  tolerance_->setDecimals(1);
+  tolerance_->setPrefix(tr("known within "));
+  tolerance_->setSuffix(tr(" mm"));
+  tolerance_->setToolTip(tr("Where the touched surface's sd is within this, it counts as known (green)"));
+  tolerance_->setValue(
+      QSettings().value("guidance/tolerance_mm", mToMm(explore::TouchGuideOptions{}.tolerance_m)).toDouble());
+  connect(tolerance_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double tolerance_mm) {
+    QSettings().setValue("guidance/tolerance_mm", tolerance_mm);
+    if (!guide_) return;
+    guide_->setTolerance(mmToM(tolerance_mm));
+    updateGuidance();
+  });
   statusBar()->addPermanentWidget(guidance_label_);
+  statusBar()->addPermanentWidget(tolerance_);
   statusBar()->addPermanentWidget(progress_);
   statusBar()->showMessage(tr("Ready"));
   restoreSettings();
@@ -316,9 +336,13 @@ void MainWindow::showNewSession(const QString& name) {
     inventor::lookAtTheObject(*viewer_->getCamera(), truth->surface);
   // Where to touch next, for a 3D object: a printout's strokes are given.
   guide_.reset();
-  if (exploration.shapeKind() != shape::ShapeKind::kPlane)
+  if (exploration.shapeKind() != shape::ShapeKind::kPlane) {
+    explore::TouchGuideOptions options;
+    options.tolerance_m = mmToM(tolerance_->value());
     guide_ = std::make_unique<explore::TouchGuide>(
-        exploration.session().model(), explore::HandReach{exploration.rig(), exploration.T_world_left()});
+        exploration.session().model(), explore::HandReach{exploration.rig(), exploration.T_world_left()},
+        options);
+  }
   since_guidance_.start();
   updateGuidance();
   refreshCloud(true);
@@ -327,6 +351,7 @@ void MainWindow::showNewSession(const QString& name) {
 
 void MainWindow::updateGuidance() {
   guidance_label_->setVisible(guide_ != nullptr);
+  tolerance_->setVisible(guide_ != nullptr);
   if (!guide_ || runner_->exploration() == nullptr) {
     guidance_->showSurface({}, {}, 0.0);
     guidance_->showMarker(std::nullopt);

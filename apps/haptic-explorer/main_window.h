@@ -26,6 +26,7 @@
 #include "io/point_cloud_io.h"
 
 class SoQtExaminerViewer;
+class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 
@@ -146,7 +147,8 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<explore::TouchGuide> guide_;
   std::unique_ptr<inventor::GuidanceGraph> guidance_;  // made once Coin is up
   QElapsedTimer since_guidance_;
-  QLabel* guidance_label_ = nullptr;  // owned by Qt
+  QLabel* guidance_label_ = nullptr;     // owned by Qt
+  QDoubleSpinBox* tolerance_ = nullptr;  // owned by Qt
   /// The guide is asked at most this often while a session runs: it meshes the surface.
   static constexpr int kGuidanceInterval_ms = 1000;
 

@@ -109,6 +109,8 @@ class TouchGuide {
   /// Takes the session's new contacts and free space, and advises from the hand's pose now.
   const TouchAdvice& update(const ExplorationSession& session);
   const TouchAdvice& advice() const { return advice_; }
+  /// Another tolerance (the person chose it), from the next update on.
+  void setTolerance(double tolerance_m) { options_.tolerance_m = tolerance_m; }
   const TouchedSurface& surface() const { return surface_; }
   const std::vector<GuideCandidate>& candidates() const { return candidates_; }
   const HandReach& reach() const { return reach_; }

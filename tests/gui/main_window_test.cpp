@@ -15,6 +15,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
@@ -29,6 +30,7 @@
 #include <QPixmap>
 #include <QProcess>
 #include <QScreen>
+#include <QSettings>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -776,6 +778,21 @@ TEST_F(MainWindowTest, WhereToTouchNextIsShownForASolid) {
   EXPECT_TRUE(label->text().contains("marker")) << label->text().toStdString();
   EXPECT_TRUE(label->isVisible());
 
+  // A looser tolerance counts more of the surface known, at once, and is kept.
+  auto* tolerance = window.findChild<QDoubleSpinBox*>("guidance_tolerance");
+  ASSERT_NE(tolerance, nullptr);
+  EXPECT_TRUE(tolerance->isVisible());
+  tolerance->setValue(3.0);
+  const std::size_t known_at_3mm = window.guidanceGraph().knownTriangles();
+  tolerance->setValue(10.0);
+  EXPECT_GT(window.guidanceGraph().knownTriangles(), known_at_3mm);
+  EXPECT_EQ(QSettings().value("guidance/tolerance_mm").toDouble(), 10.0);
+  {
+    MainWindow again;
+    EXPECT_EQ(again.findChild<QDoubleSpinBox*>("guidance_tolerance")->value(), 10.0);
+  }
+  tolerance->setValue(3.0);
+
   window.setLayerVisible(MainWindow::Layer::kGuidance, false);
   processEventsFor(200);
   const QImage without = captureViewer(window.viewer()).convertToFormat(QImage::Format_RGB32);
@@ -788,6 +805,7 @@ TEST_F(MainWindowTest, WhereToTouchNextIsShownForASolid) {
   window.startSimulation("circle");
   EXPECT_EQ(window.guidance(), nullptr);
   EXPECT_FALSE(label->isVisible());
+  EXPECT_FALSE(tolerance->isVisible());
 }
 
 TEST_F(MainWindowTest, OpeningABadFileShowsAMessageAndKeepsTheCloud) {
