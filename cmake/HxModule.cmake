@@ -21,6 +21,13 @@ function(hx_apply_common_options target)
       target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
     endif()
     target_link_options(${target} PRIVATE -fsanitize=${HX_SANITIZE})
+    if(HX_SANITIZE MATCHES "address")
+      # Under AddressSanitizer Eigen stops trusting malloc's 16-byte alignment and pads its own
+      # allocations, while Debian's prebuilt Ceres (built without it) does not. Their inline
+      # allocate and free then pair across the two (a heap-buffer-overflow in Eigen's aligned
+      # free). AddressSanitizer's malloc is 16-byte aligned on x86-64, which Ceres relies on too.
+      target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+    endif()
   endif()
 endfunction()
 

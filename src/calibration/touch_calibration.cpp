@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "calibration/touch_calibration.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <ceres/ceres.h>
-#include <ceres/covariance.h>
 #include <ceres/manifold.h>
 #include <ceres/rotation.h>
 #include <cmath>
@@ -518,15 +519,47 @@ HandCalibration::ParameterCovariance parameterCovariance(const hand::HandModel& 
     }
     size += block_size;
   }
-  ceres::Covariance::Options covariance_options;
-  covariance_options.algorithm_type = ceres::DENSE_SVD;
-  covariance_options.null_space_rank = -1;
-  ceres::Covariance covariance(covariance_options);
-  if (!covariance.Compute(used, &problem)) return result;
+  // The inverse of the Gauss-Newton information J'J over the used blocks, as Ceres' own
+  // covariance gives it (its DENSE_SVD with null_space_rank -1), but with the columns in the
+  // order asked for: Ceres orders them by the blocks' addresses, which differ from run to run,
+  // and the sums in another order differ in their last digits.
+  ceres::Problem::EvaluateOptions evaluate;
+  for (const double* block : used) evaluate.parameter_blocks.push_back(const_cast<double*>(block));
+  evaluate.num_threads = 1;
+  ceres::CRSMatrix crs;
+  if (!problem.Evaluate(evaluate, nullptr, nullptr, nullptr, &crs)) return result;
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r)
+    for (int k = crs.rows[static_cast<std::size_t>(r)]; k < crs.rows[static_cast<std::size_t>(r) + 1]; ++k)
+      jacobian(r, crs.cols[static_cast<std::size_t>(k)]) = crs.values[static_cast<std::size_t>(k)];
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> information(jacobian.transpose() * jacobian);
+  const Eigen::VectorXd& lambda = information.eigenvalues();
+  constexpr double kMinReciprocalCondition = 1e-14;  // Ceres' default
+  Eigen::VectorXd inverse = Eigen::VectorXd::Zero(lambda.size());
+  for (Eigen::Index i = 0; i < lambda.size(); ++i)
+    if (lambda[i] > kMinReciprocalCondition * lambda.maxCoeff()) inverse[i] = 1.0 / lambda[i];
+  const Eigen::MatrixXd tangent =
+      information.eigenvectors() * inverse.asDiagonal() * information.eigenvectors().transpose();
+  // From each block's tangent space to its own parameters (a held gauge parameter gets none).
   Eigen::Index used_size = 0;
   for (const double* block : used) used_size += problem.ParameterBlockSize(block);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> joint(used_size, used_size);
-  if (!covariance.GetCovarianceMatrix(used, joint.data())) return result;
+  Eigen::MatrixXd plus = Eigen::MatrixXd::Zero(used_size, tangent.rows());
+  Eigen::Index ambient_at = 0, tangent_at = 0;
+  for (const double* block : used) {
+    const int ambient_size = problem.ParameterBlockSize(block);
+    const int tangent_size = problem.ParameterBlockTangentSize(block);
+    if (const ceres::Manifold* manifold = problem.GetManifold(block)) {
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian_plus(ambient_size,
+                                                                                           tangent_size);
+      manifold->PlusJacobian(block, jacobian_plus.data());
+      plus.block(ambient_at, tangent_at, ambient_size, tangent_size) = jacobian_plus;
+    } else {
+      plus.block(ambient_at, tangent_at, ambient_size, tangent_size).setIdentity();
+    }
+    ambient_at += ambient_size;
+    tangent_at += tangent_size;
+  }
+  const Eigen::MatrixXd joint = plus * tangent * plus.transpose();
   result.matrix = Eigen::MatrixXd::Zero(size, size);
   for (Eigen::Index i = 0; i < size; ++i)
     result.matrix(i, i) = std::pow(layout.prior_sd[static_cast<std::size_t>(i)], 2);
