@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <utility>
@@ -54,12 +55,25 @@ Vector3 HandReach::wristFor(const Vector3& p_world, const Vector3& from) const {
                        (std::cos(kApproachPitchRad) * from + std::sin(kApproachPitchRad) * Vector3::UnitZ());
 }
 
+double HandReach::wristInsidePx(const Vector3& p_wrist_world) const {
+  const Vector3 p_left = T_world_left.inverse() * p_wrist_world;
+  const auto uv_left = rig.left.project(p_left);
+  const auto uv_right = rig.right.project(rig.T_right_left * p_left);
+  if (!uv_left || !uv_right) return -std::numeric_limits<double>::infinity();
+  return std::min(rig.left.insideBy(*uv_left), rig.right.insideBy(*uv_right));
+}
+
 std::optional<Vector3> HandReach::approachFrom(const Vector3& p_world, const Vector3& normal_world) const {
   Vector3 facing(normal_world.x(), normal_world.y(), 0.0);
   facing = facing.norm() > 0.3 ? Vector3(facing.normalized()) : Vector3::UnitX();
   const Vector3 left_world = T_world_left.translation();
   const Vector3 right_world = T_world_left * (rig.T_right_left.inverse().translation());
   const double hides = std::cos(degToRad(forearm_hides_deg));
+  // A band near an image's edge is soon lost (most lost frames of the 3D sessions were within
+  // 40 px of one), so a further turn is worth it when it brings the wrist this much further in.
+  constexpr double kWorthTurning_px = 20.0;
+  std::optional<Vector3> best;
+  double best_inside_px = -std::numeric_limits<double>::infinity();
   for (const double turn_deg : {0.0, 30.0, -30.0, 60.0, -60.0, 90.0, -90.0}) {
     const Vector3 from = Eigen::AngleAxisd(degToRad(turn_deg), Vector3::UnitZ()) * facing;
     const Vector3 p_wrist = wristFor(p_world, from);
@@ -68,9 +82,11 @@ std::optional<Vector3> HandReach::approachFrom(const Vector3& p_world, const Vec
     const auto hidden = [&](const Vector3& camera) {
       return (camera - p_wrist).normalized().dot(forearm) > hides;
     };
-    if (!hidden(left_world) && !hidden(right_world)) return from;
+    if (hidden(left_world) || hidden(right_world)) continue;
+    const double inside_px = wristInsidePx(p_wrist);
+    if (!best || inside_px > best_inside_px + kWorthTurning_px) best = from, best_inside_px = inside_px;
   }
-  return std::nullopt;
+  return best;
 }
 
 std::string HandReach::whyNot(const Vector3& p_world, const Vector3& normal_world,
@@ -82,12 +98,7 @@ std::string HandReach::whyNot(const Vector3& p_world, const Vector3& normal_worl
   const Vector3 p_wrist_world = wristFor(p_world, *from);
   if (T_world_wrist && (p_wrist_world - T_world_wrist->translation()).norm() > arm_reach_m)
     return "beyond an arm's reach";
-  const Vector3 p_left = T_world_left.inverse() * p_wrist_world;
-  const auto uv_left = rig.left.project(p_left);
-  const auto uv_right = rig.right.project(rig.T_right_left * p_left);
-  if (!uv_left || !uv_right || !rig.left.contains(*uv_left, image_margin_px) ||
-      !rig.right.contains(*uv_right, image_margin_px))
-    return "the band would leave the cameras' view";
+  if (wristInsidePx(p_wrist_world) < image_margin_px) return "the band would leave the cameras' view";
   return {};
 }
 

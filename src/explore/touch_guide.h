@@ -35,11 +35,15 @@ struct HandReach {
   double forearm_hides_deg = 40.0;
 
   /// The horizontal way the hand comes from to touch p_world (outward normal normal_world):
-  /// where the surface faces (+x over a top), turned by up to 90 degrees, the least that does,
-  /// until neither camera looks along the forearm. None when no way does.
+  /// where the surface faces (+x over a top), turned by up to 90 degrees so that neither camera
+  /// looks along the forearm. Of those turns, the one that keeps the wrist furthest inside both
+  /// images; a larger turn only for a clear gain. None when no way does.
   std::optional<Vector3> approachFrom(const Vector3& p_world, const Vector3& normal_world) const;
   /// Where the band would be, the hand coming from `from` and pointing 40 degrees down.
   Vector3 wristFor(const Vector3& p_world, const Vector3& from) const;
+  /// How far inside both images the wrist at p_wrist_world is seen, in pixels from the nearest
+  /// edge (negative outside, -infinity behind a camera).
+  double wristInsidePx(const Vector3& p_wrist_world) const;
   /// Empty when the hand reaches p_world from T_world_wrist; else why not.
   std::string whyNot(const Vector3& p_world, const Vector3& normal_world,
                      const std::optional<Transform3>& T_world_wrist) const;

@@ -61,6 +61,10 @@ constexpr double kGuidedLookAhead_m = 0.02;
 constexpr double kGuidedSpacing_m = 0.02;
 /// The trace's last points (3 mm apart) do not count as known beside it: the last 3 cm.
 constexpr std::size_t kGuidedTrailLag = 10;
+/// A person whose finger has got no further than this over the last 6 cm traced (round a box's
+/// corner, back and forth over an edge) lifts it and asks anew.
+constexpr double kGuidedStuckWithin_m = 0.02;
+constexpr std::size_t kGuidedStuckSteps = 20;
 
 // A robot's calibration by touch: its links are its URDF and its encoders read its joints, so
 // only its band's mount moves. The arm puts the fingertip where it is sent; what scatters a
@@ -297,6 +301,9 @@ std::optional<SimulatedExploration::GuidedStroke> SimulatedExploration::guidedSt
     if (!from || !reach.whyNot(here.p_world, here.normal_world, std::nullopt).empty()) return std::nullopt;
     guided.facing.push_back(*from);
     trail.push_back(here.p_world);
+    if (trail.size() > kGuidedStuckSteps &&
+        (trail.back() - trail[trail.size() - 1 - kGuidedStuckSteps]).norm() < kGuidedStuckWithin_m)
+      return std::nullopt;
     std::optional<Vector3> best;
     double least = 1e300;
     for (const double turn_deg : {0.0, -20.0, 20.0, -40.0, 40.0, -60.0, 60.0, -90.0, 90.0}) {

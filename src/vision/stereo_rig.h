@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -31,6 +32,10 @@ struct Camera {
   Vector2 normalise(const Vector2& uv) const;
   bool contains(const Vector2& uv, double margin = 0.0) const {
     return uv.x() >= margin && uv.y() >= margin && uv.x() < width - margin && uv.y() < height - margin;
+  }
+  /// How far uv lies inside the image from its nearest edge, in pixels (negative outside).
+  double insideBy(const Vector2& uv) const {
+    return std::min({uv.x(), uv.y(), width - uv.x(), height - uv.y()});
   }
 };
 
