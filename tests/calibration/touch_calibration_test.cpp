@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "calibration/touch_calibration.h"
 
+#include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -140,6 +141,32 @@ TEST(TouchCalibration, ReportsUncertaintiesThatShrinkWithTouches) {
     return result.uncertainties.front().sd;  // band x, mm
   };
   EXPECT_LT(bandSd(60), bandSd(15));
+}
+
+// The parameters' covariance is computed in an order of our own, not by where the parameter
+// blocks happen to lie in memory: two calibrations from the same touches, their blocks
+// elsewhere on the heap, agree to the last digit (a guided session's choices hang on it). It is
+// symmetric and positive semi-definite, and the sd it reports are its diagonal.
+TEST(TouchCalibration, ItsParameterCovarianceIsTheSameOnEveryRun) {
+  TouchWorld world(7, 4.0);
+  const std::vector<Touch> touches = world.touches(30, kFiveFingers);
+  const auto calibrate = [&] {
+    return calibrateByTouch(world.model(), world.start(), hand::defaultT_band_wrist(), touches);
+  };
+  const HandCalibration first = calibrate();
+  const std::vector<std::vector<double>> elsewhere(97, std::vector<double>(53, 1.0));
+  const HandCalibration second = calibrate();
+  const Eigen::MatrixXd& covariance = first.parameter_covariance.matrix;
+  ASSERT_GT(covariance.rows(), 6);
+  ASSERT_EQ(covariance.rows(), second.parameter_covariance.matrix.rows());
+  EXPECT_EQ((covariance - second.parameter_covariance.matrix).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_LE((covariance - covariance.transpose()).cwiseAbs().maxCoeff(),
+            1e-12 * covariance.cwiseAbs().maxCoeff());
+  const Eigen::VectorXd eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(covariance).eigenvalues();
+  EXPECT_GE(eigenvalues.minCoeff(), -1e-12 * eigenvalues.maxCoeff());
+  ASSERT_EQ(first.uncertainties.front().parameter, "band x");
+  EXPECT_NEAR(first.uncertainties.front().sd, mToMm(std::sqrt(covariance(3, 3))), 1e-12);
 }
 
 TEST(TouchCalibration, RefusesTouchesItCannotUse) {

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/data_paths.h"
@@ -27,6 +29,62 @@ sim::Scenario guided(const std::string& name) {
 
 HandReach reachOf(const sim::SimulatedExploration& exploration) {
   return {exploration.pipeline().rig(), exploration.pipeline().T_world_left()};
+}
+
+// The way the hand comes in: of the turns from where the surface faces that keep the forearm
+// out of both cameras' line of sight to the band, the one with the band furthest inside both
+// images; a turn that brings it less than 20 px further in is not worth making. Checked over a
+// ball's upper half, seen by the mug scenario's rig.
+TEST(HandReach, ComesInTheWayThatKeepsTheBandFurthestInsideBothImages) {
+  const sim::Scenario scenario = sim::readScenario(modelFile("scenarios/mug.yaml"));
+  const HandReach reach{vision::makeParallelRig(scenario.baseline_m, scenario.focal_px),
+                        scenario.T_world_left()};
+  const Vector3 left_world = reach.T_world_left.translation();
+  const Vector3 right_world = reach.T_world_left * reach.rig.T_right_left.inverse().translation();
+  const auto hidden = [&](const Vector3& p_world, const Vector3& from) {
+    const Vector3 p_wrist = reach.wristFor(p_world, from);
+    const Vector3 forearm = (p_wrist - p_world).normalized();
+    const double hides = std::cos(degToRad(reach.forearm_hides_deg));
+    return (left_world - p_wrist).normalized().dot(forearm) > hides ||
+           (right_world - p_wrist).normalized().dot(forearm) > hides;
+  };
+  int turned = 0, none = 0;
+  for (int ring = 0; ring <= 4; ++ring) {
+    for (int k = 0; k < 12; ++k) {
+      const double elevation = degToRad(80.0 - 20.0 * ring), azimuth = degToRad(30.0 * k);
+      const Vector3 normal(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                           std::sin(elevation));
+      const Vector3 p_world = Vector3(0.0, 0.0, 0.05) + 0.04 * normal;
+      const Vector3 facing = Vector3(normal.x(), normal.y(), 0.0).normalized();
+      const std::optional<Vector3> from = reach.approachFrom(p_world, normal);
+      double best_inside_px = -std::numeric_limits<double>::infinity();
+      std::optional<double> facing_inside_px;
+      for (int turn_deg = -90; turn_deg <= 90; turn_deg += 30) {
+        const Vector3 way = Eigen::AngleAxisd(degToRad(turn_deg), Vector3::UnitZ()) * facing;
+        if (hidden(p_world, way)) continue;
+        const double inside_px = reach.wristInsidePx(reach.wristFor(p_world, way));
+        best_inside_px = std::max(best_inside_px, inside_px);
+        if (turn_deg == 0) facing_inside_px = inside_px;
+      }
+      if (!from) {
+        ++none;
+        EXPECT_EQ(best_inside_px, -std::numeric_limits<double>::infinity()) << "a way in was passed over";
+        continue;
+      }
+      ASSERT_NEAR(from->norm(), 1.0, 1e-12);
+      EXPECT_NEAR(from->z(), 0.0, 1e-12);
+      EXPECT_FALSE(hidden(p_world, *from)) << "the forearm hides the band at " << p_world.transpose();
+      const double inside_px = reach.wristInsidePx(reach.wristFor(p_world, *from));
+      EXPECT_GE(inside_px + 20.0, best_inside_px) << p_world.transpose();
+      if (facing_inside_px && from->dot(facing) < 1.0 - 1e-9) {
+        ++turned;
+        EXPECT_GT(inside_px, *facing_inside_px + 20.0)
+            << "turned for less than 20 px at " << p_world.transpose();
+      }
+    }
+  }
+  EXPECT_GT(turned, 0) << "no point where turning was worth it: the test shows nothing";
+  EXPECT_LT(none, 60);
 }
 
 TEST(TouchGuide, WithNoContactsItSaysTouchAnywhere) {
