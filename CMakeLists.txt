@@ -50,6 +50,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(zstd REQUIRED)  # the frames of roi sessions (src/record/frame_codec.h)
 find_package(urdfdom REQUIRED)
 find_package(console_bridge REQUIRED)  # urdfdom's log, where it says why it refuses a file
 find_package(PkgConfig REQUIRED)

@@ -67,7 +67,8 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                                {"black", frames.black},
                                {"saturated", frames.saturated},
                                {"out_of_order", frames.out_of_order},
-                               {"unsynchronised", frames.unsynchronised}}}};
+                               {"unsynchronised", frames.unsynchronised}}},
+                             {"beyond_kept", frames.beyond_kept}};
   report["glove"] = {{"profile", summary.glove_profile},
                      {"calibration", methodName(summary.calibration_method)},
                      {"samples", counters.glove_samples},

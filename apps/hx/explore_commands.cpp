@@ -365,7 +365,14 @@ int runExploreLive(const ExploreOptions& options) {
   const explore::LiveSetup setup = liveSetupOf(options);
   std::unique_ptr<record::SessionWriter> writer;
   if (!options.session.empty()) {
-    record::SessionConfig config = session::liveSessionConfig(setup);
+    std::optional<record::FrameStorage> frames;  // the session library's default when not given
+    if (options.session_frames) frames = record::frameStorageFromName(*options.session_frames);
+    if (frames == record::FrameStorage::kRendered) {
+      throw std::invalid_argument(
+          "--session-frames rendered is for simulated sessions: nothing can render a live frame again; "
+          "use roi (the default) or full");
+    }
+    record::SessionConfig config = session::liveSessionConfig(setup, frames);
     config.duration_s = options.seconds;
     writer = std::make_unique<record::SessionWriter>(
         options.session, config, [](long long number, const explore::ContactPoint&) {
@@ -523,7 +530,19 @@ int runReplay(const SessionOptions& options) {
   const session::Replay replay = session::openReplay(options.file, replay_options);
   if (!replay.playback->info().complete)
     std::cerr << "note: " << options.file << " is incomplete (a crash?); replaying what it holds\n";
-  printExplored(exploreToEnd(*replay.exploration, options.out, 0.0), options.json);
+  const Explored explored = exploreToEnd(*replay.exploration, options.out, 0.0);
+  const std::vector<long long>& beyond = replay.exploration->frameCounters().beyond_kept;
+  if (!beyond.empty()) {
+    // A roi session keeps what its own tracker read; another method may look further.
+    std::cerr << "note: " << beyond.size()
+              << " frame(s) were kept as their band region only, and the tracker "
+              << "read beyond it: they were tracked from the kept region (replay with the recorded method, "
+              << methodName(replay.playback->info().config.method)
+              << ", to read just what was kept). Frames:";
+    for (const long long index : beyond) std::cerr << " " << index;
+    std::cerr << "\n";
+  }
+  printExplored(explored, options.json);
   return 0;
 }
 
@@ -658,9 +677,11 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
                       "Record into this new session file (SQLite); prints 'contact N' once each is on disk");
   explore
       ->add_option("--session-frames", options->session_frames,
-                   "png: keep the frames' pixels (lossless); rendered (the default): keep a hash, a replay "
+                   "full (or png): keep the frames' pixels, lossless; roi: keep the band's region of each "
+                   "frame, lossless, and a whole frame each second and when the tracker searches (the "
+                   "default for --live); rendered (the default for the simulator): keep a hash, a replay "
                    "renders them again")
-      ->check(CLI::IsMember({"png", "rendered"}));
+      ->check(CLI::IsMember({"full", "png", "roi", "rendered"}));
   explore->add_flag("--live", options->live,
                     "Explore from devices (or recordings of them) instead of the simulator");
   explore->add_option(

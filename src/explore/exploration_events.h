@@ -32,7 +32,10 @@ class ExplorationRecorder {
   /// The touches of a calibration by touch, after the poses; none when the session had none.
   virtual void calibrationTouches(const std::vector<calibration::Touch>& touches) = 0;
   virtual void gloveSample(const glove::GloveSample& sample) = 0;
-  virtual void frame(const vision::StereoFrame& frame) = 0;
+  /// A frame, once tracked: `read` is what the pipeline read of it (its regions are empty when
+  /// the tracker did not run: a pose given by the simulator's truth); none when the frame check
+  /// rejected it.
+  virtual void frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>& read) = 0;
   /// A wrist pose given in place of a frame (a robot's arm).
   virtual void wristPose(const WristPose& pose) = 0;
   /// After each frame or wrist pose has been fused: `contacts[first_new..]` are the contacts it added,

@@ -24,6 +24,14 @@ SessionOptions sessionOptions(const PipelineOptions& options) {
   return session;
 }
 
+/// Whether a replayed frame's kept regions hold everything the tracker read of it.
+bool keeps(const vision::FrameRead& kept, const vision::FrameRegions& read) {
+  const auto inside = [](const cv::Rect& region, const cv::Rect& kept_region) {
+    return region.area() == 0 || (region & kept_region) == region;
+  };
+  return inside(read.left, kept.regions.left) && inside(read.right, kept.regions.right);
+}
+
 }  // namespace
 
 ExplorationPipeline::ExplorationPipeline(const hand::HandModel& model,
@@ -47,8 +55,12 @@ void ExplorationPipeline::addGloveSample(const glove::GloveSample& sample) {
 std::size_t ExplorationPipeline::addFrame(vision::StereoFrame frame) {
   const std::size_t contacts_before = session_.contacts().size();
   last_frame_ = std::move(frame);
-  if (recorder_) recorder_->frame(last_frame_);
   const vision::FrameFault fault = frame_validator_.validate(last_frame_);
+  std::optional<vision::FrameRead> read;  // what a recording must keep to replay the frame
+  if (fault == vision::FrameFault::kNone) {
+    const auto& [left_levels, right_levels] = frame_validator_.lastLevels();
+    read = vision::FrameRead{{}, left_levels, right_levels};
+  }
   if (fault == vision::FrameFault::kNone && options_.band_pose_from_truth) {
     last_track_ = vision::TrackResult{};
     last_track_.time = last_frame_.time;
@@ -61,11 +73,17 @@ std::size_t ExplorationPipeline::addFrame(vision::StereoFrame frame) {
     }
   } else if (fault == vision::FrameFault::kNone) {
     last_track_ = tracker_.track(last_frame_);
+    read->regions = tracker_.lastRead();
+    if (last_frame_.kept && !keeps(*last_frame_.kept, read->regions))
+      frame_validator_.countBeyondKept(last_frame_.index);
   } else {
     last_track_ = vision::TrackResult{};
     last_track_.time = last_frame_.time;
     last_track_.why_lost = std::string("frame rejected: ") + vision::frameFaultName(fault);
   }
+  // Recorded once tracked, so that a recording can keep what the tracker read; its contacts
+  // count only once the frame is on disk, as before.
+  if (recorder_) recorder_->frame(last_frame_, read);
   session_.addTrackResult(last_track_);
   if (recorder_) recorder_->contactsAdded(session_.contacts(), contacts_before);
   return contacts_before;

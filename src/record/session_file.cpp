@@ -15,6 +15,8 @@
 #include "core/clock.h"
 #include "core/error.h"
 #include "core/number_text.h"
+#include "record/frame_codec.h"
+#include "vision/frame_validator.h"
 
 namespace hx::record {
 
@@ -34,12 +36,23 @@ CREATE TABLE calibration_sample(pose TEXT NOT NULL, n INTEGER NOT NULL, raw BLOB
 CREATE TABLE calibration_touch(touch INTEGER NOT NULL, finger INTEGER NOT NULL, target_kind INTEGER NOT NULL,
                                dot INTEGER NOT NULL, target BLOB NOT NULL, t_ns INTEGER NOT NULL,
                                raw BLOB NOT NULL, band BLOB NOT NULL);
--- Glove samples (kind 0), stereo frames (kind 1) and a robot arm's wrist poses (kind 2) in
+-- Glove samples (kind 0), stereo frames (kind 1; their images as PNG, or as HXZ1 in roi
+-- sessions, src/record/frame_codec.h) and a robot arm's wrist poses (kind 2) in
 -- the order the session saw them.
 CREATE TABLE event(seq INTEGER PRIMARY KEY, kind INTEGER NOT NULL, t_ns INTEGER NOT NULL,
                    glove_raw BLOB, glove_contact BLOB,
                    frame_index INTEGER, left_png BLOB, right_png BLOB, truth BLOB, visible INTEGER,
                    pixels_hash INTEGER);
+-- The frames kept as their band region (roi frames), by their event's seq: the whole
+-- images' size, each image's kept rectangle (its pixels are the event's PNG; the rest is
+-- black), and the whole images' levels (mean, saturated pixels) for the frame check. Older
+-- files have no such table.
+CREATE TABLE frame_kept(seq INTEGER PRIMARY KEY, width INTEGER NOT NULL, height INTEGER NOT NULL,
+                        left_x INTEGER NOT NULL, left_y INTEGER NOT NULL, left_w INTEGER NOT NULL,
+                        left_h INTEGER NOT NULL, right_x INTEGER NOT NULL, right_y INTEGER NOT NULL,
+                        right_w INTEGER NOT NULL, right_h INTEGER NOT NULL, left_mean REAL NOT NULL,
+                        left_saturated INTEGER NOT NULL, right_mean REAL NOT NULL,
+                        right_saturated INTEGER NOT NULL);
 -- The wrist pose of each kind-2 event, by its seq: T_world_wrist as 16 doubles, column-major.
 CREATE TABLE wrist_pose(seq INTEGER PRIMARY KEY, pose BLOB NOT NULL);
 CREATE TABLE contact(n INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL, finger INTEGER NOT NULL,
@@ -329,14 +342,23 @@ void insertEdits(sqlite3* db, const std::filesystem::path& file, const std::vect
 void DatabaseCloser::operator()(sqlite3* db) const { sqlite3_close(db); }
 
 const char* frameStorageName(FrameStorage frames) {
-  return frames == FrameStorage::kPng ? "png" : "rendered";
+  switch (frames) {
+    case FrameStorage::kFull:
+      return "full";
+    case FrameStorage::kRendered:
+      return "rendered";
+    case FrameStorage::kRoi:
+      return "roi";
+  }
+  return "full";
 }
 
 FrameStorage frameStorageFromName(const std::string& name) {
-  if (name == "png") return FrameStorage::kPng;
+  if (name == "full" || name == "png") return FrameStorage::kFull;
   if (name == "rendered") return FrameStorage::kRendered;
+  if (name == "roi") return FrameStorage::kRoi;
   throwInvalidArgument("hx::record::frameStorageFromName()",
-                       expectedGot("frames 'png' or 'rendered'", "'" + name + "'"));
+                       expectedGot("frames 'full' (or 'png'), 'roi' or 'rendered'", "'" + name + "'"));
 }
 
 const char* sessionSourceName(SessionSource source) {
@@ -357,12 +379,10 @@ std::uint64_t pixelsHash(const vision::StereoFrame& frame) {
 
 SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionConfig& config,
                              ContactCallback on_durable)
-    : file_(file),
-      on_durable_(std::move(on_durable)),
-      rendered_frames_(config.frames == FrameStorage::kRendered) {
-  if (config.source == SessionSource::kLive && config.frames != FrameStorage::kPng) {
+    : file_(file), on_durable_(std::move(on_durable)), frames_(config.frames) {
+  if (config.source == SessionSource::kLive && config.frames == FrameStorage::kRendered) {
     throwInvalidArgument("hx::record::SessionWriter",
-                         "a live session keeps its frames as png: nothing can render them again");
+                         "a live session keeps its frames as full or roi: nothing can render them again");
   }
   if (std::filesystem::exists(file)) {
     throw FileError({file, std::nullopt, std::nullopt},
@@ -536,25 +556,70 @@ void SessionWriter::gloveSample(const glove::GloveSample& sample) {
   }
 }
 
-void SessionWriter::frame(const vision::StereoFrame& frame) {
+namespace {
+
+// A roi frame's region grows by this many pixels around what the tracker read, so that a
+// replay by another method, or with another calibration, still finds the band's edges.
+constexpr int kKeptMarginPx = 16;
+// And a whole frame is kept at least this often.
+constexpr Duration kWholeFrameEvery = std::chrono::seconds(1);
+
+bool croppable(const vision::StereoFrame& frame) {
+  return !frame.left.empty() && frame.left.type() == CV_8UC3 && frame.right.type() == CV_8UC3 &&
+         frame.left.size() == frame.right.size();
+}
+
+// What to keep of an image the tracker read `read` of; empty when it read nothing.
+cv::Rect keptRegion(const cv::Rect& read, const cv::Size& size) {
+  if (read.area() == 0) return {};
+  const cv::Rect grown(read.x - kKeptMarginPx, read.y - kKeptMarginPx, read.width + 2 * kKeptMarginPx,
+                       read.height + 2 * kKeptMarginPx);
+  return grown & cv::Rect(cv::Point(0, 0), size);
+}
+
+}  // namespace
+
+void SessionWriter::frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>& read) {
   if (failed_) return;
   try {
+    // A roi frame keeps what was read of it, unless the tracker searched a whole image or a
+    // whole frame is due; a frame the check rejected is kept whole.
+    std::optional<vision::FrameRead> kept;
+    if (frames_ == FrameStorage::kRoi && read && croppable(frame)) {
+      const cv::Rect whole(cv::Point(0, 0), frame.left.size());
+      const bool whole_read = read->regions.left == whole || read->regions.right == whole;
+      const bool whole_due = !last_whole_frame_ || frame.time - *last_whole_frame_ >= kWholeFrameEvery;
+      if (!whole_read && !whole_due) {
+        kept = *read;
+        kept->regions = {keptRegion(read->regions.left, whole.size()),
+                         keptRegion(read->regions.right, whole.size())};
+      }
+    }
+    if (frames_ == FrameStorage::kRoi && !kept) last_whole_frame_ = frame.time;
     std::vector<unsigned char> left, right;
-    // Lossless, and quick to write: the lowest compression level.
-    const std::vector<int> png{cv::IMWRITE_PNG_COMPRESSION, 1};
-    if (!rendered_frames_ &&
-        (!cv::imencode(".png", frame.left, left, png) || !cv::imencode(".png", frame.right, right, png))) {
-      throw FileError({file_, std::nullopt, std::nullopt},
-                      "cannot encode frame " + std::to_string(frame.index) + " as PNG");
+    const auto encode = [&](const cv::Mat& image, const cv::Rect* region, std::vector<unsigned char>& bytes) {
+      if (region != nullptr && region->area() == 0) return;  // nothing of it read: nothing kept
+      if (frames_ == FrameStorage::kRoi && image.type() == CV_8UC3) {
+        bytes = encodeFrameImage(region != nullptr ? image(*region) : image);
+        return;
+      }
+      // Lossless, and quick to write: the lowest compression level.
+      if (!cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 1})) {
+        throw FileError({file_, std::nullopt, std::nullopt},
+                        "cannot encode frame " + std::to_string(frame.index) + " as PNG");
+      }
+    };
+    if (frames_ != FrameStorage::kRendered) {
+      encode(frame.left, kept ? &kept->regions.left : nullptr, left);
+      encode(frame.right, kept ? &kept->regions.right : nullptr, right);
     }
     Statement insert(
         db_.get(), file_,
         "INSERT INTO event(seq, kind, t_ns, frame_index, left_png, right_png, truth, visible, pixels_hash)"
         " VALUES (?1, 1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
-    insert.bind(1, static_cast<std::int64_t>(sequence_++))
-        .bind(2, frame.time.nanoseconds())
-        .bind(3, static_cast<std::int64_t>(frame.index));
-    if (rendered_frames_) {
+    const auto seq = static_cast<std::int64_t>(sequence_++);
+    insert.bind(1, seq).bind(2, frame.time.nanoseconds()).bind(3, static_cast<std::int64_t>(frame.index));
+    if (frames_ == FrameStorage::kRendered) {
       insert.bindNull(4).bindNull(5).bind(8, static_cast<std::int64_t>(pixelsHash(frame)));
     } else {
       insert.bindBlob(4, left.data(), left.size()).bindBlob(5, right.data(), right.size()).bindNull(8);
@@ -571,6 +636,23 @@ void SessionWriter::frame(const vision::StereoFrame& frame) {
       insert.bindNull(7);
     }
     insert.run();
+    if (kept) {
+      Statement regions(
+          db_.get(), file_,
+          "INSERT INTO frame_kept VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, "
+          "?14, ?15)");
+      regions.bind(1, seq).bind(2, std::int64_t{frame.left.cols}).bind(3, std::int64_t{frame.left.rows});
+      int column = 4;
+      for (const cv::Rect& region : {kept->regions.left, kept->regions.right}) {
+        for (const int value : {region.x, region.y, region.width, region.height})
+          regions.bind(column++, std::int64_t{value});
+      }
+      regions.bind(12, kept->left_levels.mean)
+          .bind(13, static_cast<std::int64_t>(kept->left_levels.saturated))
+          .bind(14, kept->right_levels.mean)
+          .bind(15, static_cast<std::int64_t>(kept->right_levels.saturated))
+          .run();
+    }
   } catch (const FileError&) {
     fail("recording a frame");
   }
@@ -708,7 +790,49 @@ void deleteContact(const std::filesystem::path& file, long long number) {
 }
 
 SessionPlayback::SessionPlayback(const std::filesystem::path& file)
-    : file_(file), db_(openExisting(file)), info_(infoOf(db_.get(), file_)) {}
+    : file_(file), db_(openExisting(file)), info_(infoOf(db_.get(), file_)) {
+  Statement table(db_.get(), file_,
+                  "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'frame_kept'");
+  with_kept_regions_ = table.step();
+}
+
+cv::Mat SessionPlayback::imageOf(const std::vector<unsigned char>& bytes, const std::string& what) const {
+  if (bytes.empty()) return {};
+  if (!isFrameImage(bytes)) return cv::imdecode(bytes, cv::IMREAD_COLOR);
+  try {
+    return decodeFrameImage(bytes);
+  } catch (const std::invalid_argument& error) {
+    throw FileError({file_, std::nullopt, std::nullopt}, what + ": " + error.what());
+  }
+}
+
+std::optional<SessionPlayback::Kept> SessionPlayback::keptRegions(std::int64_t seq) {
+  if (!with_kept_regions_) return std::nullopt;
+  Statement select(db_.get(), file_, "SELECT * FROM frame_kept WHERE seq = ?1");
+  select.bind(1, seq);
+  if (!select.step()) return std::nullopt;
+  Kept kept;
+  kept.size = cv::Size(static_cast<int>(select.integer(1)), static_cast<int>(select.integer(2)));
+  const auto rect = [&](int column) {
+    return cv::Rect(static_cast<int>(select.integer(column)), static_cast<int>(select.integer(column + 1)),
+                    static_cast<int>(select.integer(column + 2)),
+                    static_cast<int>(select.integer(column + 3)));
+  };
+  kept.regions = {rect(3), rect(7)};
+  kept.left_levels = {select.real(11), select.integer(12)};
+  kept.right_levels = {select.real(13), select.integer(14)};
+  const cv::Rect whole(cv::Point(0, 0), kept.size);
+  for (const cv::Rect& region : {kept.regions.left, kept.regions.right}) {
+    if (kept.size.width <= 0 || kept.size.height <= 0 || region.width < 0 || region.height < 0 ||
+        (region & whole) != region) {
+      throw FileError(
+          {file_, std::nullopt, std::nullopt},
+          "event " + std::to_string(seq) +
+              ": expected kept regions inside the frame's size (frame_kept), got a region outside it");
+    }
+  }
+  return kept;
+}
 
 SessionPlayback::~SessionPlayback() = default;
 
@@ -821,14 +945,34 @@ std::optional<explore::ExplorationPlayback::Event> SessionPlayback::next() {
   expected_hash_.reset();
   if (!select.isNull(10)) {
     expected_hash_ = select.integer(10);  // recorded as rendered: no pixels
+  } else if (const std::optional<Kept> kept = keptRegions(select.integer(0))) {
+    for (int image = 0; image < 2; ++image) {
+      const char* camera = image == 0 ? "left" : "right";
+      const cv::Rect& region = image == 0 ? kept->regions.left : kept->regions.right;
+      cv::Mat& out = image == 0 ? frame.left : frame.right;
+      out = cv::Mat::zeros(kept->size, CV_8UC3);
+      if (region.area() == 0) continue;
+      const cv::Mat pixels =
+          imageOf(select.blob(6 + image), where + " (the " + camera + " camera's kept region)");
+      if (pixels.size() != region.size()) {
+        throw FileError(
+            {file_, std::nullopt, std::nullopt},
+            where + ": expected an image of " + std::to_string(region.width) + " x " +
+                std::to_string(region.height) + " for the " + camera + " camera's kept region, got " +
+                (pixels.empty() ? std::string("none")
+                                : std::to_string(pixels.cols) + " x " + std::to_string(pixels.rows)));
+      }
+      pixels.copyTo(out(region));
+    }
+    frame.kept = vision::FrameRead{kept->regions, kept->left_levels, kept->right_levels};
   } else {
     for (int image = 0; image < 2; ++image) {
-      const std::vector<unsigned char> png = select.blob(6 + image);
       cv::Mat& out = image == 0 ? frame.left : frame.right;
-      if (!png.empty()) out = cv::imdecode(png, cv::IMREAD_COLOR);
+      out = imageOf(select.blob(6 + image), where + " (the " + (image == 0 ? "left" : "right") + " camera)");
       if (out.empty()) {
-        throw FileError({file_, std::nullopt, std::nullopt}, where + ": expected a PNG image for the " +
-                                                                 (image == 0 ? "left" : "right") + " camera");
+        throw FileError({file_, std::nullopt, std::nullopt},
+                        where + ": expected an image (PNG or HXZ1) for the " +
+                            (image == 0 ? "left" : "right") + " camera");
       }
     }
   }

@@ -36,14 +36,19 @@ using Database = std::unique_ptr<sqlite3, DatabaseCloser>;
 
 /// How a session keeps its frames.
 enum class FrameStorage {
-  kPng,  ///< their pixels, lossless
+  kFull,  ///< their pixels, lossless
   /// Simulated sessions only: a hash of their pixels; a replay renders them again from the
   /// scenario and checks every frame against its hash (a minute then takes megabytes, not a
   /// gigabyte).
   kRendered,
+  /// The region of each image the tracker read, with a margin, losslessly; whole frames once a
+  /// second and whenever the tracker searched a whole image (it initialized, or lost the band).
+  /// A replay with the recorded method reads the same pixels, so it gives the same result.
+  kRoi,
 };
-/// "png" or "rendered", as the session file and `--session-frames` write them.
+/// "full", "rendered" or "roi", as the session file and `--session-frames` write them.
 const char* frameStorageName(FrameStorage frames);
+/// Also takes "png", the name of `full` before `roi` came.
 /// @throws std::invalid_argument for another name.
 FrameStorage frameStorageFromName(const std::string& name);
 
@@ -60,7 +65,7 @@ struct SessionConfig {
   std::uint64_t seed = 0;
   double duration_s = 0.0;  ///< the scenario's duration as run (cut by --seconds)
   std::string tool_version;
-  FrameStorage frames = FrameStorage::kPng;
+  FrameStorage frames = FrameStorage::kFull;
   /// The simulator running the scenario above, or devices set up as below.
   SessionSource source = SessionSource::kSimulation;
   /// A live session's setup (explore::LiveSetup), with its calibrations as their files' text.
@@ -114,7 +119,7 @@ class SessionWriter : public explore::ExplorationRecorder {
   void calibrationPoses(const std::vector<glove::PoseRecording>& poses) override;
   void calibrationTouches(const std::vector<calibration::Touch>& touches) override;
   void gloveSample(const glove::GloveSample& sample) override;
-  void frame(const vision::StereoFrame& frame) override;
+  void frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>& read) override;
   void wristPose(const explore::WristPose& pose) override;
   void contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) override;
   /// Deletes contacts (1-based numbers) or undoes their deletion, durably at once.
@@ -130,7 +135,8 @@ class SessionWriter : public explore::ExplorationRecorder {
   Database db_;
   ContactCallback on_durable_;
   long long sequence_ = 0, contacts_ = 0;
-  bool rendered_frames_ = false;
+  FrameStorage frames_ = FrameStorage::kFull;
+  std::optional<Timestamp> last_whole_frame_;  // roi frames: when a whole frame was last kept
   bool failed_ = false;
 };
 
@@ -162,8 +168,16 @@ class SessionPlayback : public explore::ExplorationPlayback {
   std::filesystem::path file_;
   Database db_;
   SessionInfo info_;
+  struct Kept : vision::FrameRead {
+    cv::Size size;  // of the whole images
+  };
+  /// An image as the session keeps it (PNG, or frame_codec.h); empty for no bytes.
+  cv::Mat imageOf(const std::vector<unsigned char>& bytes, const std::string& what) const;
+  /// A roi frame's kept regions; none for a whole frame.
+  std::optional<Kept> keptRegions(std::int64_t seq);
   long long next_sequence_ = 0;
   std::optional<std::int64_t> expected_hash_;  // of the last frame recorded as rendered
+  bool with_kept_regions_ = false;             // files before roi frames have no frame_kept
 };
 
 }  // namespace hx::record

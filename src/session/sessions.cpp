@@ -26,13 +26,14 @@ record::SessionConfig scenarioSessionConfig(const std::filesystem::path& scenari
   return config;
 }
 
-record::SessionConfig liveSessionConfig(const explore::LiveSetup& setup) {
+record::SessionConfig liveSessionConfig(const explore::LiveSetup& setup,
+                                        std::optional<record::FrameStorage> frames) {
   record::SessionConfig config;
   config.source = record::SessionSource::kLive;
   config.scenario_name = "live";
   config.method = setup.method;
   config.tool_version = kVersion;
-  config.frames = record::FrameStorage::kPng;
+  config.frames = frames.value_or(record::FrameStorage::kRoi);
   record::SessionConfig::Live& live = config.live;
   live.glove = setup.glove;
   live.glove_profile = setup.glove_profile;

@@ -31,10 +31,12 @@ record::SessionConfig scenarioSessionConfig(const std::filesystem::path& scenari
                                             double duration_s,
                                             std::optional<record::FrameStorage> frames = std::nullopt);
 
-/// The configuration that records `setup` (source live, frames as PNG: nothing can render a
-/// live frame again), with the text of its calibration files.
+/// The configuration that records `setup` (source live), with the text of its calibration
+/// files. Frames are kept as `roi` unless `frames` is given (`full`; nothing can render a live
+/// frame again).
 /// @throws FileError naming a calibration file that cannot be read.
-record::SessionConfig liveSessionConfig(const explore::LiveSetup& setup);
+record::SessionConfig liveSessionConfig(const explore::LiveSetup& setup,
+                                        std::optional<record::FrameStorage> frames = std::nullopt);
 
 /// The setup a recorded live session was run with, with `method`; its calibrations come as
 /// text (config.live.*_yaml), not as files.

@@ -139,6 +139,7 @@ TrackResult BandTracker::track(const StereoFrame& frame) {
                                            " with " + std::to_string(image->channels()) + " channels"));
     }
   }
+  read_ = {};
   TrackResult result = options_.method == Method::kPaper ? trackPaper(frame) : trackBest(frame);
   result.time = frame.time;
   if (result.status == TrackingStatus::kLost) result.T_left_band.reset();
@@ -161,10 +162,19 @@ std::optional<Transform3> BandTracker::initialize(const cv::Mat& left_labels, co
   return init.T_left_band;
 }
 
+void BandTracker::segment(const StereoFrame& frame, bool right, const cv::Rect& region) {
+  const cv::Mat& image = right ? frame.right : frame.left;
+  const cv::Rect whole(0, 0, image.cols, image.rows);
+  const cv::Rect area = region.area() > 0 ? (region & whole) : whole;
+  segmenter_.segment(image, right ? right_labels_ : left_labels_, area);
+  cv::Rect& read = right ? read_.right : read_.left;
+  read = read.area() > 0 ? (read | area) : area;
+}
+
 TrackResult BandTracker::trackPaper(const StereoFrame& frame) {
   TrackResult result;
-  segmenter_.segment(frame.left, left_labels_);
-  segmenter_.segment(frame.right, right_labels_);
+  segment(frame, false);
+  segment(frame, true);
   const std::optional<Transform3> prediction = predict();
   if (!prediction) {
     std::string why;
@@ -399,8 +409,8 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
     } else {
       const cv::Rect left_roi = regionAround(start, false);
       const cv::Rect right_roi = regionAround(start, true);
-      segmenter_.segment(frame.left, left_labels_, left_roi.area() > 0 ? left_roi : cv::Rect(0, 0, 1, 1));
-      segmenter_.segment(frame.right, right_labels_, right_roi.area() > 0 ? right_roi : cv::Rect(0, 0, 1, 1));
+      segment(frame, false, left_roi.area() > 0 ? left_roi : cv::Rect(0, 0, 1, 1));
+      segment(frame, true, right_roi.area() > 0 ? right_roi : cv::Rect(0, 0, 1, 1));
       left = findMarkerBlobs(left_labels_, options_.blobs, left_roi);
       right = findMarkerBlobs(right_labels_, options_.blobs, right_roi);
     }
@@ -463,8 +473,8 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
     tracked->status = TrackingStatus::kTracking;
     if (tracked->quality >= options_.min_tracking_quality) return *tracked;
   }
-  segmenter_.segment(frame.left, left_labels_);
-  segmenter_.segment(frame.right, right_labels_);
+  segment(frame, false);
+  segment(frame, true);
   std::string why;
   const auto initial = initialize(left_labels_, right_labels_, why);
   if (!initial) {

@@ -102,6 +102,9 @@ class BandTracker {
   TrackResult track(const StereoFrame& frame);
   /// Forgets the motion history: the next frame initializes.
   void reset();
+  /// The part of each image the last track() read: a recording that keeps these pixels
+  /// gives the same result when tracked again in the same state.
+  const FrameRegions& lastRead() const { return read_; }
 
  private:
   struct Association {
@@ -124,6 +127,8 @@ class BandTracker {
   };
   Refined refine(const Transform3& T_left_band, const std::vector<Association>& associations) const;
   cv::Rect regionAround(const Transform3& T_left_band, bool right) const;
+  /// Segments `region` of one image (all of it when empty) and notes that it was read.
+  void segment(const StereoFrame& frame, bool right, const cv::Rect& region = {});
   void remember(const TrackResult& result);
 
   BandSpec spec_;
@@ -134,6 +139,7 @@ class BandTracker {
   std::mt19937_64 rng_;
   std::optional<Transform3> previous_, before_previous_;
   cv::Mat left_labels_, right_labels_;
+  FrameRegions read_;
 };
 
 }  // namespace hx::vision

@@ -28,14 +28,22 @@ const char* frameFaultName(FrameFault fault) {
 FrameValidator::FrameValidator(cv::Size image_size, FrameValidatorOptions options)
     : image_size_(image_size), options_(options) {}
 
-FrameFault FrameValidator::imageFault(const cv::Mat& image) const {
+ImageLevels imageLevels(const cv::Mat& bgr) {
+  const cv::Scalar mean = cv::mean(bgr);
+  cv::Mat bright;
+  cv::inRange(bgr, cv::Scalar(250, 250, 250), cv::Scalar(255, 255, 255), bright);
+  return {(mean[0] + mean[1] + mean[2]) / 3.0, cv::countNonZero(bright)};
+}
+
+FrameFault FrameValidator::imageFault(const cv::Mat& image, const ImageLevels* kept_levels,
+                                      ImageLevels& levels) const {
   if (image.empty()) return FrameFault::kMissingImage;
   if (image.size() != image_size_ || image.type() != CV_8UC3) return FrameFault::kWrongSize;
-  const cv::Scalar mean = cv::mean(image);
-  if ((mean[0] + mean[1] + mean[2]) / 3.0 < options_.black_mean) return FrameFault::kBlack;
-  cv::Mat bright;
-  cv::inRange(image, cv::Scalar(250, 250, 250), cv::Scalar(255, 255, 255), bright);
-  if (cv::countNonZero(bright) > options_.saturated_fraction * static_cast<double>(image.total()))
+  // A frame kept as its band region is black elsewhere: its levels are the recorded ones.
+  levels = kept_levels ? *kept_levels : imageLevels(image);
+  if (levels.mean < options_.black_mean) return FrameFault::kBlack;
+  if (static_cast<double>(levels.saturated) >
+      options_.saturated_fraction * static_cast<double>(image.total()))
     return FrameFault::kSaturated;
   return FrameFault::kNone;
 }
@@ -47,8 +55,10 @@ FrameFault FrameValidator::validate(const StereoFrame& frame) {
     fault = FrameFault::kOutOfOrder;
   } else {
     if (last_index_ && frame.index > *last_index_ + 1) counters_.dropped += frame.index - *last_index_ - 1;
-    fault = imageFault(frame.left);
-    if (fault == FrameFault::kNone) fault = imageFault(frame.right);
+    const FrameRead* kept = frame.kept ? &*frame.kept : nullptr;
+    fault = imageFault(frame.left, kept ? &kept->left_levels : nullptr, levels_[0]);
+    if (fault == FrameFault::kNone)
+      fault = imageFault(frame.right, kept ? &kept->right_levels : nullptr, levels_[1]);
     if (fault == FrameFault::kNone && frame.grab_skew_s && *frame.grab_skew_s > options_.max_grab_skew_s) {
       fault = FrameFault::kUnsynchronised;
     }

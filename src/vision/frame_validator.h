@@ -7,7 +7,9 @@
 
 #include <opencv2/core.hpp>
 
+#include <array>
 #include <optional>
+#include <vector>
 
 #include "vision/stereo_frame.h"
 
@@ -36,11 +38,18 @@ struct FrameValidatorOptions {
   double max_grab_skew_s = 0.010;
 };
 
+/// The levels of a BGR image (8 bit) that the black and saturated checks compare.
+ImageLevels imageLevels(const cv::Mat& bgr);
+
 /// Counters for the status line and the session report.
 struct FrameCounters {
   long long frames = 0, accepted = 0;
   long long missing_image = 0, wrong_size = 0, black = 0, saturated = 0, out_of_order = 0, unsynchronised = 0;
   long long dropped = 0;  ///< frames that never came: gaps in the frame numbers
+  /// A replay of a session that kept only the band's region (`roi` frames): the numbers of the
+  /// frames whose tracker read beyond what was kept, and was tracked from the kept part alone
+  /// (a replay with another method than the recorded one).
+  std::vector<long long> beyond_kept;
   long long rejected() const {
     return missing_image + wrong_size + black + saturated + out_of_order + unsynchronised;
   }
@@ -53,13 +62,18 @@ class FrameValidator {
   /// The first fault of the pair (left image first), or kNone.
   FrameFault validate(const StereoFrame& frame);
   const FrameCounters& counters() const { return counters_; }
+  /// The levels of the last frame's images, left then right, when it was accepted.
+  const std::array<ImageLevels, 2>& lastLevels() const { return levels_; }
+  /// Notes a frame whose tracker read beyond its kept regions (FrameCounters::beyond_kept).
+  void countBeyondKept(long long index) { counters_.beyond_kept.push_back(index); }
 
  private:
-  FrameFault imageFault(const cv::Mat& image) const;
+  FrameFault imageFault(const cv::Mat& image, const ImageLevels* kept_levels, ImageLevels& levels) const;
 
   cv::Size image_size_;
   FrameValidatorOptions options_;
   FrameCounters counters_;
+  std::array<ImageLevels, 2> levels_;
   std::optional<long long> last_index_;
   std::optional<Timestamp> last_time_;
 };

@@ -11,6 +11,25 @@
 
 namespace hx::vision {
 
+/// The brightness of a whole image, as the frame check reads it.
+struct ImageLevels {
+  double mean = 0.0;        ///< over all pixels and channels, 0..255
+  long long saturated = 0;  ///< pixels at 250 or above in every channel
+};
+
+/// A rectangle of each image of a pair, in pixels; empty for none.
+struct FrameRegions {
+  cv::Rect left, right;
+};
+
+/// What the pipeline read of a frame: the region of each image its tracker read, and the
+/// whole images' levels that the frame check read. A recording that keeps these pixels and
+/// levels gives the same result when the frame is tracked again in the same state.
+struct FrameRead {
+  FrameRegions regions;
+  ImageLevels left_levels, right_levels;
+};
+
 struct StereoFrame {
   Timestamp time;
   long long index = 0;
@@ -23,6 +42,9 @@ struct StereoFrame {
   /// Simulator truth: whether the band can be seen at all (false when it is out of view or
   /// hidden), so tests can tell a correct "lost" from a wrong one.
   std::optional<bool> band_visible_true;
+  /// A frame replayed from a session that kept only what was read of it (`roi` frames): what
+  /// was kept (each image is black elsewhere); none for a whole frame.
+  std::optional<FrameRead> kept;
 };
 
 }  // namespace hx::vision

@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sqlite3.h>
+#include <variant>
 
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
@@ -17,6 +19,7 @@
 #include "support/contacts.h"
 #include "support/held_pose_scenario.h"
 #include "support/temporary_directory.h"
+#include "vision/frame_validator.h"
 
 namespace hx::record {
 namespace {
@@ -85,7 +88,7 @@ TEST(SessionFile, FramesKeptAsRenderedReplayIdenticallyFromAFractionOfTheSpace) 
   SessionConfig config;
   const sim::Scenario scenario = shortGrid(config, 2.0);
   PointCloud recorded;
-  for (const FrameStorage frames : {FrameStorage::kPng, FrameStorage::kRendered}) {
+  for (const FrameStorage frames : {FrameStorage::kFull, FrameStorage::kRendered}) {
     config.frames = frames;
     SessionWriter writer(folder / (std::string(frameStorageName(frames)) + ".hxs"), config);
     sim::SimulatedExploration exploration(scenario, Method::kBest, std::nullopt, &writer);
@@ -94,7 +97,7 @@ TEST(SessionFile, FramesKeptAsRenderedReplayIdenticallyFromAFractionOfTheSpace) 
     writer.finish();
     recorded = exploration.cloud();
   }
-  const SessionInfo png = readSessionInfo(folder / "png.hxs"),
+  const SessionInfo png = readSessionInfo(folder / "full.hxs"),
                     rendered = readSessionInfo(folder / "rendered.hxs");
   EXPECT_EQ(rendered.frames, png.frames);
   EXPECT_LT(rendered.file_bytes * 20, png.file_bytes);
@@ -120,6 +123,109 @@ TEST(SessionFile, FramesKeptAsRenderedReplayIdenticallyFromAFractionOfTheSpace) 
         }
       },
       FileError);
+}
+
+// Records the first `seconds` of `scenario` into `file`, and gives the cloud.
+PointCloud recordInto(const std::filesystem::path& file, const SessionConfig& config,
+                      const sim::Scenario& scenario) {
+  SessionWriter writer(file, config);
+  sim::SimulatedExploration exploration(scenario, config.method, std::nullopt, &writer);
+  while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
+  }
+  writer.finish();
+  return exploration.cloud();
+}
+
+TEST(SessionFile, FramesKeptAsTheirBandRegionReplayBitForBitFromAQuarterOfTheSpace) {
+  const testing::TemporaryDirectory folder;
+  SessionConfig config;
+  const sim::Scenario scenario = shortGrid(config, 4.0);
+  config.frames = FrameStorage::kFull;
+  const PointCloud full_cloud = recordInto(folder / "full.hxs", config, scenario);
+  config.frames = FrameStorage::kRoi;
+  const PointCloud recorded = recordInto(folder / "roi.hxs", config, scenario);
+  ASSERT_GT(recorded.size(), 50u);
+  ASSERT_EQ(recorded.size(), full_cloud.size());
+  const SessionInfo full = readSessionInfo(folder / "full.hxs"), roi = readSessionInfo(folder / "roi.hxs");
+  EXPECT_EQ(roi.config.frames, FrameStorage::kRoi);
+  EXPECT_EQ(roi.frames, full.frames);
+  EXPECT_LE(roi.file_bytes * 4, full.file_bytes) << roi.file_bytes << " against " << full.file_bytes;
+
+  // What a roi frame keeps is the full recording's pixels there, and black elsewhere; some
+  // frames are kept whole (the first, and one a second).
+  SessionPlayback full_frames(folder / "full.hxs"), roi_frames(folder / "roi.hxs");
+  long long kept = 0, whole = 0;
+  while (const auto event = roi_frames.next()) {
+    const auto reference = full_frames.next();
+    ASSERT_TRUE(reference);
+    const auto* frame = std::get_if<vision::StereoFrame>(&*event);
+    if (frame == nullptr) continue;
+    const auto& expected = std::get<vision::StereoFrame>(*reference);
+    ASSERT_EQ(frame->index, expected.index);
+    ASSERT_EQ(frame->left.size(), expected.left.size());
+    if (!frame->kept) {
+      ++whole;
+      EXPECT_EQ(cv::norm(frame->left, expected.left, cv::NORM_INF), 0.0) << frame->index;
+      continue;
+    }
+    ++kept;
+    for (const bool right : {false, true}) {
+      const cv::Rect& region = right ? frame->kept->regions.right : frame->kept->regions.left;
+      const cv::Mat& image = right ? frame->right : frame->left;
+      const cv::Mat& reference_image = right ? expected.right : expected.left;
+      ASSERT_GT(region.area(), 0) << frame->index;
+      EXPECT_EQ(cv::norm(image(region), reference_image(region), cv::NORM_INF), 0.0) << frame->index;
+      cv::Mat outside = image.clone();
+      outside(region).setTo(cv::Scalar::all(0));
+      EXPECT_EQ(cv::countNonZero(outside.reshape(1)), 0) << frame->index;
+    }
+    EXPECT_EQ(frame->kept->left_levels.mean, vision::imageLevels(expected.left).mean);
+  }
+  EXPECT_GT(kept, 3 * whole) << kept << " kept as regions, " << whole << " whole";
+  EXPECT_GE(whole, 4);
+
+  // The recorded method reads just what was kept: the same cloud, bit for bit.
+  SessionPlayback playback(folder / "roi.hxs");
+  const sim::Scenario replayed_scenario = sim::parseScenario(roi.config.scenario_yaml, "replay");
+  sim::SimulatedExploration replay(replayed_scenario, Method::kBest, roi.config.seed, nullptr, &playback);
+  while (replay.step()) {
+  }
+  EXPECT_TRUE(replay.frameCounters().beyond_kept.empty());
+  const PointCloud replayed = replay.cloud();
+  ASSERT_EQ(replayed.size(), recorded.size());
+  for (std::size_t i = 0; i < recorded.size(); ++i)
+    ASSERT_EQ(replayed.positions[i], recorded.positions[i]) << i;
+
+  // The paper's tracker reads whole images: it works from what was kept, and says where.
+  SessionPlayback again(folder / "roi.hxs");
+  sim::SimulatedExploration paper(replayed_scenario, Method::kPaper, roi.config.seed, nullptr, &again);
+  while (paper.step()) {
+  }
+  EXPECT_EQ(static_cast<long long>(paper.frameCounters().beyond_kept.size()), kept);
+  EXPECT_GT(paper.cloud().size(), 0u);
+}
+
+TEST(SessionFile, AKeptRegionOutsideItsFrameIsNamed) {
+  const testing::TemporaryDirectory folder;
+  SessionConfig config;
+  const sim::Scenario scenario = shortGrid(config, 1.5);
+  config.frames = FrameStorage::kRoi;
+  recordInto(folder / "roi.hxs", config, scenario);
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((folder / "roi.hxs").c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "UPDATE frame_kept SET left_x = 5000", nullptr, nullptr, nullptr), SQLITE_OK);
+  ASSERT_GT(sqlite3_changes(db), 0);
+  sqlite3_close(db);
+  SessionPlayback playback(folder / "roi.hxs");
+  try {
+    while (playback.next()) {
+    }
+    FAIL() << "a region outside its frame was read";
+  } catch (const FileError& error) {
+    EXPECT_NE(std::string(error.what()).find("roi.hxs"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("expected kept regions inside the frame"), std::string::npos)
+        << error.what();
+  }
 }
 
 TEST(SessionFile, AJournalTornAnywhereRecoversAPrefixOfTheContacts) {

@@ -104,9 +104,9 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
         a->gloveSample(sample);
         b->gloveSample(sample);
       }
-      void frame(const vision::StereoFrame& frame) override {
-        a->frame(frame);
-        b->frame(frame);
+      void frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>& read) override {
+        a->frame(frame, read);
+        b->frame(frame, read);
       }
       void wristPose(const explore::WristPose& pose) override {
         a->wristPose(pose);

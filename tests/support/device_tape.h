@@ -22,7 +22,9 @@ class DeviceTape final : public explore::ExplorationRecorder {
   void calibrationPoses(const std::vector<glove::PoseRecording>&) override {}
   void calibrationTouches(const std::vector<calibration::Touch>&) override {}
   void gloveSample(const glove::GloveSample& sample) override { samples.push_back(sample); }
-  void frame(const vision::StereoFrame& frame) override { frames.push_back(frame); }
+  void frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>&) override {
+    frames.push_back(frame);
+  }
   void wristPose(const explore::WristPose& pose) override { wrist_poses.push_back(pose); }
   void contactsAdded(const std::vector<explore::ContactPoint>&, std::size_t) override {}
   std::vector<glove::GloveSample> samples;
