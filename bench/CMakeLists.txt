@@ -45,3 +45,9 @@ hx_program(hx-bench-surface
 hx_program(hx-bench-guidance
   SOURCES guidance_bench.cpp
   LINKS hx::sim nlohmann_json::nlohmann_json)
+
+# Recording frames: roi beside full, as a 30 Hz session's share of a core, and the image formats
+# (PNG, FFV1, the roi frames' own) on the same band regions and whole images.
+hx_program(hx-bench-recording
+  SOURCES recording_bench.cpp
+  LINKS hx::record hx::sim benchmark::benchmark opencv_videoio)

@@ -357,6 +357,13 @@ void checkLivePersonOptions(const ExploreOptions& options) {
 }
 
 int runExploreLive(const ExploreOptions& options) {
+  std::optional<record::FrameStorage> frames;  // the session library's default when not given
+  if (options.session_frames) frames = record::frameStorageFromName(*options.session_frames);
+  if (frames == record::FrameStorage::kRendered) {
+    throw std::invalid_argument(
+        "--session-frames rendered is for simulated sessions: nothing can render a live frame again; use roi "
+        "(the default) or full");
+  }
   if (!options.urdf.empty()) {
     checkLiveRobotOptions(options);
   } else {
@@ -365,13 +372,6 @@ int runExploreLive(const ExploreOptions& options) {
   const explore::LiveSetup setup = liveSetupOf(options);
   std::unique_ptr<record::SessionWriter> writer;
   if (!options.session.empty()) {
-    std::optional<record::FrameStorage> frames;  // the session library's default when not given
-    if (options.session_frames) frames = record::frameStorageFromName(*options.session_frames);
-    if (frames == record::FrameStorage::kRendered) {
-      throw std::invalid_argument(
-          "--session-frames rendered is for simulated sessions: nothing can render a live frame again; "
-          "use roi (the default) or full");
-    }
     record::SessionConfig config = session::liveSessionConfig(setup, frames);
     config.duration_s = options.seconds;
     writer = std::make_unique<record::SessionWriter>(

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
+#include <fstream>
 #include <poll.h>
 #include <random>
 #include <signal.h>
@@ -203,6 +204,51 @@ TEST(SessionCli, SessionInfoAndReplayKeepTheirContracts) {
   EXPECT_NE(
       std::system((hx + " session info " + (folder / "stdout.txt").string() + " > /dev/null 2>&1").c_str()),
       0);
+}
+
+TEST(SessionCli, RoiFramesReplayToTheSameCloudAndAnotherMethodIsToldWhereItReadBeyondThem) {
+  const testing::TemporaryDirectory folder;
+  const std::string file = (folder / "roi.hxs").string(), hx = HX_CLI_BINARY;
+  const std::string quiet = " > /dev/null 2>&1";
+  ASSERT_EQ(std::system((hx + " explore --scenario " + testing::heldPoseScenario("circle").string() +
+                         " --seconds 3 --session " + file + " --session-frames roi --out " +
+                         (folder / "recorded").string() + quiet)
+                            .c_str()),
+            0);
+  ASSERT_EQ(
+      std::system((hx + " session info " + file + " --json > " + (folder / "info.json").string()).c_str()),
+      0);
+  EXPECT_EQ(nlohmann::json::parse(readFile(folder / "info.json"))["frames_stored_as"], "roi");
+
+  ASSERT_EQ(std::system((hx + " replay " + file + " --out " + (folder / "best").string() + quiet).c_str()),
+            0);
+  EXPECT_EQ(readFile(folder / "recorded" / "cloud.ply"), readFile(folder / "best" / "cloud.ply"))
+      << "the recorded method does not replay a roi session bit for bit";
+  const nlohmann::json best = nlohmann::json::parse(readFile(folder / "best" / "report.json"));
+  EXPECT_TRUE(best["camera_frames"]["beyond_kept"].empty());
+
+  ASSERT_EQ(std::system((hx + " replay " + file + " --method paper --out " + (folder / "paper").string() +
+                         " > /dev/null 2> " + (folder / "paper.txt").string())
+                            .c_str()),
+            0);
+  const std::string said = readFile(folder / "paper.txt");
+  EXPECT_NE(said.find("they were tracked from the kept region"), std::string::npos) << said;
+  const nlohmann::json paper = nlohmann::json::parse(readFile(folder / "paper" / "report.json"));
+  EXPECT_FALSE(paper["camera_frames"]["beyond_kept"].empty());
+
+  // A live session cannot keep its frames as rendered: the flag says what to use instead.
+  const std::string calibration = (folder / "calibration.yaml").string();
+  std::ofstream(calibration) << "%YAML:1.0\n";
+  ASSERT_NE(
+      std::system((hx + " explore --live --glove csv:none.csv --cameras a.png,b.png --stereo " + calibration +
+                   " --glove-calibration " + calibration + " --session " + (folder / "live.hxs").string() +
+                   " --session-frames rendered > /dev/null 2> " + (folder / "live.txt").string())
+                      .c_str()),
+      0);
+  const std::string refused = readFile(folder / "live.txt");
+  EXPECT_NE(refused.find("--session-frames rendered is for simulated sessions"), std::string::npos)
+      << refused;
+  EXPECT_FALSE(std::filesystem::exists(folder / "live.hxs"));
 }
 
 }  // namespace

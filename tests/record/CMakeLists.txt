@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
 hx_test(record_test
-  SOURCES session_file_test.cpp
+  SOURCES frame_codec_test.cpp session_file_test.cpp
   LINKS hx::record hx::sim SQLite::SQLite3
   LABELS record)

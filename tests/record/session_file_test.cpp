@@ -205,27 +205,47 @@ TEST(SessionFile, FramesKeptAsTheirBandRegionReplayBitForBitFromAQuarterOfTheSpa
   EXPECT_GT(paper.cloud().size(), 0u);
 }
 
-TEST(SessionFile, AKeptRegionOutsideItsFrameIsNamed) {
+TEST(SessionFile, ATornOrMisplacedKeptRegionIsNamedAndTheContactsStay) {
   const testing::TemporaryDirectory folder;
   SessionConfig config;
   const sim::Scenario scenario = shortGrid(config, 1.5);
   config.frames = FrameStorage::kRoi;
-  recordInto(folder / "roi.hxs", config, scenario);
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open((folder / "roi.hxs").c_str(), &db), SQLITE_OK);
-  ASSERT_EQ(sqlite3_exec(db, "UPDATE frame_kept SET left_x = 5000", nullptr, nullptr, nullptr), SQLITE_OK);
-  ASSERT_GT(sqlite3_changes(db), 0);
-  sqlite3_close(db);
-  SessionPlayback playback(folder / "roi.hxs");
-  try {
-    while (playback.next()) {
+  const std::size_t recorded = recordInto(folder / "roi.hxs", config, scenario).size();
+  ASSERT_GT(recorded, 0u);
+  const auto damaged = [&](const std::string& name, const char* sql) {
+    std::filesystem::path file = folder / name;
+    std::filesystem::copy_file(folder / "roi.hxs", file);
+    sqlite3* db = nullptr;
+    EXPECT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    EXPECT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    EXPECT_GT(sqlite3_changes(db), 0);
+    sqlite3_close(db);
+    return file;
+  };
+  const auto replayError = [](const std::filesystem::path& file) {
+    SessionPlayback playback(file);
+    try {
+      while (playback.next()) {
+      }
+    } catch (const FileError& error) {
+      return std::string(error.what());
     }
-    FAIL() << "a region outside its frame was read";
-  } catch (const FileError& error) {
-    EXPECT_NE(std::string(error.what()).find("roi.hxs"), std::string::npos) << error.what();
-    EXPECT_NE(std::string(error.what()).find("expected kept regions inside the frame"), std::string::npos)
-        << error.what();
-  }
+    return std::string("no error");
+  };
+  const std::filesystem::path torn = damaged(
+      "torn.hxs",
+      "UPDATE event SET left_png = substr(left_png, 1, 40) WHERE seq = (SELECT min(seq) FROM frame_kept)");
+  const std::string torn_error = replayError(torn);
+  EXPECT_NE(torn_error.find("torn.hxs"), std::string::npos) << torn_error;
+  EXPECT_NE(torn_error.find("the left camera's kept region"), std::string::npos) << torn_error;
+  EXPECT_NE(torn_error.find("torn"), std::string::npos) << torn_error;
+  EXPECT_EQ(readContacts(torn).size(), recorded);
+
+  const std::filesystem::path outside = damaged("outside.hxs", "UPDATE frame_kept SET left_x = 5000");
+  const std::string outside_error = replayError(outside);
+  EXPECT_NE(outside_error.find("outside.hxs"), std::string::npos) << outside_error;
+  EXPECT_NE(outside_error.find("expected kept regions inside the frame"), std::string::npos) << outside_error;
+  EXPECT_EQ(readContacts(outside).size(), recorded);
 }
 
 TEST(SessionFile, AJournalTornAnywhereRecoversAPrefixOfTheContacts) {
