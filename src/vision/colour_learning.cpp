@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: MIT
+#include "vision/colour_learning.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "core/units.h"
+#include "vision/band_tracker.h"
+#include "vision/segmentation.h"
+
+namespace hx::vision {
+
+namespace {
+
+// The casts tried, nearest the neutral first: a light from cool to warm moves blue against
+// red, and green by about 0.4 of that on the log scale (the black-body locus from 2700 to
+// 10000 K, as the renderer's); an exposure from as drawn to two stops dark.
+std::vector<cv::Vec3d> castsToTry() {
+  std::vector<cv::Vec3d> casts;
+  for (const double warmth : {0.0, 0.45, -0.45, 0.9, 1.35, -0.9}) {
+    for (const double stops : {0.0, 0.5, 1.0, 1.5, 2.0}) {
+      const double exposure = std::exp2(stops);
+      casts.emplace_back(exposure * std::exp(warmth), exposure * std::exp(0.4 * warmth), exposure);
+    }
+  }
+  return casts;
+}
+
+cv::Mat withGains(const cv::Mat& bgr, const cv::Vec3d& gains) {
+  cv::Mat out;
+  cv::multiply(bgr, cv::Scalar(gains[0], gains[1], gains[2]), out);
+  return out;
+}
+
+// One colour's samples in OpenCV's 8-bit HSV (hue in units of 2 degrees).
+struct Samples {
+  std::vector<cv::Vec3b> hsv;
+  void add(const cv::Mat& hsv_image, int x, int y) { hsv.push_back(hsv_image.at<cv::Vec3b>(y, x)); }
+};
+
+double percentile(std::vector<int> values, double fraction) {
+  const auto at = static_cast<std::ptrdiff_t>(fraction * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + at, values.end());
+  return values[static_cast<std::size_t>(at)];
+}
+
+// A range that holds the samples: the hue's circular mean with three of its sds and a few
+// degrees to spare, never narrower than the spec's tolerance; saturation and value down to a
+// little below their second percentile. (Floors kept at the spec's, where they were lower,
+// tracked the warm, dim room's band worse: 7 frames lost of 150 against 1, and clutter let in.)
+HsvRange rangeOf(const Samples& samples, const HsvRange& spec) {
+  double c = 0.0, s = 0.0;
+  std::vector<int> saturation, value;
+  for (const cv::Vec3b& p : samples.hsv) {
+    const double hue_rad = degToRad(2.0 * p[0]);
+    c += std::cos(hue_rad);
+    s += std::sin(hue_rad);
+    saturation.push_back(p[1]);
+    value.push_back(p[2]);
+  }
+  const double n = static_cast<double>(samples.hsv.size());
+  const double resultant = std::hypot(c, s) / n;
+  const double sd_deg = radToDeg(std::sqrt(-2.0 * std::log(std::clamp(resultant, 1e-9, 1.0))));
+  HsvRange range;
+  range.hue_deg = std::fmod(radToDeg(std::atan2(s, c)) + 360.0, 360.0);
+  range.hue_tolerance_deg = std::clamp(3.0 * sd_deg + 4.0, spec.hue_tolerance_deg, 35.0);
+  range.s_min = static_cast<int>(std::max(15.0, percentile(saturation, 0.02) - 20.0));
+  range.v_min = static_cast<int>(std::max(10.0, percentile(value, 0.02) - 20.0));
+  return range;
+}
+
+double hueDistance(double a_deg, double b_deg) {
+  const double d = std::abs(a_deg - b_deg);
+  return std::min(d, 360.0 - d);
+}
+
+// Two neighbouring colours' hue ranges may not meet: both shrink in proportion to leave a gap.
+void keepApart(HsvRange& a, HsvRange& b) {
+  const double room = hueDistance(a.hue_deg, b.hue_deg) - 2.0;
+  const double wanted = a.hue_tolerance_deg + b.hue_tolerance_deg;
+  if (wanted <= room || room <= 0.0) return;
+  a.hue_tolerance_deg *= room / wanted;
+  b.hue_tolerance_deg *= room / wanted;
+}
+
+struct Found {
+  TrackResult result;
+  cv::Vec3d gains;
+};
+
+}  // namespace
+
+LearnedColours learnBandColours(const BandSpec& spec, const StereoRig& rig, const StereoFrame& frame) {
+  LearnedColours learned;
+  learned.colours = spec.colours;
+  // 1. Find the band under each cast in turn; the fit that explains the most markers wins.
+  std::optional<Found> best;
+  for (const cv::Vec3d& gains : castsToTry()) {
+    StereoFrame corrected;
+    corrected.time = frame.time;
+    corrected.left = withGains(frame.left, gains);
+    corrected.right = withGains(frame.right, gains);
+    BandTracker tracker(spec, rig);
+    const TrackResult result = tracker.track(corrected);
+    if (result.status == TrackingStatus::kLost) continue;
+    // Of casts that explain as many markers, the one nearest the neutral (tried first) stays.
+    if (!best || result.markers_used > best->result.markers_used) best = Found{result, gains};
+  }
+  if (!best) {
+    learned.why_not =
+        "no band found under any light from 2700 to 10000 K and up to two stops dark: show the band to both "
+        "cameras, with its green marker in view, and nothing of its colours in front of it";
+    return learned;
+  }
+
+  // 2. Read the colours where the found band's markers and its yellow between them are, in the
+  //    images as they came, from the pixels the corrected images label as that colour.
+  const Segmenter segmenter(spec.colours);
+  Samples yellow, red, green;
+  const std::vector<BandMarker> markers = spec.markers();
+  for (const bool right : {false, true}) {
+    const cv::Mat& image = right ? frame.right : frame.left;
+    cv::Mat hsv, labels;
+    cv::cvtColor(image, hsv, cv::COLOR_BGR2HSV);
+    segmenter.segment(withGains(image, best->gains), labels);
+    const Camera& camera = right ? rig.right : rig.left;
+    const Transform3 T_camera_band =
+        (right ? rig.T_right_left : Transform3::Identity()) * *best->result.T_left_band;
+    const auto facing = [&](const Vector3& p_band, const Vector3& n_band) {
+      return (T_camera_band.linear() * n_band).dot(T_camera_band * p_band) < 0.0;
+    };
+    cv::Mat on_marker(image.size(), CV_8U, cv::Scalar(0));
+    for (const BandMarker& marker : markers) {
+      if (!facing(marker.p_band, marker.n_band)) continue;
+      std::vector<cv::Point> corners;
+      for (const Vector3& corner : markerCorners(spec, marker)) {
+        if (const auto uv = camera.project(T_camera_band * corner))
+          corners.emplace_back(static_cast<int>(std::lround(uv->x())),
+                               static_cast<int>(std::lround(uv->y())));
+      }
+      if (corners.size() != 4) continue;
+      cv::Mat mask(image.size(), CV_8U, cv::Scalar(0));
+      cv::fillConvexPoly(mask, corners, cv::Scalar(255));
+      on_marker |= mask;
+      const bool is_green = marker.colour == MarkerColour::kGreen;
+      const std::uint8_t bit = is_green ? kGreenBit : kRedBit;
+      for (int y = 0; y < mask.rows; ++y) {
+        const std::uint8_t* m = mask.ptr<std::uint8_t>(y);
+        const std::uint8_t* l = labels.ptr<std::uint8_t>(y);
+        for (int x = 0; x < mask.cols; ++x) {
+          if (m[x] != 0 && (l[x] & bit) != 0) (is_green ? green : red).add(hsv, x, y);
+        }
+      }
+    }
+    // The yellow: points of the band's surface every 5 degrees round it and every 2 mm along
+    // it, off the markers and facing the camera.
+    const double half_width = spec.band_width_m / 2.0;
+    for (double a = 0.0; a < 360.0; a += 5.0) {
+      const Vector3 n_band(0.0, std::cos(degToRad(a)), std::sin(degToRad(a)));
+      for (double x = spec.centre().x() - half_width + 0.002; x < spec.centre().x() + half_width - 0.001;
+           x += 0.002) {
+        const Vector3 p_band = Vector3(x, 0.0, 0.0) + spec.radius_m * n_band;
+        if (!facing(p_band, n_band)) continue;
+        const auto uv = camera.project(T_camera_band * p_band);
+        if (!uv || !camera.contains(*uv)) continue;
+        const int u = static_cast<int>(uv->x()), v = static_cast<int>(uv->y());
+        if (on_marker.at<std::uint8_t>(v, u) == 0 && (labels.at<std::uint8_t>(v, u) & kYellowBit) != 0)
+          yellow.add(hsv, u, v);
+      }
+    }
+  }
+  constexpr std::size_t kFewest = 12;
+  if (yellow.hsv.size() < kFewest || red.hsv.size() < kFewest || green.hsv.size() < kFewest) {
+    learned.why_not = "the band was found, but too little of it was seen to read its colours (" +
+                      std::to_string(yellow.hsv.size()) + " yellow, " + std::to_string(red.hsv.size()) +
+                      " red, " + std::to_string(green.hsv.size()) +
+                      " green pixels): bring it closer, with its green marker towards both cameras";
+    return learned;
+  }
+  BandColours colours{rangeOf(yellow, spec.colours.yellow), rangeOf(red, spec.colours.red),
+                      rangeOf(green, spec.colours.green)};
+  keepApart(colours.yellow, colours.red);
+  keepApart(colours.yellow, colours.green);
+
+  // 3. The colours must find the band again in the images as they came.
+  BandSpec relearned = spec;
+  relearned.colours = colours;
+  BandTracker check(relearned, rig);
+  const TrackResult again = check.track(frame);
+  if (again.status == TrackingStatus::kLost) {
+    learned.why_not = "the colours read from the band do not find it again (" + again.why_lost +
+                      "): light the band more evenly, or bring it closer";
+    return learned;
+  }
+  learned.found = true;
+  learned.colours = colours;
+  learned.correction = best->gains;
+  learned.markers = best->result.markers_used;
+  const std::size_t samples = yellow.hsv.size() + red.hsv.size() + green.hsv.size();
+  learned.samples = static_cast<long long>(samples);
+  return learned;
+}
+
+}  // namespace hx::vision
