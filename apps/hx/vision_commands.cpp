@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "command_support.h"
 #include "commands.h"
@@ -20,6 +21,7 @@
 #include "vision/band_template.h"
 #include "vision/band_tracker.h"
 #include "vision/calibration_sheet.h"
+#include "vision/colour_learning.h"
 #include "vision/frame_source.h"
 #include "vision/stereo_calibration.h"
 
@@ -30,6 +32,7 @@ namespace {
 struct VisionOptions {
   std::string stereo;
   std::string band;
+  std::string colours;       // hx track: learned colours in place of the spec's
   std::string sheet = "a4";  // hx sheet template
   std::string left, right;
   std::string out;
@@ -60,11 +63,22 @@ constexpr const char* kLeftImagesHelp =
     "Left images: a printf pattern (L_%04d.png), a glob in quotes ('left*.jpg') or a list file (.txt, one "
     "image per line); numbered by the digits in their names, from any first number, gaps allowed";
 
+// A pair of another size than the calibration's cannot be tracked with it.
+void checkFrameSize(const vision::StereoFrame& frame, const vision::StereoRig& rig,
+                    const std::string& stereo) {
+  if (frame.left.size() == cv::Size(rig.left.width, rig.left.height)) return;
+  throw std::runtime_error("frame " + std::to_string(frame.index) + " is " + std::to_string(frame.left.cols) +
+                           " x " + std::to_string(frame.left.rows) + ", but the calibration " + stereo +
+                           " is for " + std::to_string(rig.left.width) + " x " +
+                           std::to_string(rig.left.height));
+}
+
 constexpr const char* kPoseHeader = "frame,status,tx_mm,ty_mm,tz_mm,qw,qx,qy,qz\n";
 
 int runTrack(const VisionOptions& options) {
   const vision::StereoRig rig = vision::readStereoCalibration(options.stereo);
-  const vision::BandSpec band = vision::readBandSpec(bandFile(options.band));
+  vision::BandSpec band = vision::readBandSpec(bandFile(options.band));
+  if (!options.colours.empty()) band.colours = vision::readBandColours(options.colours, band);
   auto source = vision::openImageSequence(options.left, options.right);
   std::cerr << source->description() << "\n";
   vision::TrackerOptions tracker_options;
@@ -78,12 +92,7 @@ int runTrack(const VisionOptions& options) {
   long long pairs_read = 0;
   ProgressLine progress;
   while (auto frame = source->next()) {
-    if (frame->left.size() != cv::Size(rig.left.width, rig.left.height)) {
-      throw std::runtime_error("frame " + std::to_string(frame->index) + " is " +
-                               std::to_string(frame->left.cols) + " x " + std::to_string(frame->left.rows) +
-                               ", but the calibration " + options.stereo + " is for " +
-                               std::to_string(rig.left.width) + " x " + std::to_string(rig.left.height));
-    }
+    checkFrameSize(*frame, rig, options.stereo);
     const vision::TrackResult result = tracker.track(*frame);
     ++counts[static_cast<int>(result.status)];
     out << poseRow(frame->index, vision::statusName(result.status), result.T_left_band);
@@ -97,6 +106,56 @@ int runTrack(const VisionOptions& options) {
   progress.finish();
   std::cout << "wrote " << options.out << ": " << counts[0] << " initialized, " << counts[1] << " tracking, "
             << counts[2] << " lost; " << source->counters().dropped << " pairs dropped\n";
+  return 0;
+}
+
+// Pairs tried before giving up: a second of video, in which the band should come into view.
+constexpr long long kLearningPairs = 30;
+
+int runLearnColours(const VisionOptions& options) {
+  const vision::StereoRig rig = vision::readStereoCalibration(options.stereo);
+  const vision::BandSpec band = vision::readBandSpec(bandFile(options.band));
+  // One image a side, or a sequence as hx track reads it.
+  std::unique_ptr<vision::StereoSource> source;
+  std::optional<vision::StereoFrame> single;
+  const auto isImage = [](const std::string& name) {
+    return std::filesystem::is_regular_file(name) && std::filesystem::path(name).extension() != ".txt";
+  };
+  if (isImage(options.left) && isImage(options.right)) {
+    single.emplace();
+    single->left = cv::imread(options.left, cv::IMREAD_COLOR);
+    single->right = cv::imread(options.right, cv::IMREAD_COLOR);
+    for (const auto& [image, name] :
+         {std::pair{&single->left, &options.left}, {&single->right, &options.right}}) {
+      if (image->empty()) throw FileError({*name, {}, {}}, "expected an image that OpenCV can read");
+    }
+  } else {
+    source = vision::openImageSequence(options.left, options.right);
+    std::cerr << source->description() << "\n";
+  }
+  vision::LearnedColours learned;
+  long long tried = 0, index = 0;
+  while (auto frame = single ? std::exchange(single, std::nullopt) : source ? source->next() : std::nullopt) {
+    checkFrameSize(*frame, rig, options.stereo);
+    index = frame->index;
+    learned = vision::learnBandColours(band, rig, *frame);
+    if (learned.found || ++tried == kLearningPairs) break;
+  }
+  if (!learned.found) {
+    throw std::runtime_error("no colours learned from " + std::to_string(tried) +
+                             " pair(s): " + (learned.why_not.empty() ? "no images" : learned.why_not));
+  }
+  vision::writeBandColours(options.out, learned,
+                           "pair " + std::to_string(index) + " of " + options.left + " and " + options.right);
+  const auto hue = [](const vision::HsvRange& learned_range, const vision::HsvRange& spec_range) {
+    const auto degrees = [](double hue_deg) { return std::to_string(std::lround(hue_deg) % 360); };
+    return degrees(learned_range.hue_deg) + " deg (the spec's " + degrees(spec_range.hue_deg) + ")";
+  };
+  std::cout << "learned from pair " << index << " (" << learned.markers << " markers, " << learned.samples
+            << " pixels): yellow " << hue(learned.colours.yellow, band.colours.yellow) << ", red "
+            << hue(learned.colours.red, band.colours.red) << ", green "
+            << hue(learned.colours.green, band.colours.green) << "\nwrote " << options.out
+            << ": give it to hx track --colours\n";
   return 0;
 }
 
@@ -192,6 +251,8 @@ std::vector<Command> addVisionCommands(CLI::App& app) {
       ->required();
   track->add_option("--out", options->out, "CSV: frame,status,tx_mm,ty_mm,tz_mm,qw,qx,qy,qz (T_left_band)")
       ->required();
+  track->add_option("--colours", options->colours, "The band's colours from hx band learn-colours (YAML)")
+      ->check(CLI::ExistingFile);
   track->add_option("--method", options->method, "paper (particle filter) or best")
       ->capture_default_str()
       ->check(CLI::IsMember({"paper", "best"}));
@@ -226,6 +287,22 @@ std::vector<Command> addVisionCommands(CLI::App& app) {
       band->add_subcommand("template", "Write a printable 1:1 template of the band (SVG)");
   band_template->add_option("--band,--spec", options->band, "Band spec (default: the shipped band)");
   band_template->add_option("--out", options->out, "SVG file to write")->required();
+  CLI::App* learn_colours = band->add_subcommand(
+      "learn-colours", "Learn the band's colours in this room's light from a stereo pair that shows it");
+  learn_colours
+      ->add_option("--stereo", options->stereo,
+                   "Stereo calibration (OpenCV YAML: image_size, M1, D1, M2, D2, R, T)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  learn_colours
+      ->add_option("--left", options->left,
+                   "The left image, or images as for hx track (the first " + std::to_string(kLearningPairs) +
+                       " pairs are tried)")
+      ->required();
+  learn_colours->add_option("--right", options->right, "The right image(s), paired with the left by number")
+      ->required();
+  learn_colours->add_option("--out", options->out, "Colours file to write (YAML)")->required();
+  learn_colours->add_option("--band", options->band, "Band spec (default: the shipped band)");
 
   CLI::App* sheet =
       app.add_subcommand("sheet", "The touch-calibration sheet (numbered dots and ArUco markers)");
@@ -238,6 +315,7 @@ std::vector<Command> addVisionCommands(CLI::App& app) {
           {sheet_template, [options] { return runSheetTemplate(*options); }},
           {render, [options] { return runRender(*options); }},
           {band_template, [options] { return runBandTemplate(*options); }},
+          {learn_colours, [options] { return runLearnColours(*options); }},
           {calibrate, [options] { return runStereoCalibrate(*options); }}};
 }
 

@@ -14,6 +14,7 @@ namespace hx::vision {
 namespace {
 
 constexpr const char* kFormat = "haptic-explorer-band 1";
+constexpr const char* kColoursFormat = "haptic-explorer-band-colours 1";
 
 BandMarker makeMarker(const BandSpec& spec, MarkerColour colour, char ring, double angle) {
   const Vector3 n(0.0, std::cos(angle), std::sin(angle));
@@ -128,6 +129,51 @@ BandSpec readBandSpec(const std::filesystem::path& file) {
   if (!problems.empty()) root.fail("the band spec contradicts itself: " + problems.front());
   root.rejectUnknownKeys();
   return spec;
+}
+
+std::vector<std::string> bandColoursProblems(const BandColours& colours, const BandSpec& spec) {
+  std::vector<std::string> problems;
+  const auto distance = [](double a, double b) {
+    const double d = std::abs(a - b);
+    return std::min(d, 360.0 - d);
+  };
+  const std::pair<const char*, const HsvRange*> named[] = {
+      {"yellow", &colours.yellow}, {"red", &colours.red}, {"green", &colours.green}};
+  const HsvRange* spec_ranges[] = {&spec.colours.yellow, &spec.colours.red, &spec.colours.green};
+  for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t j = i + 1; j < 3; ++j) {
+      const HsvRange& a = *named[i].second;
+      const HsvRange& b = *named[j].second;
+      if (distance(a.hue_deg, b.hue_deg) <= a.hue_tolerance_deg + b.hue_tolerance_deg) {
+        problems.push_back(std::string("the ") + named[i].first + " and " + named[j].first +
+                           " hue ranges meet, so the segmentation could not tell them apart");
+      }
+    }
+    if (distance(named[i].second->hue_deg, spec_ranges[i]->hue_deg) > 60.0) {
+      problems.push_back(std::string("the ") + named[i].first +
+                         " hue is further than 60 degrees from the band " +
+                         "spec's: these are another band's colours");
+    }
+  }
+  return problems;
+}
+
+BandColours readBandColours(const std::filesystem::path& file, const BandSpec& spec) {
+  const io::YamlNode root = io::loadYamlFile(file);
+  if (root["format"].asString() != kColoursFormat)
+    root["format"].fail(std::string("expected '") + kColoursFormat + "'");
+  const io::YamlNode colours = root["colours"];
+  const BandColours read{readRange(colours["yellow"]), readRange(colours["red"]),
+                         readRange(colours["green"])};
+  const std::vector<std::string> problems = bandColoursProblems(read, spec);
+  if (!problems.empty()) {
+    colours.fail("the colours contradict the band spec: " + problems.front() +
+                 "; learn them again (hx band learn-colours)");
+  }
+  // What the learning recorded about itself is for people to read.
+  for (const char* key : {"learned_from", "correction_bgr", "markers", "samples"}) (void)root.find(key);
+  root.rejectUnknownKeys();
+  return read;
 }
 
 }  // namespace hx::vision

@@ -66,6 +66,16 @@ std::array<Vector3, 4> markerCorners(const BandSpec& spec, const BandMarker& mar
 /// (the initialization needs that).
 BandSpec readBandSpec(const std::filesystem::path& file);
 
+/// Colours for `spec`'s band from a colours file (`hx band learn-colours`), in the band spec's
+/// own `colours:` layout. @throws hx::FileError naming file and line for a malformed file, or
+/// colours that contradict the spec (bandColoursProblems()).
+BandColours readBandColours(const std::filesystem::path& file, const BandSpec& spec);
+
+/// What makes `colours` unfit for `spec`'s band: two colours whose hue ranges meet (the
+/// segmentation could not tell them apart), or a colour further than 60 degrees from the
+/// spec's own (another band's colours); empty when they fit.
+std::vector<std::string> bandColoursProblems(const BandColours& colours, const BandSpec& spec);
+
 /// The checks readBandSpec() makes, as a list of problems (empty when the spec is sound).
 std::vector<std::string> bandSpecProblems(const BandSpec& spec);
 

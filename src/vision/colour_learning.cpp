@@ -9,6 +9,8 @@
 #include <numbers>
 #include <vector>
 
+#include "core/atomic_file.h"
+#include "core/number_text.h"
 #include "core/units.h"
 #include "vision/band_tracker.h"
 #include "vision/segmentation.h"
@@ -108,8 +110,9 @@ LearnedColours learnBandColours(const BandSpec& spec, const StereoRig& rig, cons
     BandTracker tracker(spec, rig);
     const TrackResult result = tracker.track(corrected);
     if (result.status == TrackingStatus::kLost) continue;
-    // Of casts that explain as many markers, the one nearest the neutral (tried first) stays.
-    if (!best || result.markers_used > best->result.markers_used) best = Found{result, gains};
+    // A cast further from the neutral (tried later) must explain two markers more: one more
+    // is the noise of a blob at the edge of a range.
+    if (!best || result.markers_used > best->result.markers_used + 1) best = Found{result, gains};
   }
   if (!best) {
     learned.why_not =
@@ -204,6 +207,36 @@ LearnedColours learnBandColours(const BandSpec& spec, const StereoRig& rig, cons
   const std::size_t samples = yellow.hsv.size() + red.hsv.size() + green.hsv.size();
   learned.samples = static_cast<long long>(samples);
   return learned;
+}
+
+void writeBandColours(const std::filesystem::path& file, const LearnedColours& learned,
+                      const std::string& learned_from) {
+  // A double-quoted YAML string: its own quotes and backslashes would end or escape it.
+  const auto replaceQuotes = [](std::string text) {
+    std::replace(text.begin(), text.end(), '"', '\'');
+    std::replace(text.begin(), text.end(), '\\', '/');
+    return text;
+  };
+  std::string text =
+      "# The band's colours, learned from its images (hx band learn-colours): HSV ranges as in the band\n"
+      "# spec, hue and tolerance in degrees (0-360), S and V in 0-255.\n"
+      "format: haptic-explorer-band-colours 1\n"
+      "learned_from: \"" +
+      replaceQuotes(learned_from) + "\"\n";
+  text += "correction_bgr: [" + fixedText(learned.correction[0], 4) + ", " +
+          fixedText(learned.correction[1], 4) + ", " + fixedText(learned.correction[2], 4) +
+          "]  # the light's cast it was found under\n";
+  text += "markers: " + std::to_string(learned.markers) + "\nsamples: " + std::to_string(learned.samples) +
+          "\ncolours:\n";
+  const std::pair<const char*, const HsvRange*> named[] = {
+      {"yellow", &learned.colours.yellow}, {"red", &learned.colours.red}, {"green", &learned.colours.green}};
+  for (const auto& [name, range] : named) {
+    text += std::string("  ") + name + ": { hue_deg: " + fixedText(range->hue_deg, 1) +
+            ", hue_tolerance_deg: " + fixedText(range->hue_tolerance_deg, 1) + ", s: [" +
+            std::to_string(range->s_min) + ", " + std::to_string(range->s_max) + "], v: [" +
+            std::to_string(range->v_min) + ", " + std::to_string(range->v_max) + "] }\n";
+  }
+  writeFileAtomically(file, text);
 }
 
 }  // namespace hx::vision

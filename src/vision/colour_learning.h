@@ -14,6 +14,7 @@
 /// Segmenting with these needs no correction per frame: the tracker runs as fast as before.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "vision/band_spec.h"
@@ -34,5 +35,10 @@ struct LearnedColours {
 
 /// Learns the band's colours from one stereo pair in which the band is in view.
 LearnedColours learnBandColours(const BandSpec& spec, const StereoRig& rig, const StereoFrame& frame);
+
+/// Writes found colours as a colours file (readBandColours() reads it back), saying in
+/// `learned_from` what they were learned from. @throws FileError when it cannot be written.
+void writeBandColours(const std::filesystem::path& file, const LearnedColours& learned,
+                      const std::string& learned_from);
 
 }  // namespace hx::vision

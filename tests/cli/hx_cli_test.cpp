@@ -649,5 +649,29 @@ TEST(HxCli, ARobotPlayingARetargetedExplorationTouchesWhereThePersonDid) {
   EXPECT_NE(person_wrist.output.find("give its hand as --urdf"), std::string::npos) << person_wrist.output;
 }
 
+TEST(HxCli, TheBandsColoursAreLearnedFromAPairAndTrackWithTheirFile) {
+  const testing::TemporaryDirectory folder;
+  const std::string dir = folder.path().string();
+  ASSERT_EQ(runHx("stereo render --out " + dir + " --frames 10").exit_code, 0);
+  const CommandResult learned =
+      runHx("band learn-colours --stereo " + dir + "/stereo.yaml --left " + dir + "/L_0000.png --right " +
+            dir + "/R_0000.png --out " + dir + "/colours.yaml");
+  ASSERT_EQ(learned.exit_code, 0) << learned.output;
+  EXPECT_NE(learned.output.find("learned from pair 0"), std::string::npos) << learned.output;
+  const CommandResult tracked =
+      runHx("track --stereo " + dir + "/stereo.yaml --left " + dir + "/L_%04d.png --right " + dir +
+            "/R_%04d.png --colours " + dir + "/colours.yaml --out " + dir + "/p.csv");
+  ASSERT_EQ(tracked.exit_code, 0) << tracked.output;
+  EXPECT_NE(tracked.output.find(" 0 lost"), std::string::npos) << tracked.output;
+
+  // Files that are not images: nothing is written, and the message names them.
+  const CommandResult swapped = runHx("band learn-colours --stereo " + dir + "/stereo.yaml --left " + dir +
+                                      "/p.csv --right " + dir + "/p.csv --out " + dir + "/none.yaml");
+  EXPECT_NE(swapped.exit_code, 0);
+  EXPECT_NE(swapped.output.find("expected an image that OpenCV can read"), std::string::npos)
+      << swapped.output;
+  EXPECT_FALSE(std::filesystem::exists(folder.path() / "none.yaml"));
+}
+
 }  // namespace
 }  // namespace hx

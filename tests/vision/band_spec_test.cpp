@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "support/replaced_text.h"
 #include "support/temporary_directory.h"
+#include "vision/colour_learning.h"
 #include "vision_test_support.h"
 
 namespace hx::vision {
@@ -76,6 +77,62 @@ TEST_F(BadBand, AMisspeltKeyIsNamedWithTheKeyMeant) {
 TEST_F(BadBand, AMissingKeyIsNamedWithItsLine) {
   const std::string message = messageFor("radius_mm: 40", "radius: 40");
   EXPECT_NE(message.find("missing the key 'radius_mm'"), std::string::npos) << message;
+}
+
+// A colours file as hx band learn-colours writes it reads back to the colours it holds; colours
+// that contradict the band spec, or a file that is not one, are named with their line.
+using testing::shippedBand;
+
+class BandColoursFile : public ::testing::Test {
+ protected:
+  std::filesystem::path written() {
+    LearnedColours learned;
+    learned.found = true;
+    learned.colours = shippedBand().colours;
+    learned.colours.yellow.hue_deg = 41.7;
+    learned.colours.yellow.s_min = 171;
+    learned.correction = cv::Vec3d(2.46, 1.43, 1.0);
+    writeBandColours(folder_ / "colours.yaml", learned, "pair 0 of \"L.png\" and R.png");
+    return folder_ / "colours.yaml";
+  }
+  std::string messageFor(const std::string& from, const std::string& to) {
+    const std::filesystem::path file = written();
+    writeFileAtomically(file, hx::testing::replacedText(readFile(file), from, to));
+    try {
+      readBandColours(file, shippedBand());
+    } catch (const FileError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  hx::testing::TemporaryDirectory folder_;
+};
+
+TEST_F(BandColoursFile, ReadsBackWhatWasWritten) {
+  const BandColours read = readBandColours(written(), shippedBand());
+  EXPECT_DOUBLE_EQ(read.yellow.hue_deg, 41.7);
+  EXPECT_EQ(read.yellow.s_min, 171);
+  EXPECT_EQ(read.red.hue_deg, shippedBand().colours.red.hue_deg);
+  EXPECT_EQ(read.green.v_min, shippedBand().colours.green.v_min);
+}
+
+TEST_F(BandColoursFile, HueRangesThatMeetContradictTheSpec) {
+  const std::string message =
+      messageFor("hue_deg: 41.7, hue_tolerance_deg: 14.0", "hue_deg: 20.0, hue_tolerance_deg: 14.0");
+  EXPECT_NE(message.find("colours.yaml:"), std::string::npos) << message;
+  EXPECT_NE(message.find("contradict the band spec: the yellow and red hue ranges meet"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("hx band learn-colours"), std::string::npos) << message;
+}
+
+TEST_F(BandColoursFile, AnotherBandsColoursContradictTheSpec) {
+  const std::string message = messageFor("hue_deg: 130.0", "hue_deg: 220.0");
+  EXPECT_NE(message.find("the green hue is further than 60 degrees"), std::string::npos) << message;
+}
+
+TEST_F(BandColoursFile, ABandSpecIsNotAColoursFile) {
+  const std::string message = messageFor("haptic-explorer-band-colours 1", "haptic-explorer-band 1");
+  EXPECT_NE(message.find("expected 'haptic-explorer-band-colours 1'"), std::string::npos) << message;
 }
 
 }  // namespace
