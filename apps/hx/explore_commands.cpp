@@ -45,6 +45,7 @@ struct ExploreOptions {
   // hx explore --live: devices instead of the simulator (explore::LiveSetup).
   bool live = false;
   std::string glove, glove_profile = "paper-23", glove_calibration, cameras, stereo;
+  std::string colours;  // --live: the band's learned colours
   double frame_rate_hz = 30.0;
   double hand_length_mm = 0.0, hand_breadth_mm = 0.0;
   std::string urdf, tips, wrist;  // hx explore --live with a robot hand
@@ -308,6 +309,7 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
   setup.cameras = options.cameras;
   setup.frame_rate_hz = options.frame_rate_hz;
   setup.stereo_calibration = options.stereo;
+  setup.band_colours = options.colours;
   setup.method = methodFromName(options.method);
   if (options.hand_length_mm > 0.0) setup.hand.length_m = mmToM(options.hand_length_mm);
   if (options.hand_breadth_mm > 0.0) setup.hand.breadth_m = mmToM(options.hand_breadth_mm);
@@ -703,6 +705,11 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   explore->add_option("--stereo", options->stereo, "--live: stereo calibration (OpenCV YAML)")
+      ->check(CLI::ExistingFile);
+  explore
+      ->add_option("--colours", options->colours,
+                   "--live: the band's colours in this room, from hx band learn-colours (YAML); recorded in "
+                   "the session")
       ->check(CLI::ExistingFile);
   explore
       ->add_option("--hand-length-mm", options->hand_length_mm,

@@ -31,9 +31,12 @@ std::optional<int> deviceNumber(const std::string& text) {
   return value;
 }
 
-// The band the setup names, relative to models/ unless absolute.
+// The band the setup names, relative to models/ unless absolute, with its learned colours.
 vision::BandSpec bandOf(const LiveSetup& setup) {
-  return vision::readBandSpec(setup.band.is_absolute() ? setup.band : modelFile(setup.band.string()));
+  vision::BandSpec band =
+      vision::readBandSpec(setup.band.is_absolute() ? setup.band : modelFile(setup.band.string()));
+  if (!setup.band_colours.empty()) band.colours = vision::readBandColours(setup.band_colours, band);
+  return band;
 }
 
 // A calibration recorded as text, back in a file for the readers, removed afterwards.
@@ -170,7 +173,13 @@ LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations&
   }
   const TextAsFile glove_calibration(calibrations.glove_yaml, "glove.yaml");
   const TextAsFile stereo_calibration(calibrations.stereo_yaml, "stereo.yaml");
+  std::optional<TextAsFile> band_colours;
+  if (!calibrations.band_colours_yaml.empty()) {
+    band_colours.emplace(calibrations.band_colours_yaml, "colours.yaml");
+    setup_.band_colours = band_colours->file();
+  }
   startPipeline(std::move(hand_calibration), glove_calibration.file(), stereo_calibration.file(), nullptr);
+  setup_.band_colours.clear();  // read into the pipeline's band; the file goes now
   name_ = "replay of live: glove " + setup_.glove + ", cameras " + setup_.cameras;
   playback_->calibrationPoses();
 }

@@ -43,6 +43,8 @@ struct LiveSetup {
   double frame_rate_hz = 30.0;                         ///< image sequences only
   std::filesystem::path stereo_calibration;            ///< OpenCV YAML, ROS camera_info pairs are not taken
   std::filesystem::path band = "wristband/band.yaml";  ///< relative to models/ unless absolute
+  /// The band's colours in this room (hx band learn-colours) in place of the band spec's.
+  std::filesystem::path band_colours;
   Method method = Method::kBest;
   hand::HandDimensions hand;  ///< the operator's hand (hx hand scale); the model's default otherwise
   /// A robot hand instead of a person's: its URDF. The glove is then its encoders (degrees, a
@@ -67,6 +69,7 @@ struct LiveSetup {
 struct LiveCalibrations {
   std::string glove_yaml, hand_yaml, stereo_yaml;
   std::string urdf_text;
+  std::string band_colours_yaml;  ///< the learned colours the session ran with; empty: the spec's
 };
 
 /// The stereo source a camera spec names. @throws std::invalid_argument for a spec that is

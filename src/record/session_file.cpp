@@ -263,6 +263,8 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
     // Sessions before calibration by touch have no hand calibration.
     Statement hand(db, file, "SELECT value FROM meta WHERE key = 'live.hand_calibration_yaml'");
     if (hand.step()) live.hand_calibration_yaml = hand.text(0);
+    Statement colours(db, file, "SELECT value FROM meta WHERE key = 'live.band_colours_yaml'");
+    if (colours.step()) live.band_colours_yaml = colours.text(0);
     // Sessions before live robot recording have no robot.
     Statement urdf(db, file, "SELECT value FROM meta WHERE key = 'live.urdf'");
     if (urdf.step()) {
@@ -425,7 +427,8 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
           {"live.hand_breadth_m", exact(live.hand_breadth_m)},
           {"live.glove_calibration_yaml", live.glove_calibration_yaml},
           {"live.stereo_calibration_yaml", live.stereo_calibration_yaml},
-          {"live.hand_calibration_yaml", live.hand_calibration_yaml}};
+          {"live.hand_calibration_yaml", live.hand_calibration_yaml},
+          {"live.band_colours_yaml", live.band_colours_yaml}};
       for (const auto& [key, value] : live_values) meta.bind(1, std::string(key)).bind(2, value).run();
       if (!live.urdf.empty()) {
         const std::pair<const char*, std::string> robot_values[] = {

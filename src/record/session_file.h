@@ -77,6 +77,9 @@ struct SessionConfig {
     /// A calibration by touch the session ran on instead of the glove calibration alone; empty
     /// when none.
     std::string hand_calibration_yaml;
+    /// The band's learned colours (hx band learn-colours) the session ran with; empty: the
+    /// band spec's.
+    std::string band_colours_yaml;
     /// A robot's session: its URDF as given and as its text, its fingertip links (thumb
     /// first, a missing finger empty), its wrist pose stream and its contact threshold. The
     /// URDF is empty for a person's.

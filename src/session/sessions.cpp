@@ -48,6 +48,7 @@ record::SessionConfig liveSessionConfig(const explore::LiveSetup& setup,
   live.glove_calibration_yaml = text(setup.glove_calibration);
   live.stereo_calibration_yaml = text(setup.stereo_calibration);
   live.hand_calibration_yaml = text(setup.hand_calibration);
+  live.band_colours_yaml = text(setup.band_colours);
   if (!setup.urdf.empty()) {
     live.urdf = setup.urdf.string();
     live.urdf_text = readFile(setup.urdf);
@@ -89,18 +90,22 @@ Replay openReplay(const std::filesystem::path& file, const ReplayOptions& option
                            "a glove calibration and a hand calibration: give one (a hand calibration holds "
                            "its own glove calibration)");
     }
+    // The band's colours are the room's light, not a calibration: they stay with any other.
     explore::LiveCalibrations calibrations{
         config.live.glove_calibration_yaml, config.live.hand_calibration_yaml,
-        options.stereo_calibration_yaml.value_or(config.live.stereo_calibration_yaml), config.live.urdf_text};
+        options.stereo_calibration_yaml.value_or(config.live.stereo_calibration_yaml), config.live.urdf_text,
+        config.live.band_colours_yaml};
     if (!config.live.urdf.empty() && (options.glove_calibration_yaml || options.hand_calibration_yaml)) {
       throwInvalidArgument(
           "hx::session::openReplay()",
           "a robot's session needs no glove or hand calibration: its encoders read its joints");
     }
     if (options.glove_calibration_yaml)
-      calibrations = {*options.glove_calibration_yaml, "", calibrations.stereo_yaml, ""};
+      calibrations = {*options.glove_calibration_yaml, "", calibrations.stereo_yaml, "",
+                      calibrations.band_colours_yaml};
     if (options.hand_calibration_yaml)
-      calibrations = {"", *options.hand_calibration_yaml, calibrations.stereo_yaml, ""};
+      calibrations = {"", *options.hand_calibration_yaml, calibrations.stereo_yaml, "",
+                      calibrations.band_colours_yaml};
     replay.exploration = std::make_unique<explore::LiveExploration>(liveSetupOf(config, method), calibrations,
                                                                     *replay.playback);
     return replay;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -16,6 +17,7 @@
 #include "support/device_tape.h"
 #include "support/held_pose_scenario.h"
 #include "support/temporary_directory.h"
+#include "vision/colour_learning.h"
 
 namespace hx::session {
 namespace {
@@ -25,6 +27,16 @@ using testing::samePoints;
 void runToEnd(explore::Exploration& exploration) {
   while (exploration.step()) {
   }
+}
+
+// Runs a live session on `setup` to its end, recording it into `file`; its contacts.
+std::vector<explore::ContactPoint> recordLive(const explore::LiveSetup& setup,
+                                              const std::filesystem::path& file) {
+  record::SessionWriter writer(file, liveSessionConfig(setup));
+  explore::LiveExploration live(setup, &writer);
+  runToEnd(live);
+  writer.finish();
+  return live.session().contacts();
 }
 
 // The scenario simulated for `seconds`, recorded into `file`: the exploration, with its contacts.
@@ -133,14 +145,7 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
   for (std::size_t i = 0; i < replayed.size(); ++i)
     ASSERT_TRUE(samePoints(replayed[i], simulated_contacts[i])) << i;
 
-  std::vector<explore::ContactPoint> live_contacts;
-  {
-    record::SessionWriter writer(folder / "live.hxs", liveSessionConfig(setup));
-    explore::LiveExploration live(setup, &writer);
-    runToEnd(live);
-    writer.finish();
-    live_contacts = live.session().contacts();
-  }
+  const std::vector<explore::ContactPoint> live_contacts = recordLive(setup, folder / "live.hxs");
   const Transform3 T_left_world = scenario.T_world_left().inverse();
   ASSERT_EQ(live_contacts.size(), simulated_contacts.size());
   for (std::size_t i = 0; i < live_contacts.size(); ++i) {
@@ -154,6 +159,51 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
   ASSERT_EQ(live_replayed.size(), live_contacts.size());
   for (std::size_t i = 0; i < live_replayed.size(); ++i)
     ASSERT_TRUE(samePoints(live_replayed[i], live_contacts[i])) << i;
+}
+
+// In a warm, dim room the band spec's colours lose the band; colours learned from the cameras'
+// images find it. A live session runs on them, keeps them, and replays on them with the file gone.
+TEST(Sessions, ALiveSessionInAWarmDimRoomRunsOnLearnedColoursAndReplaysOnThem) {
+  const testing::TemporaryDirectory devices, folder;
+  sim::Scenario scenario = sim::readScenario(testing::heldPoseScenario("grid"));
+  scenario.light_k = 3000.0;
+  scenario.white_balance_k = 6500.0;
+  scenario.exposure_stops = -1.0;
+  scenario.image_noise_sd = 6.0;
+  testing::DeviceTape tape;
+  explore::LiveSetup setup;
+  std::size_t spec_contacts = 0;
+  {
+    sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
+    while (simulated.elapsed_s() < 5.0 && simulated.step()) {
+    }
+    spec_contacts = simulated.session().contacts().size();
+    setup = testing::writeDeviceFiles(simulated, scenario, tape, devices.path());
+    const auto shown = std::find_if(
+        tape.frames.begin(), tape.frames.end(),
+        [](const vision::StereoFrame& frame) { return frame.band_visible_true.value_or(false); });
+    ASSERT_NE(shown, tape.frames.end());
+    const vision::LearnedColours learned =
+        vision::learnBandColours(simulated.band(), simulated.rig(), *shown);
+    ASSERT_TRUE(learned.found) << learned.why_not;
+    vision::writeBandColours(devices / "colours.yaml", learned, "the tape's first frame with the band");
+  }
+  setup.band_colours = devices / "colours.yaml";
+  const std::vector<explore::ContactPoint> live_contacts = recordLive(setup, folder / "live.hxs");
+  std::printf("in the warm, dim room: %zu contacts with the spec's colours, %zu with the learned ones\n",
+              spec_contacts, live_contacts.size());
+  EXPECT_GT(live_contacts.size(), 50u);
+  EXPECT_GT(live_contacts.size(), 2 * spec_contacts);
+  EXPECT_EQ(record::readSessionInfo(folder / "live.hxs").config.live.band_colours_yaml,
+            readFile(devices / "colours.yaml"));
+
+  std::filesystem::remove(devices / "colours.yaml");
+  Replay replay = openReplay(folder / "live.hxs");
+  runToEnd(*replay.exploration);
+  const auto& replayed = replay.exploration->session().contacts();
+  ASSERT_EQ(replayed.size(), live_contacts.size());
+  for (std::size_t i = 0; i < replayed.size(); ++i)
+    ASSERT_TRUE(samePoints(replayed[i], live_contacts[i])) << i;
 }
 
 // A session calibrated by touch records its touches: its replay calibrates from them, without
@@ -292,7 +342,8 @@ TEST(Sessions, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
   const explore::LiveSetup replay_setup = liveSetupOf(info.config, Method::kBest);
   explore::LiveExploration replay(
       replay_setup,
-      {info.config.live.glove_calibration_yaml, "", info.config.live.stereo_calibration_yaml, ""}, playback);
+      {info.config.live.glove_calibration_yaml, "", info.config.live.stereo_calibration_yaml, "", ""},
+      playback);
   while (replay.step()) {
   }
   const std::vector<explore::ContactPoint>& replayed = replay.session().contacts();
