@@ -131,12 +131,13 @@ BandSpec readBandSpec(const std::filesystem::path& file) {
   return spec;
 }
 
+double hueDistanceDeg(double a_deg, double b_deg) {
+  const double d = std::abs(a_deg - b_deg);
+  return std::min(d, 360.0 - d);
+}
+
 std::vector<std::string> bandColoursProblems(const BandColours& colours, const BandSpec& spec) {
   std::vector<std::string> problems;
-  const auto distance = [](double a, double b) {
-    const double d = std::abs(a - b);
-    return std::min(d, 360.0 - d);
-  };
   const std::pair<const char*, const HsvRange*> named[] = {
       {"yellow", &colours.yellow}, {"red", &colours.red}, {"green", &colours.green}};
   const HsvRange* spec_ranges[] = {&spec.colours.yellow, &spec.colours.red, &spec.colours.green};
@@ -144,12 +145,12 @@ std::vector<std::string> bandColoursProblems(const BandColours& colours, const B
     for (std::size_t j = i + 1; j < 3; ++j) {
       const HsvRange& a = *named[i].second;
       const HsvRange& b = *named[j].second;
-      if (distance(a.hue_deg, b.hue_deg) <= a.hue_tolerance_deg + b.hue_tolerance_deg) {
+      if (hueDistanceDeg(a.hue_deg, b.hue_deg) <= a.hue_tolerance_deg + b.hue_tolerance_deg) {
         problems.push_back(std::string("the ") + named[i].first + " and " + named[j].first +
                            " hue ranges meet, so the segmentation could not tell them apart");
       }
     }
-    if (distance(named[i].second->hue_deg, spec_ranges[i]->hue_deg) > 60.0) {
+    if (hueDistanceDeg(named[i].second->hue_deg, spec_ranges[i]->hue_deg) > 60.0) {
       problems.push_back(std::string("the ") + named[i].first +
                          " hue is further than 60 degrees from the band " +
                          "spec's: these are another band's colours");

@@ -34,6 +34,9 @@ struct HsvRange {
   int v_min = 0, v_max = 255;
 };
 
+/// How far apart two hues are on the colour circle, in degrees (0 to 180).
+double hueDistanceDeg(double a_deg, double b_deg);
+
 struct BandColours {
   HsvRange yellow, red, green;
 };

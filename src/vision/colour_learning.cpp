@@ -76,14 +76,9 @@ HsvRange rangeOf(const Samples& samples, const HsvRange& spec) {
   return range;
 }
 
-double hueDistance(double a_deg, double b_deg) {
-  const double d = std::abs(a_deg - b_deg);
-  return std::min(d, 360.0 - d);
-}
-
 // Two neighbouring colours' hue ranges may not meet: both shrink in proportion to leave a gap.
 void keepApart(HsvRange& a, HsvRange& b) {
-  const double room = hueDistance(a.hue_deg, b.hue_deg) - 2.0;
+  const double room = hueDistanceDeg(a.hue_deg, b.hue_deg) - 2.0;
   const double wanted = a.hue_tolerance_deg + b.hue_tolerance_deg;
   if (wanted <= room || room <= 0.0) return;
   a.hue_tolerance_deg *= room / wanted;
