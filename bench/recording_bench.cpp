@@ -33,6 +33,7 @@ struct Tape final : hx::explore::ExplorationRecorder {
     reads.push_back(read);
   }
   void wristPose(const hx::explore::WristPose&) override {}
+  void bandColours(const hx::vision::ColourChange&) override {}
   void contactsAdded(const std::vector<hx::explore::ContactPoint>&, std::size_t) override {}
   std::vector<hx::vision::StereoFrame> frames;
   std::vector<std::optional<hx::vision::FrameRead>> reads;

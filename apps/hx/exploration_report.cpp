@@ -69,6 +69,17 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                                {"out_of_order", frames.out_of_order},
                                {"unsynchronised", frames.unsynchronised}}},
                              {"beyond_kept", frames.beyond_kept}};
+  // The band's colours as they followed the room's light: when they were learned, and the hues
+  // they ended on.
+  nlohmann::ordered_json learned = nlohmann::ordered_json::array();
+  for (const vision::ColourChange& change : summary.band_colours.learned) {
+    learned.push_back({{"t_s", roundTo(change.time.seconds(), 0.001)},
+                       {"frame", change.frame_index},
+                       {"markers", change.learned.markers}});
+  }
+  report["band_colours"] = {{"follows_light", summary.band_colours.followed},
+                            {"learned", learned},
+                            {"adapted", summary.band_colours.adapted}};
   report["glove"] = {{"profile", summary.glove_profile},
                      {"calibration", methodName(summary.calibration_method)},
                      {"samples", counters.glove_samples},

@@ -128,6 +128,12 @@ void printReport(const nlohmann::ordered_json& report) {
     std::cout << ", position RMS " << report["tracking"]["position_rms_mm"] << " mm, rotation RMS "
               << report["tracking"]["rotation_rms_deg"] << " deg";
   }
+  if (!report["band_colours"]["learned"].empty() || report["band_colours"]["adapted"] != 0) {
+    std::cout << "\n  band colours: learned " << report["band_colours"]["learned"].size() << " time(s)";
+    if (!report["band_colours"]["learned"].empty())
+      std::cout << ", first at " << report["band_colours"]["learned"][0]["t_s"] << " s";
+    std::cout << "; adapted " << report["band_colours"]["adapted"] << " times";
+  }
   std::cout << "\n  camera frames: " << report["camera_frames"]["accepted"] << " accepted, "
             << report["camera_frames"]["dropped"]
             << " dropped, rejected: " << report["camera_frames"]["rejected"].dump() << "\n"
@@ -498,6 +504,9 @@ int runSessionInfo(const SessionOptions& options) {
   json["seed"] = info.config.seed;
   json["tool_version"] = info.config.tool_version;
   json["frames_stored_as"] = record::frameStorageName(info.config.frames);
+  json["band_colours"] = {{"follows_light", info.config.learns_band_colours},
+                          {"learned", info.colours_learned},
+                          {"adapted", info.colours_adapted}};
   json["file_bytes"] = info.file_bytes;
   json["source"] = record::sessionSourceName(info.config.source);
   if (info.config.source == record::SessionSource::kLive) {
@@ -517,6 +526,10 @@ int runSessionInfo(const SessionOptions& options) {
               << " deleted), " << info.frames << " frames, " << info.glove_samples << " glove samples, "
               << (info.wrist_poses > 0 ? std::to_string(info.wrist_poses) + " wrist poses, " : "")
               << json["duration_s"] << " s, " << info.file_bytes / 1000000.0 << " MB\n";
+    if (info.colours_learned + info.colours_adapted > 0) {
+      std::cout << "  the band's colours: learned " << info.colours_learned << " time(s), adapted "
+                << info.colours_adapted << " times to the light\n";
+    }
   }
   return 0;
 }

@@ -13,6 +13,7 @@
 #include "explore/exploration_session.h"
 #include "glove/calibration.h"
 #include "glove/glove_sample.h"
+#include "vision/colour_learning.h"
 #include "vision/stereo_frame.h"
 
 namespace hx::explore {
@@ -38,6 +39,8 @@ class ExplorationRecorder {
   virtual void frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>& read) = 0;
   /// A wrist pose given in place of a frame (a robot's arm).
   virtual void wristPose(const WristPose& pose) = 0;
+  /// The band's colours changed after the frame just recorded: learned or adapted to the light.
+  virtual void bandColours(const vision::ColourChange& change) = 0;
   /// After each frame or wrist pose has been fused: `contacts[first_new..]` are the contacts it added,
   /// possibly none. A contact counts as acquired once this returns.
   virtual void contactsAdded(const std::vector<ContactPoint>& contacts, std::size_t first_new) = 0;
@@ -57,6 +60,9 @@ class ExplorationPlayback {
   virtual std::optional<Event> next() = 0;
   /// @throws when `frame` is not the frame recorded under its index.
   virtual void checkRendered(const vision::StereoFrame& frame) = 0;
+  /// Whether the session learned and adapted the band's colours (BandColourKeeper); sessions
+  /// recorded before it could did not, and replay the same without.
+  virtual bool learnsBandColours() const = 0;
 };
 
 }  // namespace hx::explore

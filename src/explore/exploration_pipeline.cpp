@@ -45,7 +45,9 @@ ExplorationPipeline::ExplorationPipeline(const hand::HandModel& model,
       frame_validator_(cv::Size(rig_.left.width, rig_.left.height)),
       tracker_(band_, rig_, trackerOptions(options_)),
       session_(model, calibration_, sessionOptions(options_)),
-      recorder_(recorder) {}
+      recorder_(recorder) {
+  if (options_.learn_band_colours) colour_keeper_.emplace(band_, rig_, options_.band_colours_learned);
+}
 
 void ExplorationPipeline::addGloveSample(const glove::GloveSample& sample) {
   if (recorder_) recorder_->gloveSample(sample);
@@ -84,6 +86,14 @@ std::size_t ExplorationPipeline::addFrame(vision::StereoFrame frame) {
   // Recorded once tracked, so that a recording can keep what the tracker read; its contacts
   // count only once the frame is on disk, as before.
   if (recorder_) recorder_->frame(last_frame_, read);
+  if (colour_keeper_ && fault == vision::FrameFault::kNone && !options_.band_pose_from_truth) {
+    if (std::optional<vision::ColourChange> change =
+            colour_keeper_->see(last_frame_, last_track_, read->regions)) {
+      tracker_.setColours(change->learned.colours);
+      if (recorder_) recorder_->bandColours(*change);
+      colour_changes_.push_back(std::move(*change));
+    }
+  }
   session_.addTrackResult(last_track_);
   if (recorder_) recorder_->contactsAdded(session_.contacts(), contacts_before);
   return contacts_before;

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <vector>
 
 #include "explore/exploration_events.h"
 #include "explore/exploration_session.h"
@@ -14,6 +15,7 @@
 #include "hand/hand_model.h"
 #include "vision/band_spec.h"
 #include "vision/band_tracker.h"
+#include "vision/colour_learning.h"
 #include "vision/frame_validator.h"
 #include "vision/stereo_frame.h"
 #include "vision/stereo_rig.h"
@@ -29,6 +31,11 @@ struct PipelineOptions {
   /// An error budget's switch, for simulated frames only: take each frame's true band pose
   /// (where the band is visible) instead of tracking it, so that the tracker adds no error.
   bool band_pose_from_truth = false;
+  /// Follow the room's light: learn the band's colours when the band is lost a while, and adapt
+  /// them as it is tracked (vision::BandColourKeeper).
+  bool learn_band_colours = false;
+  /// The band's colours are learned ones (a colours file): they adapt from the first frame.
+  bool band_colours_learned = false;
   /// The calibration by touch, for the contacts' covariance (SessionOptions); may be null.
   const calibration::HandCalibration* hand_calibration = nullptr;
 };
@@ -54,6 +61,9 @@ class ExplorationPipeline {
   const ExplorationSession& session() const { return session_; }
   const vision::StereoFrame& lastFrame() const { return last_frame_; }
   const vision::TrackResult& lastTrack() const { return last_track_; }
+  bool learnsBandColours() const { return colour_keeper_.has_value(); }
+  /// How the band's colours changed through the session, in order.
+  const std::vector<vision::ColourChange>& colourChanges() const { return colour_changes_; }
   const vision::BandSpec& band() const { return band_; }
   const vision::StereoRig& rig() const { return rig_; }
   const vision::FrameCounters& frameCounters() const { return frame_validator_.counters(); }
@@ -68,6 +78,8 @@ class ExplorationPipeline {
   vision::StereoRig rig_;
   vision::FrameValidator frame_validator_;
   vision::BandTracker tracker_;
+  std::optional<vision::BandColourKeeper> colour_keeper_;
+  std::vector<vision::ColourChange> colour_changes_;
   ExplorationSession session_;
   ExplorationRecorder* recorder_;
   vision::StereoFrame last_frame_;

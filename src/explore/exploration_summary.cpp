@@ -65,6 +65,14 @@ ExplorationSummary summarize(const Exploration& exploration) {
                     [](double d) { return d < 0; });
   summary.counters = session.counters();
   summary.frames = exploration.frameCounters();
+  summary.band_colours.followed = exploration.pipeline().learnsBandColours();
+  for (const vision::ColourChange& change : exploration.pipeline().colourChanges()) {
+    if (change.kind == vision::ColourChange::Kind::kLearned) {
+      summary.band_colours.learned.push_back(change);
+    } else {
+      ++summary.band_colours.adapted;
+    }
+  }
   summary.glove_profile = exploration.calibration().profile().name();
   summary.calibration_method = exploration.calibration().method();
   if (const calibration::HandCalibration* touch = exploration.handCalibration())

@@ -55,6 +55,13 @@ struct ExplorationSummary {
   long long points_below_plane = 0;
   SessionCounters counters;
   vision::FrameCounters frames;
+  /// How the band's colours followed the light: each time they were learned, and how often
+  /// they were adapted (ExplorationPipeline::colourChanges()).
+  struct BandColours {
+    bool followed = false;  ///< the session learns and adapts them
+    std::vector<vision::ColourChange> learned;
+    long long adapted = 0;
+  } band_colours;
   std::string glove_profile;
   Method calibration_method = Method::kBest;
   /// The calibration by touch the session ran on; none when it ran on held poses alone.

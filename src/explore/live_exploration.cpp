@@ -186,12 +186,19 @@ LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations&
 
 LiveExploration::~LiveExploration() = default;
 
+bool LiveExploration::learnsBandColours() const {
+  // Our method follows the room's light; the paper's keeps the spec's colours, as the paper does.
+  return setup_.method == Method::kBest && (playback_ == nullptr || playback_->learnsBandColours());
+}
+
 void LiveExploration::startRobotPipeline(const std::filesystem::path& stereo_calibration,
                                          ExplorationRecorder* recorder) {
   calibration_ = std::make_unique<glove::GloveCalibration>(glove::encoderCalibration(*profile_));
   PipelineOptions options;
   options.method = setup_.method;
   options.T_band_wrist = hand::bandMountOf(robot_->model);
+  options.learn_band_colours = learnsBandColours();
+  options.band_colours_learned = !setup_.band_colours.empty();
   // With a given wrist pose the cameras are not used; the pipeline's rig is then a placeholder
   // that no frame reaches.
   vision::StereoRig rig = setup_.wrist.empty() || !stereo_calibration.empty()
@@ -241,6 +248,8 @@ void LiveExploration::startPipeline(std::optional<calibration::HandCalibration> 
   PipelineOptions options;
   options.method = setup_.method;
   options.T_band_wrist = hand::defaultT_band_wrist();
+  options.learn_band_colours = learnsBandColours();
+  options.band_colours_learned = !setup_.band_colours.empty();
   if (hand_calibration) {
     checkHandOf(*hand_calibration, setup_.hand);
     hand_calibration_ = std::move(hand_calibration);

@@ -118,6 +118,8 @@ class LiveExploration final : public Exploration {
   // A robot hand's pipeline: its exact encoder calibration and its band mount; the rig is
   // `stereo_calibration`'s, or a placeholder when the wrist pose is given without one.
   void startRobotPipeline(const std::filesystem::path& stereo_calibration, ExplorationRecorder* recorder);
+  /// Whether the pipeline learns and adapts the band's colours (PipelineOptions).
+  bool learnsBandColours() const;
   void addSamplesUpTo(Timestamp time);
 
   LiveSetup setup_;

@@ -53,6 +53,11 @@ CREATE TABLE frame_kept(seq INTEGER PRIMARY KEY, width INTEGER NOT NULL, height 
                         right_w INTEGER NOT NULL, right_h INTEGER NOT NULL, left_mean REAL NOT NULL,
                         left_saturated INTEGER NOT NULL, right_mean REAL NOT NULL,
                         right_saturated INTEGER NOT NULL);
+-- Each change of the band's colours to the light, after the frame of its index: 'learned'
+-- from scratch or 'adapted', as a colours file's text (hx band learn-colours). Older files
+-- have no such table.
+CREATE TABLE band_colours(n INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL, frame_index INTEGER NOT NULL,
+                          kind TEXT NOT NULL, yaml TEXT NOT NULL);
 -- The wrist pose of each kind-2 event, by its seq: T_world_wrist as 16 doubles, column-major.
 CREATE TABLE wrist_pose(seq INTEGER PRIMARY KEY, pose BLOB NOT NULL);
 CREATE TABLE contact(n INTEGER PRIMARY KEY, t_ns INTEGER NOT NULL, finger INTEGER NOT NULL,
@@ -248,6 +253,8 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   }
   info.config.duration_s = metaNumber(db, file, "duration_s");
   info.complete = metaValue(db, file, "complete") == "1";
+  Statement learning(db, file, "SELECT value FROM meta WHERE key = 'band_colours'");
+  info.config.learns_band_colours = learning.step() && learning.text(0) == "learned";
   // Sessions before live recording have no source: simulated.
   Statement source(db, file, "SELECT value FROM meta WHERE key = 'source'");
   const std::string source_name = source.step() ? source.text(0) : "simulation";
@@ -296,6 +303,17 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   info.glove_samples = counts.integer(3);
   info.duration_s = counts.isNull(4) ? 0.0 : static_cast<double>(counts.integer(4)) * 1e-9;
   info.wrist_poses = counts.integer(5);
+  Statement has_colours(db, file,
+                        "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'band_colours'");
+  if (has_colours.step()) {
+    Statement colours(
+        db, file,
+        "SELECT (SELECT count(*) FROM band_colours WHERE kind = 'learned'), (SELECT count(*) FROM "
+        "band_colours WHERE kind = 'adapted')");
+    colours.step();
+    info.colours_learned = colours.integer(0);
+    info.colours_adapted = colours.integer(1);
+  }
   std::error_code error;
   for (const char* suffix : {"", "-wal"}) {
     const auto bytes = std::filesystem::file_size(file.string() + suffix, error);
@@ -402,16 +420,18 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
     execute(db_.get(), part, "BEGIN", "creating the session");
     execute(db_.get(), part, kSchema, "creating the session");
     Statement meta(db_.get(), part, "INSERT INTO meta(key, value) VALUES (?1, ?2)");
-    const std::pair<const char*, std::string> values[] = {{"format", kFormat},
-                                                          {"tool_version", config.tool_version},
-                                                          {"scenario_name", config.scenario_name},
-                                                          {"scenario_yaml", config.scenario_yaml},
-                                                          {"method", methodName(config.method)},
-                                                          {"seed", std::to_string(config.seed)},
-                                                          {"duration_s", exactText(config.duration_s)},
-                                                          {"created_utc", utcNow()},
-                                                          {"frames", frameStorageName(config.frames)},
-                                                          {"complete", "0"}};
+    const std::pair<const char*, std::string> values[] = {
+        {"format", kFormat},
+        {"tool_version", config.tool_version},
+        {"scenario_name", config.scenario_name},
+        {"scenario_yaml", config.scenario_yaml},
+        {"method", methodName(config.method)},
+        {"seed", std::to_string(config.seed)},
+        {"duration_s", exactText(config.duration_s)},
+        {"created_utc", utcNow()},
+        {"frames", frameStorageName(config.frames)},
+        {"band_colours", config.learns_band_colours ? "learned" : "fixed"},
+        {"complete", "0"}};
     for (const auto& [key, value] : values) meta.bind(1, std::string(key)).bind(2, value).run();
     if (config.source == SessionSource::kLive) {
       const SessionConfig::Live& live = config.live;
@@ -672,6 +692,22 @@ void SessionWriter::wristPose(const explore::WristPose& pose) {
     insert.bind(1, seq).bindBlob(2, matrix.data(), sizeof(double) * 16).run();
   } catch (const FileError&) {
     fail("recording a wrist pose");
+  }
+}
+
+void SessionWriter::bandColours(const vision::ColourChange& change) {
+  if (failed_) return;
+  try {
+    Statement insert(db_.get(), file_,
+                     "INSERT INTO band_colours(t_ns, frame_index, kind, yaml) VALUES (?1, ?2, ?3, ?4)");
+    insert.bind(1, change.time.nanoseconds())
+        .bind(2, change.frame_index)
+        .bind(3, std::string(vision::colourChangeName(change.kind)))
+        .bind(4, vision::bandColoursText(change.learned,
+                                         "frame " + std::to_string(change.frame_index) + " of the session"))
+        .run();
+  } catch (const FileError&) {
+    fail("recording the band's colours");
   }
 }
 

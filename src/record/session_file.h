@@ -68,6 +68,10 @@ struct SessionConfig {
   FrameStorage frames = FrameStorage::kFull;
   /// The simulator running the scenario above, or devices set up as below.
   SessionSource source = SessionSource::kSimulation;
+  /// The session's best method learns and adapts the band's colours to its light (meta
+  /// `band_colours`: `learned`). Files from before it could have no such key and replay with
+  /// the spec's colours, as they ran.
+  bool learns_band_colours = true;
   /// A live session's setup (explore::LiveSetup), with its calibrations as their files' text.
   struct Live {
     std::string glove, glove_profile, cameras, band;
@@ -94,7 +98,9 @@ struct SessionInfo {
   long long contacts = 0;  ///< acquired, minus deleted
   long long deleted = 0;
   long long frames = 0, glove_samples = 0;
-  long long wrist_poses = 0;    ///< given by a robot's arm in place of frames
+  long long wrist_poses = 0;  ///< given by a robot's arm in place of frames
+  /// How often the band's colours were learned from scratch and adapted (SessionConfig).
+  long long colours_learned = 0, colours_adapted = 0;
   double duration_s = 0.0;      ///< of what was recorded: the last frame's or wrist pose's time
   std::int64_t file_bytes = 0;  ///< the database and its journal
 };
@@ -124,6 +130,7 @@ class SessionWriter : public explore::ExplorationRecorder {
   void gloveSample(const glove::GloveSample& sample) override;
   void frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>& read) override;
   void wristPose(const explore::WristPose& pose) override;
+  void bandColours(const vision::ColourChange& change) override;
   void contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) override;
   /// Deletes contacts (1-based numbers) or undoes their deletion, durably at once.
   /// @throws std::invalid_argument for a number not acquired; FileError as above.
@@ -166,6 +173,7 @@ class SessionPlayback : public explore::ExplorationPlayback {
   std::optional<std::vector<calibration::Touch>> calibrationTouches() override;
   std::optional<Event> next() override;
   void checkRendered(const vision::StereoFrame& frame) override;
+  bool learnsBandColours() const override { return info_.config.learns_band_colours; }
 
  private:
   std::filesystem::path file_;

@@ -157,6 +157,10 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   options.T_band_wrist = robot_ ? T_band_wrist_mount_ : hand::defaultT_band_wrist();
   options.tracker_seed = scenario_.seed;
   options.band_pose_from_truth = scenario_.band_pose_from_truth;
+  // Our method follows the room's light; the paper's keeps the spec's colours. A recording
+  // from before sessions could replays without.
+  options.learn_band_colours =
+      method == Method::kBest && (playback_ == nullptr || playback_->learnsBandColours());
   // The best method goes on to calibrate by touch; the paper's keeps its two poses. A robot
   // whose band is tracked may calibrate its band's mount by touch.
   const bool by_touch =

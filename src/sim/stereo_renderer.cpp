@@ -189,6 +189,11 @@ cv::Vec3d blackBodyBgr(double kelvin) {
   return bgr / std::max({bgr[0], bgr[1], bgr[2]});
 }
 
+void StereoRenderer::setLight(double light_k, double exposure_stops) {
+  options_.light_k = light_k;
+  options_.exposure_stops = exposure_stops;
+}
+
 cv::Vec3d cameraGains(const SceneOptions& options) {
   // The white balance makes white under its own light as the scene is drawn (gains of 1).
   const cv::Vec3d light = blackBodyBgr(options.light_k), balanced_for = blackBodyBgr(options.white_balance_k);

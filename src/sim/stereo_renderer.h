@@ -71,6 +71,10 @@ class StereoRenderer {
   vision::StereoFrame render(Timestamp time, long long index, const std::optional<Transform3>& T_left_band,
                              const std::optional<Transform3>& T_left_band_previous = std::nullopt);
 
+  /// The room's light from the next frame on (the sun going down, a lamp switched on): its
+  /// colour temperature and the exposure, as in SceneOptions; the cameras' balance stays.
+  void setLight(double light_k, double exposure_stops);
+
   /// True when at least five markers are seen in both images, each with at least half its
   /// area unoccluded (by the hand, the arm or the band itself): visible enough to track.
   bool bandVisible(const Transform3& T_left_band) const;

@@ -110,6 +110,11 @@ void BandTracker::reset() {
   before_previous_.reset();
 }
 
+void BandTracker::setColours(const BandColours& colours) {
+  spec_.colours = colours;
+  segmenter_ = Segmenter(colours);
+}
+
 std::optional<Transform3> BandTracker::predict() const {
   if (!previous_) return std::nullopt;
   if (!before_previous_) return previous_;

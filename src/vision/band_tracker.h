@@ -102,6 +102,9 @@ class BandTracker {
   TrackResult track(const StereoFrame& frame);
   /// Forgets the motion history: the next frame initializes.
   void reset();
+  /// Segments with `colours` from the next frame on (the room's light learned, colour_learning.h).
+  void setColours(const BandColours& colours);
+  const BandColours& colours() const { return spec_.colours; }
   /// The part of each image the last track() read: a recording that keeps these pixels
   /// gives the same result when tracked again in the same state.
   const FrameRegions& lastRead() const { return read_; }

@@ -205,6 +205,70 @@ TEST(SessionFile, FramesKeptAsTheirBandRegionReplayBitForBitFromAQuarterOfTheSpa
   EXPECT_GT(paper.cloud().size(), 0u);
 }
 
+// A session in a warm, dim room learns the band's colours when it has lost the band a second,
+// then adapts them. It records each change; its roi frames keep what learning and adapting read,
+// so the replay makes the same changes and gives the same cloud, bit for bit. A file from before
+// sessions learned (no band_colours key) replays on the spec's colours, as it ran.
+TEST(SessionFile, ColoursLearnedFromTheLightAreRecordedAndReplayBitForBit) {
+  const testing::TemporaryDirectory folder;
+  SessionConfig config;
+  shortGrid(config, 4.0);
+  const std::string paper_noise = "noise: {profile: paper}";
+  const std::size_t at = config.scenario_yaml.find(paper_noise);
+  ASSERT_NE(at, std::string::npos);
+  config.scenario_yaml.replace(
+      at, paper_noise.size(),
+      "noise: {profile: lab, light_k: 3000, white_balance_k: 6500, exposure_stops: -1, "
+      "image_sd: 6}");
+  const sim::Scenario scenario = sim::parseScenario(config.scenario_yaml, "the warm, dim grid");
+  config.frames = FrameStorage::kRoi;
+  SessionWriter writer(folder / "warm.hxs", config);
+  sim::SimulatedExploration exploration(scenario, Method::kBest, std::nullopt, &writer);
+  while (exploration.elapsed_s() < config.duration_s && exploration.step()) {
+  }
+  writer.finish();
+  const std::vector<vision::ColourChange>& changes = exploration.pipeline().colourChanges();
+  ASSERT_FALSE(changes.empty());
+  ASSERT_EQ(changes.front().kind, vision::ColourChange::Kind::kLearned);
+  const PointCloud recorded = exploration.cloud();
+  ASSERT_GT(recorded.size(), 50u);
+  const SessionInfo info = readSessionInfo(folder / "warm.hxs");
+  EXPECT_TRUE(info.config.learns_band_colours);
+  EXPECT_EQ(info.colours_learned, 1);
+  EXPECT_EQ(info.colours_learned + info.colours_adapted, static_cast<long long>(changes.size()));
+
+  SessionPlayback playback(folder / "warm.hxs");
+  sim::SimulatedExploration replay(scenario, Method::kBest, info.config.seed, nullptr, &playback);
+  while (replay.step()) {
+  }
+  EXPECT_TRUE(replay.frameCounters().beyond_kept.empty());
+  const std::vector<vision::ColourChange>& replayed_changes = replay.pipeline().colourChanges();
+  ASSERT_EQ(replayed_changes.size(), changes.size());
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    EXPECT_EQ(replayed_changes[i].frame_index, changes[i].frame_index) << i;
+    EXPECT_EQ(replayed_changes[i].learned.colours.yellow.hue_deg, changes[i].learned.colours.yellow.hue_deg)
+        << i;
+  }
+  const PointCloud replayed = replay.cloud();
+  ASSERT_EQ(replayed.size(), recorded.size());
+  for (std::size_t i = 0; i < recorded.size(); ++i)
+    ASSERT_EQ(replayed.positions[i], recorded.positions[i]) << i;
+
+  // As a file from before: no key, so no learning, and the band stays lost in this light.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((folder / "warm.hxs").c_str(), &db), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, "DELETE FROM meta WHERE key = 'band_colours'", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  SessionPlayback older(folder / "warm.hxs");
+  EXPECT_FALSE(older.info().config.learns_band_colours);
+  sim::SimulatedExploration old_replay(scenario, Method::kBest, info.config.seed, nullptr, &older);
+  while (old_replay.step()) {
+  }
+  EXPECT_TRUE(old_replay.pipeline().colourChanges().empty());
+  EXPECT_LT(old_replay.cloud().size(), recorded.size() / 2);
+}
+
 TEST(SessionFile, ATornOrMisplacedKeptRegionIsNamedAndTheContactsStay) {
   const testing::TemporaryDirectory folder;
   SessionConfig config;

@@ -124,6 +124,10 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
         a->wristPose(pose);
         b->wristPose(pose);
       }
+      void bandColours(const vision::ColourChange& change) override {
+        a->bandColours(change);
+        b->bandColours(change);
+      }
       void contactsAdded(const std::vector<explore::ContactPoint>& contacts, std::size_t first_new) override {
         a->contactsAdded(contacts, first_new);
         b->contactsAdded(contacts, first_new);
@@ -161,8 +165,10 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
     ASSERT_TRUE(samePoints(live_replayed[i], live_contacts[i])) << i;
 }
 
-// In a warm, dim room the band spec's colours lose the band; colours learned from the cameras'
-// images find it. A live session runs on them, keeps them, and replays on them with the file gone.
+// In a warm, dim room the band spec's colours lose the band: a session on them learns the colours
+// once it has lost the band a second. Colours learned beforehand from the cameras' images (a
+// colours file) find it from the first frame. A live session runs on them, keeps them, adapts
+// them, and replays on them with the file gone.
 TEST(Sessions, ALiveSessionInAWarmDimRoomRunsOnLearnedColoursAndReplaysOnThem) {
   const testing::TemporaryDirectory devices, folder;
   sim::Scenario scenario = sim::readScenario(testing::heldPoseScenario("grid"));
@@ -178,6 +184,10 @@ TEST(Sessions, ALiveSessionInAWarmDimRoomRunsOnLearnedColoursAndReplaysOnThem) {
     while (simulated.elapsed_s() < 5.0 && simulated.step()) {
     }
     spec_contacts = simulated.session().contacts().size();
+    const std::vector<vision::ColourChange>& changes = simulated.pipeline().colourChanges();
+    ASSERT_FALSE(changes.empty());
+    EXPECT_EQ(changes.front().kind, vision::ColourChange::Kind::kLearned);
+    EXPECT_LT(changes.front().time.seconds(), 1.2);
     setup = testing::writeDeviceFiles(simulated, scenario, tape, devices.path());
     const auto shown = std::find_if(
         tape.frames.begin(), tape.frames.end(),
@@ -190,10 +200,12 @@ TEST(Sessions, ALiveSessionInAWarmDimRoomRunsOnLearnedColoursAndReplaysOnThem) {
   }
   setup.band_colours = devices / "colours.yaml";
   const std::vector<explore::ContactPoint> live_contacts = recordLive(setup, folder / "live.hxs");
-  std::printf("in the warm, dim room: %zu contacts with the spec's colours, %zu with the learned ones\n",
-              spec_contacts, live_contacts.size());
+  std::printf(
+      "in the warm, dim room: %zu contacts learning the colours a second in, %zu with colours learned "
+      "before\n",
+      spec_contacts, live_contacts.size());
   EXPECT_GT(live_contacts.size(), 50u);
-  EXPECT_GT(live_contacts.size(), 2 * spec_contacts);
+  EXPECT_GT(live_contacts.size(), spec_contacts + spec_contacts / 10);
   EXPECT_EQ(record::readSessionInfo(folder / "live.hxs").config.live.band_colours_yaml,
             readFile(devices / "colours.yaml"));
 

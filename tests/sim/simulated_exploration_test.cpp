@@ -62,12 +62,14 @@ TEST(SimulatedExploration, EachContactsCovarianceHoldsItsTrueErrorAsOftenAsItCla
   }
 }
 
-// A tungsten room seen by cameras balanced for daylight: the band's fixed colours no longer
-// match, no touch registers, and the calibration by touch says that the band was lost, which
-// is what to mend, not only that touches were too few.
+// A candle-lit room seen by cameras balanced for daylight: the band's colours no longer match
+// and cannot be learned either, no touch registers, and the calibration by touch says that the
+// band was lost, which is what to mend, not only that touches were too few.
 TEST(SimulatedExploration, ATouchCalibrationThatLosesTheBandSaysSo) {
   Scenario scenario = readScenario(modelFile("scenarios/circle.yaml"));
-  scenario.light_k = 2700.0;
+  // A candle's light in cameras balanced for daylight: too far for the colours to be learned
+  // (colour_learning.h tries lights down to 2700 K).
+  scenario.light_k = 1200.0;
   scenario.white_balance_k = 6500.0;
   scenario.calibration.touches = 12;
   try {

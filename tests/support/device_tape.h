@@ -26,10 +26,12 @@ class DeviceTape final : public explore::ExplorationRecorder {
     frames.push_back(frame);
   }
   void wristPose(const explore::WristPose& pose) override { wrist_poses.push_back(pose); }
+  void bandColours(const vision::ColourChange& change) override { colour_changes.push_back(change); }
   void contactsAdded(const std::vector<explore::ContactPoint>&, std::size_t) override {}
   std::vector<glove::GloveSample> samples;
   std::vector<vision::StereoFrame> frames;
   std::vector<explore::WristPose> wrist_poses;
+  std::vector<vision::ColourChange> colour_changes;
 };
 
 /// Writes the tape into `folder` and returns the live setup that reads it back.

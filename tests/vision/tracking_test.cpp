@@ -34,24 +34,48 @@ Transform3 facingPose(double z = 0.7) {
 struct Errors {
   double position_rms_mm = 0.0, rotation_rms_deg = 0.0;
   int lost_while_visible = 0, poses_while_invisible = 0, frames = 0;
+  std::vector<ColourChange> colour_changes;  ///< with a BandColourKeeper
+};
+
+/// How a sequence's colours are kept: fixed, or by a BandColourKeeper (learned: whether the
+/// colours it starts on were learned); the light may change through the sequence.
+struct Keeping {
+  std::optional<ColourKeepingOptions> keeper;
+  bool learned = false;
+  /// The light and exposure at each frame, from the scene's at the first to these at the last.
+  std::optional<std::pair<double, double>> light_to;
 };
 
 Errors trackSequence(Method method, const std::vector<std::optional<Transform3>>& poses,
-                     const sim::SceneOptions& scene, const BandColours& colours = shippedBand().colours) {
+                     const sim::SceneOptions& scene, const BandColours& colours = shippedBand().colours,
+                     const Keeping& keeping = {}) {
   sim::StereoRenderer renderer(shippedBand(), testRig(), scene);
   TrackerOptions options;
   options.method = method;
   BandSpec tracked = shippedBand();
   tracked.colours = colours;
   BandTracker tracker(tracked, testRig(), options);
+  std::optional<BandColourKeeper> keeper;
+  if (keeping.keeper) keeper.emplace(tracked, testRig(), keeping.learned, *keeping.keeper);
   Errors errors;
   double position = 0.0, rotation = 0.0;
   int measured = 0;
   for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (keeping.light_to) {
+      const double along = static_cast<double>(i) / static_cast<double>(poses.size() - 1);
+      renderer.setLight(scene.light_k + along * (keeping.light_to->first - scene.light_k),
+                        scene.exposure_stops + along * (keeping.light_to->second - scene.exposure_stops));
+    }
     const auto previous = i > 0 ? poses[i - 1] : std::nullopt;
     const StereoFrame frame =
         renderer.render(Timestamp::fromSeconds(i / 30.0), static_cast<long long>(i), poses[i], previous);
     const TrackResult result = tracker.track(frame);
+    if (keeper) {
+      if (auto change = keeper->see(frame, result, tracker.lastRead())) {
+        tracker.setColours(change->learned.colours);
+        errors.colour_changes.push_back(std::move(*change));
+      }
+    }
     const bool visible = frame.band_visible_true.value_or(false);
     if (!visible && result.T_left_band) ++errors.poses_while_invisible;
     if (visible && !result.T_left_band && i > 0) ++errors.lost_while_visible;
@@ -273,9 +297,9 @@ sim::SceneOptions warmDimRoom() {
   return scene;
 }
 
-std::vector<std::optional<Transform3>> sequenceAt(double extra_depth_m) {
+std::vector<std::optional<Transform3>> sequenceAt(double extra_depth_m, int frames = 150) {
   std::vector<std::optional<Transform3>> poses;
-  for (const Transform3& pose : sim::explorationTrajectory(150, 30.0, 3))
+  for (const Transform3& pose : sim::explorationTrajectory(frames, 30.0, 3))
     poses.emplace_back(makeTransform(Quaternion::Identity(), Vector3(0.0, 0.0, extra_depth_m)) * pose);
   return poses;
 }
@@ -338,6 +362,73 @@ TEST(ColourLearning, WithoutTheBandInViewNothingIsLearnedAndItSaysWhatToDo) {
   EXPECT_FALSE(learned.found);
   EXPECT_NE(learned.why_not.find("show the band to both cameras"), std::string::npos) << learned.why_not;
   EXPECT_EQ(learned.colours.yellow.hue_deg, shippedBand().colours.yellow.hue_deg);
+}
+
+// A session that starts in the warm, dim room on the spec's colours loses the band, learns the
+// colours from the frame in hand once it has been lost a second, and tracks from then on.
+TEST(ColourKeeping, InAWarmDimRoomTheColoursAreLearnedOnceTheBandIsLost) {
+  const Errors kept = trackSequence(Method::kBest, sequenceAt(0.2), warmDimRoom(), shippedBand().colours,
+                                    {ColourKeepingOptions{}, false, std::nullopt});
+  ASSERT_FALSE(kept.colour_changes.empty());
+  const ColourChange& first = kept.colour_changes.front();
+  EXPECT_EQ(first.kind, ColourChange::Kind::kLearned);
+  EXPECT_NEAR(first.time.seconds(), ColourKeepingOptions{}.learn_after_lost_s, 0.05);
+  const auto learned =
+      std::count_if(kept.colour_changes.begin(), kept.colour_changes.end(),
+                    [](const ColourChange& c) { return c.kind == ColourChange::Kind::kLearned; });
+  std::printf(
+      "lost %d of 150 (the first second's 30 included), %.3f mm, %.3f deg; learned %ld, adapted %ld\n",
+      kept.lost_while_visible, kept.position_rms_mm, kept.rotation_rms_deg, static_cast<long>(learned),
+      static_cast<long>(kept.colour_changes.size()) - static_cast<long>(learned));
+  EXPECT_EQ(learned, 1);
+  EXPECT_LE(kept.lost_while_visible, 30 + 12);  // the second before, then at most 10 % of the rest
+  EXPECT_LT(kept.position_rms_mm, 1.5);
+  EXPECT_EQ(kept.poses_while_invisible, 0);
+}
+
+// Where the spec's colours keep the band, they stay: nothing is learned, nothing adapted.
+TEST(ColourKeeping, InTheSpecsOwnLightTheSpecsColoursStay) {
+  const Errors kept = trackSequence(Method::kBest, sequenceAt(0.0), sim::SceneOptions{},
+                                    shippedBand().colours, {ColourKeepingOptions{}, false, std::nullopt});
+  EXPECT_TRUE(kept.colour_changes.empty());
+  EXPECT_EQ(kept.lost_while_visible, 0);
+}
+
+// The light goes on warming and dimming after the colours were learned (the sun going down).
+// The adapted colours follow it and track better than the colours as learned; and however the
+// distractors of the band's colours lie, no adapted hue leaves the bound round the learned one.
+TEST(ColourKeeping, AdaptedColoursFollowALightThatChangesAndStayOnTheBand) {
+  const std::vector<std::optional<Transform3>> poses = sequenceAt(0.2, 450);
+  const sim::SceneOptions room = warmDimRoom();
+  sim::StereoRenderer renderer(shippedBand(), testRig(), room);
+  const LearnedColours learned =
+      learnBandColours(shippedBand(), testRig(), renderer.render(Timestamp(), 0, poses.front()));
+  ASSERT_TRUE(learned.found) << learned.why_not;
+  Keeping fixed;
+  fixed.light_to = {2500.0, -1.7};
+  Keeping adapting = fixed;
+  adapting.keeper = ColourKeepingOptions{};
+  adapting.learned = true;
+  const Errors as_learned = trackSequence(Method::kBest, poses, room, learned.colours, fixed);
+  const Errors adapted = trackSequence(Method::kBest, poses, room, learned.colours, adapting);
+  std::printf(
+      "light 3000 K -1 stop to 2500 K -1.7 stops over 15 s: as learned %d of 450 lost, %.3f mm, %.3f deg; "
+      "adapted %zu times: %d lost, %.3f mm, %.3f deg\n",
+      as_learned.lost_while_visible, as_learned.position_rms_mm, as_learned.rotation_rms_deg,
+      adapted.colour_changes.size(), adapted.lost_while_visible, adapted.position_rms_mm,
+      adapted.rotation_rms_deg);
+  EXPECT_GT(adapted.colour_changes.size(), 0u);
+  for (const ColourChange& change : adapted.colour_changes) {
+    EXPECT_EQ(change.kind, ColourChange::Kind::kAdapted);
+    const double bound = ColourKeepingOptions{}.adapt_max_drift_deg + 1e-9;
+    EXPECT_LE(hueDistanceDeg(change.learned.colours.yellow.hue_deg, learned.colours.yellow.hue_deg), bound);
+    EXPECT_LE(hueDistanceDeg(change.learned.colours.red.hue_deg, learned.colours.red.hue_deg), bound);
+    EXPECT_LE(hueDistanceDeg(change.learned.colours.green.hue_deg, learned.colours.green.hue_deg), bound);
+    EXPECT_TRUE(bandColoursProblems(change.learned.colours, shippedBand()).empty());
+  }
+  EXPECT_LE(adapted.lost_while_visible, as_learned.lost_while_visible);
+  EXPECT_LE(adapted.lost_while_visible, 45);
+  EXPECT_EQ(adapted.poses_while_invisible, 0);
 }
 
 }  // namespace
