@@ -4,6 +4,8 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 
+#include <algorithm>
+
 #include "exploration_runner.h"
 #include "explore/contact_cloud.h"
 #include "ui_status_panel.h"
@@ -131,6 +133,16 @@ void StatusPanel::show(const ExplorationRunner& runner, const explore::ContactCl
                    .arg(frames.out_of_order)
                    .arg(frames.unsynchronised)
                    .arg(frames.dropped);
+  }
+  // The band's colours, once the session learned them in this light.
+  const std::vector<vision::ColourChange>& colour_changes = exploration->pipeline().colourChanges();
+  const auto learned = std::find_if(
+      colour_changes.rbegin(), colour_changes.rend(),
+      [](const vision::ColourChange& c) { return c.kind == vision::ColourChange::Kind::kLearned; });
+  if (learned != colour_changes.rend()) {
+    cameras += tr("; the band's colours learned at %1 s, adapted %2 times since")
+                   .arg(learned->time.seconds(), 0, 'f', 1)
+                   .arg(std::distance(colour_changes.rbegin(), learned));
   }
   set("cameras", cameras);
   const vision::TrackResult& track = exploration->lastTrack();

@@ -133,14 +133,21 @@ int runLearnColours(const VisionOptions& options) {
     source = vision::openImageSequence(options.left, options.right);
     std::cerr << source->description() << "\n";
   }
-  vision::LearnedColours learned;
-  long long tried = 0, index = 0;
-  while (auto frame = single ? std::exchange(single, std::nullopt) : source ? source->next() : std::nullopt) {
-    checkFrameSize(*frame, rig, options.stereo);
-    index = frame->index;
-    learned = vision::learnBandColours(band, rig, *frame);
-    if (learned.found || ++tried == kLearningPairs) break;
+  vision::StreamLearning learning;
+  if (single) {
+    checkFrameSize(*single, rig, options.stereo);
+    learning.learned = vision::learnBandColours(band, rig, *single);
+    learning.index = 0;
+    learning.tried = 1;
+  } else {
+    learning = vision::learnBandColours(band, rig, *source, kLearningPairs,
+                                        [&](const vision::StereoFrame& frame, long long) {
+                                          checkFrameSize(frame, rig, options.stereo);
+                                          return true;
+                                        });
   }
+  const vision::LearnedColours& learned = learning.learned;
+  const long long tried = learning.tried, index = learning.index;
   if (!learned.found) {
     throw std::runtime_error("no colours learned from " + std::to_string(tried) +
                              " pair(s): " + (learned.why_not.empty() ? "no images" : learned.why_not));

@@ -31,14 +31,6 @@ std::optional<int> deviceNumber(const std::string& text) {
   return value;
 }
 
-// The band the setup names, relative to models/ unless absolute, with its learned colours.
-vision::BandSpec bandOf(const LiveSetup& setup) {
-  vision::BandSpec band =
-      vision::readBandSpec(setup.band.is_absolute() ? setup.band : modelFile(setup.band.string()));
-  if (!setup.band_colours.empty()) band.colours = vision::readBandColours(setup.band_colours, band);
-  return band;
-}
-
 // A calibration recorded as text, back in a file for the readers, removed afterwards.
 class TextAsFile {
  public:
@@ -77,6 +69,13 @@ void checkHandOf(const calibration::HandCalibration& calibration, const hand::Ha
 }
 
 }  // namespace
+
+vision::BandSpec bandSpecOf(const LiveSetup& setup) {
+  vision::BandSpec band =
+      vision::readBandSpec(setup.band.is_absolute() ? setup.band : modelFile(setup.band.string()));
+  if (!setup.band_colours.empty()) band.colours = vision::readBandColours(setup.band_colours, band);
+  return band;
+}
 
 std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, double frame_rate_hz) {
   const auto comma = spec.find(',');
@@ -204,7 +203,7 @@ void LiveExploration::startRobotPipeline(const std::filesystem::path& stereo_cal
   vision::StereoRig rig = setup_.wrist.empty() || !stereo_calibration.empty()
                               ? vision::readStereoCalibration(stereo_calibration)
                               : vision::makeParallelRig();
-  pipeline_ = std::make_unique<ExplorationPipeline>(robot_->model, *calibration_, bandOf(setup_),
+  pipeline_ = std::make_unique<ExplorationPipeline>(robot_->model, *calibration_, bandSpecOf(setup_),
                                                     std::move(rig), options, recorder);
 }
 
@@ -262,9 +261,9 @@ void LiveExploration::startPipeline(std::optional<calibration::HandCalibration> 
         std::make_unique<glove::GloveCalibration>(glove::readCalibration(glove_calibration, *profile_));
   }
   vision::StereoRig rig = vision::readStereoCalibration(stereo_calibration);
-  pipeline_ =
-      std::make_unique<ExplorationPipeline>(calibrated_model_ ? *calibrated_model_ : hand_.model,
-                                            *calibration_, bandOf(setup_), std::move(rig), options, recorder);
+  pipeline_ = std::make_unique<ExplorationPipeline>(calibrated_model_ ? *calibrated_model_ : hand_.model,
+                                                    *calibration_, bandSpecOf(setup_), std::move(rig),
+                                                    options, recorder);
 }
 
 bool LiveExploration::step() {

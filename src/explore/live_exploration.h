@@ -75,6 +75,9 @@ struct LiveCalibrations {
 /// The stereo source a camera spec names. @throws std::invalid_argument for a spec that is
 /// not two comma-separated parts; what the opener throws when a part cannot be opened.
 std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, double frame_rate_hz);
+/// The band the setup names (relative to models/ unless absolute), with its colours file's
+/// colours when it names one.
+vision::BandSpec bandSpecOf(const LiveSetup& setup);
 
 class LiveExploration final : public Exploration {
  public:

@@ -236,6 +236,29 @@ LearnedColours learnBandColours(const BandSpec& spec, const StereoRig& rig, cons
   return learned;
 }
 
+StreamLearning learnBandColours(const BandSpec& spec, const StereoRig& rig, StereoSource& source,
+                                long long max_pairs,
+                                const std::function<bool(const StereoFrame&, long long)>& before_each) {
+  StreamLearning learning;
+  // A live source may miss a pair now and then; one that gives none in this many asks is gone.
+  constexpr int kMissesAllowed = 300;
+  int misses = 0;
+  while (learning.tried < max_pairs && !source.finished() && misses < kMissesAllowed) {
+    std::optional<StereoFrame> frame = source.next();
+    if (!frame) {
+      ++misses;
+      continue;
+    }
+    if (before_each && !before_each(*frame, learning.tried)) break;
+    ++learning.tried;
+    learning.index = frame->index;
+    learning.learned = learnBandColours(spec, rig, *frame);
+    if (learning.learned.found) break;
+  }
+  if (learning.tried == 0) learning.learned.why_not = "no pairs came from " + source.description();
+  return learning;
+}
+
 std::string bandColoursText(const LearnedColours& learned, const std::string& learned_from) {
   // A double-quoted YAML string: its own quotes and backslashes would end or escape it.
   const auto replaceQuotes = [](std::string text) {

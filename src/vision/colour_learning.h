@@ -15,11 +15,13 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "vision/band_spec.h"
 #include "vision/band_tracker.h"
+#include "vision/frame_source.h"
 #include "vision/stereo_frame.h"
 #include "vision/stereo_rig.h"
 
@@ -37,6 +39,21 @@ struct LearnedColours {
 
 /// Learns the band's colours from one stereo pair in which the band is in view.
 LearnedColours learnBandColours(const BandSpec& spec, const StereoRig& rig, const StereoFrame& frame);
+
+/// Colours learned from a stream of pairs: those of the first pair that taught them.
+struct StreamLearning {
+  LearnedColours learned;  ///< found is false when no pair did; why_not says what to do
+  long long index = -1;    ///< the pair's frame index
+  long long tried = 0;     ///< pairs tried
+};
+
+/// Tries the pairs of `source` in turn, at most `max_pairs` of them (a second of video, in
+/// which the band should come into view), until one teaches the band's colours.
+/// `before_each(frame, tried)` sees each pair first: it may throw (a pair of the wrong size)
+/// or return false to stop (the user cancelled).
+StreamLearning learnBandColours(const BandSpec& spec, const StereoRig& rig, StereoSource& source,
+                                long long max_pairs,
+                                const std::function<bool(const StereoFrame&, long long)>& before_each = {});
 
 /// Found colours as the text of a colours file (writeBandColours()).
 std::string bandColoursText(const LearnedColours& learned, const std::string& learned_from);
