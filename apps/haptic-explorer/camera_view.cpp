@@ -86,9 +86,13 @@ QImage CameraView::picture(const cv::Mat& bgr, const vision::BandSpec& band, con
 }
 
 void CameraView::show(const vision::StereoFrame& frame, const vision::BandSpec& band,
-                      const vision::StereoRig& rig, const vision::TrackResult& track) {
+                      const vision::BandColours& colours, const vision::StereoRig& rig,
+                      const vision::TrackResult& track) {
   const std::optional<Transform3>& T_left_band = track.T_left_band;
-  if (!segmenter_) segmenter_.emplace(band.colours);
+  if (!segmenter_ || !(segmented_colours_ == colours)) {
+    segmenter_.emplace(colours);
+    segmented_colours_ = colours;
+  }
   if (frame.left.empty()) return;
   const std::optional<Transform3> T_right_band =
       T_left_band ? std::optional<Transform3>(rig.T_right_left * *T_left_band) : std::nullopt;
@@ -106,6 +110,8 @@ void CameraView::show(const vision::StereoFrame& frame, const vision::BandSpec& 
   if (track.status == vision::TrackingStatus::kLost && !track.why_lost.empty()) {
     text += " (" + QString::fromStdString(track.why_lost).toHtmlEscaped() + ")";
   }
+  // A replayed roi frame is black outside what was kept: say so, or it looks like a fault.
+  if (frame.kept) text += tr("; recorded as the band's region only: the rest of the images was not kept");
   state_->setText(text);
 }
 

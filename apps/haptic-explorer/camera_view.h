@@ -25,8 +25,10 @@ class CameraView : public QWidget {
  public:
   explicit CameraView(QWidget* parent = nullptr);
   /// Shows one stereo pair and the tracker's result for it: its state, and with a pose the
-  /// band's markers projected from it.
-  void show(const vision::StereoFrame& frame, const vision::BandSpec& band, const vision::StereoRig& rig,
+  /// band's markers projected from it. The masks are segmented with `colours`, the tracker's
+  /// (learned in a room's light, they are not the band spec's).
+  void show(const vision::StereoFrame& frame, const vision::BandSpec& band,
+            const vision::BandColours& colours, const vision::StereoRig& rig,
             const vision::TrackResult& track);
 
  private:
@@ -40,6 +42,7 @@ class CameraView : public QWidget {
   QCheckBox* detected_ = nullptr;
   QCheckBox* markers_ = nullptr;
   std::optional<vision::Segmenter> segmenter_;
+  vision::BandColours segmented_colours_;  // the colours segmenter_ was made with
 };
 
 }  // namespace hx::gui

@@ -537,7 +537,8 @@ void MainWindow::onAdvanced() {
   const explore::ExplorationSession& session = exploration->session();
   if (session.lastWristPose() && hand_) hand_->setPose(*session.lastWristPose(), session.lastJointAngles());
   if (ui_->camera_view->isVisible() && !exploration->lastFrame().left.empty()) {
-    ui_->camera_view->show(exploration->lastFrame(), exploration->band(), exploration->rig(),
+    ui_->camera_view->show(exploration->lastFrame(), exploration->band(),
+                           exploration->pipeline().bandColours(), exploration->rig(),
                            exploration->lastTrack());
   }
   if (editor().origin() == explore::CloudEditor::Origin::kSession) {

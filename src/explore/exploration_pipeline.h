@@ -62,6 +62,8 @@ class ExplorationPipeline {
   const vision::StereoFrame& lastFrame() const { return last_frame_; }
   const vision::TrackResult& lastTrack() const { return last_track_; }
   bool learnsBandColours() const { return colour_keeper_.has_value(); }
+  /// The colours the tracker segments with now: the band spec's, or as learned and adapted.
+  const vision::BandColours& bandColours() const { return tracker_.colours(); }
   /// How the band's colours changed through the session, in order.
   const std::vector<vision::ColourChange>& colourChanges() const { return colour_changes_; }
   const vision::BandSpec& band() const { return band_; }

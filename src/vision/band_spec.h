@@ -32,6 +32,7 @@ struct HsvRange {
   double hue_tolerance_deg = 10.0;
   int s_min = 0, s_max = 255;
   int v_min = 0, v_max = 255;
+  bool operator==(const HsvRange&) const = default;
 };
 
 /// How far apart two hues are on the colour circle, in degrees (0 to 180).
@@ -39,6 +40,7 @@ double hueDistanceDeg(double a_deg, double b_deg);
 
 struct BandColours {
   HsvRange yellow, red, green;
+  bool operator==(const BandColours&) const = default;
 };
 
 struct BandSpec {
