@@ -325,9 +325,14 @@ TEST(ColourLearning, InAWarmDimRoomTheLearnedColoursTrackWhereTheSpecsLoseTheBan
   EXPECT_GT(trackSequence(Method::kBest, poses, dim).lost_while_visible, 100);
   const Errors fixed = trackSequence(Method::kBest, poses, room);
   const Errors taught = trackSequence(Method::kBest, poses, room, learned.colours);
-  std::printf("spec's colours: %d of 150 lost; learned: %d lost, %.3f mm, %.3f deg RMS\n",
-              fixed.lost_while_visible, taught.lost_while_visible, taught.position_rms_mm,
-              taught.rotation_rms_deg);
+  const Errors adapted = trackSequence(Method::kBest, poses, room, learned.colours,
+                                       {ColourKeepingOptions{}, true, std::nullopt});
+  std::printf(
+      "spec's colours: %d of 150 lost; learned: %d lost, %.3f mm, %.3f deg RMS; adapted %zu times: %d lost, "
+      "%.3f mm, %.3f deg\n",
+      fixed.lost_while_visible, taught.lost_while_visible, taught.position_rms_mm, taught.rotation_rms_deg,
+      adapted.colour_changes.size(), adapted.lost_while_visible, adapted.position_rms_mm,
+      adapted.rotation_rms_deg);
   EXPECT_GT(fixed.lost_while_visible, 100);
   EXPECT_LE(taught.lost_while_visible, 15);  // the target: at most 10 % of the frames lost
   EXPECT_LT(taught.position_rms_mm, 1.5);
@@ -335,6 +340,11 @@ TEST(ColourLearning, InAWarmDimRoomTheLearnedColoursTrackWhereTheSpecsLoseTheBan
   // same noise, and in daylight the same sequence turns 0.67 degrees RMS (docs/vision.md).
   EXPECT_LT(taught.rotation_rms_deg, 2.0);
   EXPECT_EQ(taught.poses_while_invisible, 0);
+  // Adapting as it tracks (a session does) is no worse.
+  EXPECT_LE(adapted.lost_while_visible, taught.lost_while_visible);
+  EXPECT_LT(adapted.position_rms_mm, 1.5);
+  EXPECT_LT(adapted.rotation_rms_deg, taught.rotation_rms_deg + 0.05);
+  EXPECT_EQ(adapted.poses_while_invisible, 0);
 }
 
 TEST(ColourLearning, InTheSpecsOwnLightTheLearnedColoursAreCloseToTheSpecs) {
