@@ -33,7 +33,9 @@ std::vector<cv::Vec3d> castsToTry() {
   return casts;
 }
 
+// The image under `gains`; the image itself under none (no cast to take out).
 cv::Mat withGains(const cv::Mat& bgr, const cv::Vec3d& gains) {
+  if (gains == cv::Vec3d(1.0, 1.0, 1.0)) return bgr;
   cv::Mat out;
   cv::multiply(bgr, cv::Scalar(gains[0], gains[1], gains[2]), out);
   return out;
@@ -74,6 +76,12 @@ HsvRange rangeOf(const Samples& samples, const HsvRange& spec) {
   range.s_min = static_cast<int>(std::max(15.0, percentile(saturation, 0.02) - 20.0));
   range.v_min = static_cast<int>(std::max(10.0, percentile(value, 0.02) - 20.0));
   return range;
+}
+
+// From hue a to hue b the short way round the colour circle, in degrees (-180 to 180).
+double hueStepDeg(double a_deg, double b_deg) {
+  const double step = b_deg - a_deg;
+  return step - 360.0 * std::round(step / 360.0);
 }
 
 // Two neighbouring colours' hue ranges may not meet: both shrink in proportion to leave a gap.
@@ -117,11 +125,7 @@ BandSamples sampleBand(const BandSpec& spec, const StereoRig& rig, const StereoF
     const cv::Mat image = whole(region);
     cv::Mat hsv, labels;
     cv::cvtColor(image, hsv, cv::COLOR_BGR2HSV);
-    if (gains == cv::Vec3d(1.0, 1.0, 1.0)) {
-      segmenter.segment(image, labels);
-    } else {
-      segmenter.segment(withGains(image, gains), labels);
-    }
+    segmenter.segment(withGains(image, gains), labels);
     const Camera& camera = right ? rig.right : rig.left;
     const Transform3 T_camera_band = (right ? rig.T_right_left : Transform3::Identity()) * T_left_band;
     const auto facing = [&](const Vector3& p_band, const Vector3& n_band) {
@@ -354,12 +358,10 @@ std::optional<ColourChange> BandColourKeeper::adapt(const StereoFrame& frame, co
                           const HsvRange& floor) {
     const HsvRange target = rangeOf(seen, floor);
     const double rate = options_.adapt_rate;
-    double hue_step = target.hue_deg - now.hue_deg;
-    hue_step -= 360.0 * std::round(hue_step / 360.0);
     HsvRange next = now;
-    double off_anchor = now.hue_deg + rate * hue_step - anchor.hue_deg;
-    off_anchor -= 360.0 * std::round(off_anchor / 360.0);
-    off_anchor = std::clamp(off_anchor, -options_.adapt_max_drift_deg, options_.adapt_max_drift_deg);
+    const double off_anchor =
+        std::clamp(hueStepDeg(anchor.hue_deg, now.hue_deg + rate * hueStepDeg(now.hue_deg, target.hue_deg)),
+                   -options_.adapt_max_drift_deg, options_.adapt_max_drift_deg);
     next.hue_deg = std::fmod(anchor.hue_deg + off_anchor + 360.0, 360.0);
     next.hue_tolerance_deg =
         now.hue_tolerance_deg + rate * (target.hue_tolerance_deg - now.hue_tolerance_deg);
