@@ -6,6 +6,7 @@
 // one run on a shared machine says little. Rendering is not timed.
 //   hx-bench-tracker [--frames N] [--seed S] [--runs RUNS]
 #include <nlohmann/json.hpp>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -122,6 +123,7 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--runs") runs = std::max(1, std::atoi(argv[i + 1]));
     if (std::string(argv[i]) == "--seed") seed = std::strtoull(argv[i + 1], nullptr, 10);
   }
+  cv::setNumThreads(1);  // one core, as the target says: OpenCV would otherwise spread its loops
   const hx::vision::BandSpec band = hx::vision::readBandSpec(hx::modelFile("wristband/band.yaml"));
   hx::vision::StereoRig rig = hx::vision::makeParallelRig(0.12, 700.0);
   rig.left.distortion << -0.05, 0.01, 0.0005, -0.0003, 0.0;

@@ -3,6 +3,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cstdint>
+
 #include "vision/segmentation.h"
 
 namespace hx::vision {
@@ -32,22 +35,56 @@ double yellowSurround(const cv::Mat& labels, const cv::Rect& box) {
   return yellow + other == 0 ? 0.0 : static_cast<double>(yellow) / (yellow + other);
 }
 
+// A connected component's statistics, summed from its label image.
+struct Component {
+  int area = 0;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // bounding box, inclusive
+  std::uint64_t sum_x = 0, sum_y = 0;
+};
+
+// OpenCV 4.6's connectedComponentsWithStats takes twelve times as long as its labelling
+// alone (121 against 10 us on a 140-pixel square, measured here), which made it most of the
+// tracker's time. So the components are labelled by OpenCV and their statistics summed here,
+// in one pass; they are the same numbers, in the same order.
+std::vector<Component> componentsOf(const cv::Mat& mask) {
+  cv::Mat components;
+  const int count = cv::connectedComponents(mask, components, 8, CV_32S);
+  std::vector<Component> found(static_cast<std::size_t>(std::max(count, 1)));
+  for (int y = 0; y < components.rows; ++y) {
+    const int* row = components.ptr<int>(y);
+    for (int x = 0; x < components.cols; ++x) {
+      if (row[x] == 0) continue;
+      Component& c = found[static_cast<std::size_t>(row[x])];
+      if (c.area == 0) {
+        c.x0 = c.x1 = x;
+        c.y0 = y;
+      }
+      ++c.area;
+      c.x0 = std::min(c.x0, x);
+      c.x1 = std::max(c.x1, x);
+      c.y1 = y;
+      c.sum_x += static_cast<std::uint64_t>(x);
+      c.sum_y += static_cast<std::uint64_t>(y);
+    }
+  }
+  return found;
+}
+
 void findBlobsOf(const cv::Mat& labels, ColourBit bit, MarkerColour colour, const BlobOptions& options,
                  const cv::Rect& area, std::vector<MarkerBlob>& blobs) {
   cv::Mat mask;
   cv::compare(labels(area) & bit, 0, mask, cv::CMP_NE);
-  cv::Mat components, stats, centroids;
-  const int count = cv::connectedComponentsWithStats(mask, components, stats, centroids, 8, CV_32S);
-  for (int i = 1; i < count; ++i) {
-    const int blob_area = stats.at<int>(i, cv::CC_STAT_AREA);
-    if (blob_area < options.min_area || blob_area > options.max_area) continue;
-    const cv::Rect box(stats.at<int>(i, cv::CC_STAT_LEFT) + area.x,
-                       stats.at<int>(i, cv::CC_STAT_TOP) + area.y, stats.at<int>(i, cv::CC_STAT_WIDTH),
-                       stats.at<int>(i, cv::CC_STAT_HEIGHT));
+  const std::vector<Component> components = componentsOf(mask);
+  for (std::size_t i = 1; i < components.size(); ++i) {
+    const Component& c = components[i];
+    if (c.area < options.min_area || c.area > options.max_area) continue;
+    const cv::Rect box(c.x0 + area.x, c.y0 + area.y, c.x1 - c.x0 + 1, c.y1 - c.y0 + 1);
     if (yellowSurround(labels, box) < options.min_yellow_surround) continue;
-    blobs.push_back({colour,
-                     Vector2(centroids.at<double>(i, 0) + area.x, centroids.at<double>(i, 1) + area.y),
-                     blob_area, box});
+    const double n = c.area;
+    blobs.push_back(
+        {colour,
+         Vector2(static_cast<double>(c.sum_x) / n + area.x, static_cast<double>(c.sum_y) / n + area.y),
+         c.area, box});
   }
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/units.h"
 #include "sim/stereo_renderer.h"
@@ -116,6 +117,46 @@ TEST(Segmentation, LabelsTheBandsColoursWhereTheMarkersAre) {
   const auto yellow =
       testRig().left.project(T_left_band * Vector3(0.009, 0.04 * std::cos(0.5), 0.04 * std::sin(0.5)));
   EXPECT_EQ(labels.at<std::uint8_t>(cvRound(yellow->y()), cvRound(yellow->x())), kYellowBit);
+}
+
+TEST(MarkerBlobs, AreOpenCVsComponentsWithTheirStatistics) {
+  // Random labels, noisy enough to make components of every shape (both colours on some
+  // pixels), read in a region away from the image's corner; every filter off.
+  cv::Mat labels(120, 160, CV_8U);
+  cv::RNG rng(7);
+  rng.fill(labels, cv::RNG::UNIFORM, 0, 8);
+  cv::Mat speckle(labels.size(), CV_8U);
+  rng.fill(speckle, cv::RNG::UNIFORM, 0, 3);
+  labels.setTo(0, speckle == 0);
+  const cv::Rect roi(13, 7, 131, 97);
+  BlobOptions everything;
+  everything.min_area = 0;
+  everything.max_area = 1 << 30;
+  everything.min_yellow_surround = 0.0;
+  const std::vector<MarkerBlob> blobs = findMarkerBlobs(labels, everything, roi);
+
+  std::vector<MarkerBlob> expected;
+  for (const auto& [bit, colour] :
+       {std::pair{kRedBit, MarkerColour::kRed}, std::pair{kGreenBit, MarkerColour::kGreen}}) {
+    cv::Mat mask, components, stats, centroids;
+    cv::compare(labels(roi) & bit, 0, mask, cv::CMP_NE);
+    const int count = cv::connectedComponentsWithStats(mask, components, stats, centroids, 8, CV_32S);
+    for (int i = 1; i < count; ++i) {
+      expected.push_back(
+          {colour, Vector2(centroids.at<double>(i, 0) + roi.x, centroids.at<double>(i, 1) + roi.y),
+           stats.at<int>(i, cv::CC_STAT_AREA),
+           cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT) + roi.x, stats.at<int>(i, cv::CC_STAT_TOP) + roi.y,
+                    stats.at<int>(i, cv::CC_STAT_WIDTH), stats.at<int>(i, cv::CC_STAT_HEIGHT))});
+    }
+  }
+  ASSERT_GT(expected.size(), 100U);
+  ASSERT_EQ(blobs.size(), expected.size());
+  for (std::size_t i = 0; i < blobs.size(); ++i) {
+    EXPECT_EQ(blobs[i].colour, expected[i].colour) << i;
+    EXPECT_EQ(blobs[i].area, expected[i].area) << i;
+    EXPECT_EQ(blobs[i].box, expected[i].box) << i;
+    EXPECT_EQ(blobs[i].uv, expected[i].uv) << i;  // exactly: the same sums, divided alike
+  }
 }
 
 TEST(BandInitialization, RecoversThePoseOfABandRenderedWithoutNoise) {
