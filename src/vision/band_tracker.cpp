@@ -103,13 +103,11 @@ BandTracker::BandTracker(const BandSpec& spec, const StereoRig& rig, TrackerOpti
       options_(options),
       segmenter_(spec.colours),
       markers_(spec.markers()),
-      rng_(options.seed),
-      filter_(options.smoothing) {}
+      rng_(options.seed) {}
 
 void BandTracker::reset() {
   previous_.reset();
   before_previous_.reset();
-  filter_.reset();
 }
 
 void BandTracker::setColours(const BandColours& colours) {
@@ -151,11 +149,6 @@ TrackResult BandTracker::track(const StereoFrame& frame) {
   result.time = frame.time;
   if (result.status == TrackingStatus::kLost) result.T_left_band.reset();
   remember(result);
-  if (options_.method == Method::kBest && options_.smooth_poses && result.T_left_band && result.covariance) {
-    const FilteredPose filtered = filter_.update(frame.time, *result.T_left_band, *result.covariance);
-    result.T_left_band = filtered.T_left_band;
-    result.covariance = filtered.covariance;
-  }
   return result;
 }
 

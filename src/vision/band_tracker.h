@@ -40,7 +40,6 @@
 #include "vision/band_initialization.h"
 #include "vision/band_spec.h"
 #include "vision/markers.h"
-#include "vision/pose_filter.h"
 #include "vision/segmentation.h"
 #include "vision/stereo_frame.h"
 #include "vision/stereo_rig.h"
@@ -75,10 +74,6 @@ struct TrackerOptions {
   double min_tracking_quality = 0.75;
   int roi_margin_px = 40;
   double max_refine_view_angle_deg = 70.0;  ///< markers seen more obliquely are not used
-  /// Each pose is smoothed over time by a constant-velocity Kalman filter (pose_filter.h):
-  /// what the result gives, while the next frame's search starts from the poses as measured.
-  bool smooth_poses = true;
-  PoseFilterOptions smoothing;
   InitializationOptions initialization;
   BlobOptions blobs;
 };
@@ -145,8 +140,7 @@ class BandTracker {
   Segmenter segmenter_;
   std::vector<BandMarker> markers_;  // red then green
   std::mt19937_64 rng_;
-  std::optional<Transform3> previous_, before_previous_;  ///< as measured, before smoothing
-  PoseFilter filter_;
+  std::optional<Transform3> previous_, before_previous_;
   cv::Mat left_labels_, right_labels_;
   FrameRegions read_;
 };
