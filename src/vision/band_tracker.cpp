@@ -2,7 +2,6 @@
 #include "vision/band_tracker.h"
 
 #include <Eigen/Cholesky>
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -172,27 +171,9 @@ void BandTracker::segment(const StereoFrame& frame, bool right, const cv::Rect& 
   const cv::Mat& image = right ? frame.right : frame.left;
   const cv::Rect whole(0, 0, image.cols, image.rows);
   const cv::Rect area = region.area() > 0 ? (region & whole) : whole;
-  cv::Mat& labels = right ? right_labels_ : left_labels_;
-  cv::Rect read_area = area;
-  if (options_.method == Method::kBest && options_.denoise_sigma_px > 0.0) {
-    // Smoothed from the region and a margin only, reflected at the margin's edge (which is
-    // either the image's own edge or beyond what is segmented): the labels are then the same
-    // whatever region is read, and a recording of what was read replays them exactly.
-    const int radius = static_cast<int>(std::lround(2.0 * options_.denoise_sigma_px));
-    const cv::Rect padded =
-        cv::Rect(area.x - radius, area.y - radius, area.width + 2 * radius, area.height + 2 * radius) & whole;
-    denoised_.create(image.size(), CV_8UC3);
-    cv::Mat smoothed = denoised_(padded);
-    cv::GaussianBlur(image(padded), smoothed, cv::Size(2 * radius + 1, 2 * radius + 1),
-                     options_.denoise_sigma_px, options_.denoise_sigma_px,
-                     cv::BORDER_REFLECT_101 | cv::BORDER_ISOLATED);
-    segmenter_.segment(denoised_, labels, area);
-    read_area = padded;
-  } else {
-    segmenter_.segment(image, labels, area);
-  }
+  segmenter_.segment(image, right ? right_labels_ : left_labels_, area);
   cv::Rect& read = right ? read_.right : read_.left;
-  read = read.area() > 0 ? (read | read_area) : read_area;
+  read = read.area() > 0 ? (read | area) : area;
 }
 
 TrackResult BandTracker::trackPaper(const StereoFrame& frame) {

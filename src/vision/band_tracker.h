@@ -74,10 +74,6 @@ struct TrackerOptions {
   double min_tracking_quality = 0.75;
   int roi_margin_px = 40;
   double max_refine_view_angle_deg = 70.0;  ///< markers seen more obliquely are not used
-  /// The images are smoothed by a Gaussian of this sd (a kernel of twice it each side) before
-  /// they are segmented, so that the sensor's noise does not decide a marker's edge pixel by
-  /// pixel; 0 segments them as they came (docs/vision.md).
-  double denoise_sigma_px = 0.8;
   InitializationOptions initialization;
   BlobOptions blobs;
 };
@@ -146,7 +142,6 @@ class BandTracker {
   std::mt19937_64 rng_;
   std::optional<Transform3> previous_, before_previous_;
   cv::Mat left_labels_, right_labels_;
-  cv::Mat denoised_;  ///< the smoothed image, where it was smoothed
   FrameRegions read_;
 };
 
