@@ -434,6 +434,9 @@ TEST(ColourKeeping, InAWarmDimRoomTheColoursAreLearnedOnceTheBandIsLost) {
   EXPECT_EQ(learned, 1);
   EXPECT_LE(kept.lost_while_visible, 30 + 12);  // the second before, then at most 10 % of the rest
   EXPECT_LT(kept.position_rms_mm, 1.5);
+  // A pose turned by one marker's step about the band's axis keeps the position: only the
+  // rotation shows such a lock (docs/vision.md).
+  EXPECT_LT(kept.rotation_rms_deg, 2.0);
   EXPECT_EQ(kept.poses_while_invisible, 0);
 }
 
