@@ -97,14 +97,6 @@ const char* statusName(TrackingStatus status) {
   return "lost";
 }
 
-TrackerOptions withLabelledCentres(TrackerOptions options) {
-  options.soft_blob_centres = false;
-  options.max_jump_deg = 360.0;
-  options.max_jump_m = 1e9;
-  options.pose_noise_prior_px = 0.25;
-  return options;
-}
-
 BandTracker::BandTracker(const BandSpec& spec, const StereoRig& rig, TrackerOptions options)
     : spec_(spec),
       rig_(rig),
@@ -416,21 +408,16 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
   TrackResult result;
   const auto attempt = [&](const Transform3& start, bool full_frame_labels) -> bool {
     std::vector<MarkerBlob> left, right;
-    cv::Rect left_roi, right_roi;  // the whole images when empty
     if (full_frame_labels) {
       left = findMarkerBlobs(left_labels_, options_.blobs);
       right = findMarkerBlobs(right_labels_, options_.blobs);
     } else {
-      left_roi = regionAround(start, false);
-      right_roi = regionAround(start, true);
+      const cv::Rect left_roi = regionAround(start, false);
+      const cv::Rect right_roi = regionAround(start, true);
       segment(frame, false, left_roi.area() > 0 ? left_roi : cv::Rect(0, 0, 1, 1));
       segment(frame, true, right_roi.area() > 0 ? right_roi : cv::Rect(0, 0, 1, 1));
       left = findMarkerBlobs(left_labels_, options_.blobs, left_roi);
       right = findMarkerBlobs(right_labels_, options_.blobs, right_roi);
-    }
-    if (options_.soft_blob_centres) {
-      refineBlobCentres(frame.left, left_labels_, left_roi, left);
-      refineBlobCentres(frame.right, right_labels_, right_roi, right);
     }
     int visible = 0;
     Transform3 T = start;
@@ -469,15 +456,6 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
       result.why_lost = "the markers do not fit the band model";
       return false;
     }
-    // The red markers repeat every 60 degrees about the band's axis: a fresh fit through red
-    // ones alone may be turned by a marker's step. The green marker is the one that tells.
-    if (full_frame_labels &&
-        std::none_of(associations.begin(), associations.end(), [&](const Association& a) {
-          return markers_[static_cast<std::size_t>(a.marker)].colour == MarkerColour::kGreen;
-        })) {
-      result.why_lost = "the green marker does not fit where the band model puts it";
-      return false;
-    }
     result.T_left_band = T;
     result.why_lost.clear();
     result.markers_used = static_cast<int>(associations.size());
@@ -513,17 +491,6 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
   const bool found = attempt(*initial, true);
   if (tracked && (!found || tracked->markers_used >= result.markers_used)) return *tracked;
   if (!found) return result;
-  // The band was followed into the last frame, and a fit far from where it should be now
-  // is more likely one of the band's near symmetries, fit through few markers, than a jump no
-  // hand makes in a frame. Then this frame is lost, and the next initializes afresh.
-  if (prediction && result.markers_used < options_.min_unexpected_markers &&
-      (radToDeg(rotationDistance(*result.T_left_band, *prediction)) > options_.max_jump_deg ||
-       (result.T_left_band->translation() - prediction->translation()).norm() > options_.max_jump_m)) {
-    if (tracked) return *tracked;
-    TrackResult lost;
-    lost.why_lost = "a fresh fit far from the band's last pose";
-    return lost;
-  }
   result.status = TrackingStatus::kInitialized;
   return result;
 }

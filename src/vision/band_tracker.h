@@ -68,27 +68,15 @@ struct TrackerOptions {
   double max_rms_px = 1.0;
   /// What a marker's centre is believed to be off by in an image before its residuals say
   /// (sd per axis): blob centres of a blurred, partly covered marker (docs/vision.md).
-  double pose_noise_prior_px = 0.07;
+  double pose_noise_prior_px = 0.25;
   /// A tracked pose that associates fewer of its visible markers competes with a fresh
   /// initialization.
   double min_tracking_quality = 0.75;
-  /// A fresh initialization this far from the prediction of a band tracked into the last
-  /// frame is taken only with this many markers.
-  double max_jump_deg = 15.0;
-  double max_jump_m = 0.03;
-  int min_unexpected_markers = 10;
   int roi_margin_px = 40;
-  /// Marker centres from each pixel's share of marker colour (refineBlobCentres()), not from
-  /// the labelled pixels alone. Sessions recorded before it replay without it.
-  bool soft_blob_centres = true;
   double max_refine_view_angle_deg = 70.0;  ///< markers seen more obliquely are not used
   InitializationOptions initialization;
   BlobOptions blobs;
 };
-
-/// `options` with marker centres from their labelled pixels, as the tracker ran before soft
-/// centres: no jump check, and its noise prior (0.25 px). Sessions recorded then replay with it.
-TrackerOptions withLabelledCentres(TrackerOptions options);
 
 struct TrackResult {
   Timestamp time;
