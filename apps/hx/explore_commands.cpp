@@ -507,6 +507,7 @@ int runSessionInfo(const SessionOptions& options) {
   json["band_colours"] = {{"follows_light", info.config.learns_band_colours},
                           {"learned", info.colours_learned},
                           {"adapted", info.colours_adapted}};
+  json["blob_centres"] = info.config.soft_blob_centres ? "soft" : "labelled";
   json["file_bytes"] = info.file_bytes;
   json["source"] = record::sessionSourceName(info.config.source);
   if (info.config.source == record::SessionSource::kLive) {

@@ -63,6 +63,9 @@ class ExplorationPlayback {
   /// Whether the session learned and adapted the band's colours (BandColourKeeper); sessions
   /// recorded before it could did not, and replay the same without.
   virtual bool learnsBandColours() const = 0;
+  /// Whether the session's tracker took soft marker centres (vision::TrackerOptions); sessions
+  /// recorded before it did not, and replay the same without.
+  virtual bool softBlobCentres() const = 0;
 };
 
 }  // namespace hx::explore

@@ -36,6 +36,9 @@ struct PipelineOptions {
   bool learn_band_colours = false;
   /// The band's colours are learned ones (a colours file): they adapt from the first frame.
   bool band_colours_learned = false;
+  /// The tracker's marker centres from each pixel's share of marker colour; sessions recorded
+  /// before it replay with labelled centres (vision::withLabelledCentres()).
+  bool soft_blob_centres = true;
   /// The calibration by touch, for the contacts' covariance (SessionOptions); may be null.
   const calibration::HandCalibration* hand_calibration = nullptr;
 };

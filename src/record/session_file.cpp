@@ -255,6 +255,8 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   info.complete = metaValue(db, file, "complete") == "1";
   Statement learning(db, file, "SELECT value FROM meta WHERE key = 'band_colours'");
   info.config.learns_band_colours = learning.step() && learning.text(0) == "learned";
+  Statement centres(db, file, "SELECT value FROM meta WHERE key = 'blob_centres'");
+  info.config.soft_blob_centres = centres.step() && centres.text(0) == "soft";
   // Sessions before live recording have no source: simulated.
   Statement source(db, file, "SELECT value FROM meta WHERE key = 'source'");
   const std::string source_name = source.step() ? source.text(0) : "simulation";
@@ -431,6 +433,7 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
         {"created_utc", utcNow()},
         {"frames", frameStorageName(config.frames)},
         {"band_colours", config.learns_band_colours ? "learned" : "fixed"},
+        {"blob_centres", config.soft_blob_centres ? "soft" : "labelled"},
         {"complete", "0"}};
     for (const auto& [key, value] : values) meta.bind(1, std::string(key)).bind(2, value).run();
     if (config.source == SessionSource::kLive) {

@@ -72,6 +72,10 @@ struct SessionConfig {
   /// `band_colours`: `learned`). Files from before it could have no such key and replay with
   /// the spec's colours, as they ran.
   bool learns_band_colours = true;
+  /// The tracker took marker centres from each pixel's share of marker colour (meta
+  /// `blob_centres`: `soft`). Files from before have no such key and replay with labelled
+  /// centres, as they ran.
+  bool soft_blob_centres = true;
   /// A live session's setup (explore::LiveSetup), with its calibrations as their files' text.
   struct Live {
     std::string glove, glove_profile, cameras, band;
@@ -174,6 +178,7 @@ class SessionPlayback : public explore::ExplorationPlayback {
   std::optional<Event> next() override;
   void checkRendered(const vision::StereoFrame& frame) override;
   bool learnsBandColours() const override { return info_.config.learns_band_colours; }
+  bool softBlobCentres() const override { return info_.config.soft_blob_centres; }
 
  private:
   std::filesystem::path file_;

@@ -161,6 +161,7 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   // from before sessions could replays without.
   options.learn_band_colours =
       method == Method::kBest && (playback_ == nullptr || playback_->learnsBandColours());
+  options.soft_blob_centres = playback_ == nullptr || playback_->softBlobCentres();
   // The best method goes on to calibrate by touch; the paper's keeps its two poses. A robot
   // whose band is tracked may calibrate its band's mount by touch.
   const bool by_touch =

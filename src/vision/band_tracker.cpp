@@ -2,6 +2,7 @@
 #include "vision/band_tracker.h"
 
 #include <Eigen/Cholesky>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -83,6 +84,34 @@ struct RedCoverage {
   }
 };
 
+// The sensor noise (sd, grey levels) of an image within `region`, from the median magnitude
+// of its second differences (Immerkaer's mask, whose response to white noise has 6 sd): the
+// median ignores the edges of band and markers, which are a minority of the pixels. The
+// responses are whole numbers, so the median is read within its unit, as grouped data are.
+double greyNoiseSd(const cv::Mat& bgr, const cv::Rect& region) {
+  if (region.width < 8 || region.height < 8) return 0.0;  // and so n > 0 below
+  cv::Mat grey, response;
+  cv::cvtColor(bgr(region), grey, cv::COLOR_BGR2GRAY);
+  const cv::Mat1f mask = (cv::Mat1f(3, 3) << 1, -2, 1, -2, 4, -2, 1, -2, 1);
+  cv::filter2D(grey, response, CV_16S, mask, cv::Point(-1, -1), 0.0, cv::BORDER_REPLICATE);
+  std::vector<int> counts(16 * 255 + 1, 0);
+  int n = 0;
+  for (int y = 1; y < response.rows - 1; ++y) {
+    const std::int16_t* row = response.ptr<std::int16_t>(y);
+    for (int x = 1; x < response.cols - 1; ++x, ++n)
+      ++counts[static_cast<std::size_t>(std::abs(static_cast<int>(row[x])))];
+  }
+  double below = 0.0;
+  for (std::size_t m = 0; m < counts.size(); ++m) {
+    if (below + counts[m] >= n / 2.0) {
+      const double median = std::max(0.0, static_cast<double>(m) - 0.5 + (n / 2.0 - below) / counts[m]);
+      return median / (6.0 * 0.6745);
+    }
+    below += counts[m];
+  }
+  return 0.0;
+}
+
 }  // namespace
 
 const char* statusName(TrackingStatus status) {
@@ -95,6 +124,14 @@ const char* statusName(TrackingStatus status) {
       return "lost";
   }
   return "lost";
+}
+
+TrackerOptions withLabelledCentres(TrackerOptions options) {
+  options.soft_blob_centres = false;
+  options.max_jump_deg = 360.0;
+  options.max_jump_m = 1e9;
+  options.fresh_fit_needs_green = false;
+  return options;
 }
 
 BandTracker::BandTracker(const BandSpec& spec, const StereoRig& rig, TrackerOptions options)
@@ -394,7 +431,7 @@ BandTracker::Refined BandTracker::refine(const Transform3& T_start,
   refined.rms_px = r.size() > 0 ? std::sqrt(r.squaredNorm() / (n / 2.0)) : 0.0;
   // The pixel noise: what the residuals show beyond the six they fit, pooled with a prior
   // of a few degrees of freedom so that a fit of few markers does not claim to be exact.
-  const double prior_dof = 4.0, prior_sd_px = options_.pose_noise_prior_px;
+  const double prior_dof = 4.0, prior_sd_px = frame_prior_px_;
   const double weighted_squares = w.size() == r.size() ? r.cwiseProduct(w).dot(r) : r.squaredNorm();
   const double noise_px2 =
       (weighted_squares + prior_dof * prior_sd_px * prior_sd_px) / std::max(1.0, n - 6.0 + prior_dof);
@@ -408,16 +445,30 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
   TrackResult result;
   const auto attempt = [&](const Transform3& start, bool full_frame_labels) -> bool {
     std::vector<MarkerBlob> left, right;
+    cv::Rect left_roi, right_roi;  // the whole images when empty
     if (full_frame_labels) {
       left = findMarkerBlobs(left_labels_, options_.blobs);
       right = findMarkerBlobs(right_labels_, options_.blobs);
     } else {
-      const cv::Rect left_roi = regionAround(start, false);
-      const cv::Rect right_roi = regionAround(start, true);
+      left_roi = regionAround(start, false);
+      right_roi = regionAround(start, true);
       segment(frame, false, left_roi.area() > 0 ? left_roi : cv::Rect(0, 0, 1, 1));
       segment(frame, true, right_roi.area() > 0 ? right_roi : cv::Rect(0, 0, 1, 1));
       left = findMarkerBlobs(left_labels_, options_.blobs, left_roi);
       right = findMarkerBlobs(right_labels_, options_.blobs, right_roi);
+    }
+    if (options_.soft_blob_centres) {
+      refineBlobCentres(frame.left, left_labels_, left_roi, left);
+      refineBlobCentres(frame.right, right_labels_, right_roi, right);
+      // The noise around the band, read where the tracker read this frame anyway.
+      const cv::Rect around_left = full_frame_labels ? regionAround(start, false) : left_roi;
+      const cv::Rect around_right = full_frame_labels ? regionAround(start, true) : right_roi;
+      const double noise =
+          0.5 * (greyNoiseSd(frame.left, around_left) + greyNoiseSd(frame.right, around_right));
+      frame_prior_px_ =
+          std::max(options_.min_pose_noise_prior_px, options_.pose_noise_prior_per_grey_sd * noise);
+    } else {
+      frame_prior_px_ = options_.pose_noise_prior_px;
     }
     int visible = 0;
     Transform3 T = start;
@@ -456,6 +507,15 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
       result.why_lost = "the markers do not fit the band model";
       return false;
     }
+    // The red markers repeat every 60 degrees about the band's axis: a fresh fit through red
+    // ones alone may be turned by a marker's step. The green marker is the one that tells.
+    if (full_frame_labels && options_.fresh_fit_needs_green &&
+        std::none_of(associations.begin(), associations.end(), [&](const Association& a) {
+          return markers_[static_cast<std::size_t>(a.marker)].colour == MarkerColour::kGreen;
+        })) {
+      result.why_lost = "the green marker does not fit where the band model puts it";
+      return false;
+    }
     result.T_left_band = T;
     result.why_lost.clear();
     result.markers_used = static_cast<int>(associations.size());
@@ -491,6 +551,17 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
   const bool found = attempt(*initial, true);
   if (tracked && (!found || tracked->markers_used >= result.markers_used)) return *tracked;
   if (!found) return result;
+  // The band was followed into the last frame, and a fit far from where it should be now
+  // is more likely one of the band's near symmetries, fit through few markers, than a jump no
+  // hand makes in a frame. Then this frame is lost, and the next initializes afresh.
+  if (prediction && result.markers_used < options_.min_unexpected_markers &&
+      (radToDeg(rotationDistance(*result.T_left_band, *prediction)) > options_.max_jump_deg ||
+       (result.T_left_band->translation() - prediction->translation()).norm() > options_.max_jump_m)) {
+    if (tracked) return *tracked;
+    TrackResult lost;
+    lost.why_lost = "a fresh fit far from the band's last pose";
+    return lost;
+  }
   result.status = TrackingStatus::kInitialized;
   return result;
 }

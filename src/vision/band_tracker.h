@@ -67,16 +67,37 @@ struct TrackerOptions {
   int min_associations = 5;
   double max_rms_px = 1.0;
   /// What a marker's centre is believed to be off by in an image before its residuals say
-  /// (sd per axis): blob centres of a blurred, partly covered marker (docs/vision.md).
+  /// (sd per axis): blob centres of a blurred, partly covered marker (docs/vision.md). With
+  /// labelled centres a fixed 0.25 px; with soft centres this many px per grey level of the
+  /// noise measured around the band in each frame, and at least the minimum: soft centres take
+  /// most of the noise out of each marker, but not what all markers share.
   double pose_noise_prior_px = 0.25;
+  double pose_noise_prior_per_grey_sd = 0.04;
+  double min_pose_noise_prior_px = 0.03;
   /// A tracked pose that associates fewer of its visible markers competes with a fresh
   /// initialization.
   double min_tracking_quality = 0.75;
+  /// A fresh initialization this far from the prediction of a band tracked into the last
+  /// frame is taken only with this many markers.
+  double max_jump_deg = 15.0;
+  double max_jump_m = 0.03;
+  int min_unexpected_markers = 10;
+  /// A fresh fit must explain the green marker: through red ones alone it may be turned by a
+  /// marker's step about the band's axis.
+  bool fresh_fit_needs_green = true;
   int roi_margin_px = 40;
+  /// Marker centres from each pixel's share of marker colour (refineBlobCentres()), not from
+  /// the labelled pixels alone. Sessions recorded before it replay without it.
+  bool soft_blob_centres = true;
   double max_refine_view_angle_deg = 70.0;  ///< markers seen more obliquely are not used
   InitializationOptions initialization;
   BlobOptions blobs;
 };
+
+/// `options` with marker centres from their labelled pixels, as the tracker ran before soft
+/// centres: a fixed noise prior, no jump check, no green marker asked of a fresh fit. Sessions
+/// recorded then replay with it.
+TrackerOptions withLabelledCentres(TrackerOptions options);
 
 struct TrackResult {
   Timestamp time;
@@ -143,6 +164,7 @@ class BandTracker {
   std::optional<Transform3> previous_, before_previous_;
   cv::Mat left_labels_, right_labels_;
   FrameRegions read_;
+  double frame_prior_px_ = 0.0;  // the pose noise prior for this frame's refinements
 };
 
 }  // namespace hx::vision

@@ -46,6 +46,13 @@ struct Component {
 // alone (121 against 10 us on a 140-pixel square, measured here), which made it most of the
 // tracker's time. So the components are labelled by OpenCV and their statistics summed here,
 // in one pass; they are the same numbers, in the same order.
+// A pixel's chromaticity, scaled to 0..255: its colour without its brightness, so that the
+// band's shading (darker where it turns away from the light) does not pass for marker colour.
+cv::Vec3d chromaticity(const cv::Vec3b& bgr) {
+  const cv::Vec3d c(bgr);
+  return c * (255.0 / (c[0] + c[1] + c[2] + 3.0));
+}
+
 std::vector<Component> componentsOf(const cv::Mat& mask) {
   cv::Mat components;
   const int count = cv::connectedComponents(mask, components, 8, CV_32S);
@@ -102,6 +109,71 @@ double projectedMarkerArea(const Camera& camera, const Transform3& T_camera_band
   double twice = 0.0;  // the shoelace formula
   for (int c = 0; c < 4; ++c) twice += uv[c].x() * uv[(c + 1) % 4].y() - uv[(c + 1) % 4].x() * uv[c].y();
   return std::abs(twice) / 2.0;
+}
+
+void refineBlobCentres(const cv::Mat& bgr, const cv::Mat& labels, const cv::Rect& area,
+                       std::vector<MarkerBlob>& blobs) {
+  CV_Assert(bgr.type() == CV_8UC3 && labels.type() == CV_8U && bgr.size() == labels.size());
+  const cv::Rect whole(0, 0, bgr.cols, bgr.rows);
+  const cv::Rect region = area.area() > 0 ? (area & whole) : whole;
+  constexpr int kPad = 2;  // the rim around the blob's box where the yellow is read
+  for (MarkerBlob& blob : blobs) {
+    const std::uint8_t bit = blob.colour == MarkerColour::kRed ? kRedBit : kGreenBit;
+    const cv::Rect window = cv::Rect(blob.box.x - kPad, blob.box.y - kPad, blob.box.width + 2 * kPad,
+                                     blob.box.height + 2 * kPad) &
+                            region;
+    // The marker's chromaticity from its labelled pixels, the yellow's from the window's rim.
+    cv::Vec3d marker(0, 0, 0), yellow(0, 0, 0);
+    int markers = 0, yellows = 0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+      const std::uint8_t* label = labels.ptr<std::uint8_t>(y);
+      const cv::Vec3b* colour = bgr.ptr<cv::Vec3b>(y);
+      for (int x = window.x; x < window.x + window.width; ++x) {
+        if ((label[x] & bit) && blob.box.contains({x, y})) {
+          marker += chromaticity(colour[x]);
+          ++markers;
+        } else if (label[x] == kYellowBit && !blob.box.contains({x, y})) {
+          yellow += chromaticity(colour[x]);
+          ++yellows;
+        }
+      }
+    }
+    if (markers == 0 || yellows < 8) continue;
+    marker /= markers;
+    yellow /= yellows;
+    const cv::Vec3d towards_yellow = yellow - marker;
+    const double contrast2 = towards_yellow.dot(towards_yellow);
+    if (contrast2 < 10.0 * 10.0) continue;  // too alike to tell shares apart
+    // Only the blob's pixels and the edge around them are read.
+    cv::Mat1b support(window.size(), std::uint8_t{0});
+    for (int y = std::max(window.y, blob.box.y); y < std::min(window.br().y, blob.box.br().y); ++y) {
+      const std::uint8_t* label = labels.ptr<std::uint8_t>(y);
+      for (int x = std::max(window.x, blob.box.x); x < std::min(window.br().x, blob.box.br().x); ++x)
+        if (label[x] & bit) support(y - window.y, x - window.x) = 1;
+    }
+    cv::dilate(support, support, cv::Mat());
+    double sum_w = 0.0, sum_x = 0.0, sum_y = 0.0;
+    for (int y = window.y; y < window.y + window.height; ++y) {
+      const std::uint8_t* label = labels.ptr<std::uint8_t>(y);
+      const cv::Vec3b* colour = bgr.ptr<cv::Vec3b>(y);
+      for (int x = window.x; x < window.x + window.width; ++x) {
+        if (!support(y - window.y, x - window.x)) continue;
+        if (label[x] & (kRedBit | kGreenBit) & ~bit) continue;
+        const cv::Vec3d v = chromaticity(colour[x]) - marker;
+        const double s = v.dot(towards_yellow) / contrast2;
+        // Its place between the marker (0) and the yellow (1) is its share of yellow; pixels of
+        // neither colour (a finger, the room) count for nothing.
+        const double off2 = v.dot(v) - s * s * contrast2;
+        if (off2 > 0.36 * contrast2) continue;
+        const double w = std::clamp(1.0 - s, 0.0, 1.0);
+        sum_w += w;
+        sum_x += w * x;
+        sum_y += w * y;
+      }
+    }
+    if (sum_w < 0.5 * blob.area) continue;
+    blob.uv = Vector2(sum_x / sum_w, sum_y / sum_w);
+  }
 }
 
 std::vector<MarkerBlob> findMarkerBlobs(const cv::Mat& labels, const BlobOptions& options,

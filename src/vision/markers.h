@@ -37,4 +37,14 @@ double projectedMarkerArea(const Camera& camera, const Transform3& T_camera_band
 std::vector<MarkerBlob> findMarkerBlobs(const cv::Mat& labels, const BlobOptions& options = {},
                                         const cv::Rect& roi = cv::Rect());
 
+/// Moves each blob's centre from the centroid of its labelled pixels to the centroid of its
+/// share of marker colour: read in the BGR image (`bgr`, whose labels these are), on the blob's
+/// pixels and one more around them, as a pixel's place between the marker's chromaticity and
+/// the yellow's around it (chromaticity, so that the band's shading does not count). A label says only "in"
+/// or "out", and in noise the pixels on a marker's edge flip between the two; the share changes smoothly with
+/// the noise, so the centre moves less (docs/vision.md). Reads only within `area` (the labelled region; the
+/// whole image when empty); a blob without enough yellow around it keeps its centre.
+void refineBlobCentres(const cv::Mat& bgr, const cv::Mat& labels, const cv::Rect& area,
+                       std::vector<MarkerBlob>& blobs);
+
 }  // namespace hx::vision

@@ -159,6 +159,82 @@ TEST(MarkerBlobs, AreOpenCVsComponentsWithTheirStatistics) {
   }
 }
 
+// A red square marker of `edge_px` on yellow, centred at `centre` to a fraction of a pixel:
+// each pixel mixes the two colours by how much of it the square covers, then gets noise. The
+// labels are what a segmentation would say: the nearer colour of the two.
+struct MarkerPatch {
+  cv::Mat bgr, labels;
+};
+MarkerPatch markerPatch(const Vector2& centre, double edge_px, const cv::Vec3d& yellow, const cv::Vec3d& red,
+                        double noise_sd, cv::RNG& rng) {
+  MarkerPatch patch{cv::Mat(40, 40, CV_8UC3), cv::Mat(40, 40, CV_8U)};
+  const auto overlap = [](double a0, double a1, double b0, double b1) {
+    return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+  };
+  const double half = edge_px / 2.0;
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 40; ++x) {
+      // Pixel (x, y) covers [x - 0.5, x + 0.5), as OpenCV's centroids count.
+      const double covered = overlap(x - 0.5, x + 0.5, centre.x() - half, centre.x() + half) *
+                             overlap(y - 0.5, y + 0.5, centre.y() - half, centre.y() + half);
+      const cv::Vec3d colour = covered * red + (1.0 - covered) * yellow;
+      cv::Vec3b& out = patch.bgr.at<cv::Vec3b>(y, x);
+      for (int c = 0; c < 3; ++c)
+        out[c] = cv::saturate_cast<std::uint8_t>(colour[c] + rng.gaussian(noise_sd));
+      const cv::Vec3d seen = cv::Vec3d(out);
+      patch.labels.at<std::uint8_t>(y, x) =
+          cv::norm(seen - red) < cv::norm(seen - yellow) ? kRedBit : kYellowBit;
+    }
+  }
+  return patch;
+}
+
+TEST(MarkerBlobs, SoftCentresMoveLessWithTheNoiseThanLabelledOnes) {
+  // The warm, dim room's colours (read from its renders: yellow BGR 1, 35, 56 and red 4, 8, 50,
+  // noise sd 6) and daylight's, on a marker of 8 pixels at a random place within a pixel.
+  // In the dim light the noise is a fifth of the colours' difference and decides the edge pixels
+  // either way; in daylight the shares are nearly exact.
+  struct Light {
+    const char* name;
+    cv::Vec3d yellow, red;
+    double noise_sd, at_most;  ///< the soft centres' RMS against the labelled ones'
+  };
+  for (const Light& light : {Light{"warm, dim", {1, 35, 56}, {4, 8, 50}, 6.0, 0.9},
+                             Light{"daylight", {20, 200, 220}, {30, 30, 200}, 2.5, 0.2}}) {
+    cv::RNG rng(11);
+    double labelled = 0.0, soft = 0.0;
+    int measured = 0;
+    for (int draw = 0; draw < 300; ++draw) {
+      const Vector2 centre(20.0 + rng.uniform(-0.5, 0.5), 20.0 + rng.uniform(-0.5, 0.5));
+      const MarkerPatch patch = markerPatch(centre, 8.0, light.yellow, light.red, light.noise_sd, rng);
+      std::vector<MarkerBlob> blobs = findMarkerBlobs(patch.labels, {.min_area = 30});
+      ASSERT_EQ(blobs.size(), 1U) << light.name << ", draw " << draw;
+      labelled += (blobs[0].uv - centre).squaredNorm();
+      refineBlobCentres(patch.bgr, patch.labels, cv::Rect(), blobs);
+      soft += (blobs[0].uv - centre).squaredNorm();
+      ++measured;
+    }
+    labelled = std::sqrt(labelled / measured);
+    soft = std::sqrt(soft / measured);
+    std::printf("%s: centre RMS %.3f px labelled, %.3f px soft\n", light.name, labelled, soft);
+    EXPECT_LT(soft, light.at_most * labelled) << light.name;
+  }
+}
+
+TEST(MarkerBlobs, SoftCentresIgnoreWhatIsNeitherMarkerNorYellow) {
+  // A dark hole beside the marker (the room seen past the band's edge, or a shadow): a centroid
+  // of "anything not yellow" would be pulled into it; the soft centre stays.
+  cv::RNG rng(3);
+  const Vector2 centre(20.3, 19.6);
+  MarkerPatch patch = markerPatch(centre, 8.0, {20, 200, 220}, {30, 30, 200}, 0.0, rng);
+  patch.bgr(cv::Rect(25, 14, 3, 12)).setTo(cv::Scalar(5, 5, 5));
+  patch.labels(cv::Rect(25, 14, 3, 12)).setTo(0);
+  std::vector<MarkerBlob> blobs = findMarkerBlobs(patch.labels, {.min_area = 30});
+  ASSERT_EQ(blobs.size(), 1U);
+  refineBlobCentres(patch.bgr, patch.labels, cv::Rect(), blobs);
+  EXPECT_LT((blobs[0].uv - centre).norm(), 0.05);
+}
+
 TEST(BandInitialization, RecoversThePoseOfABandRenderedWithoutNoise) {
   sim::StereoRenderer renderer(shippedBand(), testRig(), cleanScene());
   for (double roll_deg : {-100.0, -80.0, -60.0}) {
