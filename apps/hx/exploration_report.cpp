@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/units.h"
+#include "hand/hand_model.h"
 #include "shape/shape_json.h"
 
 namespace hx::cli {
@@ -151,6 +152,24 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
     report["tracking"]["position_rms_mm"] = rounded(simulation->position_rms_mm, 0.001);
     report["tracking"]["rotation_rms_deg"] = rounded(simulation->rotation_rms_deg, 0.001);
     report["glove"]["joint_rms_deg"] = rounded(simulation->joint_rms_deg, 0.001);
+    // How honest the claimed uncertainties were: the share of true errors inside the 95 %
+    // regions, and the mean squared distance (6 for a pose, 3 for a point, if exact).
+    const auto honesty = [](const std::optional<explore::CovarianceHonesty>& counted, const char* what) {
+      if (!counted) return nlohmann::ordered_json(nullptr);
+      return nlohmann::ordered_json{{what, counted->measured},
+                                    {"inside_95_pct", roundTo(100.0 * counted->inside_95, 0.1)},
+                                    {"mean_mahalanobis_sq", roundTo(counted->mean_mahalanobis_sq, 0.01)}};
+    };
+    report["truth"]["pose_covariance"] = honesty(simulation->pose_covariance, "poses");
+    report["truth"]["contact_covariance"] = honesty(simulation->contact_covariance, "contacts");
+    if (simulation->contact_covariance) {
+      nlohmann::ordered_json by_finger = nlohmann::ordered_json::object();
+      for (const hand::Finger finger : hand::kAllFingers) {
+        const auto& counted = simulation->contact_covariance_by_finger[static_cast<std::size_t>(finger)];
+        if (counted) by_finger[hand::fingerName(finger)] = honesty(counted, "contacts");
+      }
+      report["truth"]["contact_covariance"]["by_finger"] = by_finger;
+    }
     if (const auto& box = simulation->box) {
       report["box"] = {{"valid", box->valid},
                        {"edges_mm",

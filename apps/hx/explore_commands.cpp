@@ -127,6 +127,14 @@ void printReport(const nlohmann::ordered_json& report) {
   if (simulated) {
     std::cout << ", position RMS " << report["tracking"]["position_rms_mm"] << " mm, rotation RMS "
               << report["tracking"]["rotation_rms_deg"] << " deg";
+    // Whether the uncertainties claimed were honest: 95 % of the true errors inside is exact.
+    const nlohmann::ordered_json& truth = report["truth"];
+    for (const auto& [key, what] :
+         {std::pair{"pose_covariance", "poses"}, std::pair{"contact_covariance", "contacts"}}) {
+      if (truth[key].is_null()) continue;
+      std::cout << "\n  " << what << "' uncertainty: " << truth[key]["inside_95_pct"] << " % of "
+                << truth[key][what] << " true errors inside their 95 % region";
+    }
   }
   if (!report["band_colours"]["learned"].empty() || report["band_colours"]["adapted"] != 0) {
     std::cout << "\n  band colours: learned " << report["band_colours"]["learned"].size() << " time(s)";

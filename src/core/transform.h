@@ -23,6 +23,8 @@ using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 /// A 3-D normal's 95 % region is the ellipsoid x' C^-1 x <= this (chi-square, 3 degrees of freedom).
 inline constexpr double kChiSquare3Dof95 = 7.8147;
+/// A pose's (6 degrees of freedom) 95 % region: x' C^-1 x <= this.
+inline constexpr double kChiSquare6Dof95 = 12.592;
 
 /// The matrix of the cross product with `v`: skew(v) * u = v x u.
 Matrix3 skew(const Vector3& v);

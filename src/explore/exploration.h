@@ -37,6 +37,9 @@ struct TrackedFrame {
   bool band_visible = false;  ///< the truth: visible enough to track
   double position_error_mm = std::numeric_limits<double>::quiet_NaN();  ///< NaN when lost
   double rotation_error_deg = std::numeric_limits<double>::quiet_NaN();
+  /// The true pose's squared Mahalanobis distance under the tracker's covariance
+  /// (vision::poseErrorMahalanobisSq); NaN when lost or without a covariance (paper mode).
+  double pose_mahalanobis_sq = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// What only a simulation knows of an exploration, to measure it by: the object, and how far

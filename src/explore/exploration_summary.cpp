@@ -12,7 +12,51 @@ namespace hx::explore {
 
 namespace {
 
-SimulationErrors simulationErrors(const ExplorationTruth& truth, const std::vector<Vector3>& points) {
+/// Sums squared Mahalanobis distances against their 95 % bound (a point's, unless told).
+class HonestyCount {
+ public:
+  explicit HonestyCount(double bound_95 = kChiSquare3Dof95) : bound_95_(bound_95) {}
+  void add(double mahalanobis_sq) {
+    sum_ += mahalanobis_sq;
+    inside_ += mahalanobis_sq <= bound_95_ ? 1 : 0;
+    ++measured_;
+  }
+  std::optional<CovarianceHonesty> result() const {
+    if (measured_ == 0) return std::nullopt;
+    const auto n = static_cast<double>(measured_);
+    return CovarianceHonesty{measured_, static_cast<double>(inside_) / n, sum_ / n};
+  }
+
+ private:
+  double bound_95_;
+  double sum_ = 0.0;
+  long long inside_ = 0, measured_ = 0;
+};
+
+void measureHonesty(const ExplorationTruth& truth, const std::vector<ContactPoint>& contacts,
+                    SimulationErrors& errors) {
+  HonestyCount poses(kChiSquare6Dof95);
+  for (const TrackedFrame& frame : truth.tracked_frames)
+    if (std::isfinite(frame.pose_mahalanobis_sq)) poses.add(frame.pose_mahalanobis_sq);
+  errors.pose_covariance = poses.result();
+  // The truth keeps one fingertip per contact, in the session's order.
+  if (truth.contact_fingertips.size() != contacts.size()) return;
+  HonestyCount all;
+  std::array<HonestyCount, hand::kFingerCount> by_finger;
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    if (!contacts[i].covariance_complete) continue;
+    const Vector3 error = contacts[i].p_world - truth.contact_fingertips[i];
+    const double d2 = error.dot(contacts[i].covariance.ldlt().solve(error));
+    all.add(d2);
+    by_finger[static_cast<std::size_t>(contacts[i].finger)].add(d2);
+  }
+  errors.contact_covariance = all.result();
+  for (std::size_t f = 0; f < by_finger.size(); ++f)
+    errors.contact_covariance_by_finger[f] = by_finger[f].result();
+}
+
+SimulationErrors simulationErrors(const ExplorationTruth& truth, const std::vector<ContactPoint>& contacts,
+                                  const std::vector<Vector3>& points) {
   SimulationErrors errors;
   errors.seed = truth.seed;
   errors.person = truth.person;
@@ -33,6 +77,7 @@ SimulationErrors simulationErrors(const ExplorationTruth& truth, const std::vect
   if (truth.joint_errors > 0)
     errors.joint_rms_deg =
         radToDeg(std::sqrt(truth.joint_error_sum_rad2 / static_cast<double>(truth.joint_errors)));
+  measureHonesty(truth, contacts, errors);
   if (truth.solid) errors.box = fitUprightBox(points);
   return errors;
 }
@@ -92,7 +137,7 @@ ExplorationSummary summarize(const Exploration& exploration) {
     summary.shape_error = e.what();
   }
   if (truth != nullptr) {
-    summary.simulation = simulationErrors(*truth, points);
+    summary.simulation = simulationErrors(*truth, session.contacts(), points);
     if (summary.shape && !truth->surface.triangles.empty()) {
       summary.simulation->shape = shapeErrors(*summary.shape, truth->surface, points);
     }

@@ -5,6 +5,7 @@
 /// is written from it at the edge.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,13 +29,28 @@ struct ShapeErrors {
   double coverage = 0.0;     ///< the share of the true surface within 5 mm of a contact
 };
 
+/// How honest claimed uncertainties were against the true errors: how many were measured, the
+/// share inside their 95 % region (95 % if exact), and the mean squared Mahalanobis distance
+/// (the degrees of freedom if exact).
+struct CovarianceHonesty {
+  long long measured = 0;
+  double inside_95 = 0.0;
+  double mean_mahalanobis_sq = 0.0;
+};
+
 /// What only a simulation knows: how far the result, the tracker and the glove were off.
 struct SimulationErrors {
   std::uint64_t seed = 0;
   TruthError truth;                       ///< of the points against the true geometry
   std::optional<double> position_rms_mm;  ///< of the tracked band poses; none when never tracked
   std::optional<double> rotation_rms_deg;
-  std::optional<double> joint_rms_deg;           ///< of the glove's sensed joints at the contacts
+  std::optional<double> joint_rms_deg;  ///< of the glove's sensed joints at the contacts
+  /// The tracker's pose covariances against the true poses (best mode; none without any).
+  std::optional<CovarianceHonesty> pose_covariance;
+  /// Each contact's covariance against its true fingertip, over the contacts whose covariance is
+  /// complete, and per finger (none for a finger without such contacts).
+  std::optional<CovarianceHonesty> contact_covariance;
+  std::array<std::optional<CovarianceHonesty>, hand::kFingerCount> contact_covariance_by_finger;
   std::optional<BoxFit> box;                     ///< the upright box fitted to a 3D object's points
   std::optional<ShapeErrors> shape;              ///< of the fitted shape, for a 3D object
   std::optional<SurfaceProgress> surface;        ///< of the touched surface, for a 3D object

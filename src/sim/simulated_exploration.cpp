@@ -437,6 +437,7 @@ bool SimulatedExploration::step() {
     tracked.position_error_mm =
         mToMm((last_track.T_left_band->translation() - T_left_band.translation()).norm());
     tracked.rotation_error_deg = radToDeg(rotationDistance(*last_track.T_left_band, T_left_band));
+    tracked.pose_mahalanobis_sq = vision::poseErrorMahalanobisSq(last_track, T_left_band);
   }
   truth_.tracked_frames.push_back(tracked);
   addContactTruth();

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/error.h"
 #include "core/units.h"
@@ -132,6 +133,15 @@ TrackerOptions withLabelledCentres(TrackerOptions options) {
   options.max_jump_m = 1e9;
   options.fresh_fit_needs_green = false;
   return options;
+}
+
+double poseErrorMahalanobisSq(const TrackResult& result, const Transform3& T_left_band_true) {
+  if (!result.T_left_band || !result.covariance) return std::numeric_limits<double>::quiet_NaN();
+  const Transform3 T_estimate_true = result.T_left_band->inverse() * T_left_band_true;
+  const Eigen::AngleAxisd turn(T_estimate_true.rotation());
+  Vector6 error;
+  error << turn.angle() * turn.axis(), T_estimate_true.translation();
+  return error.dot(result.covariance->ldlt().solve(error));
 }
 
 BandTracker::BandTracker(const BandSpec& spec, const StereoRig& rig, TrackerOptions options)

@@ -115,6 +115,12 @@ struct TrackResult {
   std::string why_lost;
 };
 
+/// How far the true pose lies from a result's pose, measured by the result's covariance: the
+/// squared Mahalanobis distance of the twist from T_left_band to T_left_band_true (about 6 on
+/// average when the covariance is exact; its 95 % ellipsoid is 12.592). NaN when the result
+/// has no pose or no covariance.
+double poseErrorMahalanobisSq(const TrackResult& result, const Transform3& T_left_band_true);
+
 class BandTracker {
  public:
   BandTracker(const BandSpec& spec, const StereoRig& rig, TrackerOptions options = {});

@@ -176,6 +176,33 @@ TEST(HxCli, ExploreWritesTheCloudThePlotAndTheReportKeys) {
   }
   EXPECT_TRUE(report["glove"].contains("joint_rms_deg"));
   EXPECT_TRUE(report["timing"].contains("wall_s"));
+  // The tracker frame by frame against the truth: each tracked pose's error, and how far it
+  // lies by the tracker's own covariance (6 on average if that is exact).
+  std::istringstream tracking(readFile(folder / "tracking.csv"));
+  std::string line;
+  std::getline(tracking, line);
+  EXPECT_EQ(line,
+            "time_s,status,quality,band_visible,position_error_mm,rotation_error_deg,pose_mahalanobis_sq");
+  double sum_d2 = 0.0;
+  int tracked = 0;
+  while (std::getline(tracking, line)) {
+    if (line.find(",lost,") != std::string::npos) continue;
+    const std::string d2 = line.substr(line.rfind(',') + 1);
+    ASSERT_FALSE(d2.empty()) << line;
+    sum_d2 += std::stod(d2);
+    ++tracked;
+  }
+  ASSERT_GT(tracked, 20);
+  EXPECT_GT(sum_d2 / tracked, 1.0);
+  EXPECT_LT(sum_d2 / tracked, 20.0);
+  const nlohmann::json& poses = report["truth"]["pose_covariance"];
+  EXPECT_EQ(poses["poses"], tracked);
+  EXPECT_NEAR(poses["mean_mahalanobis_sq"].get<double>(), sum_d2 / tracked, 0.01);
+  // Each contact's covariance, whole and per finger (a calibration by touch makes them complete).
+  const nlohmann::json& contacts = report["truth"]["contact_covariance"];
+  EXPECT_EQ(contacts["contacts"], report["points"]);
+  EXPECT_GT(contacts["inside_95_pct"].get<double>(), 50.0);
+  EXPECT_EQ(contacts["by_finger"]["index"]["contacts"], report["points"]);
   // A printout's shape is its plane; no true surface to measure it against.
   EXPECT_EQ(report["shape"]["kind"], "plane");
   EXPECT_TRUE(report["shape"]["chamfer_mm"].is_null());

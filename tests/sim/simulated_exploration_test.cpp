@@ -57,6 +57,12 @@ TEST(SimulatedExploration, EachContactsCovarianceHoldsItsTrueErrorAsOftenAsItCla
       if (error.dot(contacts[i].covariance.ldlt().solve(error)) <= kChiSquare3Dof95) ++inside;
     }
     const double share = static_cast<double>(inside) / static_cast<double>(contacts.size());
+    // The report's figure (report.json's truth.contact_covariance) is counted the same way.
+    const std::optional<explore::CovarianceHonesty> reported =
+        explore::summarize(exploration).simulation->contact_covariance;
+    ASSERT_TRUE(reported) << name;
+    EXPECT_EQ(reported->measured, static_cast<long long>(contacts.size())) << name;
+    EXPECT_DOUBLE_EQ(reported->inside_95, share) << name;
     EXPECT_GE(share, 0.90) << name << ": the covariances claim too little";
     EXPECT_LE(share, 0.98) << name << ": the covariances claim too much";
   }

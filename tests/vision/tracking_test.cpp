@@ -270,7 +270,6 @@ TEST(BandTracker, BestsPoseCovarianceContainsItsTrueErrorsAsOftenAsItClaims) {
   // band's frame, against the covariance the tracker gives: its 95 % ellipsoid (chi-square
   // with 6 degrees of freedom) should hold about 95 % of them, neither far fewer (it claims
   // too much) nor all (it says nothing).
-  constexpr double kChiSquare6At95 = 12.592;
   sim::StereoRenderer renderer(shippedBand(), testRig(), {});
   int inside = 0, measured = 0;
   double sum_d2 = 0.0;
@@ -283,13 +282,9 @@ TEST(BandTracker, BestsPoseCovarianceContainsItsTrueErrorsAsOftenAsItClaims) {
       const TrackResult result = tracker.track(frame);
       if (!result.T_left_band) continue;
       ASSERT_TRUE(result.covariance) << "frame " << i;
-      const Transform3 T_estimate_true = result.T_left_band->inverse() * poses[i];
-      const Eigen::AngleAxisd turn(T_estimate_true.rotation());
-      Vector6 error;
-      error << turn.angle() * turn.axis(), T_estimate_true.translation();
-      const double d2 = error.dot(result.covariance->ldlt().solve(error));
+      const double d2 = poseErrorMahalanobisSq(result, poses[i]);
       sum_d2 += d2;
-      inside += d2 <= kChiSquare6At95 ? 1 : 0;
+      inside += d2 <= kChiSquare6Dof95 ? 1 : 0;
       ++measured;
     }
   }
