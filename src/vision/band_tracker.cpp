@@ -132,6 +132,7 @@ TrackerOptions withLabelledCentres(TrackerOptions options) {
   options.max_jump_deg = 360.0;
   options.max_jump_m = 1e9;
   options.fresh_fit_needs_green = false;
+  options.refit_without_green_s = 0.0;
   return options;
 }
 
@@ -155,6 +156,7 @@ BandTracker::BandTracker(const BandSpec& spec, const StereoRig& rig, TrackerOpti
 void BandTracker::reset() {
   previous_.reset();
   before_previous_.reset();
+  last_seen_.reset();
 }
 
 void BandTracker::setColours(const BandColours& colours) {
@@ -172,12 +174,18 @@ std::optional<Transform3> BandTracker::predict() const {
   return interpolate(*previous_, motion * *previous_, options_.velocity_damping);
 }
 
+bool BandTracker::seenWithin(Timestamp now, double seconds) const {
+  return last_seen_ && toSeconds(now - last_seen_->time) <= seconds;
+}
+
 void BandTracker::remember(const TrackResult& result) {
   if (result.T_left_band) {
     before_previous_ = result.status == TrackingStatus::kInitialized ? std::nullopt : previous_;
     previous_ = result.T_left_band;
+    last_seen_ = Seen{*result.T_left_band, result.time};
   } else {
-    reset();
+    previous_.reset();
+    before_previous_.reset();
   }
 }
 
@@ -519,10 +527,16 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
     }
     // The red markers repeat every 60 degrees about the band's axis: a fresh fit through red
     // ones alone may be turned by a marker's step. The green marker is the one that tells.
+    const auto near_last_seen = [&] {
+      return seenWithin(frame.time, options_.refit_without_green_s) &&
+             radToDeg(rotationDistance(T, last_seen_->T_left_band)) <= options_.max_turn_without_green_deg;
+    };
     if (full_frame_labels && options_.fresh_fit_needs_green &&
-        std::none_of(associations.begin(), associations.end(), [&](const Association& a) {
-          return markers_[static_cast<std::size_t>(a.marker)].colour == MarkerColour::kGreen;
-        })) {
+        std::none_of(associations.begin(), associations.end(),
+                     [&](const Association& a) {
+                       return markers_[static_cast<std::size_t>(a.marker)].colour == MarkerColour::kGreen;
+                     }) &&
+        !near_last_seen()) {
       result.why_lost = "the green marker does not fit where the band model puts it";
       return false;
     }
@@ -538,14 +552,19 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
   // First the constant-velocity prediction, then the last pose itself (the motion changed).
   // A fit that explains few of the markers it expects may have slipped: then a fresh
   // initialization competes with it below.
+  // A band lost a moment ago is looked for where it was last seen, first: it cannot have
+  // moved far, and its green marker may be turned away, which a fresh initialization needs.
   std::optional<TrackResult> tracked;
   const std::optional<Transform3> prediction = predict();
+  const bool seen_a_moment_ago = !previous_ && seenWithin(frame.time, options_.refit_without_green_s);
   if ((prediction && attempt(*prediction, false)) ||
-      (previous_ && before_previous_ && attempt(*previous_, false))) {
+      (previous_ && before_previous_ && attempt(*previous_, false)) ||
+      (seen_a_moment_ago && attempt(last_seen_->T_left_band, false))) {
     tracked = result;
   }
   if (tracked) {
-    tracked->status = TrackingStatus::kTracking;
+    // Found again where it was last seen: its motion since is not known.
+    tracked->status = seen_a_moment_ago ? TrackingStatus::kInitialized : TrackingStatus::kTracking;
     if (tracked->quality >= options_.min_tracking_quality) return *tracked;
   }
   segment(frame, false);

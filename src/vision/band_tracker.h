@@ -83,8 +83,13 @@ struct TrackerOptions {
   double max_jump_m = 0.03;
   int min_unexpected_markers = 10;
   /// A fresh fit must explain the green marker: through red ones alone it may be turned by a
-  /// marker's step about the band's axis.
+  /// marker's step about the band's axis (60 degrees). Unless the band was seen within the
+  /// last `refit_without_green_s` and the fit turns it by at most `max_turn_without_green_deg`
+  /// from there: then its last pose tells the steps apart, as the green marker would. A band
+  /// lost for at most `refit_without_green_s` is first looked for from where it was last seen.
   bool fresh_fit_needs_green = true;
+  double refit_without_green_s = 1.0;
+  double max_turn_without_green_deg = 20.0;
   int roi_margin_px = 40;
   /// Marker centres from each pixel's share of marker colour (refineBlobCentres()), not from
   /// the labelled pixels alone. Sessions recorded before it replay without it.
@@ -95,7 +100,8 @@ struct TrackerOptions {
 };
 
 /// `options` with marker centres from their labelled pixels, as the tracker ran before soft
-/// centres: a fixed noise prior, no jump check, no green marker asked of a fresh fit. Sessions
+/// centres: a fixed noise prior, no jump check, no green marker asked of a fresh fit, and no
+/// search where the band was last seen. Sessions
 /// recorded then replay with it.
 TrackerOptions withLabelledCentres(TrackerOptions options);
 
@@ -160,6 +166,8 @@ class BandTracker {
   /// Segments `region` of one image (all of it when empty) and notes that it was read.
   void segment(const StereoFrame& frame, bool right, const cv::Rect& region = {});
   void remember(const TrackResult& result);
+  /// Whether the band was seen at most `seconds` before `now`.
+  bool seenWithin(Timestamp now, double seconds) const;
 
   BandSpec spec_;
   StereoRig rig_;
@@ -168,6 +176,12 @@ class BandTracker {
   std::vector<BandMarker> markers_;  // red then green
   std::mt19937_64 rng_;
   std::optional<Transform3> previous_, before_previous_;
+  /// The band's last pose and when, kept while it is lost (previous_ is not).
+  struct Seen {
+    Transform3 T_left_band;
+    Timestamp time;
+  };
+  std::optional<Seen> last_seen_;
   cv::Mat left_labels_, right_labels_;
   FrameRegions read_;
   double frame_prior_px_ = 0.0;  // the pose noise prior for this frame's refinements

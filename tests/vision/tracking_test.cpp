@@ -326,6 +326,61 @@ TEST(BandTracker, ReportsLostWhileTheBandIsGoneAndReinitializesWhenItReturns) {
   }
 }
 
+// The band rolls until its green marker faces away, leaves the view for a sixth of a second,
+// and comes back still turned away. A fresh fit through red markers alone could be a marker's
+// step (60 degrees) off; the band's last pose, a moment ago, tells the steps apart. Without
+// that (refit_without_green_s 0) the band stays lost until the green marker shows again.
+TEST(BandTracker, FindsTheBandAgainAfterAMomentOutOfViewWithItsGreenMarkerTurnedAway) {
+  const BandMarker green = shippedBand().greenMarker();
+  std::vector<std::optional<Transform3>> poses;
+  for (int i = 0; i < 75; ++i) {
+    // The band's axis along the camera's x; at a roll of -90 degrees the green marker faces
+    // the camera, and it turns 5 degrees a frame until it faces away.
+    const double from_facing_deg = std::min(30.0 + 5.0 * i, 180.0);
+    Transform3 T_left_band = Transform3::Identity();
+    T_left_band.linear() =
+        Eigen::AngleAxisd(degToRad(from_facing_deg - 90.0), Vector3::UnitX()).toRotationMatrix();
+    T_left_band.translation() = Vector3(0.03 * std::sin(i / 20.0), 0.01 * std::cos(i / 25.0), 0.7);
+    poses.push_back(i >= 40 && i < 45 ? std::nullopt : std::optional<Transform3>(T_left_band));
+  }
+  for (int i = 30; i < 75; ++i) {
+    if (!poses[i]) continue;
+    const Vector3 p_left = *poses[i] * green.p_band;
+    const Vector3 n_left = poses[i]->linear() * green.n_band;
+    ASSERT_GT(radToDeg(std::acos(n_left.dot(-p_left.normalized()))), 100.0)
+        << "frame " << i << ": green in view";
+  }
+  for (const double refit_s : {1.0, 0.0}) {
+    sim::StereoRenderer renderer(shippedBand(), testRig(), {});
+    TrackerOptions options;
+    options.refit_without_green_s = refit_s;
+    BandTracker tracker(shippedBand(), testRig(), options);
+    int lost_after_return = 0, tracked_after_return = 0;
+    double worst_deg = 0.0;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      const TrackResult result =
+          tracker.track(renderer.render(Timestamp::fromSeconds(i / 30.0), static_cast<long long>(i), poses[i],
+                                        i > 0 ? poses[i - 1] : std::nullopt));
+      if (i < 45) continue;
+      if (!result.T_left_band) {
+        ++lost_after_return;
+        continue;
+      }
+      ++tracked_after_return;
+      worst_deg = std::max(worst_deg, radToDeg(rotationDistance(*result.T_left_band, *poses[i])));
+    }
+    std::printf(
+        "refit without green within %.1f s: %d of 30 frames lost after the band returned, worst %.2f deg\n",
+        refit_s, lost_after_return, worst_deg);
+    if (refit_s > 0.0) {
+      EXPECT_LE(lost_after_return, 1);
+      EXPECT_LT(worst_deg, 3.0);
+    } else {
+      EXPECT_GE(lost_after_return, 25) << "the green marker was not needed: the test shows nothing";
+    }
+  }
+}
+
 TEST(BandTracker, DistractorsOfTheBandsColoursCauseNoFalseLock) {
   sim::SceneOptions scene;
   scene.red_distractors = 12;
