@@ -19,6 +19,12 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   string(APPEND CMAKE_CXX_FLAGS_RELWITHDEBINFO " -fvect-cost-model=dynamic")
 endif()
 
+# Debug information is most of a build tree: every test program links every library with it,
+# about 200 MB each. Compressed (zlib, which gdb, addr2line and the sanitizers' symbolizers
+# read), a release tree takes a third of the disk; CI's machines do not have much to spare.
+add_compile_options(-gz)
+add_link_options(-gz)
+
 option(HX_BUILD_GUI "Build the Qt/SoQt application haptic-explorer" ON)
 option(HX_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HX_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
