@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/units.h"
 #include "hand/kinematics.h"
 
 namespace hx::explore {
@@ -167,9 +168,14 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
     const Vector3 velocity = by_twist * uncertainty.velocity;
     Matrix3 covariance = by_twist * uncertainty.covariance * by_twist.transpose() +
                          std::pow(uncertainty.timing_sd_s, 2) * velocity * velocity.transpose();
-    if (calibration_known)
+    if (calibration_known) {
       covariance += calibration::fingertipCovariance(*options_.hand_calibration, model_, finger,
                                                      {sample.time, sample.raw, T_world_band});
+      // The band has crept since the calibration, by rate * t in some direction: a share of a
+      // third of its square on each axis.
+      const double slip_m = mmToM(options_.band_slip_sd_mm_per_min) * sample.time.seconds() / 60.0;
+      covariance += (slip_m * slip_m / 3.0) * Matrix3::Identity();
+    }
     covariance = 0.5 * (covariance + covariance.transpose()).eval();  // symmetric, whatever the rounding
     contacts_.push_back({T_world_wrist * T_wrist_tips[f].translation(), finger, sample.time, T_world_wrist,
                          quality, theta, sample.raw, T_world_band, covariance,
