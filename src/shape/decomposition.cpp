@@ -536,39 +536,95 @@ std::vector<std::size_t> enclosedPoints(const std::vector<Vector3>& points, cons
   return enclosed;
 }
 
+/// Whether the points lining a hollow stand apart from the rest, as across a wall: the points
+/// near them (within a wall) that lie more than half a wall inside the solids are fewer than
+/// four fifths of the lining. Points pressed into a solid's fit along a stroke (a banana's
+/// underside below one straight part) deepen gradually from the rest, so about as many again
+/// lie half-way down beside them; a mug's lining shows a fifth to a half as many.
+bool standsApart(const std::vector<Vector3>& points, const std::vector<std::size_t>& lining,
+                 const std::vector<Part>& solids, double wall_m) {
+  std::vector<bool> is_lining(points.size(), false);
+  for (std::size_t i : lining) is_lining[i] = true;
+  const NearestPoints lining_points(pointsOf(points, lining));
+  std::size_t half_way = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (is_lining[i] || lining_points.distance(points[i]) >= wall_m) continue;
+    half_way += std::any_of(solids.begin(), solids.end(), [&](const Part& part) {
+      return radialDistance(part.shape, points[i]) < -0.5 * wall_m;
+    });
+  }
+  return static_cast<double>(half_way) < 0.8 * static_cast<double>(lining.size());
+}
+
+/// A superquadric that the points lining a hollow line and that lies a wall's thickness
+/// within the solids up to where those points reach (a hollow may open above them), or nothing. It is fitted
+/// from each solid around most of the lining, shrunk by the wall, and only when none of those fits holds,
+/// from the lining's own principal axes: a cup's inside follows its outside, while a lining
+/// open at the top looks from its axes as much like a squat box across it, or a spindle, as
+/// like the upright cylinder it is.
+std::optional<Superquadric> liningFit(const std::vector<Vector3>& points,
+                                      const std::vector<std::size_t>& members,
+                                      const std::vector<Part>& solids, const DecompositionOptions& options,
+                                      double explained_m, double wall_m, const Vector3& up,
+                                      double highest_member) {
+  std::vector<std::optional<Superquadric>> starts;
+  for (const Part& solid : solids) {
+    const auto around = std::count_if(members.begin(), members.end(), [&](std::size_t i) {
+      return insideOutside(solid.shape, points[i]) < 1.0;
+    });
+    if (2 * static_cast<std::size_t>(around) < members.size()) continue;
+    Superquadric shrunk = solid.shape;
+    shrunk.size_m = (shrunk.size_m.array() - wall_m).max(0.5 * shrunk.size_m.array());
+    starts.emplace_back(shrunk);
+  }
+  starts.emplace_back(std::nullopt);
+  std::optional<Superquadric> best;
+  std::size_t best_lining = 0;
+  for (const auto& start : starts) {
+    if (best && !start) break;  // a fit that follows a solid holds
+    Superquadric cavity;
+    try {
+      SuperquadricFitOptions fit_options;
+      fit_options.outlier_ratio = options.outlier_ratio;
+      fit_options.search = SuperquadricSearch::kQuick;
+      fit_options.start = start;
+      cavity = fitSuperquadric(pointsOf(points, members), fit_options).shape;
+    } catch (const std::invalid_argument&) {
+      continue;
+    }
+    std::size_t lining = 0;
+    for (std::size_t i : members) lining += std::abs(radialDistance(cavity, points[i])) <= 3.0 * explained_m;
+    if (lining < members.size() / 2 || lining <= best_lining) continue;
+    // Its lining lies a wall's thickness inside the solids, and so does its surface.
+    std::size_t below = 0, within = 0;
+    for (const Vector3& facet_point : sampleSurface(surfaceMesh(cavity, 16), 400, 7)) {
+      const Vector3 p = projectRadially(cavity, facet_point);
+      if (up.dot(p) > highest_member) continue;
+      ++below;
+      within += std::any_of(solids.begin(), solids.end(),
+                            [&](const Part& part) { return radialDistance(part.shape, p) < -wall_m; });
+    }
+    if (below == 0 || within < 0.8 * static_cast<double>(below)) continue;
+    best = cavity;
+    best_lining = lining;
+  }
+  return best;
+}
+
 /// The hollow a shape's enclosed points line (a mug's inside), or nothing when they line no
 /// superquadric. A hollow whose points reach up to near the top of the solid around it opens
 /// through that top: a finger reached in, so it is open there.
 std::optional<Superquadric> fitCavity(const std::vector<Vector3>& points,
                                       const std::vector<std::size_t>& members,
                                       const std::vector<Part>& solids, const DecompositionOptions& options,
-                                      double explained_m) {
+                                      double explained_m, double wall_m) {
   if (members.size() < kMinSuperquadricPoints) return std::nullopt;
-  Superquadric cavity;
-  try {
-    SuperquadricFitOptions fit_options;
-    fit_options.outlier_ratio = options.outlier_ratio;
-    fit_options.search = SuperquadricSearch::kQuick;
-    cavity = fitSuperquadric(pointsOf(points, members), fit_options).shape;
-  } catch (const std::invalid_argument&) {
-    return std::nullopt;
-  }
-  std::size_t lining = 0;
-  for (std::size_t i : members) lining += std::abs(radialDistance(cavity, points[i])) <= 3.0 * explained_m;
-  if (lining < members.size() / 2) return std::nullopt;
   const Vector3 up = options.support ? options.support->normal : Vector3::UnitZ();
   double highest_member = -std::numeric_limits<double>::infinity();
   for (std::size_t i : members) highest_member = std::max(highest_member, up.dot(points[i]));
-  // A hollow lies within the solids, up to where its points reach (it may open above them).
-  std::size_t below = 0, within = 0;
-  for (const Vector3& facet_point : sampleSurface(surfaceMesh(cavity, 16), 400, 7)) {
-    const Vector3 p = projectRadially(cavity, facet_point);
-    if (up.dot(p) > highest_member) continue;
-    ++below;
-    within += std::any_of(solids.begin(), solids.end(),
-                          [&](const Part& part) { return insideOutside(part.shape, p) < 1.0; });
-  }
-  if (below == 0 || within < 0.9 * static_cast<double>(below)) return std::nullopt;
+  const auto fitted = liningFit(points, members, solids, options, explained_m, wall_m, up, highest_member);
+  if (!fitted) return std::nullopt;
+  Superquadric cavity = *fitted;
   // The cavity's axis nearest the vertical, and how high it and its points reach.
   const Matrix3 R = cavity.T_cloud_sq.linear();
   int k = 0;
@@ -611,27 +667,19 @@ std::optional<Hollowed> hollowOut(const std::vector<Vector3>& points, const std:
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!is_enclosed[i]) outer.push_back(points[i]);
   if (outer.size() < kMinSuperquadricPoints) return std::nullopt;
-  // One solid is refitted from where it was. Several are decomposed afresh: the enclosed
-  // points may have asked for their splits (a cup cut in two to hold its inner wall as well).
-  // So is one solid with a split that fell short only because the lining's points weighed in
-  // (a mug's body stretched over its handle): that split is tried on the outer points first.
-  // The previous solids stand in only if they were fitted without a lining too.
+  // The outer points are decomposed afresh: the enclosed points may have asked for splits of
+  // their own (a cup cut in two to hold its inner wall as well), or held back one that the
+  // outer points make (a mug's body stretched over its handle and its lining, no split gaining
+  // enough). The best split the first search did not keep is tried first. The previous solids
+  // stand in only if they were fitted without a lining too.
   DecompositionOptions solid_options = options;
   if (!options.previous_hollow) solid_options.previous.clear();
   std::optional<std::vector<Part>> solids;
   try {
-    if (first.size() == 1 && !hint) solids = finishParts(outer, first, solid_options);
-    if (!solids) {
-      SplitSearch search(outer, solid_options);
-      if (hint) search.consider(*hint);
-      // The hint not kept: one solid, as without a hint (where it has already been tried).
-      if (first.size() == 1 && hint && search.parts().size() == 1)
-        solids = finishParts(outer, first, solid_options);
-      if (!solids) {
-        search.splitUpTo(options.max_parts);
-        solids = finishParts(outer, search.settled(), solid_options);
-      }
-    }
+    SplitSearch search(outer, solid_options);
+    if (hint) search.consider(*hint);
+    search.splitUpTo(options.max_parts);
+    solids = finishParts(outer, search.settled(), solid_options);
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // the outer points alone carry no solid
   }
@@ -641,8 +689,9 @@ std::optional<Hollowed> hollowOut(const std::vector<Vector3>& points, const std:
   // in, and that is no hollow.
   const double wall_m = std::max(2.0 * explained_m, 2.0 * robustSpread(outer, *solids));
   const std::vector<std::size_t> lining = enclosedPoints(points, *solids, wall_m);
-  if (lining.size() < points.size() / 20) return std::nullopt;
-  const auto cavity = fitCavity(points, lining, *solids, options, explained_m);
+  if (lining.size() < points.size() / 20 || !standsApart(points, lining, *solids, wall_m))
+    return std::nullopt;
+  const auto cavity = fitCavity(points, lining, *solids, options, explained_m, wall_m);
   if (!cavity) return std::nullopt;
   return Hollowed{std::move(*solids), *cavity};
 }
