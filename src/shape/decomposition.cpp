@@ -515,6 +515,12 @@ double robustSpread(const std::vector<Vector3>& points, const std::vector<Part>&
   return 1.4826 * distance_m[distance_m.size() / 2];
 }
 
+/// Whether a point lies deeper than `depth_m` inside one of the parts.
+bool deeperInside(const std::vector<Part>& parts, const Vector3& p, double depth_m) {
+  return std::any_of(parts.begin(), parts.end(),
+                     [&](const Part& part) { return radialDistance(part.shape, p) < -depth_m; });
+}
+
 /// The points that line a hollow inside the solid parts: deeper than `depth_m` below a part's
 /// surface, and farther than half that from every point that is not (a wall's thickness away
 /// from the outer surface). A fit that bulges past its points encloses some, but they lie
@@ -524,8 +530,7 @@ std::vector<std::size_t> enclosedPoints(const std::vector<Vector3>& points, cons
   std::vector<bool> deep(points.size(), false);
   std::vector<Vector3> others;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    deep[i] = std::any_of(parts.begin(), parts.end(),
-                          [&](const Part& part) { return radialDistance(part.shape, points[i]) < -depth_m; });
+    deep[i] = deeperInside(parts, points[i], depth_m);
     if (!deep[i]) others.push_back(points[i]);
   }
   std::vector<std::size_t> enclosed;
@@ -549,19 +554,17 @@ bool standsApart(const std::vector<Vector3>& points, const std::vector<std::size
   std::size_t half_way = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (is_lining[i] || lining_points.distance(points[i]) >= wall_m) continue;
-    half_way += std::any_of(solids.begin(), solids.end(), [&](const Part& part) {
-      return radialDistance(part.shape, points[i]) < -0.5 * wall_m;
-    });
+    half_way += deeperInside(solids, points[i], 0.5 * wall_m);
   }
   return static_cast<double>(half_way) < 0.8 * static_cast<double>(lining.size());
 }
 
-/// A superquadric that the points lining a hollow line and that lies a wall's thickness
-/// within the solids up to where those points reach (a hollow may open above them), or nothing. It is fitted
-/// from each solid around most of the lining, shrunk by the wall, and only when none of those fits holds,
-/// from the lining's own principal axes: a cup's inside follows its outside, while a lining
-/// open at the top looks from its axes as much like a squat box across it, or a spindle, as
-/// like the upright cylinder it is.
+/// A superquadric that the points lining a hollow line and that lies a wall's thickness within
+/// the solids up to where those points reach (a hollow may open above them), or nothing. It is
+/// fitted from each solid around most of the lining, shrunk by the wall, and only when none of
+/// those fits holds, from the lining's own principal axes: a cup's inside follows its outside,
+/// while a lining open at the top looks from its axes as much like a squat box across it, or a
+/// spindle, as like the upright cylinder it is.
 std::optional<Superquadric> liningFit(const std::vector<Vector3>& points,
                                       const std::vector<std::size_t>& members,
                                       const std::vector<Part>& solids, const DecompositionOptions& options,
@@ -601,8 +604,7 @@ std::optional<Superquadric> liningFit(const std::vector<Vector3>& points,
       const Vector3 p = projectRadially(cavity, facet_point);
       if (up.dot(p) > highest_member) continue;
       ++below;
-      within += std::any_of(solids.begin(), solids.end(),
-                            [&](const Part& part) { return radialDistance(part.shape, p) < -wall_m; });
+      within += deeperInside(solids, p, wall_m);
     }
     if (below == 0 || within < 0.8 * static_cast<double>(below)) continue;
     best = cavity;
