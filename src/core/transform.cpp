@@ -51,6 +51,13 @@ Transform3 interpolate(const Transform3& T_A_B0, const Transform3& T_A_B1, doubl
   return makeTransform(q_s, p_s);
 }
 
+Vector6 twistOf(const Transform3& T_A_B) {
+  const Eigen::AngleAxisd turn(T_A_B.rotation());
+  Vector6 twist;
+  twist << turn.angle() * turn.axis(), T_A_B.translation();
+  return twist;
+}
+
 double rotationDistance(const Transform3& T_A_B0, const Transform3& T_A_B1) {
   const Quaternion q0(T_A_B0.rotation());
   const Quaternion q1(T_A_B1.rotation());

@@ -44,6 +44,10 @@ bool isRotation(const Matrix3& R, double tolerance = 1e-6);
 /// outside [0, 1] extrapolate the position and the rotation at the same rate.
 Transform3 interpolate(const Transform3& T_A_B0, const Transform3& T_A_B1, double s);
 
+/// The twist that moves frame A onto frame B (rotation vector, angle times axis, then
+/// translation): small for a small relative pose T_A_B, as an error or a step is.
+Vector6 twistOf(const Transform3& T_A_B);
+
 /// The angle of the relative rotation between two poses, in radians, in [0, pi].
 double rotationDistance(const Transform3& T_A_B0, const Transform3& T_A_B1);
 

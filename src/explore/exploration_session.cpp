@@ -110,9 +110,7 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
   // The band's velocity, from the frames on either side, for what an error in time costs.
   if (before != nullptr && before->T_left_band && after->T_left_band && after->time > before->time) {
     const double span = toSeconds(after->time - before->time);
-    const Transform3 T_before_after = before->T_left_band->inverse() * *after->T_left_band;
-    const Eigen::AngleAxisd turn(T_before_after.rotation());
-    uncertainty.velocity << turn.angle() * turn.axis() / span, T_before_after.translation() / span;
+    uncertainty.velocity = twistOf(before->T_left_band->inverse() * *after->T_left_band) / span;
   }
   bool any_contact = false;
   for (hand::Finger finger : hand::kAllFingers)

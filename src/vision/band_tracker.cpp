@@ -138,10 +138,7 @@ TrackerOptions withLabelledCentres(TrackerOptions options) {
 
 double poseErrorMahalanobisSq(const TrackResult& result, const Transform3& T_left_band_true) {
   if (!result.T_left_band || !result.covariance) return std::numeric_limits<double>::quiet_NaN();
-  const Transform3 T_estimate_true = result.T_left_band->inverse() * T_left_band_true;
-  const Eigen::AngleAxisd turn(T_estimate_true.rotation());
-  Vector6 error;
-  error << turn.angle() * turn.axis(), T_estimate_true.translation();
+  const Vector6 error = twistOf(result.T_left_band->inverse() * T_left_band_true);
   return error.dot(result.covariance->ldlt().solve(error));
 }
 
@@ -404,7 +401,8 @@ std::vector<BandTracker::Association> BandTracker::associate(const Transform3& T
 }
 
 BandTracker::Refined BandTracker::refine(const Transform3& T_start,
-                                         const std::vector<Association>& associations) const {
+                                         const std::vector<Association>& associations,
+                                         double prior_sd_px) const {
   Refined refined{T_start};
   Transform3& T = refined.T_left_band;
   const auto residuals = [&](const Transform3& T_left_band, Eigen::VectorXd& r) {
@@ -449,7 +447,7 @@ BandTracker::Refined BandTracker::refine(const Transform3& T_start,
   refined.rms_px = r.size() > 0 ? std::sqrt(r.squaredNorm() / (n / 2.0)) : 0.0;
   // The pixel noise: what the residuals show beyond the six they fit, pooled with a prior
   // of a few degrees of freedom so that a fit of few markers does not claim to be exact.
-  const double prior_dof = 4.0, prior_sd_px = frame_prior_px_;
+  const double prior_dof = 4.0;
   const double weighted_squares = w.size() == r.size() ? r.cwiseProduct(w).dot(r) : r.squaredNorm();
   const double noise_px2 =
       (weighted_squares + prior_dof * prior_sd_px * prior_sd_px) / std::max(1.0, n - 6.0 + prior_dof);
@@ -475,6 +473,7 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
       left = findMarkerBlobs(left_labels_, options_.blobs, left_roi);
       right = findMarkerBlobs(right_labels_, options_.blobs, right_roi);
     }
+    double prior_px = options_.pose_noise_prior_px;  // the pose noise prior for this frame's fits
     if (options_.soft_blob_centres) {
       refineBlobCentres(frame.left, left_labels_, left_roi, left);
       refineBlobCentres(frame.right, right_labels_, right_roi, right);
@@ -483,10 +482,7 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
       const cv::Rect around_right = full_frame_labels ? regionAround(start, true) : right_roi;
       const double noise =
           0.5 * (greyNoiseSd(frame.left, around_left) + greyNoiseSd(frame.right, around_right));
-      frame_prior_px_ =
-          std::max(options_.min_pose_noise_prior_px, options_.pose_noise_prior_per_grey_sd * noise);
-    } else {
-      frame_prior_px_ = options_.pose_noise_prior_px;
+      prior_px = std::max(options_.min_pose_noise_prior_px, options_.pose_noise_prior_per_grey_sd * noise);
     }
     int visible = 0;
     Transform3 T = start;
@@ -494,7 +490,7 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
     Refined refined{T};
     for (int round = 0; round < 2 && static_cast<int>(associations.size()) >= options_.min_associations;
          ++round) {
-      refined = refine(T, associations);
+      refined = refine(T, associations, prior_px);
       T = refined.T_left_band;
       associations = associate(T, left, right, visible);
     }
@@ -502,7 +498,7 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
       result.why_lost = "too few markers associated";
       return false;
     }
-    refined = refine(T, associations);
+    refined = refine(T, associations, prior_px);
     T = refined.T_left_band;
     // Drop associations that the refined pose does not explain, then fit once more.
     std::vector<Association> inliers;
@@ -518,7 +514,7 @@ TrackResult BandTracker::trackBest(const StereoFrame& frame) {
     }
     if (inliers.size() < associations.size()) {
       associations = std::move(inliers);
-      refined = refine(T, associations);
+      refined = refine(T, associations, prior_px);
       T = refined.T_left_band;
     }
     if (refined.rms_px > options_.max_rms_px) {

@@ -161,7 +161,9 @@ class BandTracker {
     double rms_px = 0.0;
     Matrix6 covariance = Matrix6::Zero();
   };
-  Refined refine(const Transform3& T_left_band, const std::vector<Association>& associations) const;
+  /// `prior_sd_px`: the pixel noise a fit of few markers is assumed to have at least.
+  Refined refine(const Transform3& T_left_band, const std::vector<Association>& associations,
+                 double prior_sd_px) const;
   cv::Rect regionAround(const Transform3& T_left_band, bool right) const;
   /// Segments `region` of one image (all of it when empty) and notes that it was read.
   void segment(const StereoFrame& frame, bool right, const cv::Rect& region = {});
@@ -184,7 +186,6 @@ class BandTracker {
   std::optional<Seen> last_seen_;
   cv::Mat left_labels_, right_labels_;
   FrameRegions read_;
-  double frame_prior_px_ = 0.0;  // the pose noise prior for this frame's refinements
 };
 
 }  // namespace hx::vision

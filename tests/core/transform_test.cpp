@@ -99,5 +99,17 @@ TEST(AverageRotation, RejectsBadWeightsWithAMessage) {
   }
 }
 
+TEST(Twist, IsTheRotationVectorThenTheTranslationAndUndoesItsInverse) {
+  const Vector3 axis = Vector3(1.0, -2.0, 0.5).normalized(), p(0.01, -0.02, 0.3);
+  const double angle = degToRad(7.0);
+  const Transform3 T_A_B = makeTransform(Quaternion(Eigen::AngleAxisd(angle, axis)), p);
+  const Vector6 twist = twistOf(T_A_B);
+  EXPECT_LT((twist.head<3>() - angle * axis).norm(), 1e-12);
+  EXPECT_LT((twist.tail<3>() - p).norm(), 1e-12);
+  EXPECT_LT(twistOf(Transform3::Identity()).norm(), 1e-15);
+  // The inverse turns back about the same axis.
+  EXPECT_LT((twistOf(T_A_B.inverse()).head<3>() + angle * axis).norm(), 1e-12);
+}
+
 }  // namespace
 }  // namespace hx
