@@ -516,7 +516,6 @@ int runSessionInfo(const SessionOptions& options) {
                           {"learned", info.colours_learned},
                           {"adapted", info.colours_adapted}};
   json["blob_centres"] = info.config.soft_blob_centres ? "soft" : "labelled";
-  json["band_poses"] = info.config.smoothed_band_poses ? "smoothed" : "measured";
   json["file_bytes"] = info.file_bytes;
   json["source"] = record::sessionSourceName(info.config.source);
   if (info.config.source == record::SessionSource::kLive) {

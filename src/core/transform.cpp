@@ -58,14 +58,6 @@ Vector6 twistOf(const Transform3& T_A_B) {
   return twist;
 }
 
-Transform3 fromTwist(const Vector6& twist) {
-  Transform3 T_A_B = Transform3::Identity();
-  const Vector3 w = twist.head<3>();
-  if (w.norm() > 1e-12) T_A_B.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
-  T_A_B.translation() = twist.tail<3>();
-  return T_A_B;
-}
-
 double rotationDistance(const Transform3& T_A_B0, const Transform3& T_A_B1) {
   const Quaternion q0(T_A_B0.rotation());
   const Quaternion q1(T_A_B1.rotation());

@@ -48,9 +48,6 @@ Transform3 interpolate(const Transform3& T_A_B0, const Transform3& T_A_B1, doubl
 /// translation): small for a small relative pose T_A_B, as an error or a step is.
 Vector6 twistOf(const Transform3& T_A_B);
 
-/// The relative pose T_A_B a twist describes: the inverse of twistOf().
-Transform3 fromTwist(const Vector6& twist);
-
 /// The angle of the relative rotation between two poses, in radians, in [0, pi].
 double rotationDistance(const Transform3& T_A_B0, const Transform3& T_A_B1);
 

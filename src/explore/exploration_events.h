@@ -66,9 +66,6 @@ class ExplorationPlayback {
   /// Whether the session's tracker took soft marker centres (vision::TrackerOptions); sessions
   /// recorded before it did not, and replay the same without.
   virtual bool softBlobCentres() const = 0;
-  /// Whether the session's tracker smoothed the band's poses over time (vision::PoseFilter);
-  /// sessions recorded before it did not, and replay the same without.
-  virtual bool smoothedBandPoses() const = 0;
 };
 
 }  // namespace hx::explore

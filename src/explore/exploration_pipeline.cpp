@@ -12,7 +12,6 @@ vision::TrackerOptions trackerOptions(const PipelineOptions& options) {
   vision::TrackerOptions tracker;
   tracker.method = options.method;
   if (options.tracker_seed) tracker.seed = *options.tracker_seed;
-  tracker.smooth_poses = options.smooth_band_poses;
   return options.soft_blob_centres ? tracker : vision::withLabelledCentres(tracker);
 }
 

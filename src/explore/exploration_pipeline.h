@@ -39,8 +39,6 @@ struct PipelineOptions {
   /// The tracker's marker centres from each pixel's share of marker colour; sessions recorded
   /// before it replay with labelled centres (vision::withLabelledCentres()).
   bool soft_blob_centres = true;
-  /// The tracker's poses smoothed over time; sessions recorded before it replay without.
-  bool smooth_band_poses = true;
   /// The calibration by touch, for the contacts' covariance (SessionOptions); may be null.
   const calibration::HandCalibration* hand_calibration = nullptr;
 };

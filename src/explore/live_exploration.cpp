@@ -198,7 +198,6 @@ void LiveExploration::startRobotPipeline(const std::filesystem::path& stereo_cal
   options.T_band_wrist = hand::bandMountOf(robot_->model);
   options.learn_band_colours = learnsBandColours();
   options.soft_blob_centres = playback_ == nullptr || playback_->softBlobCentres();
-  options.smooth_band_poses = playback_ == nullptr || playback_->smoothedBandPoses();
   options.band_colours_learned = !setup_.band_colours.empty();
   // With a given wrist pose the cameras are not used; the pipeline's rig is then a placeholder
   // that no frame reaches.
@@ -251,7 +250,6 @@ void LiveExploration::startPipeline(std::optional<calibration::HandCalibration> 
   options.T_band_wrist = hand::defaultT_band_wrist();
   options.learn_band_colours = learnsBandColours();
   options.soft_blob_centres = playback_ == nullptr || playback_->softBlobCentres();
-  options.smooth_band_poses = playback_ == nullptr || playback_->smoothedBandPoses();
   options.band_colours_learned = !setup_.band_colours.empty();
   if (hand_calibration) {
     checkHandOf(*hand_calibration, setup_.hand);

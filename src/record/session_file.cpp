@@ -257,8 +257,6 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   info.config.learns_band_colours = learning.step() && learning.text(0) == "learned";
   Statement centres(db, file, "SELECT value FROM meta WHERE key = 'blob_centres'");
   info.config.soft_blob_centres = centres.step() && centres.text(0) == "soft";
-  Statement poses(db, file, "SELECT value FROM meta WHERE key = 'band_poses'");
-  info.config.smoothed_band_poses = poses.step() && poses.text(0) == "smoothed";
   // Sessions before live recording have no source: simulated.
   Statement source(db, file, "SELECT value FROM meta WHERE key = 'source'");
   const std::string source_name = source.step() ? source.text(0) : "simulation";
@@ -436,7 +434,6 @@ SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionCon
         {"frames", frameStorageName(config.frames)},
         {"band_colours", config.learns_band_colours ? "learned" : "fixed"},
         {"blob_centres", config.soft_blob_centres ? "soft" : "labelled"},
-        {"band_poses", config.smoothed_band_poses ? "smoothed" : "measured"},
         {"complete", "0"}};
     for (const auto& [key, value] : values) meta.bind(1, std::string(key)).bind(2, value).run();
     if (config.source == SessionSource::kLive) {

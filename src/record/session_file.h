@@ -76,9 +76,6 @@ struct SessionConfig {
   /// `blob_centres`: `soft`). Files from before have no such key and replay with labelled
   /// centres, as they ran.
   bool soft_blob_centres = true;
-  /// The tracker smoothed the band's poses over time (meta `band_poses`: `smoothed`). Files
-  /// from before have no such key and replay with the poses as measured, as they ran.
-  bool smoothed_band_poses = true;
   /// A live session's setup (explore::LiveSetup), with its calibrations as their files' text.
   struct Live {
     std::string glove, glove_profile, cameras, band;
@@ -182,7 +179,6 @@ class SessionPlayback : public explore::ExplorationPlayback {
   void checkRendered(const vision::StereoFrame& frame) override;
   bool learnsBandColours() const override { return info_.config.learns_band_colours; }
   bool softBlobCentres() const override { return info_.config.soft_blob_centres; }
-  bool smoothedBandPoses() const override { return info_.config.smoothed_band_poses; }
 
  private:
   std::filesystem::path file_;

@@ -162,7 +162,6 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
   options.learn_band_colours =
       method == Method::kBest && (playback_ == nullptr || playback_->learnsBandColours());
   options.soft_blob_centres = playback_ == nullptr || playback_->softBlobCentres();
-  options.smooth_band_poses = playback_ == nullptr || playback_->smoothedBandPoses();
   // The best method goes on to calibrate by touch; the paper's keeps its two poses. A robot
   // whose band is tracked may calibrate its band's mount by touch.
   const bool by_touch =

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Stereo vision: the wristband, the camera rig, segmentation, initialization and tracking.
 hx_module(vision
-  SOURCES band_spec.cpp stereo_rig.cpp segmentation.cpp markers.cpp band_initialization.cpp band_tracker.cpp pose_filter.cpp frame_validator.cpp
+  SOURCES band_spec.cpp stereo_rig.cpp segmentation.cpp markers.cpp band_initialization.cpp band_tracker.cpp frame_validator.cpp
           colour_learning.cpp
           frame_source.cpp image_files.cpp band_template.cpp stereo_calibration.cpp
           calibration_sheet.cpp

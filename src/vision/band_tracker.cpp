@@ -16,7 +16,13 @@ namespace hx::vision {
 namespace {
 
 // The pose moved by a small twist in the band frame: rotation vector w, translation v.
-Transform3 perturb(const Transform3& T, const Vector6& delta) { return T * fromTwist(delta); }
+Transform3 perturb(const Transform3& T, const Vector6& delta) {
+  Transform3 step = Transform3::Identity();
+  const Vector3 w = delta.head<3>();
+  if (w.norm() > 1e-12) step.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+  step.translation() = delta.tail<3>();
+  return T * step;
+}
 
 // Red pixels that belong to accepted marker blobs, with row prefix sums for counting the
 // pixels inside a projected marker quickly: sums(y, x) = number in row y left of x.
@@ -142,14 +148,12 @@ BandTracker::BandTracker(const BandSpec& spec, const StereoRig& rig, TrackerOpti
       options_(options),
       segmenter_(spec.colours),
       markers_(spec.markers()),
-      rng_(options.seed),
-      filter_(options.smoothing) {}
+      rng_(options.seed) {}
 
 void BandTracker::reset() {
   previous_.reset();
   before_previous_.reset();
   last_seen_.reset();
-  filter_.reset();
 }
 
 void BandTracker::setColours(const BandColours& colours) {
@@ -197,12 +201,6 @@ TrackResult BandTracker::track(const StereoFrame& frame) {
   result.time = frame.time;
   if (result.status == TrackingStatus::kLost) result.T_left_band.reset();
   remember(result);
-  result.T_left_band_measured = result.T_left_band;
-  if (options_.method == Method::kBest && options_.smooth_poses && result.T_left_band && result.covariance) {
-    const FilteredPose filtered = filter_.update(frame.time, *result.T_left_band, *result.covariance);
-    result.T_left_band = filtered.T_left_band;
-    result.covariance = filtered.covariance;
-  }
   return result;
 }
 

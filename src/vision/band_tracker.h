@@ -40,7 +40,6 @@
 #include "vision/band_initialization.h"
 #include "vision/band_spec.h"
 #include "vision/markers.h"
-#include "vision/pose_filter.h"
 #include "vision/segmentation.h"
 #include "vision/stereo_frame.h"
 #include "vision/stereo_rig.h"
@@ -96,10 +95,6 @@ struct TrackerOptions {
   /// the labelled pixels alone. Sessions recorded before it replay without it.
   bool soft_blob_centres = true;
   double max_refine_view_angle_deg = 70.0;  ///< markers seen more obliquely are not used
-  /// Each pose is smoothed over time by a constant-velocity Kalman filter (pose_filter.h):
-  /// what the result gives, while the next frame's search starts from the poses as measured.
-  bool smooth_poses = true;
-  PoseFilterOptions smoothing;
   InitializationOptions initialization;
   BlobOptions blobs;
 };
@@ -114,9 +109,6 @@ struct TrackResult {
   Timestamp time;
   TrackingStatus status = TrackingStatus::kLost;
   std::optional<Transform3> T_left_band;  ///< only when not lost
-  /// The pose as this frame's fit measured it, before smoothing over time (the same as
-  /// T_left_band when not smoothed): what this frame's images show.
-  std::optional<Transform3> T_left_band_measured;
   /// 0..1: paper, the covered fraction m / f; best, the fraction of the visible markers
   /// that were associated and fit within the residual bound.
   double quality = 0.0;
@@ -185,8 +177,7 @@ class BandTracker {
   Segmenter segmenter_;
   std::vector<BandMarker> markers_;  // red then green
   std::mt19937_64 rng_;
-  std::optional<Transform3> previous_, before_previous_;  ///< as measured, before smoothing
-  PoseFilter filter_;
+  std::optional<Transform3> previous_, before_previous_;
   /// The band's last pose and when, kept while it is lost (previous_ is not).
   struct Seen {
     Transform3 T_left_band;

@@ -346,12 +346,12 @@ std::optional<ColourChange> BandColourKeeper::learn(const StereoFrame& frame) {
 std::optional<ColourChange> BandColourKeeper::adapt(const StereoFrame& frame, const TrackResult& result,
                                                     const FrameRegions& read) {
   if (result.status != TrackingStatus::kTracking || result.quality < options_.adapt_min_quality ||
-      result.markers_used < options_.adapt_min_markers || !result.T_left_band_measured)
+      result.markers_used < options_.adapt_min_markers || !result.T_left_band)
     return std::nullopt;
   if (++tracked_since_adapting_ < options_.adapt_every) return std::nullopt;
   tracked_since_adapting_ = 0;
-  const BandSamples samples = sampleBand(spec_, rig_, frame, *result.T_left_band_measured,
-                                         cv::Vec3d(1.0, 1.0, 1.0), read, Segmenter(colours_));
+  const BandSamples samples = sampleBand(spec_, rig_, frame, *result.T_left_band, cv::Vec3d(1.0, 1.0, 1.0),
+                                         read, Segmenter(colours_));
   if (!samples.enough()) return std::nullopt;
   // A quarter of the way to what the band shows now, the hue never far from the last learned.
   const auto toward = [&](const HsvRange& now, const Samples& seen, const HsvRange& anchor,

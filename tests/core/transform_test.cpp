@@ -109,10 +109,6 @@ TEST(Twist, IsTheRotationVectorThenTheTranslationAndUndoesItsInverse) {
   EXPECT_LT(twistOf(Transform3::Identity()).norm(), 1e-15);
   // The inverse turns back about the same axis.
   EXPECT_LT((twistOf(T_A_B.inverse()).head<3>() + angle * axis).norm(), 1e-12);
-  // fromTwist() gives the pose back.
-  const Transform3 T_again = fromTwist(twist);
-  EXPECT_LT((T_again.matrix() - T_A_B.matrix()).norm(), 1e-12);
-  EXPECT_TRUE(fromTwist(Vector6::Zero()).isApprox(Transform3::Identity()));
 }
 
 }  // namespace

@@ -214,7 +214,7 @@ TEST(CalibrationSheet, TheSvgIsThePageAtOneToOne) {
 }
 
 TEST(CalibrationSheet, ASpecThatContradictsItselfIsRefusedOnItsLine) {
-  const hx::testing::TemporaryDirectory folder;
+  const testing::TemporaryDirectory folder;
   const std::string shipped = readText(calibrationSheetPath("a4"));
   const struct {
     std::string from, to, expected;
