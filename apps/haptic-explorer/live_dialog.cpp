@@ -28,6 +28,7 @@ LiveDialog::LiveDialog(QWidget* parent) : QDialog(parent), ui_(std::make_unique<
   ui_->live_frame_rate->setValue(settings.value("live/frame_rate_hz", 30.0).toDouble());
   ui_->live_stereo_calibration->setText(settings.value("live/stereo_calibration").toString());
   ui_->live_band_colours->setText(settings.value("live/band_colours").toString());
+  ui_->live_sheet->setText(settings.value("live/sheet").toString());
   ui_->live_hand_length->setValue(settings.value("live/hand_length_mm", 0.0).toDouble());
   ui_->live_hand_breadth->setValue(settings.value("live/hand_breadth_mm", 0.0).toDouble());
   ui_->live_urdf->setText(settings.value("live/urdf").toString());
@@ -40,6 +41,7 @@ LiveDialog::LiveDialog(QWidget* parent) : QDialog(parent), ui_(std::make_unique<
         std::tuple{ui_->live_stereo_calibration, ui_->live_stereo_calibration_browse,
                    tr("OpenCV YAML (*.yaml *.yml *.xml)")},
         std::tuple{ui_->live_band_colours, ui_->live_band_colours_browse, tr("Band colours (*.yaml)")},
+        std::tuple{ui_->live_sheet, ui_->live_sheet_browse, tr("Sheet specs (*.yaml)")},
         std::tuple{ui_->live_urdf, ui_->live_urdf_browse, tr("Robot hands (*.urdf)")}}) {
     connect(browse, &QPushButton::clicked, this, [this, edit = edit, filter = filter] {
       const QString file = QFileDialog::getOpenFileName(this, tr("Choose a file"),
@@ -68,6 +70,7 @@ void LiveDialog::remember() const {
   settings.setValue("live/frame_rate_hz", ui_->live_frame_rate->value());
   settings.setValue("live/stereo_calibration", ui_->live_stereo_calibration->text());
   settings.setValue("live/band_colours", ui_->live_band_colours->text());
+  settings.setValue("live/sheet", ui_->live_sheet->text());
   settings.setValue("live/hand_length_mm", ui_->live_hand_length->value());
   settings.setValue("live/hand_breadth_mm", ui_->live_hand_breadth->value());
   settings.setValue("live/urdf", ui_->live_urdf->text());
@@ -91,6 +94,7 @@ explore::LiveSetup LiveDialog::setup(Method method) const {
   setup.frame_rate_hz = ui_->live_frame_rate->value();
   setup.stereo_calibration = ui_->live_stereo_calibration->text().trimmed().toStdString();
   setup.band_colours = ui_->live_band_colours->text().trimmed().toStdString();
+  setup.sheet = ui_->live_sheet->text().trimmed().toStdString();
   setup.method = method;
   if (ui_->live_hand_length->value() > 0.0) setup.hand.length_m = mmToM(ui_->live_hand_length->value());
   if (ui_->live_hand_breadth->value() > 0.0) setup.hand.breadth_m = mmToM(ui_->live_hand_breadth->value());

@@ -97,6 +97,7 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                            {"heldout_residual_mm", touch && std::isfinite(touch->heldout_residual_mm)
                                                        ? rounded(touch->heldout_residual_mm, 0.001)
                                                        : nullptr}};
+  report["world"] = {{"frame", summary.world_on_table ? "table" : "left_camera"}};
   report["rejected_contacts"] =
       counters.rejected_lost_band + counters.rejected_stale_pose + counters.rejected_invalid_joint;
   report["rejected"] = {{"lost_band", counters.rejected_lost_band},

@@ -46,6 +46,7 @@ struct ExploreOptions {
   bool live = false;
   std::string glove, glove_profile = "paper-23", glove_calibration, cameras, stereo;
   std::string colours;  // --live: the band's learned colours
+  std::string sheet;    // --live: the calibration sheet on the table, the world's frame
   double frame_rate_hz = 30.0;
   double hand_length_mm = 0.0, hand_breadth_mm = 0.0;
   std::string urdf, tips, wrist;  // hx explore --live with a robot hand
@@ -324,6 +325,7 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
   setup.frame_rate_hz = options.frame_rate_hz;
   setup.stereo_calibration = options.stereo;
   setup.band_colours = options.colours;
+  setup.sheet = options.sheet;
   setup.method = methodFromName(options.method);
   if (options.hand_length_mm > 0.0) setup.hand.length_m = mmToM(options.hand_length_mm);
   if (options.hand_breadth_mm > 0.0) setup.hand.breadth_m = mmToM(options.hand_breadth_mm);
@@ -733,6 +735,11 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
                    "--live: the band's colours in this room, from hx band learn-colours (YAML); recorded in "
                    "the session")
       ->check(CLI::ExistingFile);
+  explore->add_option(
+      "--sheet", options->sheet,
+      "--live: the calibration sheet lying on the table in view (a4, or a spec file, as hx sheet "
+      "template prints it): the world is its frame, z up, found before the session starts "
+      "with the hand out of view (default: the left camera's frame)");
   explore
       ->add_option("--hand-length-mm", options->hand_length_mm,
                    "--live: the operator's hand length (default: the model's)")

@@ -110,6 +110,10 @@ class Exploration {
   virtual const hand::UrdfHand* robotHand() const { return nullptr; }
   /// A robot arm's wrist pose stream's counters, when it gives the wrist pose; null otherwise.
   virtual const WristSourceCounters* wristStreamCounters() const { return nullptr; }
+  /// Whether the world is the table's frame, z up out of it with the table at z = 0 (a solid's
+  /// fit then ends there): the simulator's, and a live session's found on the calibration
+  /// sheet. A live session without one has the left camera's frame.
+  virtual bool worldOnTable() const { return true; }
 
   /// Session time so far: that of the last frame.
   double elapsed_s() const { return pipeline().lastFrame().time.seconds(); }
@@ -123,8 +127,8 @@ class Exploration {
   /// What the frame check rejected and how many frames never came.
   const vision::FrameCounters& frameCounters() const { return pipeline().frameCounters(); }
   const glove::GloveCalibration& calibration() const { return pipeline().calibration(); }
-  /// Where the rig stands in the world: the table's frame in simulation; the left camera's
-  /// own (identity) for live devices, which have no table calibration.
+  /// Where the rig stands in the world: the table's frame in simulation and for live devices
+  /// that found the calibration sheet on it; the left camera's own (identity) otherwise.
   const Transform3& T_world_left() const { return pipeline().T_world_left(); }
 };
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <variant>
 #include <vector>
 
@@ -32,6 +33,9 @@ class ExplorationRecorder {
   virtual void calibrationPoses(const std::vector<glove::PoseRecording>& poses) = 0;
   /// The touches of a calibration by touch, after the poses; none when the session had none.
   virtual void calibrationTouches(const std::vector<calibration::Touch>& touches) = 0;
+  /// A live session's world, found on the calibration sheet `sheet` before the session began:
+  /// where the rig stands on the table. Not called when the world is the left camera's.
+  virtual void worldOnSheet(const std::string& sheet, const Transform3& T_world_left) = 0;
   virtual void gloveSample(const glove::GloveSample& sample) = 0;
   /// A frame, once tracked: `read` is what the pipeline read of it (its regions are empty when
   /// the tracker did not run: a pose given by the simulator's truth); none when the frame check

@@ -128,10 +128,12 @@ ExplorationSummary summarize(const Exploration& exploration) {
   summary.robot = exploration.robotHand() != nullptr;
   if (const WristSourceCounters* stream = exploration.wristStreamCounters()) summary.wrist_stream = *stream;
   const ExplorationTruth* truth = exploration.truth();
+  summary.world_on_table = exploration.worldOnTable();
   try {
-    // A solid stands on the table, the world's z = 0: its surface ends there.
+    // A solid stands on the table, the world's z = 0: its surface ends there. Where the world is
+    // the left camera's, no table is known.
     shape::ShapeFitOptions options;
-    options.support = shape::HalfSpace{Vector3::UnitZ(), 0.0};
+    if (summary.world_on_table) options.support = shape::HalfSpace{Vector3::UnitZ(), 0.0};
     summary.shape = shape::fitShape(points, exploration.shapeKind(), options);
   } catch (const std::invalid_argument& e) {
     summary.shape_error = e.what();

@@ -91,6 +91,8 @@ struct ExplorationSummary {
   SyncStatistics sync;
   std::optional<glove::SourceCounters> glove_stream;  ///< a live glove's stream
   bool robot = false;  ///< a robot hand explored: its encoders need no calibration
+  /// The world is the table's frame (Exploration::worldOnTable()): a solid's fit ends at z = 0.
+  bool world_on_table = true;
   std::optional<WristSourceCounters> wrist_stream;  ///< a robot arm's wrist poses, when given
   std::optional<SimulationErrors> simulation;       ///< in simulation only
 };

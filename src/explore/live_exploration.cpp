@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <charconv>
+#include <chrono>
 #include <unistd.h>
 
 #include "core/atomic_file.h"
@@ -94,6 +95,42 @@ std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, doubl
   return vision::openVideoPair(left, right);
 }
 
+SheetWorld findSheetWorld(const vision::CalibrationSheet& sheet, const vision::StereoRig& rig,
+                          vision::StereoSource& cameras, int sightings, int max_frames) {
+  // Live cameras may not deliver at once: the search gives them as long as the frames would take.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5) +
+                       std::chrono::milliseconds(100) * max_frames;
+  SheetWorld world;
+  std::vector<Quaternion> rotations;
+  Vector3 translation_sum = Vector3::Zero();
+  while (world.sightings < sightings && world.frames_read < max_frames && !cameras.finished() &&
+         std::chrono::steady_clock::now() < give_up) {
+    const std::optional<vision::StereoFrame> frame = cameras.next();
+    if (!frame) continue;
+    ++world.frames_read;
+    // One marker's four corners fix the page's tilt poorly: two at least.
+    const std::optional<vision::SheetSighting> sighting =
+        vision::findSheet(sheet, rig, frame->left, frame->right);
+    if (!sighting || sighting->markers.size() < 2) continue;
+    const Transform3 T_sheet_left = sighting->T_left_sheet.inverse();
+    rotations.emplace_back(T_sheet_left.linear());
+    translation_sum += T_sheet_left.translation();
+    world.rms_m = std::max(world.rms_m, sighting->rms_m);
+    ++world.sightings;
+  }
+  if (world.sightings == 0) {
+    throw std::runtime_error(
+        "the " + cameras.description() + " did not see the calibration sheet '" + sheet.name + "' in " +
+        std::to_string(world.frames_read) +
+        " frames; expected at least two of its markers in both images: lay it flat on the table in "
+        "view of both cameras, keep the hand out of view until the session starts, or leave out the "
+        "sheet (the world is then the left camera's frame)");
+  }
+  const std::vector<double> weights(rotations.size(), 1.0);
+  world.T_world_left = makeTransform(averageRotation(rotations, weights), translation_sum / world.sightings);
+  return world;
+}
+
 LiveExploration::LiveExploration(const LiveSetup& setup, HandAndProfile, const std::string& urdf_text)
     : setup_(setup), hand_(hand::makeHumanHand(setup.hand)) {
   if (!setup_.urdf.empty()) {
@@ -134,28 +171,44 @@ LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* re
   std::optional<calibration::HandCalibration> hand_calibration;
   if (!setup_.hand_calibration.empty())
     hand_calibration = calibration::readHandCalibration(setup_.hand_calibration, *profile_, hand_.model);
-  startPipeline(std::move(hand_calibration), setup_.glove_calibration, setup_.stereo_calibration, recorder);
-  cameras_ = openCameras(setup_.cameras, setup_.frame_rate_hz);
-  const vision::Camera& left = pipeline_->rig().left;
-  if (const std::optional<cv::Size> size = cameras_->imageSize();
-      size && *size != cv::Size(left.width, left.height)) {
-    throw std::runtime_error("the " + cameras_->description() + " give " + std::to_string(size->width) +
-                             " x " + std::to_string(size->height) + " images, but the stereo calibration " +
-                             setup_.stereo_calibration.string() + " is for " + std::to_string(left.width) +
-                             " x " + std::to_string(left.height) + ": calibrate these cameras at this size");
-  }
+  useCalibrations(std::move(hand_calibration), setup_.glove_calibration);
+  vision::StereoRig rig = vision::readStereoCalibration(setup_.stereo_calibration);
+  openCamerasFor(rig, setup_.stereo_calibration);
+  startPipeline(std::move(rig), recorder);
   glove_ = glove::openGloveDevice(setup_.glove, *profile_, clock_);
   name_ = "live: glove " + setup_.glove + ", cameras " + setup_.cameras;
   // Both streams on one clock from here on (live sources stamp their own arrivals).
   clock_.restart();
   cameras_->restartClock();
-  if (recorder) recorder->calibrationPoses({});
+  if (recorder) {
+    recorder->calibrationPoses({});
+    if (T_world_left_) recorder->worldOnSheet(setup_.sheet, *T_world_left_);
+  }
+}
+
+void LiveExploration::openCamerasFor(const vision::StereoRig& rig,
+                                     const std::filesystem::path& stereo_calibration) {
+  cameras_ = openCameras(setup_.cameras, setup_.frame_rate_hz);
+  const vision::Camera& left = rig.left;
+  if (const std::optional<cv::Size> size = cameras_->imageSize();
+      size && *size != cv::Size(left.width, left.height)) {
+    throw std::runtime_error("the " + cameras_->description() + " give " + std::to_string(size->width) +
+                             " x " + std::to_string(size->height) + " images, but the stereo calibration " +
+                             stereo_calibration.string() + " is for " + std::to_string(left.width) + " x " +
+                             std::to_string(left.height) + ": calibrate these cameras at this size");
+  }
+  if (setup_.sheet.empty()) return;
+  const vision::CalibrationSheet sheet =
+      vision::readCalibrationSheet(vision::calibrationSheetPath(setup_.sheet));
+  sheet_world_ = findSheetWorld(sheet, rig, *cameras_);
+  T_world_left_ = sheet_world_->T_world_left;
 }
 
 LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations& calibrations,
                                  ExplorationPlayback& playback)
     : LiveExploration(setup, HandAndProfile{}, calibrations.urdf_text) {
   playback_ = &playback;
+  T_world_left_ = calibrations.T_world_left;
   std::optional<calibration::HandCalibration> hand_calibration;
   if (!calibrations.hand_yaml.empty()) {
     hand_calibration = calibration::parseHandCalibration(
@@ -177,7 +230,8 @@ LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations&
     band_colours.emplace(calibrations.band_colours_yaml, "colours.yaml");
     setup_.band_colours = band_colours->file();
   }
-  startPipeline(std::move(hand_calibration), glove_calibration.file(), stereo_calibration.file(), nullptr);
+  useCalibrations(std::move(hand_calibration), glove_calibration.file());
+  startPipeline(vision::readStereoCalibration(stereo_calibration.file()), nullptr);
   setup_.band_colours.clear();  // read into the pipeline's band; the file goes now
   name_ = "replay of live: glove " + setup_.glove + ", cameras " + setup_.cameras;
   playback_->calibrationPoses();
@@ -204,23 +258,30 @@ void LiveExploration::startRobotPipeline(const std::filesystem::path& stereo_cal
   vision::StereoRig rig = setup_.wrist.empty() || !stereo_calibration.empty()
                               ? vision::readStereoCalibration(stereo_calibration)
                               : vision::makeParallelRig();
+  if (T_world_left_) options.T_world_left = *T_world_left_;
   pipeline_ = std::make_unique<ExplorationPipeline>(robot_->model, *calibration_, bandSpecOf(setup_),
                                                     std::move(rig), options, recorder);
 }
 
 void LiveExploration::startRobot(ExplorationRecorder* recorder) {
-  startRobotPipeline(setup_.stereo_calibration, recorder);
   if (setup_.wrist.empty()) {
-    cameras_ = openCameras(setup_.cameras, setup_.frame_rate_hz);
-  } else {
-    wrist_ = openWristPoseSource(setup_.wrist, clock_);
+    openCamerasFor(vision::readStereoCalibration(setup_.stereo_calibration), setup_.stereo_calibration);
+  } else if (!setup_.sheet.empty()) {
+    throw std::invalid_argument("the calibration sheet " + setup_.sheet +
+                                " is found by the cameras, and a robot's wrist poses (" + setup_.wrist +
+                                ") come in its arm's frame: leave out one of them");
   }
+  startRobotPipeline(setup_.stereo_calibration, recorder);
+  if (!setup_.wrist.empty()) wrist_ = openWristPoseSource(setup_.wrist, clock_);
   glove_ = glove::openGloveDevice(setup_.glove, *profile_, clock_);
   name_ = "live robot " + setup_.urdf.stem().string() + ": encoders " + setup_.glove + ", " +
           (wrist_ ? "wrist " + setup_.wrist : "cameras " + setup_.cameras);
   clock_.restart();
   if (cameras_) cameras_->restartClock();
-  if (recorder) recorder->calibrationPoses({});
+  if (recorder) {
+    recorder->calibrationPoses({});
+    if (T_world_left_) recorder->worldOnSheet(setup_.sheet, *T_world_left_);
+  }
 }
 
 // The encoder samples up to `time`: all that have arrived from a live stream; from a recording,
@@ -241,28 +302,31 @@ void LiveExploration::addSamplesUpTo(Timestamp time) {
   }
 }
 
-void LiveExploration::startPipeline(std::optional<calibration::HandCalibration> hand_calibration,
-                                    const std::filesystem::path& glove_calibration,
-                                    const std::filesystem::path& stereo_calibration,
-                                    ExplorationRecorder* recorder) {
-  PipelineOptions options;
-  options.method = setup_.method;
-  options.T_band_wrist = hand::defaultT_band_wrist();
-  options.learn_band_colours = learnsBandColours();
-  options.soft_blob_centres = playback_ == nullptr || playback_->softBlobCentres();
-  options.band_colours_learned = !setup_.band_colours.empty();
+void LiveExploration::useCalibrations(std::optional<calibration::HandCalibration> hand_calibration,
+                                      const std::filesystem::path& glove_calibration) {
   if (hand_calibration) {
     checkHandOf(*hand_calibration, setup_.hand);
     hand_calibration_ = std::move(hand_calibration);
     calibrated_model_ = hand_calibration_->scaledModel(hand_.model);
     calibration_ = std::make_unique<glove::GloveCalibration>(hand_calibration_->glove);
-    options.T_band_wrist = hand_calibration_->T_band_wrist;
-    options.hand_calibration = &*hand_calibration_;
   } else {
     calibration_ =
         std::make_unique<glove::GloveCalibration>(glove::readCalibration(glove_calibration, *profile_));
   }
-  vision::StereoRig rig = vision::readStereoCalibration(stereo_calibration);
+}
+
+void LiveExploration::startPipeline(vision::StereoRig rig, ExplorationRecorder* recorder) {
+  PipelineOptions options;
+  options.method = setup_.method;
+  if (T_world_left_) options.T_world_left = *T_world_left_;
+  options.T_band_wrist = hand::defaultT_band_wrist();
+  options.learn_band_colours = learnsBandColours();
+  options.soft_blob_centres = playback_ == nullptr || playback_->softBlobCentres();
+  options.band_colours_learned = !setup_.band_colours.empty();
+  if (hand_calibration_) {
+    options.T_band_wrist = hand_calibration_->T_band_wrist;
+    options.hand_calibration = &*hand_calibration_;
+  }
   pipeline_ = std::make_unique<ExplorationPipeline>(calibrated_model_ ? *calibrated_model_ : hand_.model,
                                                     *calibration_, bandSpecOf(setup_), std::move(rig),
                                                     options, recorder);

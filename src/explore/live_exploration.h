@@ -4,9 +4,12 @@
 /// calibration file and a stereo calibration file. The same frame check, tracker and session
 /// as in simulation; recorded as it happens, and replayed from its recording.
 ///
-/// The world frame of a live session is the left camera's (no table calibration): the plane
-/// fit and its sigma do not depend on it. A hand calibration (by touch) replaces the glove
-/// calibration, the default band offset and the model's bones.
+/// The world frame of a live session is the table's when the calibration sheet lies on it in
+/// view (the cameras find it in the first frames, before the hand comes in): z up out of the
+/// sheet, its lower left corner the origin. Without a sheet it is the left camera's: the plane
+/// fit and its sigma do not depend on it, but a solid's fit then knows no table. A hand
+/// calibration (by touch) replaces the glove calibration, the default band offset and the
+/// model's bones.
 #pragma once
 
 #include <filesystem>
@@ -22,6 +25,7 @@
 #include "glove/glove_source.h"
 #include "hand/human_hand.h"
 #include "hand/urdf_hand.h"
+#include "vision/calibration_sheet.h"
 #include "vision/frame_source.h"
 
 namespace hx::explore {
@@ -45,6 +49,9 @@ struct LiveSetup {
   std::filesystem::path band = "wristband/band.yaml";  ///< relative to models/ unless absolute
   /// The band's colours in this room (hx band learn-colours) in place of the band spec's.
   std::filesystem::path band_colours;
+  /// The calibration sheet lying on the table (a shipped one's name, a4, or a spec file): the
+  /// session's world is its frame. Empty: the left camera's frame.
+  std::string sheet;
   Method method = Method::kBest;
   hand::HandDimensions hand;  ///< the operator's hand (hx hand scale); the model's default otherwise
   /// A robot hand instead of a person's: its URDF. The glove is then its encoders (degrees, a
@@ -70,7 +77,25 @@ struct LiveCalibrations {
   std::string glove_yaml, hand_yaml, stereo_yaml;
   std::string urdf_text;
   std::string band_colours_yaml;  ///< the learned colours the session ran with; empty: the spec's
+  /// Where the rig stood on the table, found on the calibration sheet; none: the left
+  /// camera's frame was the world.
+  std::optional<Transform3> T_world_left;
 };
+
+/// The table's frame found on the calibration sheet: where the rig stands on it.
+struct SheetWorld {
+  Transform3 T_world_left = Transform3::Identity();
+  int sightings = 0;    ///< the frames it is the mean of
+  int frames_read = 0;  ///< before it was found
+  double rms_m = 0.0;   ///< the worst sighting's corners about the fitted page
+};
+
+/// The mean of the sheet's poses in the first frames in which both cameras see at least two of
+/// its markers, up to `sightings` of them among the first `max_frames` frames.
+/// @throws std::runtime_error naming the cameras and the sheet, and saying what to do, when
+///   no frame shows it.
+SheetWorld findSheetWorld(const vision::CalibrationSheet& sheet, const vision::StereoRig& rig,
+                          vision::StereoSource& cameras, int sightings = 10, int max_frames = 90);
 
 /// The stereo source a camera spec names. @throws std::invalid_argument for a spec that is
 /// not two comma-separated parts; what the opener throws when a part cannot be opened.
@@ -106,16 +131,20 @@ class LiveExploration final : public Exploration {
   const WristSourceCounters* wristStreamCounters() const override {
     return wrist_ ? &wrist_->counters() : nullptr;
   }
+  bool worldOnTable() const override { return T_world_left_.has_value(); }
+  /// How the sheet was found, when this session found it (not in a replay).
+  const std::optional<SheetWorld>& sheetWorld() const { return sheet_world_; }
 
  private:
   // The hand (a person's or the robot's) and the glove profile of `setup`; the constructors
   // above open the rest.
   struct HandAndProfile {};
   LiveExploration(const LiveSetup& setup, HandAndProfile, const std::string& urdf_text = {});
-  // With the hand calibration if there is one, the glove calibration file otherwise.
-  void startPipeline(std::optional<calibration::HandCalibration> hand_calibration,
-                     const std::filesystem::path& glove_calibration,
-                     const std::filesystem::path& stereo_calibration, ExplorationRecorder* recorder);
+  // The hand calibration if there is one, the glove calibration file otherwise.
+  void useCalibrations(std::optional<calibration::HandCalibration> hand_calibration,
+                       const std::filesystem::path& glove_calibration);
+  // On the calibrations above, seeing through `rig`, in the world found on the sheet if any.
+  void startPipeline(vision::StereoRig rig, ExplorationRecorder* recorder);
   // A robot hand: its exact encoder calibration, its band mount, and its wrist pose source.
   void startRobot(ExplorationRecorder* recorder);
   // A robot hand's pipeline: its exact encoder calibration and its band mount; the rig is
@@ -123,6 +152,9 @@ class LiveExploration final : public Exploration {
   void startRobotPipeline(const std::filesystem::path& stereo_calibration, ExplorationRecorder* recorder);
   /// Whether the pipeline learns and adapts the band's colours (PipelineOptions).
   bool learnsBandColours() const;
+  /// Opens the cameras, checks their size against `rig`, and finds the world on the sheet
+  /// when the setup names one.
+  void openCamerasFor(const vision::StereoRig& rig, const std::filesystem::path& stereo_calibration);
   void addSamplesUpTo(Timestamp time);
 
   LiveSetup setup_;
@@ -139,6 +171,8 @@ class LiveExploration final : public Exploration {
   std::unique_ptr<glove::GloveSource> glove_;
   std::unique_ptr<WristPoseSource> wrist_;
   std::optional<glove::GloveSample> pending_sample_;  // read ahead of the frame it follows
+  std::optional<Transform3> T_world_left_;            // on the sheet; none: the left camera's frame
+  std::optional<SheetWorld> sheet_world_;
   ExplorationPlayback* playback_ = nullptr;
 };
 

@@ -234,6 +234,38 @@ double metaNumber(sqlite3* db, const std::filesystem::path& file, const char* ke
   return *value;
 }
 
+// A pose as the meta table holds it: its 4 x 4 matrix row by row, each number exact.
+std::string textOfTransform(const Transform3& T) {
+  std::string text;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) text += (text.empty() ? "" : " ") + exactText(T.matrix()(r, c));
+  return text;
+}
+
+Transform3 transformOfText(const std::string& text, const std::filesystem::path& file, const char* key) {
+  std::vector<double> values;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    const std::size_t end = std::min(text.find(' ', begin), text.size());
+    const std::optional<double> value = parseNumber(text.substr(begin, end - begin));
+    if (!value) break;
+    values.push_back(*value);
+    begin = end + 1;
+  }
+  Transform3 T = Transform3::Identity();
+  if (values.size() == 16)
+    T.matrix() = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(values.data());
+  if (values.size() != 16 || !isRotation(T.linear(), 1e-9) ||
+      T.matrix().row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
+    throw FileError({file, std::nullopt, std::nullopt},
+                    std::string("the session's '") + key +
+                        "' is not a pose: expected 16 numbers, a 4 x 4 matrix row by row with a rotation, "
+                        "got '" +
+                        text + "'");
+  }
+  return T;
+}
+
 SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
   SessionInfo info;
   info.config.scenario_name = metaValue(db, file, "scenario_name");
@@ -283,6 +315,12 @@ SessionInfo infoOf(sqlite3* db, const std::filesystem::path& file) {
       live.wrist = metaValue(db, file, "live.wrist");
       const std::string threshold = metaValue(db, file, "live.contact_threshold");
       if (!threshold.empty()) live.contact_threshold = metaNumber(db, file, "live.contact_threshold");
+    }
+    // Sessions before a world on the sheet, and those without one, have none.
+    Statement world(db, file, "SELECT value FROM meta WHERE key = 'live.T_world_left'");
+    if (world.step()) {
+      live.sheet = metaValue(db, file, "live.sheet");
+      live.T_world_left = transformOfText(world.text(0), file, "live.T_world_left");
     }
     live.frame_rate_hz = metaNumber(db, file, "live.frame_rate_hz");
     live.hand_length_m = metaNumber(db, file, "live.hand_length_m");
@@ -532,6 +570,17 @@ void SessionWriter::calibrationPoses(const std::vector<glove::PoseRecording>& po
     }
   } catch (const FileError&) {
     fail("recording the calibration poses");
+  }
+}
+
+void SessionWriter::worldOnSheet(const std::string& sheet, const Transform3& T_world_left) {
+  if (failed_) return;
+  try {
+    Statement meta(db_.get(), file_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?1, ?2)");
+    meta.bind(1, std::string("live.sheet")).bind(2, sheet).run();
+    meta.bind(1, std::string("live.T_world_left")).bind(2, textOfTransform(T_world_left)).run();
+  } catch (const FileError&) {
+    fail("recording the world found on the sheet");
   }
 }
 

@@ -93,6 +93,11 @@ struct SessionConfig {
     /// URDF is empty for a person's.
     std::string urdf, urdf_text, tips, wrist;
     std::optional<double> contact_threshold;
+    /// Where the rig stood on the table, found on the calibration sheet of this name before the
+    /// session began (meta `live.sheet`, `live.T_world_left`: the 4 x 4 matrix row by row).
+    /// Recorded by SessionWriter::worldOnSheet(); none when the world was the left camera's.
+    std::string sheet;
+    std::optional<Transform3> T_world_left;
   } live;
 };
 
@@ -131,6 +136,7 @@ class SessionWriter : public explore::ExplorationRecorder {
 
   void calibrationPoses(const std::vector<glove::PoseRecording>& poses) override;
   void calibrationTouches(const std::vector<calibration::Touch>& touches) override;
+  void worldOnSheet(const std::string& sheet, const Transform3& T_world_left) override;
   void gloveSample(const glove::GloveSample& sample) override;
   void frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>& read) override;
   void wristPose(const explore::WristPose& pose) override;

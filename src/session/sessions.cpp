@@ -90,22 +90,28 @@ Replay openReplay(const std::filesystem::path& file, const ReplayOptions& option
                            "a glove calibration and a hand calibration: give one (a hand calibration holds "
                            "its own glove calibration)");
     }
-    // The band's colours are the room's light, not a calibration: they stay with any other.
+    // The band's colours are the room's light, not a calibration: they stay with any other. So
+    // does the world found on the sheet (its frames were not recorded).
     explore::LiveCalibrations calibrations{
-        config.live.glove_calibration_yaml, config.live.hand_calibration_yaml,
-        options.stereo_calibration_yaml.value_or(config.live.stereo_calibration_yaml), config.live.urdf_text,
-        config.live.band_colours_yaml};
+        config.live.glove_calibration_yaml,
+        config.live.hand_calibration_yaml,
+        options.stereo_calibration_yaml.value_or(config.live.stereo_calibration_yaml),
+        config.live.urdf_text,
+        config.live.band_colours_yaml,
+        config.live.T_world_left};
     if (!config.live.urdf.empty() && (options.glove_calibration_yaml || options.hand_calibration_yaml)) {
       throwInvalidArgument(
           "hx::session::openReplay()",
           "a robot's session needs no glove or hand calibration: its encoders read its joints");
     }
-    if (options.glove_calibration_yaml)
-      calibrations = {*options.glove_calibration_yaml, "", calibrations.stereo_yaml, "",
-                      calibrations.band_colours_yaml};
-    if (options.hand_calibration_yaml)
-      calibrations = {"", *options.hand_calibration_yaml, calibrations.stereo_yaml, "",
-                      calibrations.band_colours_yaml};
+    if (options.glove_calibration_yaml) {
+      calibrations.glove_yaml = *options.glove_calibration_yaml;
+      calibrations.hand_yaml.clear();
+    }
+    if (options.hand_calibration_yaml) {
+      calibrations.glove_yaml.clear();
+      calibrations.hand_yaml = *options.hand_calibration_yaml;
+    }
     replay.exploration = std::make_unique<explore::LiveExploration>(liveSetupOf(config, method), calibrations,
                                                                     *replay.playback);
     return replay;

@@ -130,6 +130,30 @@ TEST(LiveExploration, AHandCalibrationFileGivesTheContactsOfTheSessionItCameFrom
   }
 }
 
+// The sheet asked for but not in view (the frames show the hand at work): refused before the
+// session starts, naming the cameras and the sheet and saying what to do.
+TEST(LiveExploration, ASheetTheCamerasDoNotSeeIsNamedBeforeTheSessionStarts) {
+  const testing::TemporaryDirectory folder;
+  const sim::Scenario scenario = sim::readScenario(testing::heldPoseScenario("grid"));
+  testing::DeviceTape tape;
+  sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
+  while (simulated.elapsed_s() < 2.0 && simulated.step()) {
+  }
+  LiveSetup setup = writeDeviceFiles(simulated, scenario, tape, folder.path());
+  setup.sheet = "a4";
+  try {
+    LiveExploration live(setup);
+    ADD_FAILURE() << "a session without the sheet in view started";
+  } catch (const std::runtime_error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("did not see the calibration sheet 'a4' in " + std::to_string(tape.frames.size()) +
+                           " frames"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("leave out the sheet"), std::string::npos) << message;
+  }
+}
+
 TEST(LiveExploration, WhatCannotBeOpenedIsNamed) {
   const testing::TemporaryDirectory folder;
   const auto errorOf = [](const auto& open) -> std::string {

@@ -9,14 +9,19 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sqlite3.h>
 
 #include "core/atomic_file.h"
 #include "core/data_paths.h"
+#include "core/error.h"
+#include "core/units.h"
 #include "sim/simulated_exploration.h"
+#include "sim/stereo_renderer.h"
 #include "support/contacts.h"
 #include "support/device_tape.h"
 #include "support/held_pose_scenario.h"
 #include "support/temporary_directory.h"
+#include "vision/calibration_sheet.h"
 #include "vision/colour_learning.h"
 
 namespace hx::session {
@@ -111,6 +116,10 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
       void calibrationTouches(const std::vector<calibration::Touch>& touches) override {
         a->calibrationTouches(touches);
         b->calibrationTouches(touches);
+      }
+      void worldOnSheet(const std::string& sheet, const Transform3& T_world_left) override {
+        a->worldOnSheet(sheet, T_world_left);
+        b->worldOnSheet(sheet, T_world_left);
       }
       void gloveSample(const glove::GloveSample& sample) override {
         a->gloveSample(sample);
@@ -352,10 +361,10 @@ TEST(Sessions, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
   EXPECT_EQ(info.config.live.hand_length_m, setup.hand.length_m) << "every bit back";
   EXPECT_EQ(info.contacts, static_cast<long long>(recorded.size()));
   const explore::LiveSetup replay_setup = liveSetupOf(info.config, Method::kBest);
-  explore::LiveExploration replay(
-      replay_setup,
-      {info.config.live.glove_calibration_yaml, "", info.config.live.stereo_calibration_yaml, "", ""},
-      playback);
+  explore::LiveExploration replay(replay_setup,
+                                  {info.config.live.glove_calibration_yaml, "",
+                                   info.config.live.stereo_calibration_yaml, "", "", std::nullopt},
+                                  playback);
   while (replay.step()) {
   }
   const std::vector<explore::ContactPoint>& replayed = replay.session().contacts();
@@ -365,6 +374,106 @@ TEST(Sessions, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
   record::SessionConfig rendered = config;
   rendered.frames = record::FrameStorage::kRendered;
   EXPECT_THROW(record::SessionWriter(folder / "other.hxs", rendered), std::invalid_argument);
+}
+
+// The calibration sheet on the table before the hand comes in: the live session's world is the
+// table's, as the simulator's is, so its contacts are the simulator's moved onto the sheet. The
+// replay keeps that world without the sheet's frames.
+TEST(Sessions, ALiveSessionFindsItsWorldOnTheSheetAndReplaysInIt) {
+  const testing::TemporaryDirectory devices, folder;
+  const sim::Scenario scenario = sim::readScenario(testing::heldPoseScenario("grid"));
+  testing::DeviceTape tape;
+  sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
+  while (simulated.elapsed_s() < 4.0 && simulated.step()) {
+  }
+  // The sheet on the table under the printout, as the simulator lays it for its touch routine
+  // but turned 5 degrees; the frames before the session show it with the hand out of view, in
+  // the scenario's light and noise.
+  const vision::CalibrationSheet sheet = vision::readCalibrationSheet(vision::calibrationSheetPath("a4"));
+  Transform3 T_world_sheet = Transform3::Identity();
+  T_world_sheet.linear() = Eigen::AngleAxisd(degToRad(5.0), Vector3::UnitZ()).toRotationMatrix();
+  T_world_sheet.translation() =
+      -(T_world_sheet.linear() * Vector3(0.5 * sheet.width_m, 0.5 * sheet.height_m, 0.0));
+  sim::SceneOptions scene;
+  scene.seed = scenario.seed;
+  scene.noise_sd = scenario.image_noise_sd;
+  scene.light_k = scenario.light_k;
+  scene.white_balance_k = scenario.white_balance_k;
+  scene.hand_and_arm = false;
+  scene.page_image = vision::calibrationSheetImage(sheet, 4.0);  // as the simulator draws it
+  scene.page_width_m = sheet.width_m;
+  scene.page_height_m = sheet.height_m;
+  scene.T_left_page = simulated.T_world_left().inverse() * T_world_sheet;
+  sim::StereoRenderer renderer(simulated.band(), simulated.rig(), scene);
+  std::vector<vision::StereoFrame> lead;
+  for (int k = 0; k < 12; ++k)
+    lead.push_back(renderer.render(Timestamp::fromSeconds(k / scenario.frame_rate_hz), k, std::nullopt));
+  explore::LiveSetup setup = testing::writeDeviceFiles(simulated, scenario, tape, devices.path(), lead);
+  setup.sheet = "a4";
+
+  std::vector<explore::ContactPoint> live_contacts;
+  Transform3 T_world_left_found;
+  {
+    record::SessionWriter writer(folder / "live.hxs", liveSessionConfig(setup));
+    explore::LiveExploration live(setup, &writer);
+    ASSERT_TRUE(live.sheetWorld());
+    EXPECT_EQ(live.sheetWorld()->sightings, 10);
+    EXPECT_EQ(live.sheetWorld()->frames_read, 10);
+    EXPECT_TRUE(live.worldOnTable());
+    runToEnd(live);
+    writer.finish();
+    live_contacts = live.session().contacts();
+    T_world_left_found = live.T_world_left();
+  }
+  // Where the rig stands on the sheet, against the truth: the world's error where the hand works,
+  // at the sheet's centre, and its rotation.
+  const Transform3 T_sheet_left = T_world_sheet.inverse() * simulated.T_world_left();
+  const Vector3 centre(0.5 * sheet.width_m, 0.5 * sheet.height_m, 0.0);
+  const double centre_mm = mToMm((T_world_left_found * T_sheet_left.inverse() * centre - centre).norm());
+  const double rotation_deg = radToDeg(rotationDistance(T_world_left_found, T_sheet_left));
+  std::printf("the world on the sheet: %.2f mm at its centre, turned %.3f deg from the truth\n", centre_mm,
+              rotation_deg);
+  EXPECT_LT(centre_mm, 1.0);
+  EXPECT_LT(rotation_deg, 1.0);
+  // The simulator's contacts, on the sheet: the same within the world's error at their distance.
+  const std::vector<explore::ContactPoint>& expected = simulated.session().contacts();
+  ASSERT_GT(expected.size(), 50u);
+  ASSERT_EQ(live_contacts.size(), expected.size());
+  double worst_m = 0.0;
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    worst_m =
+        std::max(worst_m, (live_contacts[i].p_world - T_world_sheet.inverse() * expected[i].p_world).norm());
+  EXPECT_LT(mToMm(worst_m), 3.0);
+
+  std::filesystem::remove_all(devices.path());  // the sheet's frames are gone with the devices
+  const record::SessionInfo info = record::readSessionInfo(folder / "live.hxs");
+  EXPECT_EQ(info.config.live.sheet, "a4");
+  ASSERT_TRUE(info.config.live.T_world_left);
+  EXPECT_TRUE(info.config.live.T_world_left->isApprox(T_world_left_found, 0.0)) << "every bit back";
+  Replay replay = openReplay(folder / "live.hxs");
+  EXPECT_TRUE(replay.exploration->worldOnTable());
+  runToEnd(*replay.exploration);
+  const auto& replayed = replay.exploration->session().contacts();
+  ASSERT_EQ(replayed.size(), live_contacts.size());
+  for (std::size_t i = 0; i < replayed.size(); ++i)
+    ASSERT_TRUE(samePoints(replayed[i], live_contacts[i])) << i;
+
+  // A damaged world is named, with what was expected.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open((folder / "live.hxs").c_str(), &db), SQLITE_OK);
+  EXPECT_EQ(sqlite3_exec(db, "UPDATE meta SET value = '1 0 0 nan' WHERE key = 'live.T_world_left'", nullptr,
+                         nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  try {
+    record::readSessionInfo(folder / "live.hxs");
+    ADD_FAILURE() << "a damaged world was read";
+  } catch (const FileError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("live.hxs"), std::string::npos) << message;
+    EXPECT_NE(message.find("'live.T_world_left' is not a pose: expected 16 numbers"), std::string::npos)
+        << message;
+  }
 }
 
 }  // namespace

@@ -21,6 +21,7 @@ class DeviceTape final : public explore::ExplorationRecorder {
  public:
   void calibrationPoses(const std::vector<glove::PoseRecording>&) override {}
   void calibrationTouches(const std::vector<calibration::Touch>&) override {}
+  void worldOnSheet(const std::string&, const Transform3&) override {}
   void gloveSample(const glove::GloveSample& sample) override { samples.push_back(sample); }
   void frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>&) override {
     frames.push_back(frame);
@@ -34,25 +35,33 @@ class DeviceTape final : public explore::ExplorationRecorder {
   std::vector<vision::ColourChange> colour_changes;
 };
 
-/// Writes the tape into `folder` and returns the live setup that reads it back.
+/// Writes the tape into `folder` and returns the live setup that reads it back. The `lead`
+/// frames come first in the image sequence (the cameras before the session: the sheet on the
+/// table, say), one frame interval apart.
 inline explore::LiveSetup writeDeviceFiles(const sim::SimulatedExploration& simulated,
                                            const sim::Scenario& scenario, const DeviceTape& tape,
-                                           const std::filesystem::path& folder) {
+                                           const std::filesystem::path& folder,
+                                           const std::vector<vision::StereoFrame>& lead = {}) {
   // An image sequence numbers its frames from time 0: the glove's clock is shifted to match.
-  const double phase_s = tape.frames.front().time.seconds();
+  const long long lead_frames = static_cast<long long>(lead.size());
+  const double phase_s =
+      tape.frames.front().time.seconds() - static_cast<double>(lead_frames) / scenario.frame_rate_hz;
   glove::CsvGloveWriter csv(folder / "glove.csv", simulated.calibration().profile());
   for (glove::GloveSample sample : tape.samples) {
     sample.time = Timestamp::fromSeconds(sample.time.seconds() - phase_s);
     csv.write(sample);
   }
   csv.close();
-  for (const vision::StereoFrame& frame : tape.frames) {
+  const auto write = [&](const vision::StereoFrame& frame, long long number) {
     char name[32];
-    std::snprintf(name, sizeof name, "L_%04lld.png", frame.index);
+    std::snprintf(name, sizeof name, "L_%04lld.png", number);
     cv::imwrite((folder / name).string(), frame.left);
-    std::snprintf(name, sizeof name, "R_%04lld.png", frame.index);
+    std::snprintf(name, sizeof name, "R_%04lld.png", number);
     cv::imwrite((folder / name).string(), frame.right);
-  }
+  };
+  const long long first = tape.frames.front().index;
+  for (long long k = 0; k < lead_frames; ++k) write(lead[static_cast<std::size_t>(k)], first + k);
+  for (const vision::StereoFrame& frame : tape.frames) write(frame, frame.index + lead_frames);
   glove::writeCalibration(simulated.calibration(), folder / "glove.yaml");
   vision::writeStereoCalibration(simulated.rig(), folder / "stereo.yaml");
   explore::LiveSetup setup;
