@@ -3,7 +3,6 @@
 
 #include <atomic>
 #include <charconv>
-#include <chrono>
 #include <unistd.h>
 
 #include "core/atomic_file.h"
@@ -95,42 +94,6 @@ std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, doubl
   return vision::openVideoPair(left, right);
 }
 
-SheetWorld findSheetWorld(const vision::CalibrationSheet& sheet, const vision::StereoRig& rig,
-                          vision::StereoSource& cameras, int sightings, int max_frames) {
-  // Live cameras may not deliver at once: the search gives them as long as the frames would take.
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5) +
-                       std::chrono::milliseconds(100) * max_frames;
-  SheetWorld world;
-  std::vector<Quaternion> rotations;
-  Vector3 translation_sum = Vector3::Zero();
-  while (world.sightings < sightings && world.frames_read < max_frames && !cameras.finished() &&
-         std::chrono::steady_clock::now() < give_up) {
-    const std::optional<vision::StereoFrame> frame = cameras.next();
-    if (!frame) continue;
-    ++world.frames_read;
-    // One marker's four corners fix the page's tilt poorly: two at least.
-    const std::optional<vision::SheetSighting> sighting =
-        vision::findSheet(sheet, rig, frame->left, frame->right);
-    if (!sighting || sighting->markers.size() < 2) continue;
-    const Transform3 T_sheet_left = sighting->T_left_sheet.inverse();
-    rotations.emplace_back(T_sheet_left.linear());
-    translation_sum += T_sheet_left.translation();
-    world.rms_m = std::max(world.rms_m, sighting->rms_m);
-    ++world.sightings;
-  }
-  if (world.sightings == 0) {
-    throw std::runtime_error(
-        "the " + cameras.description() + " did not see the calibration sheet '" + sheet.name + "' in " +
-        std::to_string(world.frames_read) +
-        " frames; expected at least two of its markers in both images: lay it flat on the table in "
-        "view of both cameras, keep the hand out of view until the session starts, or leave out the "
-        "sheet (the world is then the left camera's frame)");
-  }
-  const std::vector<double> weights(rotations.size(), 1.0);
-  world.T_world_left = makeTransform(averageRotation(rotations, weights), translation_sum / world.sightings);
-  return world;
-}
-
 LiveExploration::LiveExploration(const LiveSetup& setup, HandAndProfile, const std::string& urdf_text)
     : setup_(setup), hand_(hand::makeHumanHand(setup.hand)) {
   if (!setup_.urdf.empty()) {
@@ -200,7 +163,15 @@ void LiveExploration::openCamerasFor(const vision::StereoRig& rig,
   if (setup_.sheet.empty()) return;
   const vision::CalibrationSheet sheet =
       vision::readCalibrationSheet(vision::calibrationSheetPath(setup_.sheet));
-  sheet_world_ = findSheetWorld(sheet, rig, *cameras_);
+  sheet_world_ = vision::findSheetWorld(sheet, rig, *cameras_);
+  if (sheet_world_->sightings == 0) {
+    throw std::runtime_error(
+        "the " + cameras_->description() + " did not see the calibration sheet '" + sheet.name + "' in " +
+        std::to_string(sheet_world_->frames_read) +
+        " frames; expected at least two of its markers in both images: lay it flat on the table in view of "
+        "both cameras, keep the hand out of view until the session starts, or leave out the sheet (the world "
+        "is then the left camera's frame)");
+  }
   T_world_left_ = sheet_world_->T_world_left;
 }
 

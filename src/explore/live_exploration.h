@@ -82,21 +82,6 @@ struct LiveCalibrations {
   std::optional<Transform3> T_world_left;
 };
 
-/// The table's frame found on the calibration sheet: where the rig stands on it.
-struct SheetWorld {
-  Transform3 T_world_left = Transform3::Identity();
-  int sightings = 0;    ///< the frames it is the mean of
-  int frames_read = 0;  ///< before it was found
-  double rms_m = 0.0;   ///< the worst sighting's corners about the fitted page
-};
-
-/// The mean of the sheet's poses in the first frames in which both cameras see at least two of
-/// its markers, up to `sightings` of them among the first `max_frames` frames.
-/// @throws std::runtime_error naming the cameras and the sheet, and saying what to do, when
-///   no frame shows it.
-SheetWorld findSheetWorld(const vision::CalibrationSheet& sheet, const vision::StereoRig& rig,
-                          vision::StereoSource& cameras, int sightings = 10, int max_frames = 90);
-
 /// The stereo source a camera spec names. @throws std::invalid_argument for a spec that is
 /// not two comma-separated parts; what the opener throws when a part cannot be opened.
 std::unique_ptr<vision::StereoSource> openCameras(const std::string& spec, double frame_rate_hz);
@@ -133,7 +118,7 @@ class LiveExploration final : public Exploration {
   }
   bool worldOnTable() const override { return T_world_left_.has_value(); }
   /// How the sheet was found, when this session found it (not in a replay).
-  const std::optional<SheetWorld>& sheetWorld() const { return sheet_world_; }
+  const std::optional<vision::SheetWorld>& sheetWorld() const { return sheet_world_; }
 
  private:
   // The hand (a person's or the robot's) and the glove profile of `setup`; the constructors
@@ -172,7 +157,7 @@ class LiveExploration final : public Exploration {
   std::unique_ptr<WristPoseSource> wrist_;
   std::optional<glove::GloveSample> pending_sample_;  // read ahead of the frame it follows
   std::optional<Transform3> T_world_left_;            // on the sheet; none: the left camera's frame
-  std::optional<SheetWorld> sheet_world_;
+  std::optional<vision::SheetWorld> sheet_world_;
   ExplorationPlayback* playback_ = nullptr;
 };
 

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -212,6 +213,33 @@ std::optional<SheetSighting> findSheet(const CalibrationSheet& sheet, const Ster
   sighting.rms_m = std::sqrt(sum / static_cast<double>(p_sheet.size()));
   std::sort(sighting.markers.begin(), sighting.markers.end());
   return sighting;
+}
+
+SheetWorld findSheetWorld(const CalibrationSheet& sheet, const StereoRig& rig, StereoSource& cameras,
+                          int sightings, int max_frames) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(5) +
+                       std::chrono::milliseconds(100) * max_frames;
+  SheetWorld world;
+  std::vector<Quaternion> rotations;
+  Vector3 translation_sum = Vector3::Zero();
+  while (world.sightings < sightings && world.frames_read < max_frames && !cameras.finished() &&
+         std::chrono::steady_clock::now() < give_up) {
+    const std::optional<StereoFrame> frame = cameras.next();
+    if (!frame) continue;
+    ++world.frames_read;
+    // One marker's four corners fix the page's tilt poorly: two at least.
+    const std::optional<SheetSighting> sighting = findSheet(sheet, rig, frame->left, frame->right);
+    if (!sighting || sighting->markers.size() < 2) continue;
+    const Transform3 T_sheet_left = sighting->T_left_sheet.inverse();
+    rotations.emplace_back(T_sheet_left.linear());
+    translation_sum += T_sheet_left.translation();
+    world.rms_m = std::max(world.rms_m, sighting->rms_m);
+    ++world.sightings;
+  }
+  if (world.sightings == 0) return world;
+  const std::vector<double> weights(rotations.size(), 1.0);
+  world.T_world_left = makeTransform(averageRotation(rotations, weights), translation_sum / world.sightings);
+  return world;
 }
 
 std::string calibrationSheetSvg(const CalibrationSheet& sheet) {

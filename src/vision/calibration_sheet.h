@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/transform.h"
+#include "vision/frame_source.h"
 #include "vision/stereo_rig.h"  // Vector2
 
 namespace hx::vision {
@@ -60,6 +61,19 @@ struct SheetSighting {
 /// marker is in both images. Images: 8-bit BGR or grey.
 std::optional<SheetSighting> findSheet(const CalibrationSheet& sheet, const StereoRig& rig,
                                        const cv::Mat& left, const cv::Mat& right);
+
+/// The table's frame found on the sheet lying on it: where the rig stands in the sheet's frame.
+struct SheetWorld {
+  Transform3 T_world_left = Transform3::Identity();
+  int sightings = 0;    ///< the frames it is the mean of; 0: the sheet was not found
+  int frames_read = 0;  ///< before it was found, or in vain
+  double rms_m = 0.0;   ///< the worst sighting's corners about the fitted page
+};
+/// The mean of the sheet's poses (findSheet()) in the first frames in which both cameras see at
+/// least two of its markers, up to `sightings` of them among the first `max_frames` frames (a
+/// live source is given as long as those frames would take, and some seconds more).
+SheetWorld findSheetWorld(const CalibrationSheet& sheet, const StereoRig& rig, StereoSource& cameras,
+                          int sightings = 10, int max_frames = 90);
 
 /// The page as SVG in millimetres (printers keep the size), with a 100 mm scale bar.
 std::string calibrationSheetSvg(const CalibrationSheet& sheet);
