@@ -397,8 +397,17 @@ int runExploreLive(const ExploreOptions& options) {
           std::cout << "contact " << number << "\n" << std::flush;
         });
   }
-  explore::LiveExploration exploration(setup, writer.get());
-  const Explored explored = exploreToEnd(exploration, options.out, options.seconds);
+  std::optional<explore::LiveExploration> exploration;
+  try {
+    exploration.emplace(setup, writer.get());
+  } catch (...) {
+    // Nothing was recorded: the file of a session that never started is not kept.
+    writer.reset();
+    std::error_code ignored;
+    if (!options.session.empty()) std::filesystem::remove(options.session, ignored);
+    throw;
+  }
+  const Explored explored = exploreToEnd(*exploration, options.out, options.seconds);
   if (writer) writer->finish();
   printExplored(explored, options.json);
   return 0;
@@ -524,6 +533,8 @@ int runSessionInfo(const SessionOptions& options) {
     const record::SessionConfig::Live& live = info.config.live;
     json["devices"] = {{"glove", live.glove}, {"cameras", live.cameras}};
     if (!live.urdf.empty()) json["devices"].update({{"urdf", live.urdf}, {"wrist", live.wrist}});
+    json["world"] = live.T_world_left ? nlohmann::ordered_json{{"frame", "table"}, {"sheet", live.sheet}}
+                                      : nlohmann::ordered_json{{"frame", "left_camera"}};
   }
   if (options.json) {
     std::cout << json.dump(2) << "\n";
@@ -537,6 +548,9 @@ int runSessionInfo(const SessionOptions& options) {
               << " deleted), " << info.frames << " frames, " << info.glove_samples << " glove samples, "
               << (info.wrist_poses > 0 ? std::to_string(info.wrist_poses) + " wrist poses, " : "")
               << json["duration_s"] << " s, " << info.file_bytes / 1000000.0 << " MB\n";
+    if (info.config.live.T_world_left)
+      std::cout << "  its world: the table's, found on the calibration sheet " << info.config.live.sheet
+                << "\n";
     if (info.colours_learned + info.colours_adapted > 0) {
       std::cout << "  the band's colours: learned " << info.colours_learned << " time(s), adapted "
                 << info.colours_adapted << " times to the light\n";

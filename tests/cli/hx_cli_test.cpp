@@ -346,11 +346,19 @@ TEST(HxCli, ExploreLiveRecordsAndReplays) {
   EXPECT_GT(report["glove"]["samples"].get<int>(), 100);
   EXPECT_EQ(report["glove"]["stream"]["malformed"], 0);
   EXPECT_FALSE(report.contains("truth")) << "no truth outside simulation";
+  EXPECT_EQ(report["world"]["frame"], "left_camera") << "no sheet, no table";
 
   const nlohmann::json info = nlohmann::json::parse(runHx("session info --json " + dir + "/live.hxs").output);
   EXPECT_EQ(info["complete"], true);
   EXPECT_EQ(info["frames"], 40);
   EXPECT_EQ(info["source"], "live");
+  EXPECT_EQ(info["world"]["frame"], "left_camera");
+  // A sheet asked for and not in the images: refused before the session starts, saying why.
+  const CommandResult no_sheet = runHx(devices + " --sheet a4 --session " + dir + "/sheet.hxs");
+  EXPECT_EQ(no_sheet.exit_code, 1);
+  EXPECT_NE(no_sheet.output.find("did not see the calibration sheet 'a4' in 40 frames"), std::string::npos)
+      << no_sheet.output;
+  EXPECT_FALSE(std::filesystem::exists(folder / "sheet.hxs")) << "no file is left behind";
   std::filesystem::remove(folder / "glove.csv");  // the replay needs the session file only
   const CommandResult replay = runHx("replay " + dir + "/live.hxs --json");
   ASSERT_EQ(replay.exit_code, 0) << replay.output;
