@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <unistd.h>
 
 #include "calibration/hand_calibration_file.h"
 #include "command_support.h"
@@ -53,6 +54,7 @@ struct ExploreOptions {
   std::optional<double> contact_threshold;
   bool error_budget = false;               // hx explore --error-budget
   std::optional<std::string> calibration;  // hx explore: the scenario's calibration method, replaced
+  int touches = 30;                        // hx explore --live --calibration touch: the prompts
 };
 
 bool isCalibrationMethod(const std::optional<std::string>& calibration) {
@@ -320,7 +322,12 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
   setup.glove = options.glove;
   setup.glove_profile = options.glove_profile;
   setup.glove_calibration = options.glove_calibration;
-  if (options.calibration) setup.hand_calibration = *options.calibration;
+  if (options.calibration == "touch") {
+    setup.touch_routine = explore::LiveSetup::TouchRoutine{};
+    setup.touch_routine->touches = options.touches;
+  } else if (options.calibration) {
+    setup.hand_calibration = *options.calibration;
+  }
   setup.cameras = options.cameras;
   setup.frame_rate_hz = options.frame_rate_hz;
   setup.stereo_calibration = options.stereo;
@@ -361,11 +368,18 @@ void checkLivePersonOptions(const ExploreOptions& options) {
         std::pair{&options.stereo, "--stereo"}}) {
     if (value->empty()) throwInvalidArgument("hx explore --live", std::string("expected ") + flag);
   }
-  if (isCalibrationMethod(options.calibration)) {
+  if (options.calibration == "poses") {
     throwInvalidArgument("hx explore --live",
-                         "--calibration " + *options.calibration +
-                             ": with --live it takes a hand calibration file (hx explore --out writes "
-                             "hand-calibration.yaml); the glove's alone goes to --glove-calibration");
+                         "--calibration poses: with --live the held poses' calibration is a file, from hx "
+                         "glove calibrate: give it as --glove-calibration");
+  }
+  if (options.calibration == "touch") {
+    if (options.glove_calibration.empty() || options.sheet.empty()) {
+      throwInvalidArgument("hx explore --live --calibration touch",
+                           "expected --glove-calibration (the held poses', from hx glove calibrate) and "
+                           "--sheet (the calibration sheet on the table, whose dots are touched)");
+    }
+    return;
   }
   if (options.glove_calibration.empty() == !options.calibration) {
     throwInvalidArgument("hx explore --live",
@@ -400,6 +414,11 @@ int runExploreLive(const ExploreOptions& options) {
   std::optional<explore::LiveExploration> exploration;
   try {
     exploration.emplace(setup, writer.get());
+    // The touch routine's prompts in the terminal, as the operator follows them; on a terminal
+    // each above the progress line, which goes on below it.
+    exploration->onTouchRoutine([terminal = isatty(STDERR_FILENO) == 1](const std::string& line) {
+      std::cerr << (terminal ? "\r" + line + "\033[K\n" : line + "\n") << std::flush;
+    });
   } catch (...) {
     // Nothing was recorded: the file of a session that never started is not kept.
     writer.reset();
@@ -706,8 +725,14 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->add_option("--calibration", options->calibration,
                    "The best method's calibration instead of the scenario's: poses (the held poses alone, "
                    "quicker) or touch (the held poses, then touches on the calibration sheet); with --live, "
-                   "a hand calibration file (hand-calibration.yaml from hx explore --out)")
+                   "a hand calibration file (hand-calibration.yaml from hx explore --out), or touch: the "
+                   "terminal prompts the touch routine on the --sheet before the session, from "
+                   "--glove-calibration")
       ->check(CLI::IsMember({"poses", "touch"}) | CLI::ExistingFile);
+  explore
+      ->add_option("--touches", options->touches,
+                   "--live --calibration touch: how many touches the routine prompts (default 30)")
+      ->check(CLI::Range(6, 500));
   explore->add_flag("--error-budget", options->error_budget,
                     "Run the scenario again with one source of error off at a time (glove noise, held poses, "
                     "bone lengths, band offset and slip, tracking, lag) and print each run's truth RMS");

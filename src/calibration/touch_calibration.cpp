@@ -579,6 +579,10 @@ HandCalibration::ParameterCovariance parameterCovariance(const hand::HandModel& 
 
 }  // namespace
 
+std::string fingerInWords(hand::Finger finger) {
+  return std::string(hand::fingerName(finger)) + (finger == hand::Finger::kThumb ? "" : " finger");
+}
+
 std::string describeTouch(const Touch& touch) {
   const std::string finger = hand::fingerName(touch.finger);
   if (touch.target.kind == TouchTarget::Kind::kPlane) return "the table, " + finger;
@@ -752,8 +756,7 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
       high = std::max(high, c);
       ++count;
     }
-    const std::string name =
-        std::string(hand::fingerName(finger)) + (finger == hand::Finger::kThumb ? "" : " finger");
+    const std::string name = fingerInWords(finger);
     if (count == 0) {
       result.unobserved.push_back("the " + name +
                                   " was not touched: its bones and glove keep the held-pose "

@@ -56,6 +56,8 @@ struct Touch {
 
 /// "dot 7, ring finger" or "the table, thumb".
 std::string describeTouch(const Touch& touch);
+/// "thumb", "ring finger": a finger as the operator is told it.
+std::string fingerInWords(hand::Finger finger);
 
 struct TouchCalibrationOptions {
   /// How closely a person puts a fingertip on a dot (and the tracker's share), sd per axis.

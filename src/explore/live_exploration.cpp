@@ -131,15 +131,26 @@ LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* re
         "expected a glove calibration (from the calibration wizard or hx glove calibrate) or a hand "
         "calibration by touch (hand-calibration.yaml), one of them");
   }
+  if (setup_.touch_routine && (setup_.glove_calibration.empty() || setup_.sheet.empty())) {
+    throw std::invalid_argument(
+        "the touch routine calibrates by touches on the calibration sheet, from the held poses' glove "
+        "calibration: give the glove calibration (not a hand calibration) and the sheet lying on the table");
+  }
   std::optional<calibration::HandCalibration> hand_calibration;
   if (!setup_.hand_calibration.empty())
     hand_calibration = calibration::readHandCalibration(setup_.hand_calibration, *profile_, hand_.model);
   useCalibrations(std::move(hand_calibration), setup_.glove_calibration);
   vision::StereoRig rig = vision::readStereoCalibration(setup_.stereo_calibration);
   openCamerasFor(rig, setup_.stereo_calibration);
-  startPipeline(std::move(rig), recorder);
-  glove_ = glove::openGloveDevice(setup_.glove, *profile_, clock_);
   name_ = "live: glove " + setup_.glove + ", cameras " + setup_.cameras;
+  recorder_ = recorder;
+  if (setup_.touch_routine) {
+    startTouchRoutine(rig);
+    rig_ = std::move(rig);
+  } else {
+    startPipeline(std::move(rig), recorder);
+  }
+  glove_ = glove::openGloveDevice(setup_.glove, *profile_, clock_);
   // Both streams on one clock from here on (live sources stamp their own arrivals).
   clock_.restart();
   cameras_->restartClock();
@@ -202,9 +213,17 @@ LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations&
     setup_.band_colours = band_colours->file();
   }
   useCalibrations(std::move(hand_calibration), glove_calibration.file());
+  // A session calibrated by its touch routine calibrates again from the recorded touches, on
+  // the glove calibration given (the recorded one: the same calibration, bit for bit), unless
+  // a hand calibration is given in its place.
+  name_ = "live: glove " + setup_.glove + ", cameras " + setup_.cameras;
+  if (calibrations.hand_yaml.empty()) {
+    const std::optional<std::vector<calibration::Touch>> touches = playback_->calibrationTouches();
+    if (touches && !touches->empty()) calibrateOnTouches(*touches);
+  }
   startPipeline(vision::readStereoCalibration(stereo_calibration.file()), nullptr);
   setup_.band_colours.clear();  // read into the pipeline's band; the file goes now
-  name_ = "replay of live: glove " + setup_.glove + ", cameras " + setup_.cameras;
+  name_ = "replay of " + name_;
   playback_->calibrationPoses();
 }
 
@@ -235,6 +254,11 @@ void LiveExploration::startRobotPipeline(const std::filesystem::path& stereo_cal
 }
 
 void LiveExploration::startRobot(ExplorationRecorder* recorder) {
+  if (setup_.touch_routine) {
+    throw std::invalid_argument(
+        "a robot's encoders read its joints exactly: its touch routine is not built for live sessions; leave "
+        "out the touch routine");
+  }
   if (setup_.wrist.empty()) {
     openCamerasFor(vision::readStereoCalibration(setup_.stereo_calibration), setup_.stereo_calibration);
   } else if (!setup_.sheet.empty()) {
@@ -334,8 +358,92 @@ bool LiveExploration::step() {
     return false;
   }
   addSamplesUpTo(frame->time);
-  pipeline_->addFrame(std::move(*frame));
+  const Timestamp time = frame->time;
+  const std::size_t first_new = pipeline_->addFrame(std::move(*frame));
+  if (touch_routine_) touchRoutineFrame(first_new, time);
   return true;
+}
+
+void LiveExploration::startTouchRoutine(const vision::StereoRig& rig) {
+  const vision::CalibrationSheet sheet =
+      vision::readCalibrationSheet(vision::calibrationSheetPath(setup_.sheet));
+  TouchPlanOptions plan_options;
+  plan_options.touches = setup_.touch_routine->touches;
+  std::vector<TouchPromptPlan> plan = planTouches(sheet, plan_options, setup_.touch_routine->seed);
+  std::vector<calibration::TouchTarget> targets;
+  targets.reserve(plan.size());
+  // The world is the sheet's frame.
+  for (const TouchPromptPlan& prompt : plan)
+    targets.push_back(touchTarget(prompt, sheet, Transform3::Identity()));
+  touch_routine_.emplace(std::move(plan), std::move(targets));
+  // Its contacts are on the sheet, not on the object: the session does not record them.
+  startPipeline(rig, nullptr);
+}
+
+void LiveExploration::touchRoutineFrame(std::size_t first_new, Timestamp now) {
+  TouchCollector& routine = *touch_routine_;
+  const std::size_t made = routine.touches().size(), prompted = routine.prompted();
+  const std::optional<hand::Finger> wrong_before = routine.wrongFinger();
+  const auto promptText = [&](std::size_t n) {
+    const TouchPromptPlan& prompt = *routine.current();
+    return "touch " + std::to_string(n + 1) + " of " + std::to_string(routine.planned()) + ": " +
+           (prompt.dot > 0 ? "dot " + std::to_string(prompt.dot)
+                           : std::string("the table beside the sheet")) +
+           ", " + calibration::fingerInWords(prompt.finger);
+  };
+  if (!announced_) {
+    say(promptText(0));
+    announced_ = 0;
+    prompt_shown_ = now;
+  }
+  routine.addContacts(pipeline_->session().contacts(), first_new, now);
+  if (routine.touches().size() > made) {
+    say("touch " + std::to_string(prompted + 1) + ": " +
+        std::to_string(routine.touches().back().samples.size()) + " samples");
+  } else if (routine.prompted() == prompted && !routine.pressing() &&
+             toSeconds(now - prompt_shown_) > setup_.touch_routine->prompt_timeout_s) {
+    say("touch " + std::to_string(prompted + 1) + " skipped: no press in " +
+        fixedText(setup_.touch_routine->prompt_timeout_s, 1) + " s");
+    routine.skip();
+  } else if (routine.wrongFinger() && !wrong_before) {
+    say("that was the " + calibration::fingerInWords(*routine.wrongFinger()) + ": touch with the " +
+        calibration::fingerInWords(routine.current()->finger));
+  }
+  if (routine.current() == nullptr) {
+    finishTouchRoutine();
+  } else if (routine.prompted() != *announced_) {
+    announced_ = routine.prompted();
+    prompt_shown_ = now;
+    say(promptText(routine.prompted()));
+  }
+}
+
+void LiveExploration::finishTouchRoutine() {
+  touch_routine_->finish();
+  const std::vector<calibration::Touch> touches = touch_routine_->touches();
+  touch_routine_.reset();
+  // Recorded before the solver may refuse them: the session keeps what the operator did.
+  if (recorder_) recorder_->calibrationTouches(touches);
+  calibrateOnTouches(touches);
+  const calibration::HandCalibration& made = *hand_calibration_;
+  std::string line = "calibrated by touch: " + std::to_string(made.touches) + " touches, residual " +
+                     fixedText(made.residual_mm, 2) + " mm (before " + fixedText(made.residual_before_mm, 2) +
+                     " mm), held out " + fixedText(made.heldout_residual_mm, 2) + " mm";
+  for (const std::string& unobserved : made.unobserved) line += "\n  poorly observed: " + unobserved;
+  say(line);
+  startPipeline(std::move(*rig_), recorder_);
+  rig_.reset();
+}
+
+void LiveExploration::calibrateOnTouches(const std::vector<calibration::Touch>& touches) {
+  // The routine's pipeline holds the glove calibration it ran on: it goes first.
+  calibration::HandCalibration made =
+      calibration::calibrateByTouch(hand_.model, *calibration_, hand::defaultT_band_wrist(), touches);
+  pipeline_.reset();
+  made.provenance.source = name_;
+  made.provenance.hand_length_m = setup_.hand.length_m;
+  made.provenance.hand_breadth_m = setup_.hand.breadth_m;
+  useCalibrations(std::move(made), {});
 }
 
 }  // namespace hx::explore

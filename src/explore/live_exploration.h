@@ -12,7 +12,9 @@
 /// model's bones.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,6 +22,7 @@
 #include "calibration/hand_calibration_file.h"
 #include "explore/exploration.h"
 #include "explore/exploration_events.h"
+#include "explore/touch_collector.h"
 #include "explore/wrist_pose_source.h"
 #include "glove/calibration.h"
 #include "glove/glove_source.h"
@@ -52,6 +55,16 @@ struct LiveSetup {
   /// The calibration sheet lying on the table (a shipped one's name, a4, or a spec file): the
   /// session's world is its frame. Empty: the left camera's frame.
   std::string sheet;
+  /// Calibration by touch before the session, on the sheet: the operator is prompted "dot 7,
+  /// ring finger" (onTouchRoutine()) `touches` times, the touches calibrate the glove, the band
+  /// offset and the bones from the glove calibration of the held poses, and the session goes on
+  /// with the result. Needs `sheet` and `glove_calibration`.
+  struct TouchRoutine {
+    int touches = 30;
+    std::uint64_t seed = 1;          ///< the prompts' order (planTouches())
+    double prompt_timeout_s = 20.0;  ///< a prompt not pressed for this long is skipped
+  };
+  std::optional<TouchRoutine> touch_routine;
   Method method = Method::kBest;
   hand::HandDimensions hand;  ///< the operator's hand (hx hand scale); the model's default otherwise
   /// A robot hand instead of a person's: its URDF. The glove is then its encoders (degrees, a
@@ -119,6 +132,13 @@ class LiveExploration final : public Exploration {
   bool worldOnTable() const override { return T_world_left_.has_value(); }
   /// How the sheet was found, when this session found it (not in a replay).
   const std::optional<vision::SheetWorld>& sheetWorld() const { return sheet_world_; }
+  /// While the touch routine runs (LiveSetup::touch_routine), what it says to the operator,
+  /// a line at a time: the prompts ("touch 3 of 30: dot 7, ring finger"), each touch made or
+  /// skipped, a wrong finger, and the calibration at the end.
+  void onTouchRoutine(std::function<void(const std::string& line)> show) { show_routine_ = std::move(show); }
+  /// The routine while it runs, none otherwise. Meanwhile pipeline() is the routine's, on
+  /// the held poses' calibration, and records nothing; the session's starts after it.
+  const TouchCollector* touchRoutine() const { return touch_routine_ ? &*touch_routine_ : nullptr; }
 
  private:
   // The hand (a person's or the robot's) and the glove profile of `setup`; the constructors
@@ -141,6 +161,16 @@ class LiveExploration final : public Exploration {
   /// when the setup names one.
   void openCamerasFor(const vision::StereoRig& rig, const std::filesystem::path& stereo_calibration);
   void addSamplesUpTo(Timestamp time);
+  // The touch routine: its prompts on the sheet (the world's frame), on a pipeline that
+  // records nothing; after each frame, the touches it brought; at the end, the calibration.
+  void startTouchRoutine(const vision::StereoRig& rig);
+  void touchRoutineFrame(std::size_t first_new, Timestamp now);
+  void finishTouchRoutine();
+  // The calibration by touch from the glove calibration in use, the session's from here on.
+  void calibrateOnTouches(const std::vector<calibration::Touch>& touches);
+  void say(const std::string& line) const {
+    if (show_routine_) show_routine_(line);
+  }
 
   LiveSetup setup_;
   std::string name_;
@@ -159,6 +189,12 @@ class LiveExploration final : public Exploration {
   std::optional<Transform3> T_world_left_;            // on the sheet; none: the left camera's frame
   std::optional<vision::SheetWorld> sheet_world_;
   ExplorationPlayback* playback_ = nullptr;
+  ExplorationRecorder* recorder_ = nullptr;
+  std::optional<vision::StereoRig> rig_;  // kept for the session's pipeline after the routine
+  std::optional<TouchCollector> touch_routine_;
+  std::optional<std::size_t> announced_;  // the prompt last shown
+  Timestamp prompt_shown_;
+  std::function<void(const std::string&)> show_routine_;
 };
 
 }  // namespace hx::explore

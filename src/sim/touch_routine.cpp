@@ -89,20 +89,24 @@ TouchingOperator::TouchingOperator(const hand::HandModel& hand, const vision::Ca
   std::normal_distribution<double> aim(0.0, options.aim_sd_m);
   for (double& phase : tremor_phase_) phase = uniform(0.0, 2.0 * std::numbers::pi);
 
-  const std::vector<explore::TouchPromptPlan> plan = explore::planTouches(
-      sheet, {options.touches, options.free_touch_every, options.touches_per_finger, hand.fingers()}, rng);
+  const std::vector<explore::TouchPromptPlan> plan =
+      !options.plan.empty()
+          ? options.plan
+          : explore::planTouches(
+                sheet,
+                {options.touches, options.free_touch_every, options.touches_per_finger, hand.fingers()}, rng);
 
   const Vector3 index_tip_point = indexTipOfPointing(hand, options.body);
   double t = 0.0;
-  for (int i = 0; i < options.touches; ++i) {
+  for (std::size_t i = 0; i < plan.size(); ++i) {
     TouchPrompt prompt;
-    prompt.finger = plan[static_cast<std::size_t>(i)].finger;
-    if (plan[static_cast<std::size_t>(i)].dot < 0) {
+    prompt.finger = plan[i].finger;
+    if (plan[i].dot < 0) {
       // Anywhere on the table around the sheet.
       prompt.p_world_aim = T_world_sheet * Vector3(uniform(-0.04, sheet.width_m + 0.04),
                                                    uniform(-0.04, sheet.height_m + 0.04), 0.0);
     } else {
-      prompt.dot = plan[static_cast<std::size_t>(i)].dot;
+      prompt.dot = plan[i].dot;
       prompt.p_world_aim = T_world_sheet * (sheet.dot(prompt.dot) + Vector3(aim(rng), aim(rng), 0.0));
     }
     const int f = static_cast<int>(prompt.finger);

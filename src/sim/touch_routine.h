@@ -9,6 +9,7 @@
 #include <functional>
 #include <vector>
 
+#include "explore/touch_collector.h"
 #include "hand/hand_model.h"
 #include "sim/operator.h"
 #include "vision/calibration_sheet.h"
@@ -19,13 +20,16 @@ struct TouchRoutineOptions {
   int touches = 60;
   int free_touch_every = 6;    ///< every so many touches is a free one on the table
   int touches_per_finger = 3;  ///< a finger's touches in a row, before the next finger's
-  double approach_s = 0.5;     ///< from the last touch to above the next one, the hand reshaping
-  double descend_s = 0.12;     ///< down onto it
-  double press_s = 0.3;        ///< held, pressing
-  double lift_s = 0.1;         ///< and up again
-  double hover_m = 0.03;       ///< above the page between touches
-  double aim_sd_m = 0.0007;    ///< how far from a dot's centre a person's fingertip lands, per axis
-  double tremor_m = 0.0002;    ///< wrist tremor amplitude (8-12 Hz)
+  /// The prompts to follow, as a live routine gives them (explore::planTouches()); empty: drawn
+  /// from the seed with the three values above.
+  std::vector<explore::TouchPromptPlan> plan;
+  double approach_s = 0.5;   ///< from the last touch to above the next one, the hand reshaping
+  double descend_s = 0.12;   ///< down onto it
+  double press_s = 0.3;      ///< held, pressing
+  double lift_s = 0.1;       ///< and up again
+  double hover_m = 0.03;     ///< above the page between touches
+  double aim_sd_m = 0.0007;  ///< how far from a dot's centre a person's fingertip lands, per axis
+  double tremor_m = 0.0002;  ///< wrist tremor amplitude (8-12 Hz)
   double press_force_N = 3.0;
   /// A person touches in a person's poses; a robot's arm in its pointing shape, its finger bent
   /// by a random amount (robotPointingPose()).

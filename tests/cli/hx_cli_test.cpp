@@ -395,7 +395,11 @@ TEST(HxCli, ExploreLiveRecordsAndReplays) {
   EXPECT_NE(
       runHx(devices_by_touch + " --glove-calibration " + dir + "/glove.yaml").output.find("one of them"),
       std::string::npos);
-  EXPECT_NE(runHx(devices + " --calibration touch").output.find("takes a hand calibration file"),
+  // The touch routine in the terminal touches the sheet's dots: it needs the sheet.
+  EXPECT_NE(
+      runHx(devices + " --calibration touch").output.find("and --sheet (the calibration sheet on the table"),
+      std::string::npos);
+  EXPECT_NE(runHx(devices + " --calibration poses").output.find("give it as --glove-calibration"),
             std::string::npos);
   EXPECT_NE(
       runHx("explore --scenario circle --seconds 1 --calibration " + hand).output.find("calibrates itself"),
