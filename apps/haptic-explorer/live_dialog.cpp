@@ -29,6 +29,7 @@ LiveDialog::LiveDialog(QWidget* parent) : QDialog(parent), ui_(std::make_unique<
   ui_->live_stereo_calibration->setText(settings.value("live/stereo_calibration").toString());
   ui_->live_band_colours->setText(settings.value("live/band_colours").toString());
   ui_->live_sheet->setText(settings.value("live/sheet").toString());
+  ui_->live_touches->setValue(settings.value("live/touches", 0).toInt());
   ui_->live_hand_length->setValue(settings.value("live/hand_length_mm", 0.0).toDouble());
   ui_->live_hand_breadth->setValue(settings.value("live/hand_breadth_mm", 0.0).toDouble());
   ui_->live_urdf->setText(settings.value("live/urdf").toString());
@@ -71,6 +72,7 @@ void LiveDialog::remember() const {
   settings.setValue("live/stereo_calibration", ui_->live_stereo_calibration->text());
   settings.setValue("live/band_colours", ui_->live_band_colours->text());
   settings.setValue("live/sheet", ui_->live_sheet->text());
+  settings.setValue("live/touches", ui_->live_touches->value());
   settings.setValue("live/hand_length_mm", ui_->live_hand_length->value());
   settings.setValue("live/hand_breadth_mm", ui_->live_hand_breadth->value());
   settings.setValue("live/urdf", ui_->live_urdf->text());
@@ -95,6 +97,10 @@ explore::LiveSetup LiveDialog::setup(Method method) const {
   setup.stereo_calibration = ui_->live_stereo_calibration->text().trimmed().toStdString();
   setup.band_colours = ui_->live_band_colours->text().trimmed().toStdString();
   setup.sheet = ui_->live_sheet->text().trimmed().toStdString();
+  if (ui_->live_touches->value() > 0) {
+    setup.touch_routine = explore::LiveSetup::TouchRoutine{};
+    setup.touch_routine->touches = ui_->live_touches->value();
+  }
   setup.method = method;
   if (ui_->live_hand_length->value() > 0.0) setup.hand.length_m = mmToM(ui_->live_hand_length->value());
   if (ui_->live_hand_breadth->value() > 0.0) setup.hand.breadth_m = mmToM(ui_->live_hand_breadth->value());

@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -41,6 +42,7 @@
 #include "sim/scenario.h"
 #include "soqt_setup.h"
 #include "ui_main_window.h"
+#include "vision/calibration_sheet.h"
 #include "window_capture.h"
 
 namespace hx::gui {
@@ -99,6 +101,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
 
   tabifyDockWidget(ui_->status, ui_->analysis);
   ui_->status->raise();
+  // The touch routine beside the cameras, whose images show whether the band is seen.
+  touch_routine_panel_ = new TouchRoutinePanel;
+  touch_routine_dock_ = new QDockWidget(tr("Calibration by touch"), this);
+  touch_routine_dock_->setObjectName("touch_routine");
+  touch_routine_dock_->setWidget(touch_routine_panel_);
+  addDockWidget(Qt::RightDockWidgetArea, touch_routine_dock_);
+  tabifyDockWidget(ui_->cameras, touch_routine_dock_);
+  touch_routine_dock_->hide();
   connectActions();
   choices_ = new SessionChoices(ui_->session_tools, ui_->action_inspect);
   connect(choices_, &SessionChoices::methodChosen, this, &MainWindow::restartWithMethod);
@@ -236,7 +246,7 @@ void MainWindow::connectActions() {
     });
     setLayerVisible(layer, toggle->isChecked());
   }
-  for (QDockWidget* dock : {ui_->cameras, ui_->status, ui_->analysis}) {
+  for (QDockWidget* dock : {ui_->cameras, ui_->status, ui_->analysis, touch_routine_dock_}) {
     ui_->menu_view->addAction(dock->toggleViewAction());
   }
   on(ui_->action_about, &MainWindow::showAbout);
@@ -390,6 +400,20 @@ bool MainWindow::startLive(const explore::LiveSetup& setup) {
       });
   if (!started) return false;
   showNewSession(tr("live devices (%1 method)").arg(methodName(setup.method)));
+  touch_routine_shown_ = setup.touch_routine.has_value();
+  if (touch_routine_shown_) {
+    // The sheet, in the panel and in the 3D view: the session's world is its frame.
+    const vision::CalibrationSheet sheet =
+        vision::readCalibrationSheet(vision::calibrationSheetPath(setup.sheet));
+    touch_routine_panel_->begin(sheet);
+    touch_routine_dock_->show();
+    touch_routine_dock_->raise();
+    sheet_graph_ = std::make_unique<inventor::SheetGraph>(sheet, Transform3::Identity());
+    scenery_->addChild(sheet_graph_->root());
+    TriangleMesh page;  // the view frames the page, the hand's reach about it
+    page.vertices = {Vector3::Zero(), Vector3(sheet.width_m, sheet.height_m, 0.0)};
+    inventor::lookAtTheObject(*viewer_->getCamera(), page);
+  }
   statusBar()->showMessage(
       tr("Exploring from %1").arg(QString::fromStdString(runner_->exploration()->name())));
   return true;
@@ -439,6 +463,7 @@ void MainWindow::openCloud(const QString& file) {
 
 void MainWindow::showScenery(inventor::NodeRef<SoSeparator> scenery) {
   if (scenery_) scene_root_->removeChild(scenery_.get());
+  sheet_graph_.reset();  // it was in the scenery
   scenery_ = std::move(scenery);
   if (scenery_) scene_root_->addChild(scenery_.get());
 }
@@ -531,7 +556,25 @@ void MainWindow::restartWithMethod(Method method) {
   }
 }
 
+void MainWindow::showTouchRoutine() {
+  const auto* live = dynamic_cast<const explore::LiveExploration*>(runner_->exploration());
+  if (!touch_routine_shown_ || live == nullptr || live->touchRoutine() == nullptr) return;
+  touch_routine_panel_->showRoutine(*live->touchRoutine());
+  const explore::TouchPromptPlan* next = live->touchRoutine()->current();
+  if (sheet_graph_)
+    sheet_graph_->showNextDot(next != nullptr && next->dot > 0 ? std::optional<int>(next->dot)
+                                                               : std::nullopt);
+  if (live->touchRoutineRunning() || live->handCalibration() == nullptr) return;
+  touch_routine_panel_->showCalibration(*live->handCalibration());
+  touch_routine_shown_ = false;
+  // The sheet was for the routine: the session's points may lie where it lay.
+  if (sheet_graph_ && scenery_) scenery_->removeChild(sheet_graph_->root());
+  sheet_graph_.reset();
+  updateControls();  // Session > Calibration by Touch has one to show now
+}
+
 void MainWindow::onAdvanced() {
+  showTouchRoutine();
   const explore::Exploration* exploration = runner_->exploration();
   if (exploration == nullptr) return;
   const explore::ExplorationSession& session = exploration->session();
@@ -541,7 +584,11 @@ void MainWindow::onAdvanced() {
                            exploration->pipeline().bandColours(), exploration->rig(),
                            exploration->lastTrack());
   }
-  if (editor().origin() == explore::CloudEditor::Origin::kSession) {
+  // A live touch routine's contacts are on the sheet, not on the object: the cloud starts
+  // with the session's, after it.
+  const auto* live = dynamic_cast<const explore::LiveExploration*>(exploration);
+  if (editor().origin() == explore::CloudEditor::Origin::kSession &&
+      (live == nullptr || !live->touchRoutineRunning())) {
     inspector_->editor().appendContacts(session.contacts());
   }
   refreshCloud(false);

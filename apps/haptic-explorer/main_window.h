@@ -23,11 +23,14 @@
 #include "hand_calibration_dialog.h"
 #include "inventor/guidance_graph.h"
 #include "inventor/node_ref.h"
+#include "inventor/sheet_graph.h"
 #include "io/point_cloud_io.h"
+#include "touch_routine_panel.h"
 
 class SoQtExaminerViewer;
 class QDoubleSpinBox;
 class QLabel;
+class QDockWidget;
 class QProgressBar;
 
 namespace Ui {
@@ -99,6 +102,8 @@ class MainWindow : public QMainWindow {
 
   /// Session > Calibration by Touch: the session's calibration by touch; null when it has none.
   HandCalibrationDialog* showTouchCalibration();
+  /// The live touch routine's dock (LiveSetup::touch_routine): shown while one runs.
+  const TouchRoutinePanel& touchRoutinePanel() const { return *touch_routine_panel_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -158,6 +163,12 @@ class MainWindow : public QMainWindow {
   QString last_scenario_ = "circle";
   std::unique_ptr<explore::LiveSetup> last_live_;             // to restart it with the other method
   QPointer<HandCalibrationDialog> touch_calibration_dialog_;  // closed when its session goes
+  QDockWidget* touch_routine_dock_ = nullptr;                 // owned by Qt
+  TouchRoutinePanel* touch_routine_panel_ = nullptr;          // owned by Qt
+  bool touch_routine_shown_ = false;                   // the panel follows a routine not yet calibrated
+  std::unique_ptr<inventor::SheetGraph> sheet_graph_;  // in the scenery, while a routine's sheet is
+  /// While the live session's touch routine runs, and once, when it has calibrated.
+  void showTouchRoutine();
 };
 
 }  // namespace hx::gui

@@ -360,7 +360,7 @@ bool LiveExploration::step() {
   addSamplesUpTo(frame->time);
   const Timestamp time = frame->time;
   const std::size_t first_new = pipeline_->addFrame(std::move(*frame));
-  if (touch_routine_) touchRoutineFrame(first_new, time);
+  if (touchRoutineRunning()) touchRoutineFrame(first_new, time);
   return true;
 }
 
@@ -369,6 +369,10 @@ void LiveExploration::startTouchRoutine(const vision::StereoRig& rig) {
       vision::readCalibrationSheet(vision::calibrationSheetPath(setup_.sheet));
   TouchPlanOptions plan_options;
   plan_options.touches = setup_.touch_routine->touches;
+  if (const int fewest = calibration::TouchCalibrationOptions{}.min_touches; plan_options.touches < fewest) {
+    throw std::invalid_argument("a touch routine of " + std::to_string(plan_options.touches) +
+                                " touches: expected at least " + std::to_string(fewest));
+  }
   std::vector<TouchPromptPlan> plan = planTouches(sheet, plan_options, setup_.touch_routine->seed);
   std::vector<calibration::TouchTarget> targets;
   targets.reserve(plan.size());
@@ -385,12 +389,10 @@ void LiveExploration::touchRoutineFrame(std::size_t first_new, Timestamp now) {
   const std::size_t made = routine.touches().size(), prompted = routine.prompted();
   const std::optional<hand::Finger> wrong_before = routine.wrongFinger();
   const auto promptText = [&](std::size_t n) {
-    const TouchPromptPlan& prompt = *routine.current();
     return "touch " + std::to_string(n + 1) + " of " + std::to_string(routine.planned()) + ": " +
-           (prompt.dot > 0 ? "dot " + std::to_string(prompt.dot)
-                           : std::string("the table beside the sheet")) +
-           ", " + calibration::fingerInWords(prompt.finger);
+           describePrompt(*routine.current());
   };
+
   if (!announced_) {
     say(promptText(0));
     announced_ = 0;
@@ -398,8 +400,10 @@ void LiveExploration::touchRoutineFrame(std::size_t first_new, Timestamp now) {
   }
   routine.addContacts(pipeline_->session().contacts(), first_new, now);
   if (routine.touches().size() > made) {
-    say("touch " + std::to_string(prompted + 1) + ": " +
-        std::to_string(routine.touches().back().samples.size()) + " samples");
+    const calibration::Touch& touch = routine.touches().back();
+    say("touch " + std::to_string(prompted + 1) + ": " + std::to_string(touch.samples.size()) + " samples, " +
+        fixedText(mToMm(routine.distancesFromTarget_m().back()), 1) + " mm from " +
+        (touch.target.dot > 0 ? "the dot" : "the table") + " on the held poses' calibration");
   } else if (routine.prompted() == prompted && !routine.pressing() &&
              toSeconds(now - prompt_shown_) > setup_.touch_routine->prompt_timeout_s) {
     say("touch " + std::to_string(prompted + 1) + " skipped: no press in " +
@@ -420,8 +424,7 @@ void LiveExploration::touchRoutineFrame(std::size_t first_new, Timestamp now) {
 
 void LiveExploration::finishTouchRoutine() {
   touch_routine_->finish();
-  const std::vector<calibration::Touch> touches = touch_routine_->touches();
-  touch_routine_.reset();
+  const std::vector<calibration::Touch>& touches = touch_routine_->touches();
   // Recorded before the solver may refuse them: the session keeps what the operator did.
   if (recorder_) recorder_->calibrationTouches(touches);
   calibrateOnTouches(touches);

@@ -136,9 +136,11 @@ class LiveExploration final : public Exploration {
   /// a line at a time: the prompts ("touch 3 of 30: dot 7, ring finger"), each touch made or
   /// skipped, a wrong finger, and the calibration at the end.
   void onTouchRoutine(std::function<void(const std::string& line)> show) { show_routine_ = std::move(show); }
-  /// The routine while it runs, none otherwise. Meanwhile pipeline() is the routine's, on
-  /// the held poses' calibration, and records nothing; the session's starts after it.
+  /// The routine, while it runs and after (its current() is then none); none without one.
+  /// While it runs pipeline() is the routine's, on the held poses' calibration, and records
+  /// nothing; the session's starts after it, on the calibration by touch.
   const TouchCollector* touchRoutine() const { return touch_routine_ ? &*touch_routine_ : nullptr; }
+  bool touchRoutineRunning() const { return touch_routine_ && touch_routine_->current() != nullptr; }
 
  private:
   // The hand (a person's or the robot's) and the glove profile of `setup`; the constructors

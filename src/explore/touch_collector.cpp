@@ -6,6 +6,11 @@
 
 namespace hx::explore {
 
+std::string describePrompt(const TouchPromptPlan& prompt) {
+  return (prompt.dot > 0 ? "dot " + std::to_string(prompt.dot) : std::string("the table beside the sheet")) +
+         ", " + calibration::fingerInWords(prompt.finger);
+}
+
 std::vector<TouchPromptPlan> planTouches(const vision::CalibrationSheet& sheet,
                                          const TouchPlanOptions& options, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -69,6 +74,7 @@ void TouchCollector::addContacts(const std::vector<ContactPoint>& contacts, std:
       continue;
     }
     pressing_.push_back({contact.time, contact.raw, contact.T_world_band});
+    pressing_distance_sum_m_ += calibration::distanceFromTarget(targets_[next_], contact.p_world);
     last_contact_ = contact.time;
   }
   if (!pressing_.empty() && toSeconds(now - last_contact_) >= options_.lift_s) finishCurrent();
@@ -81,6 +87,7 @@ void TouchCollector::finish() {
 void TouchCollector::skip() {
   if (current() == nullptr) return;
   pressing_.clear();
+  pressing_distance_sum_m_ = 0.0;
   wrong_finger_.reset();
   ++next_;
 }
@@ -89,9 +96,12 @@ void TouchCollector::finishCurrent() {
   calibration::Touch touch;
   touch.finger = plan_[next_].finger;
   touch.target = targets_[next_];
+  prompts_made_.push_back(next_);
+  distances_m_.push_back(pressing_distance_sum_m_ / static_cast<double>(pressing_.size()));
   touch.samples = std::move(pressing_);
   touches_.push_back(std::move(touch));
   pressing_.clear();
+  pressing_distance_sum_m_ = 0.0;
   wrong_finger_.reset();
   ++next_;
 }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "calibration/touch_calibration.h"
@@ -21,6 +22,9 @@ struct TouchPromptPlan {
   hand::Finger finger = hand::Finger::kIndex;
   int dot = -1;  ///< the sheet's dot, from 1; -1 for a free touch on the table
 };
+
+/// "dot 3, little finger" or "the table beside the sheet, thumb", as the operator is prompted.
+std::string describePrompt(const TouchPromptPlan& prompt);
 
 struct TouchPlanOptions {
   int touches = 60;
@@ -67,6 +71,12 @@ class TouchCollector {
   std::size_t planned() const { return plan_.size(); }
   /// The touches made, in order; a skipped prompt has none.
   const std::vector<calibration::Touch>& touches() const { return touches_; }
+  /// Per touch made: the prompt it answered (an index into plan()), and how far its contacts
+  /// were from the target, as the session computed them on the calibration it runs on (m, the
+  /// mean over the touch's contacts).
+  const std::vector<std::size_t>& promptsMade() const { return prompts_made_; }
+  const std::vector<double>& distancesFromTarget_m() const { return distances_m_; }
+  const std::vector<TouchPromptPlan>& plan() const { return plan_; }
   /// Contacts of another finger than the one prompted, since the last prompt: "you touched
   /// with the middle finger; the prompt is the ring finger".
   std::optional<hand::Finger> wrongFinger() const { return wrong_finger_; }
@@ -79,6 +89,9 @@ class TouchCollector {
   std::size_t next_ = 0;
   std::vector<calibration::Touch> touches_;
   std::vector<calibration::TouchSample> pressing_;  // the current prompt's, so far
+  double pressing_distance_sum_m_ = 0.0;            // and their contacts' distances from its target
+  std::vector<std::size_t> prompts_made_;
+  std::vector<double> distances_m_;
   Timestamp last_contact_;
   std::optional<hand::Finger> wrong_finger_;
 };

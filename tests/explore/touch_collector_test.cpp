@@ -61,6 +61,11 @@ TEST(TouchCollector, EachPromptGetsItsFingersContactsUntilItLifts) {
   collector.finish();
   ASSERT_EQ(collector.touches().size(), 3u);
   EXPECT_EQ(collector.touches()[2].finger, Finger::kThumb);
+  EXPECT_EQ(collector.promptsMade(), (std::vector<std::size_t>{0, 1, 2}));
+  // The first touch's three contacts lie at the origin, its target 0 m away; the second's 1 cm.
+  ASSERT_EQ(collector.distancesFromTarget_m().size(), 3u);
+  EXPECT_DOUBLE_EQ(collector.distancesFromTarget_m()[0], 0.0);
+  EXPECT_DOUBLE_EQ(collector.distancesFromTarget_m()[1], 0.01);
   EXPECT_EQ(collector.current(), nullptr);
   frame(2.0, {contactAt(1.99, Finger::kIndex)});  // after the routine: nothing changes
   EXPECT_EQ(collector.touches().size(), 3u);
@@ -74,6 +79,7 @@ TEST(TouchCollector, ASkippedPromptGetsNoTouchAndTheNextTakesOver) {
   ASSERT_EQ(collector.touches().size(), 1u);
   EXPECT_EQ(collector.touches()[0].target.dot, 2);
   EXPECT_EQ(collector.touches()[0].finger, Finger::kIndex);
+  EXPECT_EQ(collector.promptsMade(), std::vector<std::size_t>{1}) << "the first prompt was skipped";
 }
 
 TEST(TouchPlan, EveryFingerAndEveryDotIsPromptedWithFreeTouchesBetween) {

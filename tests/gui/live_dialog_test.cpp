@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
@@ -51,7 +52,13 @@ TEST_F(LiveDialogTest, TheFieldsBecomeTheSetupAndAreRememberedOnStart) {
     dialog.findChild<QLineEdit*>("live_wrist")->setText("udp:5006");
     EXPECT_FALSE(defaults.contact_threshold.has_value()) << "switches by default";
     dialog.findChild<QDoubleSpinBox*>("live_contact_threshold")->setValue(0.8);
+    EXPECT_FALSE(defaults.touch_routine.has_value()) << "no touch routine by default";
+    dialog.findChild<QLineEdit*>("live_sheet")->setText("a4");
+    dialog.findChild<QSpinBox*>("live_touches")->setValue(24);
     const explore::LiveSetup setup = dialog.setup(Method::kPaper);
+    EXPECT_EQ(setup.sheet, "a4");
+    ASSERT_TRUE(setup.touch_routine.has_value());
+    EXPECT_EQ(setup.touch_routine->touches, 24);
     EXPECT_EQ(setup.glove, "udp:5005") << "trimmed";
     EXPECT_EQ(setup.glove_profile, "cyberglove-22");
     EXPECT_EQ(setup.cameras, "left.avi,right.avi");
@@ -73,6 +80,8 @@ TEST_F(LiveDialogTest, TheFieldsBecomeTheSetupAndAreRememberedOnStart) {
   EXPECT_EQ(remembered.frame_rate_hz, 25.0);
   EXPECT_EQ(remembered.band_colours, "/rooms/lab.yaml");
   EXPECT_DOUBLE_EQ(remembered.hand.length_m, 0.176);
+  ASSERT_TRUE(remembered.touch_routine.has_value());
+  EXPECT_EQ(remembered.touch_routine->touches, 24);
   EXPECT_EQ(remembered.urdf, "/robots/hand.urdf");
   EXPECT_EQ(remembered.wrist, "udp:5006");
   EXPECT_EQ(remembered.contact_threshold, 0.8);

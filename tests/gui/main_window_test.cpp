@@ -64,6 +64,7 @@
 #include "support/gui_test_support.h"
 #include "support/held_pose_scenario.h"
 #include "support/hx_command.h"
+#include "support/touch_routine_tape.h"
 #include "vision/stereo_rig.h"
 #include "window_capture.h"
 
@@ -951,6 +952,61 @@ TEST_F(MainWindowTest, LiveDevicesRunInTheWindowAndAreRecorded) {
   EXPECT_EQ(info.contacts, static_cast<long long>(window.cloud().size()));
   EXPECT_TRUE(window.findChild<QLabel*>("status_glove")->text().contains("malformed"))
       << "the glove stream's counters";
+}
+
+// The live touch routine in the window: its dock shows the sheet with the next dot lit and the
+// finger named while the person follows the prompts, each touch as it is made, then the
+// calibration; the session goes on with it, and Session > Calibration by Touch shows it.
+TEST_F(MainWindowTest, TheLiveTouchRoutineIsShownAsItRunsAndTheSessionGoesOnItsCalibration) {
+  REQUIRE_DISPLAY();
+  application();
+  QTemporaryDir directory;
+  explore::LiveSetup::TouchRoutine routine;
+  routine.touches = 12;
+  const testing::TouchRoutineDevices devices(directory.path().toStdString(), routine);
+
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.startLive(devices.setup));
+  const auto* dock = window.findChild<QDockWidget*>("touch_routine");
+  ASSERT_NE(dock, nullptr);
+  EXPECT_TRUE(dock->isVisible());
+  const TouchRoutinePanel& panel = window.touchRoutinePanel();
+  auto* speed = window.findChild<QComboBox*>("speed");
+  speed->setCurrentIndex(speed->findData(0.0));
+  emit speed->activated(speed->currentIndex());
+  QElapsedTimer waited;
+  waited.start();
+  while (panel.touchTable().rowCount() < 3 && waited.elapsed() < 60000 &&
+         window.runner().state() == ExplorationRunner::State::kRunning) {
+    QApplication::processEvents();
+  }
+  const_cast<ExplorationRunner&>(window.runner()).pause();
+  processEventsFor(300);
+  ASSERT_GE(panel.touchTable().rowCount(), 3);
+  EXPECT_TRUE(panel.prompt().startsWith("Touch ")) << panel.prompt().toStdString();
+  EXPECT_TRUE(panel.prompt().contains(" of 12: ")) << panel.prompt().toStdString();
+  EXPECT_EQ(window.cloud().size(), 0u) << "the routine's contacts are not the session's";
+  SoSearchAction find_sheet;
+  find_sheet.setName("calibration_sheet");
+  find_sheet.apply(window.viewer()->getSceneGraph());
+  EXPECT_NE(find_sheet.getPath(), nullptr) << "the sheet in the 3D view";
+  if (const char* shots = std::getenv("HX_SCREENSHOTS"))
+    window.capture().save(QString(shots) + "/touch-routine.png");
+
+  const_cast<ExplorationRunner&>(window.runner()).resume();
+  exploreToTheEnd(window);
+  const calibration::HandCalibration* calibrated = window.exploration()->handCalibration();
+  ASSERT_NE(calibrated, nullptr);
+  EXPECT_TRUE(panel.prompt().startsWith("Calibrated by touch: ")) << panel.prompt().toStdString();
+  EXPECT_EQ(panel.touchTable().rowCount(), calibrated->touches);
+  EXPECT_FALSE(panel.touchTable().item(0, 2)->text().isEmpty()) << "each touch's residual after";
+  EXPECT_TRUE(window.findChild<QAction*>("action_show_touch_calibration")->isEnabled());
+  find_sheet.apply(window.viewer()->getSceneGraph());
+  EXPECT_EQ(find_sheet.getPath(), nullptr) << "gone with the routine, over the session's points";
+  EXPECT_EQ(window.cloud().size(), devices.simulated->session().contacts().size()) << "the grid's contacts";
+  if (const char* shots = std::getenv("HX_SCREENSHOTS"))
+    window.capture().save(QString(shots) + "/touch-routine-calibrated.png");
 }
 
 // A person's exploration retargeted to the robot hand, played in the window from the robot's

@@ -15,15 +15,13 @@
 #include "core/data_paths.h"
 #include "core/error.h"
 #include "core/units.h"
-#include "glove/simulated_glove.h"
-#include "hand/person.h"
 #include "sim/simulated_exploration.h"
 #include "sim/stereo_renderer.h"
-#include "sim/touch_routine.h"
 #include "support/contacts.h"
 #include "support/device_tape.h"
 #include "support/held_pose_scenario.h"
 #include "support/temporary_directory.h"
+#include "support/touch_routine_tape.h"
 #include "vision/calibration_sheet.h"
 #include "vision/colour_learning.h"
 
@@ -382,32 +380,6 @@ TEST(Sessions, ALiveSessionRecordsAndReplaysFromTheFileAlone) {
 // The calibration sheet on the table before the hand comes in: the live session's world is the
 // table's, as the simulator's is, so its contacts are the simulator's moved onto the sheet. The
 // replay keeps that world without the sheet's frames.
-// The sheet on the table under the grid's printout, turned 5 degrees, and a renderer of the
-// grid's rig that draws it in the scenario's light and noise.
-struct SheetOnTheTable {
-  SheetOnTheTable(const sim::Scenario& scenario, const sim::SimulatedExploration& simulated,
-                  bool hand_and_arm)
-      : sheet(vision::readCalibrationSheet(vision::calibrationSheetPath("a4"))) {
-    T_world_sheet.linear() = Eigen::AngleAxisd(degToRad(5.0), Vector3::UnitZ()).toRotationMatrix();
-    T_world_sheet.translation() =
-        -(T_world_sheet.linear() * Vector3(0.5 * sheet.width_m, 0.5 * sheet.height_m, 0.0));
-    sim::SceneOptions scene;
-    scene.seed = scenario.seed;
-    scene.noise_sd = scenario.image_noise_sd;
-    scene.light_k = scenario.light_k;
-    scene.white_balance_k = scenario.white_balance_k;
-    scene.hand_and_arm = hand_and_arm;
-    scene.page_image = vision::calibrationSheetImage(sheet, 4.0);  // as the simulator draws it
-    scene.page_width_m = sheet.width_m;
-    scene.page_height_m = sheet.height_m;
-    scene.T_left_page = simulated.T_world_left().inverse() * T_world_sheet;
-    renderer.emplace(simulated.band(), simulated.rig(), scene);
-  }
-  vision::CalibrationSheet sheet;
-  Transform3 T_world_sheet = Transform3::Identity();
-  std::optional<sim::StereoRenderer> renderer;
-};
-
 TEST(Sessions, ALiveSessionFindsItsWorldOnTheSheetAndReplaysInIt) {
   const testing::TemporaryDirectory devices, folder;
   const sim::Scenario scenario = sim::readScenario(testing::heldPoseScenario("grid"));
@@ -417,7 +389,7 @@ TEST(Sessions, ALiveSessionFindsItsWorldOnTheSheetAndReplaysInIt) {
   }
   // The sheet on the table under the printout, as the simulator lays it for its touch routine
   // but turned 5 degrees; the frames before the session show it with the hand out of view.
-  SheetOnTheTable table(scenario, simulated, false);
+  testing::SheetOnTheTable table(scenario, simulated, false);
   const vision::CalibrationSheet& sheet = table.sheet;
   const Transform3& T_world_sheet = table.T_world_sheet;
   std::vector<vision::StereoFrame> lead;
@@ -492,76 +464,16 @@ TEST(Sessions, ALiveSessionFindsItsWorldOnTheSheetAndReplaysInIt) {
   }
 }
 
-// A live session's touch routine with the simulated person following its prompts: the same
-// plan, on the sheet, before the grid they then trace. What their glove and cameras deliver
-// (the sheet alone, the routine, then the grid's first seconds) is the devices' tape.
+// A live session's touch routine with the simulated person following its prompts
+// (testing::TouchRoutineDevices): the live contacts on the touch calibration, against the
+// truth, and the replay from the recorded touches.
 TEST(Sessions, ALiveTouchRoutineCalibratesTheHandBeforeTheSessionAndReplaysFromItsTouches) {
   const testing::TemporaryDirectory devices, folder;
-  const sim::Scenario scenario = sim::readScenario(testing::heldPoseScenario("grid"));
-  testing::DeviceTape tape;
-  sim::SimulatedExploration simulated(scenario, Method::kBest, std::nullopt, &tape);
-  while (simulated.elapsed_s() < 4.0 && simulated.step()) {
-  }
-  SheetOnTheTable table(scenario, simulated, true);
-  const double rate_hz = scenario.frame_rate_hz;
-  std::vector<vision::StereoFrame> before;  // the session's frames before the grid
-  for (int k = 0; k < 12; ++k)
-    before.push_back(table.renderer->render(Timestamp::fromSeconds(k / rate_hz), k, std::nullopt));
-
-  // The person who traced the grid, prompted as the live session will prompt them.
   explore::LiveSetup::TouchRoutine routine;
   routine.touches = 20;
-  // The simulated person does not wait for the prompts: a touch whose press registered nothing
-  // (the band hidden, another finger first) is skipped by the time they make the next one.
-  routine.prompt_timeout_s = 1.2;
-  explore::TouchPlanOptions plan;
-  plan.touches = routine.touches;
-  sim::TouchRoutineOptions follow;
-  follow.plan = explore::planTouches(table.sheet, plan, routine.seed);
-  follow.tremor_m = scenario.tremor_m;
-  const hand::HumanHand model = hand::makeHumanHand(scenario.hand);
-  const hand::Person person(scenario.person, model.model, hand::defaultT_band_wrist(), scenario.seed);
-  const Transform3 T_left_world = simulated.T_world_left().inverse();
-  const sim::TouchingOperator touching(
-      person.hand(), table.sheet, table.T_world_sheet, follow, scenario.seed,
-      [&](const Transform3& T_world_wrist) {
-        return table.renderer->bandVisible(T_left_world * T_world_wrist * person.T_band_wrist(0.0).inverse());
-      });
-  // The band slips on through the routine into the grid, whose clock starts at its end.
-  const double routine_s = touching.duration_s();
-  const auto T_left_band_at = [&](double t_s) {
-    return T_left_world * touching.wristAt(Timestamp::fromSeconds(t_s)) *
-           person.T_band_wrist(t_s - routine_s).inverse();
-  };
-  glove::SimulatedGloveOptions glove_options;  // the grid's glove: its sensors come from the seed
-  glove_options.seed = scenario.seed;
-  glove_options.sensors.noise_raw = scenario.glove_noise_raw;
-  glove::SimulatedGlove glove(simulated.calibration().profile(), model.model, glove_options);
-  const double start_s = static_cast<double>(before.size()) / rate_hz;
-  std::vector<glove::GloveSample> routine_samples;
-  long long sample = 0;
-  // A few frames after the last lift, so that the routine is over before the grid begins.
-  const long long routine_frames = static_cast<long long>(std::ceil(routine_s * rate_hz)) + 6;
-  for (long long k = 0; k < routine_frames; ++k) {
-    const double t_s = static_cast<double>(k) / rate_hz;
-    for (; sample / 100.0 <= t_s && sample / 100.0 < routine_s; ++sample) {
-      const sim::OperatorState state = touching.at(Timestamp::fromSeconds(sample / 100.0));
-      routine_samples.push_back(
-          glove.sample(Timestamp::fromSeconds(start_s + sample / 100.0), state.theta, state.force_N));
-    }
-    before.push_back(table.renderer->render(Timestamp::fromSeconds(start_s + t_s),
-                                            static_cast<long long>(before.size()), T_left_band_at(t_s),
-                                            T_left_band_at(std::max(0.0, t_s - 1.0 / rate_hz))));
-  }
-  // On the tape's clock: the grid's frames follow these.
-  const double phase_s = tape.frames.front().time.seconds() - static_cast<double>(before.size()) / rate_hz;
-  for (glove::GloveSample& routine_sample : routine_samples)
-    routine_sample.time = Timestamp::fromSeconds(routine_sample.time.seconds() + phase_s);
-  tape.samples.insert(tape.samples.begin(), routine_samples.begin(), routine_samples.end());
-  explore::LiveSetup setup = testing::writeDeviceFiles(simulated, scenario, tape, devices.path(), before);
-  setup.sheet = "a4";
-  setup.touch_routine = routine;
-
+  const testing::TouchRoutineDevices tape(devices.path(), routine);
+  const explore::LiveSetup& setup = tape.setup;
+  const sim::SimulatedExploration& simulated = *tape.simulated;
   std::vector<std::string> said;
   std::vector<explore::ContactPoint> live_contacts;
   std::optional<calibration::HandCalibration> calibrated;
@@ -569,11 +481,11 @@ TEST(Sessions, ALiveTouchRoutineCalibratesTheHandBeforeTheSessionAndReplaysFromI
     record::SessionWriter writer(folder / "live.hxs", liveSessionConfig(setup));
     explore::LiveExploration live(setup, &writer);
     live.onTouchRoutine([&](const std::string& line) { said.push_back(line); });
-    ASSERT_NE(live.touchRoutine(), nullptr);
+    ASSERT_TRUE(live.touchRoutineRunning());
     EXPECT_EQ(live.handCalibration(), nullptr) << "before the touches";
-    while (live.touchRoutine() != nullptr && live.step()) {
+    while (live.touchRoutineRunning() && live.step()) {
     }
-    ASSERT_EQ(live.touchRoutine(), nullptr) << "the routine ended before the grid's frames";
+    ASSERT_FALSE(live.touchRoutineRunning()) << "the routine ended before the grid's frames";
     ASSERT_NE(live.handCalibration(), nullptr);
     EXPECT_TRUE(live.session().contacts().empty()) << "the routine's contacts are not the session's";
     runToEnd(live);
@@ -584,11 +496,8 @@ TEST(Sessions, ALiveTouchRoutineCalibratesTheHandBeforeTheSessionAndReplaysFromI
   // What the operator was told: each prompt, each touch made, the calibration.
   for (const std::string& line : said) std::printf("  %s\n", line.c_str());
   ASSERT_FALSE(said.empty());
-  const explore::TouchPromptPlan& first = follow.plan.front();
-  EXPECT_EQ(said.front(), "touch 1 of 20: " +
-                              (first.dot > 0 ? "dot " + std::to_string(first.dot)
-                                             : std::string("the table beside the sheet")) +
-                              ", " + calibration::fingerInWords(first.finger));
+  const explore::TouchPromptPlan& first = tape.plan.front();
+  EXPECT_EQ(said.front(), "touch 1 of 20: " + explore::describePrompt(first));
   const auto made = std::count_if(said.begin(), said.end(), [](const std::string& line) {
     return line.find(" samples") != std::string::npos;
   });
@@ -605,7 +514,7 @@ TEST(Sessions, ALiveTouchRoutineCalibratesTheHandBeforeTheSessionAndReplaysFromI
   double held_m2 = 0.0, touched_m2 = 0.0;
   for (std::size_t i = 0; i < held.size(); ++i) {
     held_m2 += (held[i].p_world - truth[i]).squaredNorm();
-    touched_m2 += (table.T_world_sheet * live_contacts[i].p_world - truth[i]).squaredNorm();
+    touched_m2 += (tape.T_world_sheet * live_contacts[i].p_world - truth[i]).squaredNorm();
   }
   const double held_mm = mToMm(std::sqrt(held_m2 / held.size())),
                touched_mm = mToMm(std::sqrt(touched_m2 / held.size()));
