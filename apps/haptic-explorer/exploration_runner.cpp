@@ -124,6 +124,10 @@ void ExplorationRunner::stop() {
   if (state_ == State::kRunning || state_ == State::kPaused) finish(State::kFinished);
 }
 
+void ExplorationRunner::skipTouch() {
+  if (auto* live = dynamic_cast<explore::LiveExploration*>(exploration_.get())) live->skipTouch();
+}
+
 void ExplorationRunner::setSpeed(double factor) {
   if (exploration_) session_at_resume_s_ = exploration_->elapsed_s();
   wall_.restart();

@@ -43,6 +43,8 @@ class ExplorationRunner : public QObject {
   void resume();
   /// Ends the session here: what was acquired stays, a recording is marked complete.
   void stop();
+  /// A live touch routine's prompted touch, skipped (explore::LiveExploration::skipTouch()).
+  void skipTouch();
 
   /// Session seconds per wall-clock second; 0 runs as fast as the machine can.
   void setSpeed(double factor);

@@ -109,6 +109,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), ui_(std::make_uni
   addDockWidget(Qt::RightDockWidgetArea, touch_routine_dock_);
   tabifyDockWidget(ui_->cameras, touch_routine_dock_);
   touch_routine_dock_->hide();
+  connect(touch_routine_panel_, &TouchRoutinePanel::skipRequested, runner_, &ExplorationRunner::skipTouch);
   connectActions();
   choices_ = new SessionChoices(ui_->session_tools, ui_->action_inspect);
   connect(choices_, &SessionChoices::methodChosen, this, &MainWindow::restartWithMethod);

@@ -4,6 +4,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPainter>
+#include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <opencv2/imgproc.hpp>
@@ -102,7 +103,8 @@ TouchRoutinePanel::TouchRoutinePanel(QWidget* parent)
       picture_(new SheetPicture),
       prompt_(new QLabel),
       table_(new QTableWidget(0, 4)),
-      observed_(new QLabel) {
+      observed_(new QLabel),
+      skip_(new QPushButton(tr("Skip this touch"))) {
   setObjectName("touch_routine_panel");
   prompt_->setObjectName("touch_prompt");
   prompt_->setWordWrap(true);
@@ -123,6 +125,12 @@ TouchRoutinePanel::TouchRoutinePanel(QWidget* parent)
   layout->addWidget(picture_, 3);
   layout->addWidget(table_, 2);
   layout->addWidget(observed_);
+  skip_->setToolTip(
+      tr("The dot is out of reach, or the cameras cannot see the band there: on to the next "
+         "prompt"));
+  skip_->setEnabled(false);
+  layout->addWidget(skip_, 0, Qt::AlignLeft);
+  connect(skip_, &QPushButton::clicked, this, &TouchRoutinePanel::skipRequested);
 }
 
 void TouchRoutinePanel::begin(const vision::CalibrationSheet& sheet) {
@@ -154,6 +162,7 @@ void TouchRoutinePanel::showRoutine(const explore::TouchCollector& routine) {
   if (next != nullptr && next->dot >= 1 && next->dot <= dots_)
     states[static_cast<std::size_t>(next->dot - 1)] = SheetPicture::DotState::kNext;
   picture_->setStates(std::move(states), next != nullptr && next->dot < 1);
+  skip_->setEnabled(next != nullptr);
   if (next != nullptr) {
     QString text = tr("Touch %1 of %2: %3")
                        .arg(routine.prompted() + 1)
@@ -186,6 +195,7 @@ void TouchRoutinePanel::showRoutine(const explore::TouchCollector& routine) {
 }
 
 void TouchRoutinePanel::showCalibration(const calibration::HandCalibration& calibration) {
+  skip_->setEnabled(false);
   prompt_->setText(tr("Calibrated by touch: %1 touches, residual %2 mm (%3 mm before), held out %4 mm")
                        .arg(calibration.touches)
                        .arg(calibration.residual_mm, 0, 'f', 2)

@@ -15,6 +15,7 @@
 #include "vision/calibration_sheet.h"
 
 class QLabel;
+class QPushButton;
 class QTableWidget;
 
 namespace hx::gui {
@@ -61,14 +62,21 @@ class TouchRoutinePanel : public QWidget {
 
   QString prompt() const;
   QString observed() const;
+  /// "Skip this touch": enabled while the routine runs.
+  QPushButton& skipButton() { return *skip_; }
   SheetPicture& sheetPicture() { return *picture_; }
   const QTableWidget& touchTable() const { return *table_; }
+
+ signals:
+  /// The operator cannot make the prompted touch.
+  void skipRequested();
 
  private:
   SheetPicture* picture_;
   QLabel* prompt_;
   QTableWidget* table_;
   QLabel* observed_;
+  QPushButton* skip_;
   int dots_ = 0;
   std::size_t shown_touches_ = 0;
 };

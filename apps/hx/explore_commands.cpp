@@ -3,10 +3,12 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <poll.h>
 #include <unistd.h>
 
 #include "calibration/hand_calibration_file.h"
@@ -55,6 +57,7 @@ struct ExploreOptions {
   bool error_budget = false;               // hx explore --error-budget
   std::optional<std::string> calibration;  // hx explore: the scenario's calibration method, replaced
   int touches = 30;                        // hx explore --live --calibration touch: the prompts
+  double touch_timeout_s = 20.0;           // and how long each waits for its press
 };
 
 bool isCalibrationMethod(const std::optional<std::string>& calibration) {
@@ -209,13 +212,15 @@ void printReport(const nlohmann::ordered_json& report) {
 }
 
 // Runs an exploration until its end or `stop_after_s` (0: none), with progress on stderr.
-void runToEnd(explore::Exploration& exploration, const std::string& method, double stop_after_s) {
+void runToEnd(explore::Exploration& exploration, const std::string& method, double stop_after_s,
+              const std::function<void()>& after_step) {
   double duration_s = exploration.duration_s();
   if (stop_after_s > 0.0) duration_s = duration_s > 0.0 ? std::min(stop_after_s, duration_s) : stop_after_s;
   int last_step = -1;
   ProgressLine progress;
   try {
     while ((duration_s <= 0.0 || exploration.elapsed_s() <= duration_s) && exploration.step()) {
+      if (after_step) after_step();
       // Percent of a known length, else every whole second.
       const double fraction = duration_s > 0.0 ? std::min(1.0, exploration.elapsed_s() / duration_s) : -1.0;
       const int step =
@@ -288,11 +293,12 @@ struct Explored {
   std::vector<std::string> written;
 };
 
-// Any exploration to its end (or `stop_after_s`), progress on stderr; its report, and its
-// outputs in `out` when given.
-Explored exploreToEnd(explore::Exploration& exploration, const std::string& out, double stop_after_s) {
+// Any exploration to its end (or `stop_after_s`), progress on stderr, `after_step` after each
+// step; its report, and its outputs in `out` when given.
+Explored exploreToEnd(explore::Exploration& exploration, const std::string& out, double stop_after_s,
+                      const std::function<void()>& after_step = {}) {
   const auto start = std::chrono::steady_clock::now();
-  runToEnd(exploration, methodName(exploration.method()), stop_after_s);
+  runToEnd(exploration, methodName(exploration.method()), stop_after_s, after_step);
   const explore::ExplorationSummary summary = explore::summarize(exploration);
   Explored explored{withTiming(reportJson(summary), start), out, {}};
   const explore::ExplorationTruth* truth = exploration.truth();
@@ -325,6 +331,7 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
   if (options.calibration == "touch") {
     setup.touch_routine = explore::LiveSetup::TouchRoutine{};
     setup.touch_routine->touches = options.touches;
+    setup.touch_routine->prompt_timeout_s = options.touch_timeout_s;
   } else if (options.calibration) {
     setup.hand_calibration = *options.calibration;
   }
@@ -426,7 +433,19 @@ int runExploreLive(const ExploreOptions& options) {
     if (!options.session.empty()) std::filesystem::remove(options.session, ignored);
     throw;
   }
-  const Explored explored = exploreToEnd(*exploration, options.out, options.seconds);
+  // At a terminal, Enter skips a prompted touch the operator cannot make.
+  std::function<void()> skip_on_enter;
+  if (setup.touch_routine && isatty(STDIN_FILENO) == 1) {
+    std::cerr << "the touch routine: press Enter to skip a touch you cannot make\n";
+    skip_on_enter = [&exploration] {
+      pollfd input{STDIN_FILENO, POLLIN, 0};
+      if (!exploration->touchRoutineRunning() || ::poll(&input, 1, 0) != 1) return;
+      std::string line;
+      std::getline(std::cin, line);
+      exploration->skipTouch();
+    };
+  }
+  const Explored explored = exploreToEnd(*exploration, options.out, options.seconds, skip_on_enter);
   if (writer) writer->finish();
   printExplored(explored, options.json);
   return 0;
@@ -733,6 +752,11 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->add_option("--touches", options->touches,
                    "--live --calibration touch: how many touches the routine prompts (default 30)")
       ->check(CLI::Range(6, 500));
+  explore
+      ->add_option("--touch-timeout", options->touch_timeout_s,
+                   "--live --calibration touch: seconds a prompt waits for its press before it is skipped "
+                   "(default 20; at a terminal Enter skips at once)")
+      ->check(CLI::PositiveNumber);
   explore->add_flag("--error-budget", options->error_budget,
                     "Run the scenario again with one source of error off at a time (glove noise, held poses, "
                     "bone lengths, band offset and slip, tracking, lag) and print each run's truth RMS");

@@ -355,6 +355,16 @@ bool LiveExploration::step() {
   std::optional<vision::StereoFrame> frame = cameras_->next();
   if (!frame) {
     if (!cameras_->finished()) return true;  // a live pair did not come: the session goes on
+    if (touchRoutineRunning()) {
+      // Not a session of the routine's contacts on the sheet: say so, and keep the touches made.
+      const TouchCollector& routine = *touch_routine_;
+      if (recorder_) recorder_->calibrationTouches(routine.touches());
+      throw std::runtime_error(
+          "the " + cameras_->description() + " ended during the touch routine, at touch " +
+          std::to_string(routine.prompted() + 1) + " of " + std::to_string(routine.planned()) + " (" +
+          std::to_string(routine.touches().size()) +
+          " made): nothing was explored; for image sequences, check their frame rate");
+    }
     return false;
   }
   addSamplesUpTo(frame->time);
@@ -404,15 +414,18 @@ void LiveExploration::touchRoutineFrame(std::size_t first_new, Timestamp now) {
     say("touch " + std::to_string(prompted + 1) + ": " + std::to_string(touch.samples.size()) + " samples, " +
         fixedText(mToMm(routine.distancesFromTarget_m().back()), 1) + " mm from " +
         (touch.target.dot > 0 ? "the dot" : "the table") + " on the held poses' calibration");
-  } else if (routine.prompted() == prompted && !routine.pressing() &&
-             toSeconds(now - prompt_shown_) > setup_.touch_routine->prompt_timeout_s) {
-    say("touch " + std::to_string(prompted + 1) + " skipped: no press in " +
-        fixedText(setup_.touch_routine->prompt_timeout_s, 1) + " s");
+  } else if (const bool timed_out = !routine.pressing() &&
+                                    toSeconds(now - prompt_shown_) > setup_.touch_routine->prompt_timeout_s;
+             routine.prompted() == prompted && (skip_requested_ || timed_out)) {
+    say("touch " + std::to_string(prompted + 1) + " skipped: " +
+        (skip_requested_ ? std::string("as asked")
+                         : "no press in " + fixedText(setup_.touch_routine->prompt_timeout_s, 1) + " s"));
     routine.skip();
   } else if (routine.wrongFinger() && !wrong_before) {
     say("that was the " + calibration::fingerInWords(*routine.wrongFinger()) + ": touch with the " +
         calibration::fingerInWords(routine.current()->finger));
   }
+  skip_requested_ = false;
   if (routine.current() == nullptr) {
     finishTouchRoutine();
   } else if (routine.prompted() != *announced_) {

@@ -141,6 +141,9 @@ class LiveExploration final : public Exploration {
   /// nothing; the session's starts after it, on the calibration by touch.
   const TouchCollector* touchRoutine() const { return touch_routine_ ? &*touch_routine_ : nullptr; }
   bool touchRoutineRunning() const { return touch_routine_ && touch_routine_->current() != nullptr; }
+  /// The operator cannot make the prompted touch (the dot out of reach, the band hidden): on to
+  /// the next prompt from the next frame, as when its time is up. Nothing outside the routine.
+  void skipTouch() { skip_requested_ = touchRoutineRunning(); }
 
  private:
   // The hand (a person's or the robot's) and the glove profile of `setup`; the constructors
@@ -196,6 +199,7 @@ class LiveExploration final : public Exploration {
   std::optional<TouchCollector> touch_routine_;
   std::optional<std::size_t> announced_;  // the prompt last shown
   Timestamp prompt_shown_;
+  bool skip_requested_ = false;
   std::function<void(const std::string&)> show_routine_;
 };
 

@@ -4,6 +4,7 @@
 // calibration's residuals and what it left poorly observed.
 #include "touch_routine_panel.h"
 
+#include <QPushButton>
 #include <QTableWidget>
 #include <gtest/gtest.h>
 
@@ -52,6 +53,11 @@ TEST(TouchRoutinePanel, LightsTheNextDotNamesTheFingerAndListsEachTouch) {
   EXPECT_EQ(panel.prompt(), "Touch 1 of 6: " + QString::fromStdString(explore::describePrompt(plan[0])));
   EXPECT_EQ(colourAtDot(panel.sheetPicture(), plan[0].dot), SheetPicture::kNextColour);
   EXPECT_NE(colourAtDot(panel.sheetPicture(), plan[1].dot), SheetPicture::kNextColour);
+  int skips = 0;
+  QObject::connect(&panel, &TouchRoutinePanel::skipRequested, [&] { ++skips; });
+  ASSERT_TRUE(panel.skipButton().isEnabled());
+  panel.skipButton().click();
+  EXPECT_EQ(skips, 1);
 
   // The first touch lands 3 mm beside its dot, in two contacts; then the finger lifts.
   const Vector3 beside = targets[0].p_world + Vector3(0.003, 0.0, 0.0);
@@ -77,6 +83,7 @@ TEST(TouchRoutinePanel, LightsTheNextDotNamesTheFingerAndListsEachTouch) {
       calibration::calibrateByTouch(world.model(), world.start(), hand::defaultT_band_wrist(),
                                     world.touches(12, {Finger::kIndex, Finger::kMiddle, Finger::kThumb}));
   panel.showCalibration(calibrated);
+  EXPECT_FALSE(panel.skipButton().isEnabled()) << "nothing to skip once calibrated";
   EXPECT_TRUE(panel.prompt().startsWith(
       QString("Calibrated by touch: 12 touches, residual %1 mm").arg(calibrated.residual_mm, 0, 'f', 2)))
       << panel.prompt().toStdString();

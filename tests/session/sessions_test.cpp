@@ -5,10 +5,12 @@
 #include "session/sessions.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sqlite3.h>
 
 #include "core/atomic_file.h"
@@ -20,6 +22,7 @@
 #include "support/contacts.h"
 #include "support/device_tape.h"
 #include "support/held_pose_scenario.h"
+#include "support/hx_command.h"
 #include "support/temporary_directory.h"
 #include "support/touch_routine_tape.h"
 #include "vision/calibration_sheet.h"
@@ -521,6 +524,41 @@ TEST(Sessions, ALiveTouchRoutineCalibratesTheHandBeforeTheSessionAndReplaysFromI
   std::printf("the grid's contacts against the truth: held poses %.2f mm, calibrated by touch %.2f mm\n",
               held_mm, touched_mm);
   EXPECT_LT(touched_mm, 0.6 * held_mm);
+
+  // The same routine from the terminal, with the person's cadence as its prompts' timeout.
+  const testing::TemporaryDirectory out;
+  const testing::CommandResult terminal = testing::runHx(
+      "explore --live --glove " + setup.glove + " --glove-calibration " + setup.glove_calibration.string() +
+      " --cameras " + setup.cameras + " --frame-rate " + std::to_string(setup.frame_rate_hz) + " --stereo " +
+      setup.stereo_calibration.string() +
+      " --sheet a4 --calibration touch --touches 20 --touch-timeout 1.2 --json --out " + out.path().string());
+  ASSERT_EQ(terminal.exit_code, 0) << terminal.output;
+  EXPECT_NE(terminal.output.find(said.front() + "\n"), std::string::npos) << terminal.output;
+  EXPECT_NE(terminal.output.find("calibrated by touch: " + std::to_string(calibrated->touches) + " touches"),
+            std::string::npos);
+  const nlohmann::json report = nlohmann::json::parse(terminal.output.substr(terminal.output.find('{')));
+  EXPECT_EQ(report["calibration"]["method"], "touch");
+  EXPECT_EQ(report["calibration"]["touches"], calibrated->touches);
+  EXPECT_EQ(report["points"], live_contacts.size());
+  EXPECT_EQ(report["world"]["frame"], "table");
+  EXPECT_TRUE(std::filesystem::exists(out.path() / "hand-calibration.yaml")) << "for the next session";
+
+  // Cameras that end before the routine does (their first 60 frames): said, not a session of
+  // the sheet's contacts.
+  explore::LiveSetup cut_short = setup;
+  for (const char* side : {"L", "R"}) {
+    std::ofstream list(devices.path() / (std::string(side) + ".txt"));
+    for (int n = 1; n <= 60; ++n) list << side << '_' << std::setw(4) << std::setfill('0') << n << ".png\n";
+  }
+  cut_short.cameras = (devices.path() / "L.txt").string() + "," + (devices.path() / "R.txt").string();
+  explore::LiveExploration unfinished(cut_short);
+  try {
+    runToEnd(unfinished);
+    ADD_FAILURE() << "the routine's contacts made a session";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("ended during the touch routine, at touch "), std::string::npos)
+        << e.what();
+  }
 
   // The replay calibrates again from the recorded touches, with the devices gone.
   std::filesystem::remove_all(devices.path());
