@@ -84,6 +84,9 @@ std::string handCalibrationYaml(const HandCalibration& calibration, const hand::
   const Eigen::AngleAxisd turn(calibration.T_band_wrist.rotation());
   out << YAML::Key << "rotation_vector_deg" << YAML::Comment("axis times angle") << YAML::Value;
   emitVector(out, radToDeg(turn.angle()) * turn.axis());
+  out << YAML::Key << "creep_mm_per_min" << YAML::Comment("under the touches; the translation is at the last")
+      << YAML::Value;
+  emitVector(out, calibration.band_creep_mm_per_min);
   out << YAML::EndMap;
 
   out << YAML::Key << "bone_scales"
@@ -208,6 +211,13 @@ HandCalibration parseRoot(const io::YamlNode& root, const glove::GloveProfile& p
         Eigen::AngleAxisd(degToRad(turn_deg.norm()), turn_deg.normalized()).toRotationMatrix();
   }
 
+  // Files from before the creep was estimated have none.
+  Vector3 creep_mm_per_min = Vector3::Zero();
+  if (const std::optional<io::YamlNode> creep = band.find("creep_mm_per_min")) {
+    creep_mm_per_min = creep->asVector3();
+    if (creep_mm_per_min.norm() > 100.0) creep->fail("expected a creep of at most 100 mm per minute");
+  }
+
   std::vector<double> bone_scales(model.frames().size(), 1.0);
   for (const auto& [name, value] : root["bone_scales"].entries()) {
     const std::optional<int> frame = model.findFrame(name);
@@ -228,7 +238,8 @@ HandCalibration parseRoot(const io::YamlNode& root, const glove::GloveProfile& p
                               static_cast<int>(root["touches"].asInteger(0, 1000000)),
                               static_cast<int>(root["iterations"].asInteger(0, 1000000)),
                               {},
-                              {}};
+                              {},
+                              creep_mm_per_min};
   for (const io::YamlNode& r : root["residuals"].elements()) {
     calibration.residuals.push_back({r["touch"].asString(), fingerOf(r["finger"]),
                                      r["before_mm"].asDouble(0.0, 1e6), r["after_mm"].asDouble(0.0, 1e6),

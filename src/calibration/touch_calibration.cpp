@@ -52,6 +52,7 @@ std::vector<Link> chainToFingertip(const hand::HandModel& model, hand::Finger fi
 // The parameters, each block starting at zero: the start calibration is the origin.
 struct Estimate {
   std::array<double, 6> band{};            // rotation vector (rad) and translation (m) of T_delta
+  std::array<double, 3> creep{};           // the band's creep up to the last touch, m/s in its frame
   std::vector<double> bone;                // per frame: scale - 1
   std::vector<std::vector<double>> glove;  // per joint driven by sensors: offset, then each gain's change
   std::vector<std::vector<int>> glove_sensors;  // per joint: the sensors its gains multiply
@@ -119,7 +120,7 @@ JointTerm jointTerm(const glove::GloveProfile& profile, int joint, const hand::J
 }
 
 // Everything one sample's residual needs, and the parameter blocks it reads, in order: the
-// band, one block per scaled bone of the chain, one per glove joint the chain depends on.
+// band, its creep, one block per scaled bone of the chain, one per glove joint the chain depends on.
 struct SampleModel {
   std::vector<Link> chain;
   std::vector<int> bone_block;   // per link: index of its block, -1 when it is no bone
@@ -128,6 +129,7 @@ struct SampleModel {
   Eigen::VectorXd raw;
   Transform3 T_world_band = Transform3::Identity();
   Transform3 T_band_wrist_start = Transform3::Identity();
+  double before_end_s = 0.0;  // how long before the last touch's last sample it was taken
   std::vector<double*> blocks;
   std::vector<int> block_sizes;
   std::vector<int> glove_joint_of_block;  // per block: the joint whose glove block it is, or -1
@@ -135,14 +137,18 @@ struct SampleModel {
 
 SampleModel sampleModel(const hand::HandModel& model, const glove::GloveCalibration& glove,
                         const Transform3& T_band_wrist_start, hand::Finger finger, const TouchSample& sample,
-                        Estimate& estimate) {
+                        double before_end_s, Estimate& estimate) {
   SampleModel m;
   m.chain = chainToFingertip(model, finger);
   m.raw = sample.raw;
   m.T_world_band = sample.T_world_band;
   m.T_band_wrist_start = T_band_wrist_start;
+  m.before_end_s = before_end_s;
   m.blocks.push_back(estimate.band.data());
   m.block_sizes.push_back(6);
+  m.glove_joint_of_block.push_back(-1);
+  m.blocks.push_back(estimate.creep.data());
+  m.block_sizes.push_back(3);
   m.glove_joint_of_block.push_back(-1);
   const hand::JointVector theta_start = glove.jointAngles(sample.raw);
   std::vector<int> block_of_joint(static_cast<std::size_t>(model.dof()), -1);
@@ -220,12 +226,13 @@ Vec3<T> predictFingertip(const SampleModel& m, const std::vector<std::vector<int
     const Vec3<T> turn = link.axis.cast<T>() * theta;
     R = R * rotationOf(turn.data());
   }
-  // T_band_wrist = T_delta * T_start
+  // T_band_wrist = T_delta * T_start at the end of the touches; the band crept there.
   const Mat3<T> R_delta = rotationOf(p[0]);
   const Vec3<T> t_delta(p[0][3], p[0][4], p[0][5]);
+  const Vec3<T> creep(p[1][0], p[1][1], p[1][2]);
   const Vec3<T> p_band =
       R_delta * (m.T_band_wrist_start.linear().cast<T>() * t + m.T_band_wrist_start.translation().cast<T>()) +
-      t_delta;
+      t_delta - creep * T(m.before_end_s);
   return m.T_world_band.linear().cast<T>() * p_band + m.T_world_band.translation().cast<T>();
 }
 
@@ -290,7 +297,7 @@ struct Solve {
 };
 
 void solve(const hand::HandModel& model, const glove::GloveCalibration& glove,
-           const Transform3& T_band_wrist_start, const std::vector<Touch>& touches,
+           const Transform3& T_band_wrist_start, const std::vector<Touch>& touches, Timestamp end,
            const std::vector<bool>& use, const TouchCalibrationOptions& options, Solve& result,
            ceres::Problem& problem) {
   result.estimate = startEstimate(model, glove);
@@ -301,8 +308,8 @@ void solve(const hand::HandModel& model, const glove::GloveCalibration& glove,
     const std::vector<const TouchSample*> chosen = spreadSamples(touch, options.samples_per_touch);
     const double weight = 1.0 / (mmToM(options.touch_sd_mm) * std::sqrt(static_cast<double>(chosen.size())));
     for (const TouchSample* sample : chosen) {
-      result.samples.push_back(std::make_unique<SampleModel>(
-          sampleModel(model, glove, T_band_wrist_start, touch.finger, *sample, estimate)));
+      result.samples.push_back(std::make_unique<SampleModel>(sampleModel(
+          model, glove, T_band_wrist_start, touch.finger, *sample, toSeconds(end - sample->time), estimate)));
       const SampleModel& m = *result.samples.back();
       auto* cost = new ceres::DynamicAutoDiffCostFunction<TouchCost, kStride>(
           new TouchCost{&m, &estimate.glove_sensors, touch.target, weight});
@@ -318,6 +325,15 @@ void solve(const hand::HandModel& model, const glove::GloveCalibration& glove,
   problem.AddResidualBlock(
       new PriorCost({band_sd_rad, band_sd_rad, band_sd_rad, band_sd_m, band_sd_m, band_sd_m}), nullptr,
       estimate.band.data());
+  // A creep in some direction: a third of its square on each axis. A band that holds still
+  // (a robot's mount) has none.
+  if (options.band_slip_mm_per_min > 0.0) {
+    const double creep_sd_m_per_s = mmToM(options.band_slip_mm_per_min) / 60.0 / std::sqrt(3.0);
+    problem.AddResidualBlock(new PriorCost({creep_sd_m_per_s, creep_sd_m_per_s, creep_sd_m_per_s}), nullptr,
+                             estimate.creep.data());
+  } else {
+    problem.SetParameterBlockConstant(estimate.creep.data());
+  }
   for (double& bone : estimate.bone) {
     if (result.used_blocks.count(&bone))
       problem.AddResidualBlock(new PriorCost({options.bone_scale_sd}), nullptr, &bone);
@@ -380,13 +396,22 @@ std::vector<double> bonesOf(const Estimate& estimate) {
   return scales;
 }
 
-// The mean distance from its target of a touch's fingertip, over all its samples.
+Vector3 creepOf(const Estimate& estimate) {
+  return {estimate.creep[0], estimate.creep[1], estimate.creep[2]};
+}
+
+// The mean distance from its target of a touch's fingertip, over all its samples, with the
+// band where it sat at each (`T_band_wrist` at `end`, creeping by `creep_m_per_s`).
 double touchResidual_m(const hand::HandModel& scaled_model, const glove::GloveCalibration& glove,
-                       const Transform3& T_band_wrist, const Touch& touch) {
+                       const Transform3& T_band_wrist, const Vector3& creep_m_per_s, Timestamp end,
+                       const Touch& touch) {
   double sum = 0.0;
-  for (const TouchSample& sample : touch.samples)
+  for (const TouchSample& sample : touch.samples) {
+    Transform3 T_band_wrist_then = T_band_wrist;
+    T_band_wrist_then.translation() -= creep_m_per_s * toSeconds(end - sample.time);
     sum += distanceFromTarget(touch.target,
-                              fingertipInWorld(scaled_model, glove, T_band_wrist, touch.finger, sample));
+                              fingertipInWorld(scaled_model, glove, T_band_wrist_then, touch.finger, sample));
+  }
   return sum / static_cast<double>(touch.samples.size());
 }
 
@@ -502,10 +527,12 @@ Layout layoutOf(const hand::HandModel& model, const glove::GloveCalibration& glo
   return layout;
 }
 
+// The covariance over the layout's blocks, and the band creep's into `creep_covariance`.
 HandCalibration::ParameterCovariance parameterCovariance(const hand::HandModel& model,
                                                          const glove::GloveCalibration& glove,
                                                          const TouchCalibrationOptions& options,
-                                                         const Solve& all, ceres::Problem& problem) {
+                                                         const Solve& all, ceres::Problem& problem,
+                                                         Matrix3& creep_covariance) {
   const Layout layout = layoutOf(model, glove, options, all.estimate);
   HandCalibration::ParameterCovariance result{layout.bone_frames, layout.glove_joints, {}};
   // The blocks the touches reached, jointly from Ceres; the others keep their priors.
@@ -518,6 +545,13 @@ HandCalibration::ParameterCovariance parameterCovariance(const hand::HandModel& 
       used_at.push_back(size);
     }
     size += block_size;
+  }
+  // The creep is solved with the band: its share of the band's uncertainty is kept, and its
+  // own is returned apart.
+  const bool creeps = !problem.IsParameterBlockConstant(all.estimate.creep.data());
+  if (creeps) {
+    used.push_back(all.estimate.creep.data());
+    used_at.push_back(-1);
   }
   // The inverse of the Gauss-Newton information J'J over the used blocks, as Ceres' own
   // covariance gives it (its DENSE_SVD with null_space_rank -1), but with the columns in the
@@ -567,13 +601,16 @@ HandCalibration::ParameterCovariance parameterCovariance(const hand::HandModel& 
   std::vector<Eigen::Index> at_of_used_parameter;
   for (std::size_t b = 0; b < used.size(); ++b) {
     for (int k = 0; k < problem.ParameterBlockSize(used[b]); ++k)
-      at_of_used_parameter.push_back(used_at[b] + k);
+      at_of_used_parameter.push_back(used_at[b] < 0 ? -1 : used_at[b] + k);
   }
   for (Eigen::Index r = 0; r < used_size; ++r) {
-    for (Eigen::Index q = 0; q < used_size; ++q)
-      result.matrix(at_of_used_parameter[static_cast<std::size_t>(r)],
-                    at_of_used_parameter[static_cast<std::size_t>(q)]) = joint(r, q);
+    for (Eigen::Index q = 0; q < used_size; ++q) {
+      const Eigen::Index row = at_of_used_parameter[static_cast<std::size_t>(r)];
+      const Eigen::Index column = at_of_used_parameter[static_cast<std::size_t>(q)];
+      if (row >= 0 && column >= 0) result.matrix(row, column) = joint(r, q);
+    }
   }
+  if (creeps) creep_covariance = joint.bottomRightCorner<3, 3>();
   return result;
 }
 
@@ -616,7 +653,7 @@ double distanceFromTarget(const TouchTarget& target, const Vector3& p_world) {
 Vector3 fingertipInWorld(const hand::HandModel& model, const glove::GloveCalibration& glove,
                          const Transform3& T_band_wrist, hand::Finger finger, const TouchSample& sample) {
   Estimate origin = startEstimate(model, glove);
-  const SampleModel m = sampleModel(model, glove, T_band_wrist, finger, sample, origin);
+  const SampleModel m = sampleModel(model, glove, T_band_wrist, finger, sample, 0.0, origin);
   return predictFingertip<double>(m, origin.glove_sensors, m.blocks.data());
 }
 
@@ -629,7 +666,7 @@ Matrix3 fingertipCovariance(const HandCalibration& calibration, const hand::Hand
   // not how the fingertip depends on their changes, but for the bones' scale).
   Estimate origin = startEstimate(scaled_model, calibration.glove);
   const SampleModel m =
-      sampleModel(scaled_model, calibration.glove, calibration.T_band_wrist, finger, sample, origin);
+      sampleModel(scaled_model, calibration.glove, calibration.T_band_wrist, finger, sample, 0.0, origin);
   ceres::DynamicAutoDiffCostFunction<TouchCost, kStride> cost(
       new TouchCost{&m, &origin.glove_sensors, TouchTarget{}, 1.0});
   for (int size : m.block_sizes) cost.AddParameterBlock(size);
@@ -660,6 +697,8 @@ Matrix3 fingertipCovariance(const HandCalibration& calibration, const hand::Hand
     const double* block = m.blocks[b];
     if (block == origin.band.data()) {
       J.leftCols<6>() += by_block[b];
+    } else if (block == origin.creep.data()) {
+      continue;  // a session's contacts are after the touches; its covariance has the creep since
     } else if (m.glove_joint_of_block[b] >= 0) {
       const Eigen::Index at = glove_column[static_cast<std::size_t>(m.glove_joint_of_block[b])];
       if (at >= 0) J.middleCols(at, m.block_sizes[b]) += by_block[b];
@@ -683,9 +722,14 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
   checkTouches(model, glove_start, touches, options);
   const std::size_t n = touches.size();
 
+  // The band is estimated where it sat at the last touch, where the session starts.
+  Timestamp end = touches.front().samples.front().time;
+  for (const Touch& touch : touches)
+    for (const TouchSample& sample : touch.samples) end = std::max(end, sample.time);
   ceres::Problem problem;
   Solve all;
-  solve(model, glove_start, T_band_wrist_start, touches, std::vector<bool>(n, true), options, all, problem);
+  solve(model, glove_start, T_band_wrist_start, touches, end, std::vector<bool>(n, true), options, all,
+        problem);
   HandCalibration result{gloveOf(glove_start, all.estimate),
                          bandOf(T_band_wrist_start, all.estimate),
                          bonesOf(all.estimate),
@@ -699,7 +743,8 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
                          static_cast<int>(n),
                          all.iterations,
                          {},
-                         {}};
+                         {},
+                         creepOf(all.estimate) * (60.0 / kMetresPerMillimetre)};
   result.provenance.date_utc = utcNow();
   result.provenance.touches_hash = hashTouches(touches);
   const hand::HandModel scaled = result.scaledModel(model);
@@ -708,9 +753,9 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
     result.residuals[i].touch = describeTouch(touches[i]);
     result.residuals[i].finger = touches[i].finger;
     result.residuals[i].before_mm =
-        mToMm(touchResidual_m(model, glove_start, T_band_wrist_start, touches[i]));
-    result.residuals[i].after_mm =
-        mToMm(touchResidual_m(scaled, result.glove, result.T_band_wrist, touches[i]));
+        mToMm(touchResidual_m(model, glove_start, T_band_wrist_start, Vector3::Zero(), end, touches[i]));
+    result.residuals[i].after_mm = mToMm(
+        touchResidual_m(scaled, result.glove, result.T_band_wrist, creepOf(all.estimate), end, touches[i]));
     before.push_back(result.residuals[i].before_mm);
     after.push_back(result.residuals[i].after_mm);
   }
@@ -731,14 +776,14 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
       for (std::size_t i = 0; i < n; ++i) use[i] = fold_of[i] != fold;
       ceres::Problem fold_problem;
       Solve fit;
-      solve(model, glove_start, T_band_wrist_start, touches, use, options, fit, fold_problem);
+      solve(model, glove_start, T_band_wrist_start, touches, end, use, options, fit, fold_problem);
       const glove::GloveCalibration fold_glove = gloveOf(glove_start, fit.estimate);
       const Transform3 fold_band = bandOf(T_band_wrist_start, fit.estimate);
       const hand::HandModel fold_model = hand::withBoneScales(model, bonesOf(fit.estimate));
       for (std::size_t i = 0; i < n; ++i) {
         if (use[i]) continue;
         result.residuals[i].heldout_mm =
-            mToMm(touchResidual_m(fold_model, fold_glove, fold_band, touches[i]));
+            mToMm(touchResidual_m(fold_model, fold_glove, fold_band, creepOf(fit.estimate), end, touches[i]));
         heldout.push_back(result.residuals[i].heldout_mm);
       }
     }
@@ -773,7 +818,9 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
 
   // The parameters' covariance, from the full solve: the band's and the bones' uncertainties
   // named for the person, and all of it for carrying to contacts.
-  result.parameter_covariance = parameterCovariance(model, glove_start, options, all, problem);
+  Matrix3 creep_covariance = Matrix3::Zero();
+  result.parameter_covariance =
+      parameterCovariance(model, glove_start, options, all, problem, creep_covariance);
   const Eigen::MatrixXd& covariance = result.parameter_covariance.matrix;
   if (covariance.size() > 0) {
     const char* axes = "xyz";
@@ -783,6 +830,11 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
     for (int k = 0; k < 3; ++k)
       result.uncertainties.push_back(
           {std::string("band rotation ") + axes[k], radToDeg(std::sqrt(covariance(k, k))), "deg"});
+    if (options.band_slip_mm_per_min > 0.0) {
+      for (int k = 0; k < 3; ++k)
+        result.uncertainties.push_back({std::string("band creep ") + axes[k],
+                                        60.0 * mToMm(std::sqrt(creep_covariance(k, k))), "mm/min"});
+    }
     const std::vector<int>& frames = result.parameter_covariance.bone_frames;
     for (std::size_t i = 0; i < frames.size(); ++i) {
       if (!all.used_blocks.count(&all.estimate.bone[static_cast<std::size_t>(frames[i])])) continue;

@@ -71,6 +71,9 @@ struct TouchCalibrationOptions {
   double glove_offset_sd_deg = 6.0;
   /// A gain or coupling of the start calibration may be off by this much over its sensor's range.
   double glove_gain_sd_deg = 8.0;
+  /// How fast the band may creep under the touches, in some direction; 0: it holds still (a
+  /// robot's mount). The band offset is where it sat at the last touch, where the session starts.
+  double band_slip_mm_per_min = 1.0;
   /// At most this many samples of each touch, evenly spread; each touch counts once.
   int samples_per_touch = 5;
   /// Held-out residual by k-fold cross-validation over the touches; 0 or 1: none.
@@ -103,7 +106,7 @@ struct Uncertainty {
 /// The result: what the pipeline needs for this person and this strapping of the band.
 struct HandCalibration {
   glove::GloveCalibration glove;
-  Transform3 T_band_wrist = Transform3::Identity();
+  Transform3 T_band_wrist = Transform3::Identity();  ///< where the band sat at the last touch
   /// Per frame of the model, the factor its offset from its parent is scaled by (1: unchanged).
   std::vector<double> bone_scales;
   std::vector<TouchResidual> residuals;  ///< per touch, in the input's order
@@ -136,6 +139,9 @@ struct HandCalibration {
     /// the left), then each bone's scale change, then each glove block, in the orders above.
     Eigen::MatrixXd matrix;
   } parameter_covariance;
+  /// How the band crept under the touches, in its frame (T_band_wrist is where it sat at the
+  /// last touch): a band that creeps fast is better strapped tighter.
+  Vector3 band_creep_mm_per_min = Vector3::Zero();
 
   /// The hand model with this person's bones.
   hand::HandModel scaledModel(const hand::HandModel& model) const;

@@ -598,7 +598,8 @@ std::optional<Superquadric> liningFit(const std::vector<Vector3>& points,
     std::size_t lining = 0;
     for (std::size_t i : members) lining += std::abs(radialDistance(cavity, points[i])) <= 3.0 * explained_m;
     if (lining < members.size() / 2 || lining <= best_lining) continue;
-    // Its lining lies a wall's thickness inside the solids, and so does its surface.
+    // Its lining lies a wall's thickness inside the solids, and so does its surface, but for
+    // the rim, where the lining comes within a wall of the top (a quarter of it on mug seed 4).
     std::size_t below = 0, within = 0;
     for (const Vector3& facet_point : sampleSurface(surfaceMesh(cavity, 16), 400, 7)) {
       const Vector3 p = projectRadially(cavity, facet_point);
@@ -606,7 +607,7 @@ std::optional<Superquadric> liningFit(const std::vector<Vector3>& points,
       ++below;
       within += deeperInside(solids, p, wall_m);
     }
-    if (below == 0 || within < 0.8 * static_cast<double>(below)) continue;
+    if (below == 0 || within < 0.75 * static_cast<double>(below)) continue;
     best = cavity;
     best_lining = lining;
   }

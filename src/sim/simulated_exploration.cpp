@@ -77,6 +77,7 @@ calibration::TouchCalibrationOptions robotTouchCalibration(const Scenario::Robot
   options.glove_gain_sd_deg = 1e-4;
   options.band_offset_sd_mm = std::max(robot.band_mount_sd_mm, 0.05);
   options.band_offset_sd_deg = std::max(robot.band_mount_sd_deg, 0.05);
+  options.band_slip_mm_per_min = 0.0;  // a mount holds still
   return options;
 }
 

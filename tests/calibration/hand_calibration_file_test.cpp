@@ -30,7 +30,7 @@ HandCalibration calibrated(TouchWorld& world) {
 }
 
 TEST(HandCalibrationFile, RoundTripsToTheSameFingertips) {
-  TouchWorld world(7);
+  TouchWorld world(7, 0.0, 2.0, 2.0);  // a band that creeps under touches two seconds apart
   const HandCalibration written = calibrated(world);
   const hx::testing::TemporaryDirectory folder;
   writeHandCalibration(written, world.model(), folder / "hand.yaml");
@@ -47,6 +47,8 @@ TEST(HandCalibrationFile, RoundTripsToTheSameFingertips) {
   EXPECT_EQ(read.residuals.front().touch, "dot 1, index");
   EXPECT_NEAR(read.heldout_residual_mm, written.heldout_residual_mm, 1e-3);
   EXPECT_EQ(read.uncertainties.size(), written.uncertainties.size());
+  EXPECT_GT(written.band_creep_mm_per_min.norm(), 0.0);
+  EXPECT_LT((read.band_creep_mm_per_min - written.band_creep_mm_per_min).norm(), 1e-3);
   ASSERT_EQ(read.bone_scales.size(), written.bone_scales.size());
   for (std::size_t f = 0; f < read.bone_scales.size(); ++f)
     EXPECT_NEAR(read.bone_scales[f], written.bone_scales[f], 1e-7);

@@ -70,6 +70,37 @@ TEST(TouchCalibration, RecoversAKnownPersonFromNoiselessTouches) {
   EXPECT_TRUE(result.unobserved.empty()) << result.unobserved.front();
 }
 
+TEST(TouchCalibration, FollowsABandThatCreepsUnderTheTouchesToWhereItSatAtTheLast) {
+  // 150 touches half a second apart: the band creeps 3.7 mm over them.
+  TouchWorld world(3, 0.0, 3.0, 0.5);
+  const glove::GloveCalibration start = world.perturbedStart(5);
+  const std::vector<Touch> touches = world.touches(150, kFiveFingers);
+  const double end_s = touches.back().samples.back().time.seconds();
+  const Transform3 T_band_wrist_first = world.person().T_band_wrist(0.0);
+  const Transform3 T_band_wrist_last = world.person().T_band_wrist(end_s);
+  const Vector3 creep_true_mm_per_min = (T_band_wrist_last.translation() - T_band_wrist_first.translation()) *
+                                        (60.0 / kMetresPerMillimetre / end_s);
+
+  TouchCalibrationOptions creeping = noiseless();
+  creeping.band_slip_mm_per_min = 3.0;
+  const HandCalibration followed =
+      calibrateByTouch(world.model(), start, hand::defaultT_band_wrist(), touches, creeping);
+  EXPECT_LT(mToMm((followed.T_band_wrist.translation() - T_band_wrist_last.translation()).norm()), 0.5);
+  EXPECT_LT(radToDeg(rotationDistance(followed.T_band_wrist, T_band_wrist_last)), 0.5);
+  EXPECT_LT((followed.band_creep_mm_per_min - creep_true_mm_per_min).norm(), 0.2)
+      << followed.band_creep_mm_per_min.transpose() << " against " << creep_true_mm_per_min.transpose();
+  EXPECT_LT(followed.residual_mm, 0.05);
+
+  // A band assumed to hold still lands between where it sat, and fits the touches worse.
+  TouchCalibrationOptions still = noiseless();
+  still.band_slip_mm_per_min = 0.0;
+  const HandCalibration held =
+      calibrateByTouch(world.model(), start, hand::defaultT_band_wrist(), touches, still);
+  EXPECT_EQ(held.band_creep_mm_per_min, Vector3::Zero());
+  EXPECT_GT(mToMm((held.T_band_wrist.translation() - T_band_wrist_last.translation()).norm()), 1.0);
+  EXPECT_GT(held.residual_mm, 10.0 * followed.residual_mm);
+}
+
 TEST(TouchCalibration, RecoversTheGloveItWasNotGiven) {
   TouchWorld world(4);
   const glove::GloveCalibration start = world.perturbedStart(6);

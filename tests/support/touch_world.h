@@ -25,11 +25,14 @@ using hand::Finger;
 
 class TouchWorld {
  public:
-  explicit TouchWorld(std::uint64_t seed, double hold_sd_deg = 0.0)
+  /// A person whose band creeps at `band_slip_mm_per_min` under touches `seconds_apart`.
+  explicit TouchWorld(std::uint64_t seed, double hold_sd_deg = 0.0, double band_slip_mm_per_min = 0.0,
+                      double seconds_apart = 0.0)
       : hand_(hand::makeHumanHand()),
-        person_(personSpec(), hand_.model, hand::defaultT_band_wrist(), seed),
+        person_(personSpec(band_slip_mm_per_min), hand_.model, hand::defaultT_band_wrist(), seed),
         profile_(glove::readGloveProfile(glove::gloveProfilePath("paper-23"), hand_.model)),
         glove_(profile_, hand_.model, gloveOptions(seed)),
+        seconds_apart_(seconds_apart),
         rng_(seed) {
     sim::PoseHoldOptions hold;
     hold.hold_sd_deg = hold_sd_deg;
@@ -43,9 +46,9 @@ class TouchWorld {
     return glove::calibrateGlove(profile_, hand_.model, poses_);
   }
 
-  static hand::PersonSpec personSpec() {
+  static hand::PersonSpec personSpec(double band_slip_mm_per_min) {
     hand::PersonSpec spec;
-    spec.band_slip_mm_per_min = 0.0;
+    spec.band_slip_mm_per_min = band_slip_mm_per_min;
     return spec;
   }
   static glove::SimulatedGloveOptions gloveOptions(std::uint64_t seed) {
@@ -73,8 +76,10 @@ class TouchWorld {
     return theta;
   }
 
-  /// A touch with `finger` in a fresh pose, the hand turned at random.
+  /// A touch with `finger` in a fresh pose, the hand turned at random, `seconds_apart` after
+  /// the last.
   Touch touch(Finger finger) {
+    const double t_s = seconds_apart_ * static_cast<double>(touches_made_++);
     const hand::JointVector theta = pose();
     std::normal_distribution<double> turn(0.0, 0.4);
     const Vector3 axis(turn(rng_), turn(rng_), turn(rng_));
@@ -87,8 +92,8 @@ class TouchWorld {
     touch.finger = finger;
     touch.target.p_world = p_world_tip;
     touch.target.dot = 1;
-    touch.samples.push_back({Timestamp::fromSeconds(0.0), glove_.read(theta),
-                             T_world_wrist * person_.T_band_wrist(0.0).inverse()});
+    touch.samples.push_back({Timestamp::fromSeconds(t_s), glove_.read(theta),
+                             T_world_wrist * person_.T_band_wrist(t_s).inverse()});
     return touch;
   }
 
@@ -122,6 +127,8 @@ class TouchWorld {
   hand::Person person_;
   glove::GloveProfile profile_;
   glove::SimulatedGlove glove_;
+  double seconds_apart_ = 0.0;
+  int touches_made_ = 0;
   std::mt19937_64 rng_;
   std::vector<glove::PoseRecording> poses_;
   std::unique_ptr<glove::GloveCalibration> start_;
