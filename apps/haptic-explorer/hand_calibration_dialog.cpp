@@ -35,6 +35,7 @@ void TouchResidualChart::setResiduals(std::vector<calibration::TouchResidual> re
   residuals_ = std::move(residuals);
   double largest = 1.0;
   for (const calibration::TouchResidual& r : residuals_) {
+    if (r.left_out) continue;  // drawn to the top, hatched: a gross outlier would flatten the rest
     largest = std::max(largest, r.after_mm);
     if (std::isfinite(r.heldout_mm)) largest = std::max(largest, r.heldout_mm);
   }
@@ -57,14 +58,16 @@ void TouchResidualChart::paintEvent(QPaintEvent*) {
     painter.drawText(QRectF(0, y - 8, left - 4, 16), Qt::AlignRight | Qt::AlignVCenter, QString::number(mm));
   }
   painter.drawText(QRectF(0, plot.bottom() + 4, width(), bottom - 4), Qt::AlignCenter,
-                   tr("touches in the order made; mm from the target after (bar) and held out (dot)"));
+                   tr("touches in the order made; mm from the target after (bar) and held out (dot); "
+                      "hatched: left out, far off"));
   if (residuals_.empty()) return;
   const double slot = plot.width() / static_cast<double>(residuals_.size());
   for (std::size_t i = 0; i < residuals_.size(); ++i) {
     const calibration::TouchResidual& r = residuals_[i];
     const double x = plot.left() + slot * static_cast<double>(i);
     const double h = plot.height() * std::min(r.after_mm, scale_mm_) / scale_mm_;
-    painter.fillRect(QRectF(x + 0.15 * slot, plot.bottom() - h, 0.7 * slot, h), colourOf(r.finger));
+    painter.fillRect(QRectF(x + 0.15 * slot, plot.bottom() - h, 0.7 * slot, h),
+                     r.left_out ? QBrush(colourOf(r.finger), Qt::BDiagPattern) : QBrush(colourOf(r.finger)));
     if (std::isfinite(r.heldout_mm)) {
       const double y = plot.bottom() - plot.height() * std::min(r.heldout_mm, scale_mm_) / scale_mm_;
       painter.setPen(palette().text().color());
@@ -96,15 +99,21 @@ HandCalibrationDialog::HandCalibrationDialog(const calibration::HandCalibration&
                millimetres(calibration.heldout_residual_mm), fingers.join(QStringLiteral(", "))));
   QStringList notes;
   for (const std::string& note : calibration.unobserved) notes << QString::fromStdString(note);
-  ui_->unobserved->setText(notes.isEmpty()
-                               ? tr("The touches observed every finger in flat and curled poses.")
-                               : tr("Poorly observed: %1.").arg(notes.join(QStringLiteral("; "))));
+  QString observed = notes.isEmpty() ? tr("The touches observed every finger in flat and curled poses.")
+                                     : tr("Poorly observed: %1.").arg(notes.join(QStringLiteral("; ")));
+  QStringList left_out;
+  for (const std::string& touch : calibration.leftOut()) left_out << QString::fromStdString(touch);
+  if (!left_out.isEmpty())
+    observed += tr("<br>Left out, far from their targets (a slipped finger, or another dot touched): %1.")
+                    .arg(left_out.join(QStringLiteral("; ")));
+  ui_->unobserved->setText(observed);
   ui_->chart->setResiduals(calibration.residuals);
   ui_->touches->setRowCount(static_cast<int>(calibration.residuals.size()));
   for (int row = 0; row < ui_->touches->rowCount(); ++row) {
     const calibration::TouchResidual& r = calibration.residuals[static_cast<std::size_t>(row)];
     const QString cells[] = {QString::fromStdString(r.touch), millimetres(r.before_mm),
-                             millimetres(r.after_mm), millimetres(r.heldout_mm)};
+                             millimetres(r.after_mm),
+                             r.left_out ? tr("left out") : millimetres(r.heldout_mm)};
     for (int column = 0; column < 4; ++column) {
       auto* item = new QTableWidgetItem(cells[column]);
       if (column > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

@@ -196,16 +196,14 @@ void TouchRoutinePanel::showRoutine(const explore::TouchCollector& routine) {
 
 void TouchRoutinePanel::showCalibration(const calibration::HandCalibration& calibration) {
   skip_->setEnabled(false);
-  prompt_->setText(tr("Calibrated by touch: %1 touches, residual %2 mm (%3 mm before), held out %4 mm")
-                       .arg(calibration.touches)
-                       .arg(calibration.residual_mm, 0, 'f', 2)
-                       .arg(calibration.residual_before_mm, 0, 'f', 2)
-                       .arg(calibration.heldout_residual_mm, 0, 'f', 2));
+  QString said = QString::fromStdString(calibration::describeCalibration(calibration));
+  said[0] = said[0].toUpper();
+  prompt_->setText(said);
   // The residuals are in the touches' order, as the table's rows are.
   for (int row = 0; row < table_->rowCount() && row < static_cast<int>(calibration.residuals.size()); ++row) {
     const calibration::TouchResidual& residual = calibration.residuals[static_cast<std::size_t>(row)];
     table_->setItem(row, 2, cell(residualText(residual.after_mm)));
-    table_->setItem(row, 3, cell(residualText(residual.heldout_mm)));
+    table_->setItem(row, 3, cell(residual.left_out ? tr("left out") : residualText(residual.heldout_mm)));
   }
   QStringList lines;
   for (const std::string& unobserved : calibration.unobserved) lines << QString::fromStdString(unobserved);

@@ -96,7 +96,8 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                            {"residual_mm", touch ? rounded(touch->residual_mm, 0.001) : nullptr},
                            {"heldout_residual_mm", touch && std::isfinite(touch->heldout_residual_mm)
                                                        ? rounded(touch->heldout_residual_mm, 0.001)
-                                                       : nullptr}};
+                                                       : nullptr},
+                           {"left_out", touch ? touch->left_out : std::vector<std::string>{}}};
   report["world"] = {{"frame", summary.world_on_table ? "table" : "left_camera"}};
   report["rejected_contacts"] =
       counters.rejected_lost_band + counters.rejected_stale_pose + counters.rejected_invalid_joint;

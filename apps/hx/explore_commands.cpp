@@ -120,6 +120,8 @@ void printReport(const nlohmann::ordered_json& report) {
     std::cout << "  calibration: by touch, " << calibration["touches"] << " touches, residual "
               << calibration["residual_mm"] << " mm, held out " << calibration["heldout_residual_mm"]
               << " mm\n";
+    for (const auto& touch : calibration["left_out"])
+      std::cout << "    left out, far from its target: " << touch.get<std::string>() << "\n";
   } else if (report.contains("robot")) {
     std::cout << "  calibration: none, the encoders read the joints\n";
   } else {

@@ -115,6 +115,7 @@ std::string handCalibrationYaml(const HandCalibration& calibration, const hand::
     out << YAML::Key << "after_mm" << YAML::Value << rounded(r.after_mm);
     out << YAML::Key << "heldout_mm" << YAML::Value;
     emitNumberOrNull(out, r.heldout_mm);
+    out << YAML::Key << "left_out" << YAML::Value << r.left_out;
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -241,9 +242,10 @@ HandCalibration parseRoot(const io::YamlNode& root, const glove::GloveProfile& p
                               {},
                               creep_mm_per_min};
   for (const io::YamlNode& r : root["residuals"].elements()) {
+    const std::optional<io::YamlNode> left_out = r.find("left_out");  // none in files from before
     calibration.residuals.push_back({r["touch"].asString(), fingerOf(r["finger"]),
                                      r["before_mm"].asDouble(0.0, 1e6), r["after_mm"].asDouble(0.0, 1e6),
-                                     numberOrNaN(r["heldout_mm"])});
+                                     numberOrNaN(r["heldout_mm"]), left_out && left_out->asBool()});
   }
   for (const io::YamlNode& u : root["uncertainties"].elements())
     calibration.uncertainties.push_back(

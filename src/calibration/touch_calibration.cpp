@@ -716,6 +716,26 @@ hand::HandModel HandCalibration::scaledModel(const hand::HandModel& model) const
   return hand::withBoneScales(model, bone_scales);
 }
 
+std::string describeCalibration(const HandCalibration& calibration) {
+  std::string text = "calibrated by touch: " + std::to_string(calibration.touches) + " touches, residual " +
+                     fixedText(calibration.residual_mm, 2) + " mm (before " +
+                     fixedText(calibration.residual_before_mm, 2) + " mm), held out " +
+                     fixedText(calibration.heldout_residual_mm, 2) + " mm";
+  std::string left_out;
+  for (const TouchResidual& r : calibration.residuals)
+    if (r.left_out)
+      left_out += (left_out.empty() ? "" : ", ") + r.touch + " (" + fixedText(r.after_mm, 1) + " mm)";
+  if (!left_out.empty()) text += "; left out, far from its target: " + left_out;
+  return text;
+}
+
+std::vector<std::string> HandCalibration::leftOut() const {
+  std::vector<std::string> described;
+  for (const TouchResidual& r : residuals)
+    if (r.left_out) described.push_back(r.touch);
+  return described;
+}
+
 HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::GloveCalibration& glove_start,
                                  const Transform3& T_band_wrist_start, const std::vector<Touch>& touches,
                                  const TouchCalibrationOptions& options) {
@@ -726,10 +746,43 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
   Timestamp end = touches.front().samples.front().time;
   for (const Touch& touch : touches)
     for (const TouchSample& sample : touch.samples) end = std::max(end, sample.time);
-  ceres::Problem problem;
+  std::vector<bool> kept(n, true);
+  auto problem = std::make_unique<ceres::Problem>();
   Solve all;
-  solve(model, glove_start, T_band_wrist_start, touches, end, std::vector<bool>(n, true), options, all,
-        problem);
+  solve(model, glove_start, T_band_wrist_start, touches, end, kept, options, all, *problem);
+  // A touch far off is not a touch of that finger on that target (Huber only bounds its pull):
+  // left out, and solved again without it, until every touch kept is near its target.
+  const auto allowed_left_out =
+      static_cast<std::size_t>(std::floor(options.max_left_out_fraction * static_cast<double>(n)));
+  for (;;) {
+    const hand::HandModel scaled = hand::withBoneScales(model, bonesOf(all.estimate));
+    const glove::GloveCalibration glove = gloveOf(glove_start, all.estimate);
+    const Transform3 T_band_wrist = bandOf(T_band_wrist_start, all.estimate);
+    bool more = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (kept[i] && mToMm(touchResidual_m(scaled, glove, T_band_wrist, creepOf(all.estimate), end,
+                                           touches[i])) > options.gross_outlier_mm) {
+        kept[i] = false;
+        more = true;
+      }
+    }
+    if (!more) break;
+    const auto left_out = static_cast<std::size_t>(std::count(kept.begin(), kept.end(), false));
+    if (left_out > allowed_left_out) {
+      std::string which;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!kept[i]) which += (which.empty() ? "" : "; ") + describeTouch(touches[i]);
+      throwInvalidArgument(kWhere, "the calibration is refused: " + std::to_string(left_out) + " of " +
+                                       std::to_string(n) + " touches land more than " +
+                                       fixedText(options.gross_outlier_mm, 1) + " mm from their targets (" +
+                                       which +
+                                       "), more than the touches can outvote (the band moved, or fingers "
+                                       "were named wrongly); repeat the touches");
+    }
+    problem = std::make_unique<ceres::Problem>();
+    all = Solve{};
+    solve(model, glove_start, T_band_wrist_start, touches, end, kept, options, all, *problem);
+  }
   HandCalibration result{gloveOf(glove_start, all.estimate),
                          bandOf(T_band_wrist_start, all.estimate),
                          bonesOf(all.estimate),
@@ -756,24 +809,27 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
         mToMm(touchResidual_m(model, glove_start, T_band_wrist_start, Vector3::Zero(), end, touches[i]));
     result.residuals[i].after_mm = mToMm(
         touchResidual_m(scaled, result.glove, result.T_band_wrist, creepOf(all.estimate), end, touches[i]));
+    result.residuals[i].left_out = !kept[i];
+    if (!kept[i]) continue;
     before.push_back(result.residuals[i].before_mm);
     after.push_back(result.residuals[i].after_mm);
   }
   result.residual_before_mm = rms(before);
   result.residual_mm = rms(after);
 
-  // Held out: each fold's touches against the calibration from the others.
+  // Held out: each fold's touches against the calibration from the others (of those kept).
   const auto folds = static_cast<std::size_t>(std::max(options.folds, 0));
-  if (folds >= 2 && n >= folds) {
+  if (folds >= 2 && static_cast<std::size_t>(std::count(kept.begin(), kept.end(), true)) >= folds) {
     // Each finger's touches are dealt out over the folds in turn, so that every fold leaves
     // out some touches of every finger and none of a finger wholly.
     std::vector<std::size_t> fold_of(n);
     std::array<std::size_t, hand::kFingerCount> dealt{};
-    for (std::size_t i = 0; i < n; ++i) fold_of[i] = dealt[static_cast<int>(touches[i].finger)]++ % folds;
+    for (std::size_t i = 0; i < n; ++i)
+      if (kept[i]) fold_of[i] = dealt[static_cast<int>(touches[i].finger)]++ % folds;
     std::vector<double> heldout;
     for (std::size_t fold = 0; fold < folds; ++fold) {
       std::vector<bool> use(n);
-      for (std::size_t i = 0; i < n; ++i) use[i] = fold_of[i] != fold;
+      for (std::size_t i = 0; i < n; ++i) use[i] = kept[i] && fold_of[i] != fold;
       ceres::Problem fold_problem;
       Solve fit;
       solve(model, glove_start, T_band_wrist_start, touches, end, use, options, fit, fold_problem);
@@ -781,7 +837,7 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
       const Transform3 fold_band = bandOf(T_band_wrist_start, fit.estimate);
       const hand::HandModel fold_model = hand::withBoneScales(model, bonesOf(fit.estimate));
       for (std::size_t i = 0; i < n; ++i) {
-        if (use[i]) continue;
+        if (use[i] || !kept[i]) continue;
         result.residuals[i].heldout_mm =
             mToMm(touchResidual_m(fold_model, fold_glove, fold_band, creepOf(fit.estimate), end, touches[i]));
         heldout.push_back(result.residuals[i].heldout_mm);
@@ -794,8 +850,9 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
   for (hand::Finger finger : hand::kAllFingers) {
     double low = 1e9, high = -1e9;
     int count = 0;
-    for (const Touch& touch : touches) {
-      if (touch.finger != finger) continue;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Touch& touch = touches[i];
+      if (touch.finger != finger || !kept[i]) continue;
       const double c = curl(model, glove_start, finger, touch.samples[touch.samples.size() / 2]);
       low = std::min(low, c);
       high = std::max(high, c);
@@ -820,7 +877,7 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
   // named for the person, and all of it for carrying to contacts.
   Matrix3 creep_covariance = Matrix3::Zero();
   result.parameter_covariance =
-      parameterCovariance(model, glove_start, options, all, problem, creep_covariance);
+      parameterCovariance(model, glove_start, options, all, *problem, creep_covariance);
   const Eigen::MatrixXd& covariance = result.parameter_covariance.matrix;
   if (covariance.size() > 0) {
     const char* axes = "xyz";

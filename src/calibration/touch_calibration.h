@@ -80,6 +80,12 @@ struct TouchCalibrationOptions {
   int folds = 5;
   /// A calibration whose held-out residual is above this is refused.
   double max_heldout_residual_mm = 6.0;
+  /// A touch this far from its target after the calibration (ten touch sd) is not a touch of
+  /// that finger on that target (the finger slipped, another dot or finger was touched): it is
+  /// left out and named, and the calibration is solved again without it.
+  double gross_outlier_mm = 15.0;
+  /// More touches than this share left out means the touches disagree: refused.
+  double max_left_out_fraction = 0.05;
   /// A finger touched in poses whose flexion spans less than this is named as poorly observed.
   double min_flexion_span_deg = 25.0;
   /// Fewer touches than this are refused.
@@ -94,6 +100,9 @@ struct TouchResidual {
   double before_mm = 0.0;
   double after_mm = 0.0;
   double heldout_mm = std::numeric_limits<double>::quiet_NaN();  ///< with this touch's fold left out
+  /// A gross outlier, left out of the calibration (TouchCalibrationOptions::gross_outlier_mm);
+  /// after_mm says how far off it was, and it has no held-out residual.
+  bool left_out = false;
 };
 
 /// A parameter's estimate and its standard deviation (Ceres' covariance), when observed.
@@ -110,9 +119,11 @@ struct HandCalibration {
   /// Per frame of the model, the factor its offset from its parent is scaled by (1: unchanged).
   std::vector<double> bone_scales;
   std::vector<TouchResidual> residuals;  ///< per touch, in the input's order
-  double residual_mm = 0.0;              ///< RMS over the touches, after
-  double residual_before_mm = 0.0;       ///< RMS over the touches with the start calibration
-  double heldout_residual_mm = std::numeric_limits<double>::quiet_NaN();  ///< RMS, k-fold
+  /// RMS over the touches the calibration used (none left out), after, before (with the start
+  /// calibration) and held out (k-fold).
+  double residual_mm = 0.0;
+  double residual_before_mm = 0.0;
+  double heldout_residual_mm = std::numeric_limits<double>::quiet_NaN();
   std::vector<Uncertainty> uncertainties;
   /// What the touches left poorly observed, named for the person, with what to touch.
   std::vector<std::string> unobserved;
@@ -145,12 +156,20 @@ struct HandCalibration {
 
   /// The hand model with this person's bones.
   hand::HandModel scaledModel(const hand::HandModel& model) const;
+  /// The touches left out as gross outliers, described ("dot 7, thumb"), in the input's order.
+  std::vector<std::string> leftOut() const;
 };
+
+/// What the operator is told of a calibration made: "calibrated by touch: 60 touches, residual
+/// 2.10 mm (before 21.40 mm), held out 2.61 mm", and the touches left out ("; left out, far
+/// from its target: dot 7, thumb (133.2 mm)").
+std::string describeCalibration(const HandCalibration& calibration);
 
 /// Calibrates from `touches`, starting from `glove_start` and `T_band_wrist_start`.
 /// @throws std::invalid_argument naming the touch and what to do: fewer than min_touches, a
 ///   touch with no samples (no contact), samples of the wrong size or with no finite reading,
-///   a degenerate set (one finger in one pose), or a held-out residual above the threshold.
+///   a degenerate set (one finger in one pose), a held-out residual above the threshold, or
+///   more gross outliers than max_left_out_fraction allows.
 HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::GloveCalibration& glove_start,
                                  const Transform3& T_band_wrist_start, const std::vector<Touch>& touches,
                                  const TouchCalibrationOptions& options = {});

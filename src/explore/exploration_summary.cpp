@@ -121,7 +121,8 @@ ExplorationSummary summarize(const Exploration& exploration) {
   summary.glove_profile = exploration.calibration().profile().name();
   summary.calibration_method = exploration.calibration().method();
   if (const calibration::HandCalibration* touch = exploration.handCalibration())
-    summary.touch_calibration = {touch->touches, touch->residual_mm, touch->heldout_residual_mm};
+    summary.touch_calibration = {touch->touches, touch->residual_mm, touch->heldout_residual_mm,
+                                 touch->leftOut()};
   summary.flagged_glove_samples = session.gloveFaults().samples_with_faults;
   summary.sync = session.sync();
   if (const glove::SourceCounters* stream = exploration.gloveStreamCounters()) summary.glove_stream = *stream;

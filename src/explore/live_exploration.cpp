@@ -442,9 +442,7 @@ void LiveExploration::finishTouchRoutine() {
   if (recorder_) recorder_->calibrationTouches(touches);
   calibrateOnTouches(touches);
   const calibration::HandCalibration& made = *hand_calibration_;
-  std::string line = "calibrated by touch: " + std::to_string(made.touches) + " touches, residual " +
-                     fixedText(made.residual_mm, 2) + " mm (before " + fixedText(made.residual_before_mm, 2) +
-                     " mm), held out " + fixedText(made.heldout_residual_mm, 2) + " mm";
+  std::string line = calibration::describeCalibration(made);
   for (const std::string& unobserved : made.unobserved) line += "\n  poorly observed: " + unobserved;
   say(line);
   startPipeline(std::move(*rig_), recorder_);

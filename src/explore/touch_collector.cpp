@@ -66,14 +66,20 @@ void TouchCollector::addContacts(const std::vector<ContactPoint>& contacts, std:
                                  Timestamp now) {
   for (std::size_t i = first_new; i < contacts.size(); ++i) {
     const ContactPoint& contact = contacts[i];
-    // The first contact after a lift is the next prompt's.
-    if (!pressing_.empty() && toSeconds(contact.time - last_contact_) >= options_.lift_s) finishCurrent();
+    if (contact.touch != 0 && contact.touch == taken_touch_) continue;
+    // The first contact of another closing of the switch (or, not known, after a lift) is the
+    // next prompt's.
+    if (!pressing_.empty() &&
+        (contact.touch != 0 ? contact.touch != pressing_touch_
+                            : toSeconds(contact.time - last_contact_) >= options_.lift_s))
+      finishCurrent();
     if (current() == nullptr) return;
     if (contact.finger != current()->finger) {
       wrong_finger_ = contact.finger;
       continue;
     }
     pressing_.push_back({contact.time, contact.raw, contact.T_world_band});
+    pressing_touch_ = contact.touch;
     pressing_distance_sum_m_ += calibration::distanceFromTarget(targets_[next_], contact.p_world);
     last_contact_ = contact.time;
   }
@@ -86,6 +92,7 @@ void TouchCollector::finish() {
 
 void TouchCollector::skip() {
   if (current() == nullptr) return;
+  if (!pressing_.empty()) taken_touch_ = pressing_touch_;
   pressing_.clear();
   pressing_distance_sum_m_ = 0.0;
   wrong_finger_.reset();
@@ -100,6 +107,7 @@ void TouchCollector::finishCurrent() {
   distances_m_.push_back(pressing_distance_sum_m_ / static_cast<double>(pressing_.size()));
   touch.samples = std::move(pressing_);
   touches_.push_back(std::move(touch));
+  taken_touch_ = pressing_touch_;
   pressing_.clear();
   pressing_distance_sum_m_ = 0.0;
   wrong_finger_.reset();

@@ -93,6 +93,11 @@ class TouchCollector {
   std::vector<std::size_t> prompts_made_;
   std::vector<double> distances_m_;
   Timestamp last_contact_;
+  // The session's touch (a closing of the switch) the current press is, and the last one a
+  // prompt took: the rest of a press whose contacts paused (the band hidden for a moment) is
+  // not the next prompt's. 0: not known (sessions recorded before touches were counted).
+  long long pressing_touch_ = 0;
+  long long taken_touch_ = 0;
   std::optional<hand::Finger> wrong_finger_;
 };
 

@@ -21,8 +21,10 @@ const std::vector<hand::Finger> kTwoFingers{hand::Finger::kIndex, hand::Finger::
 HandCalibration calibrated(TouchWorld& world) {
   TouchCalibrationOptions options;
   options.folds = 3;
-  HandCalibration result = calibrateByTouch(world.model(), world.start(), hand::defaultT_band_wrist(),
-                                            world.touches(24, kTwoFingers), options);
+  std::vector<Touch> touches = world.touches(24, kTwoFingers);
+  touches[5].target.p_world.x() += 0.04;  // another dot touched: left out
+  HandCalibration result =
+      calibrateByTouch(world.model(), world.start(), hand::defaultT_band_wrist(), touches, options);
   result.provenance.source = "a test";
   result.provenance.hand_length_m = 0.19;
   result.provenance.hand_breadth_m = 0.085;
@@ -45,6 +47,8 @@ TEST(HandCalibrationFile, RoundTripsToTheSameFingertips) {
   EXPECT_EQ(read.unobserved, written.unobserved);
   ASSERT_EQ(read.residuals.size(), written.residuals.size());
   EXPECT_EQ(read.residuals.front().touch, "dot 1, index");
+  EXPECT_EQ(written.leftOut(), std::vector<std::string>{"dot 1, middle"});
+  EXPECT_EQ(read.leftOut(), written.leftOut());
   EXPECT_NEAR(read.heldout_residual_mm, written.heldout_residual_mm, 1e-3);
   EXPECT_EQ(read.uncertainties.size(), written.uncertainties.size());
   EXPECT_GT(written.band_creep_mm_per_min.norm(), 0.0);

@@ -224,10 +224,44 @@ TEST(TouchCalibration, RefusesTouchesItCannotUse) {
   std::vector<Touch> one_pose = world.touches(10, {Finger::kIndex});
   for (Touch& touch : one_pose) touch.samples[0].raw = one_pose[0].samples[0].raw;
   refused(one_pose, "a degenerate set of touches");
-  // Touches that contradict each other: the band moved half way through.
+  // Touches that contradict each other, by less than a gross outlier: every other one 10 mm
+  // higher (the band moved back and forth).
   std::vector<Touch> moved = world.touches(40, kFiveFingers);
-  for (std::size_t i = 0; i < moved.size(); i += 2) moved[i].target.p_world.z() += 0.03;
+  for (std::size_t i = 0; i < moved.size(); i += 2) moved[i].target.p_world.z() += 0.010;
   refused(moved, "the calibration is refused: its held-out residual is");
+  // Too many far off to outvote: 3 of 40 (more than 5 %), each 50 mm from where it was meant.
+  std::vector<Touch> far = world.touches(40, kFiveFingers);
+  for (std::size_t i : {4u, 17u, 30u}) far[i].target.p_world.x() += 0.05;
+  refused(far,
+          "the calibration is refused: 3 of 40 touches land more than 15.0 mm from their targets "
+          "(dot 1, little; dot 1, middle; dot 1, thumb)");
+}
+
+TEST(TouchCalibration, LeavesOutATouchFarFromItsTargetAndNamesIt) {
+  TouchWorld world(3);
+  const glove::GloveCalibration start = world.perturbedStart(5);
+  std::vector<Touch> touches = world.touches(150, kFiveFingers);
+  // The operator touched another dot, 60 mm away, with the thumb.
+  touches[40].target.p_world += Vector3(0.06, 0.0, 0.0);
+  touches[40].target.dot = 7;
+  TouchCalibrationOptions options = noiseless();
+  options.folds = 5;
+  const HandCalibration result =
+      calibrateByTouch(world.model(), start, hand::defaultT_band_wrist(), touches, options);
+
+  ASSERT_EQ(result.leftOut(), std::vector<std::string>{"dot 7, thumb"});
+  EXPECT_TRUE(result.residuals[40].left_out);
+  EXPECT_NEAR(result.residuals[40].after_mm, 60.0, 1.0);
+  EXPECT_TRUE(std::isnan(result.residuals[40].heldout_mm));
+  // The rest calibrate as if it had not been made; the RMS is over them.
+  const Transform3 T_band_wrist_true = world.person().T_band_wrist(0.0);
+  EXPECT_LT(mToMm((result.T_band_wrist.translation() - T_band_wrist_true.translation()).norm()), 0.5);
+  EXPECT_LT(radToDeg(rotationDistance(result.T_band_wrist, T_band_wrist_true)), 0.5);
+  EXPECT_LT(result.residual_mm, 0.05);
+  EXPECT_LT(result.heldout_residual_mm, 0.5);
+  EXPECT_NE(describeCalibration(result).find("left out, far from its target: dot 7, thumb (6"),
+            std::string::npos)
+      << describeCalibration(result);
 }
 
 }  // namespace

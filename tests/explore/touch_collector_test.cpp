@@ -71,6 +71,36 @@ TEST(TouchCollector, EachPromptGetsItsFingersContactsUntilItLifts) {
   EXPECT_EQ(collector.touches().size(), 3u);
 }
 
+ContactPoint contactOfTouch(double t_s, Finger finger, long long touch) {
+  ContactPoint contact = contactAt(t_s, finger);
+  contact.touch = touch;
+  return contact;
+}
+
+TEST(TouchCollector, APressIsOneClosingOfTheSwitchThoughItsContactsPause) {
+  TouchCollector collector = collectorFor({{Finger::kThumb, 17}, {Finger::kThumb, 7}, {Finger::kThumb, 2}});
+  std::vector<ContactPoint> contacts;
+  const auto frame = [&](double t_s, std::vector<ContactPoint> added) {
+    const std::size_t first_new = contacts.size();
+    contacts.insert(contacts.end(), added.begin(), added.end());
+    collector.addContacts(contacts, first_new, Timestamp::fromSeconds(t_s));
+  };
+  frame(1.00, {contactOfTouch(0.99, Finger::kThumb, 5), contactOfTouch(1.00, Finger::kThumb, 5)});
+  frame(1.30, {});  // the band hidden, the switch still closed: no contacts for longer than lift_s
+  ASSERT_EQ(collector.touches().size(), 1u);
+  frame(1.40, {contactOfTouch(1.35, Finger::kThumb, 5), contactOfTouch(1.36, Finger::kThumb, 5)});
+  EXPECT_FALSE(collector.pressing()) << "the rest of dot 17's press is not dot 7's";
+  EXPECT_EQ(collector.touches()[0].samples.size(), 2u);
+  // Dot 7's own press, and straight after it, within lift_s, dot 2's: another closing.
+  frame(1.60, {contactOfTouch(1.58, Finger::kThumb, 6), contactOfTouch(1.60, Finger::kThumb, 7)});
+  ASSERT_EQ(collector.touches().size(), 2u);
+  EXPECT_EQ(collector.touches()[1].target.dot, 7);
+  EXPECT_EQ(collector.touches()[1].samples.size(), 1u);
+  collector.finish();
+  ASSERT_EQ(collector.touches().size(), 3u);
+  EXPECT_EQ(collector.touches()[2].target.dot, 2);
+}
+
 TEST(TouchCollector, ASkippedPromptGetsNoTouchAndTheNextTakesOver) {
   TouchCollector collector = collectorFor({{Finger::kLittle, 1}, {Finger::kIndex, 2}});
   collector.skip();
