@@ -142,7 +142,7 @@ LiveExploration::LiveExploration(const LiveSetup& setup, ExplorationRecorder* re
   useCalibrations(std::move(hand_calibration), setup_.glove_calibration);
   vision::StereoRig rig = vision::readStereoCalibration(setup_.stereo_calibration);
   openCamerasFor(rig, setup_.stereo_calibration);
-  name_ = "live: glove " + setup_.glove + ", cameras " + setup_.cameras;
+  name_ = gloveSessionName();
   recorder_ = recorder;
   if (setup_.touch_routine) {
     startTouchRoutine(rig);
@@ -216,7 +216,7 @@ LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations&
   // A session calibrated by its touch routine calibrates again from the recorded touches, on
   // the glove calibration given (the recorded one: the same calibration, bit for bit), unless
   // a hand calibration is given in its place.
-  name_ = "live: glove " + setup_.glove + ", cameras " + setup_.cameras;
+  name_ = gloveSessionName();
   if (calibrations.hand_yaml.empty()) {
     const std::optional<std::vector<calibration::Touch>> touches = playback_->calibrationTouches();
     if (touches && !touches->empty()) calibrateOnTouches(*touches);
@@ -228,6 +228,10 @@ LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations&
 }
 
 LiveExploration::~LiveExploration() = default;
+
+std::string LiveExploration::gloveSessionName() const {
+  return "live: glove " + setup_.glove + ", cameras " + setup_.cameras;
+}
 
 bool LiveExploration::learnsBandColours() const {
   // Our method follows the room's light; the paper's keeps the spec's colours, as the paper does.

@@ -173,6 +173,8 @@ class LiveExploration final : public Exploration {
   void finishTouchRoutine();
   // The calibration by touch from the glove calibration in use, the session's from here on.
   void calibrateOnTouches(const std::vector<calibration::Touch>& touches);
+  /// "live: glove ..., cameras ...": a glove session's devices, as its name and provenance say.
+  std::string gloveSessionName() const;
   void say(const std::string& line) const {
     if (show_routine_) show_routine_(line);
   }
