@@ -87,6 +87,8 @@ std::string handCalibrationYaml(const HandCalibration& calibration, const hand::
   out << YAML::Key << "creep_mm_per_min" << YAML::Comment("under the touches; the translation is at the last")
       << YAML::Value;
   emitVector(out, calibration.band_creep_mm_per_min);
+  out << YAML::Key << "slip_mm_per_min" << YAML::Value << calibration.band_slip_mm_per_min
+      << YAML::Comment("how fast it may creep after, in some direction");
   out << YAML::EndMap;
 
   out << YAML::Key << "bone_scales"
@@ -218,6 +220,9 @@ HandCalibration parseRoot(const io::YamlNode& root, const glove::GloveProfile& p
     creep_mm_per_min = creep->asVector3();
     if (creep_mm_per_min.norm() > 100.0) creep->fail("expected a creep of at most 100 mm per minute");
   }
+  // Files from before it was kept were solved, and their sessions run, with 1 mm a minute.
+  const std::optional<io::YamlNode> slip = band.find("slip_mm_per_min");
+  const double slip_mm_per_min = slip ? slip->asDouble(0.0, 100.0) : 1.0;
 
   std::vector<double> bone_scales(model.frames().size(), 1.0);
   for (const auto& [name, value] : root["bone_scales"].entries()) {
@@ -240,7 +245,8 @@ HandCalibration parseRoot(const io::YamlNode& root, const glove::GloveProfile& p
                               static_cast<int>(root["iterations"].asInteger(0, 1000000)),
                               {},
                               {},
-                              creep_mm_per_min};
+                              creep_mm_per_min,
+                              slip_mm_per_min};
   for (const io::YamlNode& r : root["residuals"].elements()) {
     const std::optional<io::YamlNode> left_out = r.find("left_out");  // none in files from before
     calibration.residuals.push_back({r["touch"].asString(), fingerOf(r["finger"]),

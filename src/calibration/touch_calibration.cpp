@@ -797,7 +797,8 @@ HandCalibration calibrateByTouch(const hand::HandModel& model, const glove::Glov
                          all.iterations,
                          {},
                          {},
-                         creepOf(all.estimate) * (60.0 / kMetresPerMillimetre)};
+                         creepOf(all.estimate) * (60.0 / kMetresPerMillimetre),
+                         options.band_slip_mm_per_min};
   result.provenance.date_utc = utcNow();
   result.provenance.touches_hash = hashTouches(touches);
   const hand::HandModel scaled = result.scaledModel(model);

@@ -153,6 +153,10 @@ struct HandCalibration {
   /// How the band crept under the touches, in its frame (T_band_wrist is where it sat at the
   /// last touch): a band that creeps fast is better strapped tighter.
   Vector3 band_creep_mm_per_min = Vector3::Zero();
+  /// How fast the band was taken to creep, in some direction (TouchCalibrationOptions::
+  /// band_slip_mm_per_min): a session on this calibration grows each contact's covariance by
+  /// it over the session's time, since the band keeps creeping after the last touch.
+  double band_slip_mm_per_min = 1.0;
 
   /// The hand model with this person's bones.
   hand::HandModel scaledModel(const hand::HandModel& model) const;

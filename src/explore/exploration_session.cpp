@@ -171,7 +171,8 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
                                                      {sample.time, sample.raw, T_world_band});
       // The band has crept since the calibration, by rate * t in some direction: a share of a
       // third of its square on each axis.
-      const double slip_m = mmToM(options_.band_slip_sd_mm_per_min) * sample.time.seconds() / 60.0;
+      const double slip_m =
+          mmToM(options_.hand_calibration->band_slip_mm_per_min) * sample.time.seconds() / 60.0;
       covariance += (slip_m * slip_m / 3.0) * Matrix3::Identity();
     }
     covariance = 0.5 * (covariance + covariance.transpose()).eval();  // symmetric, whatever the rounding

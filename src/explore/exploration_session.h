@@ -80,11 +80,9 @@ struct SessionOptions {
   double free_space_step_m = 0.005;
   /// The calibration by touch the session runs on, when there is one: its parameters'
   /// uncertainty goes into each contact's covariance. Must outlive the session.
+  /// Its band keeps creeping at its `band_slip_mm_per_min`, so each contact's covariance
+  /// grows with the session's time (docs/exploration.md).
   const calibration::HandCalibration* hand_calibration = nullptr;
-  /// How fast a strapped band may creep on the wrist after the calibration by touch measured
-  /// where it sits (sd, in a direction not known): each contact's covariance grows with the
-  /// session's time by it (docs/exploration.md).
-  double band_slip_sd_mm_per_min = 1.0;
 };
 
 /// Why updates registered no point although a switch was closed.

@@ -21,6 +21,7 @@ const std::vector<hand::Finger> kTwoFingers{hand::Finger::kIndex, hand::Finger::
 HandCalibration calibrated(TouchWorld& world) {
   TouchCalibrationOptions options;
   options.folds = 3;
+  options.band_slip_mm_per_min = 2.0;
   std::vector<Touch> touches = world.touches(24, kTwoFingers);
   touches[5].target.p_world.x() += 0.04;  // another dot touched: left out
   HandCalibration result =
@@ -53,6 +54,14 @@ TEST(HandCalibrationFile, RoundTripsToTheSameFingertips) {
   EXPECT_EQ(read.uncertainties.size(), written.uncertainties.size());
   EXPECT_GT(written.band_creep_mm_per_min.norm(), 0.0);
   EXPECT_LT((read.band_creep_mm_per_min - written.band_creep_mm_per_min).norm(), 1e-3);
+  EXPECT_EQ(read.band_slip_mm_per_min, 2.0);
+  // A file from before the slip was kept was solved, and its sessions run, with 1 mm a minute.
+  writeFileAtomically(
+      folder / "older.yaml",
+      hx::testing::replacedText(handCalibrationYaml(written, world.model()), "\n  slip_mm_per_min: 2", ""));
+  EXPECT_EQ(
+      readHandCalibration(folder / "older.yaml", world.start().profile(), world.model()).band_slip_mm_per_min,
+      1.0);
   ASSERT_EQ(read.bone_scales.size(), written.bone_scales.size());
   for (std::size_t f = 0; f < read.bone_scales.size(); ++f)
     EXPECT_NEAR(read.bone_scales[f], written.bone_scales[f], 1e-7);
@@ -117,6 +126,7 @@ TEST(HandCalibrationFile, AMalformedFileNamesTheLineAndTheProblem) {
   expectError("index_pip: 1.04", "index_pip: .nan", "expected a finite number");
   expectError("translation_mm: [45, ", "translation_mm: [900, ", "within 500 mm of the wrist");
   expectError("translation_mm: [45, ", "translation_mm: [45, 1, ", "expected a list of 3 numbers");
+  expectError("slip_mm_per_min: 2", "slip_mm_per_min: -2", "expected a number from 0 to 100");
   expectError("\nresidual_mm:", "\nresidual_nm: 1\nresidual_mm:", "unknown key 'residual_nm'");
   expectError("profile: paper-23", "profile: cyberglove-22", "for the glove profile 'cyberglove-22'");
   expectError("bone_frames: [", "bone_frames: [index_pipe, ", "names no frame of the hand model");

@@ -90,6 +90,7 @@ TEST(TouchCalibration, FollowsABandThatCreepsUnderTheTouchesToWhereItSatAtTheLas
   EXPECT_LT((followed.band_creep_mm_per_min - creep_true_mm_per_min).norm(), 0.2)
       << followed.band_creep_mm_per_min.transpose() << " against " << creep_true_mm_per_min.transpose();
   EXPECT_LT(followed.residual_mm, 0.05);
+  EXPECT_EQ(followed.band_slip_mm_per_min, 3.0) << "a session on it keeps the creep it was solved with";
 
   // A band assumed to hold still lands between where it sat, and fits the touches worse.
   TouchCalibrationOptions still = noiseless();
@@ -97,6 +98,7 @@ TEST(TouchCalibration, FollowsABandThatCreepsUnderTheTouchesToWhereItSatAtTheLas
   const HandCalibration held =
       calibrateByTouch(world.model(), start, hand::defaultT_band_wrist(), touches, still);
   EXPECT_EQ(held.band_creep_mm_per_min, Vector3::Zero());
+  EXPECT_EQ(held.band_slip_mm_per_min, 0.0);
   EXPECT_GT(mToMm((held.T_band_wrist.translation() - T_band_wrist_last.translation()).norm()), 1.0);
   EXPECT_GT(held.residual_mm, 10.0 * followed.residual_mm);
 }
