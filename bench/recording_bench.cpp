@@ -26,6 +26,7 @@ using hx::record::FrameStorage;
 struct Tape final : hx::explore::ExplorationRecorder {
   void calibrationPoses(const std::vector<hx::glove::PoseRecording>&) override {}
   void calibrationTouches(const std::vector<hx::calibration::Touch>&) override {}
+  void closingTouches(const std::vector<hx::calibration::Touch>&) override {}
   void worldOnSheet(const std::string&, const hx::Transform3&) override {}
   void gloveSample(const hx::glove::GloveSample&) override {}
   void frame(const hx::vision::StereoFrame& frame,

@@ -160,6 +160,15 @@ void ExplorationRunner::tick() {
 void ExplorationRunner::finish(State state) {
   timer_->stop();
   state_ = state;
+  if (state == State::kFinished) {
+    try {
+      exploration_->close();  // the simulated operator's closing touches, which move the contacts
+    } catch (const std::exception& e) {
+      state_ = State::kFailed;
+      emit failed(QString::fromStdString(e.what()));
+      return;
+    }
+  }
   if (writer_ && state == State::kFinished) {
     try {
       writer_->finish();

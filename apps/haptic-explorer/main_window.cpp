@@ -606,6 +606,11 @@ void MainWindow::showStatus() {
 
 void MainWindow::onFinished() {
   updateControls();
+  // A session closed by touches has its contacts computed again.
+  if (const explore::Exploration* exploration = runner_->exploration();
+      exploration != nullptr && exploration->session().closedAt() &&
+      editor().origin() == explore::CloudEditor::Origin::kSession)
+    inspector_->editor().moveContacts(exploration->session().contacts());
   refreshCloud(true);
   if (runner_->exploration() == nullptr) return;
   // The cloud is complete: its shape from scratch, as the session's report has it. The refits

@@ -97,7 +97,10 @@ nlohmann::ordered_json reportJson(const explore::ExplorationSummary& summary) {
                            {"heldout_residual_mm", touch && std::isfinite(touch->heldout_residual_mm)
                                                        ? rounded(touch->heldout_residual_mm, 0.001)
                                                        : nullptr},
-                           {"left_out", touch ? touch->left_out : std::vector<std::string>{}}};
+                           {"left_out", touch ? touch->left_out : std::vector<std::string>{}},
+                           {"closing_touches", touch ? touch->closing.touches : 0}};
+  if (touch && !touch->closing.refused.empty())
+    report["calibration"]["closing_refused"] = touch->closing.refused;
   report["world"] = {{"frame", summary.world_on_table ? "table" : "left_camera"}};
   report["rejected_contacts"] =
       counters.rejected_lost_band + counters.rejected_stale_pose + counters.rejected_invalid_joint;

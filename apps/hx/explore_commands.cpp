@@ -117,9 +117,14 @@ void printReport(const nlohmann::ordered_json& report) {
     }
   }
   if (const auto& calibration = report["calibration"]; calibration["method"] == "touch") {
-    std::cout << "  calibration: by touch, " << calibration["touches"] << " touches, residual "
-              << calibration["residual_mm"] << " mm, held out " << calibration["heldout_residual_mm"]
-              << " mm\n";
+    std::cout << "  calibration: by touch, " << calibration["touches"] << " touches";
+    if (calibration["closing_touches"] != 0)
+      std::cout << " (" << calibration["closing_touches"] << " of them after exploring, closing the session)";
+    std::cout << ", residual " << calibration["residual_mm"] << " mm, held out "
+              << calibration["heldout_residual_mm"] << " mm\n";
+    if (calibration.contains("closing_refused"))
+      std::cout << "    not closed: " << calibration["closing_refused"].get<std::string>()
+                << "; the contacts stay on the calibration before exploring\n";
     for (const auto& touch : calibration["left_out"])
       std::cout << "    left out, far from its target: " << touch.get<std::string>() << "\n";
   } else if (report.contains("robot")) {
@@ -235,11 +240,12 @@ void runToEnd(explore::Exploration& exploration, const std::string& method, doub
         last_step = step;
       }
     }
+    progress.finish();
+    exploration.close();
   } catch (...) {
     progress.finish();  // the error that follows starts a line of its own
     throw;
   }
-  progress.finish();
 }
 
 // cloud.ply, .pcd, .xyz, .csv, plot.png, report.json, shape.json and shape.iv (when a shape

@@ -17,7 +17,7 @@ rig:                        # the left camera; the right one is baseline_mm to i
 band: wristband/band.yaml     # relative to models/
 hand: {length_mm: 190, breadth_mm: 85}
 person: {segment_sd_pct: 6, band_offset_sd_mm: 8, band_offset_sd_deg: 6, band_slip_mm_per_min: 1}  # not the model: docs/scenarios.md
-calibration: {method: touch, touches: 60}  # the best method, after the held poses: docs/calibration-by-touch.md
+calibration: {method: touch, touches: 60, closing_touches: 12}  # the best method: touches after the held poses, and after exploring (docs/calibration-by-touch.md)
 glove: {profile: paper-23, noise_raw: 0.5}
 operator:
   hover_mm: 15                # fingertip lift between strokes

@@ -534,7 +534,8 @@ HandCalibration::ParameterCovariance parameterCovariance(const hand::HandModel& 
                                                          const Solve& all, ceres::Problem& problem,
                                                          Matrix3& creep_covariance) {
   const Layout layout = layoutOf(model, glove, options, all.estimate);
-  HandCalibration::ParameterCovariance result{layout.bone_frames, layout.glove_joints, {}};
+  HandCalibration::ParameterCovariance result{
+      layout.bone_frames, layout.glove_joints, {}, {}, Matrix3::Zero()};
   // The blocks the touches reached, jointly from Ceres; the others keep their priors.
   std::vector<const double*> used;
   std::vector<Eigen::Index> used_at;
@@ -610,7 +611,15 @@ HandCalibration::ParameterCovariance parameterCovariance(const hand::HandModel& 
       if (row >= 0 && column >= 0) result.matrix(row, column) = joint(r, q);
     }
   }
-  if (creeps) creep_covariance = joint.bottomRightCorner<3, 3>();
+  if (creeps) {
+    creep_covariance = joint.bottomRightCorner<3, 3>();
+    result.creep = creep_covariance;
+    result.creep_cross = Eigen::MatrixXd::Zero(size, 3);
+    for (Eigen::Index r = 0; r < used_size - 3; ++r) {
+      const Eigen::Index row = at_of_used_parameter[static_cast<std::size_t>(r)];
+      if (row >= 0) result.creep_cross.row(row) = joint.block(r, used_size - 3, 1, 3);
+    }
+  }
   return result;
 }
 
@@ -658,15 +667,15 @@ Vector3 fingertipInWorld(const hand::HandModel& model, const glove::GloveCalibra
 }
 
 Matrix3 fingertipCovariance(const HandCalibration& calibration, const hand::HandModel& scaled_model,
-                            hand::Finger finger, const TouchSample& sample) {
+                            hand::Finger finger, const TouchSample& sample, double before_last_touch_s) {
   const HandCalibration::ParameterCovariance& parameters = calibration.parameter_covariance;
   if (parameters.matrix.size() == 0) return Matrix3::Zero();
   // The Jacobian of the fingertip by the parameters at the calibration itself: the solver's
   // model taken around its result (which moves the glove's, the band's and the bones' origin,
   // not how the fingertip depends on their changes, but for the bones' scale).
   Estimate origin = startEstimate(scaled_model, calibration.glove);
-  const SampleModel m =
-      sampleModel(scaled_model, calibration.glove, calibration.T_band_wrist, finger, sample, 0.0, origin);
+  const SampleModel m = sampleModel(scaled_model, calibration.glove, calibration.T_band_wrist, finger, sample,
+                                    before_last_touch_s, origin);
   ceres::DynamicAutoDiffCostFunction<TouchCost, kStride> cost(
       new TouchCost{&m, &origin.glove_sensors, TouchTarget{}, 1.0});
   for (int size : m.block_sizes) cost.AddParameterBlock(size);
@@ -693,12 +702,13 @@ Matrix3 fingertipCovariance(const HandCalibration& calibration, const hand::Hand
     glove_column[static_cast<std::size_t>(j)] = glove_start;
     glove_start += static_cast<Eigen::Index>(origin.glove[static_cast<std::size_t>(j)].size());
   }
+  Eigen::Matrix<double, 3, 3> J_creep = Eigen::Matrix<double, 3, 3>::Zero();
   for (std::size_t b = 0; b < m.blocks.size(); ++b) {
     const double* block = m.blocks[b];
     if (block == origin.band.data()) {
       J.leftCols<6>() += by_block[b];
     } else if (block == origin.creep.data()) {
-      continue;  // a session's contacts are after the touches; its covariance has the creep since
+      J_creep = by_block[b];  // zero for a contact at the last touch
     } else if (m.glove_joint_of_block[b] >= 0) {
       const Eigen::Index at = glove_column[static_cast<std::size_t>(m.glove_joint_of_block[b])];
       if (at >= 0) J.middleCols(at, m.block_sizes[b]) += by_block[b];
@@ -709,7 +719,14 @@ Matrix3 fingertipCovariance(const HandCalibration& calibration, const hand::Hand
       if (at >= 0) J.col(at) += by_block[b].col(0) / calibration.bone_scales[static_cast<std::size_t>(frame)];
     }
   }
-  return J * parameters.matrix * J.transpose();
+  Matrix3 covariance = J * parameters.matrix * J.transpose();
+  if (before_last_touch_s != 0.0 && parameters.creep_cross.rows() == parameters.matrix.rows()) {
+    // Before the last touch the band sat where it crept from: the creep's own share, and its
+    // share with the band's and the others' (the band at the last touch and its creep trade).
+    const Matrix3 cross = J * parameters.creep_cross * J_creep.transpose();
+    covariance += cross + cross.transpose() + J_creep * parameters.creep * J_creep.transpose();
+  }
+  return covariance;
 }
 
 hand::HandModel HandCalibration::scaledModel(const hand::HandModel& model) const {

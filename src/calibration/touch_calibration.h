@@ -149,6 +149,11 @@ struct HandCalibration {
     /// Over the band's turn and shift (6, rad and m, turning the band-to-wrist transform from
     /// the left), then each bone's scale change, then each glove block, in the orders above.
     Eigen::MatrixXd matrix;
+    /// The band's creep under the touches (3, m/s): its covariance with the parameters above
+    /// (matrix.rows() x 3) and its own; empty when the band was held still. Not in the file: a
+    /// session closed by touches carries them back from the last touch to its contacts.
+    Eigen::MatrixXd creep_cross;
+    Matrix3 creep = Matrix3::Zero();
   } parameter_covariance;
   /// How the band crept under the touches, in its frame (T_band_wrist is where it sat at the
   /// last touch): a band that creeps fast is better strapped tighter.
@@ -189,7 +194,7 @@ Vector3 fingertipInWorld(const hand::HandModel& model, const glove::GloveCalibra
 /// kinematics' Jacobian. `scaled_model` is HandCalibration::scaledModel(). Zero when the
 /// calibration has no parameter covariance.
 Matrix3 fingertipCovariance(const HandCalibration& calibration, const hand::HandModel& scaled_model,
-                            hand::Finger finger, const TouchSample& sample);
+                            hand::Finger finger, const TouchSample& sample, double before_last_touch_s = 0.0);
 
 /// FNV-1a 64-bit hash of the touches (targets and samples), as hex: identifies the data a
 /// calibration came from.

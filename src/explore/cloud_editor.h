@@ -34,6 +34,8 @@ class CloudEditor {
             bool solid = false);
   /// The session's contacts that the cloud does not hold yet, appended in order.
   void appendContacts(const std::vector<ContactPoint>& contacts);
+  /// The cloud's points moved to where `contacts` now are (ContactCloud::moveContacts()).
+  void moveContacts(const std::vector<ContactPoint>& contacts) { cloud_.moveContacts(contacts); }
   /// Every later edit goes to `recorder` too (none: edits stay in memory).
   void setEditRecorder(EditRecorder recorder) { recorder_ = std::move(recorder); }
 

@@ -72,12 +72,22 @@ void ContactCloud::append(const CloudPoint& point) {
   ++kept_count_;
 }
 
+namespace {
+
+CloudPoint cloudPointOf(const ContactPoint& contact) {
+  return {contact.p_world, static_cast<int>(contact.finger), contact.time.seconds(), contact.quality,
+          contact.covariance_complete ? std::optional<Matrix3>(contact.covariance) : std::nullopt};
+}
+
+}  // namespace
+
 void ContactCloud::appendContacts(const std::vector<ContactPoint>& contacts, std::size_t first) {
-  for (std::size_t i = first; i < contacts.size(); ++i) {
-    const ContactPoint& contact = contacts[i];
-    append({contact.p_world, static_cast<int>(contact.finger), contact.time.seconds(), contact.quality,
-            contact.covariance_complete ? std::optional<Matrix3>(contact.covariance) : std::nullopt});
-  }
+  for (std::size_t i = first; i < contacts.size(); ++i) append(cloudPointOf(contacts[i]));
+}
+
+void ContactCloud::moveContacts(const std::vector<ContactPoint>& contacts) {
+  for (std::size_t i = 0; i < std::min(points_.size(), contacts.size()); ++i)
+    points_[i] = cloudPointOf(contacts[i]);
 }
 
 void ContactCloud::clear() {

@@ -36,6 +36,9 @@ class ContactCloud {
   void append(const CloudPoint& point);
   /// `contacts[first..]`, in order; a point's index is then its contact's index.
   void appendContacts(const std::vector<ContactPoint>& contacts, std::size_t first = 0);
+  /// The points that came from `contacts` where the contacts now are (a session closed by
+  /// touches computes them again); deleted points stay deleted.
+  void moveContacts(const std::vector<ContactPoint>& contacts);
   void clear();
 
   /// Every point ever appended, deleted or not; indices stay valid across deletions.

@@ -91,6 +91,11 @@ class Exploration {
   /// Takes the next camera frame and the glove samples before it. False at the end (a
   /// finished scenario, recording or file); a live source never ends by itself.
   virtual bool step() = 0;
+  /// The exploration is over (its time is up, or the operator ended it): what it does to end.
+  /// The simulator's operator closes a calibration by touch with touches on the sheet, and the
+  /// contacts are computed again on it (ExplorationSession::recalibrated()). Call once, before
+  /// summarizing; later calls do nothing.
+  virtual void close() {}
   /// The planned length; 0 when open-ended.
   virtual double duration_s() const = 0;
   /// What is explored, for titles: the scenario, or the devices.
@@ -114,6 +119,14 @@ class Exploration {
   /// fit then ends there): the simulator's, and a live session's found on the calibration
   /// sheet. A live session without one has the left camera's frame.
   virtual bool worldOnTable() const { return true; }
+  /// How close() ended the session's calibration by touch: the touches after exploring it was
+  /// solved again with (0: not closed), or why the solver refused them (the session then keeps
+  /// the calibration it ran on).
+  struct Closing {
+    int touches = 0;
+    std::string refused;
+  };
+  virtual Closing closing() const { return {}; }
 
   /// Session time so far: that of the last frame.
   double elapsed_s() const { return pipeline().lastFrame().time.seconds(); }

@@ -33,6 +33,9 @@ class ExplorationRecorder {
   virtual void calibrationPoses(const std::vector<glove::PoseRecording>& poses) = 0;
   /// The touches of a calibration by touch, after the poses; none when the session had none.
   virtual void calibrationTouches(const std::vector<calibration::Touch>& touches) = 0;
+  /// The touches that closed the session after exploring (Exploration::close()); none when it
+  /// was not closed by touches.
+  virtual void closingTouches(const std::vector<calibration::Touch>& touches) = 0;
   /// A live session's world, found on the calibration sheet `sheet` before the session began:
   /// where the rig stands on the table. Not called when the world is the left camera's.
   virtual void worldOnSheet(const std::string& sheet, const Transform3& T_world_left) = 0;
@@ -59,6 +62,9 @@ class ExplorationPlayback {
   /// The recorded touches; nothing when the recording predates them (its replay runs the
   /// touch routine again).
   virtual std::optional<std::vector<calibration::Touch>> calibrationTouches() = 0;
+  /// The touches that closed the session; nothing when the recording predates them (its replay
+  /// is not closed, as it was not).
+  virtual std::optional<std::vector<calibration::Touch>> closingTouches() = 0;
   /// The next glove sample, frame or wrist pose; nothing at the end. A frame without images was
   /// recorded as rendered: the simulator renders it again and hands it to checkRendered().
   virtual std::optional<Event> next() = 0;

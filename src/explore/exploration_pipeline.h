@@ -62,6 +62,8 @@ class ExplorationPipeline {
 
   Method method() const { return options_.method; }
   const ExplorationSession& session() const { return session_; }
+  /// Closing the session after its calibration was solved again (ExplorationSession::recalibrated()).
+  void recalibrated(Timestamp last_touch) { session_.recalibrated(last_touch); }
   const vision::StereoFrame& lastFrame() const { return last_frame_; }
   const vision::TrackResult& lastTrack() const { return last_track_; }
   bool learnsBandColours() const { return colour_keeper_.has_value(); }

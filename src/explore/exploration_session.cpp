@@ -2,6 +2,7 @@
 #include "explore/exploration_session.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.h"
 #include "core/units.h"
@@ -132,7 +133,8 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
                               const PoseUncertainty& uncertainty) {
   ++counters_.fused_updates;
   const hand::JointVector theta = calibration_.jointAngles(sample.raw);
-  const Transform3 T_world_wrist = options_.T_world_left * *T_left_band * options_.T_band_wrist;
+  const Transform3 T_band_wrist = T_band_wrist_at(sample.time);
+  const Transform3 T_world_wrist = options_.T_world_left * *T_left_band * T_band_wrist;
   // Joints driven by flagged sensors are NaN; the kinematics refuses them, and so do we.
   hand::JointVector theta_for_display = theta;
   for (int j = 0; j < theta.size(); ++j) {
@@ -142,8 +144,6 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
   last_theta_ = theta_for_display;
   last_T_world_wrist_ = T_world_wrist;
   const auto T_wrist_tips = hand::fingertipPoses(model_, theta_for_display);
-  const bool calibration_known = options_.hand_calibration != nullptr &&
-                                 options_.hand_calibration->parameter_covariance.matrix.size() > 0;
   for (hand::Finger finger : hand::kAllFingers) {
     const int f = static_cast<int>(finger);
     if (!closed[f] && validated.fingertip_valid[f] && model_.hasFinger(finger)) {
@@ -159,27 +159,78 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
       continue;
     }
     const Transform3 T_world_band = options_.T_world_left * *T_left_band;
-    const Vector3 p_band_tip = options_.T_band_wrist * T_wrist_tips[f].translation();
+    const Vector3 p_band_tip = T_band_wrist * T_wrist_tips[f].translation();
     // The band's twist moves the fingertip by R_world_band (w x p + v).
     Eigen::Matrix<double, 3, 6> by_twist;
     by_twist << -T_world_band.linear() * skew(p_band_tip), T_world_band.linear();
     const Vector3 velocity = by_twist * uncertainty.velocity;
-    Matrix3 covariance = by_twist * uncertainty.covariance * by_twist.transpose() +
-                         std::pow(uncertainty.timing_sd_s, 2) * velocity * velocity.transpose();
-    if (calibration_known) {
-      covariance += calibration::fingertipCovariance(*options_.hand_calibration, model_, finger,
-                                                     {sample.time, sample.raw, T_world_band});
-      // The band has crept since the calibration, by rate * t in some direction: a share of a
-      // third of its square on each axis.
-      const double slip_m =
-          mmToM(options_.hand_calibration->band_slip_mm_per_min) * sample.time.seconds() / 60.0;
-      covariance += (slip_m * slip_m / 3.0) * Matrix3::Identity();
-    }
-    covariance = 0.5 * (covariance + covariance.transpose()).eval();  // symmetric, whatever the rounding
-    contacts_.push_back({T_world_wrist * T_wrist_tips[f].translation(), finger, sample.time, T_world_wrist,
-                         quality, theta, sample.raw, T_world_band, covariance,
-                         uncertainty.covariance_known && calibration_known, touch_of_finger_[f]});
+    ContactPoint contact{T_world_wrist * T_wrist_tips[f].translation(),
+                         finger,
+                         sample.time,
+                         T_world_wrist,
+                         quality,
+                         theta,
+                         sample.raw,
+                         T_world_band,
+                         Matrix3::Zero(),
+                         uncertainty.covariance_known && calibrationKnown(),
+                         touch_of_finger_[f]};
+    contact.band_pose_covariance = by_twist * uncertainty.covariance * by_twist.transpose() +
+                                   std::pow(uncertainty.timing_sd_s, 2) * velocity * velocity.transpose();
+    contact.covariance = contact.band_pose_covariance + calibrationCovariance(contact);
+    contact.covariance = 0.5 * (contact.covariance + contact.covariance.transpose()).eval();  // symmetric
+    contacts_.push_back(std::move(contact));
     ++counters_.contacts;
+  }
+}
+
+bool ExplorationSession::calibrationKnown() const {
+  return options_.hand_calibration != nullptr &&
+         options_.hand_calibration->parameter_covariance.matrix.size() > 0;
+}
+
+Transform3 ExplorationSession::T_band_wrist_at(Timestamp t) const {
+  if (!closed_at_) return options_.T_band_wrist;
+  // The calibration's band is where it sat at its last touch, and it crept steadily to there.
+  Transform3 T_band_wrist = options_.hand_calibration->T_band_wrist;
+  T_band_wrist.translation() -= kMetresPerMillimetre * options_.hand_calibration->band_creep_mm_per_min *
+                                toSeconds(*closed_at_ - t) / 60.0;
+  return T_band_wrist;
+}
+
+Matrix3 ExplorationSession::calibrationCovariance(const ContactPoint& contact) const {
+  if (!calibrationKnown()) return Matrix3::Zero();
+  const calibration::HandCalibration& calibration = *options_.hand_calibration;
+  // Closed, the contact is before the last touch, and the creep the touches saw is carried back.
+  Matrix3 covariance = calibration::fingertipCovariance(
+      calibration, model_, contact.finger, {contact.time, contact.raw, contact.T_world_band},
+      closed_at_ ? toSeconds(*closed_at_ - contact.time) : 0.0);
+  if (!closed_at_) {
+    // The band has crept since the calibration, by rate * t in some direction: a share of a
+    // third of its square on each axis.
+    const double slip_m = mmToM(calibration.band_slip_mm_per_min) * contact.time.seconds() / 60.0;
+    covariance += (slip_m * slip_m / 3.0) * Matrix3::Identity();
+  }
+  return covariance;
+}
+
+void ExplorationSession::recalibrated(Timestamp last_touch) {
+  if (options_.hand_calibration == nullptr)
+    throw std::logic_error("ExplorationSession::recalibrated: the session has no calibration by touch");
+  closed_at_ = last_touch;
+  options_.T_band_wrist = options_.hand_calibration->T_band_wrist;
+  for (ContactPoint& contact : contacts_) {
+    contact.theta = calibration_.jointAngles(contact.raw);
+    // Joints of other fingers a flagged sensor drives are NaN; this finger's were valid.
+    hand::JointVector theta = contact.theta;
+    for (int j = 0; j < theta.size(); ++j)
+      if (!std::isfinite(theta[j])) theta[j] = 0.0;
+    contact.T_world_wrist = contact.T_world_band * T_band_wrist_at(contact.time);
+    contact.p_world =
+        contact.T_world_wrist *
+        hand::fingertipPoses(model_, theta)[static_cast<std::size_t>(contact.finger)].translation();
+    contact.covariance = contact.band_pose_covariance + calibrationCovariance(contact);
+    contact.covariance = 0.5 * (contact.covariance + contact.covariance.transpose()).eval();
   }
 }
 

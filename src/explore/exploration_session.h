@@ -56,6 +56,9 @@ struct ContactPoint {
   /// The touch it belongs to, counted from 1 over the session: a touch is one closing of one
   /// finger's switch (0: not known, as in a session file written before touches were counted).
   long long touch = 0;
+  /// The band pose's share of `covariance` (the tracker's and the time's), kept so that a new
+  /// calibration gives its own share again (ExplorationSession::recalibrated()).
+  Matrix3 band_pose_covariance = Matrix3::Zero();
 };
 
 /// A fingertip where it passed without touching anything: free space, outside every object.
@@ -142,6 +145,16 @@ class ExplorationSession {
   const std::optional<Transform3>& lastWristPose() const { return last_T_world_wrist_; }
   const hand::JointVector& lastJointAngles() const { return last_theta_; }
 
+  /// Closing the session: the calibration by touch (the session's model, glove calibration and
+  /// `SessionOptions::hand_calibration`, changed in place by their owner) was solved again
+  /// with touches after exploring, the last at `last_touch`, so the band's creep is seen from
+  /// both ends of the session. Every contact is computed again from its glove reading and band
+  /// pose, with the band where it had crept to at the contact's time, and its covariance gets
+  /// the new calibration's share. The free-space points stay where they were found.
+  void recalibrated(Timestamp last_touch);
+  /// The last touch of the calibration that closed the session, if one did.
+  const std::optional<Timestamp>& closedAt() const { return closed_at_; }
+
  private:
   struct Frame {
     Timestamp time;
@@ -163,6 +176,13 @@ class ExplorationSession {
             const std::optional<Transform3>& T_left_band, double quality,
             const std::array<bool, hand::kFingerCount>& closed, const PoseUncertainty& uncertainty);
   bool fingerCounts(hand::Finger finger) const;
+  bool calibrationKnown() const;
+  /// The band-to-wrist transform at time t: the setup's, or once closed, where the band had
+  /// crept to by then.
+  Transform3 T_band_wrist_at(Timestamp t) const;
+  /// The calibration's share of a contact's covariance, with the band's creep since its last
+  /// touch (or, once closed, the uncertainty of the creep the touches saw).
+  Matrix3 calibrationCovariance(const ContactPoint& contact) const;
 
   const hand::HandModel& model_;
   const glove::GloveCalibration& calibration_;
@@ -181,6 +201,7 @@ class ExplorationSession {
   std::array<std::optional<bool>, hand::kFingerCount> candidate_{};
   std::array<Timestamp, hand::kFingerCount> candidate_since_{};
   std::array<long long, hand::kFingerCount> touch_of_finger_{};  // the touch its switch is in
+  std::optional<Timestamp> closed_at_;
   std::optional<Transform3> last_T_world_wrist_;
   hand::JointVector last_theta_;
 };

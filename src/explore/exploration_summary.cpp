@@ -122,7 +122,7 @@ ExplorationSummary summarize(const Exploration& exploration) {
   summary.calibration_method = exploration.calibration().method();
   if (const calibration::HandCalibration* touch = exploration.handCalibration())
     summary.touch_calibration = {touch->touches, touch->residual_mm, touch->heldout_residual_mm,
-                                 touch->leftOut()};
+                                 touch->leftOut(), exploration.closing()};
   summary.flagged_glove_samples = session.gloveFaults().samples_with_faults;
   summary.sync = session.sync();
   if (const glove::SourceCounters* stream = exploration.gloveStreamCounters()) summary.glove_stream = *stream;

@@ -86,6 +86,7 @@ struct ExplorationSummary {
     double residual_mm = 0.0;
     double heldout_residual_mm = 0.0;   ///< NaN when too few touches to hold any out
     std::vector<std::string> left_out;  ///< gross outliers, described ("dot 7, thumb")
+    Exploration::Closing closing;       ///< of `touches`, those after exploring (Exploration::close())
   };
   std::optional<TouchCalibration> touch_calibration;
   std::int64_t flagged_glove_samples = 0;

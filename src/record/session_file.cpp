@@ -36,6 +36,11 @@ CREATE TABLE calibration_sample(pose TEXT NOT NULL, n INTEGER NOT NULL, raw BLOB
 CREATE TABLE calibration_touch(touch INTEGER NOT NULL, finger INTEGER NOT NULL, target_kind INTEGER NOT NULL,
                                dot INTEGER NOT NULL, target BLOB NOT NULL, t_ns INTEGER NOT NULL,
                                raw BLOB NOT NULL, band BLOB NOT NULL);
+-- The same for the touches that closed the session, after exploring (Exploration::close()).
+-- Older files have no such table.
+CREATE TABLE closing_touch(touch INTEGER NOT NULL, finger INTEGER NOT NULL, target_kind INTEGER NOT NULL,
+                           dot INTEGER NOT NULL, target BLOB NOT NULL, t_ns INTEGER NOT NULL,
+                           raw BLOB NOT NULL, band BLOB NOT NULL);
 -- Glove samples (kind 0), stereo frames (kind 1; their images as PNG, or as HXZ1 in roi
 -- sessions, src/record/frame_codec.h) and a robot arm's wrist poses (kind 2) in
 -- the order the session saw them.
@@ -585,11 +590,20 @@ void SessionWriter::worldOnSheet(const std::string& sheet, const Transform3& T_w
 }
 
 void SessionWriter::calibrationTouches(const std::vector<calibration::Touch>& touches) {
+  writeTouches("calibration_touch", touches);
+}
+
+void SessionWriter::closingTouches(const std::vector<calibration::Touch>& touches) {
+  writeTouches("closing_touch", touches);
+}
+
+void SessionWriter::writeTouches(const std::string& table, const std::vector<calibration::Touch>& touches) {
+  if (failed_) return;
   try {
-    Statement insert(
-        db_.get(), file_,
-        "INSERT INTO calibration_touch(touch, finger, target_kind, dot, target, t_ns, raw, band) "
-        "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+    const std::string sql = "INSERT INTO " + table +
+                            "(touch, finger, target_kind, dot, target, t_ns, raw, band) "
+                            "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)";
+    Statement insert(db_.get(), file_, sql.c_str());
     for (std::size_t n = 0; n < touches.size(); ++n) {
       const calibration::Touch& touch = touches[n];
       Eigen::Matrix<double, 6, 1> target;
@@ -608,7 +622,8 @@ void SessionWriter::calibrationTouches(const std::vector<calibration::Touch>& to
       }
     }
   } catch (const FileError&) {
-    fail("recording the calibration touches");
+    fail(table == "calibration_touch" ? "recording the calibration touches"
+                                      : "recording the closing touches");
   }
 }
 
@@ -950,16 +965,25 @@ std::vector<glove::PoseRecording> SessionPlayback::calibrationPoses() {
 }
 
 std::optional<std::vector<calibration::Touch>> SessionPlayback::calibrationTouches() {
-  Statement table(db_.get(), file_,
-                  "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'calibration_touch'");
-  if (!table.step()) return std::nullopt;
+  return readTouches("calibration_touch", "calibration touch ");
+}
+
+std::optional<std::vector<calibration::Touch>> SessionPlayback::closingTouches() {
+  return readTouches("closing_touch", "closing touch ");
+}
+
+std::optional<std::vector<calibration::Touch>> SessionPlayback::readTouches(const std::string& table,
+                                                                            const std::string& what) {
+  Statement exists(db_.get(), file_, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?1");
+  exists.bind(1, table);
+  if (!exists.step()) return std::nullopt;
   std::vector<calibration::Touch> touches;
-  Statement select(db_.get(), file_,
-                   "SELECT touch, finger, target_kind, dot, target, t_ns, raw, band FROM calibration_touch "
-                   "ORDER BY rowid");
+  const std::string sql =
+      "SELECT touch, finger, target_kind, dot, target, t_ns, raw, band FROM " + table + " ORDER BY rowid";
+  Statement select(db_.get(), file_, sql.c_str());
   std::int64_t current = -1;
   while (select.step()) {
-    const std::string where = "calibration touch " + std::to_string(select.integer(0) + 1);
+    const std::string where = what + std::to_string(select.integer(0) + 1);
     if (select.integer(0) != current) {
       current = select.integer(0);
       calibration::Touch touch;

@@ -136,6 +136,7 @@ class SessionWriter : public explore::ExplorationRecorder {
 
   void calibrationPoses(const std::vector<glove::PoseRecording>& poses) override;
   void calibrationTouches(const std::vector<calibration::Touch>& touches) override;
+  void closingTouches(const std::vector<calibration::Touch>& touches) override;
   void worldOnSheet(const std::string& sheet, const Transform3& T_world_left) override;
   void gloveSample(const glove::GloveSample& sample) override;
   void frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>& read) override;
@@ -151,6 +152,8 @@ class SessionWriter : public explore::ExplorationRecorder {
 
  private:
   void fail(const std::string& what);
+  /// The touches into `table` (calibration_touch, closing_touch).
+  void writeTouches(const std::string& table, const std::vector<calibration::Touch>& touches);
   std::filesystem::path file_;
   Database db_;
   ContactCallback on_durable_;
@@ -181,12 +184,16 @@ class SessionPlayback : public explore::ExplorationPlayback {
   const SessionInfo& info() const { return info_; }
   std::vector<glove::PoseRecording> calibrationPoses() override;
   std::optional<std::vector<calibration::Touch>> calibrationTouches() override;
+  std::optional<std::vector<calibration::Touch>> closingTouches() override;
   std::optional<Event> next() override;
   void checkRendered(const vision::StereoFrame& frame) override;
   bool learnsBandColours() const override { return info_.config.learns_band_colours; }
   bool softBlobCentres() const override { return info_.config.soft_blob_centres; }
 
  private:
+  /// The touches of `table`, `what` naming one in messages ("closing touch "); nothing without the table.
+  std::optional<std::vector<calibration::Touch>> readTouches(const std::string& table,
+                                                             const std::string& what);
   std::filesystem::path file_;
   Database db_;
   SessionInfo info_;

@@ -79,6 +79,7 @@ std::vector<ErrorBudgetRun> errorBudget(const Scenario& scenario, Method method,
     SimulatedExploration exploration(std::move(run), method, seed);
     while (exploration.step()) {
     }
+    exploration.close();
     const explore::ExplorationSummary summary = explore::summarize(exploration);
     runs.push_back({off, summary.simulation ? summary.simulation->truth.rms_m : 0.0, summary.points});
   }

@@ -598,6 +598,8 @@ Scenario scenarioFrom(const io::YamlNode& root) {
     }
     if (const auto touches = calibration->find("touches"))
       scenario.calibration.touches = static_cast<int>(touches->asInteger(6, 1000));
+    if (const auto closing = calibration->find("closing_touches"))
+      scenario.calibration.closing_touches = static_cast<int>(closing->asInteger(0, 1000));
     if (const auto sheet = calibration->find("sheet")) scenario.calibration.sheet = sheet->asString();
   }
   const io::YamlNode noise = root["noise"];

@@ -109,6 +109,11 @@ struct Scenario {
     enum class Method { kPoses, kTouch };
     Method method = Method::kTouch;
     int touches = 60;
+    /// After exploring, the operator touches the sheet this many times more, and the
+    /// calibration is solved again from all the touches: the band's creep over the session is
+    /// then seen from both ends (SimulatedExploration::close()). 0: not closed. A robot's
+    /// mount does not creep, and its sessions are not closed.
+    int closing_touches = 12;
     std::string sheet = "a4";
   } calibration;
   /// A failing camera, for testing what the session does with bad frames: every Nth frame

@@ -90,7 +90,8 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
     : scenario_(std::move(scenario)),
       hand_(hand::makeHumanHand(scenario_.hand)),
       person_(scenario_.person, hand_.model, hand::defaultT_band_wrist(), seed.value_or(scenario_.seed)),
-      playback_(playback) {
+      playback_(playback),
+      recorder_(recorder) {
   if (seed) scenario_.seed = *seed;
   std::mt19937_64 rng(scenario_.seed + 101);
   if (scenario_.robot) {
@@ -173,7 +174,12 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
     // the routine again, which gives the same).
     std::optional<std::vector<calibration::Touch>> touches;
     if (playback_) touches = playback_->calibrationTouches();
-    if (!touches) touches = touchRoutine(band, rig, scene, options);
+    if (!touches)
+      touches = touchRoutine(band, rig, scene, options, scenario_.calibration.touches, scenario_.seed);
+    scene_ = scene;
+    routine_options_ = options;
+    held_pose_calibration_ = *calibration_;
+    routine_touches_ = *touches;
     if (recorder) recorder->calibrationTouches(*touches);
     try {
       hand_calibration_ = calibration::calibrateByTouch(
@@ -467,10 +473,9 @@ void SimulatedExploration::addContactTruth() {
   }
 }
 
-std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision::BandSpec& band,
-                                                                   const vision::StereoRig& rig,
-                                                                   const SceneOptions& scene,
-                                                                   const explore::PipelineOptions& options) {
+std::vector<calibration::Touch> SimulatedExploration::touchRoutine(
+    const vision::BandSpec& band, const vision::StereoRig& rig, const SceneOptions& scene,
+    const explore::PipelineOptions& options, int touches, std::uint64_t seed, std::optional<double> start_s) {
   const vision::CalibrationSheet sheet =
       vision::readCalibrationSheet(vision::calibrationSheetPath(scenario_.calibration.sheet));
   // The sheet lies on the table, centred where the object will stand.
@@ -494,18 +499,19 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
   const Transform3 T_world_sheet_seen = T_world_left_ * sighting->T_left_sheet;
 
   TouchRoutineOptions routine;
-  routine.touches = scenario_.calibration.touches;
+  routine.touches = touches;
   routine.tremor_m = scenario_.tremor_m;
   if (robot_) {
     routine.body = OperatorBody::kRobot;
     routine.aim_sd_m = 0.0;  // an arm is where it is sent
   }
-  const TouchingOperator touching(person_.hand(), sheet, T_world_sheet, routine, scenario_.seed,
+  const TouchingOperator touching(person_.hand(), sheet, T_world_sheet, routine, seed,
                                   [&](const Transform3& T_world_wrist) {
                                     return renderer.bandVisible(T_world_left_.inverse() * T_world_wrist *
                                                                 person_.T_band_wrist(0.0).inverse());
                                   });
-  touch_prompts_ = touching.prompts();
+  const std::vector<TouchPrompt>& prompts = touching.prompts();
+  if (!start_s) touch_prompts_ = prompts;
   // The same glove (its sensors are drawn from the seed), so that the exploration's own
   // samples do not change with the routine; a robot's encoders.
   std::optional<glove::SimulatedGlove> glove;
@@ -517,18 +523,19 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
   }
   explore::ExplorationPipeline pipeline(robot_ ? robot_->model : hand_.model, *calibration_, band, rig,
                                         options);
-  // The routine ends where the exploration's clock starts; the band slips on meanwhile.
+  // The routine has a clock of its own from 0; the band slips on meanwhile.
   const double duration_s = touching.duration_s();
+  const double start = start_s.value_or(-duration_s);
   const auto T_left_band_at = [&](double t_s) {
     return T_world_left_.inverse() * touching.wristAt(Timestamp::fromSeconds(t_s)) *
-           person_.T_band_wrist(t_s - duration_s).inverse();
+           person_.T_band_wrist(t_s + start).inverse();
   };
   // The prompts go through the collector a live routine uses; the simulated operator gives
   // up on a prompt whose press registered nothing (the band hidden, say), as a person would
   // skip it.
   std::vector<explore::TouchPromptPlan> plan;
   std::vector<calibration::TouchTarget> targets;
-  for (const TouchPrompt& prompt : touch_prompts_) {
+  for (const TouchPrompt& prompt : prompts) {
     plan.push_back({prompt.finger, prompt.dot});
     targets.push_back(explore::touchTarget(plan.back(), sheet, T_world_sheet_seen));
   }
@@ -544,7 +551,7 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
       ++glove_index;
     }
     while (collector.current() != nullptr && !collector.pressing() &&
-           frame_time > touch_prompts_[collector.prompted()].end_s + kTouchTrackingLead_s)
+           frame_time > prompts[collector.prompted()].end_s + kTouchTrackingLead_s)
       collector.skip();
     // The frames between touches carry no contact: the tracker starts again before each press.
     if (!touching.nearPress(frame_time, kTouchTrackingLead_s)) continue;
@@ -560,7 +567,57 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(const vision:
     collector.addContacts(pipeline.session().contacts(), first_new, Timestamp::fromSeconds(frame_time));
   }
   collector.finish();
-  return collector.touches();
+  // Onto the exploration's clock, so that the creep under these touches and the session's
+  // contacts share one time.
+  std::vector<calibration::Touch> found = collector.touches();
+  const Duration shift = Timestamp::fromSeconds(start).sinceStart();
+  for (calibration::Touch& touch : found)
+    for (calibration::TouchSample& sample : touch.samples) sample.time = sample.time + shift;
+  return found;
+}
+
+void SimulatedExploration::close() {
+  if (closed_) return;
+  closed_ = true;
+  if (!hand_calibration_ || robot_ || scenario_.calibration.closing_touches == 0) return;
+  // A replay takes the recorded closing touches; a recording from before sessions were closed
+  // replays as it was, not closed.
+  std::optional<std::vector<calibration::Touch>> closing;
+  if (playback_) {
+    closing = playback_->closingTouches();
+    if (!closing) return;
+  } else {
+    // The operator turns to the sheet a moment after the last stroke.
+    constexpr double kTurnToSheet_s = 2.0;
+    closing = touchRoutine(pipeline_->band(), pipeline_->rig(), scene_, *routine_options_,
+                           scenario_.calibration.closing_touches, scenario_.seed + 1,
+                           scenario_.duration_s + kTurnToSheet_s);
+  }
+  if (recorder_) recorder_->closingTouches(*closing);
+  if (closing->empty()) return;
+  std::vector<calibration::Touch> touches = routine_touches_;
+  touches.insert(touches.end(), closing->begin(), closing->end());
+  Timestamp last_touch = touches.front().samples.front().time;
+  for (const calibration::Touch& touch : touches)
+    for (const calibration::TouchSample& sample : touch.samples)
+      last_touch = std::max(last_touch, sample.time);
+  std::optional<calibration::HandCalibration> closed;
+  try {
+    closed = calibration::calibrateByTouch(hand_.model, *held_pose_calibration_, hand::defaultT_band_wrist(),
+                                           touches, {});
+  } catch (const std::invalid_argument& error) {
+    closing_.refused = error.what();  // the session keeps what it ran on
+    return;
+  }
+  closing_.touches = static_cast<int>(closing->size());
+  closed->provenance = hand_calibration_->provenance;
+  closed->provenance.date_utc = utcNow();
+  closed->provenance.touches_hash = calibration::hashTouches(touches);
+  // In place: the pipeline's session computes on these.
+  *hand_calibration_ = std::move(*closed);
+  *calibrated_model_ = hand_calibration_->scaledModel(hand_.model);
+  *calibration_ = hand_calibration_->glove;
+  pipeline_->recalibrated(last_touch);
 }
 
 PointCloud SimulatedExploration::cloud() const {

@@ -46,6 +46,11 @@ class SimulatedExploration final : public explore::Exploration {
   /// Advances by one camera frame and the glove samples before it. False once the scenario's
   /// time is up, or the playback is over.
   bool step() override;
+  /// Closes the session (Scenario::Calibration::closing_touches): the operator touches the
+  /// sheet again, the calibration is solved again from all the touches, and the contacts are
+  /// computed again on it. A replay takes the recorded closing touches.
+  void close() override;
+  Closing closing() const override { return closing_; }
   double duration_s() const override { return scenario_.duration_s; }
   std::string name() const override { return scenario_.name; }
   const explore::ExplorationPipeline& pipeline() const override { return *pipeline_; }
@@ -66,11 +71,15 @@ class SimulatedExploration final : public explore::Exploration {
   const std::vector<explore::TouchAdvice>& adviceGiven() const { return advice_given_; }
 
  private:
-  /// The touch routine after the held poses, through a pipeline of its own on the held-pose
-  /// calibration: the operator touches the sheet's dots and the table; the touches for the solver.
+  /// A touch routine through a pipeline of its own: the operator touches the sheet's dots and
+  /// the table, `touches` prompts drawn from `seed`; the touches for the solver. The routine
+  /// starts at `start_s` on the exploration's clock; without it, it ends where the exploration
+  /// starts (the routine after the held poses, on the held-pose calibration).
   std::vector<calibration::Touch> touchRoutine(const vision::BandSpec& band, const vision::StereoRig& rig,
                                                const SceneOptions& scene,
-                                               const explore::PipelineOptions& options);
+                                               const explore::PipelineOptions& options, int touches,
+                                               std::uint64_t seed,
+                                               std::optional<double> start_s = std::nullopt);
 
   Scenario scenario_;
   hand::HumanHand hand_;  ///< the model, what the pipeline knows
@@ -106,6 +115,14 @@ class SimulatedExploration final : public explore::Exploration {
   std::optional<calibration::HandCalibration> hand_calibration_;
   std::optional<hand::HandModel> calibrated_model_;  ///< the model with the touches' bones
   std::vector<TouchPrompt> touch_prompts_;
+  // What closing the session needs: the scene and the pipeline the routine ran on, the held-pose
+  // calibration it started from, and its touches (on the exploration's clock).
+  SceneOptions scene_;
+  std::optional<explore::PipelineOptions> routine_options_;
+  std::optional<glove::GloveCalibration> held_pose_calibration_;
+  std::vector<calibration::Touch> routine_touches_;
+  bool closed_ = false;
+  Closing closing_;
   // The routine's frames near a press, and how many of them the tracker found the band in:
   // when too few touches register, what the message says about why.
   long long routine_frames_ = 0, routine_frames_tracked_ = 0;
@@ -115,6 +132,7 @@ class SimulatedExploration final : public explore::Exploration {
   explore::ExplorationTruth truth_;
   Transform3 T_world_left_;
   explore::ExplorationPlayback* playback_ = nullptr;
+  explore::ExplorationRecorder* recorder_ = nullptr;
   long long frame_index_ = 0, glove_index_ = 0;
   double camera_phase_s_ = 0.0;
   std::size_t contacts_checked_ = 0;  // contacts whose joint error is in truth_

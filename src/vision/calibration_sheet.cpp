@@ -164,7 +164,7 @@ std::map<int, std::vector<cv::Point2f>> detectSheetMarkers(const CalibrationShee
   cv::Mat grey = image;
   if (image.channels() == 3) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
   const cv::Ptr<cv::aruco::DetectorParameters> parameters = cv::aruco::DetectorParameters::create();
-  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  parameters->cornerRefinementMethod = cv::aruco::CORNER_REFINE_CONTOUR;
   std::vector<std::vector<cv::Point2f>> corners;
   std::vector<int> ids;
   cv::aruco::detectMarkers(grey, dictionaryOf(sheet.dictionary), corners, ids, parameters);

@@ -101,6 +101,22 @@ TEST(TouchCalibration, FollowsABandThatCreepsUnderTheTouchesToWhereItSatAtTheLas
   EXPECT_EQ(held.band_slip_mm_per_min, 0.0);
   EXPECT_GT(mToMm((held.T_band_wrist.translation() - T_band_wrist_last.translation()).norm()), 1.0);
   EXPECT_GT(held.residual_mm, 10.0 * followed.residual_mm);
+
+  // A contact long before the last touch (a session closed by touches after it) has the band
+  // where it crept from, as sure as the creep is: its covariance grows with the time between,
+  // and at the last touch it is the contact's own. A band held still has no creep to carry.
+  const Touch& touch = touches.front();
+  const auto covariance = [&](const HandCalibration& calibration, double before_s) {
+    return fingertipCovariance(calibration, calibration.scaledModel(world.model()), touch.finger,
+                               touch.samples.front(), before_s);
+  };
+  EXPECT_EQ(covariance(followed, 0.0), fingertipCovariance(followed, followed.scaledModel(world.model()),
+                                                           touch.finger, touch.samples.front()));
+  EXPECT_GT(covariance(followed, 120.0).trace(), covariance(followed, 0.0).trace());
+  EXPECT_GT(covariance(followed, 240.0).trace(), covariance(followed, 120.0).trace());
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Matrix3>(covariance(followed, 240.0)).eigenvalues().minCoeff(),
+            0.0);
+  EXPECT_EQ(covariance(held, 120.0), covariance(held, 0.0));
 }
 
 TEST(TouchCalibration, RecoversTheGloveItWasNotGiven) {

@@ -276,6 +276,35 @@ TEST_F(MainWindowTest, ASimulatedExplorationGrowsThePointSetInTheView) {
   dialog->close();
 }
 
+// Stopped, a simulated session is closed: the operator touches the sheet again, and the
+// calibration solved again from all the touches moves every contact. The view shows them
+// where they moved to.
+TEST_F(MainWindowTest, AStoppedSessionIsClosedByTouchesAndTheViewShowsWhereItsContactsMoved) {
+  REQUIRE_DISPLAY();
+  application();
+  MainWindow window;
+  window.resize(900, 600);
+  window.show();
+  window.startSimulation("circle");
+  ASSERT_NE(window.exploration(), nullptr);
+  QElapsedTimer waited;
+  waited.start();
+  while (window.exploration()->session().contacts().size() <= 50 && waited.elapsed() < 60000)
+    processEventsFor(200);
+  auto* stop = window.findChild<QAction*>("action_stop");
+  ASSERT_NE(stop, nullptr);
+  stop->trigger();
+  processEventsFor(200);
+  EXPECT_EQ(window.runner().state(), ExplorationRunner::State::kFinished);
+  const explore::Exploration& exploration = *window.exploration();
+  EXPECT_GT(exploration.closing().touches, 0);
+  ASSERT_TRUE(exploration.session().closedAt());
+  const std::vector<explore::ContactPoint>& contacts = exploration.session().contacts();
+  ASSERT_EQ(window.cloud().size(), contacts.size());
+  for (std::size_t i = 0; i < contacts.size(); ++i)
+    ASSERT_EQ(window.cloud().point(i).p_world, contacts[i].p_world) << i;
+}
+
 // A 1366 x 768 laptop: the screen less a panel (32 px) and a title bar (30 px). The window
 // with all its docks fits, its status bar and the 3D view are inside it, and the camera
 // images shrink with their dock.

@@ -48,10 +48,11 @@ std::vector<explore::ContactPoint> recordLive(const explore::LiveSetup& setup,
   return live.session().contacts();
 }
 
-// The scenario simulated for `seconds`, recorded into `file`: the exploration, with its contacts.
+// The scenario simulated for `seconds`, recorded into `file` (and closed, with `close`): the
+// exploration, with its contacts.
 std::unique_ptr<sim::SimulatedExploration> simulateRecorded(const std::filesystem::path& scenario_file,
-                                                            const std::filesystem::path& file,
-                                                            double seconds) {
+                                                            const std::filesystem::path& file, double seconds,
+                                                            bool close = false) {
   const sim::Scenario scenario = sim::readScenario(scenario_file);
   record::SessionWriter writer(
       file, scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, seconds));
@@ -59,6 +60,7 @@ std::unique_ptr<sim::SimulatedExploration> simulateRecorded(const std::filesyste
       std::make_unique<sim::SimulatedExploration>(scenario, Method::kBest, std::nullopt, &writer);
   while (simulated->elapsed_s() < seconds && simulated->step()) {
   }
+  if (close) simulated->close();
   writer.finish();
   return simulated;
 }
@@ -120,6 +122,10 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
       void calibrationTouches(const std::vector<calibration::Touch>& touches) override {
         a->calibrationTouches(touches);
         b->calibrationTouches(touches);
+      }
+      void closingTouches(const std::vector<calibration::Touch>& touches) override {
+        a->closingTouches(touches);
+        b->closingTouches(touches);
       }
       void worldOnSheet(const std::string& sheet, const Transform3& T_world_left) override {
         a->worldOnSheet(sheet, T_world_left);
@@ -258,6 +264,38 @@ TEST(Sessions, ATouchCalibratedSessionReplaysItsCalibrationFromTheRecordedTouche
   EXPECT_EQ(replayed->heldout_residual_mm, recorded->heldout_residual_mm);
   runToEnd(*replay.exploration);
   expectSameContacts(replay.exploration->session().contacts(), simulated->session().contacts());
+}
+
+// A session closed by touches after exploring records them, and its replay closes on them: the
+// same calibration and the same contacts, bit for bit. Not closed, it replays as it ran.
+TEST(Sessions, AClosedSessionReplaysOnItsClosingTouchesToTheSameContacts) {
+  const testing::TemporaryDirectory folder;
+  const std::filesystem::path scenario_file = sim::scenarioPath("circle");
+  ASSERT_GT(sim::readScenario(scenario_file).calibration.closing_touches, 0);
+  const std::unique_ptr<sim::SimulatedExploration> simulated =
+      simulateRecorded(scenario_file, folder / "s.hxs", 2.0, true);
+  ASSERT_GT(simulated->closing().touches, 0);
+  ASSERT_TRUE(simulated->session().closedAt());
+  const std::optional<std::vector<calibration::Touch>> closing =
+      record::SessionPlayback(folder / "s.hxs").closingTouches();
+  ASSERT_TRUE(closing.has_value());
+  EXPECT_EQ(static_cast<int>(closing->size()), simulated->closing().touches);
+
+  Replay replay = openReplay(folder / "s.hxs");
+  runToEnd(*replay.exploration);
+  replay.exploration->close();
+  const calibration::HandCalibration* replayed = replay.exploration->handCalibration();
+  ASSERT_NE(replayed, nullptr);
+  EXPECT_EQ(replayed->provenance.touches_hash, simulated->handCalibration()->provenance.touches_hash);
+  EXPECT_EQ(replayed->band_creep_mm_per_min, simulated->handCalibration()->band_creep_mm_per_min);
+  expectSameContacts(replay.exploration->session().contacts(), simulated->session().contacts());
+
+  const std::unique_ptr<sim::SimulatedExploration> open =
+      simulateRecorded(scenario_file, folder / "open.hxs", 2.0);
+  const std::optional<std::vector<calibration::Touch>> none =
+      record::SessionPlayback(folder / "open.hxs").closingTouches();
+  ASSERT_TRUE(none.has_value());
+  EXPECT_TRUE(none->empty()) << "the table is there, empty";
 }
 
 // A robot's session records its encoders as a glove's samples, and its band's frames or its

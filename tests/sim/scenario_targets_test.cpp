@@ -29,6 +29,7 @@ explore::ExplorationSummary explore(const std::string& name, Method method, std:
   SimulatedExploration exploration(scenario, method, seed);
   while (exploration.step()) {
   }
+  exploration.close();
   return explore::summarize(exploration);
 }
 

@@ -21,6 +21,7 @@ TEST(WholeSession, TheGridsContactsClaimTheirErrorsHonestlyToItsEnd) {
   SimulatedExploration exploration(scenario, Method::kBest, 1);
   while (exploration.step()) {
   }
+  exploration.close();
   const std::optional<explore::CovarianceHonesty> honesty =
       explore::summarize(exploration).simulation->contact_covariance;
   ASSERT_TRUE(honesty);
@@ -38,6 +39,7 @@ TEST(WholeSession, TheMugsContactsMakeABodyAHandleAndAHollow) {
     SimulatedExploration exploration(scenario, Method::kBest, seed);
     while (exploration.step()) {
     }
+    exploration.close();
     const explore::ExplorationSummary summary = explore::summarize(exploration);
     ASSERT_TRUE(summary.shape) << summary.shape_error;
     const std::vector<shape::Primitive>& primitives = summary.shape->primitives;

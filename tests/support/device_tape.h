@@ -21,6 +21,7 @@ class DeviceTape final : public explore::ExplorationRecorder {
  public:
   void calibrationPoses(const std::vector<glove::PoseRecording>&) override {}
   void calibrationTouches(const std::vector<calibration::Touch>&) override {}
+  void closingTouches(const std::vector<calibration::Touch>&) override {}
   void worldOnSheet(const std::string&, const Transform3&) override {}
   void gloveSample(const glove::GloveSample& sample) override { samples.push_back(sample); }
   void frame(const vision::StereoFrame& frame, const std::optional<vision::FrameRead>&) override {
