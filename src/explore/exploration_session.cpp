@@ -78,7 +78,7 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
 
   std::optional<Transform3> T_left_band;
   double quality = 0.0;
-  PoseUncertainty uncertainty;
+  BandPoseUncertainty uncertainty;
   bool stale = false;
   const double sample_to_frame_ms = 1000.0 * toSeconds(after->time - sample.time);
   if (options_.method == Method::kPaper) {
@@ -130,7 +130,7 @@ void ExplorationSession::consume(const glove::GloveSample& sample, const Frame* 
 void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::ValidatedSample& validated,
                               const std::optional<Transform3>& T_left_band, double quality,
                               const std::array<bool, hand::kFingerCount>& closed,
-                              const PoseUncertainty& uncertainty) {
+                              const BandPoseUncertainty& uncertainty) {
   ++counters_.fused_updates;
   const hand::JointVector theta = calibration_.jointAngles(sample.raw);
   const Transform3 T_band_wrist = T_band_wrist_at(sample.time);
@@ -159,11 +159,6 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
       continue;
     }
     const Transform3 T_world_band = options_.T_world_left * *T_left_band;
-    const Vector3 p_band_tip = T_band_wrist * T_wrist_tips[f].translation();
-    // The band's twist moves the fingertip by R_world_band (w x p + v).
-    Eigen::Matrix<double, 3, 6> by_twist;
-    by_twist << -T_world_band.linear() * skew(p_band_tip), T_world_band.linear();
-    const Vector3 velocity = by_twist * uncertainty.velocity;
     ContactPoint contact{T_world_wrist * T_wrist_tips[f].translation(),
                          finger,
                          sample.time,
@@ -174,11 +169,9 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
                          T_world_band,
                          Matrix3::Zero(),
                          uncertainty.covariance_known && calibrationKnown(),
-                         touch_of_finger_[f]};
-    contact.band_pose_covariance = by_twist * uncertainty.covariance * by_twist.transpose() +
-                                   std::pow(uncertainty.timing_sd_s, 2) * velocity * velocity.transpose();
-    contact.covariance = contact.band_pose_covariance + calibrationCovariance(contact);
-    contact.covariance = 0.5 * (contact.covariance + contact.covariance.transpose()).eval();  // symmetric
+                         touch_of_finger_[f],
+                         uncertainty};
+    contact.covariance = contactCovariance(contact, T_band_wrist * T_wrist_tips[f].translation());
     contacts_.push_back(std::move(contact));
     ++counters_.contacts;
   }
@@ -196,6 +189,17 @@ Transform3 ExplorationSession::T_band_wrist_at(Timestamp t) const {
   T_band_wrist.translation() -= kMetresPerMillimetre * options_.hand_calibration->band_creep_mm_per_min *
                                 toSeconds(*closed_at_ - t) / 60.0;
   return T_band_wrist;
+}
+
+Matrix3 ExplorationSession::contactCovariance(const ContactPoint& contact, const Vector3& p_band_tip) const {
+  // The band's twist moves the fingertip by R_world_band (w x p + v).
+  Eigen::Matrix<double, 3, 6> by_twist;
+  by_twist << -contact.T_world_band.linear() * skew(p_band_tip), contact.T_world_band.linear();
+  const Vector3 velocity = by_twist * contact.band_pose.velocity;
+  const Matrix3 covariance = by_twist * contact.band_pose.covariance * by_twist.transpose() +
+                             std::pow(contact.band_pose.timing_sd_s, 2) * velocity * velocity.transpose() +
+                             calibrationCovariance(contact);
+  return 0.5 * (covariance + covariance.transpose()).eval();  // symmetric, whatever the rounding
 }
 
 Matrix3 ExplorationSession::calibrationCovariance(const ContactPoint& contact) const {
@@ -225,12 +229,12 @@ void ExplorationSession::recalibrated(Timestamp last_touch) {
     hand::JointVector theta = contact.theta;
     for (int j = 0; j < theta.size(); ++j)
       if (!std::isfinite(theta[j])) theta[j] = 0.0;
-    contact.T_world_wrist = contact.T_world_band * T_band_wrist_at(contact.time);
-    contact.p_world =
-        contact.T_world_wrist *
+    const Vector3 p_wrist_tip =
         hand::fingertipPoses(model_, theta)[static_cast<std::size_t>(contact.finger)].translation();
-    contact.covariance = contact.band_pose_covariance + calibrationCovariance(contact);
-    contact.covariance = 0.5 * (contact.covariance + contact.covariance.transpose()).eval();
+    const Transform3 T_band_wrist = T_band_wrist_at(contact.time);
+    contact.T_world_wrist = contact.T_world_band * T_band_wrist;
+    contact.p_world = contact.T_world_wrist * p_wrist_tip;
+    contact.covariance = contactCovariance(contact, T_band_wrist * p_wrist_tip);
   }
 }
 

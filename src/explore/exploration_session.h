@@ -32,6 +32,16 @@
 namespace hx::explore {
 
 /// One acquired point of the touched object.
+/// What a fused band pose knows of its own error: its covariance (zero when the tracker gave
+/// none), and the band's velocity as a twist in its frame (per second) with how long the pose's
+/// time is uncertain by.
+struct BandPoseUncertainty {
+  Matrix6 covariance = Matrix6::Zero();
+  bool covariance_known = false;
+  Vector6 velocity = Vector6::Zero();
+  double timing_sd_s = 0.0;
+};
+
 struct ContactPoint {
   Vector3 p_world = Vector3::Zero();
   hand::Finger finger = hand::Finger::kIndex;
@@ -56,9 +66,9 @@ struct ContactPoint {
   /// The touch it belongs to, counted from 1 over the session: a touch is one closing of one
   /// finger's switch (0: not known, as in a session file written before touches were counted).
   long long touch = 0;
-  /// The band pose's share of `covariance` (the tracker's and the time's), kept so that a new
-  /// calibration gives its own share again (ExplorationSession::recalibrated()).
-  Matrix3 band_pose_covariance = Matrix3::Zero();
+  /// What the band pose knew of its error, kept so that a new calibration gives the contact's
+  /// covariance again (ExplorationSession::recalibrated()).
+  BandPoseUncertainty band_pose;
 };
 
 /// A fingertip where it passed without touching anything: free space, outside every object.
@@ -162,24 +172,18 @@ class ExplorationSession {
     double quality = 0.0;
     std::optional<Matrix6> covariance;  ///< the tracker's, of the pose's twist in the band frame
   };
-  /// What the fused band pose knows of its own error: its covariance (zero when the tracker
-  /// gave none), and the band's velocity as a twist in its frame (per second) with how long the
-  /// pose's time is uncertain by.
-  struct PoseUncertainty {
-    Matrix6 covariance = Matrix6::Zero();
-    bool covariance_known = false;
-    Vector6 velocity = Vector6::Zero();
-    double timing_sd_s = 0.0;
-  };
   void consume(const glove::GloveSample& sample, const Frame* before, const Frame* after, bool fuse);
   void fuse(const glove::GloveSample& sample, const glove::ValidatedSample& validated,
             const std::optional<Transform3>& T_left_band, double quality,
-            const std::array<bool, hand::kFingerCount>& closed, const PoseUncertainty& uncertainty);
+            const std::array<bool, hand::kFingerCount>& closed, const BandPoseUncertainty& uncertainty);
   bool fingerCounts(hand::Finger finger) const;
   bool calibrationKnown() const;
   /// The band-to-wrist transform at time t: the setup's, or once closed, where the band had
   /// crept to by then.
   Transform3 T_band_wrist_at(Timestamp t) const;
+  /// A contact's whole covariance: its band pose's error carried to the fingertip at `p_band_tip`,
+  /// and the calibration's share.
+  Matrix3 contactCovariance(const ContactPoint& contact, const Vector3& p_band_tip) const;
   /// The calibration's share of a contact's covariance, with the band's creep since its last
   /// touch (or, once closed, the uncertainty of the creep the touches saw).
   Matrix3 calibrationCovariance(const ContactPoint& contact) const;

@@ -208,6 +208,13 @@ SimulatedExploration::SimulatedExploration(Scenario scenario, Method method,
                                                               : hand_.model;
   pipeline_ = std::make_unique<explore::ExplorationPipeline>(pipeline_model, *calibration_, std::move(band),
                                                              std::move(rig), options, recorder);
+  // A recording closed by touches replays closed from its start: every contact, the hand shown
+  // and what is retargeted from it are on the calibration the session ended with. A recording
+  // from before sessions were closed replays as it ran.
+  if (playback_ && hand_calibration_ && !robot_) {
+    if (const std::optional<std::vector<calibration::Touch>> closing = playback_->closingTouches())
+      closeOn(*closing);
+  }
 
   for (const Stroke& stroke : operator_->strokes()) addStrokeTruth(stroke);
   if (scenario_.strategy == Scenario::Strategy::kGuided)
@@ -579,24 +586,21 @@ std::vector<calibration::Touch> SimulatedExploration::touchRoutine(
 void SimulatedExploration::close() {
   if (closed_) return;
   closed_ = true;
-  if (!hand_calibration_ || robot_ || scenario_.calibration.closing_touches == 0) return;
-  // A replay takes the recorded closing touches; a recording from before sessions were closed
-  // replays as it was, not closed.
-  std::optional<std::vector<calibration::Touch>> closing;
-  if (playback_) {
-    closing = playback_->closingTouches();
-    if (!closing) return;
-  } else {
-    // The operator turns to the sheet a moment after the last stroke.
-    constexpr double kTurnToSheet_s = 2.0;
-    closing = touchRoutine(pipeline_->band(), pipeline_->rig(), scene_, *routine_options_,
-                           scenario_.calibration.closing_touches, scenario_.seed + 1,
-                           scenario_.duration_s + kTurnToSheet_s);
-  }
-  if (recorder_) recorder_->closingTouches(*closing);
-  if (closing->empty()) return;
+  // A replay was closed on its recorded closing touches from its start.
+  if (playback_ || !hand_calibration_ || robot_ || scenario_.calibration.closing_touches == 0) return;
+  // The operator turns to the sheet a moment after the last stroke.
+  constexpr double kTurnToSheet_s = 2.0;
+  const std::vector<calibration::Touch> closing = touchRoutine(
+      pipeline_->band(), pipeline_->rig(), scene_, *routine_options_, scenario_.calibration.closing_touches,
+      scenario_.seed + 1, scenario_.duration_s + kTurnToSheet_s);
+  if (recorder_) recorder_->closingTouches(closing);
+  closeOn(closing);
+}
+
+void SimulatedExploration::closeOn(const std::vector<calibration::Touch>& closing) {
+  if (closing.empty()) return;
   std::vector<calibration::Touch> touches = routine_touches_;
-  touches.insert(touches.end(), closing->begin(), closing->end());
+  touches.insert(touches.end(), closing.begin(), closing.end());
   Timestamp last_touch = touches.front().samples.front().time;
   for (const calibration::Touch& touch : touches)
     for (const calibration::TouchSample& sample : touch.samples)
@@ -609,7 +613,7 @@ void SimulatedExploration::close() {
     closing_.refused = error.what();  // the session keeps what it ran on
     return;
   }
-  closing_.touches = static_cast<int>(closing->size());
+  closing_.touches = static_cast<int>(closing.size());
   closed->provenance = hand_calibration_->provenance;
   closed->provenance.date_utc = utcNow();
   closed->provenance.touches_hash = calibration::hashTouches(touches);

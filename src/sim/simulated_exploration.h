@@ -71,6 +71,10 @@ class SimulatedExploration final : public explore::Exploration {
   const std::vector<explore::TouchAdvice>& adviceGiven() const { return advice_given_; }
 
  private:
+  /// The calibration solved again from the routine's touches and `closing`, and the session
+  /// recalibrated on it (ExplorationSession::recalibrated()); left as it was when the solver
+  /// refuses (Closing::refused says why).
+  void closeOn(const std::vector<calibration::Touch>& closing);
   /// A touch routine through a pipeline of its own: the operator touches the sheet's dots and
   /// the table, `touches` prompts drawn from `seed`; the touches for the solver. The routine
   /// starts at `start_s` on the exploration's clock; without it, it ends where the exploration

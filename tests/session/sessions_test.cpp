@@ -69,7 +69,10 @@ void expectSameContacts(const std::vector<explore::ContactPoint>& got,
                         const std::vector<explore::ContactPoint>& expected) {
   ASSERT_GT(expected.size(), 20u);
   ASSERT_EQ(got.size(), expected.size());
-  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(samePoints(got[i], expected[i])) << i;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    ASSERT_TRUE(samePoints(got[i], expected[i]))
+        << i << ": " << (got[i].p_world - expected[i].p_world).norm() << " m, "
+        << (got[i].covariance - expected[i].covariance).norm() / expected[i].covariance.norm();
 }
 
 // Files recorded by version 0.1.0, before the exploration pipeline was one object: replayed
