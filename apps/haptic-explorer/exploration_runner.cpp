@@ -80,8 +80,10 @@ void ExplorationRunner::begin(std::unique_ptr<explore::Exploration> exploration,
                               std::unique_ptr<record::SessionWriter> writer,
                               std::unique_ptr<record::SessionPlayback> playback,
                               const std::filesystem::path& session_file) {
-  stop();  // finishes the previous recording
+  // Finishes the previous recording, not closed: a new session was asked for.
+  if (state_ == State::kRunning || state_ == State::kPaused) finish(State::kFinished);
   exploration_ = std::move(exploration);
+  closing_started_ = false;
   writer_ = std::move(writer);
   playback_ = std::move(playback);
   session_file_ = session_file;
@@ -121,7 +123,27 @@ void ExplorationRunner::resume() {
 }
 
 void ExplorationRunner::stop() {
-  if (state_ == State::kRunning || state_ == State::kPaused) finish(State::kFinished);
+  if (state_ == State::kRunning || state_ == State::kPaused) end();
+}
+
+void ExplorationRunner::end() {
+  if (!closing_started_) {
+    closing_started_ = true;
+    try {
+      exploration_->close();  // the simulated operator's closing touches, which move the contacts
+    } catch (const std::exception& e) {
+      finish(State::kFailed);
+      emit failed(QString::fromStdString(e.what()));
+      return;
+    }
+    if (exploration_->closingRunning()) {
+      // A live operator's closing touches: the session runs on while they are made.
+      if (state_ == State::kPaused) resume();
+      emit advanced();
+      return;
+    }
+  }
+  finish(State::kFinished);
 }
 
 void ExplorationRunner::skipTouch() {
@@ -141,9 +163,9 @@ void ExplorationRunner::tick() {
   const double target_s = session_at_resume_s_ + speed_ * static_cast<double>(wall_.elapsed()) * 1e-3;
   try {
     while ((speed_ <= 0.0 || exploration_->elapsed_s() < target_s) && budget.elapsed() < kStepBudget_ms) {
-      if (!exploration_->step()) {
+      if ((closing_started_ && !exploration_->closingRunning()) || !exploration_->step()) {
         emit advanced();
-        finish(State::kFinished);
+        end();
         return;
       }
     }
@@ -160,15 +182,6 @@ void ExplorationRunner::tick() {
 void ExplorationRunner::finish(State state) {
   timer_->stop();
   state_ = state;
-  if (state == State::kFinished) {
-    try {
-      exploration_->close();  // the simulated operator's closing touches, which move the contacts
-    } catch (const std::exception& e) {
-      state_ = State::kFailed;
-      emit failed(QString::fromStdString(e.what()));
-      return;
-    }
-  }
   if (writer_ && state == State::kFinished) {
     try {
       writer_->finish();

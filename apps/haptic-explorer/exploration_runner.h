@@ -77,6 +77,9 @@ class ExplorationRunner : public QObject {
  private:
   void tick();
   void finish(State state);
+  /// The session's end: closes it (Exploration::close()), and finishes once any closing touches
+  /// it prompts are made.
+  void end();
   void begin(std::unique_ptr<explore::Exploration> exploration, std::unique_ptr<record::SessionWriter> writer,
              std::unique_ptr<record::SessionPlayback> playback, const std::filesystem::path& session_file);
 
@@ -89,6 +92,7 @@ class ExplorationRunner : public QObject {
   double session_at_resume_s_ = 0.0;
   double speed_ = 1.0;
   State state_ = State::kIdle;
+  bool closing_started_ = false;  // Exploration::close() called: its closing touches, if any, run
 };
 
 }  // namespace hx::gui

@@ -57,6 +57,7 @@ struct ExploreOptions {
   bool error_budget = false;               // hx explore --error-budget
   std::optional<std::string> calibration;  // hx explore: the scenario's calibration method, replaced
   int touches = 30;                        // hx explore --live --calibration touch: the prompts
+  int closing_touches = 12;                // and after the session, closing it
   double touch_timeout_s = 20.0;           // and how long each waits for its press
 };
 
@@ -241,7 +242,12 @@ void runToEnd(explore::Exploration& exploration, const std::string& method, doub
       }
     }
     progress.finish();
+    // Closing a calibration by touch: the simulated operator's touches at once, a live one's as
+    // they are made.
     exploration.close();
+    while (exploration.closingRunning() && exploration.step()) {
+      if (after_step) after_step();
+    }
   } catch (...) {
     progress.finish();  // the error that follows starts a line of its own
     throw;
@@ -340,6 +346,7 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
     setup.touch_routine = explore::LiveSetup::TouchRoutine{};
     setup.touch_routine->touches = options.touches;
     setup.touch_routine->prompt_timeout_s = options.touch_timeout_s;
+    setup.touch_routine->closing_touches = options.closing_touches;
   } else if (options.calibration) {
     setup.hand_calibration = *options.calibration;
   }
@@ -447,7 +454,9 @@ int runExploreLive(const ExploreOptions& options) {
     std::cerr << "the touch routine: press Enter to skip a touch you cannot make\n";
     skip_on_enter = [&exploration] {
       pollfd input{STDIN_FILENO, POLLIN, 0};
-      if (!exploration->touchRoutineRunning() || ::poll(&input, 1, 0) != 1) return;
+      if ((!exploration->touchRoutineRunning() && !exploration->closingRunning()) ||
+          ::poll(&input, 1, 0) != 1)
+        return;
       std::string line;
       std::getline(std::cin, line);
       exploration->skipTouch();
@@ -760,6 +769,11 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->add_option("--touches", options->touches,
                    "--live --calibration touch: how many touches the routine prompts (default 30)")
       ->check(CLI::Range(6, 500));
+  explore
+      ->add_option("--closing-touches", options->closing_touches,
+                   "--live --calibration touch: how many touches close the session after exploring, the "
+                   "calibration solved again from all the touches (default 12; 0: not closed)")
+      ->check(CLI::Range(0, 500));
   explore
       ->add_option("--touch-timeout", options->touch_timeout_s,
                    "--live --calibration touch: seconds a prompt waits for its press before it is skipped "

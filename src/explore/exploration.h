@@ -92,10 +92,14 @@ class Exploration {
   /// finished scenario, recording or file); a live source never ends by itself.
   virtual bool step() = 0;
   /// The exploration is over (its time is up, or the operator ended it): what it does to end.
-  /// The simulator's operator closes a calibration by touch with touches on the sheet, and the
-  /// contacts are computed again on it (ExplorationSession::recalibrated()). Call once, before
-  /// summarizing; later calls do nothing.
+  /// A calibration by touch is closed with touches on the sheet, and the contacts are computed
+  /// again on it (ExplorationSession::recalibrated()): the simulator's operator makes them at
+  /// once; a live session prompts them, and step() runs them while closingRunning(). Call once,
+  /// before summarizing; later calls do nothing.
   virtual void close() {}
+  /// Whether close() started something step() carries on (a live session's closing touches,
+  /// which wait for the operator): step on until it returns false.
+  virtual bool closingRunning() const { return false; }
   /// The planned length; 0 when open-ended.
   virtual double duration_s() const = 0;
   /// What is explored, for titles: the scenario, or the devices.

@@ -222,6 +222,12 @@ LiveExploration::LiveExploration(const LiveSetup& setup, const LiveCalibrations&
     if (touches && !touches->empty()) calibrateOnTouches(*touches);
   }
   startPipeline(vision::readStereoCalibration(stereo_calibration.file()), nullptr);
+  // Closed by touches, it replays closed from its start (as a simulated session does).
+  closed_ = true;
+  if (hand_calibration_ && !routine_touches_.empty()) {
+    if (const std::optional<std::vector<calibration::Touch>> closing = playback_->closingTouches())
+      closeOn(*closing);
+  }
   setup_.band_colours.clear();  // read into the pipeline's band; the file goes now
   name_ = "replay of " + name_;
   playback_->calibrationPoses();
@@ -287,7 +293,7 @@ void LiveExploration::startRobot(ExplorationRecorder* recorder) {
 // those stamped up to it (one read ahead and kept).
 void LiveExploration::addSamplesUpTo(Timestamp time) {
   if (pending_sample_ && pending_sample_->time <= time) {
-    pipeline_->addGloveSample(*pending_sample_);
+    fed().addGloveSample(*pending_sample_);
     pending_sample_.reset();
   }
   while (!pending_sample_) {
@@ -297,7 +303,7 @@ void LiveExploration::addSamplesUpTo(Timestamp time) {
       pending_sample_ = std::move(sample);
       break;
     }
-    pipeline_->addGloveSample(*sample);
+    fed().addGloveSample(*sample);
   }
 }
 
@@ -315,6 +321,11 @@ void LiveExploration::useCalibrations(std::optional<calibration::HandCalibration
 }
 
 void LiveExploration::startPipeline(vision::StereoRig rig, ExplorationRecorder* recorder) {
+  pipeline_ = makePipeline(std::move(rig), recorder);
+}
+
+std::unique_ptr<ExplorationPipeline> LiveExploration::makePipeline(vision::StereoRig rig,
+                                                                   ExplorationRecorder* recorder) const {
   PipelineOptions options;
   options.method = setup_.method;
   if (T_world_left_) options.T_world_left = *T_world_left_;
@@ -326,9 +337,9 @@ void LiveExploration::startPipeline(vision::StereoRig rig, ExplorationRecorder* 
     options.T_band_wrist = hand_calibration_->T_band_wrist;
     options.hand_calibration = &*hand_calibration_;
   }
-  pipeline_ = std::make_unique<ExplorationPipeline>(calibrated_model_ ? *calibrated_model_ : hand_.model,
-                                                    *calibration_, bandSpecOf(setup_), std::move(rig),
-                                                    options, recorder);
+  return std::make_unique<ExplorationPipeline>(calibrated_model_ ? *calibrated_model_ : hand_.model,
+                                               *calibration_, bandSpecOf(setup_), std::move(rig), options,
+                                               recorder);
 }
 
 bool LiveExploration::step() {
@@ -369,12 +380,19 @@ bool LiveExploration::step() {
           std::to_string(routine.touches().size()) +
           " made): nothing was explored; for image sequences, check their frame rate");
     }
+    // The closing touches made so far close the session.
+    if (closingRunning()) finishClosing();
     return false;
   }
   addSamplesUpTo(frame->time);
   const Timestamp time = frame->time;
-  const std::size_t first_new = pipeline_->addFrame(std::move(*frame));
-  if (touchRoutineRunning()) touchRoutineFrame(first_new, time);
+  const std::size_t first_new = fed().addFrame(std::move(*frame));
+  if (touchRoutineRunning()) {
+    touchRoutineFrame(first_new, time);
+  } else if (closingRunning()) {
+    routineFrame(*closing_, *closing_pipeline_, "closing touch", first_new, time);
+    if (closing_->current() == nullptr) finishClosing();
+  }
   return true;
 }
 
@@ -399,11 +417,16 @@ void LiveExploration::startTouchRoutine(const vision::StereoRig& rig) {
 }
 
 void LiveExploration::touchRoutineFrame(std::size_t first_new, Timestamp now) {
-  TouchCollector& routine = *touch_routine_;
+  routineFrame(*touch_routine_, *pipeline_, "touch", first_new, now);
+  if (touch_routine_->current() == nullptr) finishTouchRoutine();
+}
+
+void LiveExploration::routineFrame(TouchCollector& routine, const ExplorationPipeline& pipeline,
+                                   const std::string& prefix, std::size_t first_new, Timestamp now) {
   const std::size_t made = routine.touches().size(), prompted = routine.prompted();
   const std::optional<hand::Finger> wrong_before = routine.wrongFinger();
   const auto promptText = [&](std::size_t n) {
-    return "touch " + std::to_string(n + 1) + " of " + std::to_string(routine.planned()) + ": " +
+    return prefix + " " + std::to_string(n + 1) + " of " + std::to_string(routine.planned()) + ": " +
            describePrompt(*routine.current());
   };
 
@@ -412,16 +435,17 @@ void LiveExploration::touchRoutineFrame(std::size_t first_new, Timestamp now) {
     announced_ = 0;
     prompt_shown_ = now;
   }
-  routine.addContacts(pipeline_->session().contacts(), first_new, now);
+  routine.addContacts(pipeline.session().contacts(), first_new, now);
   if (routine.touches().size() > made) {
     const calibration::Touch& touch = routine.touches().back();
-    say("touch " + std::to_string(prompted + 1) + ": " + std::to_string(touch.samples.size()) + " samples, " +
-        fixedText(mToMm(routine.distancesFromTarget_m().back()), 1) + " mm from " +
-        (touch.target.dot > 0 ? "the dot" : "the table") + " on the held poses' calibration");
+    say(prefix + " " + std::to_string(prompted + 1) + ": " + std::to_string(touch.samples.size()) +
+        " samples, " + fixedText(mToMm(routine.distancesFromTarget_m().back()), 1) + " mm from " +
+        (touch.target.dot > 0 ? "the dot" : "the table") + " on the " +
+        (hand_calibration_ ? "session's calibration" : "held poses' calibration"));
   } else if (const bool timed_out = !routine.pressing() &&
                                     toSeconds(now - prompt_shown_) > setup_.touch_routine->prompt_timeout_s;
              routine.prompted() == prompted && (skip_requested_ || timed_out)) {
-    say("touch " + std::to_string(prompted + 1) + " skipped: " +
+    say(prefix + " " + std::to_string(prompted + 1) + " skipped: " +
         (skip_requested_ ? std::string("as asked")
                          : "no press in " + fixedText(setup_.touch_routine->prompt_timeout_s, 1) + " s"));
     routine.skip();
@@ -430,9 +454,7 @@ void LiveExploration::touchRoutineFrame(std::size_t first_new, Timestamp now) {
         calibration::fingerInWords(routine.current()->finger));
   }
   skip_requested_ = false;
-  if (routine.current() == nullptr) {
-    finishTouchRoutine();
-  } else if (routine.prompted() != *announced_) {
+  if (routine.current() != nullptr && routine.prompted() != *announced_) {
     announced_ = routine.prompted();
     prompt_shown_ = now;
     say(promptText(routine.prompted()));
@@ -454,6 +476,9 @@ void LiveExploration::finishTouchRoutine() {
 }
 
 void LiveExploration::calibrateOnTouches(const std::vector<calibration::Touch>& touches) {
+  // What closing the session solves from again.
+  held_pose_calibration_ = *calibration_;
+  routine_touches_ = touches;
   // The routine's pipeline holds the glove calibration it ran on: it goes first.
   calibration::HandCalibration made =
       calibration::calibrateByTouch(hand_.model, *calibration_, hand::defaultT_band_wrist(), touches);
@@ -462,6 +487,69 @@ void LiveExploration::calibrateOnTouches(const std::vector<calibration::Touch>& 
   made.provenance.hand_length_m = setup_.hand.length_m;
   made.provenance.hand_breadth_m = setup_.hand.breadth_m;
   useCalibrations(std::move(made), {});
+}
+
+void LiveExploration::close() {
+  if (closed_) return;
+  closed_ = true;
+  if (playback_ || !setup_.touch_routine || setup_.touch_routine->closing_touches == 0 || !hand_calibration_ ||
+      routine_touches_.empty())
+    return;
+  const vision::CalibrationSheet sheet =
+      vision::readCalibrationSheet(vision::calibrationSheetPath(setup_.sheet));
+  TouchPlanOptions plan_options;
+  plan_options.touches = setup_.touch_routine->closing_touches;
+  std::vector<TouchPromptPlan> plan = planTouches(sheet, plan_options, setup_.touch_routine->seed + 1);
+  std::vector<calibration::TouchTarget> targets;
+  targets.reserve(plan.size());
+  for (const TouchPromptPlan& prompt : plan) targets.push_back(touchTarget(prompt, sheet, Transform3::Identity()));
+  closing_.emplace(std::move(plan), std::move(targets));
+  // Its contacts are on the sheet: the session's pipeline sees none of its frames.
+  closing_pipeline_ = makePipeline(pipeline_->rig(), nullptr);
+  announced_.reset();
+  say("closing the session: " + std::to_string(closing_->planned()) +
+      " touches on the sheet, and the calibration is solved again from all the touches");
+}
+
+void LiveExploration::finishClosing() {
+  closing_->finish();
+  const std::vector<calibration::Touch> touches = closing_->touches();
+  // Recorded before the solver may refuse them: the session keeps what the operator did.
+  if (recorder_) recorder_->closingTouches(touches);
+  closing_pipeline_.reset();
+  closing_.reset();
+  closeOn(touches);
+  if (!closing_result_.refused.empty()) {
+    say("not closed: " + closing_result_.refused + "; the contacts stay on the calibration before exploring");
+  } else if (closing_result_.touches > 0) {
+    say("closed: " + calibration::describeCalibration(*hand_calibration_));
+  }
+}
+
+void LiveExploration::closeOn(const std::vector<calibration::Touch>& closing) {
+  if (closing.empty()) return;
+  std::vector<calibration::Touch> touches = routine_touches_;
+  touches.insert(touches.end(), closing.begin(), closing.end());
+  Timestamp last_touch = touches.front().samples.front().time;
+  for (const calibration::Touch& touch : touches)
+    for (const calibration::TouchSample& sample : touch.samples) last_touch = std::max(last_touch, sample.time);
+  std::optional<calibration::HandCalibration> closed;
+  try {
+    closed = calibration::calibrateByTouch(hand_.model, *held_pose_calibration_, hand::defaultT_band_wrist(),
+                                           touches);
+  } catch (const std::invalid_argument& error) {
+    closing_result_.refused = error.what();
+    return;
+  }
+  closing_result_.touches = static_cast<int>(closing.size());
+  closed->provenance = hand_calibration_->provenance;
+  closed->provenance.date_utc = utcNow();
+  closed->provenance.touches_hash = calibration::hashTouches(touches);
+  // In place: the session's pipeline computes on these.
+  *hand_calibration_ = std::move(*closed);
+  *calibrated_model_ = hand_calibration_->scaledModel(hand_.model);
+  *calibration_ = hand_calibration_->glove;
+  pipeline_->recalibrated(last_touch);
 }
 
 }  // namespace hx::explore

@@ -63,6 +63,10 @@ struct LiveSetup {
     int touches = 30;
     std::uint64_t seed = 1;          ///< the prompts' order (planTouches())
     double prompt_timeout_s = 20.0;  ///< a prompt not pressed for this long is skipped
+    /// After exploring (close()), the operator is prompted this many touches more, and the
+    /// calibration is solved again from all the touches: the band's creep over the session is
+    /// then seen from both ends, and every contact is computed again on it. 0: not closed.
+    int closing_touches = 0;
   };
   std::optional<TouchRoutine> touch_routine;
   Method method = Method::kBest;
@@ -143,7 +147,14 @@ class LiveExploration final : public Exploration {
   bool touchRoutineRunning() const { return touch_routine_ && touch_routine_->current() != nullptr; }
   /// The operator cannot make the prompted touch (the dot out of reach, the band hidden): on to
   /// the next prompt from the next frame, as when its time is up. Nothing outside the routine.
-  void skipTouch() { skip_requested_ = touchRoutineRunning(); }
+  void skipTouch() { skip_requested_ = touchRoutineRunning() || closingRunning(); }
+  /// Starts the closing touches (LiveSetup::TouchRoutine::closing_touches), prompted through
+  /// onTouchRoutine() as the routine's were; step() then runs them and ends once they are made,
+  /// the contacts computed again. Nothing without closing touches, or in a replay (closed on
+  /// its recorded closing touches from its start).
+  void close() override;
+  bool closingRunning() const override { return closing_ && closing_->current() != nullptr; }
+  Closing closing() const override { return closing_result_; }
 
  private:
   // The hand (a person's or the robot's) and the glove profile of `setup`; the constructors
@@ -171,6 +182,17 @@ class LiveExploration final : public Exploration {
   void startTouchRoutine(const vision::StereoRig& rig);
   void touchRoutineFrame(std::size_t first_new, Timestamp now);
   void finishTouchRoutine();
+  // A routine's frame: the touches `routine` took from `pipeline`'s contacts, what is said of
+  // them, and the next prompt; `prefix` names the routine in what is said ("closing touch").
+  void routineFrame(TouchCollector& routine, const ExplorationPipeline& pipeline, const std::string& prefix,
+                    std::size_t first_new, Timestamp now);
+  // The closing touches made: recorded, the calibration solved again from them and the routine's,
+  // the session's contacts computed again.
+  void finishClosing();
+  void closeOn(const std::vector<calibration::Touch>& closing);
+  std::unique_ptr<ExplorationPipeline> makePipeline(vision::StereoRig rig, ExplorationRecorder* recorder) const;
+  // What the devices feed: the closing touches' pipeline while they run, the session's otherwise.
+  ExplorationPipeline& fed() { return closing_pipeline_ ? *closing_pipeline_ : *pipeline_; }
   // The calibration by touch from the glove calibration in use, the session's from here on.
   void calibrateOnTouches(const std::vector<calibration::Touch>& touches);
   /// "live: glove ..., cameras ...": a glove session's devices, as its name and provenance say.
@@ -198,6 +220,14 @@ class LiveExploration final : public Exploration {
   ExplorationPlayback* playback_ = nullptr;
   ExplorationRecorder* recorder_ = nullptr;
   std::optional<vision::StereoRig> rig_;  // kept for the session's pipeline after the routine
+  // Closing: the held poses' glove calibration the routine started from, the routine's touches,
+  // and while they run, the closing touches and their pipeline (which records nothing).
+  std::optional<glove::GloveCalibration> held_pose_calibration_;
+  std::vector<calibration::Touch> routine_touches_;
+  std::optional<TouchCollector> closing_;
+  std::unique_ptr<ExplorationPipeline> closing_pipeline_;
+  Closing closing_result_;
+  bool closed_ = false;
   std::optional<TouchCollector> touch_routine_;
   std::optional<std::size_t> announced_;  // the prompt last shown
   Timestamp prompt_shown_;

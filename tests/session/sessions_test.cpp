@@ -511,6 +511,57 @@ TEST(Sessions, ALiveSessionFindsItsWorldOnTheSheetAndReplaysInIt) {
 // A live session's touch routine with the simulated person following its prompts
 // (testing::TouchRoutineDevices): the live contacts on the touch calibration, against the
 // truth, and the replay from the recorded touches.
+// The operator ends a live session on a routine's calibration: prompted again, they touch the
+// sheet, the calibration is solved again from all the touches, and every contact is computed
+// again on it. The recording keeps the closing touches, and its replay is closed from its start.
+TEST(Sessions, ALiveSessionIsClosedByPromptedTouchesAndReplaysClosed) {
+  const testing::TemporaryDirectory devices, folder;
+  explore::LiveSetup::TouchRoutine routine;
+  routine.touches = 20;
+  routine.closing_touches = 8;
+  const testing::TouchRoutineDevices tape(devices.path(), routine);
+  std::vector<std::string> said;
+  std::vector<explore::ContactPoint> open, closed;
+  int routine_touches = 0;
+  {
+    record::SessionWriter writer(folder / "live.hxs", liveSessionConfig(tape.setup));
+    explore::LiveExploration live(tape.setup, &writer);
+    live.onTouchRoutine([&](const std::string& line) { said.push_back(line); });
+    const double frame_s = 1.0 / tape.setup.frame_rate_hz;
+    while (live.elapsed_s() < tape.grid_end_s - 0.5 * frame_s && live.step()) {
+    }
+    ASSERT_NE(live.handCalibration(), nullptr);
+    routine_touches = live.handCalibration()->touches;
+    open = live.session().contacts();
+    said.clear();
+    live.close();
+    ASSERT_TRUE(live.closingRunning());
+    while (live.closingRunning() && live.step()) {
+    }
+    writer.finish();
+    closed = live.session().contacts();
+    for (const std::string& line : said) std::printf("  %s\n", line.c_str());
+    EXPECT_GE(live.closing().touches, 6) << "of 8 prompted";
+    EXPECT_EQ(live.handCalibration()->touches, routine_touches + live.closing().touches);
+    ASSERT_TRUE(live.session().closedAt());
+  }
+  ASSERT_GE(said.size(), 3u);
+  EXPECT_EQ(said.front().rfind("closing the session: 8 touches", 0), 0u) << said.front();
+  EXPECT_EQ(said[1], "closing touch 1 of 8: " + explore::describePrompt(tape.closing_plan.front()));
+  EXPECT_EQ(said.back().rfind("closed: calibrated by touch: ", 0), 0u) << said.back();
+  ASSERT_EQ(closed.size(), open.size()) << "the closing touches' contacts are not the session's";
+  double moved_m = 0.0;
+  for (std::size_t i = 0; i < closed.size(); ++i) moved_m = std::max(moved_m, (closed[i].p_world - open[i].p_world).norm());
+  EXPECT_GT(moved_m, 0.0);
+  EXPECT_LT(mToMm(moved_m), 10.0);
+
+  Replay replay = openReplay(folder / "live.hxs");
+  runToEnd(*replay.exploration);
+  replay.exploration->close();
+  EXPECT_FALSE(replay.exploration->closingRunning()) << "a replay prompts nothing";
+  expectSameContacts(replay.exploration->session().contacts(), closed);
+}
+
 TEST(Sessions, ALiveTouchRoutineCalibratesTheHandBeforeTheSessionAndReplaysFromItsTouches) {
   const testing::TemporaryDirectory devices, folder;
   explore::LiveSetup::TouchRoutine routine;

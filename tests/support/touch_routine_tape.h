@@ -53,6 +53,8 @@ class TouchRoutineDevices {
  public:
   TouchRoutineDevices(const std::filesystem::path& folder, explore::LiveSetup::TouchRoutine routine,
                       double grid_s = 4.0) {
+    // With closing touches, the person makes them after the grid, prompted as the live session
+    // will prompt them once closed.
     const sim::Scenario scenario = sim::readScenario(heldPoseScenario("grid"));
     DeviceTape tape;
     simulated = std::make_unique<sim::SimulatedExploration>(scenario, Method::kBest, std::nullopt, &tape);
@@ -113,6 +115,48 @@ class TouchRoutineDevices {
     for (glove::GloveSample& routine_sample : routine_samples)
       routine_sample.time = Timestamp::fromSeconds(routine_sample.time.seconds() + phase_s);
     tape.samples.insert(tape.samples.begin(), routine_samples.begin(), routine_samples.end());
+    grid_end_s = static_cast<double>(tape.frames.back().index + static_cast<long long>(before.size())) / rate_hz;
+    if (routine.closing_touches > 0) {
+      plan_options.touches = routine.closing_touches;
+      closing_plan = explore::planTouches(table.sheet, plan_options, routine.seed + 1);
+      sim::TouchRoutineOptions close;
+      close.plan = closing_plan;
+      close.tremor_m = scenario.tremor_m;
+      const sim::TouchingOperator closing(
+          person.hand(), table.sheet, table.T_world_sheet, close, scenario.seed + 1,
+          [&](const Transform3& T_world_wrist) {
+            return table.renderer->bandVisible(T_left_world * T_world_wrist *
+                                               person.T_band_wrist(0.0).inverse());
+          });
+      // On the simulator's clock, a few frames after the grid's last frame and glove sample (which
+      // runs ahead of it by the frames' latency); the band creeps on.
+      const long long gap = 1 + static_cast<long long>(
+                                    std::ceil((tape.samples.back().time.seconds() - tape.frames.back().time.seconds()) *
+                                              rate_hz));
+      const double from_s = tape.frames.back().time.seconds() + static_cast<double>(gap) / rate_hz;
+      const auto T_left_band_closing = [&](double t_s) {
+        return T_left_world * closing.wristAt(Timestamp::fromSeconds(t_s)) *
+               person.T_band_wrist(from_s + t_s).inverse();
+      };
+      // The same glove on the simulator's clock (its switches' bounces are timed on it).
+      glove::SimulatedGlove closing_glove(simulated->calibration().profile(), model.model, glove_options);
+      long long closing_sample = 0;
+      const long long closing_frames = static_cast<long long>(std::ceil(closing.duration_s() * rate_hz)) + 6;
+      const long long first_index = tape.frames.back().index + gap;
+      for (long long k = 0; k < closing_frames; ++k) {
+        const double t_s = static_cast<double>(k) / rate_hz;
+        for (; closing_sample / kGloveRateHz <= t_s && closing_sample / kGloveRateHz < closing.duration_s();
+             ++closing_sample) {
+          const sim::OperatorState state = closing.at(Timestamp::fromSeconds(closing_sample / kGloveRateHz));
+          tape.samples.push_back(closing_glove.sample(Timestamp::fromSeconds(from_s + closing_sample / kGloveRateHz),
+                                              state.theta, state.force_N));
+        }
+        vision::StereoFrame frame = table.renderer->render(
+            Timestamp::fromSeconds(from_s + t_s), first_index + k, T_left_band_closing(t_s),
+            T_left_band_closing(std::max(0.0, t_s - 1.0 / rate_hz)));
+        tape.frames.push_back(std::move(frame));
+      }
+    }
     setup = writeDeviceFiles(*simulated, scenario, tape, folder, before);
     setup.sheet = "a4";
     // The person's own cadence: a touch takes them a little over a second.
@@ -123,6 +167,8 @@ class TouchRoutineDevices {
   explore::LiveSetup setup;                              ///< the devices, the sheet and the routine
   std::unique_ptr<sim::SimulatedExploration> simulated;  ///< the grid on the held poses, with its truth
   std::vector<explore::TouchPromptPlan> plan;            ///< what the live session prompts
+  std::vector<explore::TouchPromptPlan> closing_plan;    ///< and what it prompts to close
+  double grid_end_s = 0.0;                               ///< the grid's last frame on the devices' clock
   Transform3 T_world_sheet = Transform3::Identity();     ///< the live world in the simulator's
 };
 
