@@ -682,6 +682,13 @@ std::optional<Hollowed> hollowOut(const std::vector<Vector3>& points, const std:
     SplitSearch search(outer, solid_options);
     if (hint) search.consider(*hint);
     search.splitUpTo(options.max_parts);
+    // Fewer parts than the whole cloud's first search kept (a mug's body stretched over its
+    // handle, the split short of its gain): those parts, fitted afresh on these points, are
+    // tried too.
+    if (search.parts().size() < first.size()) {
+      search.consider(first);
+      search.splitUpTo(options.max_parts);
+    }
     solids = finishParts(outer, search.settled(), solid_options);
   } catch (const std::invalid_argument&) {
     return std::nullopt;  // the outer points alone carry no solid
