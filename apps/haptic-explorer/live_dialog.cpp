@@ -30,6 +30,8 @@ LiveDialog::LiveDialog(QWidget* parent) : QDialog(parent), ui_(std::make_unique<
   ui_->live_band_colours->setText(settings.value("live/band_colours").toString());
   ui_->live_sheet->setText(settings.value("live/sheet").toString());
   ui_->live_touches->setValue(settings.value("live/touches", 0).toInt());
+  ui_->live_closing_touches->setValue(
+      settings.value("live/closing_touches", explore::LiveSetup::kDefaultClosingTouches).toInt());
   ui_->live_hand_length->setValue(settings.value("live/hand_length_mm", 0.0).toDouble());
   ui_->live_hand_breadth->setValue(settings.value("live/hand_breadth_mm", 0.0).toDouble());
   ui_->live_urdf->setText(settings.value("live/urdf").toString());
@@ -73,6 +75,7 @@ void LiveDialog::remember() const {
   settings.setValue("live/band_colours", ui_->live_band_colours->text());
   settings.setValue("live/sheet", ui_->live_sheet->text());
   settings.setValue("live/touches", ui_->live_touches->value());
+  settings.setValue("live/closing_touches", ui_->live_closing_touches->value());
   settings.setValue("live/hand_length_mm", ui_->live_hand_length->value());
   settings.setValue("live/hand_breadth_mm", ui_->live_hand_breadth->value());
   settings.setValue("live/urdf", ui_->live_urdf->text());
@@ -100,6 +103,7 @@ explore::LiveSetup LiveDialog::setup(Method method) const {
   if (ui_->live_touches->value() > 0) {
     setup.touch_routine = explore::LiveSetup::TouchRoutine{};
     setup.touch_routine->touches = ui_->live_touches->value();
+    setup.touch_routine->closing_touches = ui_->live_closing_touches->value();
   }
   setup.method = method;
   if (ui_->live_hand_length->value() > 0.0) setup.hand.length_m = mmToM(ui_->live_hand_length->value());

@@ -402,15 +402,13 @@ bool MainWindow::startLive(const explore::LiveSetup& setup) {
   if (!started) return false;
   showNewSession(tr("live devices (%1 method)").arg(methodName(setup.method)));
   touch_routine_shown_ = setup.touch_routine.has_value();
+  closing_shown_ = false;
+  routine_sheet_.reset();
   if (touch_routine_shown_) {
-    // The sheet, in the panel and in the 3D view: the session's world is its frame.
-    const vision::CalibrationSheet sheet =
-        vision::readCalibrationSheet(vision::calibrationSheetPath(setup.sheet));
+    const vision::CalibrationSheet& sheet =
+        routine_sheet_.emplace(vision::readCalibrationSheet(vision::calibrationSheetPath(setup.sheet)));
     touch_routine_panel_->begin(sheet);
-    touch_routine_dock_->show();
-    touch_routine_dock_->raise();
-    sheet_graph_ = std::make_unique<inventor::SheetGraph>(sheet, Transform3::Identity());
-    scenery_->addChild(sheet_graph_->root());
+    showSheet(sheet);
     TriangleMesh page;  // the view frames the page, the hand's reach about it
     page.vertices = {Vector3::Zero(), Vector3(sheet.width_m, sheet.height_m, 0.0)};
     inventor::lookAtTheObject(*viewer_->getCamera(), page);
@@ -557,15 +555,30 @@ void MainWindow::restartWithMethod(Method method) {
   }
 }
 
+void MainWindow::showSheet(const vision::CalibrationSheet& sheet) {
+  touch_routine_dock_->show();
+  touch_routine_dock_->raise();
+  sheet_graph_ = std::make_unique<inventor::SheetGraph>(sheet, Transform3::Identity());
+  scenery_->addChild(sheet_graph_->root());
+}
+
 void MainWindow::showTouchRoutine() {
   const auto* live = dynamic_cast<const explore::LiveExploration*>(runner_->exploration());
-  if (!touch_routine_shown_ || live == nullptr || live->touchRoutine() == nullptr) return;
-  touch_routine_panel_->showRoutine(*live->touchRoutine());
-  const explore::TouchPromptPlan* next = live->touchRoutine()->current();
+  if (live == nullptr) return;
+  if (live->closingRoutine() != nullptr && !closing_shown_ && routine_sheet_) {
+    // The session is being closed: the sheet again, its rows after the routine's.
+    closing_shown_ = touch_routine_shown_ = true;
+    touch_routine_panel_->beginClosing();
+    showSheet(*routine_sheet_);
+  }
+  const explore::TouchCollector* routine = closing_shown_ ? live->closingRoutine() : live->touchRoutine();
+  if (!touch_routine_shown_ || routine == nullptr) return;
+  touch_routine_panel_->showRoutine(*routine);
+  const explore::TouchPromptPlan* next = routine->current();
   if (sheet_graph_)
     sheet_graph_->showNextDot(next != nullptr && next->dot > 0 ? std::optional<int>(next->dot)
                                                                : std::nullopt);
-  if (live->touchRoutineRunning() || live->handCalibration() == nullptr) return;
+  if (next != nullptr || live->handCalibration() == nullptr) return;
   touch_routine_panel_->showCalibration(*live->handCalibration());
   touch_routine_shown_ = false;
   // The sheet was for the routine: the session's points may lie where it lay.
@@ -605,6 +618,7 @@ void MainWindow::showStatus() {
 }
 
 void MainWindow::onFinished() {
+  showTouchRoutine();  // the closing touches' calibration, when they ended the session
   updateControls();
   // A session closed by touches has its contacts computed again.
   if (const explore::Exploration* exploration = runner_->exploration();

@@ -165,10 +165,15 @@ class MainWindow : public QMainWindow {
   QPointer<HandCalibrationDialog> touch_calibration_dialog_;  // closed when its session goes
   QDockWidget* touch_routine_dock_ = nullptr;                 // owned by Qt
   TouchRoutinePanel* touch_routine_panel_ = nullptr;          // owned by Qt
-  bool touch_routine_shown_ = false;                   // the panel follows a routine not yet calibrated
-  std::unique_ptr<inventor::SheetGraph> sheet_graph_;  // in the scenery, while a routine's sheet is
-  /// While the live session's touch routine runs, and once, when it has calibrated.
+  bool touch_routine_shown_ = false;                       // the panel follows a routine not yet calibrated
+  bool closing_shown_ = false;                             // it has begun showing the closing touches
+  std::optional<vision::CalibrationSheet> routine_sheet_;  // the live session's, for its closing
+  std::unique_ptr<inventor::SheetGraph> sheet_graph_;      // in the scenery, while a routine's sheet is
+  /// While the live session's touch routine or its closing touches run, and once, when they
+  /// have calibrated.
   void showTouchRoutine();
+  /// The routine's sheet in the dock and the 3D view: the session's world is its frame.
+  void showSheet(const vision::CalibrationSheet& sheet);
 };
 
 }  // namespace hx::gui

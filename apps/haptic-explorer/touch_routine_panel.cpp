@@ -138,8 +138,15 @@ void TouchRoutinePanel::begin(const vision::CalibrationSheet& sheet) {
   dots_ = static_cast<int>(sheet.dots_m.size());
   table_->setRowCount(0);
   shown_touches_ = 0;
+  closing_ = false;
   prompt_->setText(tr("Finding the calibration sheet: keep the hand out of view"));
   observed_->clear();
+}
+
+void TouchRoutinePanel::beginClosing() {
+  shown_touches_ = 0;
+  closing_ = true;
+  prompt_->setText(tr("Closing the session: touch the sheet again, as prompted"));
 }
 
 void TouchRoutinePanel::showRoutine(const explore::TouchCollector& routine) {
@@ -164,7 +171,7 @@ void TouchRoutinePanel::showRoutine(const explore::TouchCollector& routine) {
   picture_->setStates(std::move(states), next != nullptr && next->dot < 1);
   skip_->setEnabled(next != nullptr);
   if (next != nullptr) {
-    QString text = tr("Touch %1 of %2: %3")
+    QString text = (closing_ ? tr("Closing touch %1 of %2: %3") : tr("Touch %1 of %2: %3"))
                        .arg(routine.prompted() + 1)
                        .arg(routine.planned())
                        .arg(QString::fromStdString(explore::describePrompt(*next)));
@@ -177,7 +184,8 @@ void TouchRoutinePanel::showRoutine(const explore::TouchCollector& routine) {
     const int row = table_->rowCount();
     table_->insertRow(row);
     const std::size_t prompt = routine.promptsMade()[shown_touches_];
-    table_->setVerticalHeaderItem(row, cell(QString::number(prompt + 1)));
+    table_->setVerticalHeaderItem(row,
+                                  cell((closing_ ? QString("C") : QString()) + QString::number(prompt + 1)));
     QTableWidgetItem* prompted = cell(QString::fromStdString(explore::describePrompt(plan[prompt])));
     prompted->setToolTip(tr("%1 samples").arg(routine.touches()[shown_touches_].samples.size()));
     table_->setItem(row, 0, prompted);

@@ -55,7 +55,10 @@ class TouchRoutinePanel : public QWidget {
   explicit TouchRoutinePanel(QWidget* parent = nullptr);
   /// A routine on `sheet` begins: nothing touched yet.
   void begin(const vision::CalibrationSheet& sheet);
-  /// The routine as it stands, after each batch of frames.
+  /// The session's closing touches begin, on the same sheet: their rows follow the routine's,
+  /// numbered C1, C2, ..., and showCalibration() then gives every row its residual.
+  void beginClosing();
+  /// The routine (or the closing touches) as it stands, after each batch of frames.
   void showRoutine(const explore::TouchCollector& routine);
   /// The routine is over: the calibration its touches gave, each touch's residual after it.
   void showCalibration(const calibration::HandCalibration& calibration);
@@ -79,6 +82,7 @@ class TouchRoutinePanel : public QWidget {
   QPushButton* skip_;
   int dots_ = 0;
   std::size_t shown_touches_ = 0;
+  bool closing_ = false;
 };
 
 }  // namespace hx::gui

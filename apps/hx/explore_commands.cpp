@@ -57,8 +57,8 @@ struct ExploreOptions {
   bool error_budget = false;               // hx explore --error-budget
   std::optional<std::string> calibration;  // hx explore: the scenario's calibration method, replaced
   int touches = 30;                        // hx explore --live --calibration touch: the prompts
-  int closing_touches = 12;                // and after the session, closing it
-  double touch_timeout_s = 20.0;           // and how long each waits for its press
+  int closing_touches = explore::LiveSetup::kDefaultClosingTouches;  // and after the session, closing it
+  double touch_timeout_s = 20.0;                                     // and how long each waits for its press
 };
 
 bool isCalibrationMethod(const std::optional<std::string>& calibration) {

@@ -133,8 +133,8 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
                               const BandPoseUncertainty& uncertainty) {
   ++counters_.fused_updates;
   const hand::JointVector theta = calibration_.jointAngles(sample.raw);
-  const Transform3 T_band_wrist = T_band_wrist_at(sample.time);
-  const Transform3 T_world_wrist = options_.T_world_left * *T_left_band * T_band_wrist;
+  const Transform3 T_band_wrist_now = T_band_wrist(sample.time);
+  const Transform3 T_world_wrist = options_.T_world_left * *T_left_band * T_band_wrist_now;
   // Joints driven by flagged sensors are NaN; the kinematics refuses them, and so do we.
   hand::JointVector theta_for_display = theta;
   for (int j = 0; j < theta.size(); ++j) {
@@ -171,7 +171,7 @@ void ExplorationSession::fuse(const glove::GloveSample& sample, const glove::Val
                          uncertainty.covariance_known && calibrationKnown(),
                          touch_of_finger_[f],
                          uncertainty};
-    contact.covariance = contactCovariance(contact, T_band_wrist * T_wrist_tips[f].translation());
+    contact.covariance = contactCovariance(contact, T_band_wrist_now * T_wrist_tips[f].translation());
     contacts_.push_back(std::move(contact));
     ++counters_.contacts;
   }
@@ -182,13 +182,13 @@ bool ExplorationSession::calibrationKnown() const {
          options_.hand_calibration->parameter_covariance.matrix.size() > 0;
 }
 
-Transform3 ExplorationSession::T_band_wrist_at(Timestamp t) const {
+Transform3 ExplorationSession::T_band_wrist(Timestamp t) const {
   if (!closed_at_) return options_.T_band_wrist;
   // The calibration's band is where it sat at its last touch, and it crept steadily to there.
-  Transform3 T_band_wrist = options_.hand_calibration->T_band_wrist;
-  T_band_wrist.translation() -= kMetresPerMillimetre * options_.hand_calibration->band_creep_mm_per_min *
-                                toSeconds(*closed_at_ - t) / 60.0;
-  return T_band_wrist;
+  Transform3 T_band_wrist_then = options_.hand_calibration->T_band_wrist;
+  T_band_wrist_then.translation() -= kMetresPerMillimetre * options_.hand_calibration->band_creep_mm_per_min *
+                                     toSeconds(*closed_at_ - t) / 60.0;
+  return T_band_wrist_then;
 }
 
 Matrix3 ExplorationSession::contactCovariance(const ContactPoint& contact, const Vector3& p_band_tip) const {
@@ -231,10 +231,10 @@ void ExplorationSession::recalibrated(Timestamp last_touch) {
       if (!std::isfinite(theta[j])) theta[j] = 0.0;
     const Vector3 p_wrist_tip =
         hand::fingertipPoses(model_, theta)[static_cast<std::size_t>(contact.finger)].translation();
-    const Transform3 T_band_wrist = T_band_wrist_at(contact.time);
-    contact.T_world_wrist = contact.T_world_band * T_band_wrist;
+    const Transform3 T_band_wrist_then = T_band_wrist(contact.time);
+    contact.T_world_wrist = contact.T_world_band * T_band_wrist_then;
     contact.p_world = contact.T_world_wrist * p_wrist_tip;
-    contact.covariance = contactCovariance(contact, T_band_wrist * p_wrist_tip);
+    contact.covariance = contactCovariance(contact, T_band_wrist_then * p_wrist_tip);
   }
 }
 

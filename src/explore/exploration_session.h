@@ -180,7 +180,7 @@ class ExplorationSession {
   bool calibrationKnown() const;
   /// The band-to-wrist transform at time t: the setup's, or once closed, where the band had
   /// crept to by then.
-  Transform3 T_band_wrist_at(Timestamp t) const;
+  Transform3 T_band_wrist(Timestamp t) const;
   /// A contact's whole covariance: its band pose's error carried to the fingertip at `p_band_tip`,
   /// and the calibration's share.
   Matrix3 contactCovariance(const ContactPoint& contact, const Vector3& p_band_tip) const;

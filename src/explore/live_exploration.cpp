@@ -492,8 +492,8 @@ void LiveExploration::calibrateOnTouches(const std::vector<calibration::Touch>& 
 void LiveExploration::close() {
   if (closed_) return;
   closed_ = true;
-  if (playback_ || !setup_.touch_routine || setup_.touch_routine->closing_touches == 0 || !hand_calibration_ ||
-      routine_touches_.empty())
+  if (playback_ || !setup_.touch_routine || setup_.touch_routine->closing_touches == 0 ||
+      !hand_calibration_ || routine_touches_.empty())
     return;
   const vision::CalibrationSheet sheet =
       vision::readCalibrationSheet(vision::calibrationSheetPath(setup_.sheet));
@@ -502,7 +502,8 @@ void LiveExploration::close() {
   std::vector<TouchPromptPlan> plan = planTouches(sheet, plan_options, setup_.touch_routine->seed + 1);
   std::vector<calibration::TouchTarget> targets;
   targets.reserve(plan.size());
-  for (const TouchPromptPlan& prompt : plan) targets.push_back(touchTarget(prompt, sheet, Transform3::Identity()));
+  for (const TouchPromptPlan& prompt : plan)
+    targets.push_back(touchTarget(prompt, sheet, Transform3::Identity()));
   closing_.emplace(std::move(plan), std::move(targets));
   // Its contacts are on the sheet: the session's pipeline sees none of its frames.
   closing_pipeline_ = makePipeline(pipeline_->rig(), nullptr);
@@ -517,7 +518,6 @@ void LiveExploration::finishClosing() {
   // Recorded before the solver may refuse them: the session keeps what the operator did.
   if (recorder_) recorder_->closingTouches(touches);
   closing_pipeline_.reset();
-  closing_.reset();
   closeOn(touches);
   if (!closing_result_.refused.empty()) {
     say("not closed: " + closing_result_.refused + "; the contacts stay on the calibration before exploring");
@@ -532,7 +532,8 @@ void LiveExploration::closeOn(const std::vector<calibration::Touch>& closing) {
   touches.insert(touches.end(), closing.begin(), closing.end());
   Timestamp last_touch = touches.front().samples.front().time;
   for (const calibration::Touch& touch : touches)
-    for (const calibration::TouchSample& sample : touch.samples) last_touch = std::max(last_touch, sample.time);
+    for (const calibration::TouchSample& sample : touch.samples)
+      last_touch = std::max(last_touch, sample.time);
   std::optional<calibration::HandCalibration> closed;
   try {
     closed = calibration::calibrateByTouch(hand_.model, *held_pose_calibration_, hand::defaultT_band_wrist(),

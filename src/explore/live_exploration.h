@@ -68,6 +68,8 @@ struct LiveSetup {
     /// then seen from both ends, and every contact is computed again on it. 0: not closed.
     int closing_touches = 0;
   };
+  /// What hx explore --live and the window's live dialog prompt to close a session, unless told.
+  static constexpr int kDefaultClosingTouches = 12;
   std::optional<TouchRoutine> touch_routine;
   Method method = Method::kBest;
   hand::HandDimensions hand;  ///< the operator's hand (hx hand scale); the model's default otherwise
@@ -154,6 +156,8 @@ class LiveExploration final : public Exploration {
   /// its recorded closing touches from its start).
   void close() override;
   bool closingRunning() const override { return closing_ && closing_->current() != nullptr; }
+  /// The closing touches, while they run and after (as touchRoutine()); none before close().
+  const TouchCollector* closingRoutine() const { return closing_ ? &*closing_ : nullptr; }
   Closing closing() const override { return closing_result_; }
 
  private:
@@ -190,7 +194,8 @@ class LiveExploration final : public Exploration {
   // the session's contacts computed again.
   void finishClosing();
   void closeOn(const std::vector<calibration::Touch>& closing);
-  std::unique_ptr<ExplorationPipeline> makePipeline(vision::StereoRig rig, ExplorationRecorder* recorder) const;
+  std::unique_ptr<ExplorationPipeline> makePipeline(vision::StereoRig rig,
+                                                    ExplorationRecorder* recorder) const;
   // What the devices feed: the closing touches' pipeline while they run, the session's otherwise.
   ExplorationPipeline& fed() { return closing_pipeline_ ? *closing_pipeline_ : *pipeline_; }
   // The calibration by touch from the glove calibration in use, the session's from here on.

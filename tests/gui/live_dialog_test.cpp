@@ -55,10 +55,14 @@ TEST_F(LiveDialogTest, TheFieldsBecomeTheSetupAndAreRememberedOnStart) {
     EXPECT_FALSE(defaults.touch_routine.has_value()) << "no touch routine by default";
     dialog.findChild<QLineEdit*>("live_sheet")->setText("a4");
     dialog.findChild<QSpinBox*>("live_touches")->setValue(24);
+    EXPECT_EQ(dialog.findChild<QSpinBox*>("live_closing_touches")->value(),
+              explore::LiveSetup::kDefaultClosingTouches);
+    dialog.findChild<QSpinBox*>("live_closing_touches")->setValue(8);
     const explore::LiveSetup setup = dialog.setup(Method::kPaper);
     EXPECT_EQ(setup.sheet, "a4");
     ASSERT_TRUE(setup.touch_routine.has_value());
     EXPECT_EQ(setup.touch_routine->touches, 24);
+    EXPECT_EQ(setup.touch_routine->closing_touches, 8);
     EXPECT_EQ(setup.glove, "udp:5005") << "trimmed";
     EXPECT_EQ(setup.glove_profile, "cyberglove-22");
     EXPECT_EQ(setup.cameras, "left.avi,right.avi");
@@ -82,6 +86,7 @@ TEST_F(LiveDialogTest, TheFieldsBecomeTheSetupAndAreRememberedOnStart) {
   EXPECT_DOUBLE_EQ(remembered.hand.length_m, 0.176);
   ASSERT_TRUE(remembered.touch_routine.has_value());
   EXPECT_EQ(remembered.touch_routine->touches, 24);
+  EXPECT_EQ(remembered.touch_routine->closing_touches, 8);
   EXPECT_EQ(remembered.urdf, "/robots/hand.urdf");
   EXPECT_EQ(remembered.wrist, "udp:5006");
   EXPECT_EQ(remembered.contact_threshold, 0.8);

@@ -1038,6 +1038,76 @@ TEST_F(MainWindowTest, TheLiveTouchRoutineIsShownAsItRunsAndTheSessionGoesOnItsC
     window.capture().save(QString(shots) + "/touch-routine-calibrated.png");
 }
 
+// A live session stopped in the window is closed as the CLI closes it: the dock prompts the
+// closing touches on the sheet, its rows follow the routine's, the calibration from all the
+// touches is shown, and the view's points move to where the contacts moved.
+TEST_F(MainWindowTest, AStoppedLiveSessionPromptsItsClosingTouchesAndMovesItsPoints) {
+  REQUIRE_DISPLAY();
+  application();
+  QTemporaryDir directory;
+  explore::LiveSetup::TouchRoutine routine;
+  routine.touches = 12;
+  routine.closing_touches = 6;
+  const testing::TouchRoutineDevices devices(directory.path().toStdString(), routine);
+
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(window.startLive(devices.setup));
+  const auto* live = dynamic_cast<const explore::LiveExploration*>(window.exploration());
+  ASSERT_NE(live, nullptr);
+  auto* speed = window.findChild<QComboBox*>("speed");
+  speed->setCurrentIndex(speed->findData(0.0));
+  emit speed->activated(speed->currentIndex());
+  QElapsedTimer waited;
+  waited.start();
+  while ((live->touchRoutineRunning() || live->handCalibration() == nullptr) && waited.elapsed() < 60000 &&
+         window.runner().state() == ExplorationRunner::State::kRunning) {
+    QApplication::processEvents();
+  }
+  const_cast<ExplorationRunner&>(window.runner()).pause();
+  ASSERT_NE(live->handCalibration(), nullptr);
+  const int routine_touches = live->handCalibration()->touches;
+  // The operator stops once the grid is traced, before the tape's closing touches begin.
+  auto* session = const_cast<explore::LiveExploration*>(live);
+  const double frame_s = 1.0 / devices.setup.frame_rate_hz;
+  while (session->elapsed_s() < devices.grid_end_s - 0.5 * frame_s && session->step()) {
+  }
+  window.findChild<QAction*>("action_stop")->trigger();
+  processEventsFor(100);
+  EXPECT_TRUE(live->closingRunning() || window.runner().state() == ExplorationRunner::State::kFinished);
+  const TouchRoutinePanel& panel = window.touchRoutinePanel();
+  EXPECT_TRUE(window.findChild<QDockWidget*>("touch_routine")->isVisible());
+  SoSearchAction find_sheet;
+  find_sheet.setName("calibration_sheet");
+  if (live->closingRunning()) {
+    EXPECT_TRUE(panel.prompt().startsWith("Closing touch ")) << panel.prompt().toStdString();
+    find_sheet.apply(window.viewer()->getSceneGraph());
+    EXPECT_NE(find_sheet.getPath(), nullptr) << "the sheet is back in the 3D view";
+  }
+  waited.restart();
+  while (window.runner().state() == ExplorationRunner::State::kRunning && waited.elapsed() < 60000)
+    processEventsFor(100);
+  ASSERT_EQ(window.runner().state(), ExplorationRunner::State::kFinished);
+  processEventsFor(300);
+  EXPECT_GE(live->closing().touches, 4) << "of 6 prompted";
+  ASSERT_TRUE(live->session().closedAt());
+  const calibration::HandCalibration& closed = *live->handCalibration();
+  EXPECT_EQ(closed.touches, routine_touches + live->closing().touches);
+  EXPECT_TRUE(panel.prompt().startsWith("Calibrated by touch: ")) << panel.prompt().toStdString();
+  EXPECT_EQ(panel.touchTable().rowCount(), closed.touches) << "the routine's rows, then the closing's";
+  const QTableWidgetItem* last_header =
+      panel.touchTable().verticalHeaderItem(panel.touchTable().rowCount() - 1);
+  ASSERT_NE(last_header, nullptr);
+  EXPECT_TRUE(last_header->text().startsWith("C")) << last_header->text().toStdString();
+  EXPECT_FALSE(panel.touchTable().item(closed.touches - 1, 2)->text().isEmpty()) << "its residual after";
+  find_sheet.apply(window.viewer()->getSceneGraph());
+  EXPECT_EQ(find_sheet.getPath(), nullptr) << "gone again with the closing touches";
+  const std::vector<explore::ContactPoint>& contacts = live->session().contacts();
+  ASSERT_EQ(window.cloud().size(), contacts.size()) << "the closing touches' contacts are not the session's";
+  for (std::size_t i = 0; i < contacts.size(); ++i)
+    ASSERT_EQ(window.cloud().point(i).p_world, contacts[i].p_world) << i;
+}
+
 // A person's exploration retargeted to the robot hand, played in the window from the robot's
 // streams (recordings of its encoders and of its arm's wrist poses): the robot hand is drawn,
 // the panel says where its wrist pose comes from, and its contacts are those hx finds.
