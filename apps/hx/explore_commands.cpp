@@ -57,7 +57,8 @@ struct ExploreOptions {
   bool error_budget = false;               // hx explore --error-budget
   std::optional<std::string> calibration;  // hx explore: the scenario's calibration method, replaced
   int touches = 30;                        // hx explore --live --calibration touch: the prompts
-  double touch_timeout_s = 20.0;           // and how long each waits for its press
+  int closing_touches = explore::LiveSetup::kDefaultClosingTouches;  // and after the session, closing it
+  double touch_timeout_s = 20.0;                                     // and how long each waits for its press
 };
 
 bool isCalibrationMethod(const std::optional<std::string>& calibration) {
@@ -117,9 +118,14 @@ void printReport(const nlohmann::ordered_json& report) {
     }
   }
   if (const auto& calibration = report["calibration"]; calibration["method"] == "touch") {
-    std::cout << "  calibration: by touch, " << calibration["touches"] << " touches, residual "
-              << calibration["residual_mm"] << " mm, held out " << calibration["heldout_residual_mm"]
-              << " mm\n";
+    std::cout << "  calibration: by touch, " << calibration["touches"] << " touches";
+    if (calibration["closing_touches"] != 0)
+      std::cout << " (" << calibration["closing_touches"] << " of them after exploring, closing the session)";
+    std::cout << ", residual " << calibration["residual_mm"] << " mm, held out "
+              << calibration["heldout_residual_mm"] << " mm\n";
+    if (calibration.contains("closing_refused"))
+      std::cout << "    not closed: " << calibration["closing_refused"].get<std::string>()
+                << "; the contacts stay on the calibration before exploring\n";
     for (const auto& touch : calibration["left_out"])
       std::cout << "    left out, far from its target: " << touch.get<std::string>() << "\n";
   } else if (report.contains("robot")) {
@@ -235,11 +241,17 @@ void runToEnd(explore::Exploration& exploration, const std::string& method, doub
         last_step = step;
       }
     }
+    progress.finish();
+    // Closing a calibration by touch: the simulated operator's touches at once, a live one's as
+    // they are made.
+    exploration.close();
+    while (exploration.closingRunning() && exploration.step()) {
+      if (after_step) after_step();
+    }
   } catch (...) {
     progress.finish();  // the error that follows starts a line of its own
     throw;
   }
-  progress.finish();
 }
 
 // cloud.ply, .pcd, .xyz, .csv, plot.png, report.json, shape.json and shape.iv (when a shape
@@ -334,6 +346,7 @@ explore::LiveSetup liveSetupOf(const ExploreOptions& options) {
     setup.touch_routine = explore::LiveSetup::TouchRoutine{};
     setup.touch_routine->touches = options.touches;
     setup.touch_routine->prompt_timeout_s = options.touch_timeout_s;
+    setup.touch_routine->closing_touches = options.closing_touches;
   } else if (options.calibration) {
     setup.hand_calibration = *options.calibration;
   }
@@ -441,7 +454,9 @@ int runExploreLive(const ExploreOptions& options) {
     std::cerr << "the touch routine: press Enter to skip a touch you cannot make\n";
     skip_on_enter = [&exploration] {
       pollfd input{STDIN_FILENO, POLLIN, 0};
-      if (!exploration->touchRoutineRunning() || ::poll(&input, 1, 0) != 1) return;
+      if ((!exploration->touchRoutineRunning() && !exploration->closingRunning()) ||
+          ::poll(&input, 1, 0) != 1)
+        return;
       std::string line;
       std::getline(std::cin, line);
       exploration->skipTouch();
@@ -754,6 +769,11 @@ std::vector<Command> addExploreCommands(CLI::App& app) {
       ->add_option("--touches", options->touches,
                    "--live --calibration touch: how many touches the routine prompts (default 30)")
       ->check(CLI::Range(6, 500));
+  explore
+      ->add_option("--closing-touches", options->closing_touches,
+                   "--live --calibration touch: how many touches close the session after exploring, the "
+                   "calibration solved again from all the touches (default 12; 0: not closed)")
+      ->check(CLI::Range(0, 500));
   explore
       ->add_option("--touch-timeout", options->touch_timeout_s,
                    "--live --calibration touch: seconds a prompt waits for its press before it is skipped "

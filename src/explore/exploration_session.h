@@ -32,6 +32,16 @@
 namespace hx::explore {
 
 /// One acquired point of the touched object.
+/// What a fused band pose knows of its own error: its covariance (zero when the tracker gave
+/// none), and the band's velocity as a twist in its frame (per second) with how long the pose's
+/// time is uncertain by.
+struct BandPoseUncertainty {
+  Matrix6 covariance = Matrix6::Zero();
+  bool covariance_known = false;
+  Vector6 velocity = Vector6::Zero();
+  double timing_sd_s = 0.0;
+};
+
 struct ContactPoint {
   Vector3 p_world = Vector3::Zero();
   hand::Finger finger = hand::Finger::kIndex;
@@ -56,6 +66,9 @@ struct ContactPoint {
   /// The touch it belongs to, counted from 1 over the session: a touch is one closing of one
   /// finger's switch (0: not known, as in a session file written before touches were counted).
   long long touch = 0;
+  /// What the band pose knew of its error, kept so that a new calibration gives the contact's
+  /// covariance again (ExplorationSession::recalibrated()).
+  BandPoseUncertainty band_pose;
 };
 
 /// A fingertip where it passed without touching anything: free space, outside every object.
@@ -142,6 +155,16 @@ class ExplorationSession {
   const std::optional<Transform3>& lastWristPose() const { return last_T_world_wrist_; }
   const hand::JointVector& lastJointAngles() const { return last_theta_; }
 
+  /// Closing the session: the calibration by touch (the session's model, glove calibration and
+  /// `SessionOptions::hand_calibration`, changed in place by their owner) was solved again
+  /// with touches after exploring, the last at `last_touch`, so the band's creep is seen from
+  /// both ends of the session. Every contact is computed again from its glove reading and band
+  /// pose, with the band where it had crept to at the contact's time, and its covariance gets
+  /// the new calibration's share. The free-space points stay where they were found.
+  void recalibrated(Timestamp last_touch);
+  /// The last touch of the calibration that closed the session, if one did.
+  const std::optional<Timestamp>& closedAt() const { return closed_at_; }
+
  private:
   struct Frame {
     Timestamp time;
@@ -149,20 +172,21 @@ class ExplorationSession {
     double quality = 0.0;
     std::optional<Matrix6> covariance;  ///< the tracker's, of the pose's twist in the band frame
   };
-  /// What the fused band pose knows of its own error: its covariance (zero when the tracker
-  /// gave none), and the band's velocity as a twist in its frame (per second) with how long the
-  /// pose's time is uncertain by.
-  struct PoseUncertainty {
-    Matrix6 covariance = Matrix6::Zero();
-    bool covariance_known = false;
-    Vector6 velocity = Vector6::Zero();
-    double timing_sd_s = 0.0;
-  };
   void consume(const glove::GloveSample& sample, const Frame* before, const Frame* after, bool fuse);
   void fuse(const glove::GloveSample& sample, const glove::ValidatedSample& validated,
             const std::optional<Transform3>& T_left_band, double quality,
-            const std::array<bool, hand::kFingerCount>& closed, const PoseUncertainty& uncertainty);
+            const std::array<bool, hand::kFingerCount>& closed, const BandPoseUncertainty& uncertainty);
   bool fingerCounts(hand::Finger finger) const;
+  bool calibrationKnown() const;
+  /// The band-to-wrist transform at time t: the setup's, or once closed, where the band had
+  /// crept to by then.
+  Transform3 T_band_wrist(Timestamp t) const;
+  /// A contact's whole covariance: its band pose's error carried to the fingertip at `p_band_tip`,
+  /// and the calibration's share.
+  Matrix3 contactCovariance(const ContactPoint& contact, const Vector3& p_band_tip) const;
+  /// The calibration's share of a contact's covariance, with the band's creep since its last
+  /// touch (or, once closed, the uncertainty of the creep the touches saw).
+  Matrix3 calibrationCovariance(const ContactPoint& contact) const;
 
   const hand::HandModel& model_;
   const glove::GloveCalibration& calibration_;
@@ -181,6 +205,7 @@ class ExplorationSession {
   std::array<std::optional<bool>, hand::kFingerCount> candidate_{};
   std::array<Timestamp, hand::kFingerCount> candidate_since_{};
   std::array<long long, hand::kFingerCount> touch_of_finger_{};  // the touch its switch is in
+  std::optional<Timestamp> closed_at_;
   std::optional<Transform3> last_T_world_wrist_;
   hand::JointVector last_theta_;
 };

@@ -48,10 +48,11 @@ std::vector<explore::ContactPoint> recordLive(const explore::LiveSetup& setup,
   return live.session().contacts();
 }
 
-// The scenario simulated for `seconds`, recorded into `file`: the exploration, with its contacts.
+// The scenario simulated for `seconds`, recorded into `file` (and closed, with `close`): the
+// exploration, with its contacts.
 std::unique_ptr<sim::SimulatedExploration> simulateRecorded(const std::filesystem::path& scenario_file,
-                                                            const std::filesystem::path& file,
-                                                            double seconds) {
+                                                            const std::filesystem::path& file, double seconds,
+                                                            bool close = false) {
   const sim::Scenario scenario = sim::readScenario(scenario_file);
   record::SessionWriter writer(
       file, scenarioSessionConfig(scenario_file, scenario, Method::kBest, scenario.seed, seconds));
@@ -59,6 +60,7 @@ std::unique_ptr<sim::SimulatedExploration> simulateRecorded(const std::filesyste
       std::make_unique<sim::SimulatedExploration>(scenario, Method::kBest, std::nullopt, &writer);
   while (simulated->elapsed_s() < seconds && simulated->step()) {
   }
+  if (close) simulated->close();
   writer.finish();
   return simulated;
 }
@@ -67,7 +69,10 @@ void expectSameContacts(const std::vector<explore::ContactPoint>& got,
                         const std::vector<explore::ContactPoint>& expected) {
   ASSERT_GT(expected.size(), 20u);
   ASSERT_EQ(got.size(), expected.size());
-  for (std::size_t i = 0; i < got.size(); ++i) ASSERT_TRUE(samePoints(got[i], expected[i])) << i;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    ASSERT_TRUE(samePoints(got[i], expected[i]))
+        << i << ": " << (got[i].p_world - expected[i].p_world).norm() << " m, "
+        << (got[i].covariance - expected[i].covariance).norm() / expected[i].covariance.norm();
 }
 
 // Files recorded by version 0.1.0, before the exploration pipeline was one object: replayed
@@ -120,6 +125,10 @@ TEST(Sessions, OneSessionThroughEveryKindOfSourceGivesTheSameContacts) {
       void calibrationTouches(const std::vector<calibration::Touch>& touches) override {
         a->calibrationTouches(touches);
         b->calibrationTouches(touches);
+      }
+      void closingTouches(const std::vector<calibration::Touch>& touches) override {
+        a->closingTouches(touches);
+        b->closingTouches(touches);
       }
       void worldOnSheet(const std::string& sheet, const Transform3& T_world_left) override {
         a->worldOnSheet(sheet, T_world_left);
@@ -258,6 +267,38 @@ TEST(Sessions, ATouchCalibratedSessionReplaysItsCalibrationFromTheRecordedTouche
   EXPECT_EQ(replayed->heldout_residual_mm, recorded->heldout_residual_mm);
   runToEnd(*replay.exploration);
   expectSameContacts(replay.exploration->session().contacts(), simulated->session().contacts());
+}
+
+// A session closed by touches after exploring records them, and its replay closes on them: the
+// same calibration and the same contacts, bit for bit. Not closed, it replays as it ran.
+TEST(Sessions, AClosedSessionReplaysOnItsClosingTouchesToTheSameContacts) {
+  const testing::TemporaryDirectory folder;
+  const std::filesystem::path scenario_file = sim::scenarioPath("circle");
+  ASSERT_GT(sim::readScenario(scenario_file).calibration.closing_touches, 0);
+  const std::unique_ptr<sim::SimulatedExploration> simulated =
+      simulateRecorded(scenario_file, folder / "s.hxs", 2.0, true);
+  ASSERT_GT(simulated->closing().touches, 0);
+  ASSERT_TRUE(simulated->session().closedAt());
+  const std::optional<std::vector<calibration::Touch>> closing =
+      record::SessionPlayback(folder / "s.hxs").closingTouches();
+  ASSERT_TRUE(closing.has_value());
+  EXPECT_EQ(static_cast<int>(closing->size()), simulated->closing().touches);
+
+  Replay replay = openReplay(folder / "s.hxs");
+  runToEnd(*replay.exploration);
+  replay.exploration->close();
+  const calibration::HandCalibration* replayed = replay.exploration->handCalibration();
+  ASSERT_NE(replayed, nullptr);
+  EXPECT_EQ(replayed->provenance.touches_hash, simulated->handCalibration()->provenance.touches_hash);
+  EXPECT_EQ(replayed->band_creep_mm_per_min, simulated->handCalibration()->band_creep_mm_per_min);
+  expectSameContacts(replay.exploration->session().contacts(), simulated->session().contacts());
+
+  const std::unique_ptr<sim::SimulatedExploration> open =
+      simulateRecorded(scenario_file, folder / "open.hxs", 2.0);
+  const std::optional<std::vector<calibration::Touch>> none =
+      record::SessionPlayback(folder / "open.hxs").closingTouches();
+  ASSERT_TRUE(none.has_value());
+  EXPECT_TRUE(none->empty()) << "the table is there, empty";
 }
 
 // A robot's session records its encoders as a glove's samples, and its band's frames or its
@@ -470,6 +511,57 @@ TEST(Sessions, ALiveSessionFindsItsWorldOnTheSheetAndReplaysInIt) {
 // A live session's touch routine with the simulated person following its prompts
 // (testing::TouchRoutineDevices): the live contacts on the touch calibration, against the
 // truth, and the replay from the recorded touches.
+// The operator ends a live session on a routine's calibration: prompted again, they touch the
+// sheet, the calibration is solved again from all the touches, and every contact is computed
+// again on it. The recording keeps the closing touches, and its replay is closed from its start.
+TEST(Sessions, ALiveSessionIsClosedByPromptedTouchesAndReplaysClosed) {
+  const testing::TemporaryDirectory devices, folder;
+  explore::LiveSetup::TouchRoutine routine;
+  routine.touches = 20;
+  routine.closing_touches = 8;
+  const testing::TouchRoutineDevices tape(devices.path(), routine);
+  std::vector<std::string> said;
+  std::vector<explore::ContactPoint> open, closed;
+  int routine_touches = 0;
+  {
+    record::SessionWriter writer(folder / "live.hxs", liveSessionConfig(tape.setup));
+    explore::LiveExploration live(tape.setup, &writer);
+    live.onTouchRoutine([&](const std::string& line) { said.push_back(line); });
+    const double frame_s = 1.0 / tape.setup.frame_rate_hz;
+    while (live.elapsed_s() < tape.grid_end_s - 0.5 * frame_s && live.step()) {
+    }
+    ASSERT_NE(live.handCalibration(), nullptr);
+    routine_touches = live.handCalibration()->touches;
+    open = live.session().contacts();
+    said.clear();
+    live.close();
+    ASSERT_TRUE(live.closingRunning());
+    while (live.closingRunning() && live.step()) {
+    }
+    writer.finish();
+    closed = live.session().contacts();
+    for (const std::string& line : said) std::printf("  %s\n", line.c_str());
+    EXPECT_GE(live.closing().touches, 6) << "of 8 prompted";
+    EXPECT_EQ(live.handCalibration()->touches, routine_touches + live.closing().touches);
+    ASSERT_TRUE(live.session().closedAt());
+  }
+  ASSERT_GE(said.size(), 3u);
+  EXPECT_EQ(said.front().rfind("closing the session: 8 touches", 0), 0u) << said.front();
+  EXPECT_EQ(said[1], "closing touch 1 of 8: " + explore::describePrompt(tape.closing_plan.front()));
+  EXPECT_EQ(said.back().rfind("closed: calibrated by touch: ", 0), 0u) << said.back();
+  ASSERT_EQ(closed.size(), open.size()) << "the closing touches' contacts are not the session's";
+  double moved_m = 0.0;
+  for (std::size_t i = 0; i < closed.size(); ++i) moved_m = std::max(moved_m, (closed[i].p_world - open[i].p_world).norm());
+  EXPECT_GT(moved_m, 0.0);
+  EXPECT_LT(mToMm(moved_m), 10.0);
+
+  Replay replay = openReplay(folder / "live.hxs");
+  runToEnd(*replay.exploration);
+  replay.exploration->close();
+  EXPECT_FALSE(replay.exploration->closingRunning()) << "a replay prompts nothing";
+  expectSameContacts(replay.exploration->session().contacts(), closed);
+}
+
 TEST(Sessions, ALiveTouchRoutineCalibratesTheHandBeforeTheSessionAndReplaysFromItsTouches) {
   const testing::TemporaryDirectory devices, folder;
   explore::LiveSetup::TouchRoutine routine;
