@@ -588,11 +588,13 @@ void SimulatedExploration::close() {
   closed_ = true;
   // A replay was closed on its recorded closing touches from its start.
   if (playback_ || !hand_calibration_ || robot_ || scenario_.calibration.closing_touches == 0) return;
-  // The operator turns to the sheet a moment after the last stroke.
+  // The operator turns to the sheet a moment after the session stopped, as its last frame's
+  // period ended: its planned end, or earlier when it was cut short (--seconds, the window's Stop).
   constexpr double kTurnToSheet_s = 2.0;
-  const std::vector<calibration::Touch> closing = touchRoutine(
-      pipeline_->band(), pipeline_->rig(), scene_, *routine_options_, scenario_.calibration.closing_touches,
-      scenario_.seed + 1, scenario_.duration_s + kTurnToSheet_s);
+  const double stopped_s = std::min(elapsed_s() + 1.0 / scenario_.frame_rate_hz, scenario_.duration_s);
+  const std::vector<calibration::Touch> closing =
+      touchRoutine(pipeline_->band(), pipeline_->rig(), scene_, *routine_options_,
+                   scenario_.calibration.closing_touches, scenario_.seed + 1, stopped_s + kTurnToSheet_s);
   if (recorder_) recorder_->closingTouches(closing);
   closeOn(closing);
 }
