@@ -551,7 +551,8 @@ TEST(Sessions, ALiveSessionIsClosedByPromptedTouchesAndReplaysClosed) {
   EXPECT_EQ(said.back().rfind("closed: calibrated by touch: ", 0), 0u) << said.back();
   ASSERT_EQ(closed.size(), open.size()) << "the closing touches' contacts are not the session's";
   double moved_m = 0.0;
-  for (std::size_t i = 0; i < closed.size(); ++i) moved_m = std::max(moved_m, (closed[i].p_world - open[i].p_world).norm());
+  for (std::size_t i = 0; i < closed.size(); ++i)
+    moved_m = std::max(moved_m, (closed[i].p_world - open[i].p_world).norm());
   EXPECT_GT(moved_m, 0.0);
   EXPECT_LT(mToMm(moved_m), 10.0);
 

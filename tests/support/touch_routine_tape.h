@@ -115,7 +115,8 @@ class TouchRoutineDevices {
     for (glove::GloveSample& routine_sample : routine_samples)
       routine_sample.time = Timestamp::fromSeconds(routine_sample.time.seconds() + phase_s);
     tape.samples.insert(tape.samples.begin(), routine_samples.begin(), routine_samples.end());
-    grid_end_s = static_cast<double>(tape.frames.back().index + static_cast<long long>(before.size())) / rate_hz;
+    grid_end_s =
+        static_cast<double>(tape.frames.back().index + static_cast<long long>(before.size())) / rate_hz;
     if (routine.closing_touches > 0) {
       plan_options.touches = routine.closing_touches;
       closing_plan = explore::planTouches(table.sheet, plan_options, routine.seed + 1);
@@ -130,9 +131,9 @@ class TouchRoutineDevices {
           });
       // On the simulator's clock, a few frames after the grid's last frame and glove sample (which
       // runs ahead of it by the frames' latency); the band creeps on.
-      const long long gap = 1 + static_cast<long long>(
-                                    std::ceil((tape.samples.back().time.seconds() - tape.frames.back().time.seconds()) *
-                                              rate_hz));
+      const long long gap =
+          1 + static_cast<long long>(std::ceil(
+                  (tape.samples.back().time.seconds() - tape.frames.back().time.seconds()) * rate_hz));
       const double from_s = tape.frames.back().time.seconds() + static_cast<double>(gap) / rate_hz;
       const auto T_left_band_closing = [&](double t_s) {
         return T_left_world * closing.wristAt(Timestamp::fromSeconds(t_s)) *
@@ -148,8 +149,8 @@ class TouchRoutineDevices {
         for (; closing_sample / kGloveRateHz <= t_s && closing_sample / kGloveRateHz < closing.duration_s();
              ++closing_sample) {
           const sim::OperatorState state = closing.at(Timestamp::fromSeconds(closing_sample / kGloveRateHz));
-          tape.samples.push_back(closing_glove.sample(Timestamp::fromSeconds(from_s + closing_sample / kGloveRateHz),
-                                              state.theta, state.force_N));
+          tape.samples.push_back(closing_glove.sample(
+              Timestamp::fromSeconds(from_s + closing_sample / kGloveRateHz), state.theta, state.force_N));
         }
         vision::StereoFrame frame = table.renderer->render(
             Timestamp::fromSeconds(from_s + t_s), first_index + k, T_left_band_closing(t_s),
